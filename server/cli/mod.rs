@@ -1,0 +1,6 @@
+//! Subcommands of the `shared-control` binary: argument parsing and output at the edge, the
+//! work itself in the library.
+
+pub mod run;
+pub mod setup;
+pub mod traces;

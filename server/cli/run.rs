@@ -1,0 +1,132 @@
+//! `shared-control run`: one controller, one trace, the simulated arm; prints the summary
+//! (`--json`: the machine-readable contract) and optionally writes `summary.json` and
+//! `steps.csv`.
+
+use std::fs;
+use std::io::Write;
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use shared_control::config::Setup;
+use shared_control::control::{Controller, DirectIk};
+use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
+use shared_control::link::SimLink;
+
+use super::setup::{SetupArgs, TraceArgs};
+
+/// The controllers `run` can drive the arm with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ControllerKind {
+    /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
+    Direct,
+}
+
+impl ControllerKind {
+    /// A fresh controller of this kind for `setup`.
+    pub fn build(self, setup: &Setup) -> Box<dyn Controller> {
+        match self {
+            ControllerKind::Direct => Box::new(DirectIk::new(setup.arm.clone(), setup.params.direct, setup.period())),
+        }
+    }
+}
+
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    /// Which controller drives the arm.
+    #[arg(long, value_enum, default_value_t = ControllerKind::Direct)]
+    pub controller: ControllerKind,
+    #[command(flatten)]
+    pub trace: TraceArgs,
+    #[command(flatten)]
+    pub setup: SetupArgs,
+    /// Write summary.json and steps.csv into this directory (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<std::path::PathBuf>,
+    /// Print the summary as one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: &RunArgs) -> Result<()> {
+    let setup = args.setup.load()?;
+    let trace = args.trace.trace()?;
+    let mut controller = args.controller.build(&setup);
+    let mut link = SimLink::new(
+        setup.arm.limits().clone(),
+        setup.params.servo,
+        setup.period(),
+        setup.params.episode.home,
+    );
+    let log = episode::run(&setup, &trace, controller.as_mut(), &mut link, &mut |_| {})?;
+
+    if let Some(dir) = &args.out {
+        write_outputs(dir, &log)?;
+    }
+    let mut stdout = std::io::stdout().lock();
+    if args.json {
+        serde_json::to_writer(&mut stdout, &log.summary)?;
+        writeln!(stdout)?;
+    } else {
+        print_summary(&mut stdout, &log.summary)?;
+    }
+    Ok(())
+}
+
+fn write_outputs(dir: &Path, log: &EpisodeLog) -> Result<()> {
+    fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    let summary_path = dir.join("summary.json");
+    fs::write(&summary_path, serde_json::to_string_pretty(&log.summary)? + "\n")
+        .with_context(|| format!("cannot write {}", summary_path.display()))?;
+    let steps_path = dir.join("steps.csv");
+    let file = fs::File::create(&steps_path).with_context(|| format!("cannot write {}", steps_path.display()))?;
+    write_steps_csv(std::io::BufWriter::new(file), &log.steps).with_context(|| format!("cannot write {}", steps_path.display()))
+}
+
+/// Column names of `steps.csv`.
+pub const STEP_COLUMNS: [&str; 26] = [
+    "t", "q1", "q2", "q3", "q4", "q5", "q6", "qd1", "qd2", "qd3", "qd4", "qd5", "qd6", "pe_x", "pe_y", "pe_z", "pd_x", "pd_y",
+    "pd_z", "r", "r_T", "r_U", "r_O", "d_O", "collision", "compute_us",
+];
+
+fn write_steps_csv(out: impl Write, steps: &[StepRecord]) -> Result<()> {
+    let mut writer = csv::Writer::from_writer(out);
+    writer.write_record(STEP_COLUMNS)?;
+    for s in steps {
+        let mut row: Vec<String> = Vec::with_capacity(STEP_COLUMNS.len());
+        row.push(s.t.to_string());
+        row.extend(s.q.iter().chain(s.qd.iter()).map(f64::to_string));
+        row.extend(s.p_e.iter().chain(s.p_d.iter()).map(f64::to_string));
+        row.extend([s.reward.r, s.reward.r_t, s.reward.r_u, s.reward.r_o, s.d_o].map(|v| v.to_string()));
+        row.push(u8::from(s.collision).to_string());
+        row.push(s.compute_us.to_string());
+        writer.write_record(&row)?;
+    }
+    writer.flush()?;
+    Ok(())
+}
+
+fn print_summary(out: &mut impl Write, s: &Summary) -> Result<()> {
+    writeln!(out, "controller   {}", s.controller)?;
+    writeln!(out, "trace        {} ({} steps, {:.2} s)", s.trace, s.steps, s.duration_s)?;
+    writeln!(out, "J_n          {:.1}", s.returns.j_n)?;
+    writeln!(out, "J_hat_n      {:.1}", s.returns.j_hat_n)?;
+    let min_distance = s.min_distance_m.map_or("none".to_owned(), |d| format!("{:.1} mm", d * 1e3));
+    writeln!(out, "collisions   {} steps (min distance {})", s.collisions, min_distance)?;
+    let e = &s.tracking_rmse_m;
+    writeln!(
+        out,
+        "tracking     RMSE x {:.1} y {:.1} z {:.1} mm, |e| {:.1} mm",
+        e.x * 1e3,
+        e.y * 1e3,
+        e.z * 1e3,
+        e.norm * 1e3
+    )?;
+    let c = &s.compute_us;
+    writeln!(
+        out,
+        "compute      mean {:.1} µs, p50 {:.1}, p99 {:.1}, max {:.1}",
+        c.mean, c.p50, c.p99, c.max
+    )?;
+    Ok(())
+}

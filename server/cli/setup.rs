@@ -1,0 +1,85 @@
+//! Command-line options shared by every subcommand that builds a [`Setup`], and the choice of
+//! reference trace.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use shared_control::config::{Setup, SetupFiles};
+use shared_control::reference::Trace;
+use shared_control::reference::synth::{self, TraceSet};
+
+/// Files replacing the embedded defaults.
+#[derive(Args, Debug, Clone)]
+pub struct SetupArgs {
+    /// Scene file (TOML or JSON) instead of urdf/scene.toml.
+    #[arg(long, value_name = "FILE")]
+    pub scene: Option<PathBuf>,
+    /// Parameter file instead of urdf/params.toml.
+    #[arg(long, value_name = "FILE")]
+    pub params: Option<PathBuf>,
+    /// Robot description instead of urdf/ur5.urdf.
+    #[arg(long, value_name = "FILE")]
+    pub urdf: Option<PathBuf>,
+    /// Sphere cover: `paper` (7 spheres), `fine` (23), or a cover file.
+    #[arg(long, value_name = "NAME|FILE")]
+    pub cover: Option<String>,
+}
+
+impl SetupArgs {
+    /// Loads the setup these options describe.
+    pub fn load(&self) -> Result<Setup> {
+        Ok(Setup::load(&SetupFiles {
+            urdf: self.urdf.clone(),
+            scene: self.scene.clone(),
+            params: self.params.clone(),
+            cover: self.cover.clone(),
+        })?)
+    }
+}
+
+/// Longest trace the generator makes (s): an hour at 100 Hz is 360 000 samples.
+pub const MAX_SYNTH_DURATION_S: f64 = 3600.0;
+
+/// Checks a requested generated-trace duration.
+pub fn check_duration(duration: f64) -> Result<f64> {
+    if !(duration.is_finite() && duration > synth::IDLE_S && duration <= MAX_SYNTH_DURATION_S) {
+        bail!(
+            "--duration {duration} must be longer than the {} s idle and at most {MAX_SYNTH_DURATION_S} s",
+            synth::IDLE_S
+        );
+    }
+    Ok(duration)
+}
+
+/// A reference trace: a file, or a generated one.
+#[derive(Args, Debug, Clone)]
+pub struct TraceArgs {
+    /// Hand-trace file (CSV `t,x,y,z` or JSON).
+    #[arg(long, value_name = "FILE", conflicts_with = "synth")]
+    pub trace: Option<PathBuf>,
+    /// Generate the trace instead: train, set1, set2 or set3 (default set1 when no --trace).
+    #[arg(long, value_name = "SET")]
+    pub synth: Option<TraceSet>,
+    /// Seed of the generated trace.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Length of the generated trace (s), the 5 s idle included.
+    #[arg(long, default_value_t = 40.0)]
+    pub duration: f64,
+}
+
+impl TraceArgs {
+    /// Loads or generates the trace.
+    pub fn trace(&self) -> Result<Trace> {
+        match &self.trace {
+            Some(path) => Trace::load(path).with_context(|| "invalid trace"),
+            None => Ok(synth::generate(
+                self.synth.unwrap_or(TraceSet::Set1),
+                self.seed,
+                0,
+                check_duration(self.duration)?,
+            )),
+        }
+    }
+}

@@ -1,0 +1,201 @@
+//! The files that configure a run, and the [`Setup`] they make: the robot (`urdf/ur5.urdf`),
+//! its sphere covers (`urdf/ur5-spheres-*.toml`), the scene (`urdf/scene.toml`) and the
+//! parameters (`urdf/params.toml`: Table 1 of the paper, the servo model, controller gains).
+//! The defaults are embedded in the binary, so it runs from anywhere; any of them can be
+//! replaced by a file.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use serde::Deserialize;
+
+use crate::control::{DirectParams, RewardParams};
+use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
+use crate::scene::{Clearance, Scene, SceneError};
+use crate::sim::ServoParams;
+
+/// The default files, as shipped under `urdf/`.
+pub mod embedded {
+    /// The UR5 (CB3) description.
+    pub const URDF: &str = include_str!("../urdf/ur5.urdf");
+    /// The paper's scene: table top at z = 0 and one box.
+    pub const SCENE: &str = include_str!("../urdf/scene.toml");
+    /// Table 1, the servo model and the controllers' parameters.
+    pub const PARAMS: &str = include_str!("../urdf/params.toml");
+    /// The paper's 7-sphere cover.
+    pub const COVER_PAPER: &str = include_str!("../urdf/ur5-spheres-paper.toml");
+    /// A finer 23-sphere cover.
+    pub const COVER_FINE: &str = include_str!("../urdf/ur5-spheres-fine.toml");
+}
+
+/// Why a configuration could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    #[error("cannot read {path}: {source}")]
+    Io {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("robot {origin}: {source}")]
+    Arm {
+        origin: String,
+        #[source]
+        source: ArmError,
+    },
+    #[error("sphere cover {origin}: {source}")]
+    Cover {
+        origin: String,
+        #[source]
+        source: CoverError,
+    },
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    #[error("parameters {origin}: {message}")]
+    Params { origin: String, message: String },
+}
+
+/// Episode timing and the start configuration.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EpisodeParams {
+    /// τs: the control period (s). Table 1: 50 ms.
+    pub time_step_s: f64,
+    /// Length of a training episode (ticks). Table 1: 360 (18 s).
+    pub training_steps: usize,
+    /// Where every episode starts (rad): the tool above the front of the box.
+    pub home: JointVector,
+}
+
+/// Everything tunable, from `urdf/params.toml`.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    pub episode: EpisodeParams,
+    pub reward: RewardParams,
+    pub servo: ServoParams,
+    pub direct: DirectParams,
+}
+
+impl Params {
+    /// Parses and checks a parameter file; `origin` names it in errors.
+    pub fn parse(text: &str, origin: &str) -> Result<Self, ConfigError> {
+        let fail = |message: String| ConfigError::Params {
+            origin: origin.to_owned(),
+            message,
+        };
+        let params: Params = toml::from_str(text).map_err(|e| fail(e.to_string()))?;
+        let positive = [
+            ("episode.time_step_s", params.episode.time_step_s),
+            ("reward.c1", params.reward.c1),
+            ("reward.c2", params.reward.c2),
+            ("reward.c3", params.reward.c3),
+            ("reward.delta_t", params.reward.delta_t),
+            ("reward.g", params.reward.g),
+            ("reward.delta_o", params.reward.delta_o),
+            ("servo.substep_s", params.servo.substep_s),
+            ("servo.lag_s", params.servo.lag_s),
+            ("direct.gain", params.direct.gain),
+            ("direct.damping", params.direct.damping),
+        ];
+        for (name, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(fail(format!("{name} = {value} must be a positive number")));
+            }
+        }
+        if params.episode.home.iter().any(|q| !q.is_finite()) {
+            return Err(fail("episode.home must be six finite joint angles".into()));
+        }
+        Ok(params)
+    }
+}
+
+/// Which files to load instead of the embedded defaults.
+#[derive(Debug, Clone, Default)]
+pub struct SetupFiles {
+    pub urdf: Option<PathBuf>,
+    pub scene: Option<PathBuf>,
+    pub params: Option<PathBuf>,
+    /// `paper` (default), `fine`, or a path to a cover file.
+    pub cover: Option<String>,
+}
+
+/// A loaded configuration: the arm, its scene and cover, and the parameters.
+#[derive(Clone)]
+pub struct Setup {
+    pub arm: Arc<Arm>,
+    pub cover: Arc<SphereCover>,
+    pub scene: Arc<Scene>,
+    pub clearance: Arc<Clearance>,
+    pub params: Params,
+}
+
+fn read(path: &Path) -> Result<String, ConfigError> {
+    std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+        path: path.display().to_string(),
+        source,
+    })
+}
+
+impl Setup {
+    /// The shipped defaults: UR5, the paper's scene, cover and parameters.
+    pub fn embedded() -> Result<Self, ConfigError> {
+        Self::load(&SetupFiles::default())
+    }
+
+    /// The defaults, with each file named in `files` loaded in its place.
+    pub fn load(files: &SetupFiles) -> Result<Self, ConfigError> {
+        let (urdf, urdf_origin) = match &files.urdf {
+            Some(path) => (read(path)?, path.display().to_string()),
+            None => (embedded::URDF.to_owned(), "urdf/ur5.urdf (embedded)".to_owned()),
+        };
+        let arm = Arm::from_urdf_str(&urdf, None, None).map_err(|source| ConfigError::Arm {
+            origin: urdf_origin,
+            source,
+        })?;
+        let (cover_text, cover_origin) = match files.cover.as_deref() {
+            None | Some("paper") => (embedded::COVER_PAPER.to_owned(), "paper (embedded)".to_owned()),
+            Some("fine") => (embedded::COVER_FINE.to_owned(), "fine (embedded)".to_owned()),
+            Some(path) => (read(Path::new(path))?, path.to_owned()),
+        };
+        let cover = SphereCover::from_toml(&cover_text, &arm).map_err(|source| ConfigError::Cover {
+            origin: cover_origin,
+            source,
+        })?;
+        let scene = match &files.scene {
+            Some(path) => Scene::load(path)?,
+            None => Scene::parse(embedded::SCENE, "urdf/scene.toml (embedded)")?,
+        };
+        let params = match &files.params {
+            Some(path) => Params::parse(&read(path)?, &path.display().to_string())?,
+            None => Params::parse(embedded::PARAMS, "urdf/params.toml (embedded)")?,
+        };
+        Ok(Self::new(arm, cover, scene, params))
+    }
+
+    /// Assembles a setup from its parts.
+    pub fn new(arm: Arm, cover: SphereCover, scene: Scene, params: Params) -> Self {
+        let clearance = Clearance::new(&arm, &scene);
+        Self {
+            arm: Arc::new(arm),
+            cover: Arc::new(cover),
+            scene: Arc::new(scene),
+            clearance: Arc::new(clearance),
+            params,
+        }
+    }
+
+    /// The same setup among another scene.
+    pub fn with_scene(&self, scene: Scene) -> Self {
+        Self {
+            clearance: Arc::new(Clearance::new(&self.arm, &scene)),
+            scene: Arc::new(scene),
+            ..self.clone()
+        }
+    }
+
+    /// The control period τs (s).
+    pub fn period(&self) -> f64 {
+        self.params.episode.time_step_s
+    }
+}

@@ -1,0 +1,47 @@
+//! Controllers: what turns an observation x = {q, p_e, p_d, O} (eq. 24) into a joint-speed
+//! reference u = q̇_d (eq. 25), and the one reward (26)–(29) every driver scores them with.
+//! Nothing here does I/O.
+
+pub mod direct;
+pub mod reward;
+
+use nalgebra::Point3;
+
+use crate::robot::JointVector;
+use crate::scene::Scene;
+
+pub use direct::{DirectIk, DirectParams};
+pub use reward::{RewardParams, RewardTerms};
+
+/// The state x_t a controller sees at one tick (eq. 24).
+#[derive(Debug, Clone, Copy)]
+pub struct Observation<'a> {
+    /// Time since the episode started (s).
+    pub t: f64,
+    /// Measured joint positions q (rad).
+    pub q: JointVector,
+    /// Measured joint speeds (rad/s).
+    pub qd: JointVector,
+    /// End-effector position p_e (m, world frame).
+    pub p_e: Point3<f64>,
+    /// Reference position p_d from the operator (m, world frame).
+    pub p_d: Point3<f64>,
+    /// The obstacles O.
+    pub scene: &'a Scene,
+}
+
+/// A shared-control law: one joint-speed reference per tick.
+///
+/// Deterministic given the sequence of observations since the last [`Controller::reset`]; it
+/// may keep state between ticks (a warm start, a reference history). The episode loop measures
+/// the time `act` takes, and replaces a non-finite output with a stop.
+pub trait Controller: Send {
+    /// Short name, as on the command line (`direct`, `mpc`, `naf`).
+    fn name(&self) -> &str;
+
+    /// Forgets everything from the previous episode.
+    fn reset(&mut self);
+
+    /// The joint-speed reference u_t = q̇_d (rad/s) for observation x_t.
+    fn act(&mut self, observation: &Observation<'_>) -> JointVector;
+}

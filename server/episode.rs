@@ -1,0 +1,226 @@
+//! The closed loop, once: reference × controller × link → per-step records and a summary.
+//! Training, evaluation, the live console and the `run` command all drive this function.
+//!
+//! Tick k (time k·τs): observe x_k = {q_k, p_e, p_d,k, O} (24), ask the controller for u_k,
+//! send it through the link (which clamps it to the limits), let one period pass, then score the
+//! transition with r(x_{k+1}, u_k) (26)–(29). Record k+1 therefore holds the state reached, the
+//! command that led there, and that step's reward terms, so every row is self-consistent.
+
+use std::time::Instant;
+
+use nalgebra::{Point3, Vector3};
+use serde::Serialize;
+
+use crate::config::Setup;
+use crate::control::reward::Returns;
+use crate::control::{Controller, Observation, RewardTerms};
+use crate::link::{LinkError, RobotLink};
+use crate::reference::Trace;
+use crate::robot::JointVector;
+
+/// One step of an episode: the state reached at `t`, and what led there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepRecord {
+    /// Time of the state (s since the episode started).
+    pub t: f64,
+    /// Joint positions reached (rad).
+    pub q: JointVector,
+    /// The joint-speed command sent during the step (after clamping) (rad/s).
+    pub qd: JointVector,
+    /// End-effector position p_e reached (m).
+    pub p_e: Point3<f64>,
+    /// The reference p_d at `t` (m).
+    pub p_d: Point3<f64>,
+    /// The step's reward terms, from p_e, p_d, qd and d_o of this record.
+    pub reward: RewardTerms,
+    /// d_O: exact minimum distance from the arm to the obstacles (m); +∞ with none.
+    pub d_o: f64,
+    /// d_O ≤ 0: the arm touches or penetrates the table or a box.
+    pub collision: bool,
+    /// Time the controller took to compute `qd` (µs).
+    pub compute_us: f64,
+}
+
+/// Per-axis root-mean-square tracking error ‖p_e − p_d‖ (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct AxisRmse {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub norm: f64,
+}
+
+/// Distribution of the controller's compute time per tick (µs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TimingStats {
+    pub mean: f64,
+    pub p50: f64,
+    pub p99: f64,
+    pub max: f64,
+}
+
+impl TimingStats {
+    /// Mean, median, 99th percentile (nearest rank) and maximum of `samples`.
+    pub fn from_samples(samples: &[f64]) -> Self {
+        if samples.is_empty() {
+            return Self {
+                mean: 0.0,
+                p50: 0.0,
+                p99: 0.0,
+                max: 0.0,
+            };
+        }
+        let mut sorted = samples.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        let rank = |p: f64| sorted[((p * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1];
+        Self {
+            mean: sorted.iter().sum::<f64>() / sorted.len() as f64,
+            p50: rank(0.5),
+            p99: rank(0.99),
+            max: sorted[sorted.len() - 1],
+        }
+    }
+}
+
+/// What an episode amounts to. Serialises to the `run --json` contract.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    pub controller: String,
+    pub trace: String,
+    pub steps: usize,
+    pub duration_s: f64,
+    #[serde(flatten)]
+    pub returns: Returns,
+    /// Steps with d_O ≤ 0.
+    pub collisions: usize,
+    /// Smallest d_O over the episode (m); `null` when there is nothing to collide with.
+    pub min_distance_m: Option<f64>,
+    pub tracking_rmse_m: AxisRmse,
+    pub compute_us: TimingStats,
+}
+
+/// A whole episode.
+#[derive(Debug, Clone)]
+pub struct EpisodeLog {
+    pub steps: Vec<StepRecord>,
+    pub summary: Summary,
+}
+
+/// An episode that could not run to its end.
+#[derive(Debug, thiserror::Error)]
+pub enum EpisodeError {
+    #[error("the reference has no step to run (it is shorter than one control period)")]
+    EmptyReference,
+    #[error("link failed at step {step}: {source}")]
+    Link {
+        step: usize,
+        #[source]
+        source: LinkError,
+    },
+}
+
+/// Runs `controller` on `link` along `reference`, from the link's current state, for as many
+/// control periods as the reference lasts. `on_step` sees every record as it is made. The arm
+/// is stopped at the end, and when the link fails.
+pub fn run(
+    setup: &Setup,
+    reference: &Trace,
+    controller: &mut dyn Controller,
+    link: &mut dyn RobotLink,
+    on_step: &mut dyn FnMut(&StepRecord),
+) -> Result<EpisodeLog, EpisodeError> {
+    let period = setup.period();
+    let targets = reference.resample(period);
+    if targets.len() < 2 {
+        return Err(EpisodeError::EmptyReference);
+    }
+    let arm = &setup.arm;
+    let tool = arm.tool_link();
+    let mut pose = arm.pose(&link.state().q);
+    let mut steps = Vec::with_capacity(targets.len() - 1);
+    controller.reset();
+
+    let mut state = link.state();
+    for (k, window) in targets.windows(2).enumerate() {
+        let observation = Observation {
+            t: k as f64 * period,
+            q: state.q,
+            qd: state.qd,
+            p_e: Point3::from(pose.link(tool).translation.vector),
+            p_d: window[0],
+            scene: &setup.scene,
+        };
+        let started = Instant::now();
+        let mut u = controller.act(&observation);
+        let compute_us = started.elapsed().as_secs_f64() * 1e6;
+        if !u.iter().all(|v| v.is_finite()) {
+            tracing::warn!(step = k, controller = controller.name(), "non-finite command replaced by a stop");
+            u = JointVector::zeros();
+        }
+
+        let stepped = link.command(&u).and_then(|sent| Ok((sent, link.tick()?)));
+        let (sent, next) = match stepped {
+            Ok(ok) => ok,
+            Err(source) => {
+                if let Err(e) = link.stop() {
+                    tracing::error!("could not stop the arm after a link failure: {e}");
+                }
+                return Err(EpisodeError::Link { step: k, source });
+            }
+        };
+        state = next;
+        arm.pose_into(&state.q, &mut pose);
+        let p_e = Point3::from(pose.link(tool).translation.vector);
+        let d_o = setup.clearance.min_distance(&pose);
+        let record = StepRecord {
+            t: (k + 1) as f64 * period,
+            q: state.q,
+            qd: sent,
+            p_e,
+            p_d: window[1],
+            reward: setup.params.reward.reward(&p_e, &window[1], &sent, d_o),
+            d_o,
+            collision: d_o <= 0.0,
+            compute_us,
+        };
+        on_step(&record);
+        steps.push(record);
+    }
+    link.stop().map_err(|source| EpisodeError::Link {
+        step: steps.len(),
+        source,
+    })?;
+
+    let summary = summarize(controller.name(), reference.name(), period, &steps);
+    Ok(EpisodeLog { steps, summary })
+}
+
+/// The summary of a list of step records.
+pub fn summarize(controller: &str, trace: &str, period: f64, steps: &[StepRecord]) -> Summary {
+    let mut returns = Returns::default();
+    let mut squared = Vector3::zeros();
+    for s in steps {
+        returns.add(&s.reward);
+        squared += (s.p_e - s.p_d).map(|e| e * e);
+    }
+    let n = steps.len().max(1) as f64;
+    let mean = squared / n;
+    let min_distance = steps.iter().map(|s| s.d_o).fold(f64::INFINITY, f64::min);
+    let compute: Vec<f64> = steps.iter().map(|s| s.compute_us).collect();
+    Summary {
+        controller: controller.to_owned(),
+        trace: trace.to_owned(),
+        steps: steps.len(),
+        duration_s: steps.len() as f64 * period,
+        returns,
+        collisions: steps.iter().filter(|s| s.collision).count(),
+        min_distance_m: min_distance.is_finite().then_some(min_distance),
+        tracking_rmse_m: AxisRmse {
+            x: mean.x.sqrt(),
+            y: mean.y.sqrt(),
+            z: mean.z.sqrt(),
+            norm: mean.sum().sqrt(),
+        },
+        compute_us: TimingStats::from_samples(&compute),
+    }
+}

@@ -1,0 +1,48 @@
+//! The connection to an arm, simulated or real. A link knows nothing of the controller that
+//! drives it; it guarantees that every command it passes on is inside the joint speed and
+//! acceleration limits ([`CommandLimiter`]), and that [`RobotLink::stop`] brings the arm to rest.
+
+mod limiter;
+mod sim;
+
+pub use limiter::CommandLimiter;
+pub use sim::SimLink;
+
+use crate::robot::JointVector;
+
+/// What the arm reports at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmState {
+    /// Time since the link was opened (s).
+    pub t: f64,
+    /// Joint positions (rad).
+    pub q: JointVector,
+    /// Joint speeds (rad/s).
+    pub qd: JointVector,
+}
+
+/// Why a link could not read or command the arm.
+#[derive(Debug, thiserror::Error)]
+pub enum LinkError {
+    #[error("connection to the arm lost: {0}")]
+    Disconnected(String),
+    #[error("the arm is not accepting commands: {0}")]
+    NotReady(String),
+}
+
+/// One arm, ticked by the episode loop every control period.
+pub trait RobotLink: Send {
+    /// The latest state of the arm.
+    fn state(&self) -> ArmState;
+
+    /// Sends a joint-speed reference q̇_d, clamped to the joint speed, acceleration and
+    /// position limits first. Returns the command that was actually sent.
+    fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError>;
+
+    /// Lets one control period pass (a simulated link integrates it, a real one waits for the
+    /// next state) and returns the new state.
+    fn tick(&mut self) -> Result<ArmState, LinkError>;
+
+    /// Brings the arm to a controlled stop (decelerating within the acceleration limits).
+    fn stop(&mut self) -> Result<(), LinkError>;
+}

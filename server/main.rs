@@ -1,0 +1,46 @@
+//! The `shared-control` command line: one subcommand per driver of the closed loop.
+
+mod cli;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Shared control of a UR5 with whole-arm obstacle avoidance: DRL (NAF) and MPC controllers,
+/// a simulated arm, and the tools around them.
+#[derive(Parser)]
+#[command(name = "shared-control", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one controller along one reference trace in simulation and report the episode.
+    Run(cli::run::RunArgs),
+    /// Generate or check hand-trace files.
+    #[command(subcommand)]
+    Traces(cli::traces::TracesCommand),
+}
+
+fn main() -> ExitCode {
+    tracing_subscriber::fmt()
+        .with_writer(std::io::stderr)
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("warn")),
+        )
+        .init();
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run(args) => cli::run::run(&args),
+        Command::Traces(command) => cli::traces::run(&command),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

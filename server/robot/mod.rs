@@ -1,0 +1,11 @@
+//! The arm: a kinematic chain loaded from URDF (forward kinematics, Jacobian, limits), the
+//! primitive geometry of its links, and the sphere cover the MPC uses. Uses nothing else of
+//! this crate.
+
+mod arm;
+mod geometry;
+mod spheres;
+
+pub use arm::{Arm, ArmError, ArmPose, DEFAULT_ACCELERATION_LIMIT, DOF, JointLimits, JointVector, LinkId};
+pub use geometry::{LinkShape, LinkVisual, Primitive};
+pub use spheres::{CoverError, CoverSphere, SphereCover};

@@ -1,0 +1,135 @@
+//! What is around the arm: the table top (a horizontal plane the base stands on) and any number
+//! of axis-aligned boxes, in the world frame. Two views of it: the exact one, for the distance
+//! d_O of the reward (29) and for counting collisions ([`Clearance`]), and the conservative one
+//! the MPC constrains against (an ellipsoid over each box, [`BoxObstacle::ellipsoid`]).
+
+mod clearance;
+
+use std::path::Path;
+
+use nalgebra::{Point3, Vector3};
+use serde::{Deserialize, Serialize};
+
+pub use clearance::{Clearance, Nearest, Obstacle};
+
+/// Why a scene file could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    #[error("cannot read scene file {path}: {source}")]
+    Io {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("scene {origin}: {message}")]
+    Parse { origin: String, message: String },
+    #[error("scene {origin}: box `{name}`: {reason}")]
+    InvalidBox { origin: String, name: String, reason: String },
+    #[error("scene {origin}: table height {height} is not finite")]
+    InvalidTable { origin: String, height: f64 },
+}
+
+/// The table top: the half-space below the plane z = `height` is solid.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Table {
+    pub height: f64,
+}
+
+/// An axis-aligned box obstacle.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoxObstacle {
+    pub name: String,
+    pub center: Point3<f64>,
+    /// Edge lengths along x, y, z.
+    pub size: Vector3<f64>,
+}
+
+/// An axis-aligned ellipsoid {p : Σ ((p_i − c_i)/a_i)² ≤ 1}.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ellipsoid {
+    pub center: Point3<f64>,
+    pub semi_axes: Vector3<f64>,
+}
+
+impl BoxObstacle {
+    /// Half the edge lengths.
+    pub fn half_extents(&self) -> Vector3<f64> {
+        self.size / 2.0
+    }
+
+    /// The smallest axis-aligned ellipsoid through the box's corners with the box's aspect
+    /// ratio: semi-axes = half-extents × √3, so that every corner h satisfies Σ (h_i/a_i)² = 1.
+    /// This is the over-approximation the MPC avoids (paper, "Model predictive control design").
+    pub fn ellipsoid(&self) -> Ellipsoid {
+        Ellipsoid {
+            center: self.center,
+            semi_axes: self.half_extents() * 3f64.sqrt(),
+        }
+    }
+}
+
+/// Table and boxes around the arm.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// `None`: no table (the arm hangs free).
+    #[serde(default)]
+    pub table: Option<Table>,
+    #[serde(default, rename = "box")]
+    pub boxes: Vec<BoxObstacle>,
+}
+
+impl Scene {
+    /// Parses a scene from TOML (`[table] height`, `[[box]] name, center, size`), or from JSON
+    /// with the same fields when the text starts with `{`. `origin` names the source in errors.
+    pub fn parse(text: &str, origin: &str) -> Result<Self, SceneError> {
+        let parse_error = |message: String| SceneError::Parse {
+            origin: origin.to_owned(),
+            message,
+        };
+        let scene: Scene = if text.trim_start().starts_with('{') {
+            serde_json::from_str(text).map_err(|e| parse_error(e.to_string()))?
+        } else {
+            toml::from_str(text).map_err(|e| parse_error(e.to_string()))?
+        };
+        scene.validate(origin)?;
+        Ok(scene)
+    }
+
+    /// Reads and parses a scene file (see [`Scene::parse`]).
+    pub fn load(path: &Path) -> Result<Self, SceneError> {
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+            path: origin.clone(),
+            source,
+        })?;
+        Self::parse(&text, &origin)
+    }
+
+    fn validate(&self, origin: &str) -> Result<(), SceneError> {
+        if let Some(table) = self.table
+            && !table.height.is_finite()
+        {
+            return Err(SceneError::InvalidTable {
+                origin: origin.to_owned(),
+                height: table.height,
+            });
+        }
+        for b in &self.boxes {
+            let invalid = |reason: String| SceneError::InvalidBox {
+                origin: origin.to_owned(),
+                name: b.name.clone(),
+                reason,
+            };
+            if b.center.iter().any(|c| !c.is_finite()) {
+                return Err(invalid(format!("centre {:?} is not finite", b.center.coords.as_slice())));
+            }
+            if b.size.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+                return Err(invalid(format!("size {:?} must be positive in x, y and z", b.size.as_slice())));
+            }
+        }
+        Ok(())
+    }
+}

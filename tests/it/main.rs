@@ -1,0 +1,11 @@
+//! Integration tests, as one test binary (one link step for all of them).
+
+mod cli;
+mod common;
+mod cover;
+mod episode;
+mod kinematics;
+mod reward;
+mod scene;
+mod sim;
+mod traces;
