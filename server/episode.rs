@@ -154,7 +154,11 @@ pub fn run(
         let mut u = controller.act(&observation);
         let compute_us = started.elapsed().as_secs_f64() * 1e6;
         if !u.iter().all(|v| v.is_finite()) {
-            tracing::warn!(step = k, controller = controller.name(), "non-finite command replaced by a stop");
+            tracing::warn!(
+                step = k,
+                controller = controller.name(),
+                "non-finite command replaced by a stop"
+            );
             u = JointVector::zeros();
         }
 

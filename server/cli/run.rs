@@ -80,13 +80,38 @@ fn write_outputs(dir: &Path, log: &EpisodeLog) -> Result<()> {
         .with_context(|| format!("cannot write {}", summary_path.display()))?;
     let steps_path = dir.join("steps.csv");
     let file = fs::File::create(&steps_path).with_context(|| format!("cannot write {}", steps_path.display()))?;
-    write_steps_csv(std::io::BufWriter::new(file), &log.steps).with_context(|| format!("cannot write {}", steps_path.display()))
+    write_steps_csv(std::io::BufWriter::new(file), &log.steps)
+        .with_context(|| format!("cannot write {}", steps_path.display()))
 }
 
 /// Column names of `steps.csv`.
 pub const STEP_COLUMNS: [&str; 26] = [
-    "t", "q1", "q2", "q3", "q4", "q5", "q6", "qd1", "qd2", "qd3", "qd4", "qd5", "qd6", "pe_x", "pe_y", "pe_z", "pd_x", "pd_y",
-    "pd_z", "r", "r_T", "r_U", "r_O", "d_O", "collision", "compute_us",
+    "t",
+    "q1",
+    "q2",
+    "q3",
+    "q4",
+    "q5",
+    "q6",
+    "qd1",
+    "qd2",
+    "qd3",
+    "qd4",
+    "qd5",
+    "qd6",
+    "pe_x",
+    "pe_y",
+    "pe_z",
+    "pd_x",
+    "pd_y",
+    "pd_z",
+    "r",
+    "r_T",
+    "r_U",
+    "r_O",
+    "d_O",
+    "collision",
+    "compute_us",
 ];
 
 fn write_steps_csv(out: impl Write, steps: &[StepRecord]) -> Result<()> {
@@ -108,11 +133,21 @@ fn write_steps_csv(out: impl Write, steps: &[StepRecord]) -> Result<()> {
 
 fn print_summary(out: &mut impl Write, s: &Summary) -> Result<()> {
     writeln!(out, "controller   {}", s.controller)?;
-    writeln!(out, "trace        {} ({} steps, {:.2} s)", s.trace, s.steps, s.duration_s)?;
+    writeln!(
+        out,
+        "trace        {} ({} steps, {:.2} s)",
+        s.trace, s.steps, s.duration_s
+    )?;
     writeln!(out, "J_n          {:.1}", s.returns.j_n)?;
     writeln!(out, "J_hat_n      {:.1}", s.returns.j_hat_n)?;
-    let min_distance = s.min_distance_m.map_or("none".to_owned(), |d| format!("{:.1} mm", d * 1e3));
-    writeln!(out, "collisions   {} steps (min distance {})", s.collisions, min_distance)?;
+    let min_distance = s
+        .min_distance_m
+        .map_or("none".to_owned(), |d| format!("{:.1} mm", d * 1e3));
+    writeln!(
+        out,
+        "collisions   {} steps (min distance {})",
+        s.collisions, min_distance
+    )?;
     let e = &s.tracking_rmse_m;
     writeln!(
         out,

@@ -53,7 +53,9 @@ impl Controller for DirectIk {
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
         // Feed-forward of the reference velocity, estimated from the last two samples.
-        let feed_forward = self.previous_reference.map_or(nalgebra::Vector3::zeros(), |p| (obs.p_d - p) / self.period);
+        let feed_forward = self
+            .previous_reference
+            .map_or(nalgebra::Vector3::zeros(), |p| (obs.p_d - p) / self.period);
         self.previous_reference = Some(obs.p_d);
         let v = feed_forward + (obs.p_d - obs.p_e) * self.params.gain;
 

@@ -142,7 +142,10 @@ impl Trace {
             check_sample(previous, sample).map_err(|p| fail(Location::Sample(i), p))?;
         }
         if samples.len() < 2 {
-            return Err(fail(Location::File, TraceProblem::TooFewSamples { found: samples.len() }));
+            return Err(fail(
+                Location::File,
+                TraceProblem::TooFewSamples { found: samples.len() },
+            ));
         }
         Ok(Self { name, samples })
     }

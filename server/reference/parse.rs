@@ -58,7 +58,10 @@ impl Trace {
             problem,
         };
         let file = std::fs::File::open(path).map_err(|e| fail(TraceProblem::Io(e.to_string())))?;
-        let size = file.metadata().map_err(|e| fail(TraceProblem::Io(e.to_string())))?.len();
+        let size = file
+            .metadata()
+            .map_err(|e| fail(TraceProblem::Io(e.to_string())))?
+            .len();
         if size > MAX_TRACE_BYTES {
             return Err(fail(TraceProblem::TooLarge {
                 size,

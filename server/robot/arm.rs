@@ -46,16 +46,10 @@ pub enum ArmError {
     TwoParents(String),
     #[error("the URDF links do not form one tree (found roots {0:?})")]
     NotATree(Vec<String>),
-    #[error(
-        "joint `{joint}` is of type {kind:?}; an arm supports revolute, continuous, prismatic and fixed joints"
-    )]
+    #[error("joint `{joint}` is of type {kind:?}; an arm supports revolute, continuous, prismatic and fixed joints")]
     UnsupportedJoint { joint: String, kind: urdf_rs::JointType },
     #[error("joint `{joint}` moves but is not on the chain from `{world}` to `{tool}`")]
-    OffChain {
-        joint: String,
-        world: String,
-        tool: String,
-    },
+    OffChain { joint: String, world: String, tool: String },
     #[error("the world frame `{0}` moves with the joints; it must be fixed to the root")]
     MovingWorld(String),
     #[error("the chain to `{tool}` has {found} movable joints; the controllers need exactly {DOF}")]
@@ -152,8 +146,12 @@ impl Arm {
     /// Loads an arm from a parsed URDF (see [`Arm::from_urdf_str`]).
     pub fn from_robot(robot: &urdf_rs::Robot, world: Option<&str>, tool: Option<&str>) -> Result<Self, ArmError> {
         let link_names: Vec<String> = robot.links.iter().map(|l| l.name.clone()).collect();
-        let index: HashMap<&str, usize> =
-            robot.links.iter().enumerate().map(|(i, l)| (l.name.as_str(), i)).collect();
+        let index: HashMap<&str, usize> = robot
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.name.as_str(), i))
+            .collect();
         let find = |name: &str, joint: &str| {
             index.get(name).copied().ok_or_else(|| ArmError::UndefinedLink {
                 joint: joint.to_owned(),
@@ -172,7 +170,9 @@ impl Arm {
         }
         let roots: Vec<usize> = (0..link_names.len()).filter(|&l| parent_joint[l].is_none()).collect();
         if roots.len() != 1 {
-            return Err(ArmError::NotATree(roots.iter().map(|&r| link_names[r].clone()).collect()));
+            return Err(ArmError::NotATree(
+                roots.iter().map(|&r| link_names[r].clone()).collect(),
+            ));
         }
         let root = roots[0];
 
@@ -191,8 +191,14 @@ impl Arm {
             return Err(ArmError::NotATree(vec![link_names[root].clone()]));
         }
 
-        let world_name = world.unwrap_or(if index.contains_key("base") { "base" } else { &link_names[root] });
-        let world = *index.get(world_name).ok_or_else(|| ArmError::NoSuchLink(world_name.to_owned()))?;
+        let world_name = world.unwrap_or(if index.contains_key("base") {
+            "base"
+        } else {
+            &link_names[root]
+        });
+        let world = *index
+            .get(world_name)
+            .ok_or_else(|| ArmError::NoSuchLink(world_name.to_owned()))?;
 
         // The chain of joints from the root down to the tool.
         let tool = match tool {
@@ -208,9 +214,7 @@ impl Arm {
         }
         chain.reverse();
 
-        let movable = |j: &urdf_rs::Joint| {
-            !matches!(j.joint_type, urdf_rs::JointType::Fixed)
-        };
+        let movable = |j: &urdf_rs::Joint| !matches!(j.joint_type, urdf_rs::JointType::Fixed);
         let actuated_urdf: Vec<usize> = chain.iter().copied().filter(|&j| movable(&robot.joints[j])).collect();
         if actuated_urdf.len() != DOF {
             return Err(ArmError::WrongDof {
@@ -346,7 +350,9 @@ impl Arm {
             }
             n
         };
-        (0..robot.links.len()).max_by_key(|&l| (depth(l), std::cmp::Reverse(l))).unwrap_or(root)
+        (0..robot.links.len())
+            .max_by_key(|&l| (depth(l), std::cmp::Reverse(l)))
+            .unwrap_or(root)
     }
 
     /// The robot's name in the URDF.
@@ -428,9 +434,10 @@ impl Arm {
                 Motion::Revolute { axis, dof } => {
                     Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(&axis, q[dof]))
                 }
-                Motion::Prismatic { axis, dof } => {
-                    Isometry3::from_parts(Translation3::from(axis.into_inner() * q[dof]), UnitQuaternion::identity())
-                }
+                Motion::Prismatic { axis, dof } => Isometry3::from_parts(
+                    Translation3::from(axis.into_inner() * q[dof]),
+                    UnitQuaternion::identity(),
+                ),
             };
             pose.links[joint.child] = pose.links[joint.parent] * joint.origin * motion;
         }

@@ -58,7 +58,10 @@ fn primitive(geometry: &urdf_rs::Geometry) -> Option<Primitive> {
 pub(super) fn origin(pose: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = *pose.xyz;
     let [roll, pitch, yaw] = *pose.rpy;
-    Isometry3::from_parts(Translation3::new(x, y, z), UnitQuaternion::from_euler_angles(roll, pitch, yaw))
+    Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_euler_angles(roll, pitch, yaw),
+    )
 }
 
 /// Collision and visual primitives of every link of `robot`; `index` maps link names to ids.
@@ -90,7 +93,12 @@ pub(super) fn link_shapes(robot: &urdf_rs::Robot, index: &HashMap<&str, usize>) 
             let rgba = v
                 .material
                 .as_ref()
-                .and_then(|m| m.color.as_ref().map(|c| *c.rgba).or_else(|| named_colours.get(m.name.as_str()).copied()))
+                .and_then(|m| {
+                    m.color
+                        .as_ref()
+                        .map(|c| *c.rgba)
+                        .or_else(|| named_colours.get(m.name.as_str()).copied())
+                })
                 .unwrap_or(DEFAULT_RGBA);
             visual.push(LinkVisual {
                 shape: LinkShape {

@@ -24,7 +24,11 @@ pub enum SceneError {
     #[error("scene {origin}: {message}")]
     Parse { origin: String, message: String },
     #[error("scene {origin}: box `{name}`: {reason}")]
-    InvalidBox { origin: String, name: String, reason: String },
+    InvalidBox {
+        origin: String,
+        name: String,
+        reason: String,
+    },
     #[error("scene {origin}: table height {height} is not finite")]
     InvalidTable { origin: String, height: f64 },
 }
@@ -124,10 +128,16 @@ impl Scene {
                 reason,
             };
             if b.center.iter().any(|c| !c.is_finite()) {
-                return Err(invalid(format!("centre {:?} is not finite", b.center.coords.as_slice())));
+                return Err(invalid(format!(
+                    "centre {:?} is not finite",
+                    b.center.coords.as_slice()
+                )));
             }
             if b.size.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
-                return Err(invalid(format!("size {:?} must be positive in x, y and z", b.size.as_slice())));
+                return Err(invalid(format!(
+                    "size {:?} must be positive in x, y and z",
+                    b.size.as_slice()
+                )));
             }
         }
         Ok(())

@@ -1,1 +1,253 @@
-//! placeholder
+//! The `shared-control` binary: the `run` contract (JSON summary, summary.json, steps.csv),
+//! `traces gen` / `traces check`, and clean failures on bad input.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use nalgebra::Point3;
+use shared_control::robot::JointVector;
+
+use crate::common::{setup, through_box_trace};
+
+fn shared_control(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shared-control"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn write_through_box(dir: &Path) -> String {
+    let path = dir.join("through-box.csv");
+    std::fs::write(&path, through_box_trace().to_csv()).expect("write trace");
+    path.display().to_string()
+}
+
+const SUMMARY_KEYS: [&str; 10] = [
+    "controller",
+    "trace",
+    "steps",
+    "duration_s",
+    "J_n",
+    "J_hat_n",
+    "collisions",
+    "min_distance_m",
+    "tracking_rmse_m",
+    "compute_us",
+];
+
+#[test]
+fn run_json_and_out_dir_follow_the_contract() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let trace = write_through_box(dir.path());
+    let out = dir.path().join("out");
+    let o = shared_control(&[
+        "run",
+        "--controller",
+        "direct",
+        "--trace",
+        &trace,
+        "--json",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON object on stdout");
+    let object = summary.as_object().expect("an object");
+    for key in SUMMARY_KEYS {
+        assert!(object.contains_key(key), "missing {key} in {summary}");
+    }
+    assert_eq!(object.len(), SUMMARY_KEYS.len(), "no unexpected keys: {summary}");
+    for axis in ["x", "y", "z", "norm"] {
+        assert!(summary["tracking_rmse_m"][axis].is_f64());
+    }
+    for stat in ["mean", "p50", "p99", "max"] {
+        assert!(summary["compute_us"][stat].is_f64());
+    }
+    assert_eq!(summary["controller"], "direct");
+    assert_eq!(summary["steps"], 260);
+    assert!(summary["collisions"].as_u64().expect("count") > 0);
+
+    let on_disk: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary.json")).expect("JSON");
+    assert_eq!(on_disk, summary);
+
+    let s = setup();
+    let mut reader = csv::Reader::from_path(out.join("steps.csv")).expect("steps.csv");
+    let header: Vec<String> = reader.headers().expect("header").iter().map(str::to_owned).collect();
+    assert_eq!(
+        header.join(","),
+        "t,q1,q2,q3,q4,q5,q6,qd1,qd2,qd3,qd4,qd5,qd6,pe_x,pe_y,pe_z,pd_x,pd_y,pd_z,r,r_T,r_U,r_O,d_O,collision,compute_us"
+    );
+    let mut rows = 0;
+    let mut j_n = 0.0;
+    let mut collisions = 0;
+    for record in reader.records() {
+        let record = record.expect("row");
+        let v: Vec<f64> = record.iter().map(|f| f.parse().expect("number")).collect();
+        let q = JointVector::from_column_slice(&v[1..7]);
+        let qd = JointVector::from_column_slice(&v[7..13]);
+        let p_e = Point3::new(v[13], v[14], v[15]);
+        let p_d = Point3::new(v[16], v[17], v[18]);
+        let terms = s.params.reward.reward(&p_e, &p_d, &qd, v[23]);
+        assert_eq!(
+            (terms.r, terms.r_t, terms.r_u, terms.r_o),
+            (v[19], v[20], v[21], v[22]),
+            "row {rows}"
+        );
+        assert!((s.arm.tool_position(&q) - p_e).norm() < 1e-12);
+        assert_eq!(v[24] == 1.0, v[23] <= 0.0);
+        j_n += v[19];
+        collisions += v[24] as u64;
+        rows += 1;
+    }
+    assert_eq!(rows, 260);
+    assert_eq!(collisions, summary["collisions"].as_u64().expect("count"));
+    assert!((j_n - summary["J_n"].as_f64().expect("J_n")).abs() < 1e-6 * j_n.abs());
+}
+
+#[test]
+fn run_without_a_trace_generates_one() {
+    let o = shared_control(&["run", "--synth", "set3", "--seed", "4", "--duration", "12", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(summary["trace"], "set3-seed4-000");
+    assert_eq!(summary["steps"], 240);
+    let human = shared_control(&["run", "--duration", "8"]);
+    assert!(human.status.success(), "{}", stderr(&human));
+    assert!(String::from_utf8_lossy(&human.stdout).contains("J_n"));
+}
+
+#[test]
+fn bad_inputs_fail_cleanly_with_the_parsers_message() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "t,x,y,z\n0,0.4,0.1,0.2\n0.05,0.4,oops,0.2\n").expect("write");
+    let o = shared_control(&[
+        "run",
+        "--controller",
+        "direct",
+        "--trace",
+        bad.to_str().expect("utf-8"),
+        "--json",
+    ]);
+    assert!(!o.status.success());
+    let err = stderr(&o);
+    assert!(err.contains("bad.csv:3:3: field `y`: `oops` is not a number"), "{err}");
+    assert!(!err.contains("panicked") && o.stdout.is_empty(), "{err}");
+
+    let scene = dir.path().join("scene.toml");
+    std::fs::write(
+        &scene,
+        "[[box]]\nname = \"crate\"\ncenter = [0.4, 0.0, 0.1]\nsize = [0.1, -0.1, 0.1]\n",
+    )
+    .expect("write");
+    let trace = write_through_box(dir.path());
+    let o = shared_control(&["run", "--trace", &trace, "--scene", scene.to_str().expect("utf-8")]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("box `crate`") && !stderr(&o).contains("panicked"),
+        "{}",
+        stderr(&o)
+    );
+
+    let o = shared_control(&["run", "--trace", dir.path().join("absent.csv").to_str().expect("utf-8")]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("absent.csv"),
+        "{}",
+        stderr(&o)
+    );
+    let o = shared_control(&["run", "--duration", "NaN"]);
+    assert!(
+        !o.status.success() && stderr(&o).contains("--duration"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn a_custom_scene_changes_the_outcome() {
+    // Without the box, the only obstacle left is the table: the through-box trace stays clear.
+    let dir = tempfile::tempdir().expect("temp dir");
+    let trace = write_through_box(dir.path());
+    let scene = dir.path().join("empty.json");
+    std::fs::write(&scene, r#"{"table": {"height": 0.0}}"#).expect("write");
+    let o = shared_control(&[
+        "run",
+        "--trace",
+        &trace,
+        "--scene",
+        scene.to_str().expect("utf-8"),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(summary["collisions"], 0, "{summary}");
+}
+
+#[test]
+fn traces_gen_and_check() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("set1");
+    let o = shared_control(&[
+        "traces",
+        "gen",
+        "--set",
+        "set1",
+        "--count",
+        "3",
+        "--seed",
+        "7",
+        "--duration",
+        "40",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let paths: Vec<String> = String::from_utf8_lossy(&o.stdout).lines().map(str::to_owned).collect();
+    assert_eq!(paths.len(), 3);
+    for path in &paths {
+        assert!(Path::new(path).exists(), "{path}");
+        let check = shared_control(&["traces", "check", path, "--json"]);
+        assert!(check.status.success(), "{}", stderr(&check));
+        let report: serde_json::Value = serde_json::from_slice(&check.stdout).expect("JSON");
+        assert_eq!(report["samples"], 4001);
+        assert!((report["duration_s"].as_f64().expect("duration") - 40.0).abs() < 1e-9);
+    }
+    // The same command writes the same files.
+    let again = dir.path().join("again");
+    shared_control(&[
+        "traces",
+        "gen",
+        "--set",
+        "set1",
+        "--count",
+        "3",
+        "--seed",
+        "7",
+        "--duration",
+        "40",
+        "--out",
+        again.to_str().expect("utf-8"),
+    ]);
+    let name = Path::new(&paths[0]).file_name().expect("file name");
+    assert_eq!(
+        std::fs::read(&paths[0]).expect("read"),
+        std::fs::read(again.join(name)).expect("read")
+    );
+
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "t,x,y,z\n0,0.4,0.1,0.2\n0,0.4,0.1,0.2\n").expect("write");
+    let check = shared_control(&["traces", "check", bad.to_str().expect("utf-8")]);
+    assert!(!check.status.success());
+    assert!(
+        stderr(&check).contains("bad.csv:3:1: time 0 s is not after"),
+        "{}",
+        stderr(&check)
+    );
+    let o = shared_control(&["traces", "gen", "--set", "set9", "--out", out.to_str().expect("utf-8")]);
+    assert!(!o.status.success() && stderr(&o).contains("set9"), "{}", stderr(&o));
+}

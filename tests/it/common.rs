@@ -34,7 +34,14 @@ pub struct Dh {
 pub const UR5_DH: Dh = Dh {
     d: [0.089159, 0.0, 0.0, 0.10915, 0.09465, 0.0823],
     a: [0.0, -0.425, -0.39225, 0.0, 0.0, 0.0],
-    alpha: [std::f64::consts::FRAC_PI_2, 0.0, 0.0, std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2, 0.0],
+    alpha: [
+        std::f64::consts::FRAC_PI_2,
+        0.0,
+        0.0,
+        std::f64::consts::FRAC_PI_2,
+        -std::f64::consts::FRAC_PI_2,
+        0.0,
+    ],
 };
 
 pub const UR10_DH: Dh = Dh {
@@ -89,7 +96,13 @@ pub fn ros_style_ur_urdf(name: &str, dh: &Dh) -> String {
     };
     let mut s = format!(r#"<?xml version="1.0"?><robot name="{name}">"#);
     for n in [
-        "base_link", "base_link_inertia", "shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link",
+        "base_link",
+        "base_link_inertia",
+        "shoulder_link",
+        "upper_arm_link",
+        "forearm_link",
+        "wrist_1_link",
+        "wrist_2_link",
         "wrist_3_link",
     ] {
         s += &link(n);
@@ -97,15 +110,76 @@ pub fn ros_style_ur_urdf(name: &str, dh: &Dh) -> String {
     for n in ["flange", "tool0", "base"] {
         s += &format!(r#"<link name="{n}"/>"#);
     }
-    s += &fixed("base_link-base_link_inertia", "base_link", "base_link_inertia", [0.0, 0.0, pi]);
-    s += &joint("shoulder_pan_joint", "base_link_inertia", "shoulder_link", [0.0, 0.0, dh.d[0]], [0.0; 3]);
-    s += &joint("shoulder_lift_joint", "shoulder_link", "upper_arm_link", [0.0; 3], [h, 0.0, 0.0]);
-    s += &joint("elbow_joint", "upper_arm_link", "forearm_link", [dh.a[1], 0.0, 0.0], [0.0; 3]);
-    s += &joint("wrist_1_joint", "forearm_link", "wrist_1_link", [dh.a[2], 0.0, dh.d[3]], [0.0; 3]);
-    s += &joint("wrist_2_joint", "wrist_1_link", "wrist_2_link", [0.0, -dh.d[4], 0.0], [h, 0.0, 0.0]);
-    s += &joint("wrist_3_joint", "wrist_2_link", "wrist_3_link", [0.0, dh.d[5], 0.0], [h, pi, pi]);
+    s += &fixed(
+        "base_link-base_link_inertia",
+        "base_link",
+        "base_link_inertia",
+        [0.0, 0.0, pi],
+    );
+    s += &joint(
+        "shoulder_pan_joint",
+        "base_link_inertia",
+        "shoulder_link",
+        [0.0, 0.0, dh.d[0]],
+        [0.0; 3],
+    );
+    s += &joint(
+        "shoulder_lift_joint",
+        "shoulder_link",
+        "upper_arm_link",
+        [0.0; 3],
+        [h, 0.0, 0.0],
+    );
+    s += &joint(
+        "elbow_joint",
+        "upper_arm_link",
+        "forearm_link",
+        [dh.a[1], 0.0, 0.0],
+        [0.0; 3],
+    );
+    s += &joint(
+        "wrist_1_joint",
+        "forearm_link",
+        "wrist_1_link",
+        [dh.a[2], 0.0, dh.d[3]],
+        [0.0; 3],
+    );
+    s += &joint(
+        "wrist_2_joint",
+        "wrist_1_link",
+        "wrist_2_link",
+        [0.0, -dh.d[4], 0.0],
+        [h, 0.0, 0.0],
+    );
+    s += &joint(
+        "wrist_3_joint",
+        "wrist_2_link",
+        "wrist_3_link",
+        [0.0, dh.d[5], 0.0],
+        [h, pi, pi],
+    );
     s += &fixed("wrist_3-flange", "wrist_3_link", "flange", [0.0, -h, -h]);
     s += &fixed("flange-tool0", "flange", "tool0", [h, 0.0, h]);
     s += &fixed("base_link-base_fixed_joint", "base_link", "base", [0.0, 0.0, pi]);
     s + "</robot>"
+}
+
+/// A trace that drives the hand straight through the box: 5 s idle beside it, a 6 s
+/// minimum-jerk move along y through its middle at z = 0.2, then 2 s still on the far side.
+pub fn through_box_trace() -> shared_control::reference::Trace {
+    use nalgebra::Point3;
+    use shared_control::reference::{Trace, TraceSample};
+    let (from, to) = (Point3::new(0.45, -0.25, 0.2), Point3::new(0.45, 0.55, 0.2));
+    let samples = (0..=1300)
+        .map(|k| {
+            let t = k as f64 * 0.01;
+            let tau = ((t - 5.0) / 6.0).clamp(0.0, 1.0);
+            let s = tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
+            TraceSample {
+                t,
+                p: from + (to - from) * s,
+            }
+        })
+        .collect();
+    Trace::new("through-box", samples).expect("valid trace")
 }

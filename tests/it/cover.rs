@@ -17,19 +17,37 @@ fn sample_points(shape: &LinkShape, rng: &mut ChaCha8Rng, n: usize) -> Vec<Point
             let local = match shape.primitive {
                 Primitive::Cylinder { radius, half_length } | Primitive::Capsule { radius, half_length } => {
                     let angle = rng.random_range(0.0..std::f64::consts::TAU);
-                    let rho = if on_surface { radius } else { radius * rng.random::<f64>().sqrt() };
+                    let rho = if on_surface {
+                        radius
+                    } else {
+                        radius * rng.random::<f64>().sqrt()
+                    };
                     // A third of the surface samples go on the end caps.
                     let z = if on_surface && k % 3 == 0 {
-                        if rng.random_bool(0.5) { half_length } else { -half_length }
+                        if rng.random_bool(0.5) {
+                            half_length
+                        } else {
+                            -half_length
+                        }
                     } else {
                         rng.random_range(-half_length..=half_length)
                     };
                     Point3::new(rho * angle.cos(), rho * angle.sin(), z)
                 }
                 Primitive::Sphere { radius } => {
-                    let v = Vector3::new(rng.random::<f64>() - 0.5, rng.random::<f64>() - 0.5, rng.random::<f64>() - 0.5)
-                        .normalize();
-                    Point3::from(v * if on_surface { radius } else { radius * rng.random::<f64>() })
+                    let v = Vector3::new(
+                        rng.random::<f64>() - 0.5,
+                        rng.random::<f64>() - 0.5,
+                        rng.random::<f64>() - 0.5,
+                    )
+                    .normalize();
+                    Point3::from(
+                        v * if on_surface {
+                            radius
+                        } else {
+                            radius * rng.random::<f64>()
+                        },
+                    )
                 }
                 Primitive::Box { half_extents } => Point3::from(half_extents.map(|h| rng.random_range(-h..=h))),
             };
@@ -50,7 +68,10 @@ fn worst_uncovered(setup: &Setup, seed: u64) -> (f64, String) {
         for shape in arm.collision_shapes().iter().filter(|s| !arm.is_mounted(s.link)) {
             for p in sample_points(shape, &mut rng, 400) {
                 let world = pose.link(shape.link) * p;
-                let gap = spheres.iter().map(|(c, r)| (world - c).norm() - r).fold(f64::INFINITY, f64::min);
+                let gap = spheres
+                    .iter()
+                    .map(|(c, r)| (world - c).norm() - r)
+                    .fold(f64::INFINITY, f64::min);
                 if gap > worst.0 {
                     worst = (gap, format!("{} point {p}", arm.link_name(shape.link)));
                 }

@@ -1,1 +1,190 @@
-//! placeholder
+//! The closed loop: the baseline collides where the reference runs through the box, commands
+//! stay within the limits, every record is self-consistent, and failures stop the arm.
+
+use nalgebra::Point3;
+use shared_control::control::{Controller, DirectIk, Observation};
+use shared_control::episode::{self, EpisodeError, StepRecord};
+use shared_control::link::{ArmState, LinkError, RobotLink, SimLink};
+use shared_control::reference::{Trace, TraceSample};
+use shared_control::robot::JointVector;
+
+use crate::common::{setup, through_box_trace};
+
+fn sim_link(s: &shared_control::config::Setup) -> SimLink {
+    SimLink::new(
+        s.arm.limits().clone(),
+        s.params.servo,
+        s.period(),
+        s.params.episode.home,
+    )
+}
+
+fn direct(s: &shared_control::config::Setup) -> DirectIk {
+    DirectIk::new(s.arm.clone(), s.params.direct, s.period())
+}
+
+#[test]
+fn direct_collides_through_the_box_within_speed_and_acceleration_limits() {
+    let s = setup();
+    let trace = through_box_trace();
+    let mut seen = 0;
+    let log = episode::run(&s, &trace, &mut direct(&s), &mut sim_link(&s), &mut |_| seen += 1).expect("runs");
+    assert_eq!(log.steps.len(), 260, "13 s at 50 ms");
+    assert_eq!(seen, 260, "the observer sees every step");
+    assert!(
+        log.summary.collisions > 10,
+        "direct must hit the box: {:?}",
+        log.summary
+    );
+    assert_eq!(log.summary.min_distance_m, Some(0.0));
+    let limits = s.arm.limits();
+    let mut previous = JointVector::zeros();
+    for row in &log.steps {
+        for i in 0..6 {
+            assert!(
+                row.qd[i].abs() <= limits.velocity[i] + 1e-12,
+                "joint {i} at {} s: {}",
+                row.t,
+                row.qd[i]
+            );
+            let dv = (row.qd[i] - previous[i]).abs();
+            assert!(
+                dv <= limits.acceleration[i] * s.period() + 1e-9,
+                "joint {i} jumps by {dv} at {} s",
+                row.t
+            );
+        }
+        previous = row.qd;
+    }
+    // It does track: once the reference rests on the far side, the tool is close to it.
+    let last = log.steps.last().expect("steps");
+    assert!(
+        (last.p_e - last.p_d).norm() < 0.02,
+        "final error {}",
+        (last.p_e - last.p_d).norm()
+    );
+}
+
+#[test]
+fn every_record_is_self_consistent_and_the_summary_adds_up() {
+    let s = setup();
+    let log = episode::run(
+        &s,
+        &through_box_trace(),
+        &mut direct(&s),
+        &mut sim_link(&s),
+        &mut |_| {},
+    )
+    .expect("runs");
+    let mut j_n = 0.0;
+    for (k, row) in log.steps.iter().enumerate() {
+        assert!((row.t - (k + 1) as f64 * 0.05).abs() < 1e-9);
+        let terms = s.params.reward.reward(&row.p_e, &row.p_d, &row.qd, row.d_o);
+        assert_eq!(terms, row.reward, "row {k}");
+        assert_eq!(row.p_e, s.arm.tool_position(&row.q), "row {k}");
+        assert_eq!(row.d_o, s.clearance.min_distance(&s.arm.pose(&row.q)), "row {k}");
+        assert_eq!(row.collision, row.d_o <= 0.0);
+        j_n += row.reward.r;
+    }
+    let summary = &log.summary;
+    assert!((summary.returns.j_n - j_n).abs() < 1e-6 * j_n.abs());
+    assert_eq!(summary.collisions, log.steps.iter().filter(|r| r.collision).count());
+    assert_eq!(summary.steps, 260);
+    assert!((summary.duration_s - 13.0).abs() < 1e-9);
+    let rms_x = (log.steps.iter().map(|r| (r.p_e.x - r.p_d.x).powi(2)).sum::<f64>() / 260.0).sqrt();
+    assert!((summary.tracking_rmse_m.x - rms_x).abs() < 1e-12);
+    let n = summary.tracking_rmse_m;
+    assert!((n.norm - (n.x * n.x + n.y * n.y + n.z * n.z).sqrt()).abs() < 1e-12);
+    assert!(summary.compute_us.p50 <= summary.compute_us.p99 && summary.compute_us.p99 <= summary.compute_us.max);
+}
+
+struct Broken;
+
+impl Controller for Broken {
+    fn name(&self) -> &str {
+        "broken"
+    }
+    fn reset(&mut self) {}
+    fn act(&mut self, obs: &Observation<'_>) -> JointVector {
+        if obs.t > 1.0 {
+            JointVector::from_element(f64::NAN)
+        } else {
+            JointVector::repeat(0.3)
+        }
+    }
+}
+
+#[test]
+fn a_non_finite_command_becomes_a_stop() {
+    let s = setup();
+    let log = episode::run(&s, &through_box_trace(), &mut Broken, &mut sim_link(&s), &mut |_| {}).expect("runs");
+    assert!(
+        log.steps
+            .iter()
+            .all(|r| r.q.iter().chain(r.qd.iter()).all(|v| v.is_finite()))
+    );
+    let late: Vec<&StepRecord> = log.steps.iter().filter(|r| r.t > 3.0).collect();
+    assert!(
+        late.iter().all(|r| r.qd == JointVector::zeros()),
+        "commands after the failure are stops"
+    );
+    let q_late = late[0].q;
+    assert!(late.iter().all(|r| (r.q - q_late).norm() < 1e-3), "the arm is at rest");
+}
+
+/// A link that loses its connection after a number of ticks, and records whether it was
+/// stopped.
+struct Dropping {
+    inner: SimLink,
+    ticks_left: usize,
+    stopped: bool,
+}
+
+impl RobotLink for Dropping {
+    fn state(&self) -> ArmState {
+        self.inner.state()
+    }
+    fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
+        self.inner.command(qd)
+    }
+    fn tick(&mut self) -> Result<ArmState, LinkError> {
+        if self.ticks_left == 0 {
+            return Err(LinkError::Disconnected("socket closed".into()));
+        }
+        self.ticks_left -= 1;
+        self.inner.tick()
+    }
+    fn stop(&mut self) -> Result<(), LinkError> {
+        self.stopped = true;
+        self.inner.stop()
+    }
+}
+
+#[test]
+fn a_dropped_link_stops_the_arm_and_says_where() {
+    let s = setup();
+    let mut link = Dropping {
+        inner: sim_link(&s),
+        ticks_left: 10,
+        stopped: false,
+    };
+    let mut seen = 0;
+    let err =
+        episode::run(&s, &through_box_trace(), &mut direct(&s), &mut link, &mut |_| seen += 1).expect_err("drops");
+    assert!(matches!(err, EpisodeError::Link { step: 10, .. }), "{err}");
+    assert!(
+        err.to_string().contains("step 10") && err.to_string().contains("socket closed"),
+        "{err}"
+    );
+    assert!(link.stopped, "the arm was told to stop");
+    assert_eq!(seen, 10, "the steps before the failure were delivered");
+}
+
+#[test]
+fn a_reference_shorter_than_a_period_is_refused() {
+    let s = setup();
+    let p = Point3::new(0.4, 0.1, 0.3);
+    let short = Trace::new("short", vec![TraceSample { t: 0.0, p }, TraceSample { t: 0.01, p }]).expect("valid");
+    let err = episode::run(&s, &short, &mut direct(&s), &mut sim_link(&s), &mut |_| {}).expect_err("too short");
+    assert!(matches!(err, EpisodeError::EmptyReference));
+}

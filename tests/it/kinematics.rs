@@ -7,7 +7,7 @@ use nalgebra::{Isometry3, Point3, UnitQuaternion, Vector3};
 use shared_control::config::embedded;
 use shared_control::robot::{Arm, ArmError, JointVector};
 
-use crate::common::{UR5_DH, UR10_DH, dh_forward, random_q, ros_style_ur_urdf, rng};
+use crate::common::{UR5_DH, UR10_DH, dh_forward, random_q, rng, ros_style_ur_urdf};
 
 fn ur5() -> Arm {
     Arm::from_urdf_str(embedded::URDF, None, None).expect("shipped URDF loads")
@@ -16,7 +16,10 @@ fn ur5() -> Arm {
 fn assert_pose_close(a: &Isometry3<f64>, b: &Isometry3<f64>, tol: f64, what: &str) {
     let dp = (a.translation.vector - b.translation.vector).norm();
     let dr = a.rotation.angle_to(&b.rotation);
-    assert!(dp < tol && dr < tol, "{what}: position differs by {dp:e} m, rotation by {dr:e} rad");
+    assert!(
+        dp < tol && dr < tol,
+        "{what}: position differs by {dp:e} m, rotation by {dr:e} rad"
+    );
 }
 
 #[test]
@@ -25,7 +28,12 @@ fn tool_pose_equals_dh_closed_form() {
     let mut rng = rng(1);
     for _ in 0..500 {
         let q = random_q(&arm, &mut rng);
-        assert_pose_close(&arm.tool_pose(&q), &dh_forward(&UR5_DH, &q), 1e-9, &format!("q = {q:?}"));
+        assert_pose_close(
+            &arm.tool_pose(&q),
+            &dh_forward(&UR5_DH, &q),
+            1e-9,
+            &format!("q = {q:?}"),
+        );
     }
 }
 
@@ -33,7 +41,10 @@ fn tool_pose_equals_dh_closed_form() {
 fn published_test_vectors() {
     let arm = ur5();
     let at_zero = arm.tool_position(&JointVector::zeros());
-    assert!((at_zero - Point3::new(-0.81725, -0.19145, -0.005491)).norm() < 1e-9, "{at_zero}");
+    assert!(
+        (at_zero - Point3::new(-0.81725, -0.19145, -0.005491)).norm() < 1e-9,
+        "{at_zero}"
+    );
     let upright = JointVector::new(0.0, -FRAC_PI_2, 0.0, -FRAC_PI_2, 0.0, 0.0);
     let p = arm.tool_position(&upright);
     assert!((p - Point3::new(0.0, -0.19145, 1.001059)).norm() < 1e-9, "{p}");
@@ -44,7 +55,10 @@ fn base_link_is_rotated_half_a_turn_from_the_world_frame() {
     let arm = ur5();
     let pose = arm.pose(&JointVector::zeros());
     let base_link = arm.link("base_link").expect("base_link exists");
-    let expected = Isometry3::from_parts(Vector3::zeros().into(), UnitQuaternion::from_axis_angle(&Vector3::z_axis(), PI));
+    let expected = Isometry3::from_parts(
+        Vector3::zeros().into(),
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), PI),
+    );
     assert_pose_close(pose.link(base_link), &expected, 1e-12, "base_link in base");
     assert_eq!(arm.link_name(arm.world_link()), "base");
     assert_eq!(arm.link_name(arm.tool_link()), "tool0");
@@ -72,7 +86,11 @@ fn jacobian_equals_finite_differences() {
             minus[i] -= h;
             let column = (arm.tool_position(&plus) - arm.tool_position(&minus)) / (2.0 * h);
             let err = (j.column(i) - column).norm();
-            assert!(err < 1e-7, "joint {i} at {q:?}: analytic {} vs numeric {column}", j.column(i));
+            assert!(
+                err < 1e-7,
+                "joint {i} at {q:?}: analytic {} vs numeric {column}",
+                j.column(i)
+            );
         }
     }
 }
@@ -102,12 +120,16 @@ fn point_jacobian_of_a_point_on_the_forearm() {
 }
 
 #[test]
+#[allow(clippy::approx_constant)] // 3.14 rad/s is the limit the URDF states, not π.
 fn limits_come_from_the_urdf() {
     let arm = ur5();
     let l = arm.limits();
     for i in 0..6 {
         let range = if i == 2 { PI } else { 2.0 * PI };
-        assert!((l.upper[i] - range).abs() < 1e-12 && (l.lower[i] + range).abs() < 1e-12, "joint {i}");
+        assert!(
+            (l.upper[i] - range).abs() < 1e-12 && (l.lower[i] + range).abs() < 1e-12,
+            "joint {i}"
+        );
         assert_eq!(l.velocity[i], 3.14);
         assert_eq!(l.acceleration[i], 12.0);
     }
@@ -121,7 +143,10 @@ fn other_ur_descriptions_load() {
     let urdf = ros_style_ur_urdf("ur10", &UR10_DH);
     let arm = Arm::from_urdf_str(&urdf, None, None).expect("UR10 URDF loads");
     assert!(arm.collision_shapes().is_empty(), "meshes are left out");
-    assert_eq!(arm.limits().acceleration[0], shared_control::robot::DEFAULT_ACCELERATION_LIMIT);
+    assert_eq!(
+        arm.limits().acceleration[0],
+        shared_control::robot::DEFAULT_ACCELERATION_LIMIT
+    );
     let mut rng = rng(4);
     for _ in 0..100 {
         let q = random_q(&arm, &mut rng);
