@@ -136,11 +136,11 @@ pub fn run(
     }
     let arm = &setup.arm;
     let tool = arm.tool_link();
-    let mut pose = arm.pose(&link.state().q);
+    let mut state = link.state();
+    let mut pose = arm.pose(&state.q);
     let mut steps = Vec::with_capacity(targets.len() - 1);
     controller.reset();
 
-    let mut state = link.state();
     for (k, window) in targets.windows(2).enumerate() {
         let observation = Observation {
             t: k as f64 * period,
