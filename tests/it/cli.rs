@@ -188,11 +188,10 @@ fn a_custom_scene_changes_the_outcome() {
     assert_eq!(summary["collisions"], 0, "{summary}");
 }
 
-#[test]
-fn traces_gen_and_check() {
-    let dir = tempfile::tempdir().expect("temp dir");
-    let out = dir.path().join("set1");
-    let o = shared_control(&[
+/// `traces gen --set set1 --count 3 --seed 7 --duration 40 --out DIR`.
+fn gen_set1(out: &Path) -> Output {
+    let out = out.to_str().expect("utf-8");
+    shared_control(&[
         "traces",
         "gen",
         "--set",
@@ -204,8 +203,15 @@ fn traces_gen_and_check() {
         "--duration",
         "40",
         "--out",
-        out.to_str().expect("utf-8"),
-    ]);
+        out,
+    ])
+}
+
+#[test]
+fn traces_gen_and_check() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("set1");
+    let o = gen_set1(&out);
     assert!(o.status.success(), "{}", stderr(&o));
     let paths: Vec<String> = String::from_utf8_lossy(&o.stdout).lines().map(str::to_owned).collect();
     assert_eq!(paths.len(), 3);
@@ -219,20 +225,7 @@ fn traces_gen_and_check() {
     }
     // The same command writes the same files.
     let again = dir.path().join("again");
-    shared_control(&[
-        "traces",
-        "gen",
-        "--set",
-        "set1",
-        "--count",
-        "3",
-        "--seed",
-        "7",
-        "--duration",
-        "40",
-        "--out",
-        again.to_str().expect("utf-8"),
-    ]);
+    gen_set1(&again);
     let name = Path::new(&paths[0]).file_name().expect("file name");
     assert_eq!(
         std::fs::read(&paths[0]).expect("read"),
