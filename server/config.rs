@@ -185,15 +185,6 @@ impl Setup {
         }
     }
 
-    /// The same setup among another scene.
-    pub fn with_scene(&self, scene: Scene) -> Self {
-        Self {
-            clearance: Arc::new(Clearance::new(&self.arm, &scene)),
-            scene: Arc::new(scene),
-            ..self.clone()
-        }
-    }
-
     /// The control period τs (s).
     pub fn period(&self) -> f64 {
         self.params.episode.time_step_s

@@ -200,7 +200,7 @@ pub fn run(
 }
 
 /// The summary of a list of step records.
-pub fn summarize(controller: &str, trace: &str, period: f64, steps: &[StepRecord]) -> Summary {
+fn summarize(controller: &str, trace: &str, period: f64, steps: &[StepRecord]) -> Summary {
     let mut returns = Returns::default();
     let mut squared = Vector3::zeros();
     for s in steps {

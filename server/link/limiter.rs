@@ -40,11 +40,6 @@ impl CommandLimiter {
         out
     }
 
-    /// The last command let through.
-    pub fn last(&self) -> JointVector {
-        self.last
-    }
-
     /// Forgets the last command, as after the arm has come to rest.
     pub fn reset(&mut self) {
         self.last = JointVector::zeros();

@@ -26,8 +26,6 @@ pub struct ArmState {
 pub enum LinkError {
     #[error("connection to the arm lost: {0}")]
     Disconnected(String),
-    #[error("the arm is not accepting commands: {0}")]
-    NotReady(String),
 }
 
 /// One arm, ticked by the episode loop every control period.

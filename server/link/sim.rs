@@ -22,11 +22,6 @@ impl SimLink {
             period,
         }
     }
-
-    /// The simulator behind the link.
-    pub fn sim(&self) -> &Ur5Sim {
-        &self.sim
-    }
 }
 
 impl RobotLink for SimLink {

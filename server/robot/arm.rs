@@ -74,11 +74,6 @@ impl JointLimits {
     pub fn clamp_position(&self, q: &JointVector) -> JointVector {
         q.zip_zip_map(&self.lower, &self.upper, |v, lo, hi| v.clamp(lo, hi))
     }
-
-    /// Whether every joint of `q` is inside its position range.
-    pub fn contains(&self, q: &JointVector) -> bool {
-        (0..DOF).all(|i| q[i] >= self.lower[i] && q[i] <= self.upper[i])
-    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -176,7 +171,7 @@ impl Arm {
         }
         let root = roots[0];
 
-        // Topological order by breadth-first search from the root.
+        // Topological order (parents first), by depth-first search from the root.
         let mut order = Vec::with_capacity(robot.joints.len());
         let mut frontier = vec![root];
         while let Some(link) = frontier.pop() {
