@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use serde::Deserialize;
 
-use crate::control::{DirectParams, RewardParams};
+use crate::control::{DirectParams, MpcParams, RewardParams};
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, Scene, SceneError};
 use crate::sim::ServoParams;
@@ -75,6 +75,7 @@ pub struct Params {
     pub reward: RewardParams,
     pub servo: ServoParams,
     pub direct: DirectParams,
+    pub mpc: MpcParams,
 }
 
 impl Params {
@@ -97,11 +98,17 @@ impl Params {
             ("servo.lag_s", params.servo.lag_s),
             ("direct.gain", params.direct.gain),
             ("direct.damping", params.direct.damping),
+            ("mpc.sqp_tolerance", params.mpc.sqp_tolerance),
+            ("mpc.slack_penalty", params.mpc.slack_penalty),
+            ("mpc.solver_tolerance", params.mpc.solver_tolerance),
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {
                 return Err(fail(format!("{name} = {value} must be a positive number")));
             }
+        }
+        if params.mpc.horizon == 0 || params.mpc.sqp_iterations == 0 {
+            return Err(fail("mpc.horizon and mpc.sqp_iterations must be at least 1".into()));
         }
         if params.episode.home.iter().any(|q| !q.is_finite()) {
             return Err(fail("episode.home must be six finite joint angles".into()));

@@ -97,6 +97,9 @@ pub struct Summary {
     pub min_distance_m: Option<f64>,
     pub tracking_rmse_m: AxisRmse,
     pub compute_us: TimingStats,
+    /// The controller's own figures (see [`Controller::report`]), e.g. `"mpc": {…}`.
+    #[serde(flatten)]
+    pub controller_report: serde_json::Map<String, serde_json::Value>,
 }
 
 /// A whole episode.
@@ -195,7 +198,10 @@ pub fn run(
         source,
     })?;
 
-    let summary = summarize(controller.name(), reference.name(), period, &steps);
+    let mut summary = summarize(controller.name(), reference.name(), period, &steps);
+    if let Some((key, report)) = controller.report() {
+        summary.controller_report.insert(key.to_owned(), report);
+    }
     Ok(EpisodeLog { steps, summary })
 }
 
@@ -226,5 +232,6 @@ fn summarize(controller: &str, trace: &str, period: f64, steps: &[StepRecord]) -
             norm: mean.sum().sqrt(),
         },
         compute_us: TimingStats::from_samples(&compute),
+        controller_report: serde_json::Map::new(),
     }
 }

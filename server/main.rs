@@ -22,6 +22,9 @@ enum Command {
     /// Generate or check hand-trace files.
     #[command(subcommand)]
     Traces(cli::traces::TracesCommand),
+    /// Measure a controller on fixed episodes: time per tick, quality, collisions.
+    #[command(subcommand)]
+    Bench(cli::bench::BenchCommand),
 }
 
 fn main() -> ExitCode {
@@ -36,6 +39,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => cli::run::run(&args),
         Command::Traces(command) => cli::traces::run(&command),
+        Command::Bench(command) => cli::bench::run(&command),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

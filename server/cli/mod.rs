@@ -1,6 +1,7 @@
 //! Subcommands of the `shared-control` binary: argument parsing and output at the edge, the
 //! work itself in the library.
 
+pub mod bench;
 pub mod run;
 pub mod setup;
 pub mod traces;

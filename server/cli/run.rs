@@ -9,7 +9,7 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use shared_control::config::Setup;
-use shared_control::control::{Controller, DirectIk};
+use shared_control::control::{Controller, DirectIk, Mpc};
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
 use shared_control::link::SimLink;
 
@@ -20,6 +20,8 @@ use super::setup::{SetupArgs, TraceArgs};
 pub enum ControllerKind {
     /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
     Direct,
+    /// Model predictive control, eqs. (36)–(38).
+    Mpc,
 }
 
 impl ControllerKind {
@@ -27,6 +29,14 @@ impl ControllerKind {
     pub fn build(self, setup: &Setup) -> Box<dyn Controller> {
         match self {
             ControllerKind::Direct => Box::new(DirectIk::new(setup.arm.clone(), setup.params.direct, setup.period())),
+            ControllerKind::Mpc => Box::new(Mpc::new(
+                setup.arm.clone(),
+                setup.cover.clone(),
+                &setup.scene,
+                &setup.params.reward,
+                setup.params.mpc,
+                setup.period(),
+            )),
         }
     }
 }
@@ -40,6 +50,9 @@ pub struct RunArgs {
     pub trace: TraceArgs,
     #[command(flatten)]
     pub setup: SetupArgs,
+    /// MPC: QPs per tick (1 = real-time iteration, more = SQP towards convergence).
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub mpc_iterations: Option<u32>,
     /// Write summary.json and steps.csv into this directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<std::path::PathBuf>,
@@ -49,16 +62,12 @@ pub struct RunArgs {
 }
 
 pub fn run(args: &RunArgs) -> Result<()> {
-    let setup = args.setup.load()?;
+    let mut setup = args.setup.load()?;
+    if let Some(k) = args.mpc_iterations {
+        setup.params.mpc.sqp_iterations = k as usize;
+    }
     let trace = args.trace.trace()?;
-    let mut controller = args.controller.build(&setup);
-    let mut link = SimLink::new(
-        setup.arm.limits().clone(),
-        setup.params.servo,
-        setup.period(),
-        setup.params.episode.home,
-    );
-    let log = episode::run(&setup, &trace, controller.as_mut(), &mut link, &mut |_| {})?;
+    let log = simulate(&setup, args.controller, &trace)?;
 
     if let Some(dir) = &args.out {
         write_outputs(dir, &log)?;
@@ -71,6 +80,18 @@ pub fn run(args: &RunArgs) -> Result<()> {
         print_summary(&mut stdout, &log.summary)?;
     }
     Ok(())
+}
+
+/// One episode of `kind` along `trace` on the simulated arm, from the home configuration.
+pub fn simulate(setup: &Setup, kind: ControllerKind, trace: &shared_control::reference::Trace) -> Result<EpisodeLog> {
+    let mut controller = kind.build(setup);
+    let mut link = SimLink::new(
+        setup.arm.limits().clone(),
+        setup.params.servo,
+        setup.period(),
+        setup.params.episode.home,
+    );
+    Ok(episode::run(setup, trace, controller.as_mut(), &mut link, &mut |_| {})?)
 }
 
 fn write_outputs(dir: &Path, log: &EpisodeLog) -> Result<()> {

@@ -3,6 +3,7 @@
 //! Nothing here does I/O.
 
 pub mod direct;
+pub mod mpc;
 pub mod reward;
 
 use nalgebra::Point3;
@@ -11,6 +12,7 @@ use crate::robot::JointVector;
 use crate::scene::Scene;
 
 pub use direct::{DirectIk, DirectParams};
+pub use mpc::{Mpc, MpcParams};
 pub use reward::{RewardParams, RewardTerms};
 
 /// The state x_t a controller sees at one tick (eq. 24).
@@ -44,4 +46,10 @@ pub trait Controller: Send {
 
     /// The joint-speed reference u_t = q̇_d (rad/s) for observation x_t.
     fn act(&mut self, observation: &Observation<'_>) -> JointVector;
+
+    /// Figures of this controller's own for the episode summary, under a key of its own
+    /// (the MPC's solver counters under `"mpc"`).
+    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+        None
+    }
 }

@@ -17,6 +17,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use super::{Trace, TraceSample};
+use crate::scene::BoxObstacle;
 
 /// Sampling rate of generated traces (Hz), like an arm-motion tracker's.
 pub const SAMPLE_RATE_HZ: f64 = 100.0;
@@ -215,4 +216,24 @@ pub fn generate(set: TraceSet, seed: u64, index: u32, duration_s: f64) -> Trace 
     let name = format!("{}-seed{}-{:03}", set.name(), seed, index);
     // Every point is within 0.6 m in x, 0.8 m in y and z: far inside the reach limit.
     Trace::new(name, samples).unwrap_or_else(|e| unreachable!("generated trace failed validation: {e}"))
+}
+
+/// A trace that drives the hand straight through the middle of `obstacle` along y, 0.05 m above
+/// its centre: 5 s idle 0.3 m to one side of it, a 6 s minimum-jerk move to 0.3 m beyond it,
+/// then 2 s still. Followed exactly, the arm would pass through the box. Fails only for a box
+/// too far from the base for its trace to be valid.
+pub fn through_box(obstacle: &BoxObstacle) -> Result<Trace, super::TraceError> {
+    let offset = nalgebra::Vector3::new(0.0, 0.3 + obstacle.half_extents().y, 0.0);
+    let middle = obstacle.center + nalgebra::Vector3::new(0.0, 0.0, 0.05);
+    let (from, to) = (middle - offset, middle + offset);
+    let samples = (0..=1300)
+        .map(|k| {
+            let t = k as f64 / SAMPLE_RATE_HZ;
+            TraceSample {
+                t,
+                p: from + (to - from) * minimum_jerk((t - IDLE_S) / 6.0),
+            }
+        })
+        .collect();
+    Trace::new(format!("through-{}", obstacle.name), samples)
 }

@@ -470,6 +470,18 @@ impl Arm {
         jacobian
     }
 
+    /// A point on the axis of actuated joint `dof` and its direction, in the world frame, at the
+    /// configuration of `pose` (for a prismatic joint: its origin and direction of travel).
+    pub fn joint_axis(&self, pose: &ArmPose, dof: usize) -> (Point3<f64>, Unit<Vector3<f64>>) {
+        let joint = &self.joints[self.actuated[dof]];
+        let frame = &pose.links[joint.child];
+        let axis = match joint.motion {
+            Motion::Revolute { axis, .. } | Motion::Prismatic { axis, .. } => axis,
+            Motion::Fixed => Vector3::z_axis(),
+        };
+        (frame.translation.vector.into(), frame.rotation * axis)
+    }
+
     /// Position Jacobian of the end-effector point p_e at `q`.
     pub fn jacobian(&self, q: &JointVector) -> Matrix3x6<f64> {
         let pose = self.pose(q);

@@ -244,3 +244,53 @@ fn traces_gen_and_check() {
     let o = shared_control(&["traces", "gen", "--set", "set9", "--out", out.to_str().expect("utf-8")]);
     assert!(!o.status.success() && stderr(&o).contains("set9"), "{}", stderr(&o));
 }
+
+#[test]
+fn run_mpc_reports_its_solver_counters() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let trace = write_through_box(dir.path());
+    let o = shared_control(&["run", "--controller", "mpc", "--trace", &trace, "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    for key in SUMMARY_KEYS {
+        assert!(summary.get(key).is_some(), "missing {key}");
+    }
+    let mpc = &summary["mpc"];
+    assert_eq!(mpc["qp_iterations_mean"], 1.0);
+    assert!(
+        mpc["relaxed_ticks"].is_u64() && mpc["fallback_ticks"].is_u64(),
+        "{summary}"
+    );
+    assert_eq!(summary["collisions"], 0);
+
+    let o = shared_control(&[
+        "run",
+        "--controller",
+        "mpc",
+        "--trace",
+        &trace,
+        "--json",
+        "--mpc-iterations",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let converging: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let mean = converging["mpc"]["qp_iterations_mean"].as_f64().expect("number");
+    assert!(mean > 1.0 && mean <= 4.0, "{converging}");
+    let o = shared_control(&["run", "--controller", "mpc", "--mpc-iterations", "0"]);
+    assert!(!o.status.success());
+}
+
+#[test]
+fn bench_mpc_measures_time_quality_and_collisions() {
+    let o = shared_control(&["bench", "mpc", "--json", "--traces", "1", "--converged-iterations", "5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let rti = &report["rti"]["compute_us"];
+    assert!(rti["p50"].as_f64().expect("p50") <= rti["max"].as_f64().expect("max"));
+    assert_eq!(report["rti"]["steps"], 800);
+    assert!(report["j_hat_rti_vs_converged_pct"].is_f64());
+    let sweep = report["sweep"].as_array().expect("sweep");
+    assert_eq!(sweep.len(), 4, "set1, set2, set3, through-box");
+    assert!(sweep.iter().all(|s| s["episodes_with_collisions"] == 0), "{report}");
+}

@@ -164,22 +164,8 @@ pub fn ros_style_ur_urdf(name: &str, dh: &Dh) -> String {
     s + "</robot>"
 }
 
-/// A trace that drives the hand straight through the box: 5 s idle beside it, a 6 s
-/// minimum-jerk move along y through its middle at z = 0.2, then 2 s still on the far side.
+/// The library's trace straight through the default box.
 pub fn through_box_trace() -> shared_control::reference::Trace {
-    use nalgebra::Point3;
-    use shared_control::reference::{Trace, TraceSample};
-    let (from, to) = (Point3::new(0.45, -0.25, 0.2), Point3::new(0.45, 0.55, 0.2));
-    let samples = (0..=1300)
-        .map(|k| {
-            let t = k as f64 * 0.01;
-            let tau = ((t - 5.0) / 6.0).clamp(0.0, 1.0);
-            let s = tau * tau * tau * (10.0 - 15.0 * tau + 6.0 * tau * tau);
-            TraceSample {
-                t,
-                p: from + (to - from) * s,
-            }
-        })
-        .collect();
-    Trace::new("through-box", samples).expect("valid trace")
+    let setup = setup();
+    shared_control::reference::synth::through_box(&setup.scene.boxes[0]).expect("valid trace")
 }

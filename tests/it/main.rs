@@ -5,6 +5,7 @@ mod common;
 mod cover;
 mod episode;
 mod kinematics;
+mod mpc;
 mod reward;
 mod scene;
 mod sim;

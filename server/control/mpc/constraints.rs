@@ -1,0 +1,84 @@
+//! The conservative obstacle model of the MPC, eq. (38d): every sphere of the cover stays
+//! outside each box's over-approximating ellipsoid grown by the sphere's radius, and entirely
+//! above the table (RA-L 2019, Sec. II.C). Each constraint is a function g(c) ≥ 0 of a sphere
+//! centre c; the QP uses its linearisation in q through the centre's point Jacobian.
+
+use nalgebra::{Point3, Vector3};
+
+use crate::robot::{Arm, JointVector, SphereCover};
+use crate::scene::{Ellipsoid, Scene};
+
+/// What a sphere must stay clear of.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Keepout {
+    /// Outside this ellipsoid, grown by the sphere's radius.
+    Ellipsoid(Ellipsoid),
+    /// Above the table plane at this height.
+    Table(f64),
+}
+
+/// One constraint g(c) ≥ 0 on one sphere.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SphereConstraint {
+    /// Index into the cover's spheres.
+    pub sphere: usize,
+    pub keepout: Keepout,
+}
+
+impl SphereConstraint {
+    /// g and ∂g/∂c for a sphere of radius `r` at centre `c`.
+    ///
+    /// Ellipsoid: g = ‖D(c − c_e)‖ − 1 with D = diag(1/(a_i + r)): the same feasible set as the
+    /// squared form ‖D(c − c_e)‖² ≥ 1, but its linearisation stays accurate far from the
+    /// surface. Table: g = c_z − r − h, in metres.
+    pub fn margin(&self, c: &Point3<f64>, r: f64) -> (f64, Vector3<f64>) {
+        match self.keepout {
+            Keepout::Ellipsoid(e) => {
+                let scale = e.semi_axes.map(|a| 1.0 / (a + r));
+                let scaled = (c - e.center).component_mul(&scale);
+                let norm = scaled.norm().max(1e-9);
+                (norm - 1.0, scaled.component_mul(&scale) / norm)
+            }
+            Keepout::Table(h) => (c.z - r - h, Vector3::z()),
+        }
+    }
+
+    /// Roughly how many metres one unit of g is, to rank constraints of both kinds by
+    /// closeness: the smallest grown semi-axis for an ellipsoid, 1 for the table.
+    pub fn metres_per_unit(&self, r: f64) -> f64 {
+        match self.keepout {
+            Keepout::Ellipsoid(e) => e.semi_axes.min() + r,
+            Keepout::Table(_) => 1.0,
+        }
+    }
+}
+
+/// Every constraint the MPC imposes at each predicted step: each sphere against each box
+/// ellipsoid, and against the table, except where the table constraint is constant: a sphere
+/// that only the base joint moves, about a vertical axis, never changes height (the shoulder
+/// sphere, which covers the shoulder down to the mounting), so it is left out rather than made
+/// permanently infeasible.
+pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene) -> Vec<SphereConstraint> {
+    // The base joint's axis is fixed in the world: check it once.
+    let (_, base_axis) = arm.joint_axis(&arm.pose(&JointVector::zeros()), 0);
+    let base_axis_vertical = base_axis.z.abs() > 1.0 - 1e-12;
+    let mut out = Vec::new();
+    for (sphere, s) in cover.spheres().iter().enumerate() {
+        for b in &scene.boxes {
+            out.push(SphereConstraint {
+                sphere,
+                keepout: Keepout::Ellipsoid(b.ellipsoid()),
+            });
+        }
+        let height_fixed = base_axis_vertical && (1..crate::robot::DOF).all(|dof| !arm.moves(dof, s.link));
+        if let Some(table) = scene.table
+            && !height_fixed
+        {
+            out.push(SphereConstraint {
+                sphere,
+                keepout: Keepout::Table(table.height),
+            });
+        }
+    }
+    out
+}

@@ -1,0 +1,287 @@
+//! `mpc`: the model predictive controller of the paper, eqs. (36)–(38). Every tick it plans
+//! N joint-speed references over a horizon of N·τs, tracking the predicted hand reference with
+//! the purely quadratic reward (36)–(37) under the simplified dynamics q_{k+1} = q_k + τs u_k
+//! (38c), with every sphere of the arm's cover kept outside each box's ellipsoid and above the
+//! table (38d), and joint position, speed and acceleration limits; it applies the first
+//! reference and plans again at the next tick.
+//!
+//! Solved by sequential quadratic programming with a Gauss–Newton Hessian and linearised
+//! constraints ([`qp`], clarabel). By default one QP per tick from the previous plan shifted by
+//! one step (real-time iteration); `sqp_iterations` > 1 iterates towards convergence. A QP that
+//! fails never yields a jump: the controller falls back to the rest of the previous plan, and
+//! stops once that is used up.
+
+pub mod constraints;
+pub mod predict;
+pub mod qp;
+
+use std::collections::VecDeque;
+use std::sync::Arc;
+
+use nalgebra::Point3;
+use serde::{Deserialize, Serialize};
+
+use self::constraints::{SphereConstraint, constraints_for};
+use self::predict::{PredictorKind, ReferencePredictor};
+use self::qp::{Margin, Qp, QpShape, StageModel};
+use super::{Controller, Observation, RewardParams};
+use crate::robot::{Arm, ArmPose, JointVector, SphereCover};
+use crate::scene::Scene;
+
+/// Tuning of the MPC (`urdf/params.toml`, `[mpc]`); c1 and c2 are the reward's (Table 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MpcParams {
+    /// N: prediction horizon in control periods (the paper: 20, i.e. 1 s).
+    pub horizon: usize,
+    /// QPs per tick: 1 is the real-time iteration; more iterate the SQP towards convergence.
+    pub sqp_iterations: usize,
+    /// The SQP has converged when no planned speed changes by more than this (rad/s).
+    pub sqp_tolerance: f64,
+    /// ρ: L1 price of relaxing the obstacle constraints of one step.
+    pub slack_penalty: f64,
+    /// Extra clearance (m) added to every sphere's radius in the constraints: the cover is
+    /// tight, so a sphere tangent to the table may mean link geometry touching it, and the
+    /// linearisation and the servo's lag each cost a few millimetres.
+    pub safety_margin_m: f64,
+    /// Obstacle constraints imposed per predicted step: the ones of smallest margin (of the
+    /// 13 sphere–keep-out pairs of the default scene and cover).
+    pub constraint_slots: usize,
+    /// How the reference is extrapolated over the horizon.
+    pub predictor: PredictorKind,
+    /// Samples the reference velocity is fitted over.
+    pub velocity_window: usize,
+    /// Also bound |u_k − u_{k−1}| by the joint acceleration limit (what the link will clamp
+    /// anyway), so that the plan is one the arm can follow.
+    pub limit_acceleration: bool,
+    /// Interior-point iterations allowed per QP.
+    pub solver_max_iterations: u32,
+    /// Feasibility and duality-gap tolerance of each QP.
+    pub solver_tolerance: f64,
+}
+
+/// Counters of one episode, for the run summary.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct MpcStats {
+    /// QPs solved per tick, on average (1 for the real-time iteration).
+    pub qp_iterations_mean: f64,
+    /// Interior-point iterations per QP, on average.
+    pub solver_iterations_mean: f64,
+    /// Ticks where an obstacle constraint had to be relaxed (slack > 0).
+    pub relaxed_ticks: usize,
+    /// Ticks where the QP failed and the previous plan was followed.
+    pub fallback_ticks: usize,
+    /// Ticks where no plan was left and the arm was stopped.
+    pub stop_ticks: usize,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+struct Counters {
+    ticks: usize,
+    qps: usize,
+    solver_iterations: u64,
+    relaxed: usize,
+    fallback: usize,
+    stopped: usize,
+}
+
+/// Slack below which a constraint counts as met (the solver's own accuracy).
+const SLACK_TOLERANCE: f64 = 1e-6;
+
+/// The model predictive controller.
+pub struct Mpc {
+    arm: Arc<Arm>,
+    cover: Arc<SphereCover>,
+    constraints: Vec<SphereConstraint>,
+    params: MpcParams,
+    period: f64,
+    predictor: ReferencePredictor,
+    qp: Qp,
+    /// The rest of the last plan; its front is the next command.
+    plan: VecDeque<JointVector>,
+    u_prev: Option<JointVector>,
+    stages: Vec<StageModel>,
+    pose: ArmPose,
+    counters: Counters,
+}
+
+impl Mpc {
+    /// An MPC for `arm` with sphere `cover` among `scene`, ticked every `period` seconds.
+    pub fn new(
+        arm: Arc<Arm>,
+        cover: Arc<SphereCover>,
+        scene: &Scene,
+        reward: &RewardParams,
+        params: MpcParams,
+        period: f64,
+    ) -> Self {
+        let constraints = constraints_for(&arm, &cover, scene);
+        let horizon = params.horizon.max(1);
+        let qp = Qp::new(QpShape {
+            horizon,
+            slots: params.constraint_slots.clamp(1, constraints.len().max(1)),
+            period,
+            c1: reward.c1,
+            c2: reward.c2,
+            slack_penalty: params.slack_penalty,
+            limits: arm.limits().clone(),
+            limit_acceleration: params.limit_acceleration,
+            max_iterations: params.solver_max_iterations,
+            tolerance: params.solver_tolerance,
+        });
+        let pose = arm.pose(&JointVector::zeros());
+        Self {
+            predictor: ReferencePredictor::new(params.predictor, params.velocity_window, period),
+            constraints,
+            params: MpcParams { horizon, ..params },
+            period,
+            qp,
+            plan: VecDeque::with_capacity(horizon),
+            u_prev: None,
+            stages: vec![StageModel::default(); horizon],
+            pose,
+            arm,
+            cover,
+            counters: Counters::default(),
+        }
+    }
+
+    /// The obstacle constraints imposed at every predicted step.
+    pub fn constraints(&self) -> &[SphereConstraint] {
+        &self.constraints
+    }
+
+    /// Counters of the episode so far.
+    pub fn stats(&self) -> MpcStats {
+        let c = &self.counters;
+        MpcStats {
+            qp_iterations_mean: c.qps as f64 / c.ticks.max(1) as f64,
+            solver_iterations_mean: c.solver_iterations as f64 / c.qps.max(1) as f64,
+            relaxed_ticks: c.relaxed,
+            fallback_ticks: c.fallback,
+            stop_ticks: c.stopped,
+        }
+    }
+
+    /// The current plan (u_k, k = 0..N−1) as planned at the last tick, first element already
+    /// applied.
+    pub fn plan(&self) -> impl Iterator<Item = &JointVector> {
+        self.plan.iter()
+    }
+
+    /// Linearises the prediction along the speeds `u_bar` from `q_meas`, towards `targets`.
+    fn linearise(&mut self, q_meas: &JointVector, u_bar: &[JointVector], targets: &[Point3<f64>]) {
+        let tool = self.arm.tool_link();
+        let mut q = *q_meas;
+        for (k, stage) in self.stages.iter_mut().enumerate() {
+            q += u_bar[k] * self.period;
+            stage.u_bar = u_bar[k];
+            self.arm.pose_into(&q, &mut self.pose);
+            let p = Point3::from(self.pose.link(tool).translation.vector);
+            stage.q_bar = q;
+            stage.p_bar = p;
+            stage.jacobian = self.arm.point_jacobian(&self.pose, tool, &p);
+            stage.target = targets[k];
+            stage.margins.clear();
+            for constraint in &self.constraints {
+                let sphere = &self.cover.spheres()[constraint.sphere];
+                let center = self.pose.link(sphere.link) * sphere.center;
+                let radius = sphere.radius + self.params.safety_margin_m;
+                let (value, grad_c) = constraint.margin(&center, radius);
+                let jc = self.arm.point_jacobian(&self.pose, sphere.link, &center);
+                stage.margins.push(Margin {
+                    value,
+                    gradient: grad_c.transpose() * jc,
+                    metres: value * constraint.metres_per_unit(radius),
+                });
+            }
+        }
+    }
+
+    /// One tick of SQP: a plan, or `None` when the QP failed.
+    fn solve(
+        &mut self,
+        q_meas: &JointVector,
+        u_prev: &JointVector,
+        targets: &[Point3<f64>],
+    ) -> Option<(Vec<JointVector>, bool)> {
+        let n = self.params.horizon;
+        // Warm start: the previous plan shifted by one step, its last speed held.
+        let mut u_bar: Vec<JointVector> = self.plan.iter().copied().collect();
+        let hold = u_bar.last().copied().unwrap_or(*u_prev);
+        u_bar.resize(n, hold);
+        let mut relaxed = false;
+        for _ in 0..self.params.sqp_iterations.max(1) {
+            self.linearise(q_meas, &u_bar, targets);
+            self.counters.qps += 1;
+            let solution = match self.qp.solve(q_meas, u_prev, &self.stages) {
+                Ok(solution) => solution,
+                Err(e) => {
+                    tracing::debug!("MPC QP failed: {e}");
+                    return None;
+                }
+            };
+            self.counters.solver_iterations += u64::from(solution.iterations);
+            relaxed = solution.max_slack > SLACK_TOLERANCE;
+            let change = solution
+                .u
+                .iter()
+                .zip(&u_bar)
+                .map(|(a, b)| (a - b).amax())
+                .fold(0.0, f64::max);
+            u_bar = solution.u;
+            if change < self.params.sqp_tolerance {
+                break;
+            }
+        }
+        Some((u_bar, relaxed))
+    }
+}
+
+impl Controller for Mpc {
+    fn name(&self) -> &str {
+        "mpc"
+    }
+
+    fn reset(&mut self) {
+        self.predictor.reset();
+        self.plan.clear();
+        self.u_prev = None;
+        self.counters = Counters::default();
+    }
+
+    fn act(&mut self, obs: &Observation<'_>) -> JointVector {
+        self.counters.ticks += 1;
+        self.predictor.observe(obs.p_d);
+        let velocity = self.predictor.velocity();
+        let targets: Vec<Point3<f64>> = (1..=self.params.horizon)
+            .map(|k| self.predictor.predict(&velocity, k))
+            .collect();
+        let u_prev = self.u_prev.unwrap_or(obs.qd);
+
+        let command = match self.solve(&obs.q, &u_prev, &targets) {
+            Some((plan, relaxed)) => {
+                self.counters.relaxed += usize::from(relaxed);
+                self.plan = plan.into();
+                self.plan.pop_front().unwrap_or_else(JointVector::zeros)
+            }
+            None => {
+                // Follow the rest of the last plan, without a jump: only its first step was
+                // bounded in acceleration against the command before it.
+                self.counters.fallback += 1;
+                let next = self.plan.pop_front().unwrap_or_else(|| {
+                    self.counters.stopped += 1;
+                    JointVector::zeros()
+                });
+                let step = self.arm.limits().acceleration * self.period;
+                next.zip_zip_map(&u_prev, &step, |u, previous, s| u.clamp(previous - s, previous + s))
+            }
+        };
+        self.u_prev = Some(command);
+        command
+    }
+
+    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+        serde_json::to_value(self.stats()).ok().map(|v| ("mpc", v))
+    }
+}
