@@ -386,3 +386,51 @@ fn a_failing_solver_never_yields_a_jump_or_a_nan() {
     assert_eq!(hopeless.stats().stop_ticks, log.steps.len());
     assert!(log.steps.iter().all(|r| r.qd == JointVector::zeros()));
 }
+
+#[test]
+fn every_table_constraint_can_be_met_and_only_constant_ones_are_left_out() {
+    for name in ["paper", "fine"] {
+        let s = Setup::load(&shared_control::config::SetupFiles {
+            cover: Some(name.to_owned()),
+            ..Default::default()
+        })
+        .expect("cover loads");
+        let constraints = constraints_for(&s.arm, &s.cover, &s.scene);
+        let mut rng = rng(33);
+        let configurations: Vec<JointVector> = (0..200).map(|_| random_q(&s.arm, &mut rng)).collect();
+        for (index, sphere) in s.cover.spheres().iter().enumerate() {
+            let heights: Vec<f64> = configurations
+                .iter()
+                .map(|q| (s.arm.pose(q).link(sphere.link) * sphere.center).z)
+                .collect();
+            let constant = heights.iter().fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+                - heights.iter().fold(f64::INFINITY, |a, &b| a.min(b))
+                < 1e-9;
+            let has_table = constraints
+                .iter()
+                .any(|c| c.sphere == index && matches!(c.keepout, Keepout::Table(_)));
+            assert_eq!(
+                has_table, !constant,
+                "{name} sphere {index}: constant height {constant}, table constraint {has_table}"
+            );
+            if has_table {
+                assert!(
+                    heights.iter().any(|z| z - sphere.radius > 0.05),
+                    "{name} sphere {index} can rise above the table"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_fine_cover_also_avoids_the_box() {
+    let s = Setup::load(&shared_control::config::SetupFiles {
+        cover: Some("fine".to_owned()),
+        ..Default::default()
+    })
+    .expect("cover loads");
+    let log = simulate(&s, &mut mpc(&s), &through_box_trace());
+    assert_eq!(log.summary.collisions, 0);
+    assert_eq!(log.summary.controller_report["mpc"]["relaxed_ticks"], 0);
+}

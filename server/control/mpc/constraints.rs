@@ -54,14 +54,13 @@ impl SphereConstraint {
 }
 
 /// Every constraint the MPC imposes at each predicted step: each sphere against each box
-/// ellipsoid, and against the table, except where the table constraint is constant: a sphere
-/// that only the base joint moves, about a vertical axis, never changes height (the shoulder
-/// sphere, which covers the shoulder down to the mounting), so it is left out rather than made
-/// permanently infeasible.
+/// ellipsoid, and against the table, except where the table constraint is constant. A sphere
+/// whose centre lies on the axis of every joint that moves it, or is moved only about the
+/// vertical base axis, never changes height whatever q is (the shoulder sphere; a sphere on
+/// the lift axis over the lift housing): its table constraint is left out rather than made
+/// permanently infeasible, since the mounting it covers stands on the table.
 pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene) -> Vec<SphereConstraint> {
-    // The base joint's axis is fixed in the world: check it once.
-    let (_, base_axis) = arm.joint_axis(&arm.pose(&JointVector::zeros()), 0);
-    let base_axis_vertical = base_axis.z.abs() > 1.0 - 1e-12;
+    let pose = arm.pose(&JointVector::zeros());
     let mut out = Vec::new();
     for (sphere, s) in cover.spheres().iter().enumerate() {
         for b in &scene.boxes {
@@ -70,7 +69,18 @@ pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene) -> Vec<Sph
                 keepout: Keepout::Ellipsoid(b.ellipsoid()),
             });
         }
-        let height_fixed = base_axis_vertical && (1..crate::robot::DOF).all(|dof| !arm.moves(dof, s.link));
+        let center = pose.link(s.link) * s.center;
+        // Whether turning joint `dof` leaves the centre's height alone. The centre's place
+        // relative to each axis is a fixed fact of the chain, so one configuration tells.
+        let keeps_height = |dof: usize| {
+            let (point, axis) = arm.joint_axis(&pose, dof);
+            let off_axis = (center - point) - axis.into_inner() * axis.dot(&(center - point));
+            let vertical_base = dof == 0 && axis.z.abs() > 1.0 - 1e-12;
+            vertical_base || off_axis.norm() < 1e-9
+        };
+        let height_fixed = (0..crate::robot::DOF)
+            .filter(|&dof| arm.moves(dof, s.link))
+            .all(keeps_height);
         if let Some(table) = scene.table
             && !height_fixed
         {

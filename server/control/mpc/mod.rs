@@ -73,6 +73,9 @@ pub struct MpcStats {
     pub fallback_ticks: usize,
     /// Ticks where no plan was left and the arm was stopped.
     pub stop_ticks: usize,
+    /// Times clarabel was set up: once, and again whenever the set of joints near a position
+    /// limit changes the QP's sparsity.
+    pub solver_setups: usize,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -83,6 +86,8 @@ struct Counters {
     relaxed: usize,
     fallback: usize,
     stopped: usize,
+    /// Solver set-ups before this episode.
+    setups_before: usize,
 }
 
 /// Slack below which a constraint counts as met (the solver's own accuracy).
@@ -160,6 +165,7 @@ impl Mpc {
             relaxed_ticks: c.relaxed,
             fallback_ticks: c.fallback,
             stop_ticks: c.stopped,
+            solver_setups: self.qp.setups() - c.setups_before,
         }
     }
 
@@ -247,7 +253,10 @@ impl Controller for Mpc {
         self.predictor.reset();
         self.plan.clear();
         self.u_prev = None;
-        self.counters = Counters::default();
+        self.counters = Counters {
+            setups_before: self.qp.setups(),
+            ..Counters::default()
+        };
     }
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {

@@ -169,6 +169,7 @@ pub struct Qp {
     b: Vec<f64>,
     zeros: usize,
     solver: Option<(DefaultSolver<f64>, Pattern, Pattern)>,
+    setups: usize,
     scratch: Vec<f64>,
     order: Vec<usize>,
 }
@@ -185,9 +186,16 @@ impl Qp {
             b: Vec::new(),
             zeros: 0,
             solver: None,
+            setups: 0,
             scratch: Vec::new(),
             order: Vec::new(),
         }
+    }
+
+    /// How many times the solver has been set up (once, plus once per change of the set of
+    /// joints whose position limits are imposed).
+    pub fn setups(&self) -> usize {
+        self.setups
     }
 
     /// The joints that could reach a position limit within the horizon from `q`, at full
@@ -354,6 +362,7 @@ impl Qp {
                 )
                 .map_err(setup)?;
                 self.solver = Some((solver, p_pattern, a_pattern));
+                self.setups += 1;
             }
         }
         let Some((solver, _, _)) = self.solver.as_mut() else {
