@@ -9,7 +9,8 @@ use std::sync::Arc;
 
 use serde::Deserialize;
 
-use crate::control::{DirectParams, MpcParams, RewardParams};
+use crate::control::{DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
+use crate::link::SimLink;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, Scene, SceneError};
 use crate::sim::ServoParams;
@@ -195,5 +196,32 @@ impl Setup {
     /// The control period τs (s).
     pub fn period(&self) -> f64 {
         self.params.episode.time_step_s
+    }
+
+    /// A simulated arm at rest at the home configuration.
+    pub fn sim_link(&self) -> SimLink {
+        SimLink::new(
+            self.arm.limits().clone(),
+            self.params.servo,
+            self.period(),
+            self.params.episode.home,
+        )
+    }
+
+    /// The `direct` baseline for this setup.
+    pub fn direct(&self) -> DirectIk {
+        DirectIk::new(self.arm.clone(), self.params.direct, self.period())
+    }
+
+    /// The MPC for this setup (its cover, scene, Table 1 weights and `[mpc]` parameters).
+    pub fn mpc(&self) -> Mpc {
+        Mpc::new(
+            self.arm.clone(),
+            self.cover.clone(),
+            &self.scene,
+            &self.params.reward,
+            self.params.mpc,
+            self.period(),
+        )
     }
 }

@@ -9,9 +9,8 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use shared_control::config::Setup;
-use shared_control::control::{Controller, DirectIk, Mpc};
+use shared_control::control::Controller;
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
-use shared_control::link::SimLink;
 
 use super::setup::{SetupArgs, TraceArgs};
 
@@ -28,15 +27,8 @@ impl ControllerKind {
     /// A fresh controller of this kind for `setup`.
     pub fn build(self, setup: &Setup) -> Box<dyn Controller> {
         match self {
-            ControllerKind::Direct => Box::new(DirectIk::new(setup.arm.clone(), setup.params.direct, setup.period())),
-            ControllerKind::Mpc => Box::new(Mpc::new(
-                setup.arm.clone(),
-                setup.cover.clone(),
-                &setup.scene,
-                &setup.params.reward,
-                setup.params.mpc,
-                setup.period(),
-            )),
+            ControllerKind::Direct => Box::new(setup.direct()),
+            ControllerKind::Mpc => Box::new(setup.mpc()),
         }
     }
 }
@@ -85,13 +77,13 @@ pub fn run(args: &RunArgs) -> Result<()> {
 /// One episode of `kind` along `trace` on the simulated arm, from the home configuration.
 pub fn simulate(setup: &Setup, kind: ControllerKind, trace: &shared_control::reference::Trace) -> Result<EpisodeLog> {
     let mut controller = kind.build(setup);
-    let mut link = SimLink::new(
-        setup.arm.limits().clone(),
-        setup.params.servo,
-        setup.period(),
-        setup.params.episode.home,
-    );
-    Ok(episode::run(setup, trace, controller.as_mut(), &mut link, &mut |_| {})?)
+    Ok(episode::run(
+        setup,
+        trace,
+        controller.as_mut(),
+        &mut setup.sim_link(),
+        &mut |_| {},
+    )?)
 }
 
 fn write_outputs(dir: &Path, log: &EpisodeLog) -> Result<()> {

@@ -11,16 +11,11 @@ use shared_control::robot::JointVector;
 use crate::common::{setup, through_box_trace};
 
 fn sim_link(s: &shared_control::config::Setup) -> SimLink {
-    SimLink::new(
-        s.arm.limits().clone(),
-        s.params.servo,
-        s.period(),
-        s.params.episode.home,
-    )
+    s.sim_link()
 }
 
 fn direct(s: &shared_control::config::Setup) -> DirectIk {
-    DirectIk::new(s.arm.clone(), s.params.direct, s.period())
+    s.direct()
 }
 
 #[test]

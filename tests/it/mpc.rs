@@ -7,9 +7,8 @@ use shared_control::config::Setup;
 use shared_control::control::mpc::constraints::{Keepout, SphereConstraint, constraints_for};
 use shared_control::control::mpc::predict::{PredictorKind, ReferencePredictor};
 use shared_control::control::mpc::qp::{Margin, Qp, QpShape, StageModel};
-use shared_control::control::{Controller, DirectIk, Mpc, Observation};
+use shared_control::control::{Controller, Mpc, Observation};
 use shared_control::episode::{self, EpisodeLog};
-use shared_control::link::SimLink;
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
 use shared_control::robot::{DOF, JointVector};
@@ -17,24 +16,11 @@ use shared_control::robot::{DOF, JointVector};
 use crate::common::{random_q, rng, setup, through_box_trace};
 
 fn mpc(s: &Setup) -> Mpc {
-    Mpc::new(
-        s.arm.clone(),
-        s.cover.clone(),
-        &s.scene,
-        &s.params.reward,
-        s.params.mpc,
-        s.period(),
-    )
+    s.mpc()
 }
 
 fn simulate(s: &Setup, controller: &mut dyn Controller, trace: &Trace) -> EpisodeLog {
-    let mut link = SimLink::new(
-        s.arm.limits().clone(),
-        s.params.servo,
-        s.period(),
-        s.params.episode.home,
-    );
-    episode::run(s, trace, controller, &mut link, &mut |_| {}).expect("episode runs")
+    episode::run(s, trace, controller, &mut s.sim_link(), &mut |_| {}).expect("episode runs")
 }
 
 fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
@@ -295,11 +281,7 @@ impl Controller for Checked {
 fn mpc_avoids_the_box_where_direct_collides_and_keeps_its_margin_along_every_plan() {
     let s = setup();
     let trace = through_box_trace();
-    let direct = simulate(
-        &s,
-        &mut DirectIk::new(s.arm.clone(), s.params.direct, s.period()),
-        &trace,
-    );
+    let direct = simulate(&s, &mut s.direct(), &trace);
     let mut checked = Checked {
         mpc: mpc(&s),
         setup: s.clone(),
