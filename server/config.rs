@@ -9,10 +9,11 @@ use std::sync::Arc;
 
 use serde::Deserialize;
 
+use crate::control::naf::{Policy, PolicyError};
 use crate::control::{DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
 use crate::link::SimLink;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
-use crate::scene::{Clearance, Scene, SceneError};
+use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
 use crate::sim::ServoParams;
 
 /// The default files, as shipped under `urdf/`.
@@ -27,6 +28,10 @@ pub mod embedded {
     pub const COVER_PAPER: &str = include_str!("../urdf/ur5-spheres-paper.toml");
     /// A finer 23-sphere cover.
     pub const COVER_FINE: &str = include_str!("../urdf/ur5-spheres-fine.toml");
+    /// The shipped NAF policy: its description and weights (made by the command in its
+    /// `provenance`).
+    pub const POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy/policy.json");
+    pub const POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy/policy.safetensors");
 }
 
 /// Why a configuration could not be loaded.
@@ -77,6 +82,7 @@ pub struct Params {
     pub servo: ServoParams,
     pub direct: DirectParams,
     pub mpc: MpcParams,
+    pub naf: crate::control::naf::NafParams,
 }
 
 impl Params {
@@ -193,6 +199,14 @@ impl Setup {
         }
     }
 
+    /// The same setup with distances (reward and collisions) measured to `model` of each box.
+    pub fn with_obstacle_model(&self, model: ObstacleModel) -> Self {
+        Self {
+            clearance: Arc::new(Clearance::with_model(&self.arm, &self.scene, model)),
+            ..self.clone()
+        }
+    }
+
     /// The control period τs (s).
     pub fn period(&self) -> f64 {
         self.params.episode.time_step_s
@@ -211,6 +225,18 @@ impl Setup {
     /// The `direct` baseline for this setup.
     pub fn direct(&self) -> DirectIk {
         DirectIk::new(self.arm.clone(), self.params.direct, self.period())
+    }
+
+    /// The shipped NAF policy, or the one in `dir` (its `policy.json` and `policy.safetensors`).
+    pub fn policy(dir: Option<&Path>) -> Result<Policy, PolicyError> {
+        match dir {
+            Some(dir) => Policy::load(dir),
+            None => Policy::from_bytes(
+                embedded::POLICY_CONFIG,
+                embedded::POLICY_WEIGHTS,
+                "urdf/naf-policy (embedded)",
+            ),
+        }
     }
 
     /// The MPC for this setup (its cover, scene, Table 1 weights and `[mpc]` parameters).

@@ -22,6 +22,8 @@ enum Command {
     /// Generate or check hand-trace files.
     #[command(subcommand)]
     Traces(cli::traces::TracesCommand),
+    /// Train the NAF policy in simulation.
+    Train(cli::train::TrainArgs),
     /// Measure a controller on fixed episodes: time per tick, quality, collisions.
     #[command(subcommand)]
     Bench(cli::bench::BenchCommand),
@@ -40,6 +42,7 @@ fn main() -> ExitCode {
         Command::Run(args) => cli::run::run(&args),
         Command::Traces(command) => cli::traces::run(&command),
         Command::Bench(command) => cli::bench::run(&command),
+        Command::Train(args) => cli::train::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -23,6 +23,124 @@ use super::setup::SetupArgs;
 pub enum BenchCommand {
     /// The MPC: time per tick, RTI against converged SQP, collisions over many traces.
     Mpc(MpcBenchArgs),
+    /// The DRL policy: inference time per tick, and training throughput.
+    Drl(DrlBenchArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct DrlBenchArgs {
+    /// Timed calls of the controller.
+    #[arg(long, default_value_t = 200_000)]
+    calls: usize,
+    /// Training episodes to time (after the warm-up ones).
+    #[arg(long, default_value_t = 10)]
+    train_episodes: usize,
+    /// Policy directory (default: the shipped policy).
+    #[arg(long, value_name = "DIR")]
+    policy: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    setup: SetupArgs,
+    /// Print the results as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Serialize)]
+struct DrlBench {
+    calls: usize,
+    /// Per call of the controller (features, normalisation, forward pass), µs.
+    inference_us: TimingStats,
+    training_episodes_timed: usize,
+    updates_per_s: f64,
+    env_steps_per_s: f64,
+    /// Wall time per training episode (play and its updates), s.
+    episode_s: f64,
+}
+
+fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
+    use shared_control::control::naf::arm::ArmEnvironment;
+    use shared_control::control::naf::{NafController, Trainer};
+    use shared_control::control::{Controller, Observation};
+
+    let setup = args.setup.load()?;
+    // Observations from a real episode, so the timed inputs are ones the policy meets.
+    let log = simulate(
+        &setup,
+        ControllerKind::Direct,
+        None,
+        &synth::generate(TraceSet::Set1, 7, 0, 40.0),
+    )?;
+    let mut controller = NafController::new(Setup::policy(args.policy.as_deref())?);
+    let observations: Vec<Observation<'_>> = log
+        .steps
+        .iter()
+        .map(|s| Observation {
+            t: s.t,
+            q: s.q,
+            qd: s.qd,
+            p_e: s.p_e,
+            p_d: s.p_d,
+            scene: &setup.scene,
+        })
+        .collect();
+    eprintln!("timing {} controller calls…", args.calls);
+    let mut times = Vec::with_capacity(args.calls);
+    let mut sink = 0.0;
+    for i in 0..args.calls {
+        let obs = &observations[i % observations.len()];
+        let started = std::time::Instant::now();
+        let u = controller.act(obs);
+        times.push(started.elapsed().as_secs_f64() * 1e6);
+        sink += u[0];
+    }
+    std::hint::black_box(sink);
+
+    eprintln!("timing training…");
+    let mut env = ArmEnvironment::new(setup.clone(), 1);
+    let mut trainer = Trainer::new(&env, setup.params.naf, 1);
+    let warmup = setup
+        .params
+        .naf
+        .warmup_steps
+        .div_ceil(setup.params.episode.training_steps.max(1));
+    for _ in 0..warmup {
+        trainer.train_episode(&mut env);
+    }
+    let (mut steps, mut play, mut updates, mut update_s) = (0usize, 0.0, 0usize, 0.0);
+    for _ in 0..args.train_episodes {
+        let r = trainer.train_episode(&mut env);
+        steps += r.steps;
+        play += r.play_s;
+        updates += r.updates;
+        update_s += r.update_s;
+    }
+    let report = DrlBench {
+        calls: args.calls,
+        inference_us: TimingStats::from_samples(&times),
+        training_episodes_timed: args.train_episodes,
+        updates_per_s: updates as f64 / update_s.max(1e-9),
+        env_steps_per_s: steps as f64 / play.max(1e-9),
+        episode_s: (play + update_s) / args.train_episodes.max(1) as f64,
+    };
+    let mut out = std::io::stdout().lock();
+    if args.json {
+        serde_json::to_writer(&mut out, &report)?;
+        writeln!(out)?;
+        return Ok(());
+    }
+    let t = &report.inference_us;
+    writeln!(out, "DRL benchmark")?;
+    writeln!(
+        out,
+        "  inference ({} calls)  mean {:.2} µs  median {:.2}  p99 {:.2}  worst {:.2}",
+        report.calls, t.mean, t.p50, t.p99, t.max
+    )?;
+    writeln!(
+        out,
+        "  training  {:.0} updates/s, {:.0} env steps/s, {:.2} s per {}-step episode",
+        report.updates_per_s, report.env_steps_per_s, report.episode_s, setup.params.episode.training_steps
+    )?;
+    Ok(())
 }
 
 #[derive(Args, Debug)]
@@ -96,7 +214,7 @@ struct MpcBench {
 fn sweep(setup: &Setup, set: &str, traces: &[Trace]) -> Result<SweepFigures> {
     let logs: Vec<EpisodeLog> = traces
         .iter()
-        .map(|t| simulate(setup, ControllerKind::Mpc, t))
+        .map(|t| simulate(setup, ControllerKind::Mpc, None, t))
         .collect::<Result<_>>()?;
     let counter = |log: &EpisodeLog, key: &str| log.summary.controller_report["mpc"][key].as_u64().unwrap_or(0);
     Ok(SweepFigures {
@@ -113,17 +231,23 @@ fn sweep(setup: &Setup, set: &str, traces: &[Trace]) -> Result<SweepFigures> {
 }
 
 pub fn run(command: &BenchCommand) -> Result<()> {
-    let BenchCommand::Mpc(args) = command;
+    match command {
+        BenchCommand::Mpc(args) => bench_mpc(args),
+        BenchCommand::Drl(args) => bench_drl(args),
+    }
+}
+
+fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
     let trace = synth::generate(TraceSet::Set1, args.seed, 0, 40.0);
 
     eprintln!("benchmark episode {} (real-time iteration)…", trace.name());
-    let rti = EpisodeFigures::of(&simulate(&setup, ControllerKind::Mpc, &trace)?);
+    let rti = EpisodeFigures::of(&simulate(&setup, ControllerKind::Mpc, None, &trace)?);
     eprintln!("same episode, SQP to convergence…");
     let mut converged_setup = setup.clone();
     converged_setup.params.mpc.sqp_iterations = args.converged_iterations;
     converged_setup.params.mpc.sqp_tolerance = 1e-6;
-    let converged = EpisodeFigures::of(&simulate(&converged_setup, ControllerKind::Mpc, &trace)?);
+    let converged = EpisodeFigures::of(&simulate(&converged_setup, ControllerKind::Mpc, None, &trace)?);
 
     let mut sweeps = Vec::new();
     if args.traces > 0 {

@@ -5,3 +5,4 @@ pub mod bench;
 pub mod run;
 pub mod setup;
 pub mod traces;
+pub mod train;

@@ -10,6 +10,7 @@ use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use shared_control::config::Setup;
 use shared_control::control::Controller;
+use shared_control::control::naf::NafController;
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
 
 use super::setup::{SetupArgs, TraceArgs};
@@ -21,15 +22,19 @@ pub enum ControllerKind {
     Direct,
     /// Model predictive control, eqs. (36)–(38).
     Mpc,
+    /// The deep-RL policy (NAF), eqs. (31)–(35).
+    Drl,
 }
 
 impl ControllerKind {
-    /// A fresh controller of this kind for `setup`.
-    pub fn build(self, setup: &Setup) -> Box<dyn Controller> {
-        match self {
+    /// A fresh controller of this kind for `setup`; `policy` is the NAF policy's directory
+    /// (the shipped one when `None`).
+    pub fn build(self, setup: &Setup, policy: Option<&Path>) -> Result<Box<dyn Controller>> {
+        Ok(match self {
             ControllerKind::Direct => Box::new(setup.direct()),
             ControllerKind::Mpc => Box::new(setup.mpc()),
-        }
+            ControllerKind::Drl => Box::new(NafController::new(Setup::policy(policy)?)),
+        })
     }
 }
 
@@ -42,6 +47,9 @@ pub struct RunArgs {
     pub trace: TraceArgs,
     #[command(flatten)]
     pub setup: SetupArgs,
+    /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
+    #[arg(long, value_name = "DIR")]
+    pub policy: Option<std::path::PathBuf>,
     /// MPC: QPs per tick (1 = real-time iteration, more = SQP towards convergence).
     #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=100))]
     pub mpc_iterations: Option<u32>,
@@ -59,7 +67,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
         setup.params.mpc.sqp_iterations = k as usize;
     }
     let trace = args.trace.trace()?;
-    let log = simulate(&setup, args.controller, &trace)?;
+    let log = simulate(&setup, args.controller, args.policy.as_deref(), &trace)?;
 
     if let Some(dir) = &args.out {
         write_outputs(dir, &log)?;
@@ -75,8 +83,13 @@ pub fn run(args: &RunArgs) -> Result<()> {
 }
 
 /// One episode of `kind` along `trace` on the simulated arm, from the home configuration.
-pub fn simulate(setup: &Setup, kind: ControllerKind, trace: &shared_control::reference::Trace) -> Result<EpisodeLog> {
-    let mut controller = kind.build(setup);
+pub fn simulate(
+    setup: &Setup,
+    kind: ControllerKind,
+    policy: Option<&Path>,
+    trace: &shared_control::reference::Trace,
+) -> Result<EpisodeLog> {
+    let mut controller = kind.build(setup, policy)?;
     Ok(episode::run(
         setup,
         trace,

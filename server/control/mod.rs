@@ -4,6 +4,7 @@
 
 pub mod direct;
 pub mod mpc;
+pub mod naf;
 pub mod reward;
 
 use nalgebra::Point3;

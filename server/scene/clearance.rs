@@ -5,10 +5,21 @@
 use nalgebra::Isometry3;
 use parry3d_f64::math::{Pose, Rot3, Vec3};
 use parry3d_f64::query;
-use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, HalfSpace, Shape};
+use parry3d_f64::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder, HalfSpace, Shape};
 
 use super::Scene;
 use crate::robot::{Arm, ArmPose, LinkId, Primitive};
+
+/// What the distance is measured to for each box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ObstacleModel {
+    /// The box itself (what the reward and collisions normally use).
+    #[default]
+    Exact,
+    /// The box's over-approximating ellipsoid ([`super::BoxObstacle::ellipsoid`]), the MPC's
+    /// conservative model; training against it reproduces the paper's blue curve of Fig. 4.
+    Ellipsoid,
+}
 
 /// Which obstacle a distance was measured to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,7 +49,27 @@ struct ArmShape {
 pub struct Clearance {
     arm_shapes: Vec<ArmShape>,
     table: Option<(Pose, HalfSpace)>,
-    boxes: Vec<(Pose, Cuboid)>,
+    boxes: Vec<(Pose, Box<dyn Shape>)>,
+}
+
+/// A convex polyhedron just containing the ellipsoid: 24 × 12 latitude–longitude vertices on
+/// the ellipsoid scaled by 1/cos²(π/12), so that its faces lie outside the ellipsoid.
+fn ellipsoid_hull(semi_axes: &nalgebra::Vector3<f64>) -> Option<ConvexPolyhedron> {
+    let (around, down) = (24, 12);
+    let grow = 1.0 / (std::f64::consts::PI / down as f64).cos().powi(2);
+    let mut points = Vec::with_capacity(around * (down + 1));
+    for i in 0..=down {
+        let polar = std::f64::consts::PI * i as f64 / down as f64;
+        for j in 0..around {
+            let azimuth = std::f64::consts::TAU * j as f64 / around as f64;
+            points.push(Vec3::new(
+                semi_axes.x * grow * polar.sin() * azimuth.cos(),
+                semi_axes.y * grow * polar.sin() * azimuth.sin(),
+                semi_axes.z * grow * polar.cos(),
+            ));
+        }
+    }
+    ConvexPolyhedron::from_convex_hull(&points)
 }
 
 fn to_pose(iso: &Isometry3<f64>) -> Pose {
@@ -48,8 +79,13 @@ fn to_pose(iso: &Isometry3<f64>) -> Pose {
 }
 
 impl Clearance {
-    /// Prepares the queries for `arm` among `scene`.
+    /// Prepares the queries for `arm` among `scene`, measuring to the boxes themselves.
     pub fn new(arm: &Arm, scene: &Scene) -> Self {
+        Self::with_model(arm, scene, ObstacleModel::Exact)
+    }
+
+    /// Prepares the queries, measuring to each box as `model` says.
+    pub fn with_model(arm: &Arm, scene: &Scene, model: ObstacleModel) -> Self {
         // parry's cylinders and capsules run along y; URDF's along z.
         let z_to_y = Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2);
         let arm_shapes = arm
@@ -88,10 +124,19 @@ impl Clearance {
             .iter()
             .map(|b| {
                 let h = b.half_extents();
-                (
-                    Pose::from_translation(Vec3::new(b.center.x, b.center.y, b.center.z)),
-                    Cuboid::new(Vec3::new(h.x, h.y, h.z)),
-                )
+                let pose = Pose::from_translation(Vec3::new(b.center.x, b.center.y, b.center.z));
+                let cuboid = || -> Box<dyn Shape> { Box::new(Cuboid::new(Vec3::new(h.x, h.y, h.z))) };
+                let shape: Box<dyn Shape> = match model {
+                    ObstacleModel::Exact => cuboid(),
+                    ObstacleModel::Ellipsoid => match ellipsoid_hull(&b.ellipsoid().semi_axes) {
+                        Some(hull) => Box::new(hull),
+                        None => {
+                            tracing::warn!(name = %b.name, "no ellipsoid hull for this box; using the box");
+                            cuboid()
+                        }
+                    },
+                };
+                (pose, shape)
             })
             .collect();
         Self {
@@ -125,8 +170,8 @@ impl Clearance {
                     consider(d.distance, s.link, Obstacle::Table);
                 }
             }
-            for (i, (box_pose, cuboid)) in self.boxes.iter().enumerate() {
-                if let Ok(d) = query::distance(&world, s.shape.as_ref(), box_pose, cuboid) {
+            for (i, (box_pose, shape)) in self.boxes.iter().enumerate() {
+                if let Ok(d) = query::distance(&world, s.shape.as_ref(), box_pose, shape.as_ref()) {
                     consider(d.distance, s.link, Obstacle::Box(i));
                 }
             }

@@ -10,7 +10,7 @@ use std::path::Path;
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-pub use clearance::{Clearance, Nearest, Obstacle};
+pub use clearance::{Clearance, Nearest, Obstacle, ObstacleModel};
 
 /// Why a scene file could not be read.
 #[derive(Debug, thiserror::Error)]

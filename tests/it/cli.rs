@@ -294,3 +294,81 @@ fn bench_mpc_measures_time_quality_and_collisions() {
     assert_eq!(sweep.len(), 4, "set1, set2, set3, through-box");
     assert!(sweep.iter().all(|s| s["episodes_with_collisions"] == 0), "{report}");
 }
+
+#[test]
+fn run_drl_uses_the_shipped_policy_or_a_given_one() {
+    let o = shared_control(&["run", "--controller", "drl", "--duration", "10", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(summary["controller"], "drl");
+    assert_eq!(summary["steps"], 200);
+    let o = shared_control(&[
+        "run",
+        "--controller",
+        "drl",
+        "--policy",
+        "/nonexistent/policy",
+        "--duration",
+        "10",
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("/nonexistent/policy/policy.json"), "{}", stderr(&o));
+}
+
+#[test]
+fn train_writes_a_policy_that_run_accepts() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("policy");
+    let o = shared_control(&[
+        "train",
+        "--episodes",
+        "4",
+        "--seed",
+        "2",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for file in [
+        "policy.safetensors",
+        "policy.json",
+        "learning_curve.csv",
+        "learning_curve.svg",
+    ] {
+        assert!(out.join(file).exists(), "{file}");
+    }
+    let curve = std::fs::read_to_string(out.join("learning_curve.csv")).expect("curve");
+    assert_eq!(curve.lines().next(), Some("episode,J_n,collisions,wall_s"));
+    assert_eq!(curve.lines().count(), 5);
+    let config: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("policy.json")).expect("json")).expect("JSON");
+    assert_eq!(config["provenance"]["seed"], 2);
+    assert!(
+        config["provenance"]["command"]
+            .as_str()
+            .expect("command")
+            .contains("train --episodes 4")
+    );
+    let run = shared_control(&[
+        "run",
+        "--controller",
+        "drl",
+        "--policy",
+        out.to_str().expect("utf-8"),
+        "--duration",
+        "8",
+        "--json",
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+}
+
+#[test]
+fn bench_drl_reports_inference_and_training_figures() {
+    let o = shared_control(&["bench", "drl", "--json", "--calls", "20000", "--train-episodes", "1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let t = &report["inference_us"];
+    assert!(t["mean"].as_f64().expect("mean") > 0.0 && t["p50"].as_f64() <= t["max"].as_f64());
+    assert!(report["updates_per_s"].as_f64().expect("updates/s") > 0.0);
+    assert!(report["env_steps_per_s"].as_f64().expect("steps/s") > 0.0);
+}

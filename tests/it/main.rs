@@ -6,6 +6,7 @@ mod cover;
 mod episode;
 mod kinematics;
 mod mpc;
+mod naf;
 mod reward;
 mod scene;
 mod sim;

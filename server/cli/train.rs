@@ -1,0 +1,163 @@
+//! `shared-control train`: NAF in the simulator, episode after episode, with a progress bar;
+//! writes the policy (`policy.safetensors` + `policy.json`, with the command and seed that made
+//! it), `learning_curve.csv` and `learning_curve.svg` (like the paper's Fig. 4).
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use plotters::prelude::*;
+use shared_control::control::naf::Trainer;
+use shared_control::control::naf::arm::ArmEnvironment;
+use shared_control::control::naf::trainer::EpisodeReport;
+use shared_control::scene::ObstacleModel;
+
+use super::setup::SetupArgs;
+
+#[derive(Args, Debug)]
+pub struct TrainArgs {
+    /// Training episodes (default: `[naf] episodes`, the paper's 700).
+    #[arg(long)]
+    pub episodes: Option<usize>,
+    /// Seed of the training set, the network initialisation and the exploration.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// What the reward's obstacle distance is measured to: the box (`exact`), or its
+    /// over-approximating ellipsoid (`ellipsoid`, the paper's blue curve).
+    #[arg(long, value_enum, default_value_t = ObstacleArg::Exact)]
+    pub obstacle_model: ObstacleArg,
+    /// Directory for the policy and the learning curve (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub setup: SetupArgs,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObstacleArg {
+    Exact,
+    Ellipsoid,
+}
+
+pub fn run(args: &TrainArgs) -> Result<()> {
+    let model = match args.obstacle_model {
+        ObstacleArg::Exact => ObstacleModel::Exact,
+        ObstacleArg::Ellipsoid => ObstacleModel::Ellipsoid,
+    };
+    let setup = args.setup.load()?.with_obstacle_model(model);
+    let mut params = setup.params.naf;
+    if let Some(episodes) = args.episodes {
+        params.episodes = episodes;
+    }
+    fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
+    let mut env = ArmEnvironment::new(setup.clone(), args.seed);
+    let mut trainer = Trainer::new(&env, params, args.seed);
+    tracing::info!(samples = env.training_samples(), "training set generated");
+
+    let bar = ProgressBar::new(params.episodes as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} episodes  {msg}  [{elapsed_precise}, ETA {eta}]")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let started = Instant::now();
+    let mut curve = Vec::with_capacity(params.episodes);
+    // Written as it grows, so that an interrupted run keeps its curve.
+    let curve_path = args.out.join("learning_curve.csv");
+    let mut curve_file = std::io::BufWriter::new(
+        fs::File::create(&curve_path).with_context(|| format!("cannot write {}", curve_path.display()))?,
+    );
+    writeln!(curve_file, "episode,J_n,collisions,wall_s")?;
+    for _ in 0..params.episodes {
+        let report = trainer.train_episode(&mut env);
+        let wall_s = started.elapsed().as_secs_f64();
+        bar.set_message(format!(
+            "J_n {:>8.0}  collisions {:>3}",
+            report.score, report.collisions
+        ));
+        bar.inc(1);
+        writeln!(
+            curve_file,
+            "{},{},{},{:.3}",
+            report.episode, report.score, report.collisions, wall_s
+        )?;
+        curve_file.flush()?;
+        curve.push(report);
+    }
+    bar.finish();
+    let wall_s = started.elapsed().as_secs_f64();
+
+    let last = &curve[curve.len().saturating_sub(50)..];
+    let mean_last_50 = last.iter().map(|r| r.score).sum::<f64>() / last.len().max(1) as f64;
+    let mut policy = trainer.policy();
+    let command: Vec<String> = std::env::args().collect();
+    let mut config = policy.config().clone();
+    config.provenance = serde_json::json!({
+        "command": command.join(" "),
+        "seed": args.seed,
+        "obstacle_model": format!("{:?}", args.obstacle_model).to_lowercase(),
+        "episodes": params.episodes,
+        "naf": params,
+        "training_wall_s": wall_s,
+        "mean_J_n_last_50": mean_last_50,
+        "version": env!("CARGO_PKG_VERSION"),
+    });
+    policy = shared_control::control::naf::Policy::new(config, policy.layers().to_vec());
+    policy.save(&args.out)?;
+    plot_curve(&args.out.join("learning_curve.svg"), &curve)?;
+    eprintln!(
+        "trained {} episodes in {:.0} s; mean J_n of the last 50: {:.0}; policy in {}",
+        params.episodes,
+        wall_s,
+        mean_last_50,
+        args.out.display()
+    );
+    Ok(())
+}
+
+/// The learning curve as an SVG: J_n per episode, and its 20-episode moving average.
+fn plot_curve(path: &Path, curve: &[EpisodeReport]) -> Result<()> {
+    let scores: Vec<f64> = curve.iter().map(|r| r.score).filter(|s| s.is_finite()).collect();
+    let (lo, hi) = scores
+        .iter()
+        .fold((0.0f64, f64::NEG_INFINITY), |(lo, hi), &s| (lo.min(s), hi.max(s)));
+    let root = SVGBackend::new(path, (800, 450)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("NAF learning curve (J_n per episode)", ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0f64..curve.len().max(1) as f64, lo.min(hi - 1.0)..hi.max(0.0))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    chart
+        .configure_mesh()
+        .x_desc("episode")
+        .y_desc("J_n")
+        .draw()
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let points = curve
+        .iter()
+        .filter(|r| r.score.is_finite())
+        .map(|r| (r.episode as f64, r.score));
+    chart
+        .draw_series(LineSeries::new(points, RGBColor(230, 150, 150)))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    let window = 20;
+    let average = (0..curve.len()).map(|i| {
+        let from = i.saturating_sub(window - 1);
+        let slice = &curve[from..=i];
+        (
+            i as f64,
+            slice.iter().map(|r| r.score).sum::<f64>() / slice.len() as f64,
+        )
+    });
+    chart
+        .draw_series(LineSeries::new(average, RED.stroke_width(2)))
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
+    root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+    Ok(())
+}

@@ -1,0 +1,242 @@
+//! The deployed policy μ(x) of NAF (eq. 35: the greedy action is μ), evaluated without the
+//! training framework: an MLP forward pass over the trained weights in f32 with nalgebra, into
+//! buffers allocated once, so that a control tick costs a microsecond or two and never
+//! allocates. Stored as `policy.safetensors` (the weights, by layer) next to `policy.json`
+//! (architecture, normalisation, action limits, provenance).
+
+use std::path::Path;
+
+use nalgebra::{DMatrix, DVector};
+use safetensors::tensor::{Dtype, SafeTensors, TensorView};
+use serde::{Deserialize, Serialize};
+
+/// Why a policy could not be loaded or saved.
+#[derive(Debug, thiserror::Error)]
+pub enum PolicyError {
+    #[error("cannot read {path}: {source}")]
+    Io {
+        path: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}: not a policy description: {message}")]
+    Config { path: String, message: String },
+    #[error("{path}: not a safetensors file: {message}")]
+    Weights { path: String, message: String },
+    #[error("{path}: tensor `{name}` {problem}")]
+    Tensor {
+        path: String,
+        name: String,
+        problem: String,
+    },
+}
+
+/// What `policy.json` holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolicyConfig {
+    /// Input, hidden and output widths of the μ network, e.g. [18, 128, 128, 6].
+    pub layers: Vec<usize>,
+    /// Feature normalisation: x_n = (x − mean) / scale.
+    pub feature_mean: Vec<f32>,
+    pub feature_scale: Vec<f32>,
+    /// μ = limit · tanh(output), per action dimension.
+    pub action_limit: Vec<f32>,
+    /// How the policy was made: command line, seed, episodes, final figures.
+    #[serde(default)]
+    pub provenance: serde_json::Value,
+}
+
+/// An MLP with tanh-bounded output: hidden layers use ReLU.
+#[derive(Debug, Clone)]
+pub struct Policy {
+    config: PolicyConfig,
+    /// (weight [out × in], bias [out]) per layer.
+    layers: Vec<(DMatrix<f32>, DVector<f32>)>,
+    buffers: Vec<DVector<f32>>,
+    input: DVector<f32>,
+}
+
+impl Policy {
+    /// A policy from its configuration and weights (`layers[i]`: weight out × in, bias).
+    pub fn new(config: PolicyConfig, layers: Vec<(DMatrix<f32>, DVector<f32>)>) -> Self {
+        let buffers = layers.iter().map(|(w, _)| DVector::zeros(w.nrows())).collect();
+        let input = DVector::zeros(config.layers.first().copied().unwrap_or(0));
+        Self {
+            config,
+            layers,
+            buffers,
+            input,
+        }
+    }
+
+    pub fn config(&self) -> &PolicyConfig {
+        &self.config
+    }
+
+    /// The weights, layer by layer.
+    pub fn layers(&self) -> &[(DMatrix<f32>, DVector<f32>)] {
+        &self.layers
+    }
+
+    /// μ(x) for raw (unnormalised) features; writes the action into `action`.
+    pub fn act(&mut self, features: &[f32], action: &mut [f32]) {
+        for (i, (x, (m, s))) in features
+            .iter()
+            .zip(self.config.feature_mean.iter().zip(&self.config.feature_scale))
+            .enumerate()
+        {
+            self.input[i] = (x - m) / s;
+        }
+        let last = self.layers.len() - 1;
+        for (k, (w, b)) in self.layers.iter().enumerate() {
+            let (before, after) = self.buffers.split_at_mut(k);
+            let input = if k == 0 { &self.input } else { &before[k - 1] };
+            let out = &mut after[0];
+            out.copy_from(b);
+            out.gemv(1.0, w, input, 1.0);
+            if k < last {
+                out.apply(|v| *v = v.max(0.0));
+            }
+        }
+        for (a, (o, limit)) in action
+            .iter_mut()
+            .zip(self.buffers[last].iter().zip(&self.config.action_limit))
+        {
+            *a = limit * o.tanh();
+        }
+    }
+
+    /// Writes `dir/policy.safetensors` and `dir/policy.json`.
+    pub fn save(&self, dir: &Path) -> Result<(), PolicyError> {
+        let io = |path: &Path| {
+            let path = path.display().to_string();
+            move |source| PolicyError::Io { path, source }
+        };
+        let mut bytes: Vec<(String, Vec<u8>, Vec<usize>)> = Vec::new();
+        for (k, (w, b)) in self.layers.iter().enumerate() {
+            // Row-major [out, in], as PyTorch's nn.Linear stores it.
+            let row_major: Vec<f32> = w.transpose().iter().copied().collect();
+            bytes.push((
+                format!("mu.{k}.weight"),
+                to_bytes(&row_major),
+                vec![w.nrows(), w.ncols()],
+            ));
+            bytes.push((format!("mu.{k}.bias"), to_bytes(b.as_slice()), vec![b.len()]));
+        }
+        let views: Vec<(String, TensorView<'_>)> = bytes
+            .iter()
+            .map(|(name, data, shape)| {
+                TensorView::new(Dtype::F32, shape.clone(), data)
+                    .map(|v| (name.clone(), v))
+                    .map_err(|e| PolicyError::Weights {
+                        path: name.clone(),
+                        message: e.to_string(),
+                    })
+            })
+            .collect::<Result<_, _>>()?;
+        let weights_path = dir.join("policy.safetensors");
+        let serialized = safetensors::serialize(views, None).map_err(|e| PolicyError::Weights {
+            path: weights_path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        std::fs::write(&weights_path, serialized).map_err(io(&weights_path))?;
+        let config_path = dir.join("policy.json");
+        let json = serde_json::to_string_pretty(&self.config).map_err(|e| PolicyError::Config {
+            path: config_path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        std::fs::write(&config_path, json + "\n").map_err(io(&config_path))
+    }
+
+    /// Loads `policy.json` and `policy.safetensors` from `dir`.
+    pub fn load(dir: &Path) -> Result<Self, PolicyError> {
+        let read = |name: &str| {
+            let path = dir.join(name);
+            std::fs::read(&path).map_err(|source| PolicyError::Io {
+                path: path.display().to_string(),
+                source,
+            })
+        };
+        Self::from_bytes(
+            &read("policy.json")?,
+            &read("policy.safetensors")?,
+            &dir.display().to_string(),
+        )
+    }
+
+    /// Parses a policy from the contents of its two files; `origin` names them in errors.
+    pub fn from_bytes(config: &[u8], weights: &[u8], origin: &str) -> Result<Self, PolicyError> {
+        let config: PolicyConfig = serde_json::from_slice(config).map_err(|e| PolicyError::Config {
+            path: format!("{origin}/policy.json"),
+            message: e.to_string(),
+        })?;
+        let path = format!("{origin}/policy.safetensors");
+        let bad_config = |message: String| PolicyError::Config {
+            path: format!("{origin}/policy.json"),
+            message,
+        };
+        let widths = &config.layers;
+        if widths.len() < 2 {
+            return Err(bad_config("needs at least an input and an output width".into()));
+        }
+        let (inputs, outputs) = (widths[0], widths[widths.len() - 1]);
+        if config.feature_mean.len() != inputs || config.feature_scale.len() != inputs {
+            return Err(bad_config(format!("normalisation must have {inputs} entries")));
+        }
+        if config.action_limit.len() != outputs {
+            return Err(bad_config(format!("action_limit must have {outputs} entries")));
+        }
+        if config.feature_scale.iter().any(|s| !(s.is_finite() && *s > 0.0))
+            || config
+                .feature_mean
+                .iter()
+                .chain(&config.action_limit)
+                .any(|v| !v.is_finite())
+        {
+            return Err(bad_config(
+                "normalisation and limits must be finite, scales positive".into(),
+            ));
+        }
+        let tensors = SafeTensors::deserialize(weights).map_err(|e| PolicyError::Weights {
+            path: path.clone(),
+            message: e.to_string(),
+        })?;
+        let mut layers = Vec::new();
+        for k in 0..widths.len() - 1 {
+            let (n_in, n_out) = (widths[k], widths[k + 1]);
+            let weight = read_tensor(&tensors, &path, &format!("mu.{k}.weight"), &[n_out, n_in])?;
+            let bias = read_tensor(&tensors, &path, &format!("mu.{k}.bias"), &[n_out])?;
+            layers.push((DMatrix::from_row_slice(n_out, n_in, &weight), DVector::from_vec(bias)));
+        }
+        Ok(Self::new(config, layers))
+    }
+}
+
+fn to_bytes(values: &[f32]) -> Vec<u8> {
+    values.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+fn read_tensor(tensors: &SafeTensors<'_>, path: &str, name: &str, shape: &[usize]) -> Result<Vec<f32>, PolicyError> {
+    let fail = |problem: String| PolicyError::Tensor {
+        path: path.to_owned(),
+        name: name.to_owned(),
+        problem,
+    };
+    let view = tensors.tensor(name).map_err(|_| fail("is missing".into()))?;
+    if view.dtype() != Dtype::F32 {
+        return Err(fail(format!("is {:?}, expected F32", view.dtype())));
+    }
+    if view.shape() != shape {
+        return Err(fail(format!("has shape {:?}, expected {shape:?}", view.shape())));
+    }
+    let values: Vec<f32> = view
+        .data()
+        .chunks_exact(4)
+        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    if values.iter().any(|v| !v.is_finite()) {
+        return Err(fail("holds a non-finite value".into()));
+    }
+    Ok(values)
+}

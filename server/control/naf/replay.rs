@@ -1,0 +1,95 @@
+//! Experience replay: a ring buffer of transitions (x, u, r, x′), sampled uniformly in
+//! minibatches, so that updates see decorrelated experience (Gu et al. 2016, Alg. 1).
+
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+/// One transition, as the learner stores it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transition {
+    pub observation: Vec<f32>,
+    pub action: Vec<f32>,
+    pub reward: f32,
+    pub next_observation: Vec<f32>,
+}
+
+/// A minibatch in row-major arrays, ready to become tensors.
+#[derive(Debug, Clone, Default)]
+pub struct Batch {
+    pub size: usize,
+    pub observations: Vec<f32>,
+    pub actions: Vec<f32>,
+    pub rewards: Vec<f32>,
+    pub next_observations: Vec<f32>,
+}
+
+/// Fixed-capacity transition store; the oldest are overwritten first.
+#[derive(Debug, Clone)]
+pub struct ReplayBuffer {
+    observation_dim: usize,
+    action_dim: usize,
+    capacity: usize,
+    len: usize,
+    next: usize,
+    observations: Vec<f32>,
+    actions: Vec<f32>,
+    rewards: Vec<f32>,
+    next_observations: Vec<f32>,
+}
+
+impl ReplayBuffer {
+    pub fn new(observation_dim: usize, action_dim: usize, capacity: usize) -> Self {
+        let capacity = capacity.max(1);
+        Self {
+            observation_dim,
+            action_dim,
+            capacity,
+            len: 0,
+            next: 0,
+            observations: vec![0.0; capacity * observation_dim],
+            actions: vec![0.0; capacity * action_dim],
+            rewards: vec![0.0; capacity],
+            next_observations: vec![0.0; capacity * observation_dim],
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Stores a transition (its vectors must have the buffer's dimensions).
+    pub fn push(&mut self, t: &Transition) {
+        let (o, a, i) = (self.observation_dim, self.action_dim, self.next);
+        self.observations[i * o..(i + 1) * o].copy_from_slice(&t.observation);
+        self.actions[i * a..(i + 1) * a].copy_from_slice(&t.action);
+        self.rewards[i] = t.reward;
+        self.next_observations[i * o..(i + 1) * o].copy_from_slice(&t.next_observation);
+        self.next = (self.next + 1) % self.capacity;
+        self.len = (self.len + 1).min(self.capacity);
+    }
+
+    /// `size` transitions drawn uniformly with replacement into `batch`.
+    pub fn sample(&self, rng: &mut ChaCha8Rng, size: usize, batch: &mut Batch) {
+        let (o, a) = (self.observation_dim, self.action_dim);
+        batch.size = size;
+        batch.observations.clear();
+        batch.actions.clear();
+        batch.rewards.clear();
+        batch.next_observations.clear();
+        for _ in 0..size {
+            let i = rng.random_range(0..self.len.max(1));
+            batch
+                .observations
+                .extend_from_slice(&self.observations[i * o..(i + 1) * o]);
+            batch.actions.extend_from_slice(&self.actions[i * a..(i + 1) * a]);
+            batch.rewards.push(self.rewards[i]);
+            batch
+                .next_observations
+                .extend_from_slice(&self.next_observations[i * o..(i + 1) * o]);
+        }
+    }
+}

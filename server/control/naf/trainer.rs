@@ -1,0 +1,212 @@
+//! NAF training (Gu et al. 2016, Alg. 1), generic over an [`Environment`]: each episode is
+//! played by the current policy plus Ornstein–Uhlenbeck noise, its transitions go into the
+//! replay buffer, then `updates_per_step` minibatch updates per step of the episode are made.
+//! (Updates after, not during, the episode keep the acting policy fixed within it, so the
+//! environment can run its episode with the one episode loop; the number of updates is the same.)
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use super::network::{NafLearner, UpdateParams};
+use super::noise::OrnsteinUhlenbeck;
+use super::policy::{Policy, PolicyConfig};
+use super::replay::{Batch, ReplayBuffer, Transition};
+
+/// NAF hyperparameters (`urdf/params.toml`, `[naf]`); Table 1's where it gives them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NafParams {
+    /// Training episodes (the paper: 700).
+    pub episodes: usize,
+    /// Width of each of the two hidden layers of V, μ and L.
+    pub hidden_width: usize,
+    /// γ, discount factor (Table 1: 0.99).
+    pub gamma: f32,
+    /// τ, soft-update factor of the target network (Table 1: 0.001).
+    pub tau: f32,
+    /// Adam learning rate (Table 1: 0.001).
+    pub learning_rate: f64,
+    /// Minibatch size of each update.
+    pub batch_size: usize,
+    /// Updates per environment step.
+    pub updates_per_step: usize,
+    /// Transitions kept for replay.
+    pub replay_capacity: usize,
+    /// Steps collected before the first update.
+    pub warmup_steps: usize,
+    /// Noise scale (Table 1: 1) and decay factor (Table 1: 0.01): the OU sample is multiplied
+    /// by scale · e^(−decay · episode).
+    pub noise_scale: f32,
+    pub noise_decay: f32,
+    /// OU mean reversion θ and volatility σ (per step, in action units).
+    pub ou_theta: f32,
+    pub ou_sigma: f32,
+    /// Rewards are multiplied by this before learning (the paper's rewards reach −200 a step;
+    /// Q-values of −10⁴ would make the first updates explode). It does not change the optimal
+    /// policy; J_n is reported unscaled.
+    pub reward_scale: f32,
+}
+
+/// A finished episode, for the learning curve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EpisodeResult {
+    pub transitions: Vec<Transition>,
+    /// The episode's score: J_n (39) for the arm, the return for Pendulum.
+    pub score: f64,
+    /// Steps in collision (0 where the environment has no obstacles).
+    pub collisions: usize,
+}
+
+/// Something NAF can learn to control.
+pub trait Environment {
+    /// Length of the raw feature vector.
+    fn observation_dim(&self) -> usize;
+    /// |u_i| ≤ limit_i.
+    fn action_limit(&self) -> Vec<f32>;
+    /// Fixed normalisation of the features: (mean, scale).
+    fn normalisation(&self) -> (Vec<f32>, Vec<f32>);
+    /// Plays episode `index`, asking `act` for the action from the raw features each step.
+    /// Transitions hold raw features and the action actually applied.
+    fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult;
+}
+
+/// One row of the learning curve.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EpisodeReport {
+    pub episode: usize,
+    pub score: f64,
+    pub collisions: usize,
+    pub loss: f32,
+    pub noise: f32,
+    /// Environment steps played, and the wall time the episode took to play (s).
+    pub steps: usize,
+    pub play_s: f64,
+    /// Minibatch updates made after it, and their wall time (s).
+    pub updates: usize,
+    pub update_s: f64,
+}
+
+/// The trainer: learner, replay, noise, and the policy it has learnt so far.
+pub struct Trainer {
+    params: NafParams,
+    learner: NafLearner,
+    replay: ReplayBuffer,
+    noise: OrnsteinUhlenbeck,
+    rng: ChaCha8Rng,
+    config: PolicyConfig,
+    next_episode: usize,
+}
+
+impl Trainer {
+    pub fn new(env: &dyn Environment, params: NafParams, seed: u64) -> Self {
+        let limit = env.action_limit();
+        let (mean, scale) = env.normalisation();
+        let dim = env.observation_dim();
+        let hidden = [params.hidden_width, params.hidden_width];
+        Self {
+            learner: NafLearner::new(
+                dim,
+                &limit,
+                params.hidden_width,
+                UpdateParams {
+                    gamma: params.gamma,
+                    tau: params.tau,
+                    learning_rate: params.learning_rate,
+                },
+                seed,
+            ),
+            replay: ReplayBuffer::new(dim, limit.len(), params.replay_capacity),
+            noise: OrnsteinUhlenbeck::new(limit.len(), params.ou_theta, params.ou_sigma),
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            config: PolicyConfig {
+                layers: [&[dim][..], &hidden, &[limit.len()]].concat(),
+                feature_mean: mean,
+                feature_scale: scale,
+                action_limit: limit,
+                provenance: serde_json::Value::Null,
+            },
+            params,
+            next_episode: 0,
+        }
+    }
+
+    /// The greedy policy μ as learnt so far.
+    pub fn policy(&self) -> Policy {
+        Policy::new(self.config.clone(), self.learner.export_mu())
+    }
+
+    /// The learner, for checks against the deployed policy.
+    pub fn learner(&self) -> &NafLearner {
+        &self.learner
+    }
+
+    fn normalise(&self, raw: &[f32], out: &mut Vec<f32>) {
+        out.extend(
+            raw.iter()
+                .zip(&self.config.feature_mean)
+                .zip(&self.config.feature_scale)
+                .map(|((x, m), s)| (x - m) / s),
+        );
+    }
+
+    /// Plays one exploring episode and learns from it.
+    pub fn train_episode(&mut self, env: &mut dyn Environment) -> EpisodeReport {
+        let episode = self.next_episode;
+        self.next_episode += 1;
+        let noise_level = self.params.noise_scale * (-self.params.noise_decay * episode as f32).exp();
+        let mut policy = self.policy();
+        self.noise.reset();
+        let (noise, rng, limit) = (&mut self.noise, &mut self.rng, self.config.action_limit.clone());
+        let mut action = vec![0.0; limit.len()];
+        let played = std::time::Instant::now();
+        let result = env.episode(episode, &mut |features| {
+            policy.act(features, &mut action);
+            let n = noise.sample(rng);
+            action
+                .iter()
+                .zip(n)
+                .zip(&limit)
+                .map(|((a, n), l)| (a + noise_level * n).clamp(-l, *l))
+                .collect()
+        });
+
+        let play_s = played.elapsed().as_secs_f64();
+        let mut obs = Vec::with_capacity(self.config.feature_mean.len());
+        let mut next = Vec::with_capacity(obs.capacity());
+        for t in &result.transitions {
+            obs.clear();
+            next.clear();
+            self.normalise(&t.observation, &mut obs);
+            self.normalise(&t.next_observation, &mut next);
+            self.replay.push(&Transition {
+                observation: obs.clone(),
+                action: t.action.clone(),
+                reward: t.reward * self.params.reward_scale,
+                next_observation: next.clone(),
+            });
+        }
+        let mut loss = 0.0;
+        let updating = std::time::Instant::now();
+        let mut updates = 0;
+        if self.replay.len() >= self.params.warmup_steps.max(self.params.batch_size) {
+            updates = result.transitions.len() * self.params.updates_per_step;
+            let mut batch = Batch::default();
+            for _ in 0..updates {
+                self.replay.sample(&mut self.rng, self.params.batch_size, &mut batch);
+                loss = self.learner.update(&batch);
+            }
+        }
+        EpisodeReport {
+            episode,
+            score: result.score,
+            collisions: result.collisions,
+            loss,
+            noise: noise_level,
+            steps: result.transitions.len(),
+            play_s,
+            updates,
+            update_s: updating.elapsed().as_secs_f64(),
+        }
+    }
+}

@@ -1,0 +1,183 @@
+//! NAF: the parametrisation (argmax_u Q = μ, Q(x, μ) = V), the deployed forward pass against
+//! burn's, policy files and their errors, the Pendulum known-answer check of the trainer, and
+//! the shipped policy in the loop.
+
+use rand::Rng;
+use shared_control::config::Setup;
+use shared_control::control::naf::arm::ArmEnvironment;
+use shared_control::control::naf::features::FEATURES;
+use shared_control::control::naf::pendulum::Pendulum;
+use shared_control::control::naf::{NafParams, Policy, PolicyError, Trainer};
+
+use crate::common::{rng, setup};
+
+/// A trainer on the arm that has made a few hundred updates (so its weights are not the
+/// initial ones).
+fn trained_a_little(s: &Setup) -> Trainer {
+    let params = NafParams {
+        warmup_steps: 64,
+        ..s.params.naf
+    };
+    let mut env = ArmEnvironment::new(s.clone(), 3);
+    let mut trainer = Trainer::new(&env, params, 3);
+    for _ in 0..2 {
+        trainer.train_episode(&mut env);
+    }
+    trainer
+}
+
+fn random_features(rng: &mut rand_chacha::ChaCha8Rng) -> Vec<f32> {
+    (0..FEATURES).map(|_| rng.random_range(-1.5f32..1.5)).collect()
+}
+
+#[test]
+fn deployed_forward_pass_matches_burn() {
+    let s = setup();
+    let trainer = trained_a_little(&s);
+    let mut policy = trainer.policy();
+    let config = policy.config().clone();
+    let mut rng = rng(40);
+    let mut action = [0.0f32; 6];
+    for _ in 0..200 {
+        let raw = random_features(&mut rng);
+        policy.act(&raw, &mut action);
+        let normalised: Vec<f32> = raw
+            .iter()
+            .zip(config.feature_mean.iter().zip(&config.feature_scale))
+            .map(|(x, (m, sc))| (x - m) / sc)
+            .collect();
+        let (mu, _) = trainer.learner().evaluate(&normalised);
+        for i in 0..6 {
+            assert!(
+                (action[i] - mu[i]).abs() < 1e-5,
+                "joint {i}: {} vs burn {}",
+                action[i],
+                mu[i]
+            );
+            assert!(action[i].abs() <= config.action_limit[i]);
+        }
+    }
+}
+
+#[test]
+fn q_is_maximised_by_mu_and_equals_v_there() {
+    let s = setup();
+    let trainer = trained_a_little(&s);
+    let learner = trainer.learner();
+    let mut rng = rng(41);
+    for _ in 0..50 {
+        let x = random_features(&mut rng);
+        let (mu, v) = learner.evaluate(&x);
+        let at_mu = learner.q_values(&x, &mu)[0];
+        assert!(
+            (at_mu - v[0]).abs() < 1e-4 * (1.0 + v[0].abs()),
+            "Q(x, μ) = {at_mu}, V = {}",
+            v[0]
+        );
+        for _ in 0..10 {
+            let u: Vec<f32> = mu.iter().map(|m| m + rng.random_range(-0.5f32..0.5)).collect();
+            let q = learner.q_values(&x, &u)[0];
+            assert!(
+                q <= at_mu + 1e-5,
+                "Q(x, u) = {q} above Q(x, μ) = {at_mu}: P is not positive definite"
+            );
+        }
+    }
+}
+
+#[test]
+fn policy_files_round_trip_and_bad_ones_say_what_is_wrong() {
+    let s = setup();
+    let mut policy = trained_a_little(&s).policy();
+    let dir = tempfile::tempdir().expect("temp dir");
+    policy.save(dir.path()).expect("saves");
+    let mut loaded = Policy::load(dir.path()).expect("loads");
+    let mut rng = rng(42);
+    let (mut a, mut b) = ([0.0f32; 6], [0.0f32; 6]);
+    for _ in 0..20 {
+        let x = random_features(&mut rng);
+        policy.act(&x, &mut a);
+        loaded.act(&x, &mut b);
+        assert_eq!(a, b);
+    }
+    let weights = std::fs::read(dir.path().join("policy.safetensors")).expect("read");
+    let config = std::fs::read(dir.path().join("policy.json")).expect("read");
+    assert!(weights.len() < 5 * 1024 * 1024);
+
+    let err = Policy::from_bytes(&config, &weights[..weights.len() / 2], "cut").expect_err("truncated");
+    assert!(matches!(err, PolicyError::Weights { .. }), "{err}");
+    let err = Policy::from_bytes(b"{", &weights, "broken").expect_err("bad JSON");
+    assert!(
+        matches!(err, PolicyError::Config { .. }) && err.to_string().contains("broken/policy.json"),
+        "{err}"
+    );
+    let wider = String::from_utf8(config.clone())
+        .expect("utf-8")
+        .replacen("96", "97", 1);
+    let err = Policy::from_bytes(wider.as_bytes(), &weights, "wider").expect_err("shape mismatch");
+    assert!(err.to_string().contains("has shape"), "{err}");
+    let err = Policy::load(&dir.path().join("absent")).expect_err("missing");
+    assert!(
+        matches!(err, PolicyError::Io { .. }) && err.to_string().contains("absent"),
+        "{err}"
+    );
+    // A NaN weight is refused, not run.
+    let mut poisoned = weights.clone();
+    let at = poisoned.len() - 4;
+    poisoned[at..].copy_from_slice(&f32::NAN.to_le_bytes());
+    let err = Policy::from_bytes(&config, &poisoned, "nan").expect_err("NaN weight");
+    assert!(err.to_string().contains("non-finite"), "{err}");
+}
+
+#[test]
+fn naf_learns_pendulum() {
+    let s = setup();
+    // Table 1's settings as they are (no reward scaling: Pendulum's rewards are small).
+    let params = NafParams {
+        reward_scale: 1.0,
+        warmup_steps: 200,
+        ..s.params.naf
+    };
+    let mut env = Pendulum::new(5);
+    let mut trainer = Trainer::new(&env, params, 5);
+    let mut scores = Vec::new();
+    while scores.len() < 100 {
+        scores.push(trainer.train_episode(&mut env).score);
+        if scores.len() >= 10 && scores.iter().rev().take(10).sum::<f64>() / 10.0 > -400.0 {
+            break;
+        }
+    }
+    let last10 = scores.iter().rev().take(10).sum::<f64>() / 10.0;
+    assert!(
+        last10 > -400.0,
+        "mean return of the last 10 of {} episodes: {last10:.1}",
+        scores.len()
+    );
+}
+
+#[test]
+fn the_shipped_policy_loads_and_drives_within_limits() {
+    let s = setup();
+    let policy = Setup::policy(None).expect("shipped policy loads");
+    assert_eq!(policy.config().layers.first(), Some(&FEATURES));
+    assert!(
+        policy.config().provenance["command"]
+            .as_str()
+            .is_some_and(|c| c.contains("train"))
+    );
+    let mut controller = shared_control::control::naf::NafController::new(policy);
+    let log = shared_control::episode::run(
+        &s,
+        &crate::common::through_box_trace(),
+        &mut controller,
+        &mut s.sim_link(),
+        &mut |_| {},
+    )
+    .expect("runs");
+    let limits = s.arm.limits();
+    assert!(
+        log.steps
+            .iter()
+            .all(|r| (0..6).all(|i| r.qd[i].abs() <= limits.velocity[i] + 1e-12))
+    );
+}
