@@ -111,10 +111,10 @@ fn policy_files_round_trip_and_bad_ones_say_what_is_wrong() {
         matches!(err, PolicyError::Config { .. }) && err.to_string().contains("broken/policy.json"),
         "{err}"
     );
-    let wider = String::from_utf8(config.clone())
-        .expect("utf-8")
-        .replacen("96", "97", 1);
-    let err = Policy::from_bytes(wider.as_bytes(), &weights, "wider").expect_err("shape mismatch");
+    let mut wider: serde_json::Value = serde_json::from_slice(&config).expect("JSON");
+    wider["layers"][1] = serde_json::json!(wider["layers"][1].as_u64().expect("width") + 1);
+    let wider = serde_json::to_vec(&wider).expect("JSON");
+    let err = Policy::from_bytes(&wider, &weights, "wider").expect_err("shape mismatch");
     assert!(err.to_string().contains("has shape"), "{err}");
     let err = Policy::load(&dir.path().join("absent")).expect_err("missing");
     assert!(
