@@ -181,3 +181,28 @@ fn the_shipped_policy_loads_and_drives_within_limits() {
             .all(|r| (0..6).all(|i| r.qd[i].abs() <= limits.velocity[i] + 1e-12))
     );
 }
+
+#[test]
+fn the_shipped_policy_beats_direct_on_set1() {
+    use shared_control::reference::synth::{self, TraceSet};
+    let s = setup();
+    let (mut drl, mut direct) = (0.0, 0.0);
+    for i in 0..5 {
+        let trace = synth::generate(TraceSet::Set1, 2026, i, 40.0);
+        let mut naf = shared_control::control::naf::NafController::new(Setup::policy(None).expect("loads"));
+        drl += shared_control::episode::run(&s, &trace, &mut naf, &mut s.sim_link(), &mut |_| {})
+            .expect("runs")
+            .summary
+            .returns
+            .j_n;
+        direct += shared_control::episode::run(&s, &trace, &mut s.direct(), &mut s.sim_link(), &mut |_| {})
+            .expect("runs")
+            .summary
+            .returns
+            .j_n;
+    }
+    assert!(
+        drl > direct,
+        "DRL J_n {drl:.0} vs direct {direct:.0} over 5 set1 traces"
+    );
+}
