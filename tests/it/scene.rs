@@ -191,3 +191,33 @@ fn every_box_counts() {
         f64::INFINITY
     );
 }
+
+#[test]
+fn the_ellipsoid_model_measures_to_a_larger_obstacle() {
+    use shared_control::scene::ObstacleModel;
+    let s = setup();
+    let boxed = Scene {
+        table: None,
+        boxes: s.scene.boxes.clone(),
+    };
+    let exact = Clearance::new(&s.arm, &boxed);
+    let ellipsoid = Clearance::with_model(&s.arm, &boxed, ObstacleModel::Ellipsoid);
+    let mut rng = rng(22);
+    let mut strictly_closer = 0;
+    for _ in 0..100 {
+        let pose = s.arm.pose(&random_q(&s.arm, &mut rng));
+        let (d_box, d_ellipsoid) = (exact.min_distance(&pose), ellipsoid.min_distance(&pose));
+        assert!(
+            d_ellipsoid <= d_box + 1e-9,
+            "ellipsoid {d_ellipsoid} farther than the box it contains {d_box}"
+        );
+        strictly_closer += usize::from(d_ellipsoid < d_box - 0.01);
+    }
+    assert!(
+        strictly_closer > 30,
+        "the ellipsoid reaches beyond the box: {strictly_closer}"
+    );
+    // At home the tool is 0.2 m above the box top but inside the ellipsoid's reach.
+    let home = s.arm.pose(&s.params.episode.home);
+    assert!(ellipsoid.min_distance(&home) < exact.min_distance(&home) - 0.05);
+}
