@@ -50,6 +50,9 @@ struct DrlBench {
     calls: usize,
     /// Per call of the controller (features, normalisation, forward pass), µs.
     inference_us: TimingStats,
+    inference_p999_us: f64,
+    /// Calls that took longer than 20 µs (the target worst case).
+    calls_over_20_us: usize,
     training_episodes_timed: usize,
     updates_per_s: f64,
     env_steps_per_s: f64,
@@ -94,6 +97,10 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
         sink += u[0];
     }
     std::hint::black_box(sink);
+    let mut sorted = times.clone();
+    sorted.sort_by(f64::total_cmp);
+    let p999 = sorted.get(sorted.len() * 999 / 1000).copied().unwrap_or(0.0);
+    let over_20_us = times.iter().filter(|t| **t > 20.0).count();
 
     eprintln!("timing training…");
     let mut env = ArmEnvironment::new(setup.clone(), 1);
@@ -117,6 +124,8 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
     let report = DrlBench {
         calls: args.calls,
         inference_us: TimingStats::from_samples(&times),
+        inference_p999_us: p999,
+        calls_over_20_us: over_20_us,
         training_episodes_timed: args.train_episodes,
         updates_per_s: updates as f64 / update_s.max(1e-9),
         env_steps_per_s: steps as f64 / play.max(1e-9),
@@ -132,8 +141,8 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
     writeln!(out, "DRL benchmark")?;
     writeln!(
         out,
-        "  inference ({} calls)  mean {:.2} µs  median {:.2}  p99 {:.2}  worst {:.2}",
-        report.calls, t.mean, t.p50, t.p99, t.max
+        "  inference ({} calls)  mean {:.2} µs  median {:.2}  p99 {:.2}  p99.9 {:.2}  worst {:.2}  ({} calls over 20 µs)",
+        report.calls, t.mean, t.p50, t.p99, report.inference_p999_us, t.max, report.calls_over_20_us
     )?;
     writeln!(
         out,
