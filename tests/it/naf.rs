@@ -183,26 +183,25 @@ fn the_shipped_policy_loads_and_drives_within_limits() {
 }
 
 #[test]
-fn the_shipped_policy_beats_direct_on_set1() {
+fn the_shipped_policy_drives_twenty_set1_traces_without_collision_and_beats_direct() {
     use shared_control::reference::synth::{self, TraceSet};
     let s = setup();
-    let (mut drl, mut direct) = (0.0, 0.0);
-    for i in 0..5 {
+    let (mut drl, mut direct, mut collisions) = (0.0, 0.0, 0);
+    for i in 0..20 {
         let trace = synth::generate(TraceSet::Set1, 2026, i, 40.0);
         let mut naf = shared_control::control::naf::NafController::new(Setup::policy(None).expect("loads"));
-        drl += shared_control::episode::run(&s, &trace, &mut naf, &mut s.sim_link(), &mut |_| {})
-            .expect("runs")
-            .summary
-            .returns
-            .j_n;
+        let log = shared_control::episode::run(&s, &trace, &mut naf, &mut s.sim_link(), &mut |_| {}).expect("runs");
+        drl += log.summary.returns.j_n;
+        collisions += log.summary.collisions;
         direct += shared_control::episode::run(&s, &trace, &mut s.direct(), &mut s.sim_link(), &mut |_| {})
             .expect("runs")
             .summary
             .returns
             .j_n;
     }
+    assert_eq!(collisions, 0, "collision steps over 20 set1 traces");
     assert!(
         drl > direct,
-        "DRL J_n {drl:.0} vs direct {direct:.0} over 5 set1 traces"
+        "DRL J_n {drl:.0} vs direct {direct:.0} over 20 set1 traces"
     );
 }
