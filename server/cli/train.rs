@@ -30,7 +30,8 @@ pub struct TrainArgs {
     /// over-approximating ellipsoid (`ellipsoid`, the paper's blue curve).
     #[arg(long, value_enum, default_value_t = ObstacleArg::Exact)]
     pub obstacle_model: ObstacleArg,
-    /// Directory for the policy and the learning curve (created if needed).
+    /// Directory for the policy and the learning curve (created if needed). A checkpoint is kept
+    /// in DIR/checkpoint every 50 episodes; running the same command again resumes from it.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     #[command(flatten)]
@@ -57,6 +58,21 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let mut env = ArmEnvironment::new(setup.clone(), args.seed);
     let mut trainer = Trainer::new(&env, params, args.seed);
     tracing::info!(samples = env.training_samples(), "training set generated");
+    // A checkpoint in the output directory means: continue that run.
+    let checkpoint = args.out.join("checkpoint");
+    let curve_path = args.out.join("learning_curve.csv");
+    let mut curve: Vec<(EpisodeReport, f64)> = Vec::with_capacity(params.episodes);
+    if checkpoint.join("trainer.json").exists() {
+        trainer
+            .resume(&checkpoint, &mut env)
+            .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
+        curve = read_curve(&curve_path, trainer.episodes_done())?;
+        eprintln!(
+            "resuming after episode {} from {}",
+            trainer.episodes_done(),
+            checkpoint.display()
+        );
+    }
 
     let bar = ProgressBar::new(params.episodes as u64);
     bar.set_style(
@@ -64,16 +80,19 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let started = Instant::now();
-    let mut curve = Vec::with_capacity(params.episodes);
+    let earlier_s = curve.last().map_or(0.0, |(_, wall)| *wall);
     // Written as it grows, so that an interrupted run keeps its curve.
-    let curve_path = args.out.join("learning_curve.csv");
     let mut curve_file = std::io::BufWriter::new(
         fs::File::create(&curve_path).with_context(|| format!("cannot write {}", curve_path.display()))?,
     );
     writeln!(curve_file, "episode,J_n,collisions,wall_s")?;
-    for _ in 0..params.episodes {
+    for (r, wall) in &curve {
+        writeln!(curve_file, "{},{},{},{:.3}", r.episode, r.score, r.collisions, wall)?;
+    }
+    bar.set_position(trainer.episodes_done() as u64);
+    while trainer.episodes_done() < params.episodes {
         let report = trainer.train_episode(&mut env);
-        let wall_s = started.elapsed().as_secs_f64();
+        let wall_s = earlier_s + started.elapsed().as_secs_f64();
         bar.set_message(format!(
             "J_n {:>8.0}  collisions {:>3}",
             report.score, report.collisions
@@ -85,10 +104,16 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             report.episode, report.score, report.collisions, wall_s
         )?;
         curve_file.flush()?;
-        curve.push(report);
+        curve.push((report, wall_s));
+        if trainer.episodes_done() % CHECKPOINT_EVERY == 0 || trainer.episodes_done() == params.episodes {
+            trainer
+                .save(&checkpoint, &env)
+                .with_context(|| format!("cannot write {}", checkpoint.display()))?;
+        }
     }
     bar.finish();
-    let wall_s = started.elapsed().as_secs_f64();
+    let wall_s = earlier_s + started.elapsed().as_secs_f64();
+    let curve: Vec<EpisodeReport> = curve.into_iter().map(|(r, _)| r).collect();
 
     let last = &curve[curve.len().saturating_sub(50)..];
     let mean_last_50 = last.iter().map(|r| r.score).sum::<f64>() / last.len().max(1) as f64;
@@ -116,6 +141,47 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         args.out.display()
     );
     Ok(())
+}
+
+/// Episodes between checkpoints.
+const CHECKPOINT_EVERY: usize = 50;
+
+/// The first `episodes` rows of an existing learning curve (episode, J_n, collisions, wall_s).
+fn read_curve(path: &Path, episodes: usize) -> Result<Vec<(EpisodeReport, f64)>> {
+    let text = fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let mut rows = Vec::with_capacity(episodes);
+    for (number, line) in text.lines().enumerate().skip(1).take(episodes) {
+        let fields: Vec<&str> = line.split(',').collect();
+        let parse = |i: usize| -> Result<f64> {
+            fields.get(i).and_then(|f| f.parse().ok()).with_context(|| {
+                format!(
+                    "{}:{}: expected episode,J_n,collisions,wall_s",
+                    path.display(),
+                    number + 1
+                )
+            })
+        };
+        let report = EpisodeReport {
+            episode: parse(0)? as usize,
+            score: parse(1)?,
+            collisions: parse(2)? as usize,
+            loss: f32::NAN,
+            noise: f32::NAN,
+            steps: 0,
+            play_s: 0.0,
+            updates: 0,
+            update_s: 0.0,
+        };
+        rows.push((report, parse(3)?));
+    }
+    if rows.len() != episodes {
+        anyhow::bail!(
+            "{} has {} episodes, the checkpoint {episodes}",
+            path.display(),
+            rows.len()
+        );
+    }
+    Ok(rows)
 }
 
 /// The learning curve as an SVG: J_n per episode, and its 20-episode moving average.

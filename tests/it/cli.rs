@@ -360,6 +360,29 @@ fn train_writes_a_policy_that_run_accepts() {
         "--json",
     ]);
     assert!(run.status.success(), "{}", stderr(&run));
+
+    // The same command with more episodes continues from the checkpoint.
+    let again = shared_control(&[
+        "train",
+        "--episodes",
+        "6",
+        "--seed",
+        "2",
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    assert!(again.status.success(), "{}", stderr(&again));
+    assert!(
+        stderr(&again).contains("resuming after episode 4"),
+        "{}",
+        stderr(&again)
+    );
+    let longer = std::fs::read_to_string(out.join("learning_curve.csv")).expect("curve");
+    assert_eq!(longer.lines().count(), 7);
+    assert!(
+        longer.starts_with(&curve),
+        "the first four episodes are kept as they were"
+    );
 }
 
 #[test]

@@ -205,3 +205,52 @@ fn the_shipped_policy_drives_twenty_set1_traces_without_collision_and_beats_dire
         "DRL J_n {drl:.0} vs direct {direct:.0} over 20 set1 traces"
     );
 }
+
+#[test]
+fn training_resumes_exactly_from_a_checkpoint() {
+    let s = setup();
+    let params = NafParams {
+        warmup_steps: 64,
+        ..s.params.naf
+    };
+    let mut env = ArmEnvironment::new(s.clone(), 9);
+    let mut straight = Trainer::new(&env, params, 9);
+    for _ in 0..4 {
+        straight.train_episode(&mut env);
+    }
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut env = ArmEnvironment::new(s.clone(), 9);
+    let mut first = Trainer::new(&env, params, 9);
+    for _ in 0..2 {
+        first.train_episode(&mut env);
+    }
+    first.save(dir.path(), &env).expect("checkpoint written");
+    drop(first);
+    let mut env = ArmEnvironment::new(s.clone(), 9);
+    let mut resumed = Trainer::new(&env, params, 9);
+    resumed.resume(dir.path(), &mut env).expect("checkpoint read");
+    assert_eq!(resumed.episodes_done(), 2);
+    for _ in 0..2 {
+        resumed.train_episode(&mut env);
+    }
+
+    let (mut a, mut b) = (straight.policy(), resumed.policy());
+    let mut rng = rng(43);
+    let (mut ua, mut ub) = ([0.0f32; 6], [0.0f32; 6]);
+    for _ in 0..20 {
+        let x = random_features(&mut rng);
+        a.act(&x, &mut ua);
+        b.act(&x, &mut ub);
+        for i in 0..6 {
+            assert!((ua[i] - ub[i]).abs() < 1e-6, "resumed run differs: {ua:?} vs {ub:?}");
+        }
+    }
+    // A damaged checkpoint is refused with the file it came from.
+    std::fs::write(dir.path().join("replay.safetensors"), b"not a checkpoint").expect("write");
+    let mut env = ArmEnvironment::new(s.clone(), 9);
+    let err = Trainer::new(&env, params, 9)
+        .resume(dir.path(), &mut env)
+        .expect_err("damaged");
+    assert!(err.to_string().contains("replay.safetensors"), "{err}");
+}

@@ -98,6 +98,16 @@ impl Environment for ArmEnvironment {
         features::normalisation(&self.setup.params.episode.home)
     }
 
+    fn checkpoint(&self) -> serde_json::Value {
+        serde_json::json!({ "rng_word_pos": self.rng.get_word_pos().to_string() })
+    }
+
+    fn resume(&mut self, state: &serde_json::Value) {
+        if let Some(pos) = state["rng_word_pos"].as_str().and_then(|v| v.parse::<u128>().ok()) {
+            self.rng.set_word_pos(pos);
+        }
+    }
+
     fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult {
         let reference = self.reference(index);
         let setup = self.setup.clone();

@@ -7,7 +7,7 @@
 //! limits. The loss is (32) with the target (33), y = r + γ V′(x′), where V′ is the V of a copy
 //! of the networks that follows them slowly (soft update, τ of Table 1).
 
-use burn::module::{Module, Param};
+use burn::module::{Module, Param, ParamId};
 use burn::nn::{Linear, LinearConfig};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::activation::relu;
@@ -56,6 +56,54 @@ impl Mlp {
         }
     }
 
+    /// Every parameter as (name suffix, id, shape, values), for checkpoints.
+    fn parameters(&self, prefix: &str) -> Vec<StoredParam> {
+        let mut out = Vec::new();
+        for (k, layer) in self.layers.iter().enumerate() {
+            let w = layer.weight.val();
+            out.push(StoredParam {
+                name: format!("{prefix}.{k}.weight"),
+                id: layer.weight.id.val(),
+                shape: w.dims().to_vec(),
+                values: w.into_data().try_to_vec().unwrap_or_default(),
+            });
+            if let Some(b) = &layer.bias {
+                let v = b.val();
+                out.push(StoredParam {
+                    name: format!("{prefix}.{k}.bias"),
+                    id: b.id.val(),
+                    shape: v.dims().to_vec(),
+                    values: v.into_data().try_to_vec().unwrap_or_default(),
+                });
+            }
+        }
+        out
+    }
+
+    /// Puts checkpointed parameters back, with their ids (which the optimiser's state is keyed
+    /// by). Returns the name of the first parameter missing or of the wrong shape.
+    fn restore(&mut self, prefix: &str, stored: &[StoredParam], device: &Device) -> Result<(), String> {
+        let find = |name: String, shape: &[usize]| {
+            stored
+                .iter()
+                .find(|p| p.name == name && p.shape == shape && p.values.len() == shape.iter().product::<usize>())
+                .ok_or(name)
+        };
+        for (k, layer) in self.layers.iter_mut().enumerate() {
+            let dims = layer.weight.val().dims();
+            let w = find(format!("{prefix}.{k}.weight"), &dims)?;
+            let tensor = Tensor::<2>::from_data(TensorData::new(w.values.clone(), dims), device).require_grad();
+            layer.weight = Param::initialized(ParamId::from(w.id), tensor);
+            if let Some(bias) = &layer.bias {
+                let dims = bias.val().dims();
+                let b = find(format!("{prefix}.{k}.bias"), &dims)?;
+                let tensor = Tensor::<1>::from_data(TensorData::new(b.values.clone(), dims), device).require_grad();
+                layer.bias = Some(Param::initialized(ParamId::from(b.id), tensor));
+            }
+        }
+        Ok(())
+    }
+
     /// The weights as nalgebra matrices (out × in) and biases, for the deployed forward pass.
     fn export(&self) -> Vec<(DMatrix<f32>, DVector<f32>)> {
         self.layers
@@ -83,6 +131,22 @@ pub struct NafNetworks {
     v: Mlp,
     mu: Mlp,
     l: Mlp,
+}
+
+/// One parameter tensor in a checkpoint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StoredParam {
+    pub name: String,
+    pub id: u64,
+    pub shape: Vec<usize>,
+    pub values: Vec<f32>,
+}
+
+/// Why a learner checkpoint could not be written or read.
+#[derive(Debug, thiserror::Error)]
+pub enum CheckpointError {
+    #[error("checkpoint {path}: {message}")]
+    File { path: String, message: String },
 }
 
 /// Hyperparameters of the update (Table 1 where it gives them).
@@ -197,6 +261,45 @@ impl NafLearner {
         self.nets = self.optimizer.step(self.params.learning_rate, self.nets.clone(), grads);
         self.target_v.follow(&self.nets.v, self.params.tau);
         value
+    }
+
+    /// Writes the networks (with their parameter ids) and the optimiser state into `dir`.
+    pub fn save(&self, dir: &std::path::Path) -> Result<(), CheckpointError> {
+        let mut params = self.nets.v.parameters("v");
+        params.extend(self.nets.mu.parameters("mu"));
+        params.extend(self.nets.l.parameters("l"));
+        params.extend(self.target_v.parameters("target_v"));
+        super::checkpoint::write_params(&dir.join("networks.safetensors"), &params)?;
+        let path = dir.join("optimizer.bpk");
+        self.optimizer.save(&path).map_err(|e| CheckpointError::File {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })
+    }
+
+    /// Reads what [`NafLearner::save`] wrote into this (same-architecture) learner.
+    pub fn load(&mut self, dir: &std::path::Path) -> Result<(), CheckpointError> {
+        let path = dir.join("networks.safetensors");
+        let params = super::checkpoint::read_params(&path)?;
+        let missing = |name: String| CheckpointError::File {
+            path: path.display().to_string(),
+            message: format!("parameter `{name}` is missing or has another shape"),
+        };
+        self.nets.v.restore("v", &params, &self.device).map_err(missing)?;
+        self.nets.mu.restore("mu", &params, &self.device).map_err(missing)?;
+        self.nets.l.restore("l", &params, &self.device).map_err(missing)?;
+        self.target_v
+            .restore("target_v", &params, &self.device)
+            .map_err(missing)?;
+        let path = dir.join("optimizer.bpk");
+        self.optimizer = AdamConfig::new()
+            .init()
+            .load(&path)
+            .map_err(|e| CheckpointError::File {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?;
+        Ok(())
     }
 
     /// The μ network's weights, for [`super::Policy`].

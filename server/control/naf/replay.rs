@@ -72,6 +72,65 @@ impl ReplayBuffer {
         self.len = (self.len + 1).min(self.capacity);
     }
 
+    /// Writes the stored transitions to `path` (safetensors).
+    pub fn save(&self, path: &std::path::Path) -> Result<(), super::network::CheckpointError> {
+        let (o, a, n) = (self.observation_dim, self.action_dim, self.capacity);
+        let meta = [
+            ("len", self.len),
+            ("next", self.next),
+            ("capacity", n),
+            ("observation_dim", o),
+            ("action_dim", a),
+        ]
+        .into_iter()
+        .map(|(k, v)| (k.to_owned(), v.to_string()))
+        .collect();
+        super::checkpoint::write_arrays(
+            path,
+            &[
+                ("observations".into(), vec![n, o], &self.observations),
+                ("actions".into(), vec![n, a], &self.actions),
+                ("rewards".into(), vec![n], &self.rewards),
+                ("next_observations".into(), vec![n, o], &self.next_observations),
+            ],
+            meta,
+        )
+    }
+
+    /// Reads a buffer written by [`ReplayBuffer::save`]; its dimensions must match this one's.
+    pub fn load(&mut self, path: &std::path::Path) -> Result<(), super::network::CheckpointError> {
+        let (mut arrays, meta) = super::checkpoint::read_arrays(path)?;
+        let fail = |message: String| super::network::CheckpointError::File {
+            path: path.display().to_string(),
+            message,
+        };
+        let number = |key: &str| {
+            meta.get(key)
+                .and_then(|v| v.parse::<usize>().ok())
+                .ok_or_else(|| fail(format!("no `{key}`")))
+        };
+        if number("capacity")? != self.capacity
+            || number("observation_dim")? != self.observation_dim
+            || number("action_dim")? != self.action_dim
+        {
+            return Err(fail(
+                "the replay buffer has other dimensions than this trainer's".into(),
+            ));
+        }
+        let mut take = |name: &str, len: usize| match arrays.remove(name) {
+            Some((_, values)) if values.len() == len => Ok(values),
+            _ => Err(fail(format!("`{name}` is missing or has another length"))),
+        };
+        let (n, o, a) = (self.capacity, self.observation_dim, self.action_dim);
+        self.observations = take("observations", n * o)?;
+        self.actions = take("actions", n * a)?;
+        self.rewards = take("rewards", n)?;
+        self.next_observations = take("next_observations", n * o)?;
+        self.len = number("len")?.min(n);
+        self.next = number("next")?.min(n.saturating_sub(1));
+        Ok(())
+    }
+
     /// `size` transitions drawn uniformly with replacement into `batch`.
     pub fn sample(&self, rng: &mut ChaCha8Rng, size: usize, batch: &mut Batch) {
         let (o, a) = (self.observation_dim, self.action_dim);

@@ -69,6 +69,14 @@ pub trait Environment {
     /// Plays episode `index`, asking `act` for the action from the raw features each step.
     /// Transitions hold raw features and the action actually applied.
     fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult;
+
+    /// The environment's own state (its random generator's position), for checkpoints.
+    fn checkpoint(&self) -> serde_json::Value {
+        serde_json::Value::Null
+    }
+
+    /// Restores what [`Environment::checkpoint`] returned.
+    fn resume(&mut self, _state: &serde_json::Value) {}
 }
 
 /// One row of the learning curve.
@@ -129,6 +137,67 @@ impl Trainer {
             params,
             next_episode: 0,
         }
+    }
+
+    /// Episodes trained so far.
+    pub fn episodes_done(&self) -> usize {
+        self.next_episode
+    }
+
+    /// Writes a checkpoint of the whole training state into `dir` (created if needed).
+    pub fn save(&self, dir: &std::path::Path, env: &dyn Environment) -> Result<(), super::network::CheckpointError> {
+        let fail = |message: String| super::network::CheckpointError::File {
+            path: dir.display().to_string(),
+            message,
+        };
+        std::fs::create_dir_all(dir).map_err(|e| fail(e.to_string()))?;
+        self.learner.save(dir)?;
+        self.replay.save(&dir.join("replay.safetensors"))?;
+        let state = serde_json::json!({
+            "next_episode": self.next_episode,
+            "rng_seed": self.rng.get_seed().iter().map(|b| format!("{b:02x}")).collect::<String>(),
+            "rng_word_pos": self.rng.get_word_pos().to_string(),
+            "environment": env.checkpoint(),
+        });
+        let path = dir.join("trainer.json");
+        std::fs::write(&path, state.to_string()).map_err(|e| fail(e.to_string()))
+    }
+
+    /// Continues from a checkpoint written by [`Trainer::save`] with the same parameters.
+    pub fn resume(
+        &mut self,
+        dir: &std::path::Path,
+        env: &mut dyn Environment,
+    ) -> Result<(), super::network::CheckpointError> {
+        let path = dir.join("trainer.json");
+        let fail = |message: String| super::network::CheckpointError::File {
+            path: path.display().to_string(),
+            message,
+        };
+        let text = std::fs::read_to_string(&path).map_err(|e| fail(e.to_string()))?;
+        let state: serde_json::Value = serde_json::from_str(&text).map_err(|e| fail(e.to_string()))?;
+        let seed_hex = state["rng_seed"].as_str().ok_or_else(|| fail("no rng_seed".into()))?;
+        let mut seed = [0u8; 32];
+        for (i, byte) in seed.iter_mut().enumerate() {
+            *byte = seed_hex
+                .get(2 * i..2 * i + 2)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .ok_or_else(|| fail("rng_seed is not 64 hex digits".into()))?;
+        }
+        let word_pos: u128 = state["rng_word_pos"]
+            .as_str()
+            .and_then(|v| v.parse().ok())
+            .ok_or_else(|| fail("no rng_word_pos".into()))?;
+        let next_episode = state["next_episode"]
+            .as_u64()
+            .ok_or_else(|| fail("no next_episode".into()))? as usize;
+        self.learner.load(dir)?;
+        self.replay.load(&dir.join("replay.safetensors"))?;
+        self.rng = ChaCha8Rng::from_seed(seed);
+        self.rng.set_word_pos(word_pos);
+        self.next_episode = next_episode;
+        env.resume(&state["environment"]);
+        Ok(())
     }
 
     /// The greedy policy μ as learnt so far.

@@ -1,0 +1,91 @@
+//! Training checkpoints: everything needed to continue a run exactly where it stopped: the
+//! networks with their parameter ids, Adam's state, the replay buffer, the random generators'
+//! positions and the episode count. Tensors go into safetensors files, the rest into JSON.
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use safetensors::tensor::{Dtype, SafeTensors, TensorView};
+
+use super::network::{CheckpointError, StoredParam};
+
+fn fail(path: &Path, message: impl ToString) -> CheckpointError {
+    CheckpointError::File {
+        path: path.display().to_string(),
+        message: message.to_string(),
+    }
+}
+
+/// Writes named f32 arrays (with their shapes) and string metadata.
+pub fn write_arrays(
+    path: &Path,
+    arrays: &[(String, Vec<usize>, &[f32])],
+    metadata: HashMap<String, String>,
+) -> Result<(), CheckpointError> {
+    let bytes: Vec<Vec<u8>> = arrays
+        .iter()
+        .map(|(_, _, v)| v.iter().flat_map(|x| x.to_le_bytes()).collect())
+        .collect();
+    let views = arrays
+        .iter()
+        .zip(&bytes)
+        .map(|((name, shape, _), data)| TensorView::new(Dtype::F32, shape.clone(), data).map(|v| (name.clone(), v)))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| fail(path, e))?;
+    let serialized = safetensors::serialize(views, Some(metadata)).map_err(|e| fail(path, e))?;
+    std::fs::write(path, serialized).map_err(|e| fail(path, e))
+}
+
+/// Named arrays as read back: name → (shape, values).
+pub type Arrays = HashMap<String, (Vec<usize>, Vec<f32>)>;
+
+/// Reads every array of a file written by [`write_arrays`], and its metadata.
+pub fn read_arrays(path: &Path) -> Result<(Arrays, HashMap<String, String>), CheckpointError> {
+    let bytes = std::fs::read(path).map_err(|e| fail(path, e))?;
+    let (_, header) = SafeTensors::read_metadata(&bytes).map_err(|e| fail(path, e))?;
+    let metadata = header.metadata().clone().unwrap_or_default();
+    let tensors = SafeTensors::deserialize(&bytes).map_err(|e| fail(path, e))?;
+    let mut out = HashMap::new();
+    for (name, view) in tensors.tensors() {
+        if view.dtype() != Dtype::F32 {
+            return Err(fail(path, format!("`{name}` is not f32")));
+        }
+        let values = view
+            .data()
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect();
+        out.insert(name, (view.shape().to_vec(), values));
+    }
+    Ok((out, metadata))
+}
+
+/// Writes network parameters, their ids in the metadata.
+pub fn write_params(path: &Path, params: &[StoredParam]) -> Result<(), CheckpointError> {
+    let arrays: Vec<(String, Vec<usize>, &[f32])> = params
+        .iter()
+        .map(|p| (p.name.clone(), p.shape.clone(), p.values.as_slice()))
+        .collect();
+    let ids = params.iter().map(|p| (p.name.clone(), p.id.to_string())).collect();
+    write_arrays(path, &arrays, ids)
+}
+
+/// Reads what [`write_params`] wrote.
+pub fn read_params(path: &Path) -> Result<Vec<StoredParam>, CheckpointError> {
+    let (arrays, ids) = read_arrays(path)?;
+    arrays
+        .into_iter()
+        .map(|(name, (shape, values))| {
+            let id = ids
+                .get(&name)
+                .and_then(|v| v.parse().ok())
+                .ok_or_else(|| fail(path, format!("no parameter id for `{name}`")))?;
+            Ok(StoredParam {
+                name,
+                id,
+                shape,
+                values,
+            })
+        })
+        .collect()
+}
