@@ -105,7 +105,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         )?;
         curve_file.flush()?;
         curve.push((report, wall_s));
-        if trainer.episodes_done() % CHECKPOINT_EVERY == 0 || trainer.episodes_done() == params.episodes {
+        if trainer.episodes_done().is_multiple_of(CHECKPOINT_EVERY) || trainer.episodes_done() == params.episodes {
             trainer
                 .save(&checkpoint, &env)
                 .with_context(|| format!("cannot write {}", checkpoint.display()))?;
