@@ -106,6 +106,10 @@ pub struct Mpc {
     plan: VecDeque<JointVector>,
     u_prev: Option<JointVector>,
     stages: Vec<StageModel>,
+    /// p̂_d,t+k|t, k = 1..N (reused every tick).
+    targets: Vec<Point3<f64>>,
+    /// The warm start of the SQP (reused every tick).
+    warm_start: Vec<JointVector>,
     pose: ArmPose,
     counters: Counters,
 }
@@ -144,6 +148,8 @@ impl Mpc {
             plan: VecDeque::with_capacity(horizon),
             u_prev: None,
             stages: vec![StageModel::default(); horizon],
+            targets: vec![Point3::origin(); horizon],
+            warm_start: Vec::with_capacity(horizon),
             pose,
             arm,
             cover,
@@ -175,8 +181,9 @@ impl Mpc {
         self.plan.iter()
     }
 
-    /// Linearises the prediction along the speeds `u_bar` from `q_meas`, towards `targets`.
-    fn linearise(&mut self, q_meas: &JointVector, u_bar: &[JointVector], targets: &[Point3<f64>]) {
+    /// Linearises the prediction along the speeds `u_bar` from `q_meas`, towards the predicted
+    /// references.
+    fn linearise(&mut self, q_meas: &JointVector, u_bar: &[JointVector]) {
         let tool = self.arm.tool_link();
         let mut q = *q_meas;
         for (k, stage) in self.stages.iter_mut().enumerate() {
@@ -187,7 +194,7 @@ impl Mpc {
             stage.q_bar = q;
             stage.p_bar = p;
             stage.jacobian = self.arm.point_jacobian(&self.pose, tool, &p);
-            stage.target = targets[k];
+            stage.target = self.targets[k];
             stage.margins.clear();
             for constraint in &self.constraints {
                 let sphere = &self.cover.spheres()[constraint.sphere];
@@ -205,20 +212,17 @@ impl Mpc {
     }
 
     /// One tick of SQP: a plan, or `None` when the QP failed.
-    fn solve(
-        &mut self,
-        q_meas: &JointVector,
-        u_prev: &JointVector,
-        targets: &[Point3<f64>],
-    ) -> Option<(Vec<JointVector>, bool)> {
+    fn solve(&mut self, q_meas: &JointVector, u_prev: &JointVector) -> Option<(Vec<JointVector>, bool)> {
         let n = self.params.horizon;
         // Warm start: the previous plan shifted by one step, its last speed held.
-        let mut u_bar: Vec<JointVector> = self.plan.iter().copied().collect();
+        let mut u_bar = std::mem::take(&mut self.warm_start);
+        u_bar.clear();
+        u_bar.extend(self.plan.iter().copied());
         let hold = u_bar.last().copied().unwrap_or(*u_prev);
         u_bar.resize(n, hold);
         let mut relaxed = false;
         for _ in 0..self.params.sqp_iterations.max(1) {
-            self.linearise(q_meas, &u_bar, targets);
+            self.linearise(q_meas, &u_bar);
             self.counters.qps += 1;
             let solution = match self.qp.solve(q_meas, u_prev, &self.stages) {
                 Ok(solution) => solution,
@@ -263,12 +267,12 @@ impl Controller for Mpc {
         self.counters.ticks += 1;
         self.predictor.observe(obs.p_d);
         let velocity = self.predictor.velocity();
-        let targets: Vec<Point3<f64>> = (1..=self.params.horizon)
-            .map(|k| self.predictor.predict(&velocity, k))
-            .collect();
+        for (k, target) in self.targets.iter_mut().enumerate() {
+            *target = self.predictor.predict(&velocity, k + 1);
+        }
         let u_prev = self.u_prev.unwrap_or(obs.qd);
 
-        let command = match self.solve(&obs.q, &u_prev, &targets) {
+        let command = match self.solve(&obs.q, &u_prev) {
             Some((plan, relaxed)) => {
                 self.counters.relaxed += usize::from(relaxed);
                 self.plan = plan.into();
