@@ -184,46 +184,58 @@ fn read_curve(path: &Path, episodes: usize) -> Result<Vec<(EpisodeReport, f64)>>
     Ok(rows)
 }
 
-/// The learning curve as an SVG: J_n per episode, and its 20-episode moving average.
+/// The learning curve as an SVG, like the paper's Fig. 4: J_n per episode and its 20-episode
+/// moving average; the axis follows the average (single early episodes can be far lower).
 fn plot_curve(path: &Path, curve: &[EpisodeReport]) -> Result<()> {
-    let scores: Vec<f64> = curve.iter().map(|r| r.score).filter(|s| s.is_finite()).collect();
-    let (lo, hi) = scores
+    let plot = |e: &dyn std::fmt::Display| anyhow::anyhow!("cannot draw {}: {e}", path.display());
+    let window = 20;
+    let average: Vec<(f64, f64)> = (0..curve.len())
+        .map(|i| {
+            let finite: Vec<f64> = curve[i.saturating_sub(window - 1)..=i]
+                .iter()
+                .map(|r| r.score)
+                .filter(|s| s.is_finite())
+                .collect();
+            (i as f64, finite.iter().sum::<f64>() / finite.len().max(1) as f64)
+        })
+        .collect();
+    let lowest = average
         .iter()
-        .fold((0.0f64, f64::NEG_INFINITY), |(lo, hi), &s| (lo.min(s), hi.max(s)));
+        .map(|(_, v)| *v)
+        .filter(|v| v.is_finite())
+        .fold(-1.0f64, f64::min)
+        * 1.1;
     let root = SVGBackend::new(path, (800, 450)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| anyhow::anyhow!("{e}"))?;
+    root.fill(&WHITE).map_err(|e| plot(&e))?;
     let mut chart = ChartBuilder::on(&root)
-        .caption("NAF learning curve (J_n per episode)", ("sans-serif", 20))
-        .margin(10)
-        .x_label_area_size(35)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0f64..curve.len().max(1) as f64, lo.min(hi - 1.0)..hi.max(0.0))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .caption(
+            "NAF learning curve: J_n per episode, 20-episode average",
+            ("sans-serif", 20),
+        )
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(0f64..curve.len().max(1) as f64, lowest..0.0)
+        .map_err(|e| plot(&e))?;
     chart
         .configure_mesh()
+        .light_line_style(WHITE)
         .x_desc("episode")
         .y_desc("J_n")
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.0}"))
         .draw()
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| plot(&e))?;
     let points = curve
         .iter()
-        .filter(|r| r.score.is_finite())
+        .filter(|r| r.score.is_finite() && r.score >= lowest)
         .map(|r| (r.episode as f64, r.score));
     chart
         .draw_series(LineSeries::new(points, RGBColor(230, 150, 150)))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    let window = 20;
-    let average = (0..curve.len()).map(|i| {
-        let from = i.saturating_sub(window - 1);
-        let slice = &curve[from..=i];
-        (
-            i as f64,
-            slice.iter().map(|r| r.score).sum::<f64>() / slice.len() as f64,
-        )
-    });
+        .map_err(|e| plot(&e))?;
     chart
         .draw_series(LineSeries::new(average, RED.stroke_width(2)))
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    root.present().map_err(|e| anyhow::anyhow!("{e}"))?;
+        .map_err(|e| plot(&e))?;
+    root.present().map_err(|e| plot(&e))?;
     Ok(())
 }
