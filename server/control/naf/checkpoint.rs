@@ -7,7 +7,21 @@ use std::path::Path;
 
 use safetensors::tensor::{Dtype, SafeTensors, TensorView};
 
-use super::network::{CheckpointError, StoredParam};
+/// One parameter tensor in a checkpoint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StoredParam {
+    pub name: String,
+    pub id: u64,
+    pub shape: Vec<usize>,
+    pub values: Vec<f32>,
+}
+
+/// Why a checkpoint could not be written or read.
+#[derive(Debug, thiserror::Error)]
+pub enum CheckpointError {
+    #[error("checkpoint {path}: {message}")]
+    File { path: String, message: String },
+}
 
 fn fail(path: &Path, message: impl ToString) -> CheckpointError {
     CheckpointError::File {
@@ -16,12 +30,15 @@ fn fail(path: &Path, message: impl ToString) -> CheckpointError {
     }
 }
 
-/// Writes named f32 arrays (with their shapes) and string metadata.
-pub fn write_arrays(
-    path: &Path,
+/// Named arrays as read back: name → (shape, values).
+pub type Arrays = HashMap<String, (Vec<usize>, Vec<f32>)>;
+
+/// Named f32 arrays (with their shapes) and string metadata as safetensors bytes: the one
+/// encoder of this module, the policy files and the checkpoints.
+pub fn encode_arrays(
     arrays: &[(String, Vec<usize>, &[f32])],
-    metadata: HashMap<String, String>,
-) -> Result<(), CheckpointError> {
+    metadata: Option<HashMap<String, String>>,
+) -> Result<Vec<u8>, String> {
     let bytes: Vec<Vec<u8>> = arrays
         .iter()
         .map(|(_, _, v)| v.iter().flat_map(|x| x.to_le_bytes()).collect())
@@ -31,24 +48,19 @@ pub fn write_arrays(
         .zip(&bytes)
         .map(|((name, shape, _), data)| TensorView::new(Dtype::F32, shape.clone(), data).map(|v| (name.clone(), v)))
         .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| fail(path, e))?;
-    let serialized = safetensors::serialize(views, Some(metadata)).map_err(|e| fail(path, e))?;
-    std::fs::write(path, serialized).map_err(|e| fail(path, e))
+        .map_err(|e| e.to_string())?;
+    safetensors::serialize(views, metadata).map_err(|e| e.to_string())
 }
 
-/// Named arrays as read back: name → (shape, values).
-pub type Arrays = HashMap<String, (Vec<usize>, Vec<f32>)>;
-
-/// Reads every array of a file written by [`write_arrays`], and its metadata.
-pub fn read_arrays(path: &Path) -> Result<(Arrays, HashMap<String, String>), CheckpointError> {
-    let bytes = std::fs::read(path).map_err(|e| fail(path, e))?;
-    let (_, header) = SafeTensors::read_metadata(&bytes).map_err(|e| fail(path, e))?;
+/// Every f32 array of safetensors bytes, and the metadata.
+pub fn decode_arrays(bytes: &[u8]) -> Result<(Arrays, HashMap<String, String>), String> {
+    let (_, header) = SafeTensors::read_metadata(bytes).map_err(|e| e.to_string())?;
     let metadata = header.metadata().clone().unwrap_or_default();
-    let tensors = SafeTensors::deserialize(&bytes).map_err(|e| fail(path, e))?;
+    let tensors = SafeTensors::deserialize(bytes).map_err(|e| e.to_string())?;
     let mut out = HashMap::new();
     for (name, view) in tensors.tensors() {
         if view.dtype() != Dtype::F32 {
-            return Err(fail(path, format!("`{name}` is not f32")));
+            return Err(format!("`{name}` is {:?}, expected F32", view.dtype()));
         }
         let values = view
             .data()
@@ -58,6 +70,22 @@ pub fn read_arrays(path: &Path) -> Result<(Arrays, HashMap<String, String>), Che
         out.insert(name, (view.shape().to_vec(), values));
     }
     Ok((out, metadata))
+}
+
+/// Writes named f32 arrays and metadata to a file.
+pub fn write_arrays(
+    path: &Path,
+    arrays: &[(String, Vec<usize>, &[f32])],
+    metadata: HashMap<String, String>,
+) -> Result<(), CheckpointError> {
+    let bytes = encode_arrays(arrays, Some(metadata)).map_err(|e| fail(path, e))?;
+    std::fs::write(path, bytes).map_err(|e| fail(path, e))
+}
+
+/// Reads every array of a file written by [`write_arrays`], and its metadata.
+pub fn read_arrays(path: &Path) -> Result<(Arrays, HashMap<String, String>), CheckpointError> {
+    let bytes = std::fs::read(path).map_err(|e| fail(path, e))?;
+    decode_arrays(&bytes).map_err(|e| fail(path, e))
 }
 
 /// Writes network parameters, their ids in the metadata.

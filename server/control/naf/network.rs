@@ -14,6 +14,7 @@ use burn::tensor::activation::relu;
 use burn::tensor::{Device, Tensor, TensorData};
 use nalgebra::{DMatrix, DVector};
 
+use super::checkpoint::{CheckpointError, StoredParam};
 use super::replay::Batch;
 
 /// A fully connected network with ReLU between layers.
@@ -131,22 +132,6 @@ pub struct NafNetworks {
     v: Mlp,
     mu: Mlp,
     l: Mlp,
-}
-
-/// One parameter tensor in a checkpoint.
-#[derive(Debug, Clone, PartialEq)]
-pub struct StoredParam {
-    pub name: String,
-    pub id: u64,
-    pub shape: Vec<usize>,
-    pub values: Vec<f32>,
-}
-
-/// Why a learner checkpoint could not be written or read.
-#[derive(Debug, thiserror::Error)]
-pub enum CheckpointError {
-    #[error("checkpoint {path}: {message}")]
-    File { path: String, message: String },
 }
 
 /// Hyperparameters of the update (Table 1 where it gives them).

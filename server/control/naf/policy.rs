@@ -6,8 +6,8 @@
 
 use std::path::Path;
 
+use super::checkpoint::{Arrays, decode_arrays, encode_arrays};
 use nalgebra::{DMatrix, DVector};
-use safetensors::tensor::{Dtype, SafeTensors, TensorView};
 use serde::{Deserialize, Serialize};
 
 /// Why a policy could not be loaded or saved.
@@ -113,32 +113,21 @@ impl Policy {
             let path = path.display().to_string();
             move |source| PolicyError::Io { path, source }
         };
-        let mut bytes: Vec<(String, Vec<u8>, Vec<usize>)> = Vec::new();
-        for (k, (w, b)) in self.layers.iter().enumerate() {
-            // Row-major [out, in], as PyTorch's nn.Linear stores it.
-            let row_major: Vec<f32> = w.transpose().iter().copied().collect();
-            bytes.push((
-                format!("mu.{k}.weight"),
-                to_bytes(&row_major),
-                vec![w.nrows(), w.ncols()],
-            ));
-            bytes.push((format!("mu.{k}.bias"), to_bytes(b.as_slice()), vec![b.len()]));
-        }
-        let views: Vec<(String, TensorView<'_>)> = bytes
+        // Row-major [out, in], as PyTorch's nn.Linear stores it.
+        let row_major: Vec<Vec<f32>> = self
+            .layers
             .iter()
-            .map(|(name, data, shape)| {
-                TensorView::new(Dtype::F32, shape.clone(), data)
-                    .map(|v| (name.clone(), v))
-                    .map_err(|e| PolicyError::Weights {
-                        path: name.clone(),
-                        message: e.to_string(),
-                    })
-            })
-            .collect::<Result<_, _>>()?;
+            .map(|(w, _)| w.transpose().iter().copied().collect())
+            .collect();
+        let mut arrays: Vec<(String, Vec<usize>, &[f32])> = Vec::new();
+        for (k, ((w, b), data)) in self.layers.iter().zip(&row_major).enumerate() {
+            arrays.push((format!("mu.{k}.weight"), vec![w.nrows(), w.ncols()], data));
+            arrays.push((format!("mu.{k}.bias"), vec![b.len()], b.as_slice()));
+        }
         let weights_path = dir.join("policy.safetensors");
-        let serialized = safetensors::serialize(views, None).map_err(|e| PolicyError::Weights {
+        let serialized = encode_arrays(&arrays, None).map_err(|message| PolicyError::Weights {
             path: weights_path.display().to_string(),
-            message: e.to_string(),
+            message,
         })?;
         std::fs::write(&weights_path, serialized).map_err(io(&weights_path))?;
         let config_path = dir.join("policy.json");
@@ -198,43 +187,32 @@ impl Policy {
                 "normalisation and limits must be finite, scales positive".into(),
             ));
         }
-        let tensors = SafeTensors::deserialize(weights).map_err(|e| PolicyError::Weights {
+        let (mut tensors, _) = decode_arrays(weights).map_err(|message| PolicyError::Weights {
             path: path.clone(),
-            message: e.to_string(),
+            message,
         })?;
         let mut layers = Vec::new();
         for k in 0..widths.len() - 1 {
             let (n_in, n_out) = (widths[k], widths[k + 1]);
-            let weight = read_tensor(&tensors, &path, &format!("mu.{k}.weight"), &[n_out, n_in])?;
-            let bias = read_tensor(&tensors, &path, &format!("mu.{k}.bias"), &[n_out])?;
+            let weight = take_tensor(&mut tensors, &path, &format!("mu.{k}.weight"), &[n_out, n_in])?;
+            let bias = take_tensor(&mut tensors, &path, &format!("mu.{k}.bias"), &[n_out])?;
             layers.push((DMatrix::from_row_slice(n_out, n_in, &weight), DVector::from_vec(bias)));
         }
         Ok(Self::new(config, layers))
     }
 }
 
-fn to_bytes(values: &[f32]) -> Vec<u8> {
-    values.iter().flat_map(|v| v.to_le_bytes()).collect()
-}
-
-fn read_tensor(tensors: &SafeTensors<'_>, path: &str, name: &str, shape: &[usize]) -> Result<Vec<f32>, PolicyError> {
+/// Takes tensor `name` out of `tensors`, checking its shape and values.
+fn take_tensor(tensors: &mut Arrays, path: &str, name: &str, shape: &[usize]) -> Result<Vec<f32>, PolicyError> {
     let fail = |problem: String| PolicyError::Tensor {
         path: path.to_owned(),
         name: name.to_owned(),
         problem,
     };
-    let view = tensors.tensor(name).map_err(|_| fail("is missing".into()))?;
-    if view.dtype() != Dtype::F32 {
-        return Err(fail(format!("is {:?}, expected F32", view.dtype())));
+    let (found, values) = tensors.remove(name).ok_or_else(|| fail("is missing".into()))?;
+    if found != shape {
+        return Err(fail(format!("has shape {found:?}, expected {shape:?}")));
     }
-    if view.shape() != shape {
-        return Err(fail(format!("has shape {:?}, expected {shape:?}", view.shape())));
-    }
-    let values: Vec<f32> = view
-        .data()
-        .chunks_exact(4)
-        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-        .collect();
     if values.iter().any(|v| !v.is_finite()) {
         return Err(fail("holds a non-finite value".into()));
     }

@@ -73,7 +73,7 @@ impl ReplayBuffer {
     }
 
     /// Writes the stored transitions to `path` (safetensors).
-    pub fn save(&self, path: &std::path::Path) -> Result<(), super::network::CheckpointError> {
+    pub fn save(&self, path: &std::path::Path) -> Result<(), super::checkpoint::CheckpointError> {
         let (o, a, n) = (self.observation_dim, self.action_dim, self.capacity);
         let meta = [
             ("len", self.len),
@@ -98,9 +98,9 @@ impl ReplayBuffer {
     }
 
     /// Reads a buffer written by [`ReplayBuffer::save`]; its dimensions must match this one's.
-    pub fn load(&mut self, path: &std::path::Path) -> Result<(), super::network::CheckpointError> {
+    pub fn load(&mut self, path: &std::path::Path) -> Result<(), super::checkpoint::CheckpointError> {
         let (mut arrays, meta) = super::checkpoint::read_arrays(path)?;
-        let fail = |message: String| super::network::CheckpointError::File {
+        let fail = |message: String| super::checkpoint::CheckpointError::File {
             path: path.display().to_string(),
             message,
         };

@@ -145,8 +145,8 @@ impl Trainer {
     }
 
     /// Writes a checkpoint of the whole training state into `dir` (created if needed).
-    pub fn save(&self, dir: &std::path::Path, env: &dyn Environment) -> Result<(), super::network::CheckpointError> {
-        let fail = |message: String| super::network::CheckpointError::File {
+    pub fn save(&self, dir: &std::path::Path, env: &dyn Environment) -> Result<(), super::checkpoint::CheckpointError> {
+        let fail = |message: String| super::checkpoint::CheckpointError::File {
             path: dir.display().to_string(),
             message,
         };
@@ -168,9 +168,9 @@ impl Trainer {
         &mut self,
         dir: &std::path::Path,
         env: &mut dyn Environment,
-    ) -> Result<(), super::network::CheckpointError> {
+    ) -> Result<(), super::checkpoint::CheckpointError> {
         let path = dir.join("trainer.json");
-        let fail = |message: String| super::network::CheckpointError::File {
+        let fail = |message: String| super::checkpoint::CheckpointError::File {
             path: path.display().to_string(),
             message,
         };
