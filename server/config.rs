@@ -4,13 +4,15 @@
 //! The defaults are embedded in the binary, so it runs from anywhere; any of them can be
 //! replaced by a file.
 
+use std::fmt;
 use std::path::{Path, PathBuf};
+use std::str::FromStr;
 use std::sync::Arc;
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
-use crate::control::naf::{Policy, PolicyError};
-use crate::control::{DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
+use crate::control::naf::{NafController, Policy, PolicyError};
+use crate::control::{Controller, DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
 use crate::link::SimLink;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
@@ -32,6 +34,8 @@ pub mod embedded {
     /// `provenance`).
     pub const POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy/policy.json");
     pub const POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy/policy.safetensors");
+    /// The shipped policy's learning curve (`learning_curve.csv` of its training run).
+    pub const LEARNING_CURVE: &str = include_str!("../urdf/naf-policy/learning_curve.csv");
 }
 
 /// Why a configuration could not be loaded.
@@ -249,5 +253,80 @@ impl Setup {
             self.params.mpc,
             self.period(),
         )
+    }
+}
+
+/// The controllers an arm can be driven with, by the names the command line, the reports and
+/// the console use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ControllerKind {
+    /// The deep-RL policy (NAF), eqs. (31)–(35).
+    Drl,
+    /// Model predictive control, eqs. (36)–(38).
+    Mpc,
+    /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
+    Direct,
+}
+
+impl ControllerKind {
+    /// Every kind, in the order reports list them.
+    pub const ALL: [ControllerKind; 3] = [ControllerKind::Drl, ControllerKind::Mpc, ControllerKind::Direct];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Drl => "drl",
+            ControllerKind::Mpc => "mpc",
+            ControllerKind::Direct => "direct",
+        }
+    }
+}
+
+impl fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for ControllerKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        ControllerKind::ALL
+            .into_iter()
+            .find(|kind| kind.name() == s)
+            .ok_or_else(|| format!("unknown controller `{s}` (expected drl, mpc or direct)"))
+    }
+}
+
+/// Builds fresh controllers of every kind for one setup. The NAF policy is read once, here, so
+/// that building a controller cannot fail and many episodes share one parsed policy.
+#[derive(Clone)]
+pub struct Controllers {
+    setup: Setup,
+    policy: Policy,
+}
+
+impl Controllers {
+    /// Controllers for `setup`, the DRL one with the policy in `policy_dir` (the shipped policy
+    /// when `None`).
+    pub fn new(setup: &Setup, policy_dir: Option<&Path>) -> Result<Self, PolicyError> {
+        Ok(Self {
+            setup: setup.clone(),
+            policy: Setup::policy(policy_dir)?,
+        })
+    }
+
+    /// The setup the controllers are built for.
+    pub fn setup(&self) -> &Setup {
+        &self.setup
+    }
+
+    /// A controller of `kind`, in its initial state.
+    pub fn build(&self, kind: ControllerKind) -> Box<dyn Controller> {
+        match kind {
+            ControllerKind::Drl => Box::new(NafController::new(self.policy.clone())),
+            ControllerKind::Mpc => Box::new(self.setup.mpc()),
+            ControllerKind::Direct => Box::new(self.setup.direct()),
+        }
     }
 }

@@ -9,7 +9,7 @@
 use std::time::Instant;
 
 use nalgebra::{Point3, Vector3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::Setup;
 use crate::control::reward::Returns;
@@ -42,7 +42,7 @@ pub struct StepRecord {
 }
 
 /// Per-axis root-mean-square tracking error ‖p_e − p_d‖ (m).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AxisRmse {
     pub x: f64,
     pub y: f64,
@@ -51,7 +51,7 @@ pub struct AxisRmse {
 }
 
 /// Distribution of the controller's compute time per tick (µs).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TimingStats {
     pub mean: f64,
     pub p50: f64,
@@ -83,7 +83,7 @@ impl TimingStats {
 }
 
 /// What an episode amounts to. Serialises to the `run --json` contract.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     pub controller: String,
     pub trace: String,

@@ -10,6 +10,7 @@
 pub mod config;
 pub mod control;
 pub mod episode;
+pub mod eval;
 pub mod link;
 pub mod reference;
 pub mod robot;

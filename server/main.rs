@@ -24,6 +24,8 @@ enum Command {
     Traces(cli::traces::TracesCommand),
     /// Train the NAF policy in simulation.
     Train(cli::train::TrainArgs),
+    /// Compare controllers on many test traces: tables like the paper's Tables 2 and 3, figures.
+    Eval(cli::eval::EvalArgs),
     /// Measure a controller on fixed episodes: time per tick, quality, collisions.
     #[command(subcommand)]
     Bench(cli::bench::BenchCommand),
@@ -43,6 +45,7 @@ fn main() -> ExitCode {
         Command::Traces(command) => cli::traces::run(&command),
         Command::Bench(command) => cli::bench::run(&command),
         Command::Train(args) => cli::train::run(&args),
+        Command::Eval(args) => cli::eval::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -16,8 +16,9 @@ use shared_control::episode::{EpisodeLog, TimingStats};
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
 
-use super::run::{ControllerKind, simulate};
+use super::run::simulate;
 use super::setup::SetupArgs;
+use shared_control::config::ControllerKind;
 
 #[derive(Subcommand, Debug)]
 pub enum BenchCommand {

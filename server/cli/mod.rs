@@ -2,6 +2,7 @@
 //! work itself in the library.
 
 pub mod bench;
+pub mod eval;
 pub mod run;
 pub mod setup;
 pub mod traces;

@@ -7,41 +7,16 @@ use std::io::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use clap::{Args, ValueEnum};
-use shared_control::config::Setup;
-use shared_control::control::Controller;
-use shared_control::control::naf::NafController;
+use clap::Args;
+use shared_control::config::{ControllerKind, Controllers, Setup};
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
 
 use super::setup::{SetupArgs, TraceArgs};
 
-/// The controllers `run` can drive the arm with.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ControllerKind {
-    /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
-    Direct,
-    /// Model predictive control, eqs. (36)–(38).
-    Mpc,
-    /// The deep-RL policy (NAF), eqs. (31)–(35).
-    Drl,
-}
-
-impl ControllerKind {
-    /// A fresh controller of this kind for `setup`; `policy` is the NAF policy's directory
-    /// (the shipped one when `None`).
-    pub fn build(self, setup: &Setup, policy: Option<&Path>) -> Result<Box<dyn Controller>> {
-        Ok(match self {
-            ControllerKind::Direct => Box::new(setup.direct()),
-            ControllerKind::Mpc => Box::new(setup.mpc()),
-            ControllerKind::Drl => Box::new(NafController::new(Setup::policy(policy)?)),
-        })
-    }
-}
-
 #[derive(Args, Debug)]
 pub struct RunArgs {
-    /// Which controller drives the arm.
-    #[arg(long, value_enum, default_value_t = ControllerKind::Direct)]
+    /// Which controller drives the arm: drl, mpc or direct.
+    #[arg(long, default_value_t = ControllerKind::Direct)]
     pub controller: ControllerKind,
     #[command(flatten)]
     pub trace: TraceArgs,
@@ -89,7 +64,7 @@ pub fn simulate(
     policy: Option<&Path>,
     trace: &shared_control::reference::Trace,
 ) -> Result<EpisodeLog> {
-    let mut controller = kind.build(setup, policy)?;
+    let mut controller = Controllers::new(setup, policy)?.build(kind);
     Ok(episode::run(
         setup,
         trace,

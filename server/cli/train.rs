@@ -10,10 +10,9 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use plotters::prelude::*;
 use shared_control::control::naf::Trainer;
 use shared_control::control::naf::arm::ArmEnvironment;
-use shared_control::control::naf::trainer::EpisodeReport;
+use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
 
 use super::setup::SetupArgs;
@@ -61,7 +60,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     // A checkpoint in the output directory means: continue that run.
     let checkpoint = args.out.join("checkpoint");
     let curve_path = args.out.join("learning_curve.csv");
-    let mut curve: Vec<(EpisodeReport, f64)> = Vec::with_capacity(params.episodes);
+    let mut curve: Vec<CurvePoint> = Vec::with_capacity(params.episodes);
     if checkpoint.join("trainer.json").exists() {
         trainer
             .resume(&checkpoint, &mut env)
@@ -80,14 +79,14 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let started = Instant::now();
-    let earlier_s = curve.last().map_or(0.0, |(_, wall)| *wall);
+    let earlier_s = curve.last().map_or(0.0, |p| p.wall_s);
     // Written as it grows, so that an interrupted run keeps its curve.
     let mut curve_file = std::io::BufWriter::new(
         fs::File::create(&curve_path).with_context(|| format!("cannot write {}", curve_path.display()))?,
     );
-    writeln!(curve_file, "episode,J_n,collisions,wall_s")?;
-    for (r, wall) in &curve {
-        writeln!(curve_file, "{},{},{},{:.3}", r.episode, r.score, r.collisions, wall)?;
+    writeln!(curve_file, "{}", figures::CURVE_HEADER)?;
+    for point in &curve {
+        writeln!(curve_file, "{}", point.csv_line())?;
     }
     bar.set_position(trainer.episodes_done() as u64);
     while trainer.episodes_done() < params.episodes {
@@ -98,13 +97,15 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             report.score, report.collisions
         ));
         bar.inc(1);
-        writeln!(
-            curve_file,
-            "{},{},{},{:.3}",
-            report.episode, report.score, report.collisions, wall_s
-        )?;
+        let point = CurvePoint {
+            episode: report.episode,
+            j_n: report.score,
+            collisions: report.collisions,
+            wall_s,
+        };
+        writeln!(curve_file, "{}", point.csv_line())?;
         curve_file.flush()?;
-        curve.push((report, wall_s));
+        curve.push(point);
         if trainer.episodes_done().is_multiple_of(CHECKPOINT_EVERY) || trainer.episodes_done() == params.episodes {
             trainer
                 .save(&checkpoint, &env)
@@ -113,10 +114,8 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     }
     bar.finish();
     let wall_s = earlier_s + started.elapsed().as_secs_f64();
-    let curve: Vec<EpisodeReport> = curve.into_iter().map(|(r, _)| r).collect();
-
     let last = &curve[curve.len().saturating_sub(50)..];
-    let mean_last_50 = last.iter().map(|r| r.score).sum::<f64>() / last.len().max(1) as f64;
+    let mean_last_50 = last.iter().map(|p| p.j_n).sum::<f64>() / last.len().max(1) as f64;
     let mut policy = trainer.policy();
     let command: Vec<String> = std::env::args().collect();
     let mut config = policy.config().clone();
@@ -132,7 +131,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     });
     policy = shared_control::control::naf::Policy::new(config, policy.layers().to_vec());
     policy.save(&args.out)?;
-    plot_curve(&args.out.join("learning_curve.svg"), &curve)?;
+    figures::learning_curve(&args.out.join("learning_curve.svg"), &curve)?;
     eprintln!(
         "trained {} episodes in {:.0} s; mean J_n of the last 50: {:.0}; policy in {}",
         params.episodes,
@@ -146,96 +145,17 @@ pub fn run(args: &TrainArgs) -> Result<()> {
 /// Episodes between checkpoints.
 const CHECKPOINT_EVERY: usize = 50;
 
-/// The first `episodes` rows of an existing learning curve (episode, J_n, collisions, wall_s).
-fn read_curve(path: &Path, episodes: usize) -> Result<Vec<(EpisodeReport, f64)>> {
+/// The first `episodes` rows of an existing learning curve.
+fn read_curve(path: &Path, episodes: usize) -> Result<Vec<CurvePoint>> {
     let text = fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
-    let mut rows = Vec::with_capacity(episodes);
-    for (number, line) in text.lines().enumerate().skip(1).take(episodes) {
-        let fields: Vec<&str> = line.split(',').collect();
-        let parse = |i: usize| -> Result<f64> {
-            fields.get(i).and_then(|f| f.parse().ok()).with_context(|| {
-                format!(
-                    "{}:{}: expected episode,J_n,collisions,wall_s",
-                    path.display(),
-                    number + 1
-                )
-            })
-        };
-        let report = EpisodeReport {
-            episode: parse(0)? as usize,
-            score: parse(1)?,
-            collisions: parse(2)? as usize,
-            loss: f32::NAN,
-            noise: f32::NAN,
-            steps: 0,
-            play_s: 0.0,
-            updates: 0,
-            update_s: 0.0,
-        };
-        rows.push((report, parse(3)?));
-    }
-    if rows.len() != episodes {
+    let mut rows = figures::parse_curve(&text, &path.display().to_string())?;
+    if rows.len() < episodes {
         anyhow::bail!(
             "{} has {} episodes, the checkpoint {episodes}",
             path.display(),
             rows.len()
         );
     }
+    rows.truncate(episodes);
     Ok(rows)
-}
-
-/// The learning curve as an SVG, like the paper's Fig. 4: J_n per episode and its 20-episode
-/// moving average; the axis follows the average (single early episodes can be far lower).
-fn plot_curve(path: &Path, curve: &[EpisodeReport]) -> Result<()> {
-    let plot = |e: &dyn std::fmt::Display| anyhow::anyhow!("cannot draw {}: {e}", path.display());
-    let window = 20;
-    let average: Vec<(f64, f64)> = (0..curve.len())
-        .map(|i| {
-            let finite: Vec<f64> = curve[i.saturating_sub(window - 1)..=i]
-                .iter()
-                .map(|r| r.score)
-                .filter(|s| s.is_finite())
-                .collect();
-            (i as f64, finite.iter().sum::<f64>() / finite.len().max(1) as f64)
-        })
-        .collect();
-    let lowest = average
-        .iter()
-        .map(|(_, v)| *v)
-        .filter(|v| v.is_finite())
-        .fold(-1.0f64, f64::min)
-        * 1.1;
-    let root = SVGBackend::new(path, (800, 450)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| plot(&e))?;
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "NAF learning curve: J_n per episode, 20-episode average",
-            ("sans-serif", 20),
-        )
-        .margin(15)
-        .x_label_area_size(40)
-        .y_label_area_size(80)
-        .build_cartesian_2d(0f64..curve.len().max(1) as f64, lowest..0.0)
-        .map_err(|e| plot(&e))?;
-    chart
-        .configure_mesh()
-        .light_line_style(WHITE)
-        .x_desc("episode")
-        .y_desc("J_n")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.0}"))
-        .draw()
-        .map_err(|e| plot(&e))?;
-    let points = curve
-        .iter()
-        .filter(|r| r.score.is_finite() && r.score >= lowest)
-        .map(|r| (r.episode as f64, r.score));
-    chart
-        .draw_series(LineSeries::new(points, RGBColor(230, 150, 150)))
-        .map_err(|e| plot(&e))?;
-    chart
-        .draw_series(LineSeries::new(average, RED.stroke_width(2)))
-        .map_err(|e| plot(&e))?;
-    root.present().map_err(|e| plot(&e))?;
-    Ok(())
 }

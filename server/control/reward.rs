@@ -73,7 +73,7 @@ impl RewardParams {
 }
 
 /// Running sums J_n = Σ r_t (39) and Ĵ_n = Σ r̂_t (40), undiscounted.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Returns {
     #[serde(rename = "J_n")]
     pub j_n: f64,

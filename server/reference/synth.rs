@@ -15,6 +15,7 @@ use std::str::FromStr;
 use nalgebra::Point3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
 
 use super::{Trace, TraceSample};
 use crate::scene::BoxObstacle;
@@ -26,7 +27,8 @@ pub const SAMPLE_RATE_HZ: f64 = 100.0;
 pub const IDLE_S: f64 = 5.0;
 
 /// The named trace distributions.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum TraceSet {
     Train,
     Set1,

@@ -2,6 +2,8 @@
 //! and the collision test (d_O ≤ 0). Computed with parry; parry speaks glam, so this is the one
 //! place where nalgebra poses are converted.
 
+use std::f64::consts::PI;
+
 use nalgebra::Isometry3;
 use parry3d_f64::math::{Pose, Rot3, Vec3};
 use parry3d_f64::query;
@@ -40,7 +42,9 @@ pub struct Nearest {
 
 struct ArmShape {
     link: LinkId,
-    mounted: bool,
+    /// No motion of the arm changes this shape's distance to the table (see
+    /// [`table_invariant`]), so it is not checked against the table.
+    table_invariant: bool,
     origin: Isometry3<f64>,
     shape: Box<dyn Shape>,
 }
@@ -72,6 +76,54 @@ fn ellipsoid_hull(semi_axes: &nalgebra::Vector3<f64>) -> Option<ConvexPolyhedron
     ConvexPolyhedron::from_convex_hull(&points)
 }
 
+/// Configurations spread over the joint ranges (a Kronecker sequence, clipped to ±π): enough to
+/// tell a shape whose height never changes from one that moves.
+fn spread_configurations(arm: &Arm, count: usize) -> Vec<crate::robot::JointVector> {
+    let limits = arm.limits();
+    let steps = [0.618_034, 0.414_214, 0.732_051, 0.236_068, 0.645_751, 0.316_625];
+    (1..=count)
+        .map(|k| {
+            crate::robot::JointVector::from_fn(|j, _| {
+                let (lo, hi) = (limits.lower[j].max(-PI), limits.upper[j].min(PI));
+                lo + (hi - lo) * (k as f64 * steps[j % steps.len()]).fract()
+            })
+        })
+        .collect()
+}
+
+/// Whether the shape's distance to the table is the same in every configuration: true of the
+/// base, and of everything turning only about vertical or table-parallel axes it is symmetric
+/// about (the UR5's shoulder housing stands 29 mm above its mounting surface whatever the
+/// joints do). Such a distance says nothing about how the arm moves; counted in d_O it would
+/// put a constant floor under r_O (29) in every step, so these shapes are checked against
+/// the boxes only.
+fn table_invariant(
+    arm: &Arm,
+    link: LinkId,
+    origin: &Isometry3<f64>,
+    shape: &dyn Shape,
+    table: &(Pose, HalfSpace),
+) -> bool {
+    if arm.is_mounted(link) {
+        return true;
+    }
+    let distances: Vec<f64> = spread_configurations(arm, 24)
+        .iter()
+        .filter_map(|q| {
+            let world = to_pose(&(arm.pose(q).link(link) * origin));
+            query::distance(&world, shape, &table.0, &table.1)
+                .ok()
+                .map(|d| d.distance)
+        })
+        .collect();
+    let (lo, hi) = distances
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), d| {
+            (lo.min(*d), hi.max(*d))
+        });
+    hi - lo < 1e-9
+}
+
 fn to_pose(iso: &Isometry3<f64>) -> Pose {
     let t = iso.translation.vector;
     let q = iso.rotation.quaternion();
@@ -88,6 +140,12 @@ impl Clearance {
     pub fn with_model(arm: &Arm, scene: &Scene, model: ObstacleModel) -> Self {
         // parry's cylinders and capsules run along y; URDF's along z.
         let z_to_y = Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2);
+        let table = scene.table.map(|t| {
+            (
+                Pose::from_translation(Vec3::new(0.0, 0.0, t.height)),
+                HalfSpace::new(Vec3::Z),
+            )
+        });
         let arm_shapes = arm
             .collision_shapes()
             .iter()
@@ -107,18 +165,14 @@ impl Clearance {
                 };
                 ArmShape {
                     link: s.link,
-                    mounted: arm.is_mounted(s.link),
+                    table_invariant: table
+                        .as_ref()
+                        .is_some_and(|t| table_invariant(arm, s.link, &origin, shape.as_ref(), t)),
                     origin,
                     shape,
                 }
             })
             .collect();
-        let table = scene.table.map(|t| {
-            (
-                Pose::from_translation(Vec3::new(0.0, 0.0, t.height)),
-                HalfSpace::new(Vec3::Z),
-            )
-        });
         let boxes = scene
             .boxes
             .iter()
@@ -147,8 +201,8 @@ impl Clearance {
     }
 
     /// The closest link–obstacle pair at the configuration of `pose`, or `None` when there is
-    /// nothing to collide with. Links mounted with the base are not checked against the table
-    /// they stand on.
+    /// nothing to collide with. Shapes whose height no joint can change (the base, the shoulder
+    /// housing) are not checked against the table they stand on.
     pub fn nearest(&self, pose: &ArmPose) -> Option<Nearest> {
         let mut best: Option<Nearest> = None;
         let mut consider = |distance: f64, link: LinkId, obstacle: Obstacle| {
@@ -163,7 +217,7 @@ impl Clearance {
         for s in &self.arm_shapes {
             let world = to_pose(&(pose.link(s.link) * s.origin));
             if let Some((table_pose, half_space)) = &self.table
-                && !s.mounted
+                && !s.table_invariant
             {
                 // A half-space against a convex shape is always supported.
                 if let Ok(d) = query::distance(&world, s.shape.as_ref(), table_pose, half_space) {

@@ -4,6 +4,7 @@ mod cli;
 mod common;
 mod cover;
 mod episode;
+mod eval;
 mod kinematics;
 mod mpc;
 mod naf;

@@ -73,23 +73,52 @@ fn table_distance_equals_the_closed_form() {
     };
     let clearance = Clearance::new(&s.arm, &table_only);
     let mut rng = rng(20);
-    for _ in 0..300 {
-        let q = random_q(&s.arm, &mut rng);
-        let pose = s.arm.pose(&q);
-        let expected = s
-            .arm
-            .collision_shapes()
+    let configurations: Vec<JointVector> = (0..300).map(|_| random_q(&s.arm, &mut rng)).collect();
+    // Lowest point of every moving cylinder in every configuration, in closed form.
+    let shapes: Vec<_> = s
+        .arm
+        .collision_shapes()
+        .iter()
+        .filter(|shape| !s.arm.is_mounted(shape.link))
+        .collect();
+    let heights: Vec<Vec<f64>> = shapes
+        .iter()
+        .map(|shape| {
+            configurations
+                .iter()
+                .map(|q| match shape.primitive {
+                    Primitive::Cylinder { radius, half_length } => {
+                        lowest_z(&(s.arm.pose(q).link(shape.link) * shape.origin), radius, half_length)
+                    }
+                    other => panic!("the UR5 is made of cylinders, found {other:?}"),
+                })
+                .collect()
+        })
+        .collect();
+    // Shapes that no motion lowers or raises (the shoulder housing, 29 mm above the mounting
+    // surface, and the upper arm's housing about the shoulder-lift axis) are not counted.
+    let invariant: Vec<bool> = heights
+        .iter()
+        .map(|h| {
+            h.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b)) - h.iter().fold(f64::INFINITY, |a, b| a.min(*b)) < 1e-9
+        })
+        .collect();
+    let invariant_links: Vec<&str> = shapes
+        .iter()
+        .zip(&invariant)
+        .filter(|(_, i)| **i)
+        .map(|(shape, _)| s.arm.link_name(shape.link))
+        .collect();
+    assert_eq!(invariant_links, vec!["shoulder_link", "upper_arm_link"]);
+    for (k, q) in configurations.iter().enumerate() {
+        let expected = heights
             .iter()
-            .filter(|shape| !s.arm.is_mounted(shape.link))
-            .map(|shape| match shape.primitive {
-                Primitive::Cylinder { radius, half_length } => {
-                    lowest_z(&(pose.link(shape.link) * shape.origin), radius, half_length)
-                }
-                other => panic!("the UR5 is made of cylinders, found {other:?}"),
-            })
+            .zip(&invariant)
+            .filter(|(_, i)| !**i)
+            .map(|(h, _)| h[k])
             .fold(f64::INFINITY, f64::min)
             .max(0.0);
-        let nearest = clearance.nearest(&pose).expect("there is a table");
+        let nearest = clearance.nearest(&s.arm.pose(q)).expect("there is a table");
         assert_eq!(nearest.obstacle, Obstacle::Table);
         assert!(
             (nearest.distance - expected).abs() < 1e-6,
@@ -153,7 +182,20 @@ fn home_is_clear_and_a_stretched_arm_hits_the_table() {
     let s = setup();
     let home = s.arm.pose(&s.params.episode.home);
     let nearest = s.clearance.nearest(&home).expect("obstacles");
-    assert!(nearest.distance > 0.02, "home is {nearest:?}");
+    // The upper arm's tube is the closest: 87 mm above the table, so r_O (29) is near zero at home.
+    assert!(nearest.distance > 0.08, "home is {nearest:?}");
+    assert!(
+        s.params
+            .reward
+            .reward(
+                &Point3::origin(),
+                &Point3::origin(),
+                &JointVector::zeros(),
+                nearest.distance
+            )
+            .r_o
+            < 0.01
+    );
     // At q = 0 the arm lies horizontal with the wrist below the shoulder: the table is hit.
     let flat = s.arm.pose(&JointVector::zeros());
     let hit = s.clearance.nearest(&flat).expect("obstacles");

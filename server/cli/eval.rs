@@ -1,0 +1,217 @@
+//! `shared-control eval`: controllers × test traces on the simulated arm, in parallel, into a
+//! report like the paper's Tables 2 and 3 with its figures (`report.md`, `results.json`, SVGs);
+//! `eval merge` combines the outputs of `--shard i/n` runs into one report.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use shared_control::config::{ControllerKind, Controllers, embedded};
+use shared_control::eval::figures::{self, CurvePoint};
+use shared_control::eval::results::{CURVE_FILE, Output, REPORT_FILE, Results};
+use shared_control::eval::{self, Plan, Shard, TraceSource};
+use shared_control::reference::synth::TraceSet;
+
+use super::setup::{SetupArgs, check_duration};
+
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct EvalArgs {
+    #[command(subcommand)]
+    pub command: Option<EvalCommand>,
+    #[command(flatten)]
+    pub run: EvalRunArgs,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum EvalCommand {
+    /// Combine the output directories of `eval --shard i/n` runs (all n of them) into one report.
+    Merge(MergeArgs),
+}
+
+#[derive(Args, Debug)]
+pub struct EvalRunArgs {
+    /// Controllers to compare, comma-separated: drl, mpc, direct.
+    #[arg(long, value_delimiter = ',', default_value = "drl,mpc,direct")]
+    pub controllers: Vec<ControllerKind>,
+    /// Generated test sets, comma-separated: set1 (in-distribution), set2 (faster), set3 (higher z), train.
+    #[arg(long, value_delimiter = ',', default_value = "set1,set2,set3")]
+    pub sets: Vec<TraceSet>,
+    /// Generated trajectories per set.
+    #[arg(long, default_value_t = 100)]
+    pub trajectories: usize,
+    /// Length of each generated trajectory (s), the 5 s idle included.
+    #[arg(long, default_value_t = 40.0)]
+    pub duration: f64,
+    /// Seed of the generated trajectories.
+    #[arg(long, default_value_t = 2026)]
+    pub seed: u64,
+    /// Evaluate the CSV/JSON trace files in this directory instead of generated sets.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["sets", "trajectories", "duration", "seed"])]
+    pub traces: Option<PathBuf>,
+    /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
+    #[arg(long, value_name = "DIR")]
+    pub policy: Option<PathBuf>,
+    /// Run only the i-th (from 0) of n disjoint slices of the traces, e.g. 0/4; combine the
+    /// outputs with `eval merge`.
+    #[arg(long, value_name = "i/n")]
+    pub shard: Option<Shard>,
+    /// Output directory (created if needed).
+    #[arg(long, value_name = "DIR", required = true)]
+    pub out: Option<PathBuf>,
+    /// Print the aggregate as one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
+    #[command(flatten)]
+    pub setup: SetupArgs,
+}
+
+#[derive(Args, Debug)]
+pub struct MergeArgs {
+    /// Output directories of the shards.
+    #[arg(required = true, value_name = "DIR")]
+    pub shards: Vec<PathBuf>,
+    /// Where the merged report goes.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Print the aggregate as one JSON object on stdout.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(args: &EvalArgs) -> Result<()> {
+    match &args.command {
+        Some(EvalCommand::Merge(merge)) => run_merge(merge),
+        None => run_eval(&args.run),
+    }
+}
+
+/// The files a setup came from, for the report and for checking that shards match.
+fn setup_description(args: &EvalRunArgs) -> serde_json::Value {
+    let file = |p: &Option<PathBuf>| p.as_ref().map_or("embedded".to_owned(), |p| p.display().to_string());
+    serde_json::json!({
+        "scene": file(&args.setup.scene),
+        "params": file(&args.setup.params),
+        "urdf": file(&args.setup.urdf),
+        "cover": args.setup.cover.clone().unwrap_or_else(|| "paper".to_owned()),
+        "policy": file(&args.policy),
+    })
+}
+
+/// The learning curve of the evaluated policy: the shipped one's, or `learning_curve.csv` beside
+/// a policy given with `--policy` (none if it has none).
+fn learning_curve(policy: Option<&Path>) -> Result<Option<Vec<CurvePoint>>> {
+    match policy {
+        None => Ok(Some(figures::parse_curve(
+            embedded::LEARNING_CURVE,
+            "urdf/naf-policy/learning_curve.csv (embedded)",
+        )?)),
+        Some(dir) => {
+            let path = dir.join(CURVE_FILE);
+            if !path.exists() {
+                return Ok(None);
+            }
+            let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+            Ok(Some(figures::parse_curve(&text, &path.display().to_string())?))
+        }
+    }
+}
+
+fn run_eval(args: &EvalRunArgs) -> Result<()> {
+    let out = args.out.as_ref().context("--out DIR is required")?;
+    let source = match &args.traces {
+        Some(dir) => TraceSource::directory(dir)?,
+        None => {
+            if args.trajectories == 0 {
+                anyhow::bail!("--trajectories must be at least 1");
+            }
+            TraceSource::Generated {
+                sets: args.sets.clone(),
+                trajectories: args.trajectories,
+                duration_s: check_duration(args.duration)?,
+                seed: args.seed,
+            }
+        }
+    };
+    let mut controllers_in_order = Vec::new();
+    for c in &args.controllers {
+        if !controllers_in_order.contains(c) {
+            controllers_in_order.push(*c);
+        }
+    }
+    let plan = Plan {
+        controllers: controllers_in_order,
+        source,
+        setup: setup_description(args),
+    };
+    let setup = args.setup.load()?;
+    let controllers = Controllers::new(&setup, args.policy.as_deref())?;
+    let curve = if plan.controllers.contains(&ControllerKind::Drl) {
+        learning_curve(args.policy.as_deref())?
+    } else {
+        None
+    };
+
+    let traces = plan
+        .source
+        .traces()
+        .into_iter()
+        .filter(|t| args.shard.is_none_or(|s| s.holds(t)))
+        .count();
+    let bar = ProgressBar::new(traces as u64);
+    bar.set_style(
+        ProgressStyle::with_template(&format!(
+            "{{bar:30}} {{pos}}/{{len}} traces × {} controllers  [{{elapsed_precise}}, ETA {{eta}}]",
+            plan.controllers.len()
+        ))
+        .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let started = Instant::now();
+    let evaluation = eval::evaluate(&plan, args.shard, &controllers, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let wall_s = started.elapsed().as_secs_f64();
+    let output = Output {
+        results: Results::new(plan, args.shard, &evaluation, rayon::current_num_threads(), wall_s),
+        series: evaluation.series,
+        learning_curve: curve,
+    };
+    finish(&output, out, args.json)
+}
+
+fn run_merge(args: &MergeArgs) -> Result<()> {
+    let parts = args
+        .shards
+        .iter()
+        .map(|dir| Output::read(dir).with_context(|| format!("cannot read the shard output in {}", dir.display())))
+        .collect::<Result<Vec<_>>>()?;
+    let merged = Output::merge(parts)?;
+    finish(&merged, &args.out, args.json)
+}
+
+/// Writes the output directory, then prints the aggregate (`--json`) or where the report is.
+fn finish(output: &Output, out: &Path, json: bool) -> Result<()> {
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    output.write(out)?;
+    let r = &output.results;
+    if json {
+        println!("{}", serde_json::to_string(&r.aggregate_json())?);
+    } else {
+        let episodes = r.episodes.len();
+        eprintln!(
+            "{episodes} episodes in {:.1} s; report in {}",
+            r.wall_s,
+            out.join(REPORT_FILE).display()
+        );
+        for f in &r.findings {
+            let verdict = match f.reproduced {
+                Some(true) => "reproduced",
+                Some(false) => "not reproduced",
+                None => "not evaluated",
+            };
+            eprintln!("  {verdict}: {}", f.claim);
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,228 @@
+//! From per-episode rows to the report's figures: one [`GroupStats`] per (set, controller) —
+//! the paper's Tables 2 and 3 and the safety, tracking and timing columns — and the two
+//! [`Finding`]s the paper draws from them, checked against our numbers.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use super::stats::{ComputeFigures, LatencyHistogram, MeanStd, relative_change};
+use super::{EpisodeRow, Plan, latency_key};
+use crate::config::ControllerKind;
+use crate::episode::AxisRmse;
+
+/// The set every other set is compared with (Table 3).
+pub const BASE_SET: &str = "set1";
+
+/// Change of the mean cost relative to [`BASE_SET`] (fractions: +0.41 = 41 % more cost).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Change {
+    #[serde(rename = "J_n")]
+    pub j_n: f64,
+    #[serde(rename = "J_hat_n")]
+    pub j_hat_n: f64,
+}
+
+/// One controller on one set.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GroupStats {
+    pub set: String,
+    pub controller: ControllerKind,
+    /// Episodes that ran to their end (the statistics are over these).
+    pub episodes: usize,
+    /// Episodes that failed (see the rows' `error`).
+    pub failed: usize,
+    #[serde(rename = "J_n")]
+    pub j_n: Option<MeanStd>,
+    #[serde(rename = "J_hat_n")]
+    pub j_hat_n: Option<MeanStd>,
+    /// Against the same controller on set1; absent for set1 itself or without set1.
+    pub change_vs_set1: Option<Change>,
+    /// Steps with d_O ≤ 0, over all episodes.
+    pub collision_steps: usize,
+    /// Episodes with at least one such step.
+    pub colliding_episodes: usize,
+    /// The smallest d_O of any episode (m).
+    pub min_distance_m: Option<f64>,
+    /// The mean over episodes of each episode's smallest d_O (m).
+    pub mean_min_distance_m: Option<f64>,
+    /// RMS tracking error over every step of every episode (m).
+    pub tracking_rmse_m: Option<AxisRmse>,
+    pub compute: ComputeFigures,
+}
+
+/// The groups of `plan` over `rows`, sets in plan order, controllers in plan order within each.
+pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, LatencyHistogram>) -> Vec<GroupStats> {
+    let mut out: Vec<GroupStats> = Vec::new();
+    for set in plan.source.sets() {
+        for &controller in &plan.controllers {
+            let mine: Vec<&EpisodeRow> = rows
+                .iter()
+                .filter(|r| r.set == set && r.controller == controller)
+                .collect();
+            let done: Vec<_> = mine.iter().filter_map(|r| r.summary.as_ref()).collect();
+            let j_n: Vec<f64> = done.iter().map(|s| s.returns.j_n).collect();
+            let j_hat_n: Vec<f64> = done.iter().map(|s| s.returns.j_hat_n).collect();
+            let minima: Vec<f64> = done.iter().filter_map(|s| s.min_distance_m).collect();
+            let steps: usize = done.iter().map(|s| s.steps).sum();
+            let pooled = |axis: fn(&AxisRmse) -> f64| {
+                (done
+                    .iter()
+                    .map(|s| axis(&s.tracking_rmse_m).powi(2) * s.steps as f64)
+                    .sum::<f64>()
+                    / steps as f64)
+                    .sqrt()
+            };
+            out.push(GroupStats {
+                set: set.clone(),
+                controller,
+                episodes: done.len(),
+                failed: mine.len() - done.len(),
+                j_n: MeanStd::of(&j_n),
+                j_hat_n: MeanStd::of(&j_hat_n),
+                change_vs_set1: None,
+                collision_steps: done.iter().map(|s| s.collisions).sum(),
+                colliding_episodes: done.iter().filter(|s| s.collisions > 0).count(),
+                min_distance_m: minima.iter().copied().reduce(f64::min),
+                mean_min_distance_m: MeanStd::of(&minima).map(|m| m.mean),
+                tracking_rmse_m: (steps > 0).then(|| AxisRmse {
+                    x: pooled(|e| e.x),
+                    y: pooled(|e| e.y),
+                    z: pooled(|e| e.z),
+                    norm: pooled(|e| e.norm),
+                }),
+                compute: latency
+                    .get(&latency_key(controller, &set))
+                    .cloned()
+                    .unwrap_or_default()
+                    .figures(),
+            });
+        }
+    }
+    let bases: Vec<GroupStats> = out.iter().filter(|g| g.set == BASE_SET).cloned().collect();
+    for group in out.iter_mut().filter(|g| g.set != BASE_SET) {
+        let base = bases.iter().find(|b| b.controller == group.controller);
+        group.change_vs_set1 = base.and_then(|b| {
+            Some(Change {
+                j_n: relative_change(group.j_n?.mean, b.j_n?.mean)?,
+                j_hat_n: relative_change(group.j_hat_n?.mean, b.j_hat_n?.mean)?,
+            })
+        });
+    }
+    out
+}
+
+/// Compute time per tick of each controller over all its sets.
+pub fn compute_by_controller(
+    plan: &Plan,
+    latency: &BTreeMap<String, LatencyHistogram>,
+) -> Vec<(ControllerKind, ComputeFigures)> {
+    plan.controllers
+        .iter()
+        .map(|&controller| {
+            let mut all = LatencyHistogram::default();
+            for set in plan.source.sets() {
+                if let Some(h) = latency.get(&latency_key(controller, &set)) {
+                    all.merge(h);
+                }
+            }
+            (controller, all.figures())
+        })
+        .collect()
+}
+
+/// Growth of |J_n| from set1 to set3 above which a controller counts as degraded.
+pub const DEGRADATION_THRESHOLD: f64 = 0.10;
+
+/// One of the paper's conclusions, and whether our numbers bear it out.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Finding {
+    pub claim: String,
+    /// What the paper measured.
+    pub paper: String,
+    /// What we measured; or why the plan cannot say.
+    pub ours: String,
+    /// `None` when the plan lacks the controllers or sets the claim needs.
+    pub reproduced: Option<bool>,
+}
+
+/// The paper's two findings: DRL beats MPC in-distribution (Table 2, Set 1 of Table 3), and DRL
+/// degrades out of distribution (set3) while MPC does not (Table 3).
+pub fn findings(groups: &[GroupStats]) -> Vec<Finding> {
+    let find = |set: &str, controller: ControllerKind| {
+        groups
+            .iter()
+            .find(|g| g.set == set && g.controller == controller && g.episodes > 0)
+    };
+    let mut out = Vec::new();
+
+    let claim = "DRL achieves a better (higher) J_n and Ĵ_n than MPC in-distribution (set1)".to_owned();
+    let paper = "25 real-arm runs: J_n −1.70·10⁴ (DRL) vs −1.84·10⁴ (MPC), Ĵ_n −2.24 vs −2.48·10⁴".to_owned();
+    out.push(match (find(BASE_SET, ControllerKind::Drl), find(BASE_SET, ControllerKind::Mpc)) {
+        (Some(drl), Some(mpc)) => {
+            let (d, m) = (drl.j_n.map_or(f64::NAN, |v| v.mean), mpc.j_n.map_or(f64::NAN, |v| v.mean));
+            let (dh, mh) = (
+                drl.j_hat_n.map_or(f64::NAN, |v| v.mean),
+                mpc.j_hat_n.map_or(f64::NAN, |v| v.mean),
+            );
+            Finding {
+                claim,
+                paper,
+                ours: format!(
+                    "{} set1 traces: J_n {:.3}·10⁴ (DRL) vs {:.3}·10⁴ (MPC), DRL's |J_n| {:+.1} % against MPC's; Ĵ_n {:.3} vs {:.3}·10⁴, {:+.1} %",
+                    drl.episodes,
+                    d / 1e4,
+                    m / 1e4,
+                    (d / m - 1.0) * 100.0,
+                    dh / 1e4,
+                    mh / 1e4,
+                    (dh / mh - 1.0) * 100.0,
+                ),
+                reproduced: Some(d > m && dh > mh),
+            }
+        }
+        _ => Finding {
+            claim,
+            paper,
+            ours: "not evaluated: needs drl and mpc on set1".to_owned(),
+            reproduced: None,
+        },
+    });
+
+    let claim = format!(
+        "DRL degrades out of distribution (set3, higher z) while MPC does not: |J_n| grows by more than {:.0} % from set1 to set3 for DRL, by at most that for MPC",
+        DEGRADATION_THRESHOLD * 100.0
+    );
+    let paper = "|J_n| +41 % (DRL) and −19 % (MPC) from Set 1 to Set 3; |Ĵ_n| +67 % and −22 %".to_owned();
+    out.push(match (find("set3", ControllerKind::Drl), find("set3", ControllerKind::Mpc)) {
+        (Some(drl), Some(mpc)) => match (drl.change_vs_set1, mpc.change_vs_set1) {
+            (Some(d), Some(m)) => Finding {
+                claim,
+                paper,
+                ours: format!(
+                    "|J_n| {:+.0} % (DRL) and {:+.0} % (MPC); |Ĵ_n| {:+.0} % and {:+.0} %; on set3 J_n {:.3}·10⁴ (DRL) vs {:.3}·10⁴ (MPC)",
+                    d.j_n * 100.0,
+                    m.j_n * 100.0,
+                    d.j_hat_n * 100.0,
+                    m.j_hat_n * 100.0,
+                    drl.j_n.map_or(f64::NAN, |v| v.mean) / 1e4,
+                    mpc.j_n.map_or(f64::NAN, |v| v.mean) / 1e4,
+                ),
+                reproduced: Some(d.j_n > DEGRADATION_THRESHOLD && m.j_n <= DEGRADATION_THRESHOLD),
+            },
+            _ => Finding {
+                claim,
+                paper,
+                ours: "not evaluated: needs drl and mpc on set1 as well".to_owned(),
+                reproduced: None,
+            },
+        },
+        _ => Finding {
+            claim,
+            paper,
+            ours: "not evaluated: needs drl and mpc on set3".to_owned(),
+            reproduced: None,
+        },
+    });
+    out
+}

@@ -1,0 +1,314 @@
+//! Evaluation: every controller of a plan on every trace of its test sets, each episode through
+//! the one episode loop ([`crate::episode::run`]) on the simulated arm from home, in parallel on
+//! all cores; then the paper's comparisons over the per-episode J_n (39) and Ĵ_n (40): Table 2
+//! (set1, mean and standard deviation), Table 3 (per set, and the change relative to set1), and
+//! the figures of tracking and joint speeds.
+//!
+//! A plan can be split into disjoint shards (trace k belongs to shard k mod n) that run as
+//! separate jobs; [`results::Results::merge`] adds their outputs up to what one run writes.
+
+pub mod aggregate;
+pub mod figures;
+pub mod report;
+pub mod results;
+pub mod series;
+pub mod stats;
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::str::FromStr;
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::config::{ControllerKind, Controllers};
+use crate::episode::{self, Summary};
+use crate::reference::synth::{self, TraceSet};
+use crate::reference::{Trace, TraceError};
+use series::Series;
+use stats::LatencyHistogram;
+
+/// Where the test references come from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum TraceSource {
+    /// `trajectories` traces of `duration_s` generated per set from `seed`.
+    Generated {
+        sets: Vec<TraceSet>,
+        trajectories: usize,
+        duration_s: f64,
+        seed: u64,
+    },
+    /// The user's trace files, as one set named `set`.
+    Files { set: String, files: Vec<PathBuf> },
+}
+
+impl TraceSource {
+    /// Every `*.csv` and `*.json` file in `dir`, in name order, as a set named after the directory.
+    pub fn directory(dir: &Path) -> Result<Self, EvalError> {
+        let listing = |e: std::io::Error| EvalError::Directory {
+            path: dir.to_path_buf(),
+            message: e.to_string(),
+        };
+        let mut files = Vec::new();
+        for entry in std::fs::read_dir(dir).map_err(listing)? {
+            let path = entry.map_err(listing)?.path();
+            let is_trace = path
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| e.eq_ignore_ascii_case("csv") || e.eq_ignore_ascii_case("json"));
+            if is_trace && path.is_file() {
+                files.push(path);
+            }
+        }
+        if files.is_empty() {
+            return Err(EvalError::Directory {
+                path: dir.to_path_buf(),
+                message: "holds no .csv or .json trace".to_owned(),
+            });
+        }
+        files.sort();
+        let set = dir
+            .canonicalize()
+            .ok()
+            .and_then(|d| d.file_name().map(|n| n.to_string_lossy().into_owned()))
+            .unwrap_or_else(|| "traces".to_owned());
+        Ok(TraceSource::Files { set, files })
+    }
+
+    /// The set names, in report order.
+    pub fn sets(&self) -> Vec<String> {
+        match self {
+            TraceSource::Generated { sets, .. } => sets.iter().map(|s| s.name().to_owned()).collect(),
+            TraceSource::Files { set, .. } => vec![set.clone()],
+        }
+    }
+
+    /// Every trace of the plan, in order.
+    pub fn traces(&self) -> Vec<TraceId> {
+        match self {
+            TraceSource::Generated { sets, trajectories, .. } => sets
+                .iter()
+                .flat_map(|set| (0..*trajectories).map(|index| (set.name().to_owned(), index)))
+                .enumerate()
+                .map(|(ordinal, (set, index))| TraceId { ordinal, set, index })
+                .collect(),
+            TraceSource::Files { set, files } => (0..files.len())
+                .map(|index| TraceId {
+                    ordinal: index,
+                    set: set.clone(),
+                    index,
+                })
+                .collect(),
+        }
+    }
+}
+
+/// One trace of a plan.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TraceId {
+    /// Position in the plan (decides the shard).
+    pub ordinal: usize,
+    pub set: String,
+    /// Index within its set.
+    pub index: usize,
+}
+
+/// What to evaluate: controllers × traces, on a setup the caller describes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    pub controllers: Vec<ControllerKind>,
+    pub source: TraceSource,
+    /// The files the setup came from (scene, parameters, robot, cover, policy), as the caller
+    /// names them; shards merge only when this matches.
+    pub setup: serde_json::Value,
+}
+
+/// The i-th (from 0) of n disjoint slices of a plan's traces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    pub index: usize,
+    pub count: usize,
+}
+
+impl Shard {
+    pub fn holds(&self, trace: &TraceId) -> bool {
+        trace.ordinal % self.count == self.index
+    }
+}
+
+impl fmt::Display for Shard {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl FromStr for Shard {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let bad = || format!("shard `{s}` must be i/n with 0 ≤ i < n, e.g. 0/4 (the first of four)");
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let (index, count): (usize, usize) = (
+            i.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
+        if count == 0 || index >= count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+}
+
+/// One controller on one trace.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeRow {
+    pub set: String,
+    pub trace_index: usize,
+    pub controller: ControllerKind,
+    /// The `run` contract; absent when the episode failed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub summary: Option<Summary>,
+    /// Why the episode could not run to its end.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// What a plan (or a shard of it) produced.
+#[derive(Debug, Clone, Default)]
+pub struct Evaluation {
+    /// In plan order: trace by trace, the controllers in the plan's order.
+    pub rows: Vec<EpisodeRow>,
+    /// Compute time per tick, keyed by [`latency_key`].
+    pub latency: BTreeMap<String, LatencyHistogram>,
+    /// Step-by-step records of the figure trajectories (the first trace of every set).
+    pub series: Vec<Series>,
+}
+
+/// The key of a (controller, set) group in latency maps.
+pub fn latency_key(controller: ControllerKind, set: &str) -> String {
+    format!("{controller}/{set}")
+}
+
+/// Why an evaluation could not start.
+#[derive(Debug, thiserror::Error)]
+pub enum EvalError {
+    #[error("trace directory {}: {message}", path.display())]
+    Directory { path: PathBuf, message: String },
+    #[error(transparent)]
+    Trace(#[from] TraceError),
+    #[error("the plan names no controller")]
+    NoController,
+    #[error("the plan holds no trace")]
+    NoTrace,
+}
+
+/// Runs the plan's episodes (those of `shard`, or all), in parallel; `on_trace` is called once
+/// per finished trace (for a progress bar). An episode that fails is kept as a row with its error.
+pub fn evaluate(
+    plan: &Plan,
+    shard: Option<Shard>,
+    controllers: &Controllers,
+    on_trace: &(dyn Fn() + Sync),
+) -> Result<Evaluation, EvalError> {
+    if plan.controllers.is_empty() {
+        return Err(EvalError::NoController);
+    }
+    let traces: Vec<TraceId> = plan
+        .source
+        .traces()
+        .into_iter()
+        .filter(|t| shard.is_none_or(|s| s.holds(t)))
+        .collect();
+    if plan.source.traces().is_empty() {
+        return Err(EvalError::NoTrace);
+    }
+    // User files are read (and checked) before anything runs, so a bad file stops the run at once.
+    let loaded: BTreeMap<usize, Trace> = match &plan.source {
+        TraceSource::Files { files, .. } => traces
+            .iter()
+            .map(|t| Ok((t.index, Trace::load(&files[t.index])?)))
+            .collect::<Result<_, TraceError>>()?,
+        TraceSource::Generated { .. } => BTreeMap::new(),
+    };
+    let reference = |t: &TraceId| -> Trace {
+        match &plan.source {
+            TraceSource::Generated {
+                sets, duration_s, seed, ..
+            } => {
+                let set = sets
+                    .iter()
+                    .find(|s| s.name() == t.set)
+                    .copied()
+                    .unwrap_or(TraceSet::Set1);
+                synth::generate(set, *seed, t.index as u32, *duration_s)
+            }
+            TraceSource::Files { .. } => loaded[&t.index].clone(),
+        }
+    };
+
+    let setup = controllers.setup();
+    let per_trace: Vec<Evaluation> = traces
+        .par_iter()
+        .map(|t| {
+            let trace = reference(t);
+            let mut out = Evaluation::default();
+            for &kind in &plan.controllers {
+                let mut controller = controllers.build(kind);
+                let result = episode::run(setup, &trace, controller.as_mut(), &mut setup.sim_link(), &mut |_| {});
+                let mut row = EpisodeRow {
+                    set: t.set.clone(),
+                    trace_index: t.index,
+                    controller: kind,
+                    summary: None,
+                    error: None,
+                };
+                match result {
+                    Ok(log) => {
+                        let histogram = out.latency.entry(latency_key(kind, &t.set)).or_default();
+                        for step in &log.steps {
+                            histogram.record(step.compute_us);
+                        }
+                        if t.index == 0 {
+                            out.series.push(Series::of(&t.set, kind, &log));
+                        }
+                        row.summary = Some(log.summary);
+                    }
+                    Err(e) => row.error = Some(format!("{}: {e}", trace.name())),
+                }
+                out.rows.push(row);
+            }
+            on_trace();
+            out
+        })
+        .collect();
+
+    let mut all = Evaluation::default();
+    for part in per_trace {
+        all.absorb(part);
+    }
+    Ok(all)
+}
+
+impl Evaluation {
+    /// Adds another (disjoint) evaluation's episodes, histograms and series.
+    pub fn absorb(&mut self, other: Evaluation) {
+        self.rows.extend(other.rows);
+        for (key, histogram) in other.latency {
+            self.latency.entry(key).or_default().merge(&histogram);
+        }
+        self.series.extend(other.series);
+    }
+
+    /// Puts rows and series in plan order (sets, then trace index, then controllers), the order
+    /// one unsharded run produces.
+    pub fn sort(&mut self, plan: &Plan) {
+        let sets = plan.source.sets();
+        let set_rank = |s: &str| sets.iter().position(|x| x == s).unwrap_or(usize::MAX);
+        let controller_rank = |c: ControllerKind| plan.controllers.iter().position(|x| *x == c).unwrap_or(usize::MAX);
+        self.rows
+            .sort_by_key(|r| (set_rank(&r.set), r.trace_index, controller_rank(r.controller)));
+        self.series
+            .sort_by_key(|s| (set_rank(&s.set), controller_rank(s.controller)));
+    }
+}

@@ -1,0 +1,224 @@
+//! `report.md`: the evaluation as a reader wants it — the plan, Table 2 (set1), Table 3 (every
+//! set, and the change relative to set1), whether the paper's findings reproduce, collisions and
+//! tracking, compute time, and the figures (drawn here, by [`super::figures`]).
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use super::TraceSource;
+use super::aggregate::{BASE_SET, GroupStats};
+use super::figures;
+use super::results::{Output, OutputError};
+use super::series::Series;
+use super::stats::MeanStd;
+
+/// Draws every figure the output has data for into `dir`; returns their file names.
+pub fn draw_figures(dir: &Path, output: &Output) -> Result<Vec<String>, OutputError> {
+    let mut files = Vec::new();
+    for set in output.results.plan.source.sets() {
+        let series: Vec<&Series> = output.series.iter().filter(|s| s.set == set).collect();
+        if series.is_empty() {
+            continue;
+        }
+        let name = format!("tracking_{set}.svg");
+        figures::tracking(&dir.join(&name), &set, &series)?;
+        files.push(name);
+        let name = format!("joint_speeds_{set}.svg");
+        figures::joint_speeds(&dir.join(&name), &set, &series)?;
+        files.push(name);
+    }
+    if let Some(curve) = &output.learning_curve {
+        let name = "learning_curve.svg".to_owned();
+        figures::learning_curve(&dir.join(&name), curve)?;
+        files.push(name);
+    }
+    Ok(files)
+}
+
+/// ×10⁴, as the paper's tables print J_n.
+fn e4(value: Option<MeanStd>, pick: fn(MeanStd) -> f64) -> String {
+    value.map_or("–".to_owned(), |v| format!("{:.3}", pick(v) / 1e4))
+}
+
+fn percent(value: Option<f64>) -> String {
+    value.map_or("–".to_owned(), |v| format!("{:+.1} %", v * 100.0))
+}
+
+fn millimetres(value: Option<f64>) -> String {
+    value.map_or("–".to_owned(), |v| format!("{:.1}", v * 1e3))
+}
+
+/// The report's text; `figure_files` are the figures [`draw_figures`] wrote.
+pub fn markdown(output: &Output, figure_files: &[String]) -> String {
+    let r = &output.results;
+    let mut md = String::new();
+    let controllers: Vec<String> = r.plan.controllers.iter().map(|c| c.to_string()).collect();
+    let sets = r.plan.source.sets();
+    let _ = writeln!(md, "# Evaluation: {} on {}\n", controllers.join(", "), sets.join(", "));
+    match &r.plan.source {
+        TraceSource::Generated {
+            trajectories,
+            duration_s,
+            seed,
+            ..
+        } => {
+            let _ = writeln!(
+                md,
+                "{trajectories} generated trajectories of {duration_s} s per set (seed {seed}), every controller on every trajectory, on the simulated UR5 from its home configuration."
+            );
+        }
+        TraceSource::Files { set, files } => {
+            let _ = writeln!(
+                md,
+                "{} user trace files (set `{set}`), every controller on every trace, on the simulated UR5 from its home configuration.",
+                files.len()
+            );
+        }
+    }
+    let shard = r
+        .shard
+        .map_or(String::new(), |s| format!(" This is shard {s} of the plan."));
+    let _ = writeln!(
+        md,
+        "Setup: `{}`. shared-control {}, {} worker thread(s), {:.1} s of evaluation.{shard}\n",
+        r.plan.setup, r.version, r.threads, r.wall_s
+    );
+    let _ = writeln!(
+        md,
+        "J_n (39) sums the reward (26)–(29) over an episode, Ĵ_n (40) the MPC's quadratic reward (36); both are costs, so higher (closer to 0) is better. Standard deviations are over episodes (n − 1).\n"
+    );
+
+    let failed: usize = r.groups.iter().map(|g| g.failed).sum();
+    if failed > 0 {
+        let _ = writeln!(
+            md,
+            "**{failed} episode(s) failed** and are left out of the statistics:\n"
+        );
+        for row in r.episodes.iter().filter_map(|e| e.error.as_ref().map(|err| (e, err))) {
+            let _ = writeln!(
+                md,
+                "- {} {} #{}: {}",
+                row.0.controller, row.0.set, row.0.trace_index, row.1
+            );
+        }
+        md.push('\n');
+    }
+
+    let base: Vec<&GroupStats> = r.groups.iter().filter(|g| g.set == BASE_SET).collect();
+    if !base.is_empty() {
+        let _ = writeln!(md, "## Table 2: set1 (in-distribution)\n");
+        let _ = writeln!(
+            md,
+            "| controller | episodes | J_n mean (×10⁴) | J_n std | Ĵ_n mean (×10⁴) | Ĵ_n std |"
+        );
+        let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|");
+        for g in &base {
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} | {} | {} |",
+                g.controller,
+                g.episodes,
+                e4(g.j_n, |v| v.mean),
+                e4(g.j_n, |v| v.std),
+                e4(g.j_hat_n, |v| v.mean),
+                e4(g.j_hat_n, |v| v.std)
+            );
+        }
+        let _ = writeln!(
+            md,
+            "\nThe paper (25 runs of 40 s on the real arm): DRL −1.70 ± 0.22, MPC −1.84 ± 0.25 (J_n); DRL −2.24 ± 0.32, MPC −2.48 ± 0.32 (Ĵ_n).\n"
+        );
+    }
+
+    let _ = writeln!(md, "## Table 3: every set\n");
+    let _ = writeln!(
+        md,
+        "| set | controller | J_n mean (×10⁴) | Ĵ_n mean (×10⁴) | J_n vs set1 | Ĵ_n vs set1 |"
+    );
+    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|");
+    for g in &r.groups {
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} |",
+            g.set,
+            g.controller,
+            e4(g.j_n, |v| v.mean),
+            e4(g.j_hat_n, |v| v.mean),
+            percent(g.change_vs_set1.map(|c| c.j_n)),
+            percent(g.change_vs_set1.map(|c| c.j_hat_n))
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\n\"vs set1\" is the change of the mean cost's magnitude against the same controller on set1 (+41 % = 41 % more cost). The paper: set2 DRL −3.91, MPC −4.16; set3 DRL −2.70 (+41 %), MPC −1.72 (−19 %) (J_n, ×10⁴).\n"
+    );
+
+    let _ = writeln!(md, "## Do the paper's findings reproduce?\n");
+    for f in &r.findings {
+        let verdict = match f.reproduced {
+            Some(true) => "**Yes.**",
+            Some(false) => "**No.**",
+            None => "**Not evaluated.**",
+        };
+        let _ = writeln!(md, "- {verdict} {}. Ours: {}. Paper: {}.", f.claim, f.ours, f.paper);
+    }
+    md.push('\n');
+
+    let _ = writeln!(md, "## Collisions and tracking\n");
+    let _ = writeln!(
+        md,
+        "| set | controller | collision steps | colliding episodes | min d_O (mm) | mean of episode min d_O (mm) | RMSE x (mm) | RMSE y (mm) | RMSE z (mm) | RMSE ‖e‖ (mm) |"
+    );
+    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    for g in &r.groups {
+        let e = g.tracking_rmse_m;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} / {} | {} | {} | {} | {} | {} | {} |",
+            g.set,
+            g.controller,
+            g.collision_steps,
+            g.colliding_episodes,
+            g.episodes,
+            millimetres(g.min_distance_m),
+            millimetres(g.mean_min_distance_m),
+            millimetres(e.map(|e| e.x)),
+            millimetres(e.map(|e| e.y)),
+            millimetres(e.map(|e| e.z)),
+            millimetres(e.map(|e| e.norm))
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nA collision step is one with d_O ≤ 0: the arm's exact geometry touches the table or the box.\n"
+    );
+
+    let _ = writeln!(md, "## Compute time per tick\n");
+    let _ = writeln!(md, "| controller | ticks | mean (µs) | p99 (µs) | worst (µs) |");
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|");
+    for c in &r.compute_by_controller {
+        let f = c.figures;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:.1} | {:.1} | {:.1} |",
+            c.controller, f.ticks, f.mean_us, f.p99_us, f.max_us
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nMeasured inside the episodes, with {} worker thread(s) busy; p99 is an upper bound within 12 % (histogram buckets).\n",
+        r.threads
+    );
+
+    if !figure_files.is_empty() {
+        let _ = writeln!(md, "## Figures\n");
+        let _ = writeln!(
+            md,
+            "The first trajectory of each set; the step-by-step data is in `series/`.\n"
+        );
+        for f in figure_files {
+            let _ = writeln!(md, "![{f}]({f})\n");
+        }
+    }
+    md
+}

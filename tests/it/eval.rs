@@ -1,0 +1,397 @@
+//! Evaluation: the report's arithmetic against hand-computed numbers, shards that merge into
+//! exactly what one run produces, and the `eval` command's report with every table and figure.
+
+use std::path::Path;
+use std::process::Command;
+
+use shared_control::config::{ControllerKind, Controllers};
+use shared_control::control::reward::Returns;
+use shared_control::episode::{AxisRmse, Summary, TimingStats};
+use shared_control::eval::aggregate::{self, GroupStats};
+use shared_control::eval::results::{Output, Results};
+use shared_control::eval::stats::{LatencyHistogram, MeanStd, relative_change};
+use shared_control::eval::{self, EpisodeRow, Plan, Shard, TraceSource};
+use shared_control::reference::synth::{self, TraceSet};
+
+use crate::common::setup;
+
+fn summary(j_n: f64, j_hat_n: f64, collisions: usize, min_distance: f64, rmse_x: f64, steps: usize) -> Summary {
+    Summary {
+        controller: String::new(),
+        trace: String::new(),
+        steps,
+        duration_s: steps as f64 * 0.05,
+        returns: Returns { j_n, j_hat_n },
+        collisions,
+        min_distance_m: Some(min_distance),
+        tracking_rmse_m: AxisRmse {
+            x: rmse_x,
+            y: 0.0,
+            z: 0.0,
+            norm: rmse_x,
+        },
+        compute_us: TimingStats {
+            mean: 1.0,
+            p50: 1.0,
+            p99: 1.0,
+            max: 1.0,
+        },
+        controller_report: serde_json::Map::new(),
+    }
+}
+
+fn row(set: &str, index: usize, controller: ControllerKind, s: Summary) -> EpisodeRow {
+    EpisodeRow {
+        set: set.to_owned(),
+        trace_index: index,
+        controller,
+        summary: Some(s),
+        error: None,
+    }
+}
+
+fn plan(controllers: Vec<ControllerKind>, sets: Vec<TraceSet>, trajectories: usize, duration_s: f64) -> Plan {
+    Plan {
+        controllers,
+        source: TraceSource::Generated {
+            sets,
+            trajectories,
+            duration_s,
+            seed: 11,
+        },
+        setup: serde_json::json!({ "scene": "embedded" }),
+    }
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-9 * b.abs().max(1.0)
+}
+
+#[test]
+fn mean_std_and_relative_change_match_hand_computation() {
+    let m = MeanStd::of(&[-1.0, -2.0, -3.0, -6.0]).expect("values");
+    assert!(close(m.mean, -3.0));
+    // Σ(v − mean)² = 4 + 1 + 0 + 9 = 14, over n − 1 = 3.
+    assert!(close(m.std, (14.0f64 / 3.0).sqrt()));
+    assert_eq!(MeanStd::of(&[5.0]).map(|m| m.std), Some(0.0));
+    assert_eq!(MeanStd::of(&[]), None);
+    // The paper's set3 DRL figure: −2.70 against −1.91 is 41 % more cost; MPC −1.72 is 10 % less.
+    assert!(close(relative_change(-2.70, -1.91).expect("base"), 0.79 / 1.91));
+    assert!(close(relative_change(-1.72, -2.13).expect("base"), -0.41 / 2.13));
+    assert_eq!(relative_change(-1.0, 0.0), None);
+}
+
+#[test]
+fn groups_aggregate_rows_per_set_and_controller() {
+    let plan = plan(
+        vec![ControllerKind::Drl, ControllerKind::Mpc],
+        vec![TraceSet::Set1, TraceSet::Set3],
+        2,
+        40.0,
+    );
+    let (drl, mpc) = (ControllerKind::Drl, ControllerKind::Mpc);
+    let rows = vec![
+        row("set1", 0, drl, summary(-10.0, -20.0, 0, 0.05, 0.3, 100)),
+        row("set1", 0, mpc, summary(-12.0, -30.0, 3, 0.0, 0.1, 100)),
+        row("set1", 1, drl, summary(-20.0, -40.0, 0, 0.02, 0.4, 300)),
+        row("set1", 1, mpc, summary(-14.0, -30.0, 0, 0.01, 0.1, 300)),
+        row("set3", 0, drl, summary(-30.0, -60.0, 0, 0.04, 0.5, 100)),
+        EpisodeRow {
+            set: "set3".to_owned(),
+            trace_index: 1,
+            controller: drl,
+            summary: None,
+            error: Some("link failed".to_owned()),
+        },
+        row("set3", 0, mpc, summary(-13.0, -33.0, 0, 0.03, 0.2, 100)),
+        row("set3", 1, mpc, summary(-13.0, -33.0, 0, 0.03, 0.2, 100)),
+    ];
+    let groups = aggregate::groups(&plan, &rows, &Default::default());
+    let names: Vec<(String, ControllerKind)> = groups.iter().map(|g| (g.set.clone(), g.controller)).collect();
+    assert_eq!(
+        names,
+        vec![
+            ("set1".to_owned(), drl),
+            ("set1".to_owned(), mpc),
+            ("set3".to_owned(), drl),
+            ("set3".to_owned(), mpc)
+        ]
+    );
+    let g: &GroupStats = &groups[0];
+    assert_eq!((g.episodes, g.failed), (2, 0));
+    assert!(close(g.j_n.expect("j_n").mean, -15.0));
+    assert!(close(g.j_n.expect("j_n").std, 50f64.sqrt()));
+    assert!(close(g.j_hat_n.expect("j_hat_n").mean, -30.0));
+    assert_eq!(g.min_distance_m, Some(0.02));
+    assert!(close(g.mean_min_distance_m.expect("min"), 0.035));
+    // Pooled over steps: √((0.3²·100 + 0.4²·300) / 400).
+    assert!(close(
+        g.tracking_rmse_m.expect("rmse").x,
+        ((0.09 * 100.0 + 0.16 * 300.0) / 400.0f64).sqrt()
+    ));
+    assert_eq!(g.change_vs_set1, None);
+
+    let m = &groups[1];
+    assert_eq!((m.collision_steps, m.colliding_episodes), (3, 1));
+    assert_eq!(m.min_distance_m, Some(0.0));
+
+    let d3 = &groups[2];
+    assert_eq!((d3.episodes, d3.failed), (1, 1));
+    let change = d3.change_vs_set1.expect("set3 against set1");
+    assert!(close(change.j_n, -30.0 / -15.0 - 1.0));
+    assert!(close(change.j_hat_n, -60.0 / -30.0 - 1.0));
+    let m3 = groups[3].change_vs_set1.expect("set3 against set1");
+    assert!(close(m3.j_n, -13.0 / -13.0 - 1.0));
+
+    // DRL better on set1 (−15 > −13? no: MPC −13 is better), so finding 1 does not reproduce;
+    // DRL +100 % on set3 against MPC 0 %: finding 2 does.
+    let findings = aggregate::findings(&groups);
+    assert_eq!(findings.len(), 2);
+    assert_eq!(findings[0].reproduced, Some(false));
+    assert_eq!(findings[1].reproduced, Some(true));
+    let only_drl = aggregate::groups(&plan_with(vec![drl], vec![TraceSet::Set1]), &rows, &Default::default());
+    assert!(aggregate::findings(&only_drl).iter().all(|f| f.reproduced.is_none()));
+}
+
+fn plan_with(controllers: Vec<ControllerKind>, sets: Vec<TraceSet>) -> Plan {
+    plan(controllers, sets, 2, 40.0)
+}
+
+#[test]
+fn latency_histogram_bounds_quantiles_and_merges_exactly() {
+    let times: Vec<f64> = (1..=1000).map(|i| i as f64).collect();
+    let mut all = LatencyHistogram::default();
+    let (mut a, mut b) = (LatencyHistogram::default(), LatencyHistogram::default());
+    for (i, t) in times.iter().enumerate() {
+        all.record(*t);
+        if i % 3 == 0 { a.record(*t) } else { b.record(*t) }
+    }
+    all.record(f64::NAN);
+    assert_eq!(all.count, 1000);
+    assert!(close(all.mean_us(), 500.5));
+    assert_eq!(all.max_us, 1000.0);
+    let p99 = all.quantile_us(0.99);
+    assert!((990.0..=990.0 * 1.13).contains(&p99), "p99 bound {p99}");
+    let p50 = all.quantile_us(0.5);
+    assert!((500.0..=500.0 * 1.13).contains(&p50), "p50 bound {p50}");
+    a.merge(&b);
+    assert_eq!(a.buckets, all.buckets);
+    assert_eq!(a.count, all.count);
+}
+
+#[test]
+fn shards_parse_and_split_the_plan_disjointly() {
+    assert_eq!("1/4".parse::<Shard>(), Ok(Shard { index: 1, count: 4 }));
+    for bad in ["4/4", "0/0", "1", "a/b", "-1/2"] {
+        let e = bad.parse::<Shard>().expect_err(bad);
+        assert!(e.contains("i/n"), "{e}");
+    }
+    let p = plan(
+        vec![ControllerKind::Direct],
+        vec![TraceSet::Set1, TraceSet::Set2],
+        5,
+        10.0,
+    );
+    let traces = p.source.traces();
+    assert_eq!(traces.len(), 10);
+    for t in &traces {
+        let holders = (0..3).filter(|i| Shard { index: *i, count: 3 }.holds(t)).count();
+        assert_eq!(holders, 1);
+    }
+}
+
+/// An output with the timing (the only thing that differs between runs) taken out.
+fn without_timing(mut output: Output) -> Output {
+    let r = &mut output.results;
+    r.wall_s = 0.0;
+    r.threads = 0;
+    r.latency.clear();
+    for g in &mut r.groups {
+        g.compute = LatencyHistogram::default().figures();
+    }
+    for c in &mut r.compute_by_controller {
+        c.figures = LatencyHistogram::default().figures();
+    }
+    for e in &mut r.episodes {
+        if let Some(s) = &mut e.summary {
+            s.compute_us = TimingStats::from_samples(&[]);
+        }
+    }
+    output
+}
+
+fn run_plan(plan: &Plan, shard: Option<Shard>, controllers: &Controllers, dir: &Path) -> Output {
+    let evaluation = eval::evaluate(plan, shard, controllers, &|| {}).expect("evaluation runs");
+    let output = Output {
+        results: Results::new(plan.clone(), shard, &evaluation, 1, 1.0),
+        series: evaluation.series,
+        learning_curve: None,
+    };
+    output.write(dir).expect("output written");
+    Output::read(dir).expect("output reads back")
+}
+
+#[test]
+fn merged_shards_equal_one_unsharded_run() {
+    let setup = setup();
+    let controllers = Controllers::new(&setup, None).expect("shipped policy");
+    let plan = plan(
+        vec![ControllerKind::Drl, ControllerKind::Mpc, ControllerKind::Direct],
+        vec![TraceSet::Set1, TraceSet::Set3],
+        3,
+        8.0,
+    );
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let whole = run_plan(&plan, None, &controllers, &tmp.path().join("whole"));
+    assert_eq!(whole.results.episodes.len(), 18);
+    assert_eq!(whole.series.len(), 6, "first trace of each set, every controller");
+    let shards: Vec<Output> = (0..2)
+        .map(|i| {
+            let shard = Shard { index: i, count: 2 };
+            run_plan(&plan, Some(shard), &controllers, &tmp.path().join(format!("shard{i}")))
+        })
+        .collect();
+    assert_eq!(shards[0].results.episodes.len() + shards[1].results.episodes.len(), 18);
+    // Given in either order.
+    let merged = Output::merge(vec![shards[1].clone(), shards[0].clone()]).expect("merge");
+    let (merged, whole) = (without_timing(merged), without_timing(whole));
+    assert_eq!(merged.results, whole.results);
+    assert_eq!(merged.series, whole.series);
+
+    // Refused: a missing shard, a shard twice, a different plan.
+    let e = Output::merge(vec![shards[0].clone()]).expect_err("missing shard");
+    assert!(e.to_string().contains("missing shard(s) 1/2"), "{e}");
+    let e = Output::merge(vec![shards[0].clone(), shards[0].clone()]).expect_err("twice");
+    assert!(e.to_string().contains("given twice"), "{e}");
+    let mut other = shards[1].clone();
+    other.results.plan.controllers.pop();
+    let e = Output::merge(vec![shards[0].clone(), other]).expect_err("other plan");
+    assert!(e.to_string().contains("different plan"), "{e}");
+}
+
+fn shared_control(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_shared-control"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+#[test]
+fn eval_command_writes_every_table_and_figure() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("report");
+    let o = shared_control(&[
+        "eval",
+        "--trajectories",
+        "4",
+        "--duration",
+        "20",
+        "--out",
+        &out.display().to_string(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let aggregate: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON object");
+    let groups = aggregate["groups"].as_array().expect("groups");
+    assert_eq!(groups.len(), 9, "3 sets × 3 controllers");
+    assert!(groups.iter().all(|g| g["episodes"] == 4));
+    assert_eq!(aggregate["findings"].as_array().map(Vec::len), Some(2));
+
+    let report = std::fs::read_to_string(out.join("report.md")).expect("report.md");
+    for heading in [
+        "## Table 2",
+        "## Table 3",
+        "## Do the paper's findings reproduce?",
+        "## Collisions and tracking",
+        "## Compute time per tick",
+        "## Figures",
+    ] {
+        assert!(report.contains(heading), "report lacks {heading}");
+    }
+    for set in ["set1", "set2", "set3"] {
+        for figure in [format!("tracking_{set}.svg"), format!("joint_speeds_{set}.svg")] {
+            let svg = std::fs::read_to_string(out.join(&figure)).expect("figure written");
+            assert!(svg.contains("<svg") && svg.contains("<polyline"), "{figure} has lines");
+            assert!(report.contains(&format!("]({figure})")), "report links {figure}");
+        }
+        for controller in ["drl", "mpc", "direct"] {
+            assert!(out.join("series").join(format!("{set}_{controller}.csv")).exists());
+            assert!(report.contains(&format!("| {set} | {controller} |")));
+        }
+    }
+    assert!(out.join("learning_curve.svg").exists() && report.contains("](learning_curve.svg)"));
+    let results: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).expect("results.json")).expect("JSON");
+    let episodes = results["episodes"].as_array().expect("episodes");
+    assert_eq!(episodes.len(), 36);
+    assert!(
+        episodes
+            .iter()
+            .all(|e| e["summary"]["J_n"].as_f64().is_some_and(f64::is_finite))
+    );
+}
+
+#[test]
+fn eval_command_takes_user_traces_and_shards_merge_on_the_command_line() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let traces = tmp.path().join("recorded");
+    std::fs::create_dir(&traces).expect("mkdir");
+    for i in 0..3 {
+        let trace = synth::generate(TraceSet::Set2, 5, i, 10.0);
+        std::fs::write(traces.join(format!("hand-{i}.csv")), trace.to_csv()).expect("write");
+    }
+    let dir = |name: &str| tmp.path().join(name).display().to_string();
+    let traces_arg = traces.display().to_string();
+    let base = ["eval", "--controllers", "direct,drl", "--traces", &traces_arg];
+    let run = |extra: &[&str]| {
+        let mut args: Vec<&str> = base.to_vec();
+        args.extend_from_slice(extra);
+        let o = shared_control(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        o
+    };
+    run(&["--out", &dir("whole")]);
+    run(&["--shard", "0/2", "--out", &dir("s0")]);
+    run(&["--shard", "1/2", "--out", &dir("s1")]);
+    let o = shared_control(&["eval", "merge", &dir("s0"), &dir("s1"), "--out", &dir("merged")]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let read = |d: &str| without_timing(Output::read(Path::new(&dir(d))).expect("output"));
+    let (whole, merged) = (read("whole"), read("merged"));
+    assert_eq!(merged.results, whole.results);
+    assert_eq!(whole.results.episodes.len(), 6);
+    assert_eq!(whole.results.plan.source.sets(), vec!["recorded".to_owned()]);
+    let report = std::fs::read_to_string(tmp.path().join("merged/report.md")).expect("report");
+    assert!(report.contains("3 user trace files"));
+    assert!(report.contains("tracking_recorded.svg"));
+
+    // A malformed file stops the run with its name and line, before anything runs.
+    std::fs::write(traces.join("broken.csv"), "t,x,y,z\n0,0.4,0.1,0.3\n0.1,0.4,oops,0.3\n").expect("write");
+    let o = shared_control(&[
+        "eval",
+        "--controllers",
+        "direct",
+        "--traces",
+        &traces_arg,
+        "--out",
+        &dir("bad"),
+    ]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("broken.csv:3"), "{err}");
+    assert!(!tmp.path().join("bad/results.json").exists());
+    // Sets and user traces do not mix; a shard must be i/n.
+    let o = shared_control(&["eval", "--traces", &traces_arg, "--sets", "set1", "--out", &dir("x")]);
+    assert!(!o.status.success());
+    let o = shared_control(&["eval", "--shard", "2/2", "--out", &dir("x")]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("i/n"));
+}
+
+#[test]
+fn an_evaluation_without_controllers_or_traces_is_refused() {
+    let setup = setup();
+    let controllers = Controllers::new(&setup, None).expect("shipped policy");
+    let none = plan(vec![], vec![TraceSet::Set1], 1, 10.0);
+    assert!(eval::evaluate(&none, None, &controllers, &|| {}).is_err());
+    let empty = plan(vec![ControllerKind::Direct], vec![], 1, 10.0);
+    assert!(eval::evaluate(&empty, None, &controllers, &|| {}).is_err());
+}
