@@ -134,23 +134,8 @@ pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), Figure
         );
         for (column, s) in series.iter().enumerate() {
             let area = &panels[axis * columns + column];
-            let mut chart = ChartBuilder::on(area)
-                .caption(format!("{} — {name}", s.controller), ("sans-serif", 15))
-                .margin(8)
-                .x_label_area_size(40)
-                .y_label_area_size(50)
-                .build_cartesian_2d(0.0..end, lo..hi)
-                .map_err(|e| fail(&e))?;
-            chart
-                .configure_mesh()
-                .light_line_style(WHITE)
-                .bold_line_style(RGBColor(225, 225, 225))
-                .x_desc("t (s)")
-                .y_desc(format!("{name} (m)"))
-                .x_label_formatter(&|v| format!("{v:.0}"))
-                .y_label_formatter(&|v| format!("{v:.2}"))
-                .draw()
-                .map_err(|e| fail(&e))?;
+            let title = format!("{} — {name}", s.controller);
+            let mut chart = time_panel(area, &title, end, (lo, hi), &format!("{name} (m)"), 2).map_err(|e| fail(&e))?;
             let colour = PALETTE[column % PALETTE.len()];
             chart
                 .draw_series(LineSeries::new(s.samples.iter().map(|x| (x.t, x.p_d[axis])), BLACK))
@@ -190,23 +175,7 @@ pub fn joint_speeds(path: &Path, set: &str, series: &[&Series]) -> Result<(), Fi
         0.2,
     );
     for (s, area) in series.iter().zip(panels.iter()) {
-        let mut chart = ChartBuilder::on(area)
-            .caption(s.controller.to_string(), ("sans-serif", 15))
-            .margin(8)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(0.0..end, lo..hi)
-            .map_err(|e| fail(&e))?;
-        chart
-            .configure_mesh()
-            .light_line_style(WHITE)
-            .bold_line_style(RGBColor(225, 225, 225))
-            .x_desc("t (s)")
-            .y_desc("q̇_d (rad/s)")
-            .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{v:.1}"))
-            .draw()
-            .map_err(|e| fail(&e))?;
+        let mut chart = time_panel(area, s.controller.name(), end, (lo, hi), "q̇_d (rad/s)", 1).map_err(|e| fail(&e))?;
         for (joint, &colour) in PALETTE.iter().enumerate() {
             chart
                 .draw_series(LineSeries::new(s.samples.iter().map(|x| (x.t, x.qd[joint])), colour))
@@ -221,6 +190,33 @@ pub fn joint_speeds(path: &Path, set: &str, series: &[&Series]) -> Result<(), Fi
 
 /// A chart with two linear f64 axes.
 type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// One panel over time 0..`end` s: caption, light grid, axis names, `decimals` on the y labels.
+fn time_panel<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    end: f64,
+    (lo, hi): (f64, f64),
+    y_desc: &str,
+    decimals: usize,
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 15))
+        .margin(8)
+        .x_label_area_size(40)
+        .y_label_area_size(50)
+        .build_cartesian_2d(0.0..end, lo..hi)?;
+    chart
+        .configure_mesh()
+        .light_line_style(WHITE)
+        .bold_line_style(RGBColor(225, 225, 225))
+        .x_desc("t (s)")
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.decimals$}"))
+        .draw()?;
+    Ok(chart)
+}
 
 fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     chart

@@ -2,19 +2,12 @@
 //! `traces gen` / `traces check`, and clean failures on bad input.
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use nalgebra::Point3;
 use shared_control::robot::JointVector;
 
-use crate::common::{setup, through_box_trace};
-
-fn shared_control(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shared-control"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
+use crate::common::{setup, shared_control, through_box_trace};
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()

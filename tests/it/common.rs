@@ -6,6 +6,14 @@ use rand_chacha::ChaCha8Rng;
 use shared_control::config::Setup;
 use shared_control::robot::{Arm, JointVector};
 
+/// Runs the `shared-control` binary with `args`.
+pub fn shared_control(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
 pub fn setup() -> Setup {
     Setup::embedded().expect("embedded defaults load")
 }

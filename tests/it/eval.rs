@@ -2,7 +2,6 @@
 //! exactly what one run produces, and the `eval` command's report with every table and figure.
 
 use std::path::Path;
-use std::process::Command;
 
 use shared_control::config::{ControllerKind, Controllers};
 use shared_control::control::reward::Returns;
@@ -13,7 +12,7 @@ use shared_control::eval::stats::{LatencyHistogram, MeanStd, relative_change};
 use shared_control::eval::{self, EpisodeRow, Plan, Shard, TraceSource};
 use shared_control::reference::synth::{self, TraceSet};
 
-use crate::common::setup;
+use crate::common::{setup, shared_control};
 
 fn summary(j_n: f64, j_hat_n: f64, collisions: usize, min_distance: f64, rmse_x: f64, steps: usize) -> Summary {
     Summary {
@@ -267,13 +266,6 @@ fn merged_shards_equal_one_unsharded_run() {
     other.results.plan.controllers.pop();
     let e = Output::merge(vec![shards[0].clone(), other]).expect_err("other plan");
     assert!(e.to_string().contains("different plan"), "{e}");
-}
-
-fn shared_control(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_shared-control"))
-        .args(args)
-        .output()
-        .expect("binary runs")
 }
 
 #[test]
