@@ -126,7 +126,7 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
         }
         let _ = writeln!(
             md,
-            "\nThe paper (25 runs of 40 s on the real arm): DRL −1.70 ± 0.22, MPC −1.84 ± 0.25 (J_n); DRL −2.24 ± 0.32, MPC −2.48 ± 0.32 (Ĵ_n).\n"
+            "\nThe paper (25 runs of 40 s on the real arm): DRL −1.70 ± 0.22, MPC −1.84 ± 0.25 (J_n); DRL −2.24 ± 0.32, MPC −2.48 ± 0.32 (Ĵ_n). In its simulator, on 500 test trajectories of 40 s: DRL −1.69 ± 0.27 (J_n), no collisions. Our synthetic sets and scene differ from the paper's recorded hand motion, so compare the ordering and the relative changes rather than the magnitudes.\n"
         );
     }
 
