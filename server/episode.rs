@@ -1,5 +1,6 @@
 //! The closed loop, once: reference × controller × link → per-step records and a summary.
-//! Training, evaluation, the live console and the `run` command all drive this function.
+//! Training, evaluation, the live console and the `run` command all drive it ([`run`] along a
+//! trace, [`Episode`] a tick at a time).
 //!
 //! Tick k (time k·τs): observe x_k = {q_k, p_e, p_d,k, O} (24), ask the controller for u_k,
 //! send it through the link (which clamps it to the limits), let one period pass, then score the
@@ -14,8 +15,9 @@ use serde::{Deserialize, Serialize};
 use crate::config::Setup;
 use crate::control::reward::Returns;
 use crate::control::{Controller, Observation, RewardTerms};
-use crate::link::{LinkError, RobotLink};
+use crate::link::{ArmState, LinkError, RobotLink};
 use crate::reference::Trace;
+use crate::robot::ArmPose;
 use crate::robot::JointVector;
 
 /// One step of an episode: the state reached at `t`, and what led there.
@@ -122,6 +124,127 @@ pub enum EpisodeError {
     },
 }
 
+/// One closed loop in progress, a tick at a time: what [`run`] does along a trace, and what the
+/// live console does with the operator's target. The caller paces the ticks (as fast as the CPU
+/// allows in training and evaluation, on the wall clock in the console).
+pub struct Episode<'a> {
+    setup: &'a Setup,
+    controller: &'a mut dyn Controller,
+    link: &'a mut dyn RobotLink,
+    state: ArmState,
+    pose: ArmPose,
+    steps: usize,
+}
+
+impl<'a> Episode<'a> {
+    /// Starts from the link's current state, with the controller reset.
+    pub fn start(setup: &'a Setup, controller: &'a mut dyn Controller, link: &'a mut dyn RobotLink) -> Self {
+        let state = link.state();
+        let pose = setup.arm.pose(&state.q);
+        controller.reset();
+        Self {
+            setup,
+            controller,
+            link,
+            state,
+            pose,
+            steps: 0,
+        }
+    }
+
+    /// Steps taken so far.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// The end-effector position p_e now.
+    pub fn tool_position(&self) -> Point3<f64> {
+        Point3::from(self.pose.link(self.setup.arm.tool_link()).translation.vector)
+    }
+
+    /// The arm's configuration now (for drawing it, e.g. every link's frame).
+    pub fn pose(&self) -> &ArmPose {
+        &self.pose
+    }
+
+    /// Tick k (time k·τs): observe with reference `p_d`, command, let one period pass, and score
+    /// the state reached against `reached_reference` (p_d at time (k+1)·τs, asked for after the
+    /// tick so that a live operator's latest target counts). On a link failure the arm is
+    /// stopped and the error returned.
+    pub fn step(
+        &mut self,
+        p_d: Point3<f64>,
+        reached_reference: impl FnOnce() -> Point3<f64>,
+    ) -> Result<StepRecord, EpisodeError> {
+        let period = self.setup.period();
+        let k = self.steps;
+        let observation = Observation {
+            t: k as f64 * period,
+            q: self.state.q,
+            qd: self.state.qd,
+            p_e: self.tool_position(),
+            p_d,
+            scene: &self.setup.scene,
+        };
+        let started = Instant::now();
+        let mut u = self.controller.act(&observation);
+        let compute_us = started.elapsed().as_secs_f64() * 1e6;
+        if !u.iter().all(|v| v.is_finite()) {
+            tracing::warn!(
+                step = k,
+                controller = self.controller.name(),
+                "non-finite command replaced by a stop"
+            );
+            u = JointVector::zeros();
+        }
+
+        let stepped = self.link.command(&u).and_then(|sent| Ok((sent, self.link.tick()?)));
+        let (sent, next) = match stepped {
+            Ok(ok) => ok,
+            Err(source) => {
+                if let Err(e) = self.link.stop() {
+                    tracing::error!("could not stop the arm after a link failure: {e}");
+                }
+                return Err(EpisodeError::Link { step: k, source });
+            }
+        };
+        self.state = next;
+        self.setup.arm.pose_into(&self.state.q, &mut self.pose);
+        let p_e = self.tool_position();
+        let p_d_next = reached_reference();
+        let d_o = self.setup.clearance.min_distance(&self.pose);
+        self.steps += 1;
+        Ok(StepRecord {
+            t: (k + 1) as f64 * period,
+            q: self.state.q,
+            qd: sent,
+            p_e,
+            p_d: p_d_next,
+            reward: self.setup.params.reward.reward(&p_e, &p_d_next, &sent, d_o),
+            d_o,
+            collision: d_o <= 0.0,
+            compute_us,
+        })
+    }
+
+    /// Brings the arm to rest.
+    pub fn stop(&mut self) -> Result<(), EpisodeError> {
+        self.link.stop().map_err(|source| EpisodeError::Link {
+            step: self.steps,
+            source,
+        })
+    }
+
+    /// The controller's own figures (see [`Controller::report`]).
+    pub fn controller_report(&self) -> Option<(&'static str, serde_json::Value)> {
+        self.controller.report()
+    }
+
+    pub fn controller_name(&self) -> &str {
+        self.controller.name()
+    }
+}
+
 /// Runs `controller` on `link` along `reference`, from the link's current state, for as many
 /// control periods as the reference lasts. `on_step` sees every record as it is made. The arm
 /// is stopped at the end, and when the link fails.
@@ -137,69 +260,17 @@ pub fn run(
     if targets.len() < 2 {
         return Err(EpisodeError::EmptyReference);
     }
-    let arm = &setup.arm;
-    let tool = arm.tool_link();
-    let mut state = link.state();
-    let mut pose = arm.pose(&state.q);
+    let mut episode = Episode::start(setup, controller, link);
     let mut steps = Vec::with_capacity(targets.len() - 1);
-    controller.reset();
-
-    for (k, window) in targets.windows(2).enumerate() {
-        let observation = Observation {
-            t: k as f64 * period,
-            q: state.q,
-            qd: state.qd,
-            p_e: Point3::from(pose.link(tool).translation.vector),
-            p_d: window[0],
-            scene: &setup.scene,
-        };
-        let started = Instant::now();
-        let mut u = controller.act(&observation);
-        let compute_us = started.elapsed().as_secs_f64() * 1e6;
-        if !u.iter().all(|v| v.is_finite()) {
-            tracing::warn!(
-                step = k,
-                controller = controller.name(),
-                "non-finite command replaced by a stop"
-            );
-            u = JointVector::zeros();
-        }
-
-        let stepped = link.command(&u).and_then(|sent| Ok((sent, link.tick()?)));
-        let (sent, next) = match stepped {
-            Ok(ok) => ok,
-            Err(source) => {
-                if let Err(e) = link.stop() {
-                    tracing::error!("could not stop the arm after a link failure: {e}");
-                }
-                return Err(EpisodeError::Link { step: k, source });
-            }
-        };
-        state = next;
-        arm.pose_into(&state.q, &mut pose);
-        let p_e = Point3::from(pose.link(tool).translation.vector);
-        let d_o = setup.clearance.min_distance(&pose);
-        let record = StepRecord {
-            t: (k + 1) as f64 * period,
-            q: state.q,
-            qd: sent,
-            p_e,
-            p_d: window[1],
-            reward: setup.params.reward.reward(&p_e, &window[1], &sent, d_o),
-            d_o,
-            collision: d_o <= 0.0,
-            compute_us,
-        };
+    for window in targets.windows(2) {
+        let record = episode.step(window[0], || window[1])?;
         on_step(&record);
         steps.push(record);
     }
-    link.stop().map_err(|source| EpisodeError::Link {
-        step: steps.len(),
-        source,
-    })?;
+    episode.stop()?;
 
-    let mut summary = summarize(controller.name(), reference.name(), period, &steps);
-    if let Some((key, report)) = controller.report() {
+    let mut summary = summarize(episode.controller_name(), reference.name(), period, &steps);
+    if let Some((key, report)) = episode.controller_report() {
         summary.controller_report.insert(key.to_owned(), report);
     }
     Ok(EpisodeLog { steps, summary })
