@@ -211,6 +211,15 @@ impl Setup {
         }
     }
 
+    /// The same arm, cover and parameters in another scene.
+    pub fn with_scene(&self, scene: Scene) -> Self {
+        Self {
+            clearance: Arc::new(Clearance::new(&self.arm, &scene)),
+            scene: Arc::new(scene),
+            ..self.clone()
+        }
+    }
+
     /// The control period τs (s).
     pub fn period(&self) -> f64 {
         self.params.episode.time_step_s
@@ -314,6 +323,14 @@ impl Controllers {
             setup: setup.clone(),
             policy: Setup::policy(policy_dir)?,
         })
+    }
+
+    /// The same policy, for another setup (e.g. after the scene changed).
+    pub fn with_setup(&self, setup: &Setup) -> Self {
+        Self {
+            setup: setup.clone(),
+            policy: self.policy.clone(),
+        }
     }
 
     /// The setup the controllers are built for.

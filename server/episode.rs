@@ -227,6 +227,20 @@ impl<'a> Episode<'a> {
         })
     }
 
+    /// A tick without the controller: the arm is commanded to rest (decelerating within its
+    /// limits) and one period passes. For a live operator who is gone, a pause, an e-stop.
+    pub fn hold(&mut self) -> Result<ArmState, EpisodeError> {
+        let k = self.steps;
+        let next = self
+            .link
+            .stop()
+            .and_then(|()| self.link.tick())
+            .map_err(|source| EpisodeError::Link { step: k, source })?;
+        self.state = next;
+        self.setup.arm.pose_into(&self.state.q, &mut self.pose);
+        Ok(next)
+    }
+
     /// Brings the arm to rest.
     pub fn stop(&mut self) -> Result<(), EpisodeError> {
         self.link.stop().map_err(|source| EpisodeError::Link {

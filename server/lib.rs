@@ -7,6 +7,7 @@
 //! ([`control::reward`]), over the arm model ([`robot`]) and its surroundings ([`scene`]),
 //! configured by [`config`]. Equation numbers refer to the paper (`shared/paper.md`).
 
+pub mod api;
 pub mod config;
 pub mod control;
 pub mod episode;

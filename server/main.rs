@@ -17,6 +17,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Serve the browser console: live 3D teleoperation, controllers side by side, live plots.
+    Serve(cli::serve::ServeArgs),
     /// Run one controller along one reference trace in simulation and report the episode.
     Run(cli::run::RunArgs),
     /// Generate or check hand-trace files.
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
         .init();
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Serve(args) => cli::serve::run(&args),
         Command::Run(args) => cli::run::run(&args),
         Command::Traces(command) => cli::traces::run(&command),
         Command::Bench(command) => cli::bench::run(&command),

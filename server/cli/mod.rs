@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod eval;
 pub mod run;
+pub mod serve;
 pub mod setup;
 pub mod traces;
 pub mod train;

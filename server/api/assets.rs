@@ -1,0 +1,46 @@
+//! The console's files: `static/` (the page and the built app bundle) embedded in the binary at
+//! build time, so the one binary is the whole application, and the robot description.
+
+use std::sync::Arc;
+
+use axum::extract::{Path, State};
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use rust_embed::RustEmbed;
+
+use super::Console;
+
+#[derive(RustEmbed)]
+#[folder = "static/"]
+struct Static;
+
+fn content_type(path: &str) -> &'static str {
+    match path.rsplit('.').next() {
+        Some("html") => "text/html; charset=utf-8",
+        Some("js") => "text/javascript; charset=utf-8",
+        Some("css") => "text/css; charset=utf-8",
+        Some("map") | Some("json") => "application/json",
+        Some("svg") => "image/svg+xml",
+        Some("png") => "image/png",
+        _ => "application/octet-stream",
+    }
+}
+
+fn file(path: &str) -> Response {
+    match Static::get(path) {
+        Some(f) => ([(header::CONTENT_TYPE, content_type(path))], f.data.into_owned()).into_response(),
+        None => (StatusCode::NOT_FOUND, format!("no file {path}")).into_response(),
+    }
+}
+
+pub async fn index() -> Response {
+    file("index.html")
+}
+
+pub async fn app(Path(path): Path<String>) -> Response {
+    file(&format!("app/{path}"))
+}
+
+pub async fn urdf(State(console): State<Arc<Console>>) -> Response {
+    ([(header::CONTENT_TYPE, "application/xml")], console.urdf.clone()).into_response()
+}

@@ -1,0 +1,193 @@
+//! The browser console's server (axum): the static app and the robot description, a REST API
+//! for the scene, controllers, traces and sessions, and one websocket (`/ws`) that streams a
+//! frame every control tick and takes the operator's target, heartbeat, e-stop and session
+//! commands. The control loops run on their own threads ([`session`]); this side only reads
+//! their frames from a broadcast channel, so no client can slow a tick.
+
+mod assets;
+mod rest;
+pub mod session;
+pub mod traces;
+mod ws;
+
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, RwLock};
+use std::time::Instant;
+
+use axum::Router;
+use axum::extract::DefaultBodyLimit;
+use axum::routing::{get, post};
+use tokio::sync::broadcast;
+
+use crate::config::{ControllerKind, Controllers, Setup};
+use crate::reference::MAX_TRACE_BYTES;
+use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
+use traces::TraceStore;
+
+/// Frames buffered per websocket client before a slow one starts missing frames.
+const FRAME_BUFFER: usize = 64;
+
+/// The console's shared state.
+pub struct Console {
+    setup: RwLock<Setup>,
+    controllers: RwLock<Controllers>,
+    traces: RwLock<TraceStore>,
+    session: Mutex<Option<Session>>,
+    operator: Arc<Mutex<Operator>>,
+    frames: broadcast::Sender<Arc<str>>,
+    started: Instant,
+    next_session: AtomicU64,
+    urdf: String,
+}
+
+/// Why a request was refused (the HTTP status is chosen in [`rest`]).
+#[derive(Debug, thiserror::Error)]
+pub enum ApiError {
+    #[error(transparent)]
+    Session(#[from] SessionError),
+    #[error("no trace `{0}` (see GET /api/traces)")]
+    UnknownTrace(String),
+    #[error("no session {0} is running")]
+    UnknownSession(u64),
+    #[error("the session thread could not be joined")]
+    Internal,
+}
+
+/// Only `std::sync` locks here: a poisoned one still holds valid data (see [`lock`]).
+fn read<T>(l: &RwLock<T>) -> std::sync::RwLockReadGuard<'_, T> {
+    l.read().unwrap_or_else(|p| p.into_inner())
+}
+
+fn write<T>(l: &RwLock<T>) -> std::sync::RwLockWriteGuard<'_, T> {
+    l.write().unwrap_or_else(|p| p.into_inner())
+}
+
+impl Console {
+    /// A console over `controllers` (and their setup), drawing the arm from `urdf`. Starts the
+    /// default session at once: the DRL policy following the live operator, held at home until
+    /// an operator's heartbeat arrives, so that frames stream from the first moment.
+    pub fn start(controllers: Controllers, urdf: String) -> Result<Arc<Self>, ApiError> {
+        let setup = controllers.setup().clone();
+        let home = setup.params.episode.home;
+        let (frames, _) = broadcast::channel(FRAME_BUFFER);
+        let console = Arc::new(Self {
+            operator: Arc::new(Mutex::new(Operator {
+                target: setup.arm.tool_position(&home),
+                last_heartbeat: None,
+            })),
+            setup: RwLock::new(setup),
+            controllers: RwLock::new(controllers),
+            traces: RwLock::new(TraceStore::default()),
+            session: Mutex::new(None),
+            frames,
+            started: Instant::now(),
+            next_session: AtomicU64::new(1),
+            urdf,
+        });
+        console.start_session(SessionSpec {
+            lanes: vec![ControllerKind::Drl],
+            source: SourceSpec::Live,
+            speed: 1.0,
+        })?;
+        Ok(console)
+    }
+
+    /// Replaces the running session with a new one. Blocks for up to a control period while
+    /// the old session's arms stop.
+    pub fn start_session(&self, spec: SessionSpec) -> Result<SessionStatus, ApiError> {
+        let trace = match &spec.source {
+            SourceSpec::Live => None,
+            SourceSpec::Trace { id } => Some(
+                read(&self.traces)
+                    .get(id)
+                    .ok_or_else(|| ApiError::UnknownTrace(id.clone()))?,
+            ),
+        };
+        if let SourceSpec::Live = spec.source {
+            // A new live session starts where the operator's target was left, at home.
+            let setup = read(&self.setup);
+            lock(&self.operator).target = setup.arm.tool_position(&setup.params.episode.home);
+        }
+        let context = SessionContext {
+            controllers: read(&self.controllers).clone(),
+            operator: self.operator.clone(),
+            frames: self.frames.clone(),
+            started: self.started,
+        };
+        let mut current = lock(&self.session);
+        let id = self.next_session.fetch_add(1, Ordering::SeqCst);
+        let session = Session::start(id, spec, trace, &context)?;
+        if let Some(old) = current.replace(session) {
+            old.shutdown();
+        }
+        let status = current.as_ref().map(Session::status).ok_or(ApiError::Internal)?;
+        let event = serde_json::json!({ "type": "session", "event": "started", "session": status });
+        let _ = self.frames.send(event.to_string().into());
+        Ok(status)
+    }
+
+    /// Runs `f` on session `id` (0: whichever is running).
+    pub fn with_session<T>(&self, id: u64, f: impl FnOnce(&Session) -> Result<T, SessionError>) -> Result<T, ApiError> {
+        let current = lock(&self.session);
+        match current.as_ref() {
+            Some(s) if id == 0 || s.id() == id => Ok(f(s)?),
+            _ => Err(ApiError::UnknownSession(id)),
+        }
+    }
+
+    /// E-stop: the running session stops and its arms come to rest.
+    pub fn estop(&self) {
+        if let Some(s) = lock(&self.session).as_ref() {
+            let status = s.stop(true);
+            let event = serde_json::json!({ "type": "session", "event": "estop", "session": status });
+            let _ = self.frames.send(event.to_string().into());
+        }
+    }
+
+    /// New frames from now on.
+    pub fn subscribe(&self) -> broadcast::Receiver<Arc<str>> {
+        self.frames.subscribe()
+    }
+
+    /// Stops every arm and thread (at shutdown).
+    pub fn shutdown(&self) {
+        if let Some(s) = lock(&self.session).take() {
+            s.shutdown();
+        }
+    }
+}
+
+/// The console's routes over `console`.
+pub fn router(console: Arc<Console>) -> Router {
+    Router::new()
+        .route("/", get(assets::index))
+        .route("/app/{*path}", get(assets::app))
+        .route("/urdf/ur5.urdf", get(assets::urdf))
+        .route("/api/controllers", get(rest::controllers))
+        .route("/api/model", get(rest::model))
+        .route("/api/scene", get(rest::get_scene).put(rest::put_scene))
+        .route("/api/traces", get(rest::list_traces).post(rest::upload_trace))
+        .route("/api/traces/{id}", get(rest::get_trace).delete(rest::delete_trace))
+        .route("/api/sessions", get(rest::get_session).post(rest::create_session))
+        .route(
+            "/api/sessions/{id}",
+            get(rest::get_session_by_id).delete(rest::stop_session),
+        )
+        .route("/api/sessions/{id}/{action}", post(rest::session_action))
+        .route("/ws", get(ws::upgrade))
+        // Trace files up to the parser's limit, plus room for a multipart envelope.
+        .layer(DefaultBodyLimit::max(MAX_TRACE_BYTES as usize + 64 * 1024))
+        .with_state(console)
+}
+
+/// Serves the console on `listener` until ctrl-c (or the future `shutdown` completes).
+pub async fn serve(
+    console: Arc<Console>,
+    listener: tokio::net::TcpListener,
+    shutdown: impl std::future::Future<Output = ()> + Send + 'static,
+) -> std::io::Result<()> {
+    let app = router(console.clone());
+    let result = axum::serve(listener, app).with_graceful_shutdown(shutdown).await;
+    tokio::task::spawn_blocking(move || console.shutdown()).await.ok();
+    result
+}

@@ -1,0 +1,256 @@
+//! The REST half of the console API. Every error is JSON, `{"error": {"message": …}}`, with
+//! the line, column and reason of a refused trace upload.
+
+use std::sync::Arc;
+
+use axum::Json;
+use axum::body::Bytes;
+use axum::extract::{FromRequest, Multipart, Path, Request, State};
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
+use serde::Deserialize;
+use serde_json::json;
+
+use super::session::{SessionError, SessionSpec, lock};
+use super::traces::UploadError;
+use super::{ApiError, Console, read, write};
+use crate::config::ControllerKind;
+use crate::reference::{Trace, TraceFormat};
+use crate::scene::Scene;
+
+fn error(status: StatusCode, message: impl Into<String>) -> Response {
+    (status, Json(json!({ "error": { "message": message.into() } }))).into_response()
+}
+
+impl IntoResponse for ApiError {
+    fn into_response(self) -> Response {
+        let status = match &self {
+            ApiError::Session(SessionError::Stopped) => StatusCode::CONFLICT,
+            ApiError::Session(_) => StatusCode::BAD_REQUEST,
+            ApiError::UnknownTrace(_) | ApiError::UnknownSession(_) => StatusCode::NOT_FOUND,
+            ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
+        };
+        error(status, self.to_string())
+    }
+}
+
+pub async fn controllers() -> Response {
+    let described: Vec<_> = ControllerKind::ALL
+        .iter()
+        .map(|k| {
+            let description = match k {
+                ControllerKind::Drl => "deep RL (NAF) policy, eqs. (31)–(35)",
+                ControllerKind::Mpc => "model predictive control, eqs. (36)–(38)",
+                ControllerKind::Direct => "tracking that ignores obstacles (no shared control)",
+            };
+            json!({ "name": k.name(), "description": description })
+        })
+        .collect();
+    Json(described).into_response()
+}
+
+/// What the browser needs to draw the scene and the MPC's model: the sphere cover (per link,
+/// in the link's frame), each box's ellipsoid, the period and the home configuration.
+pub async fn model(State(console): State<Arc<Console>>) -> Response {
+    let setup = read(&console.setup).clone();
+    let spheres: Vec<_> = setup
+        .cover
+        .spheres()
+        .iter()
+        .map(|s| json!({ "link": setup.arm.link_name(s.link), "center": s.center, "radius": s.radius }))
+        .collect();
+    let ellipsoids: Vec<_> = setup
+        .scene
+        .boxes
+        .iter()
+        .map(|b| {
+            let e = b.ellipsoid();
+            json!({ "name": b.name, "center": e.center, "semi_axes": e.semi_axes })
+        })
+        .collect();
+    Json(json!({
+        "cover": { "name": setup.cover.name(), "spheres": spheres },
+        "ellipsoids": ellipsoids,
+        "period_s": setup.period(),
+        "home": setup.params.episode.home,
+        "tool_link": setup.arm.link_name(setup.arm.tool_link()),
+        "heartbeat_timeout_s": super::session::HEARTBEAT_TIMEOUT.as_secs_f64(),
+    }))
+    .into_response()
+}
+
+pub async fn get_scene(State(console): State<Arc<Console>>) -> Response {
+    Json((*read(&console.setup).scene).clone()).into_response()
+}
+
+/// Replaces the scene (JSON, the fields of `urdf/scene.toml`) and restarts the running session
+/// in it, from home.
+pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Response {
+    let Ok(text) = std::str::from_utf8(&body) else {
+        return error(StatusCode::BAD_REQUEST, "the scene must be UTF-8 JSON");
+    };
+    let scene = match Scene::parse(text, "request body") {
+        Ok(scene) if text.trim_start().starts_with('{') => scene,
+        Ok(_) => return error(StatusCode::BAD_REQUEST, "the scene must be a JSON object"),
+        Err(e) => return error(StatusCode::BAD_REQUEST, e.to_string()),
+    };
+    let restart = tokio::task::spawn_blocking(move || {
+        let setup = read(&console.setup).with_scene(scene);
+        *write(&console.controllers) = read(&console.controllers).with_setup(&setup);
+        *write(&console.setup) = setup;
+        let spec = lock(&console.session).as_ref().map(|s| s.spec().clone());
+        if let Some(spec) = spec {
+            console.start_session(spec)?;
+        }
+        Ok::<_, ApiError>((*read(&console.setup).scene).clone())
+    })
+    .await;
+    match restart {
+        Ok(Ok(scene)) => Json(scene).into_response(),
+        Ok(Err(e)) => e.into_response(),
+        Err(_) => ApiError::Internal.into_response(),
+    }
+}
+
+pub async fn list_traces(State(console): State<Arc<Console>>) -> Response {
+    Json(read(&console.traces).list()).into_response()
+}
+
+/// A trace's samples at 10 Hz (for drawing its path).
+pub async fn get_trace(State(console): State<Arc<Console>>, Path(id): Path<String>) -> Response {
+    let Some(trace) = read(&console.traces).get(&id) else {
+        return ApiError::UnknownTrace(id).into_response();
+    };
+    let points: Vec<_> = trace
+        .resample(0.1)
+        .iter()
+        .enumerate()
+        .map(|(i, p)| json!({ "t": i as f64 * 0.1, "x": p.x, "y": p.y, "z": p.z }))
+        .collect();
+    Json(json!({ "id": id, "name": trace.name(), "duration_s": trace.duration(), "samples": points })).into_response()
+}
+
+pub async fn delete_trace(State(console): State<Arc<Console>>, Path(id): Path<String>) -> Response {
+    if write(&console.traces).remove(&id) {
+        StatusCode::NO_CONTENT.into_response()
+    } else {
+        ApiError::UnknownTrace(id).into_response()
+    }
+}
+
+/// `POST /api/traces`: the file as the body (`text/csv`, `application/json`, or anything else,
+/// told apart by content), or as the first file field of a multipart form.
+pub async fn upload_trace(State(console): State<Arc<Console>>, request: Request) -> Response {
+    let content_type = request
+        .headers()
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .unwrap_or("")
+        .to_ascii_lowercase();
+    let (bytes, name) = if content_type.starts_with("multipart/form-data") {
+        let mut form = match Multipart::from_request(request, &()).await {
+            Ok(form) => form,
+            Err(e) => return error(StatusCode::BAD_REQUEST, format!("bad multipart form: {e}")),
+        };
+        match form.next_field().await {
+            Ok(Some(field)) => {
+                let name = field.file_name().unwrap_or("upload").to_owned();
+                match field.bytes().await {
+                    Ok(bytes) => (bytes, name),
+                    Err(e) => return error(StatusCode::BAD_REQUEST, format!("cannot read the form's file: {e}")),
+                }
+            }
+            Ok(None) => return error(StatusCode::BAD_REQUEST, "the form holds no file"),
+            Err(e) => return error(StatusCode::BAD_REQUEST, format!("bad multipart form: {e}")),
+        }
+    } else {
+        match Bytes::from_request(request, &()).await {
+            Ok(bytes) => (bytes, "upload".to_owned()),
+            Err(e) => return error(e.status(), format!("cannot read the trace: {}", e.body_text())),
+        }
+    };
+    let format = if content_type.starts_with("text/csv") {
+        TraceFormat::Csv
+    } else if content_type.starts_with("application/json") {
+        TraceFormat::Json
+    } else {
+        TraceFormat::sniff(&bytes)
+    };
+    match Trace::parse(&bytes, format, &name) {
+        Ok(trace) => match write(&console.traces).insert(trace) {
+            Some(info) => (StatusCode::CREATED, Json(info)).into_response(),
+            None => error(
+                StatusCode::INSUFFICIENT_STORAGE,
+                format!(
+                    "{} traces are stored, the most kept; DELETE /api/traces/ID one first",
+                    super::traces::MAX_UPLOADS
+                ),
+            ),
+        },
+        Err(e) => (StatusCode::BAD_REQUEST, Json(json!({ "error": UploadError::from(&e) }))).into_response(),
+    }
+}
+
+pub async fn get_session(State(console): State<Arc<Console>>) -> Response {
+    match console.with_session(0, |s| Ok(s.status())) {
+        Ok(status) => Json(status).into_response(),
+        Err(e) => e.into_response(),
+    }
+}
+
+pub async fn get_session_by_id(State(console): State<Arc<Console>>, Path(id): Path<u64>) -> Response {
+    match console.with_session(id, |s| Ok(s.status())) {
+        Ok(status) => Json(status).into_response(),
+        Err(e) => e.into_response(),
+    }
+}
+
+/// Starts a session (replacing the running one): `{"lanes": ["drl", "mpc"], "source": {"kind":
+/// "trace", "id": "set1:0"}, "speed": 1}` or `{"lanes": ["mpc"], "source": {"kind": "live"}}`.
+pub async fn create_session(State(console): State<Arc<Console>>, body: Bytes) -> Response {
+    let spec: SessionSpec = match serde_json::from_slice(&body) {
+        Ok(spec) => spec,
+        Err(e) => return error(StatusCode::BAD_REQUEST, format!("bad session request: {e}")),
+    };
+    match tokio::task::spawn_blocking(move || console.start_session(spec)).await {
+        Ok(Ok(status)) => (StatusCode::CREATED, Json(status)).into_response(),
+        Ok(Err(e)) => e.into_response(),
+        Err(_) => ApiError::Internal.into_response(),
+    }
+}
+
+pub async fn stop_session(State(console): State<Arc<Console>>, Path(id): Path<u64>) -> Response {
+    match console.with_session(id, |s| Ok(s.stop(false))) {
+        Ok(status) => Json(status).into_response(),
+        Err(e) => e.into_response(),
+    }
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct ActionBody {
+    t: Option<f64>,
+    speed: Option<f64>,
+}
+
+/// `POST /api/sessions/{id}/{play|pause|stop|seek|speed}`; seek takes `{"t": s}`, speed
+/// `{"speed": x}`.
+pub async fn session_action(
+    State(console): State<Arc<Console>>,
+    Path((id, action)): Path<(u64, String)>,
+    body: Bytes,
+) -> Response {
+    let body: ActionBody = if body.is_empty() {
+        ActionBody::default()
+    } else {
+        match serde_json::from_slice(&body) {
+            Ok(b) => b,
+            Err(e) => return error(StatusCode::BAD_REQUEST, format!("bad {action} request: {e}")),
+        }
+    };
+    let result = console.with_session(id, |s| s.command(&action, body.t, body.speed));
+    match result {
+        Ok(status) => Json(status).into_response(),
+        Err(e) => e.into_response(),
+    }
+}

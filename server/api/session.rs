@@ -1,0 +1,661 @@
+//! A console session: one reference source (a trace played back, or the live operator) and one
+//! or more lanes, each lane one controller driving its own simulated arm on its own control
+//! thread (DESIGN.md, "Real time"). A metronome thread ticks every control period: it decides
+//! the reference p_d of the tick, hands it to every lane, and one period later publishes what
+//! the lanes reached as one JSON frame on a broadcast channel. Nothing a client does can delay
+//! a tick: frames are fire-and-forget, and a lane that is still busy simply misses the tick.
+//!
+//! Safety: a lane whose operator is lost (no heartbeat for [`HEARTBEAT_TIMEOUT`]), whose session
+//! is paused, finished or e-stopped, or whose controller output is not finite, brings its arm to
+//! rest through the link (decelerating within the limits) instead of stepping the controller.
+
+use std::sync::mpsc::{self, Receiver, SyncSender, TrySendError};
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use nalgebra::Point3;
+use serde::{Deserialize, Serialize};
+use tokio::sync::broadcast;
+
+use crate::config::{ControllerKind, Controllers};
+use crate::control::RewardTerms;
+use crate::control::reward::Returns;
+use crate::episode::Episode;
+use crate::reference::Trace;
+use crate::robot::JointVector;
+
+/// A live session holds its arms when the operator's last heartbeat is older than this.
+pub const HEARTBEAT_TIMEOUT: Duration = Duration::from_millis(500);
+
+/// Most lanes one session may have.
+pub const MAX_LANES: usize = 4;
+
+/// Locks a mutex, taking the data even if a thread panicked while holding it: every value
+/// behind these locks is valid after any single update.
+pub fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// Where a session's reference comes from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum SourceSpec {
+    /// The operator's target, sent over the websocket (teleoperation).
+    Live,
+    /// A trace from the store (uploaded, or a built-in one such as `set1:0`).
+    Trace { id: String },
+}
+
+/// What a client asks for when it creates a session.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SessionSpec {
+    /// One controller per lane; the same controller may appear twice.
+    pub lanes: Vec<ControllerKind>,
+    pub source: SourceSpec,
+    /// Playback speed of a trace (1 = real time).
+    #[serde(default = "one")]
+    pub speed: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// The operator of live sessions: the latest target and heartbeat.
+#[derive(Debug, Clone, Copy)]
+pub struct Operator {
+    pub target: Point3<f64>,
+    pub last_heartbeat: Option<Instant>,
+}
+
+impl Operator {
+    pub fn active(&self, now: Instant) -> bool {
+        self.last_heartbeat
+            .is_some_and(|t| now.saturating_duration_since(t) < HEARTBEAT_TIMEOUT)
+    }
+}
+
+/// Where a session is in its life.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SessionState {
+    Playing,
+    Paused,
+    /// The trace has ended; the arms are at rest.
+    Finished,
+    /// Stopped by the operator or an e-stop; the arms are at rest until a new session starts.
+    Stopped,
+}
+
+/// Playback state, shared between the metronome and the API.
+#[derive(Debug, Clone, Copy)]
+struct Playback {
+    state: SessionState,
+    speed: f64,
+    /// Reference time within the trace (s).
+    ref_t: f64,
+    estop: bool,
+}
+
+/// What the session looks like to a client.
+#[derive(Debug, Clone, Serialize)]
+pub struct SessionStatus {
+    pub id: u64,
+    pub state: SessionState,
+    pub source: SourceSpec,
+    pub lanes: Vec<ControllerKind>,
+    pub speed: f64,
+    /// Reference time within the trace (s); for live sessions, time since the session started.
+    pub ref_t: f64,
+    /// Length of the trace (s); `null` for live sessions.
+    pub duration_s: Option<f64>,
+    /// An e-stop has stopped this session.
+    pub estop: bool,
+}
+
+/// What one lane reached at the last tick (part of every tick frame).
+#[derive(Debug, Clone, Serialize)]
+pub struct LaneFrame {
+    pub lane: usize,
+    pub controller: ControllerKind,
+    pub q: JointVector,
+    pub qd: JointVector,
+    pub p_e: Point3<f64>,
+    pub reward: RewardTerms,
+    /// d_O (m); `null` with no obstacles.
+    pub d_o: Option<f64>,
+    pub collision: bool,
+    #[serde(rename = "J_n")]
+    pub j_n: f64,
+    #[serde(rename = "J_hat_n")]
+    pub j_hat_n: f64,
+    pub compute_us: f64,
+    /// Controller steps taken (held ticks do not count).
+    pub steps: usize,
+    pub collision_steps: usize,
+    /// Smallest d_O so far (m).
+    pub min_distance_m: Option<f64>,
+    /// RMS of ‖p_e − p_d‖ over the steps so far (m).
+    pub tracking_rmse_m: f64,
+    /// Largest compute time so far (µs).
+    pub compute_max_us: f64,
+    /// The arm is being held at rest this tick (operator lost, paused, finished, e-stop).
+    pub held: bool,
+    /// Ticks this lane missed because it was still busy with an earlier one.
+    pub missed_ticks: u64,
+    /// Set when the lane's link failed; the lane then stops.
+    pub error: Option<String>,
+}
+
+/// One tick's instruction to a lane.
+#[derive(Debug, Clone, Copy)]
+struct TickOrder {
+    p_d: Point3<f64>,
+    /// p_d one period on, for scoring the state reached; `None` for live: read the operator's
+    /// target after the tick.
+    p_d_next: Option<Point3<f64>>,
+    hold: bool,
+}
+
+struct Lane {
+    orders: SyncSender<TickOrder>,
+    frame: Arc<Mutex<LaneFrame>>,
+    missed: u64,
+    thread: Option<JoinHandle<()>>,
+}
+
+/// Everything a session needs from the console.
+pub struct SessionContext {
+    pub controllers: Controllers,
+    pub operator: Arc<Mutex<Operator>>,
+    pub frames: broadcast::Sender<Arc<str>>,
+    /// When the server started (frames carry time since then).
+    pub started: Instant,
+}
+
+/// A running session; dropping it (or [`Session::shutdown`]) stops its arms and threads.
+pub struct Session {
+    id: u64,
+    spec: SessionSpec,
+    trace: Option<Arc<Trace>>,
+    playback: Arc<Mutex<Playback>>,
+    shutdown: Arc<std::sync::atomic::AtomicBool>,
+    metronome: Option<JoinHandle<()>>,
+}
+
+/// A session request that cannot be honoured.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum SessionError {
+    #[error("a session needs 1 to {MAX_LANES} lanes, {0} were asked for")]
+    LaneCount(usize),
+    #[error("speed {0} must be finite and between 0.05 and 20")]
+    Speed(f64),
+    #[error("seek to {t} s is outside the trace (0 to {duration} s)")]
+    Seek { t: f64, duration: f64 },
+    #[error("a live session follows the operator; it cannot {0}")]
+    Live(&'static str),
+    #[error("the session is stopped; start a new one")]
+    Stopped,
+    #[error("unknown session action (expected play, pause, stop, seek or speed)")]
+    UnknownAction,
+    #[error("{0} needs the field `{1}`")]
+    MissingField(&'static str, &'static str),
+}
+
+fn check_speed(speed: f64) -> Result<f64, SessionError> {
+    if speed.is_finite() && (0.05..=20.0).contains(&speed) {
+        Ok(speed)
+    } else {
+        Err(SessionError::Speed(speed))
+    }
+}
+
+impl Session {
+    /// Starts the lanes and the metronome. `trace` is the resolved trace of a trace source.
+    pub fn start(
+        id: u64,
+        spec: SessionSpec,
+        trace: Option<Arc<Trace>>,
+        context: &SessionContext,
+    ) -> Result<Self, SessionError> {
+        if spec.lanes.is_empty() || spec.lanes.len() > MAX_LANES {
+            return Err(SessionError::LaneCount(spec.lanes.len()));
+        }
+        let speed = check_speed(spec.speed)?;
+        let playback = Arc::new(Mutex::new(Playback {
+            state: SessionState::Playing,
+            speed,
+            ref_t: 0.0,
+            estop: false,
+        }));
+        let shutdown = Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let lanes: Vec<Lane> = spec
+            .lanes
+            .iter()
+            .enumerate()
+            .map(|(index, &kind)| spawn_lane(index, kind, context))
+            .collect();
+        let metronome = {
+            let playback = playback.clone();
+            let shutdown = shutdown.clone();
+            let trace = trace.clone();
+            let operator = context.operator.clone();
+            let frames = context.frames.clone();
+            let started = context.started;
+            let period = context.controllers.setup().period();
+            let status = StatusSeed {
+                id,
+                source: spec.source.clone(),
+                lanes: spec.lanes.clone(),
+            };
+            std::thread::Builder::new()
+                .name(format!("session-{id}"))
+                .spawn(move || {
+                    Metronome {
+                        lanes,
+                        playback,
+                        shutdown,
+                        trace,
+                        operator,
+                        frames,
+                        started,
+                        period,
+                        status,
+                    }
+                    .run()
+                })
+                .ok()
+        };
+        Ok(Self {
+            id,
+            spec,
+            trace,
+            playback,
+            shutdown,
+            metronome,
+        })
+    }
+
+    pub fn id(&self) -> u64 {
+        self.id
+    }
+
+    pub fn spec(&self) -> &SessionSpec {
+        &self.spec
+    }
+
+    pub fn status(&self) -> SessionStatus {
+        let p = *lock(&self.playback);
+        SessionStatus {
+            id: self.id,
+            state: p.state,
+            source: self.spec.source.clone(),
+            lanes: self.spec.lanes.clone(),
+            speed: p.speed,
+            ref_t: p.ref_t,
+            duration_s: self.trace.as_ref().map(|t| t.duration()),
+            estop: p.estop,
+        }
+    }
+
+    fn change(&self, f: impl FnOnce(&mut Playback) -> Result<(), SessionError>) -> Result<SessionStatus, SessionError> {
+        {
+            let mut p = lock(&self.playback);
+            if p.state == SessionState::Stopped {
+                return Err(SessionError::Stopped);
+            }
+            f(&mut p)?;
+        }
+        Ok(self.status())
+    }
+
+    pub fn play(&self) -> Result<SessionStatus, SessionError> {
+        let duration = self.trace.as_ref().map(|t| t.duration());
+        self.change(|p| {
+            if p.state == SessionState::Finished {
+                p.ref_t = 0.0;
+            }
+            if duration.is_some_and(|d| p.ref_t >= d) {
+                p.ref_t = 0.0;
+            }
+            p.state = SessionState::Playing;
+            Ok(())
+        })
+    }
+
+    pub fn pause(&self) -> Result<SessionStatus, SessionError> {
+        if self.trace.is_none() {
+            return Err(SessionError::Live("pause"));
+        }
+        self.change(|p| {
+            if p.state == SessionState::Playing {
+                p.state = SessionState::Paused;
+            }
+            Ok(())
+        })
+    }
+
+    pub fn seek(&self, t: f64) -> Result<SessionStatus, SessionError> {
+        let duration = self
+            .trace
+            .as_ref()
+            .map(|t| t.duration())
+            .ok_or(SessionError::Live("seek"))?;
+        if !(t.is_finite() && (0.0..=duration).contains(&t)) {
+            return Err(SessionError::Seek { t, duration });
+        }
+        self.change(|p| {
+            p.ref_t = t;
+            if p.state == SessionState::Finished {
+                p.state = SessionState::Paused;
+            }
+            Ok(())
+        })
+    }
+
+    pub fn set_speed(&self, speed: f64) -> Result<SessionStatus, SessionError> {
+        if self.trace.is_none() {
+            return Err(SessionError::Live("change speed"));
+        }
+        let speed = check_speed(speed)?;
+        self.change(|p| {
+            p.speed = speed;
+            Ok(())
+        })
+    }
+
+    /// A named command, as REST and the websocket take it: `play`, `pause`, `stop`, `seek`
+    /// (with `t`), `speed` (with `speed`).
+    pub fn command(&self, action: &str, t: Option<f64>, speed: Option<f64>) -> Result<SessionStatus, SessionError> {
+        match action {
+            "play" => self.play(),
+            "pause" => self.pause(),
+            "stop" => Ok(self.stop(false)),
+            "seek" => self.seek(t.ok_or(SessionError::MissingField("seek", "t"))?),
+            "speed" => self.set_speed(speed.ok_or(SessionError::MissingField("speed", "speed"))?),
+            _ => Err(SessionError::UnknownAction),
+        }
+    }
+
+    /// Stops the session: every arm is brought to rest and stays there.
+    pub fn stop(&self, estop: bool) -> SessionStatus {
+        {
+            let mut p = lock(&self.playback);
+            p.state = SessionState::Stopped;
+            p.estop |= estop;
+        }
+        self.status()
+    }
+
+    /// Stops the arms, then the threads, and waits for them.
+    pub fn shutdown(mut self) {
+        self.stop(false);
+        self.shutdown.store(true, std::sync::atomic::Ordering::SeqCst);
+        if let Some(thread) = self.metronome.take()
+            && thread.join().is_err()
+        {
+            tracing::error!(session = self.id, "session thread panicked");
+        }
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        self.shutdown.store(true, std::sync::atomic::Ordering::SeqCst);
+    }
+}
+
+struct StatusSeed {
+    id: u64,
+    source: SourceSpec,
+    lanes: Vec<ControllerKind>,
+}
+
+/// The tick frame, as clients receive it.
+#[derive(Serialize)]
+struct TickFrame<'a> {
+    #[serde(rename = "type")]
+    kind: &'static str,
+    /// Seconds since the server started.
+    t: f64,
+    /// Tick number within the session.
+    k: u64,
+    session: SessionStatus,
+    p_d: Point3<f64>,
+    /// Live sessions: whether the operator's heartbeat is current.
+    operator_active: bool,
+    lanes: &'a [LaneFrame],
+}
+
+struct Metronome {
+    lanes: Vec<Lane>,
+    playback: Arc<Mutex<Playback>>,
+    shutdown: Arc<std::sync::atomic::AtomicBool>,
+    trace: Option<Arc<Trace>>,
+    operator: Arc<Mutex<Operator>>,
+    frames: broadcast::Sender<Arc<str>>,
+    started: Instant,
+    period: f64,
+    status: StatusSeed,
+}
+
+impl Metronome {
+    fn run(mut self) {
+        let period = Duration::from_secs_f64(self.period);
+        let mut deadline = Instant::now();
+        let mut finished_announced = false;
+        for k in 0u64.. {
+            if self.shutdown.load(std::sync::atomic::Ordering::SeqCst) {
+                break;
+            }
+            let now = Instant::now();
+            let operator = *lock(&self.operator);
+            let operator_active = operator.active(now);
+            // This tick's reference, and whether the arms are held.
+            let (order, status) = {
+                let mut p = lock(&self.playback);
+                let order = match &self.trace {
+                    None => TickOrder {
+                        p_d: operator.target,
+                        p_d_next: None,
+                        hold: !operator_active || p.state != SessionState::Playing,
+                    },
+                    Some(trace) => {
+                        let playing = p.state == SessionState::Playing;
+                        let step = if playing { p.speed * self.period } else { 0.0 };
+                        let order = TickOrder {
+                            p_d: trace.position_at(p.ref_t),
+                            p_d_next: Some(trace.position_at(p.ref_t + step)),
+                            hold: !playing,
+                        };
+                        if playing {
+                            p.ref_t += step;
+                            if p.ref_t >= trace.duration() {
+                                p.ref_t = trace.duration();
+                                p.state = SessionState::Finished;
+                            }
+                        }
+                        order
+                    }
+                };
+                if self.trace.is_none() && p.state == SessionState::Playing {
+                    p.ref_t += self.period;
+                }
+                let status = SessionStatus {
+                    id: self.status.id,
+                    state: p.state,
+                    source: self.status.source.clone(),
+                    lanes: self.status.lanes.clone(),
+                    speed: p.speed,
+                    ref_t: p.ref_t,
+                    duration_s: self.trace.as_ref().map(|t| t.duration()),
+                    estop: p.estop,
+                };
+                (order, status)
+            };
+            for lane in &mut self.lanes {
+                match lane.orders.try_send(order) {
+                    Ok(()) => {}
+                    Err(TrySendError::Full(_)) => lane.missed += 1,
+                    Err(TrySendError::Disconnected(_)) => {}
+                }
+            }
+
+            deadline += period;
+            let now = Instant::now();
+            if deadline > now {
+                std::thread::sleep(deadline - now);
+            } else if now - deadline > period {
+                // Far behind (the machine stalled): start counting periods from now.
+                deadline = now;
+            }
+
+            let lanes: Vec<LaneFrame> = self
+                .lanes
+                .iter()
+                .map(|lane| {
+                    let mut frame = lock(&lane.frame).clone();
+                    frame.missed_ticks = lane.missed;
+                    frame
+                })
+                .collect();
+            let frame = TickFrame {
+                kind: "tick",
+                t: self.started.elapsed().as_secs_f64(),
+                k,
+                session: status.clone(),
+                p_d: order.p_d,
+                operator_active,
+                lanes: &lanes,
+            };
+            if let Ok(json) = serde_json::to_string(&frame) {
+                // No receiver is fine: nobody is watching.
+                let _ = self.frames.send(json.into());
+            }
+            if status.state == SessionState::Finished && !finished_announced {
+                finished_announced = true;
+                let event = serde_json::json!({ "type": "session", "event": "finished", "session": status });
+                let _ = self.frames.send(event.to_string().into());
+            } else if status.state != SessionState::Finished {
+                finished_announced = false;
+            }
+        }
+        // Closing the order channels ends the lane threads, which stop their arms.
+        for lane in &mut self.lanes {
+            let (dead, _) = mpsc::sync_channel(1);
+            lane.orders = dead;
+            if let Some(thread) = lane.thread.take()
+                && thread.join().is_err()
+            {
+                tracing::error!("lane thread panicked");
+            }
+        }
+    }
+}
+
+fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> Lane {
+    let (orders, inbox) = mpsc::sync_channel::<TickOrder>(1);
+    let setup = context.controllers.setup().clone();
+    let home = setup.params.episode.home;
+    let frame = Arc::new(Mutex::new(LaneFrame {
+        lane: index,
+        controller: kind,
+        q: home,
+        qd: JointVector::zeros(),
+        p_e: setup.arm.tool_position(&home),
+        reward: RewardTerms::default(),
+        d_o: None,
+        collision: false,
+        j_n: 0.0,
+        j_hat_n: 0.0,
+        compute_us: 0.0,
+        steps: 0,
+        collision_steps: 0,
+        min_distance_m: None,
+        tracking_rmse_m: 0.0,
+        compute_max_us: 0.0,
+        held: true,
+        missed_ticks: 0,
+        error: None,
+    }));
+    let controller = context.controllers.build(kind);
+    let operator = context.operator.clone();
+    let published = frame.clone();
+    let thread = std::thread::Builder::new()
+        .name(format!("lane-{index}-{kind}"))
+        .spawn(move || run_lane(setup, controller, inbox, operator, published))
+        .ok();
+    Lane {
+        orders,
+        frame,
+        missed: 0,
+        thread,
+    }
+}
+
+/// A lane's control thread: one episode, a step per order, until the orders stop.
+fn run_lane(
+    setup: crate::config::Setup,
+    mut controller: Box<dyn crate::control::Controller>,
+    inbox: Receiver<TickOrder>,
+    operator: Arc<Mutex<Operator>>,
+    frame: Arc<Mutex<LaneFrame>>,
+) {
+    let mut link = setup.sim_link();
+    let mut episode = Episode::start(&setup, controller.as_mut(), &mut link);
+    let mut returns = Returns::default();
+    let mut squared_error = 0.0;
+    while let Ok(order) = inbox.recv() {
+        if order.hold {
+            match episode.hold() {
+                Ok(state) => {
+                    let mut f = lock(&frame);
+                    f.q = state.q;
+                    f.qd = JointVector::zeros();
+                    f.p_e = episode.tool_position();
+                    f.held = true;
+                    f.reward = RewardTerms::default();
+                }
+                Err(e) => {
+                    lock(&frame).error = Some(e.to_string());
+                    break;
+                }
+            }
+            continue;
+        }
+        let step = episode.step(order.p_d, || order.p_d_next.unwrap_or_else(|| lock(&operator).target));
+        match step {
+            Ok(record) => {
+                returns.add(&record.reward);
+                squared_error += (record.p_e - record.p_d).norm_squared();
+                let mut f = lock(&frame);
+                f.q = record.q;
+                f.qd = record.qd;
+                f.p_e = record.p_e;
+                f.reward = record.reward;
+                f.d_o = record.d_o.is_finite().then_some(record.d_o);
+                f.collision = record.collision;
+                f.j_n = returns.j_n;
+                f.j_hat_n = returns.j_hat_n;
+                f.compute_us = record.compute_us;
+                f.compute_max_us = f.compute_max_us.max(record.compute_us);
+                f.steps += 1;
+                f.collision_steps += usize::from(record.collision);
+                if let Some(d) = f.d_o {
+                    f.min_distance_m = Some(f.min_distance_m.map_or(d, |m| m.min(d)));
+                }
+                f.tracking_rmse_m = (squared_error / f.steps as f64).sqrt();
+                f.held = false;
+            }
+            Err(e) => {
+                lock(&frame).error = Some(e.to_string());
+                break;
+            }
+        }
+    }
+    if let Err(e) = episode.stop() {
+        tracing::error!("could not stop the arm of a lane: {e}");
+    }
+}
