@@ -1,5 +1,6 @@
 //! Integration tests, as one test binary (one link step for all of them).
 
+mod api;
 mod cli;
 mod common;
 mod cover;

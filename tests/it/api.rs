@@ -1,0 +1,339 @@
+//! The console server on a random loopback port: REST uploads (good and bad), the websocket's
+//! tick stream (rate, advancing time, moving joints), errors for bad messages, the e-stop, and a
+//! live session that brings its arm to rest when the operator's heartbeats stop.
+
+use std::net::SocketAddr;
+use std::time::{Duration, Instant};
+
+use futures_util::{SinkExt, StreamExt};
+use serde_json::{Value, json};
+use shared_control::api::{self, Console};
+use shared_control::config::{Controllers, embedded};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio_tungstenite::tungstenite::Message;
+
+use crate::common::setup;
+
+/// A console serving on 127.0.0.1 at a free port, until the runtime ends.
+async fn start_server() -> SocketAddr {
+    let setup = setup();
+    let controllers = Controllers::new(&setup, None).expect("shipped policy");
+    let console = Console::start(controllers, embedded::URDF.to_owned()).expect("console starts");
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
+    let addr = listener.local_addr().expect("address");
+    tokio::spawn(api::serve(console, listener, std::future::pending()));
+    addr
+}
+
+/// One HTTP/1.1 request; returns the status and the body parsed as JSON (Null when empty).
+async fn http(addr: SocketAddr, method: &str, path: &str, content_type: &str, body: &[u8]) -> (u16, Value) {
+    let mut stream = tokio::net::TcpStream::connect(addr).await.expect("connect");
+    let head = format!(
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: {content_type}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    stream.write_all(head.as_bytes()).await.expect("write");
+    stream.write_all(body).await.expect("write");
+    let mut response = Vec::new();
+    stream.read_to_end(&mut response).await.expect("read");
+    let text = String::from_utf8_lossy(&response);
+    let (head, body) = text.split_once("\r\n\r\n").expect("HTTP response");
+    let status = head.split(' ').nth(1).and_then(|s| s.parse().ok()).expect("status");
+    let body = if body.is_empty() {
+        Value::Null
+    } else {
+        serde_json::from_str(body).unwrap_or(Value::String(body.to_owned()))
+    };
+    (status, body)
+}
+
+type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
+
+async fn websocket(addr: SocketAddr) -> Socket {
+    let (socket, _) = tokio_tungstenite::connect_async(format!("ws://{addr}/ws"))
+        .await
+        .expect("websocket");
+    socket
+}
+
+/// The next message of `kind` ("tick", "error", "session"), within 2 s.
+async fn next(socket: &mut Socket, kind: &str) -> Value {
+    let deadline = Instant::now() + Duration::from_secs(2);
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        let message = tokio::time::timeout(left, socket.next())
+            .await
+            .unwrap_or_else(|_| panic!("no {kind} message within 2 s"))
+            .expect("open")
+            .expect("message");
+        if let Message::Text(text) = message {
+            let value: Value = serde_json::from_str(text.as_str()).expect("server sends JSON");
+            if value["type"] == kind {
+                return value;
+            }
+        }
+    }
+}
+
+async fn send(socket: &mut Socket, value: Value) {
+    socket.send(Message::text(value.to_string())).await.expect("send");
+}
+
+fn lane_q(tick: &Value, lane: usize) -> Vec<f64> {
+    tick["lanes"][lane]["q"]
+        .as_array()
+        .expect("q")
+        .iter()
+        .map(|v| v.as_f64().expect("number"))
+        .collect()
+}
+
+fn moved(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn uploads_are_checked_and_listed() {
+    let addr = start_server().await;
+    let good = "t,x,y,z\n0,0.4,0.1,0.3\n1,0.45,0.1,0.3\n2,0.5,0.0,0.35\n";
+    let (status, info) = http(addr, "POST", "/api/traces", "text/csv", good.as_bytes()).await;
+    assert_eq!(status, 201, "{info}");
+    let id = info["id"].as_str().expect("id").to_owned();
+    assert_eq!(info["samples"], 3);
+    let (status, list) = http(addr, "GET", "/api/traces", "text/plain", b"").await;
+    assert_eq!(status, 200);
+    let ids: Vec<&str> = list
+        .as_array()
+        .expect("list")
+        .iter()
+        .filter_map(|t| t["id"].as_str())
+        .collect();
+    assert!(ids.contains(&id.as_str()) && ids.contains(&"set1:0") && ids.contains(&"set3:9"));
+
+    let bad = "t,x,y,z\n0,0.4,0.1,0.3\n0.1,0.4,oops,0.3\n";
+    let (status, body) = http(addr, "POST", "/api/traces", "text/csv", bad.as_bytes()).await;
+    assert_eq!(status, 400);
+    assert_eq!(body["error"]["line"], 3);
+    assert_eq!(body["error"]["column"], 3);
+    assert!(body["error"]["reason"].as_str().expect("reason").contains("oops"));
+    let json_bad = r#"[{"t":0,"x":0.4,"y":0.1,"z":0.3},{"t":0,"x":0.4,"y":0.1,"z":0.3}]"#;
+    let (status, body) = http(addr, "POST", "/api/traces", "application/json", json_bad.as_bytes()).await;
+    assert_eq!(status, 400);
+    assert_eq!(body["error"]["sample"], 1, "{body}");
+
+    // Multipart, as a browser's form sends it.
+    let form = format!(
+        "--XyZ\r\nContent-Disposition: form-data; name=\"file\"; filename=\"hand.csv\"\r\nContent-Type: text/csv\r\n\r\n{good}\r\n--XyZ--\r\n"
+    );
+    let (status, info) = http(
+        addr,
+        "POST",
+        "/api/traces",
+        "multipart/form-data; boundary=XyZ",
+        form.as_bytes(),
+    )
+    .await;
+    assert_eq!(status, 201, "{info}");
+    assert_eq!(info["name"], "hand.csv");
+
+    // A session on a trace that does not exist, and one with no lanes, are refused.
+    let spec = json!({ "lanes": ["drl"], "source": { "kind": "trace", "id": "upload:999" } });
+    let (status, body) = http(
+        addr,
+        "POST",
+        "/api/sessions",
+        "application/json",
+        spec.to_string().as_bytes(),
+    )
+    .await;
+    assert_eq!(status, 404, "{body}");
+    let spec = json!({ "lanes": [], "source": { "kind": "live" } });
+    let (status, _) = http(
+        addr,
+        "POST",
+        "/api/sessions",
+        "application/json",
+        spec.to_string().as_bytes(),
+    )
+    .await;
+    assert_eq!(status, 400);
+    let (status, urdf) = http(addr, "GET", "/urdf/ur5.urdf", "text/plain", b"").await;
+    assert_eq!(status, 200);
+    assert!(urdf.as_str().is_some_and(|u| u.contains("shoulder_pan_joint")));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_websocket_streams_ticks_at_the_control_rate_with_moving_arms() {
+    let addr = start_server().await;
+    let mut socket = websocket(addr).await;
+    // Frames flow from the start, with the default live session idle at home.
+    let idle = next(&mut socket, "tick").await;
+    assert_eq!(idle["session"]["source"]["kind"], "live");
+    assert_eq!(idle["lanes"][0]["held"], true);
+
+    let spec = json!({ "lanes": ["drl", "mpc"], "source": { "kind": "trace", "id": "set1:0" } });
+    let (status, session) = http(
+        addr,
+        "POST",
+        "/api/sessions",
+        "application/json",
+        spec.to_string().as_bytes(),
+    )
+    .await;
+    assert_eq!(status, 201, "{session}");
+    let id = session["id"].as_u64().expect("id");
+    let mut ticks = Vec::new();
+    while ticks.len() < 30 {
+        let tick = next(&mut socket, "tick").await;
+        if tick["session"]["id"] == id {
+            ticks.push((Instant::now(), tick));
+        }
+    }
+    let span = ticks[29].0 - ticks[0].0;
+    // 29 periods of 50 ms, received on a busy 2-core machine.
+    assert!((1.0..2.2).contains(&span.as_secs_f64()), "30 ticks over {span:?}");
+    for pair in ticks.windows(2) {
+        let (a, b) = (&pair[0].1, &pair[1].1);
+        assert!(b["k"].as_u64() > a["k"].as_u64());
+        assert!(b["t"].as_f64() > a["t"].as_f64());
+        assert!(b["session"]["ref_t"].as_f64() > a["session"]["ref_t"].as_f64());
+    }
+    let (first, last) = (&ticks[0].1, &ticks[29].1);
+    assert_eq!(last["lanes"].as_array().map(Vec::len), Some(2));
+    for lane in 0..2 {
+        assert!(
+            moved(&lane_q(first, lane), &lane_q(last, lane)) > 0.01,
+            "lane {lane} moves"
+        );
+        assert_eq!(last["lanes"][lane]["held"], false);
+        assert!(last["lanes"][lane]["J_n"].as_f64().expect("J_n") < 0.0);
+    }
+    assert_eq!(last["lanes"][0]["controller"], "drl");
+    assert_eq!(last["lanes"][1]["controller"], "mpc");
+
+    // Pause and seek over REST; the status says so.
+    let (status, paused) = http(
+        addr,
+        "POST",
+        &format!("/api/sessions/{id}/pause"),
+        "application/json",
+        b"",
+    )
+    .await;
+    assert_eq!((status, paused["state"].as_str()), (200, Some("paused")));
+    let (status, sought) = http(
+        addr,
+        "POST",
+        &format!("/api/sessions/{id}/seek"),
+        "application/json",
+        br#"{"t": 12.5}"#,
+    )
+    .await;
+    assert_eq!((status, sought["ref_t"].as_f64()), (200, Some(12.5)));
+    let (status, _) = http(
+        addr,
+        "POST",
+        &format!("/api/sessions/{id}/seek"),
+        "application/json",
+        br#"{"t": 99}"#,
+    )
+    .await;
+    assert_eq!(status, 400);
+
+    // Broken messages get an error; the stream goes on.
+    socket.send(Message::text("{not json")).await.expect("send");
+    let error = next(&mut socket, "error").await;
+    assert!(
+        error["message"]
+            .as_str()
+            .expect("message")
+            .contains("cannot understand")
+    );
+    send(&mut socket, json!({ "type": "target", "p": [9.0, 0.0, 0.0] })).await;
+    let error = next(&mut socket, "error").await;
+    assert!(error["message"].as_str().expect("message").contains("farther than"));
+    next(&mut socket, "tick").await;
+
+    // E-stop: the session stops and every arm is held.
+    send(&mut socket, json!({ "type": "estop" })).await;
+    let mut stopped = next(&mut socket, "tick").await;
+    while stopped["session"]["state"] != "stopped" {
+        stopped = next(&mut socket, "tick").await;
+    }
+    assert_eq!(stopped["session"]["estop"], true);
+    let held = next(&mut socket, "tick").await;
+    assert!(
+        held["lanes"]
+            .as_array()
+            .expect("lanes")
+            .iter()
+            .all(|l| l["held"] == true)
+    );
+    let (status, _) = http(
+        addr,
+        "POST",
+        &format!("/api/sessions/{id}/play"),
+        "application/json",
+        b"",
+    )
+    .await;
+    assert_eq!(status, 409, "a stopped session stays stopped");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_live_session_stops_the_arm_when_heartbeats_stop() {
+    let addr = start_server().await;
+    let mut socket = websocket(addr).await;
+    let spec = json!({ "lanes": ["mpc"], "source": { "kind": "live" } });
+    let (status, session) = http(
+        addr,
+        "POST",
+        "/api/sessions",
+        "application/json",
+        spec.to_string().as_bytes(),
+    )
+    .await;
+    assert_eq!(status, 201, "{session}");
+    let id = session["id"].clone();
+    let mut tick = next(&mut socket, "tick").await;
+    while tick["session"]["id"] != id {
+        tick = next(&mut socket, "tick").await;
+    }
+    let start = lane_q(&tick, 0);
+    // Drive: a target away from home, with heartbeats, for a second.
+    let driving = Instant::now();
+    while driving.elapsed() < Duration::from_secs(1) {
+        send(&mut socket, json!({ "type": "target", "p": [0.35, -0.2, 0.45] })).await;
+        send(&mut socket, json!({ "type": "heartbeat" })).await;
+        tick = next(&mut socket, "tick").await;
+    }
+    assert_eq!(tick["operator_active"], true);
+    assert_eq!(tick["lanes"][0]["held"], false);
+    assert!(moved(&start, &lane_q(&tick, 0)) > 0.05, "the arm follows the operator");
+    // Silence: within the 0.5 s timeout plus the deceleration the arm is held and at rest.
+    let silent = Instant::now();
+    loop {
+        tick = next(&mut socket, "tick").await;
+        if tick["lanes"][0]["held"] == true {
+            break;
+        }
+        assert!(
+            silent.elapsed() < Duration::from_secs(1),
+            "still driving after {:?}",
+            silent.elapsed()
+        );
+    }
+    assert_eq!(tick["operator_active"], false);
+    assert!(
+        silent.elapsed() >= Duration::from_millis(400),
+        "held after {:?}",
+        silent.elapsed()
+    );
+    let settling = Instant::now();
+    while settling.elapsed() < Duration::from_millis(600) {
+        next(&mut socket, "tick").await;
+    }
+    let a = lane_q(&next(&mut socket, "tick").await, 0);
+    let b = lane_q(&next(&mut socket, "tick").await, 0);
+    assert!(moved(&a, &b) < 1e-9, "the arm is at rest");
+}
