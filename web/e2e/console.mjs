@@ -1,0 +1,116 @@
+// End-to-end test of the console in a real browser (Debian's Chromium, driven by
+// playwright-core): starts `shared-control serve` on a free port, loads the page, runs a
+// DRL-vs-MPC side-by-side session on a built-in trace, checks that both arms move and the plots
+// update, uploads a malformed trace and expects the error inline, and saves a screenshot.
+//
+//   SHARED_CONTROL_BIN=path/to/shared-control node e2e/console.mjs [screenshot.png]
+
+import { spawn } from "node:child_process";
+import { strict as assert } from "node:assert";
+import { createServer } from "node:net";
+import { chromium } from "playwright-core";
+
+const binary = process.env.SHARED_CONTROL_BIN ?? "../target/release/shared-control";
+const screenshot = process.argv[2] ?? "console-e2e.png";
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const server = createServer();
+    server.listen(0, "127.0.0.1", () => {
+      const { port } = server.address();
+      server.close(() => resolve(port));
+    });
+    server.on("error", reject);
+  });
+}
+
+async function waitForServer(url, child) {
+  for (let i = 0; i < 100; i++) {
+    if (child.exitCode !== null) throw new Error(`server exited with ${child.exitCode}`);
+    try {
+      const r = await fetch(`${url}/api/controllers`);
+      if (r.ok) return;
+    } catch {
+      // not up yet
+    }
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error("server did not come up in 10 s");
+}
+
+const port = await freePort();
+const url = `http://127.0.0.1:${port}`;
+const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`], { stdio: ["ignore", "inherit", "inherit"] });
+let browser;
+try {
+  await waitForServer(url, server);
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
+    args: [
+      "--headless",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--use-angle=swiftshader",
+      "--enable-unsafe-swiftshader",
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+    ],
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const pageErrors = [];
+  page.on("pageerror", (e) => pageErrors.push(e.message));
+  await page.goto(url);
+  await page.waitForSelector("#connection.ok", { timeout: 10000 });
+
+  // DRL and MPC side by side on set1 #0.
+  await page.selectOption("#lane-0", "drl");
+  await page.selectOption("#lane-1", "mpc");
+  await page.check("#source-trace");
+  await page.selectOption("#trace", "set1:0");
+  await page.click("#start");
+  await page.waitForFunction(
+    () => {
+      const s = window.consoleState?.snapshot();
+      return s?.session?.lanes?.length === 2 && s.session.source.kind === "trace" && s.plotted > 5;
+    },
+    null,
+    { timeout: 10000 },
+  );
+  const before = await page.evaluate(() => window.consoleState.snapshot());
+  await page.waitForTimeout(2500);
+  const after = await page.evaluate(() => window.consoleState.snapshot());
+  assert.equal(after.frame.lanes.length, 2);
+  assert.deepEqual(after.frame.lanes.map((l) => l.controller), ["drl", "mpc"]);
+  for (const lane of [0, 1]) {
+    const moved = Math.max(...after.frame.lanes[lane].q.map((v, i) => Math.abs(v - before.frame.lanes[lane].q[i])));
+    assert.ok(moved > 0.01, `lane ${lane} moved ${moved} rad`);
+  }
+  assert.ok(after.plotted >= before.plotted + 30, `plots grew from ${before.plotted} to ${after.plotted} ticks`);
+  assert.ok(after.frame.session.ref_t > before.frame.session.ref_t + 1.5, "the reference advances");
+  // The summary table shows both lanes, the plots are drawn.
+  assert.equal(await page.locator("#summary tr").count(), 2);
+  assert.ok((await page.locator(".plot canvas").count()) >= 9, "shared and per-lane plots");
+
+  // A malformed trace: the error appears inline, with the line.
+  await page.setInputFiles("#upload", {
+    name: "broken.csv",
+    mimeType: "text/csv",
+    buffer: Buffer.from("t,x,y,z\n0,0.4,0.1,0.3\n0.1,0.4,oops,0.3\n"),
+  });
+  await page.waitForSelector("#upload-message.error", { timeout: 5000 });
+  const message = await page.textContent("#upload-message");
+  assert.match(message, /broken\.csv \(line 3, column 3\)/);
+  assert.match(message, /oops/);
+
+  await page.screenshot({ path: screenshot, fullPage: true });
+  assert.deepEqual(pageErrors, [], "no errors in the page");
+  console.log(
+    `e2e ok: both arms moved, ${after.plotted} ticks plotted, upload error shown; screenshot ${screenshot}`,
+  );
+} finally {
+  await browser?.close();
+  server.kill("SIGINT");
+}

@@ -1,0 +1,369 @@
+// The console page: connects to the server, builds the controls, and routes tick frames to the
+// 3D view, the plots and the per-lane summary. Teleoperation: drag the orange target's gizmo,
+// use the arrow keys (x, y) and PageUp/PageDown (z), or a gamepad; heartbeats go out every
+// 100 ms while a live session runs, so closing the tab stops the arm.
+
+import "./console.css";
+import { Plots } from "./plots";
+import type {
+  Controller,
+  Model,
+  Scene,
+  ServerMessage,
+  SessionStatus,
+  TickFrame,
+  TraceInfo,
+  UploadError,
+} from "./protocol";
+import { LANE_COLOURS, View3d } from "./view3d";
+
+const KEY_STEP_M = 0.01;
+const GAMEPAD_SPEED_M_S = 0.25;
+const HEARTBEAT_MS = 100;
+
+function element<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attributes: Record<string, string> = {},
+  ...children: (Node | string)[]
+): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
+  e.append(...children);
+  return e;
+}
+
+async function json<T>(response: Response): Promise<T> {
+  const body = await response.json();
+  if (!response.ok) throw new Error(body?.error?.message ?? `HTTP ${response.status}`);
+  return body as T;
+}
+
+class Console {
+  private socket: WebSocket | null = null;
+  private session: SessionStatus | null = null;
+  private lanes: string[] = [];
+  private view!: View3d;
+  private plots!: Plots;
+  private model!: Model;
+  private lastFrame: TickFrame | null = null;
+  private readonly status = element("span", { id: "connection", class: "status" }, "connecting…");
+  private readonly sessionLine = element("div", { id: "session-line" }, "");
+  private readonly summary = element("tbody", { id: "summary" });
+  private readonly uploadMessage = element("div", { id: "upload-message", role: "status" });
+  private readonly traceSelect = element("select", { id: "trace" });
+  private readonly seek = element("input", { id: "seek", type: "range", min: "0", max: "40", step: "0.05", value: "0" });
+  private readonly laneInputs: HTMLSelectElement[] = [];
+
+  async start(root: HTMLElement) {
+    const [model, scene, controllers, urdf] = await Promise.all([
+      fetch("/api/model").then((r) => json<Model>(r)),
+      fetch("/api/scene").then((r) => json<Scene>(r)),
+      fetch("/api/controllers").then((r) => json<Controller[]>(r)),
+      fetch("/urdf/ur5.urdf").then((r) => r.text()),
+    ]);
+    this.model = model;
+    const viewport = element("div", { id: "viewport" });
+    const plotArea = element("div", { id: "plots" });
+    root.append(
+      element(
+        "header",
+        {},
+        element("h1", {}, "shared-control"),
+        this.status,
+        this.sessionLine,
+        this.button("E-STOP", "estop", () => this.send({ type: "estop" })),
+      ),
+      element("main", {}, this.controls(controllers), viewport),
+      plotArea,
+    );
+    this.view = new View3d(viewport);
+    this.view.setModel(urdf, model);
+    this.view.setScene(scene);
+    this.view.onTargetDragged = (p) => this.sendTarget(p);
+    this.plots = new Plots(plotArea);
+    await this.refreshTraces();
+    this.connect();
+    this.teleopInputs();
+    (window as unknown as { consoleState: unknown }).consoleState = this;
+  }
+
+  private button(label: string, id: string, onClick: () => void): HTMLButtonElement {
+    const b = element("button", { id, type: "button" }, label);
+    b.addEventListener("click", onClick);
+    return b;
+  }
+
+  private controls(controllers: Controller[]): HTMLElement {
+    const lanes = element("fieldset", {}, element("legend", {}, "Lanes (side by side on one reference)"));
+    ["drl", "mpc", "", ""].forEach((initial, i) => {
+      const select = element("select", { id: `lane-${i}`, "aria-label": `lane ${i + 1}` });
+      select.append(element("option", { value: "" }, i === 0 ? "(choose)" : "—"));
+      for (const c of controllers) {
+        const option = element("option", { value: c.name, title: c.description }, c.name.toUpperCase());
+        if (c.name === initial) option.selected = true;
+        select.append(option);
+      }
+      const swatch = element("span", { class: "swatch" });
+      swatch.style.background = LANE_COLOURS[i];
+      lanes.append(element("label", {}, swatch, `Lane ${i + 1} `, select));
+      this.laneInputs.push(select);
+    });
+
+    const source = element("fieldset", {}, element("legend", {}, "Reference"));
+    const liveRadio = element("input", { type: "radio", name: "source", value: "live", id: "source-live" });
+    const traceRadio = element("input", { type: "radio", name: "source", value: "trace", id: "source-trace" });
+    traceRadio.checked = true;
+    const file = element("input", { type: "file", id: "upload", accept: ".csv,.json,text/csv,application/json" });
+    file.addEventListener("change", () => {
+      const f = file.files?.[0];
+      if (f) void this.upload(f);
+    });
+    const drop = element("div", { id: "drop", class: "drop" }, "Drop a trace file here (CSV t,x,y,z or JSON), or ", file);
+    drop.addEventListener("dragover", (e) => {
+      e.preventDefault();
+      drop.classList.add("over");
+    });
+    drop.addEventListener("dragleave", () => drop.classList.remove("over"));
+    drop.addEventListener("drop", (e) => {
+      e.preventDefault();
+      drop.classList.remove("over");
+      const f = e.dataTransfer?.files?.[0];
+      if (f) void this.upload(f);
+    });
+    source.append(
+      element("label", {}, liveRadio, " Live teleop (drag the orange target, arrows/PgUp/PgDn, gamepad)"),
+      element("label", {}, traceRadio, " Trace ", this.traceSelect),
+      drop,
+      this.uploadMessage,
+    );
+
+    const startButton = this.button("Start session", "start", () => void this.startSession(liveRadio.checked));
+    const playback = element(
+      "fieldset",
+      {},
+      element("legend", {}, "Playback"),
+      this.button("Play", "play", () => void this.action("play")),
+      this.button("Pause", "pause", () => void this.action("pause")),
+      this.button("Stop", "stop", () => void this.action("stop")),
+    );
+    const speed = element("select", { id: "speed", "aria-label": "speed" });
+    for (const s of ["0.25", "0.5", "1", "2", "4"]) {
+      const o = element("option", { value: s }, `${s}×`);
+      if (s === "1") o.selected = true;
+      speed.append(o);
+    }
+    speed.addEventListener("change", () => void this.action("speed", { speed: Number(speed.value) }));
+    this.seek.addEventListener("change", () => void this.action("seek", { t: Number(this.seek.value) }));
+    playback.append(element("label", {}, " speed ", speed), element("label", { class: "wide" }, "seek ", this.seek));
+
+    const view = element("fieldset", {}, element("legend", {}, "Show"));
+    const toggle = (label: string, id: string, on: (v: boolean) => void) => {
+      const box = element("input", { type: "checkbox", id });
+      box.addEventListener("change", () => on(box.checked));
+      view.append(element("label", {}, box, ` ${label}`));
+    };
+    toggle("MPC ellipsoid", "show-ellipsoid", (v) => this.view.showEllipsoids(v));
+    toggle("sphere cover", "show-spheres", (v) => this.view.showSphereCover(v));
+
+    const table = element(
+      "table",
+      { id: "summary-table" },
+      element(
+        "thead",
+        {},
+        element(
+          "tr",
+          {},
+          ...["lane", "J_n", "Ĵ_n", "collisions", "min d_O", "RMSE", "compute mean/max"].map((h) =>
+            element("th", {}, h),
+          ),
+        ),
+      ),
+      this.summary,
+    );
+    return element("aside", {}, lanes, source, startButton, playback, view, element("h2", {}, "Summary"), table);
+  }
+
+  private async refreshTraces(select?: string) {
+    const traces = await fetch("/api/traces").then((r) => json<TraceInfo[]>(r));
+    this.traceSelect.replaceChildren(
+      ...traces.map((t) => element("option", { value: t.id }, `${t.name} — ${t.duration_s.toFixed(1)} s`)),
+    );
+    if (select) this.traceSelect.value = select;
+  }
+
+  private async upload(file: File) {
+    this.uploadMessage.className = "";
+    this.uploadMessage.textContent = `uploading ${file.name}…`;
+    const form = new FormData();
+    form.append("file", file, file.name);
+    const response = await fetch("/api/traces", { method: "POST", body: form });
+    const body = await response.json();
+    if (response.ok) {
+      const info = body as TraceInfo;
+      this.uploadMessage.className = "ok";
+      this.uploadMessage.textContent = `${info.name}: ${info.samples} samples, ${info.duration_s.toFixed(1)} s`;
+      await this.refreshTraces(info.id);
+    } else {
+      const e = body.error as UploadError;
+      const where = e.line ? `line ${e.line}${e.column ? `, column ${e.column}` : ""}` : e.sample !== null && e.sample !== undefined ? `sample ${e.sample}` : "";
+      this.uploadMessage.className = "error";
+      this.uploadMessage.textContent = `${file.name}${where ? ` (${where})` : ""}: ${e.reason ?? e.message}`;
+    }
+  }
+
+  private async startSession(live: boolean) {
+    const lanes = this.laneInputs.map((s) => s.value).filter((v) => v !== "");
+    if (lanes.length === 0) {
+      this.sessionLine.textContent = "choose at least one controller";
+      return;
+    }
+    const source = live ? { kind: "live" } : { kind: "trace", id: this.traceSelect.value };
+    try {
+      const status = await fetch("/api/sessions", {
+        method: "POST",
+        headers: { "content-type": "application/json" },
+        body: JSON.stringify({ lanes, source, speed: 1 }),
+      }).then((r) => json<SessionStatus>(r));
+      this.adopt(status);
+    } catch (e) {
+      this.sessionLine.textContent = `cannot start: ${(e as Error).message}`;
+    }
+  }
+
+  private async action(name: string, body?: object) {
+    if (!this.session) return;
+    try {
+      const status = await fetch(`/api/sessions/${this.session.id}/${name}`, {
+        method: "POST",
+        headers: { "content-type": "application/json" },
+        body: body ? JSON.stringify(body) : "",
+      }).then((r) => json<SessionStatus>(r));
+      this.session = status;
+    } catch (e) {
+      this.sessionLine.textContent = (e as Error).message;
+    }
+  }
+
+  /// A new session: arms, plots and trail for its lanes.
+  private adopt(status: SessionStatus) {
+    this.session = status;
+    this.lanes = status.lanes;
+    this.view.setLanes(status.lanes.length);
+    this.view.setTeleop(status.source.kind === "live");
+    this.view.clearTrail();
+    this.plots.reset(status.lanes, this.model.period_s);
+    this.seek.max = String(status.duration_s ?? 40);
+  }
+
+  private connect() {
+    const socket = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws`);
+    this.socket = socket;
+    socket.onopen = () => {
+      this.status.textContent = "connected";
+      this.status.className = "status ok";
+    };
+    socket.onclose = () => {
+      this.status.textContent = "disconnected — retrying";
+      this.status.className = "status error";
+      setTimeout(() => this.connect(), 1000);
+    };
+    socket.onmessage = (event) => {
+      const message = JSON.parse(event.data as string) as ServerMessage;
+      if (message.type === "tick") this.tick(message);
+      else if (message.type === "error") this.sessionLine.textContent = `server: ${message.message}`;
+    };
+  }
+
+  private send(message: object) {
+    if (this.socket?.readyState === WebSocket.OPEN) this.socket.send(JSON.stringify(message));
+  }
+
+  private sendTarget(p: [number, number, number]) {
+    this.send({ type: "target", p });
+  }
+
+  private tick(frame: TickFrame) {
+    if (!this.session || frame.session.id !== this.session.id || this.lanes.length !== frame.lanes.length) {
+      this.adopt(frame.session);
+    }
+    this.session = frame.session;
+    this.lastFrame = frame;
+    const live = frame.session.source.kind === "live";
+    // While teleoperating, the view's target is the truth; otherwise the server's reference.
+    if (!live) this.view.setTarget(frame.p_d, frame.session.state === "playing");
+    else if (frame.lanes.some((l) => !l.held)) this.view.setTarget(this.view.target(), true);
+    frame.lanes.forEach((l, i) => this.view.setArm(i, l.q, l.d_o, l.collision));
+    if (frame.session.state === "playing" && frame.lanes.some((l) => !l.held)) this.plots.push(frame);
+    const s = frame.session;
+    const clock = s.duration_s ? `${s.ref_t.toFixed(1)} / ${s.duration_s.toFixed(1)} s` : `${s.ref_t.toFixed(1)} s`;
+    const who = live ? (frame.operator_active ? " · operator active" : " · operator away: arms held") : "";
+    this.sessionLine.textContent = `session ${s.id} · ${s.state}${s.estop ? " (E-STOP)" : ""} · ${clock}${who}`;
+    if (document.activeElement !== this.seek && s.duration_s) this.seek.value = String(s.ref_t);
+    this.summary.replaceChildren(
+      ...frame.lanes.map((l, i) =>
+        element(
+          "tr",
+          { "data-lane": String(i), "data-q": l.q.map((v) => v.toFixed(4)).join(",") },
+          element("td", { style: `color:${LANE_COLOURS[i]}` }, `${i + 1}: ${l.controller}${l.error ? ` (${l.error})` : ""}`),
+          element("td", {}, l.J_n.toFixed(0)),
+          element("td", {}, l.J_hat_n.toFixed(0)),
+          element("td", {}, String(l.collision_steps)),
+          element("td", {}, l.min_distance_m === null ? "–" : `${(l.min_distance_m * 1000).toFixed(0)} mm`),
+          element("td", {}, `${(l.tracking_rmse_m * 1000).toFixed(0)} mm`),
+          element("td", {}, `${l.compute_us.toFixed(0)} / ${l.compute_max_us.toFixed(0)} µs`),
+        ),
+      ),
+    );
+  }
+
+  /// Keys, gamepad and heartbeats for live sessions.
+  private teleopInputs() {
+    const live = () => this.session?.source.kind === "live";
+    window.addEventListener("keydown", (e) => {
+      if (!live() || (e.target as HTMLElement)?.tagName === "INPUT") return;
+      const d: Record<string, [number, number, number]> = {
+        ArrowUp: [KEY_STEP_M, 0, 0],
+        ArrowDown: [-KEY_STEP_M, 0, 0],
+        ArrowLeft: [0, KEY_STEP_M, 0],
+        ArrowRight: [0, -KEY_STEP_M, 0],
+        PageUp: [0, 0, KEY_STEP_M],
+        PageDown: [0, 0, -KEY_STEP_M],
+      };
+      const delta = d[e.key];
+      if (!delta) return;
+      e.preventDefault();
+      this.view.moveTarget(delta);
+      this.sendTarget(this.view.target());
+    });
+    let last = performance.now();
+    setInterval(() => {
+      const now = performance.now();
+      const dt = (now - last) / 1000;
+      last = now;
+      if (!live()) return;
+      if (document.visibilityState === "visible") this.send({ type: "heartbeat" });
+      const pad = navigator.getGamepads?.().find((g) => g);
+      if (!pad) return;
+      const dead = (v: number) => (Math.abs(v) < 0.15 ? 0 : v);
+      const [lx, ly, , ry] = pad.axes.map(dead);
+      if (lx || ly || ry) {
+        const v = GAMEPAD_SPEED_M_S * dt;
+        this.view.moveTarget([-ly * v, -lx * v, -ry * v]);
+        this.sendTarget(this.view.target());
+      }
+    }, HEARTBEAT_MS);
+  }
+
+  /// For tests and the curious: the latest frame and how many ticks were plotted.
+  snapshot() {
+    return { frame: this.lastFrame, plotted: this.plots.points, session: this.session };
+  }
+}
+
+const root = document.getElementById("app");
+if (root) {
+  new Console().start(root).catch((e) => {
+    root.textContent = `The console could not start: ${(e as Error).message}`;
+  });
+}

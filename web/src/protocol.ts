@@ -1,0 +1,105 @@
+// The console's wire formats: the websocket frames and the REST bodies (see the README's
+// protocol section; the server side is server/api/).
+
+export type Vec3 = [number, number, number];
+
+export interface RewardTerms {
+  r: number;
+  r_t: number;
+  r_u: number;
+  r_o: number;
+  r_hat: number;
+}
+
+export interface LaneFrame {
+  lane: number;
+  controller: string;
+  q: number[];
+  qd: number[];
+  p_e: Vec3;
+  reward: RewardTerms;
+  d_o: number | null;
+  collision: boolean;
+  J_n: number;
+  J_hat_n: number;
+  compute_us: number;
+  steps: number;
+  collision_steps: number;
+  min_distance_m: number | null;
+  tracking_rmse_m: number;
+  compute_max_us: number;
+  held: boolean;
+  missed_ticks: number;
+  error: string | null;
+}
+
+export type Source = { kind: "live" } | { kind: "trace"; id: string };
+
+export interface SessionStatus {
+  id: number;
+  state: "playing" | "paused" | "finished" | "stopped";
+  source: Source;
+  lanes: string[];
+  speed: number;
+  ref_t: number;
+  duration_s: number | null;
+  estop: boolean;
+}
+
+export interface TickFrame {
+  type: "tick";
+  t: number;
+  k: number;
+  session: SessionStatus;
+  p_d: Vec3;
+  operator_active: boolean;
+  lanes: LaneFrame[];
+}
+
+export interface SessionEvent {
+  type: "session";
+  event: string;
+  session: SessionStatus;
+}
+
+export interface ErrorEvent {
+  type: "error";
+  message: string;
+}
+
+export type ServerMessage = TickFrame | SessionEvent | ErrorEvent;
+
+export interface TraceInfo {
+  id: string;
+  name: string;
+  kind: "builtin" | "uploaded";
+  duration_s: number;
+  samples: number;
+}
+
+export interface UploadError {
+  message: string;
+  line: number | null;
+  column: number | null;
+  sample: number | null;
+  reason: string;
+}
+
+export interface Scene {
+  table: { height: number } | null;
+  box: { name: string; center: Vec3; size: Vec3 }[];
+}
+
+export interface Model {
+  cover: { name: string; spheres: { link: string; center: Vec3; radius: number }[] };
+  ellipsoids: { name: string; center: Vec3; semi_axes: Vec3 }[];
+  period_s: number;
+  home: number[];
+  tool_link: string;
+  heartbeat_timeout_s: number;
+}
+
+export interface Controller {
+  name: string;
+  description: string;
+}
