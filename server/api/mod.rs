@@ -144,6 +144,11 @@ impl Console {
         }
     }
 
+    /// When the server started: tick frames carry their time (`t`) in seconds since then.
+    pub fn started(&self) -> Instant {
+        self.started
+    }
+
     /// New frames from now on.
     pub fn subscribe(&self) -> broadcast::Receiver<Arc<str>> {
         self.frames.subscribe()

@@ -26,6 +26,8 @@ pub enum BenchCommand {
     Mpc(MpcBenchArgs),
     /// The DRL policy: inference time per tick, and training throughput.
     Drl(DrlBenchArgs),
+    /// The console under many websocket viewers: tick jitter and tick-to-client latency.
+    Serve(super::bench_serve::ServeBenchArgs),
 }
 
 #[derive(Args, Debug)]
@@ -244,6 +246,7 @@ pub fn run(command: &BenchCommand) -> Result<()> {
     match command {
         BenchCommand::Mpc(args) => bench_mpc(args),
         BenchCommand::Drl(args) => bench_drl(args),
+        BenchCommand::Serve(args) => super::bench_serve::run(args),
     }
 }
 
