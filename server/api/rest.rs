@@ -96,7 +96,8 @@ pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Resp
     };
     let restart = tokio::task::spawn_blocking(move || {
         let setup = read(&console.setup).with_scene(scene);
-        *write(&console.controllers) = read(&console.controllers).with_setup(&setup);
+        let controllers = read(&console.controllers).with_setup(&setup);
+        *write(&console.controllers) = controllers;
         *write(&console.setup) = setup;
         let spec = lock(&console.session).as_ref().map(|s| s.spec().clone());
         if let Some(spec) = spec {

@@ -337,3 +337,46 @@ async fn a_live_session_stops_the_arm_when_heartbeats_stop() {
     let b = lane_q(&next(&mut socket, "tick").await, 0);
     assert!(moved(&a, &b) < 1e-9, "the arm is at rest");
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_scene_can_be_replaced_and_a_bad_one_is_refused() {
+    let addr = start_server().await;
+    let (status, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
+    assert_eq!(status, 200);
+    assert_eq!(scene["box"][0]["center"], json!([0.45, 0.15, 0.15]));
+    let (_, before) = http(addr, "GET", "/api/sessions", "text/plain", b"").await;
+    let moved = json!({ "table": { "height": 0.0 }, "box": [
+        { "name": "box", "center": [0.5, -0.2, 0.15], "size": [0.2, 0.3, 0.3] },
+        { "name": "post", "center": [0.3, 0.4, 0.2], "size": [0.1, 0.1, 0.4] } ] });
+    let (status, replaced) = http(
+        addr,
+        "PUT",
+        "/api/scene",
+        "application/json",
+        moved.to_string().as_bytes(),
+    )
+    .await;
+    assert_eq!(status, 200, "{replaced}");
+    let (_, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
+    assert_eq!(scene["box"].as_array().map(Vec::len), Some(2));
+    let (_, model) = http(addr, "GET", "/api/model", "text/plain", b"").await;
+    assert_eq!(model["ellipsoids"].as_array().map(Vec::len), Some(2));
+    // The running session was restarted in the new scene.
+    let (_, after) = http(addr, "GET", "/api/sessions", "text/plain", b"").await;
+    assert!(after["id"].as_u64() > before["id"].as_u64(), "{before} then {after}");
+    for bad in [
+        r#"{"box": [{"name": "x", "center": [0, 0, 0], "size": [-1, 1, 1]}]}"#,
+        r#"{"boxes": []}"#,
+        "not json",
+    ] {
+        let (status, body) = http(addr, "PUT", "/api/scene", "application/json", bad.as_bytes()).await;
+        assert_eq!(status, 400, "{bad}: {body}");
+        assert!(body["error"]["message"].as_str().is_some_and(|m| !m.is_empty()));
+    }
+    let (_, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
+    assert_eq!(
+        scene["box"].as_array().map(Vec::len),
+        Some(2),
+        "a refused scene changes nothing"
+    );
+}

@@ -388,3 +388,25 @@ fn bench_drl_reports_inference_and_training_figures() {
     assert!(report["updates_per_s"].as_f64().expect("updates/s") > 0.0);
     assert!(report["env_steps_per_s"].as_f64().expect("steps/s") > 0.0);
 }
+
+#[test]
+fn bench_serve_reports_jitter_and_latency_for_every_viewer() {
+    let o = shared_control(&["bench", "serve", "--json", "--viewers", "4", "--seconds", "1.5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(report["viewers"], 4);
+    let expected = report["frames_expected"].as_u64().expect("expected");
+    assert_eq!(expected, 30);
+    // Every viewer saw (nearly) every tick of the measured window.
+    assert!(
+        report["frames_per_viewer_min"].as_u64().expect("frames") * 10 >= expected * 8,
+        "{report}"
+    );
+    for key in ["tick_jitter_ms", "latency_ms"] {
+        let t = &report[key];
+        assert!(
+            t["p50"].as_f64() <= t["p99"].as_f64() && t["p99"].as_f64() <= t["max"].as_f64(),
+            "{key}: {t}"
+        );
+    }
+}
