@@ -3,6 +3,7 @@
 //! acceleration limits ([`CommandLimiter`]), and that [`RobotLink::stop`] brings the arm to rest.
 
 mod limiter;
+pub mod rtde;
 mod sim;
 
 pub use limiter::CommandLimiter;

@@ -10,6 +10,7 @@ mod kinematics;
 mod mpc;
 mod naf;
 mod reward;
+mod rtde;
 mod scene;
 mod sim;
 mod traces;
