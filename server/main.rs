@@ -28,6 +28,8 @@ enum Command {
     Train(cli::train::TrainArgs),
     /// Compare controllers on many test traces: tables like the paper's Tables 2 and 3, figures.
     Eval(cli::eval::EvalArgs),
+    /// A simulated UR controller (RTDE, dashboard, script port) that real UR clients accept.
+    SimRobot(cli::sim_robot::SimRobotArgs),
     /// Measure a controller on fixed episodes: time per tick, quality, collisions.
     #[command(subcommand)]
     Bench(cli::bench::BenchCommand),
@@ -49,6 +51,7 @@ fn main() -> ExitCode {
         Command::Bench(command) => cli::bench::run(&command),
         Command::Train(args) => cli::train::run(&args),
         Command::Eval(args) => cli::eval::run(&args),
+        Command::SimRobot(args) => cli::sim_robot::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -7,5 +7,6 @@ pub mod eval;
 pub mod run;
 pub mod serve;
 pub mod setup;
+pub mod sim_robot;
 pub mod traces;
 pub mod train;

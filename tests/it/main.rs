@@ -13,4 +13,5 @@ mod reward;
 mod rtde;
 mod scene;
 mod sim;
+mod sim_robot;
 mod traces;

@@ -1,0 +1,192 @@
+//! `sim-robot` spoken to with our own RTDE codec as the client: the handshake (versions,
+//! NOT_FOUND for unknown fields, input recipes numbered from 1), output streaming at the
+//! requested rate, speedj on the script port, the dashboard, and a malformed stream.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::time::{Duration, Instant};
+
+use shared_control::link::rtde::sim_robot::{ControllerVersion, SimRobot, SimRobotOptions, parse_speedj};
+use shared_control::link::rtde::{Direction, Package, Recipe, Value, decode};
+
+use crate::common::setup;
+
+fn start() -> SimRobot {
+    let any: SocketAddr = "127.0.0.1:0".parse().expect("address");
+    SimRobot::start(
+        &setup(),
+        &SimRobotOptions {
+            rtde: any,
+            dashboard: any,
+            script: any,
+            version: "5.11.1.108318".parse::<ControllerVersion>().expect("version"),
+        },
+    )
+    .expect("binds")
+}
+
+struct Client {
+    stream: TcpStream,
+    buffer: Vec<u8>,
+}
+
+impl Client {
+    fn connect(addr: SocketAddr) -> Self {
+        let stream = TcpStream::connect(addr).expect("connect");
+        stream.set_read_timeout(Some(Duration::from_secs(2))).expect("timeout");
+        Self {
+            stream,
+            buffer: Vec::new(),
+        }
+    }
+
+    fn send(&mut self, p: Package) {
+        self.stream.write_all(&p.encode().expect("encodes")).expect("send");
+    }
+
+    fn receive(&mut self) -> Package {
+        loop {
+            if let Ok((p, used)) = decode(&self.buffer, Direction::FromController) {
+                self.buffer.drain(..used);
+                return p;
+            }
+            let mut chunk = [0u8; 4096];
+            let n = self.stream.read(&mut chunk).expect("reply within 2 s");
+            assert!(n > 0, "connection closed");
+            self.buffer.extend_from_slice(&chunk[..n]);
+        }
+    }
+
+    fn ask(&mut self, p: Package) -> Package {
+        self.send(p);
+        self.receive()
+    }
+}
+
+#[test]
+fn the_handshake_and_stream_follow_the_protocol() {
+    let robot = start();
+    let mut c = Client::connect(robot.rtde);
+    assert_eq!(
+        c.ask(Package::RequestProtocolVersion { version: 2 }),
+        Package::ProtocolVersionReply { accepted: true }
+    );
+    assert_eq!(
+        c.ask(Package::GetUrcontrolVersion),
+        Package::UrcontrolVersion {
+            major: 5,
+            minor: 11,
+            bugfix: 1,
+            build: 108_318
+        }
+    );
+    let names = ["timestamp", "actual_q", "no_such_field", "runtime_state"]
+        .map(String::from)
+        .to_vec();
+    let Package::SetupOutputsReply { types, .. } = c.ask(Package::SetupOutputs {
+        frequency: 125.0,
+        names,
+    }) else {
+        panic!("an output setup reply");
+    };
+    assert_eq!(types, ["DOUBLE", "VECTOR6D", "NOT_FOUND", "UINT32"]);
+    // A recipe with an unknown field cannot start.
+    assert_eq!(c.ask(Package::Start), Package::StartReply { accepted: false });
+
+    let names = ["timestamp", "actual_q"].map(String::from).to_vec();
+    let Package::SetupOutputsReply { recipe_id, types } = c.ask(Package::SetupOutputs {
+        frequency: 125.0,
+        names,
+    }) else {
+        panic!("an output setup reply");
+    };
+    let recipe = Recipe::from_type_names(recipe_id, &types).expect("known types");
+    for expected_id in [1, 2] {
+        let reply = c.ask(Package::SetupInputs {
+            names: vec!["input_int_register_24".into()],
+        });
+        assert_eq!(
+            reply,
+            Package::SetupInputsReply {
+                recipe_id: expected_id,
+                types: vec!["INT32".into()]
+            }
+        );
+    }
+    assert_eq!(c.ask(Package::Start), Package::StartReply { accepted: true });
+    let started = Instant::now();
+    let mut stamps = Vec::new();
+    while started.elapsed() < Duration::from_millis(500) {
+        if let Package::DataPackage { payload, .. } = c.receive() {
+            let values = recipe.decode(&payload).expect("recipe");
+            let (Value::Double(t), Value::Vector6d(q)) = (values[0], values[1]) else {
+                panic!("timestamp and actual_q");
+            };
+            assert!((q[0] - 3.3304).abs() < 1e-9, "home");
+            stamps.push(t);
+        }
+    }
+    // 125 Hz for half a second, on a busy machine.
+    assert!((40..=80).contains(&stamps.len()), "{} packages", stamps.len());
+    assert!(stamps.windows(2).all(|w| w[1] > w[0]));
+    assert_eq!(c.ask(Package::Pause), Package::PauseReply { accepted: true });
+}
+
+#[test]
+fn speedj_on_the_script_port_moves_the_arm_then_it_rests() {
+    let robot = start();
+    let q0 = robot.q();
+    let mut script = TcpStream::connect(robot.script).expect("script port");
+    script
+        .write_all(b"speedj([0.2, 0, 0, 0, 0, -0.1], 1.0, 0.3)\n")
+        .expect("send");
+    std::thread::sleep(Duration::from_millis(700));
+    let q1 = robot.q();
+    // 0.3 s at 0.2 rad/s, less the servo's lag and ramp.
+    let moved = q1[0] - q0[0];
+    assert!((0.03..0.07).contains(&moved), "joint 1 moved {moved}");
+    assert!(
+        (q1[5] - q0[5] + moved / 2.0).abs() < 0.01,
+        "joint 6 moved half as much, backwards"
+    );
+    std::thread::sleep(Duration::from_millis(100));
+    assert!((robot.q()[0] - q1[0]).abs() < 1e-9, "at rest once t ran out");
+    assert_eq!(
+        parse_speedj("speedj([1,2,3,4,5,6], a=0.5, t=0.1)").map(|(_, a, t)| (a, t)),
+        Some((0.5, 0.1))
+    );
+    assert!(parse_speedj("speedj([1,2,3], 0.5, 0.1)").is_none());
+    assert!(parse_speedj("speedj([nan,0,0,0,0,0], 0.5, 0.1)").is_none());
+}
+
+#[test]
+fn the_dashboard_answers_and_a_malformed_stream_is_dropped() {
+    let robot = start();
+    let dashboard = TcpStream::connect(robot.dashboard).expect("dashboard");
+    let mut lines = BufReader::new(dashboard.try_clone().expect("clone"));
+    let mut line = String::new();
+    lines.read_line(&mut line).expect("greeting");
+    assert!(line.starts_with("Connected: Universal Robots Dashboard Server"));
+    let mut writer = dashboard;
+    for (request, reply) in [
+        ("PolyscopeVersion", "URSoftware 5.11.1.108318"),
+        ("stop", "Stopped"),
+        ("bogus", "could not understand"),
+    ] {
+        writer.write_all(format!("{request}\n").as_bytes()).expect("send");
+        line.clear();
+        lines.read_line(&mut line).expect("reply");
+        assert!(line.starts_with(reply), "{request} → {line}");
+    }
+    // Garbage on the RTDE port: the server drops that client and keeps serving others.
+    let mut bad = TcpStream::connect(robot.rtde).expect("connect");
+    bad.set_read_timeout(Some(Duration::from_secs(2))).expect("timeout");
+    bad.write_all(&[0, 2, b'V', 0xff, 0xff]).expect("send");
+    let mut buf = [0u8; 16];
+    assert_eq!(bad.read(&mut buf).unwrap_or(0), 0, "closed");
+    let mut good = Client::connect(robot.rtde);
+    assert_eq!(
+        good.ask(Package::RequestProtocolVersion { version: 2 }),
+        Package::ProtocolVersionReply { accepted: true }
+    );
+}
