@@ -27,6 +27,9 @@ pub struct ArmState {
 pub enum LinkError {
     #[error("connection to the arm lost: {0}")]
     Disconnected(String),
+    /// The arm cannot move: a protective or emergency stop, or no program running.
+    #[error("the arm is stopped: {0}")]
+    Fault(String),
 }
 
 /// One arm, ticked by the episode loop every control period.

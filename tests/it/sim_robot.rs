@@ -190,3 +190,66 @@ fn the_dashboard_answers_and_a_malformed_stream_is_dropped() {
         Package::ProtocolVersionReply { accepted: true }
     );
 }
+
+fn rtde_link(robot: &SimRobot) -> shared_control::link::rtde::RtdeLink {
+    let s = setup();
+    shared_control::link::rtde::RtdeLink::connect(
+        "127.0.0.1",
+        robot.rtde.port(),
+        robot.script.port(),
+        s.arm.limits().clone(),
+        s.period(),
+    )
+    .expect("connects")
+}
+
+#[test]
+fn a_trace_driven_through_rtde_matches_the_in_process_simulator() {
+    use shared_control::reference::synth::{self, TraceSet};
+    let s = setup();
+    let robot = start();
+    let trace = synth::generate(TraceSet::Set1, 2026, 0, 6.0);
+    let mut link = rtde_link(&robot);
+    let over_rtde =
+        shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut link, &mut |_| {}).expect("runs over RTDE");
+    let in_process =
+        shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut s.sim_link(), &mut |_| {}).expect("runs");
+    let (a, b) = (over_rtde.summary, in_process.summary);
+    assert_eq!((a.collisions, b.collisions), (0, 0));
+    assert!(
+        (a.returns.j_n - b.returns.j_n).abs() < 0.05 * b.returns.j_n.abs(),
+        "{} vs {}",
+        a.returns.j_n,
+        b.returns.j_n
+    );
+    let (qa, qb) = (
+        over_rtde.steps.last().expect("steps").q,
+        in_process.steps.last().expect("steps").q,
+    );
+    assert!((qa - qb).amax() < 0.05, "final joints {qa} vs {qb}");
+}
+
+#[test]
+fn a_controller_that_goes_away_stops_the_episode_within_a_tick() {
+    use shared_control::reference::synth::{self, TraceSet};
+    let s = setup();
+    let robot = start();
+    let trace = synth::generate(TraceSet::Set1, 3, 0, 20.0);
+    let mut link = rtde_link(&robot);
+    let mut controller = s.mpc();
+    let killer = std::thread::spawn(move || {
+        std::thread::sleep(Duration::from_millis(1000));
+        robot.shutdown();
+        Instant::now()
+    });
+    let result = shared_control::episode::run(&s, &trace, &mut controller, &mut link, &mut |_| {});
+    let failed_at = Instant::now();
+    let killed_at = killer.join().expect("killer");
+    let error = result.expect_err("the link fails");
+    assert!(error.to_string().contains("connection to the arm lost"), "{error}");
+    let delay = failed_at.saturating_duration_since(killed_at);
+    assert!(
+        delay < Duration::from_millis(150),
+        "reported {delay:?} after the controller went away"
+    );
+}

@@ -1,0 +1,310 @@
+//! [`RtdeLink`]: a real UR arm (or `sim-robot`) behind the [`RobotLink`] interface. State comes
+//! from RTDE (30004) at the controller's rate; commands go out as URScript `speedj` lines on the
+//! script port (30003).
+//!
+//! Why speedj lines and not an uploaded register-driven program: a line needs nothing installed
+//! on the controller, and its `t` argument is a dead-man's switch — each line runs for at most
+//! two control periods, so if commands stop (this process dies, the network drops) the arm
+//! decelerates by itself. The cost is that the controller compiles each line (a few ms), which is
+//! well inside a 50 ms period. Every command is clamped by [`CommandLimiter`] before it leaves.
+
+use std::io::{Read, Write};
+use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use super::codec::{self, Direction, Package, Recipe, Value};
+use crate::link::{ArmState, CommandLimiter, LinkError, RobotLink};
+use crate::robot::{JointLimits, JointVector};
+
+/// The fields read from the controller.
+const OUTPUTS: [&str; 6] = [
+    "timestamp",
+    "actual_q",
+    "actual_qd",
+    "robot_mode",
+    "safety_mode",
+    "runtime_state",
+];
+const ROBOT_MODE_RUNNING: i32 = 7;
+/// safety_mode NORMAL and REDUCED let the arm move; everything else is a stop or a fault.
+const SAFETY_MOVING: [i32; 2] = [1, 2];
+
+/// The latest state the reader thread has seen.
+#[derive(Debug, Clone)]
+struct Latest {
+    state: Option<ArmState>,
+    robot_mode: i32,
+    safety_mode: i32,
+    received: Instant,
+    /// Why the stream ended, once it has.
+    closed: Option<String>,
+}
+
+/// A UR arm over RTDE and URScript.
+pub struct RtdeLink {
+    script: TcpStream,
+    latest: Arc<Mutex<Latest>>,
+    running: Arc<AtomicBool>,
+    limiter: CommandLimiter,
+    limits: JointLimits,
+    period: Duration,
+    next_tick: Instant,
+    started: Instant,
+}
+
+fn lock(m: &Mutex<Latest>) -> std::sync::MutexGuard<'_, Latest> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+fn io(what: &str, addr: impl std::fmt::Display) -> impl Fn(std::io::Error) -> LinkError {
+    let what = format!("{what} {addr}");
+    move |e| LinkError::Disconnected(format!("{what}: {e}"))
+}
+
+/// Reads packages until `want` says it has the one it expects.
+fn receive(stream: &mut TcpStream, buffer: &mut Vec<u8>) -> Result<Package, LinkError> {
+    let mut chunk = [0u8; 4096];
+    loop {
+        match codec::decode(buffer, Direction::FromController) {
+            Ok((p, used)) => {
+                buffer.drain(..used);
+                return Ok(p);
+            }
+            Err(codec::CodecError::Incomplete { .. }) => {}
+            Err(e) => return Err(LinkError::Disconnected(format!("malformed RTDE data: {e}"))),
+        }
+        let n = stream
+            .read(&mut chunk)
+            .map_err(|e| LinkError::Disconnected(format!("RTDE read: {e}")))?;
+        if n == 0 {
+            return Err(LinkError::Disconnected(
+                "the controller closed the RTDE connection".into(),
+            ));
+        }
+        buffer.extend_from_slice(&chunk[..n]);
+    }
+}
+
+impl RtdeLink {
+    /// Connects to the controller at `host` (RTDE on `rtde_port`, script on `script_port`),
+    /// negotiates protocol 2 and starts the state stream. Commands are sent every `period` s.
+    pub fn connect(
+        host: &str,
+        rtde_port: u16,
+        script_port: u16,
+        limits: JointLimits,
+        period: f64,
+    ) -> Result<Self, LinkError> {
+        let resolve = |port: u16| -> Result<SocketAddr, LinkError> {
+            (host, port)
+                .to_socket_addrs()
+                .map_err(io("cannot resolve", host))?
+                .next()
+                .ok_or_else(|| LinkError::Disconnected(format!("no address for {host}")))
+        };
+        let (rtde_addr, script_addr) = (resolve(rtde_port)?, resolve(script_port)?);
+        let timeout = Duration::from_secs(2);
+        let mut rtde =
+            TcpStream::connect_timeout(&rtde_addr, timeout).map_err(io("cannot connect to RTDE at", rtde_addr))?;
+        rtde.set_read_timeout(Some(Duration::from_millis(2500)))
+            .map_err(io("RTDE socket", rtde_addr))?;
+        let _ = rtde.set_nodelay(true);
+        let mut buffer = Vec::new();
+        let ask = |rtde: &mut TcpStream, buffer: &mut Vec<u8>, p: Package| -> Result<Package, LinkError> {
+            let bytes = p
+                .encode()
+                .map_err(|e| LinkError::Disconnected(format!("cannot encode: {e}")))?;
+            rtde.write_all(&bytes).map_err(io("RTDE write to", rtde_addr))?;
+            receive(rtde, buffer)
+        };
+        match ask(&mut rtde, &mut buffer, Package::RequestProtocolVersion { version: 2 })? {
+            Package::ProtocolVersionReply { accepted: true } => {}
+            other => {
+                return Err(LinkError::Disconnected(format!(
+                    "controller refused RTDE protocol 2: {other:?}"
+                )));
+            }
+        }
+        let frequency = match ask(&mut rtde, &mut buffer, Package::GetUrcontrolVersion)? {
+            Package::UrcontrolVersion { major, .. } if major >= 5 => 500.0,
+            Package::UrcontrolVersion { .. } => 125.0,
+            other => return Err(LinkError::Disconnected(format!("no controller version: {other:?}"))),
+        };
+        let names = OUTPUTS.iter().map(|s| s.to_string()).collect();
+        let recipe = match ask(&mut rtde, &mut buffer, Package::SetupOutputs { frequency, names })? {
+            Package::SetupOutputsReply { recipe_id, types } => Recipe::from_type_names(recipe_id, &types)
+                .map_err(|e| LinkError::Disconnected(format!("controller lacks a field we need: {e}")))?,
+            other => return Err(LinkError::Disconnected(format!("no output setup reply: {other:?}"))),
+        };
+        match ask(&mut rtde, &mut buffer, Package::Start)? {
+            Package::StartReply { accepted: true } => {}
+            other => {
+                return Err(LinkError::Disconnected(format!(
+                    "controller refused to start RTDE: {other:?}"
+                )));
+            }
+        }
+        let script = TcpStream::connect_timeout(&script_addr, timeout)
+            .map_err(io("cannot connect to the script port at", script_addr))?;
+        let _ = script.set_nodelay(true);
+
+        let latest = Arc::new(Mutex::new(Latest {
+            state: None,
+            robot_mode: -1,
+            safety_mode: 0,
+            received: Instant::now(),
+            closed: None,
+        }));
+        let running = Arc::new(AtomicBool::new(true));
+        {
+            let (latest, running) = (latest.clone(), running.clone());
+            std::thread::spawn(move || read_states(rtde, buffer, recipe, latest, running));
+        }
+        let period_s = period;
+        let period = Duration::from_secs_f64(period);
+        let link = Self {
+            script,
+            latest,
+            running,
+            limiter: CommandLimiter::new(limits.clone(), period_s),
+            limits,
+            period,
+            next_tick: Instant::now(),
+            started: Instant::now(),
+        };
+        // The first state, within the RTDE read timeout.
+        let deadline = Instant::now() + Duration::from_millis(2500);
+        while lock(&link.latest).state.is_none() {
+            if let Some(reason) = lock(&link.latest).closed.clone() {
+                return Err(LinkError::Disconnected(reason));
+            }
+            if Instant::now() > deadline {
+                return Err(LinkError::Disconnected("no RTDE data within 2.5 s of starting".into()));
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        Ok(link)
+    }
+
+    /// The latest state, or why there is none to trust (closed, stale, stopped or faulted).
+    fn checked(&self) -> Result<ArmState, LinkError> {
+        let l = lock(&self.latest).clone();
+        if let Some(reason) = l.closed {
+            return Err(LinkError::Disconnected(reason));
+        }
+        let age = l.received.elapsed();
+        if age > 2 * self.period {
+            return Err(LinkError::Disconnected(format!(
+                "no state from the controller for {} ms",
+                age.as_millis()
+            )));
+        }
+        if !SAFETY_MOVING.contains(&l.safety_mode) {
+            return Err(LinkError::Fault(format!(
+                "safety mode {} (protective or emergency stop)",
+                l.safety_mode
+            )));
+        }
+        if l.robot_mode != ROBOT_MODE_RUNNING {
+            return Err(LinkError::Fault(format!("robot mode {} (not running)", l.robot_mode)));
+        }
+        l.state.ok_or_else(|| LinkError::Disconnected("no state yet".into()))
+    }
+
+    fn send_script(&mut self, line: &str) -> Result<(), LinkError> {
+        self.script
+            .write_all(line.as_bytes())
+            .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))
+    }
+}
+
+fn read_states(
+    mut stream: TcpStream,
+    mut buffer: Vec<u8>,
+    recipe: Recipe,
+    latest: Arc<Mutex<Latest>>,
+    running: Arc<AtomicBool>,
+) {
+    let started = Instant::now();
+    while running.load(Ordering::SeqCst) {
+        let package = match receive(&mut stream, &mut buffer) {
+            Ok(p) => p,
+            Err(e) => {
+                lock(&latest).closed = Some(e.to_string());
+                return;
+            }
+        };
+        let Package::DataPackage { payload, .. } = package else {
+            continue;
+        };
+        let Ok(values) = recipe.decode(&payload) else {
+            lock(&latest).closed = Some("a data package did not match the recipe".into());
+            return;
+        };
+        if let [
+            Value::Double(_),
+            Value::Vector6d(q),
+            Value::Vector6d(qd),
+            Value::Int32(robot_mode),
+            Value::Int32(safety_mode),
+            Value::Uint32(_),
+        ] = values[..]
+        {
+            let mut l = lock(&latest);
+            l.state = Some(ArmState {
+                t: started.elapsed().as_secs_f64(),
+                q: JointVector::from_column_slice(&q),
+                qd: JointVector::from_column_slice(&qd),
+            });
+            l.robot_mode = robot_mode;
+            l.safety_mode = safety_mode;
+            l.received = Instant::now();
+        }
+    }
+}
+
+impl RobotLink for RtdeLink {
+    fn state(&self) -> ArmState {
+        lock(&self.latest).state.unwrap_or(ArmState {
+            t: self.started.elapsed().as_secs_f64(),
+            q: JointVector::zeros(),
+            qd: JointVector::zeros(),
+        })
+    }
+
+    fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
+        let state = self.checked()?;
+        let sent = self.limiter.clamp(qd, &state.q);
+        let a = self.limits.acceleration.max();
+        let t = 2.0 * self.period.as_secs_f64();
+        let v: Vec<String> = sent.iter().map(|v| format!("{v:.6}")).collect();
+        self.send_script(&format!("speedj([{}], {a:.3}, {t:.3})\n", v.join(",")))?;
+        Ok(sent)
+    }
+
+    fn tick(&mut self) -> Result<ArmState, LinkError> {
+        self.next_tick += self.period;
+        let now = Instant::now();
+        if self.next_tick > now {
+            std::thread::sleep(self.next_tick - now);
+        } else {
+            self.next_tick = now;
+        }
+        self.checked()
+    }
+
+    fn stop(&mut self) -> Result<(), LinkError> {
+        self.limiter.reset();
+        let a = self.limits.acceleration.max();
+        self.send_script(&format!("stopj({a:.3})\n"))
+    }
+}
+
+impl Drop for RtdeLink {
+    fn drop(&mut self) {
+        let _ = self.stop();
+        self.running.store(false, Ordering::SeqCst);
+    }
+}
