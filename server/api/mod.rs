@@ -21,7 +21,9 @@ use tokio::sync::broadcast;
 
 use crate::config::{ControllerKind, Controllers, Setup};
 use crate::reference::MAX_TRACE_BYTES;
-use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
+use session::{
+    Operator, RobotAddress, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock,
+};
 use traces::TraceStore;
 
 /// Frames buffered per websocket client before a slow one starts missing frames.
@@ -38,6 +40,7 @@ pub struct Console {
     started: Instant,
     next_session: AtomicU64,
     urdf: String,
+    robot: Option<RobotAddress>,
 }
 
 /// Why a request was refused (the HTTP status is chosen in [`rest`]).
@@ -67,6 +70,17 @@ impl Console {
     /// default session at once: the DRL policy following the live operator, held at home until
     /// an operator's heartbeat arrives, so that frames stream from the first moment.
     pub fn start(controllers: Controllers, urdf: String) -> Result<Arc<Self>, ApiError> {
+        Self::start_with_robot(controllers, urdf, None)
+    }
+
+    /// A console whose single lane drives the UR controller at `robot` (when given) instead of
+    /// a simulated arm. A lost connection or a stopped arm ends the lane with its reason shown;
+    /// starting a new session reconnects.
+    pub fn start_with_robot(
+        controllers: Controllers,
+        urdf: String,
+        robot: Option<RobotAddress>,
+    ) -> Result<Arc<Self>, ApiError> {
         let setup = controllers.setup().clone();
         let home = setup.params.episode.home;
         let (frames, _) = broadcast::channel(FRAME_BUFFER);
@@ -83,6 +97,7 @@ impl Console {
             started: Instant::now(),
             next_session: AtomicU64::new(1),
             urdf,
+            robot,
         });
         console.start_session(SessionSpec {
             lanes: vec![ControllerKind::Drl],
@@ -113,6 +128,7 @@ impl Console {
             operator: self.operator.clone(),
             frames: self.frames.clone(),
             started: self.started,
+            robot: self.robot.clone(),
         };
         let mut current = lock(&self.session);
         let id = self.next_session.fetch_add(1, Ordering::SeqCst);

@@ -22,6 +22,8 @@ use crate::config::{ControllerKind, Controllers};
 use crate::control::RewardTerms;
 use crate::control::reward::Returns;
 use crate::episode::Episode;
+use crate::link::RobotLink;
+use crate::link::rtde::RtdeLink;
 use crate::reference::Trace;
 use crate::robot::JointVector;
 
@@ -169,10 +171,20 @@ struct Lane {
 /// Everything a session needs from the console.
 pub struct SessionContext {
     pub controllers: Controllers,
+    /// A real arm (or `sim-robot`) for the session's single lane; `None`: simulated arms.
+    pub robot: Option<RobotAddress>,
     pub operator: Arc<Mutex<Operator>>,
     pub frames: broadcast::Sender<Arc<str>>,
     /// When the server started (frames carry time since then).
     pub started: Instant,
+}
+
+/// Where a UR controller listens (`serve --robot ur://HOST`).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RobotAddress {
+    pub host: String,
+    pub rtde_port: u16,
+    pub script_port: u16,
 }
 
 /// A running session; dropping it (or [`Session::shutdown`]) stops its arms and threads.
@@ -198,6 +210,8 @@ pub enum SessionError {
     Live(&'static str),
     #[error("the session is stopped; start a new one")]
     Stopped,
+    #[error("one arm is connected: a session on it has exactly one lane, {0} were asked for")]
+    OneLaneOnRealArm(usize),
     #[error("unknown session action (expected play, pause, stop, seek or speed)")]
     UnknownAction,
     #[error("{0} needs the field `{1}`")]
@@ -222,6 +236,9 @@ impl Session {
     ) -> Result<Self, SessionError> {
         if spec.lanes.is_empty() || spec.lanes.len() > MAX_LANES {
             return Err(SessionError::LaneCount(spec.lanes.len()));
+        }
+        if context.robot.is_some() && spec.lanes.len() != 1 {
+            return Err(SessionError::OneLaneOnRealArm(spec.lanes.len()));
         }
         let speed = check_speed(spec.speed)?;
         let playback = Arc::new(Mutex::new(Playback {
@@ -583,9 +600,30 @@ fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> L
     let controller = context.controllers.build(kind);
     let operator = context.operator.clone();
     let published = frame.clone();
+    let robot = context.robot.clone();
     let thread = std::thread::Builder::new()
         .name(format!("lane-{index}-{kind}"))
-        .spawn(move || run_lane(setup, controller, inbox, operator, published))
+        .spawn(move || {
+            let link: Box<dyn RobotLink> = match robot {
+                None => Box::new(setup.sim_link()),
+                Some(r) => {
+                    match RtdeLink::connect(
+                        &r.host,
+                        r.rtde_port,
+                        r.script_port,
+                        setup.arm.limits().clone(),
+                        setup.period(),
+                    ) {
+                        Ok(link) => Box::new(link),
+                        Err(e) => {
+                            lock(&published).error = Some(format!("cannot connect to the arm at {}: {e}", r.host));
+                            return;
+                        }
+                    }
+                }
+            };
+            run_lane(setup, controller, link, inbox, operator, published)
+        })
         .ok();
     Lane {
         orders,
@@ -599,12 +637,12 @@ fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> L
 fn run_lane(
     setup: crate::config::Setup,
     mut controller: Box<dyn crate::control::Controller>,
+    mut link: Box<dyn RobotLink>,
     inbox: Receiver<TickOrder>,
     operator: Arc<Mutex<Operator>>,
     frame: Arc<Mutex<LaneFrame>>,
 ) {
-    let mut link = setup.sim_link();
-    let mut episode = Episode::start(&setup, controller.as_mut(), &mut link);
+    let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut());
     let mut returns = Returns::default();
     let mut squared_error = 0.0;
     while let Ok(order) = inbox.recv() {

@@ -253,3 +253,64 @@ fn a_controller_that_goes_away_stops_the_episode_within_a_tick() {
         "reported {delay:?} after the controller went away"
     );
 }
+
+#[test]
+fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
+    use shared_control::api::Console;
+    use shared_control::api::session::{RobotAddress, SessionSpec, SourceSpec};
+    use shared_control::config::{ControllerKind, Controllers, embedded};
+    let s = setup();
+    let robot = start();
+    let address = RobotAddress {
+        host: "127.0.0.1".into(),
+        rtde_port: robot.rtde.port(),
+        script_port: robot.script.port(),
+    };
+    let controllers = Controllers::new(&s, None).expect("policy");
+    let console = Console::start_with_robot(controllers, embedded::URDF.to_owned(), Some(address)).expect("console");
+    let two = SessionSpec {
+        lanes: vec![ControllerKind::Drl, ControllerKind::Mpc],
+        source: SourceSpec::Trace { id: "set1:0".into() },
+        speed: 1.0,
+    };
+    let refused = console.start_session(two).expect_err("one arm, one lane");
+    assert!(refused.to_string().contains("exactly one lane"), "{refused}");
+    let q0 = robot.q();
+    let one = SessionSpec {
+        lanes: vec![ControllerKind::Mpc],
+        source: SourceSpec::Trace { id: "set1:0".into() },
+        speed: 1.0,
+    };
+    let status = console.start_session(one).expect("session");
+    let mut frames = console.subscribe();
+    let deadline = Instant::now() + Duration::from_secs(3);
+    let mut last = serde_json::Value::Null;
+    while Instant::now() < deadline {
+        if let Ok(text) = frames.try_recv() {
+            let frame: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+            if frame["type"] == "tick" && frame["session"]["id"] == status.id {
+                last = frame;
+            }
+        } else {
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    }
+    assert_eq!(last["lanes"][0]["error"], serde_json::Value::Null, "{last}");
+    assert!(last["lanes"][0]["steps"].as_u64().expect("steps") > 30, "{last}");
+    assert!((robot.q() - q0).amax() > 0.01, "the arm behind RTDE moved");
+    // The controller goes away: the lane stops and says why.
+    robot.shutdown();
+    std::thread::sleep(Duration::from_millis(400));
+    let mut reason = None;
+    while let Ok(text) = frames.try_recv() {
+        let frame: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+        if frame["type"] == "tick"
+            && let Some(e) = frame["lanes"][0]["error"].as_str()
+        {
+            reason = Some(e.to_owned());
+        }
+    }
+    let reason = reason.expect("the lane reports the lost arm");
+    assert!(reason.contains("connection to the arm lost"), "{reason}");
+    console.shutdown();
+}
