@@ -19,13 +19,14 @@ use crate::link::{ArmState, CommandLimiter, LinkError, RobotLink};
 use crate::robot::{JointLimits, JointVector};
 
 /// The fields read from the controller.
-const OUTPUTS: [&str; 6] = [
+const OUTPUTS: [&str; 7] = [
     "timestamp",
     "actual_q",
     "actual_qd",
     "robot_mode",
     "safety_mode",
     "runtime_state",
+    "speed_scaling",
 ];
 const ROBOT_MODE_RUNNING: i32 = 7;
 /// safety_mode NORMAL and REDUCED let the arm move; everything else is a stop or a fault.
@@ -37,6 +38,8 @@ struct Latest {
     state: Option<ArmState>,
     robot_mode: i32,
     safety_mode: i32,
+    /// The controller's speed slider × safety scaling (1 = full speed).
+    speed_scaling: f64,
     received: Instant,
     /// Why the stream ended, once it has.
     closed: Option<String>,
@@ -154,6 +157,7 @@ impl RtdeLink {
             state: None,
             robot_mode: -1,
             safety_mode: 0,
+            speed_scaling: 1.0,
             received: Instant::now(),
             closed: None,
         }));
@@ -207,6 +211,11 @@ impl RtdeLink {
                 l.safety_mode
             )));
         }
+        if l.speed_scaling <= 0.0 {
+            return Err(LinkError::Fault(
+                "speed scaling is 0 (the speed slider or a safety plane stops the arm)".into(),
+            ));
+        }
         if l.robot_mode != ROBOT_MODE_RUNNING {
             return Err(LinkError::Fault(format!("robot mode {} (not running)", l.robot_mode)));
         }
@@ -250,6 +259,7 @@ fn read_states(
             Value::Int32(robot_mode),
             Value::Int32(safety_mode),
             Value::Uint32(_),
+            Value::Double(speed_scaling),
         ] = values[..]
         {
             let mut l = lock(&latest);
@@ -260,7 +270,11 @@ fn read_states(
             });
             l.robot_mode = robot_mode;
             l.safety_mode = safety_mode;
+            l.speed_scaling = speed_scaling;
             l.received = Instant::now();
+        } else {
+            lock(&latest).closed = Some(format!("the controller sent fields of unexpected types: {values:?}"));
+            return;
         }
     }
 }
