@@ -20,10 +20,9 @@ use axum::routing::{get, post};
 use tokio::sync::broadcast;
 
 use crate::config::{ControllerKind, Controllers, Setup};
+use crate::link::rtde::RobotAddress;
 use crate::reference::MAX_TRACE_BYTES;
-use session::{
-    Operator, RobotAddress, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock,
-};
+use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
 use traces::TraceStore;
 
 /// Frames buffered per websocket client before a slow one starts missing frames.

@@ -23,7 +23,7 @@ use crate::control::RewardTerms;
 use crate::control::reward::Returns;
 use crate::episode::Episode;
 use crate::link::RobotLink;
-use crate::link::rtde::RtdeLink;
+use crate::link::rtde::{RobotAddress, RtdeLink};
 use crate::reference::Trace;
 use crate::robot::JointVector;
 
@@ -177,14 +177,6 @@ pub struct SessionContext {
     pub frames: broadcast::Sender<Arc<str>>,
     /// When the server started (frames carry time since then).
     pub started: Instant,
-}
-
-/// Where a UR controller listens (`serve --robot ur://HOST`).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct RobotAddress {
-    pub host: String,
-    pub rtde_port: u16,
-    pub script_port: u16,
 }
 
 /// A running session; dropping it (or [`Session::shutdown`]) stops its arms and threads.
@@ -606,21 +598,13 @@ fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> L
         .spawn(move || {
             let link: Box<dyn RobotLink> = match robot {
                 None => Box::new(setup.sim_link()),
-                Some(r) => {
-                    match RtdeLink::connect(
-                        &r.host,
-                        r.rtde_port,
-                        r.script_port,
-                        setup.arm.limits().clone(),
-                        setup.period(),
-                    ) {
-                        Ok(link) => Box::new(link),
-                        Err(e) => {
-                            lock(&published).error = Some(format!("cannot connect to the arm at {}: {e}", r.host));
-                            return;
-                        }
+                Some(r) => match RtdeLink::connect(&r, setup.arm.limits().clone(), setup.period()) {
+                    Ok(link) => Box::new(link),
+                    Err(e) => {
+                        lock(&published).error = Some(format!("cannot connect to the arm at {}: {e}", r.host));
+                        return;
                     }
-                }
+                },
             };
             run_lane(setup, controller, link, inbox, operator, published)
         })

@@ -12,7 +12,7 @@ use shared_control::config::{ControllerKind, Controllers, Setup};
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
 use shared_control::link::rtde::RtdeLink;
 
-use super::setup::{SetupArgs, TraceArgs};
+use super::setup::{RobotArgs, SetupArgs, TraceArgs};
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
@@ -29,16 +29,9 @@ pub struct RunArgs {
     /// MPC: QPs per tick (1 = real-time iteration, more = SQP towards convergence).
     #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=100))]
     pub mpc_iterations: Option<u32>,
-    /// Drive a real UR arm (or `sim-robot`) instead of the in-process simulator: `ur://HOST`.
-    /// The episode runs in real time from wherever the arm stands.
-    #[arg(long, value_name = "ur://HOST")]
-    pub robot: Option<String>,
-    /// RTDE port of the robot (`--robot`).
-    #[arg(long, default_value_t = 30004, requires = "robot")]
-    pub rtde_port: u16,
-    /// Script port of the robot (`--robot`).
-    #[arg(long, default_value_t = 30003, requires = "robot")]
-    pub script_port: u16,
+    /// With `--robot`, the episode runs on that arm in real time, from wherever it stands.
+    #[command(flatten)]
+    pub robot: RobotArgs,
     /// Write summary.json and steps.csv into this directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<std::path::PathBuf>,
@@ -53,21 +46,11 @@ pub fn run(args: &RunArgs) -> Result<()> {
         setup.params.mpc.sqp_iterations = k as usize;
     }
     let trace = args.trace.trace()?;
-    let log = match &args.robot {
+    let log = match args.robot.address()? {
         None => simulate(&setup, args.controller, args.policy.as_deref(), &trace)?,
-        Some(url) => {
-            let host = url
-                .strip_prefix("ur://")
-                .filter(|h| !h.is_empty())
-                .with_context(|| format!("--robot {url}: expected ur://HOST"))?;
-            let mut link = RtdeLink::connect(
-                host,
-                args.rtde_port,
-                args.script_port,
-                setup.arm.limits().clone(),
-                setup.period(),
-            )
-            .with_context(|| format!("cannot drive the arm at {url}"))?;
+        Some(address) => {
+            let mut link = RtdeLink::connect(&address, setup.arm.limits().clone(), setup.period())
+                .with_context(|| format!("cannot drive the arm at ur://{}", address.host))?;
             let mut controller = Controllers::new(&setup, args.policy.as_deref())?.build(args.controller);
             episode::run(&setup, &trace, controller.as_mut(), &mut link, &mut |_| {})?
         }

@@ -6,11 +6,10 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use shared_control::api::session::RobotAddress;
 use shared_control::api::{self, Console};
 use shared_control::config::{Controllers, embedded};
 
-use super::setup::SetupArgs;
+use super::setup::{RobotArgs, SetupArgs};
 
 #[derive(Args, Debug)]
 pub struct ServeArgs {
@@ -20,15 +19,9 @@ pub struct ServeArgs {
     /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
     #[arg(long, value_name = "DIR")]
     pub policy: Option<PathBuf>,
-    /// Drive a real UR arm (or `sim-robot`) with the session's one lane: `ur://HOST`.
-    #[arg(long, value_name = "ur://HOST")]
-    pub robot: Option<String>,
-    /// RTDE port of the robot (`--robot`).
-    #[arg(long, default_value_t = 30004, requires = "robot")]
-    pub rtde_port: u16,
-    /// Script port of the robot (`--robot`).
-    #[arg(long, default_value_t = 30003, requires = "robot")]
-    pub script_port: u16,
+    /// With `--robot`, sessions have one lane, which drives that arm.
+    #[command(flatten)]
+    pub robot: RobotArgs,
     #[command(flatten)]
     pub setup: SetupArgs,
 }
@@ -49,19 +42,7 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             .await
             .with_context(|| format!("cannot listen on {}", args.addr))?;
         let addr = listener.local_addr()?;
-        let robot = match &args.robot {
-            None => None,
-            Some(url) => Some(RobotAddress {
-                host: url
-                    .strip_prefix("ur://")
-                    .filter(|h| !h.is_empty())
-                    .with_context(|| format!("--robot {url}: expected ur://HOST"))?
-                    .to_owned(),
-                rtde_port: args.rtde_port,
-                script_port: args.script_port,
-            }),
-        };
-        let console = Console::start_with_robot(controllers, urdf, robot)?;
+        let console = Console::start_with_robot(controllers, urdf, args.robot.address()?)?;
         eprintln!("shared-control console on http://{addr}/  (ctrl-c to stop)");
         api::serve(console, listener, async {
             let _ = tokio::signal::ctrl_c().await;

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use shared_control::config::{Setup, SetupFiles};
+use shared_control::link::rtde::RobotAddress;
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
 
@@ -81,5 +82,29 @@ impl TraceArgs {
                 check_duration(self.duration)?,
             )),
         }
+    }
+}
+
+/// A real arm to drive instead of the simulator.
+#[derive(Args, Debug, Clone)]
+pub struct RobotArgs {
+    /// Drive a real UR arm (or `sim-robot`) instead of the in-process simulator: `ur://HOST`.
+    #[arg(long, value_name = "ur://HOST")]
+    pub robot: Option<String>,
+    /// RTDE port of the robot (`--robot`).
+    #[arg(long, default_value_t = 30004, requires = "robot")]
+    pub rtde_port: u16,
+    /// Script port of the robot (`--robot`).
+    #[arg(long, default_value_t = 30003, requires = "robot")]
+    pub script_port: u16,
+}
+
+impl RobotArgs {
+    /// The robot's address, when one was given.
+    pub fn address(&self) -> Result<Option<RobotAddress>> {
+        self.robot
+            .as_deref()
+            .map(|url| RobotAddress::parse(url, self.rtde_port, self.script_port).map_err(anyhow::Error::msg))
+            .transpose()
     }
 }

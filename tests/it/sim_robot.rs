@@ -193,14 +193,12 @@ fn the_dashboard_answers_and_a_malformed_stream_is_dropped() {
 
 fn rtde_link(robot: &SimRobot) -> shared_control::link::rtde::RtdeLink {
     let s = setup();
-    shared_control::link::rtde::RtdeLink::connect(
-        "127.0.0.1",
-        robot.rtde.port(),
-        robot.script.port(),
-        s.arm.limits().clone(),
-        s.period(),
-    )
-    .expect("connects")
+    let address = shared_control::link::rtde::RobotAddress {
+        host: "127.0.0.1".into(),
+        rtde_port: robot.rtde.port(),
+        script_port: robot.script.port(),
+    };
+    shared_control::link::rtde::RtdeLink::connect(&address, s.arm.limits().clone(), s.period()).expect("connects")
 }
 
 #[test]
@@ -257,8 +255,9 @@ fn a_controller_that_goes_away_stops_the_episode_within_a_tick() {
 #[test]
 fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
     use shared_control::api::Console;
-    use shared_control::api::session::{RobotAddress, SessionSpec, SourceSpec};
+    use shared_control::api::session::{SessionSpec, SourceSpec};
     use shared_control::config::{ControllerKind, Controllers, embedded};
+    use shared_control::link::rtde::RobotAddress;
     let s = setup();
     let robot = start();
     let address = RobotAddress {

@@ -45,6 +45,29 @@ struct Latest {
     closed: Option<String>,
 }
 
+/// Where a UR controller listens: `ur://HOST`, with its RTDE and script ports.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RobotAddress {
+    pub host: String,
+    pub rtde_port: u16,
+    pub script_port: u16,
+}
+
+impl RobotAddress {
+    /// `ur://HOST` with the given ports.
+    pub fn parse(url: &str, rtde_port: u16, script_port: u16) -> Result<Self, String> {
+        let host = url
+            .strip_prefix("ur://")
+            .filter(|h| !h.is_empty() && !h.contains('/'))
+            .ok_or_else(|| format!("robot `{url}`: expected ur://HOST"))?;
+        Ok(Self {
+            host: host.to_owned(),
+            rtde_port,
+            script_port,
+        })
+    }
+}
+
 /// A UR arm over RTDE and URScript.
 pub struct RtdeLink {
     script: TcpStream,
@@ -91,15 +114,10 @@ fn receive(stream: &mut TcpStream, buffer: &mut Vec<u8>) -> Result<Package, Link
 }
 
 impl RtdeLink {
-    /// Connects to the controller at `host` (RTDE on `rtde_port`, script on `script_port`),
-    /// negotiates protocol 2 and starts the state stream. Commands are sent every `period` s.
-    pub fn connect(
-        host: &str,
-        rtde_port: u16,
-        script_port: u16,
-        limits: JointLimits,
-        period: f64,
-    ) -> Result<Self, LinkError> {
+    /// Connects to the controller at `address`, negotiates protocol 2 and starts the state
+    /// stream. Commands are sent every `period` s.
+    pub fn connect(address: &RobotAddress, limits: JointLimits, period: f64) -> Result<Self, LinkError> {
+        let host = address.host.as_str();
         let resolve = |port: u16| -> Result<SocketAddr, LinkError> {
             (host, port)
                 .to_socket_addrs()
@@ -107,7 +125,7 @@ impl RtdeLink {
                 .next()
                 .ok_or_else(|| LinkError::Disconnected(format!("no address for {host}")))
         };
-        let (rtde_addr, script_addr) = (resolve(rtde_port)?, resolve(script_port)?);
+        let (rtde_addr, script_addr) = (resolve(address.rtde_port)?, resolve(address.script_port)?);
         let timeout = Duration::from_secs(2);
         let mut rtde =
             TcpStream::connect_timeout(&rtde_addr, timeout).map_err(io("cannot connect to RTDE at", rtde_addr))?;
