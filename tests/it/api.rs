@@ -47,6 +47,11 @@ async fn http(addr: SocketAddr, method: &str, path: &str, content_type: &str, bo
     (status, body)
 }
 
+/// A JSON request body.
+async fn send_json(addr: SocketAddr, method: &str, path: &str, body: &Value) -> (u16, Value) {
+    http(addr, method, path, "application/json", body.to_string().as_bytes()).await
+}
+
 type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
 async fn websocket(addr: SocketAddr) -> Socket {
@@ -138,24 +143,10 @@ async fn uploads_are_checked_and_listed() {
 
     // A session on a trace that does not exist, and one with no lanes, are refused.
     let spec = json!({ "lanes": ["drl"], "source": { "kind": "trace", "id": "upload:999" } });
-    let (status, body) = http(
-        addr,
-        "POST",
-        "/api/sessions",
-        "application/json",
-        spec.to_string().as_bytes(),
-    )
-    .await;
+    let (status, body) = send_json(addr, "POST", "/api/sessions", &spec).await;
     assert_eq!(status, 404, "{body}");
     let spec = json!({ "lanes": [], "source": { "kind": "live" } });
-    let (status, _) = http(
-        addr,
-        "POST",
-        "/api/sessions",
-        "application/json",
-        spec.to_string().as_bytes(),
-    )
-    .await;
+    let (status, _) = send_json(addr, "POST", "/api/sessions", &spec).await;
     assert_eq!(status, 400);
     let (status, urdf) = http(addr, "GET", "/urdf/ur5.urdf", "text/plain", b"").await;
     assert_eq!(status, 200);
@@ -172,14 +163,7 @@ async fn the_websocket_streams_ticks_at_the_control_rate_with_moving_arms() {
     assert_eq!(idle["lanes"][0]["held"], true);
 
     let spec = json!({ "lanes": ["drl", "mpc"], "source": { "kind": "trace", "id": "set1:0" } });
-    let (status, session) = http(
-        addr,
-        "POST",
-        "/api/sessions",
-        "application/json",
-        spec.to_string().as_bytes(),
-    )
-    .await;
+    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
     assert_eq!(status, 201, "{session}");
     let id = session["id"].as_u64().expect("id");
     let mut ticks = Vec::new();
@@ -285,14 +269,7 @@ async fn a_live_session_stops_the_arm_when_heartbeats_stop() {
     let addr = start_server().await;
     let mut socket = websocket(addr).await;
     let spec = json!({ "lanes": ["mpc"], "source": { "kind": "live" } });
-    let (status, session) = http(
-        addr,
-        "POST",
-        "/api/sessions",
-        "application/json",
-        spec.to_string().as_bytes(),
-    )
-    .await;
+    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
     assert_eq!(status, 201, "{session}");
     let id = session["id"].clone();
     let mut tick = next(&mut socket, "tick").await;
@@ -348,14 +325,7 @@ async fn the_scene_can_be_replaced_and_a_bad_one_is_refused() {
     let moved = json!({ "table": { "height": 0.0 }, "box": [
         { "name": "box", "center": [0.5, -0.2, 0.15], "size": [0.2, 0.3, 0.3] },
         { "name": "post", "center": [0.3, 0.4, 0.2], "size": [0.1, 0.1, 0.4] } ] });
-    let (status, replaced) = http(
-        addr,
-        "PUT",
-        "/api/scene",
-        "application/json",
-        moved.to_string().as_bytes(),
-    )
-    .await;
+    let (status, replaced) = send_json(addr, "PUT", "/api/scene", &moved).await;
     assert_eq!(status, 200, "{replaced}");
     let (_, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
     assert_eq!(scene["box"].as_array().map(Vec::len), Some(2));
