@@ -206,7 +206,8 @@ fn a_trace_driven_through_rtde_matches_the_in_process_simulator() {
     use shared_control::reference::synth::{self, TraceSet};
     let s = setup();
     let robot = start();
-    let trace = synth::generate(TraceSet::Set1, 2026, 0, 6.0);
+    // A whole 40 s trace, in real time.
+    let trace = synth::generate(TraceSet::Set1, 2026, 0, 40.0);
     let mut link = rtde_link(&robot);
     let over_rtde =
         shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut link, &mut |_| {}).expect("runs over RTDE");
