@@ -185,6 +185,7 @@ pub struct Session {
     spec: SessionSpec,
     trace: Option<Arc<Trace>>,
     playback: Arc<Mutex<Playback>>,
+    seed: StatusSeed,
     shutdown: Arc<std::sync::atomic::AtomicBool>,
     metronome: Option<JoinHandle<()>>,
 }
@@ -246,6 +247,12 @@ impl Session {
             .enumerate()
             .map(|(index, &kind)| spawn_lane(index, kind, context))
             .collect();
+        let seed = StatusSeed {
+            id,
+            source: spec.source.clone(),
+            lanes: spec.lanes.clone(),
+            duration_s: trace.as_ref().map(|t| t.duration()),
+        };
         let metronome = {
             let playback = playback.clone();
             let shutdown = shutdown.clone();
@@ -254,11 +261,7 @@ impl Session {
             let frames = context.frames.clone();
             let started = context.started;
             let period = context.controllers.setup().period();
-            let status = StatusSeed {
-                id,
-                source: spec.source.clone(),
-                lanes: spec.lanes.clone(),
-            };
+            let status = seed.clone();
             std::thread::Builder::new()
                 .name(format!("session-{id}"))
                 .spawn(move || {
@@ -282,6 +285,7 @@ impl Session {
             spec,
             trace,
             playback,
+            seed,
             shutdown,
             metronome,
         })
@@ -296,17 +300,7 @@ impl Session {
     }
 
     pub fn status(&self) -> SessionStatus {
-        let p = *lock(&self.playback);
-        SessionStatus {
-            id: self.id,
-            state: p.state,
-            source: self.spec.source.clone(),
-            lanes: self.spec.lanes.clone(),
-            speed: p.speed,
-            ref_t: p.ref_t,
-            duration_s: self.trace.as_ref().map(|t| t.duration()),
-            estop: p.estop,
-        }
+        self.seed.status(&lock(&self.playback))
     }
 
     fn change(&self, f: impl FnOnce(&mut Playback) -> Result<(), SessionError>) -> Result<SessionStatus, SessionError> {
@@ -416,10 +410,28 @@ impl Drop for Session {
     }
 }
 
+/// What a session's status is made of besides its playback state.
+#[derive(Debug, Clone)]
 struct StatusSeed {
     id: u64,
     source: SourceSpec,
     lanes: Vec<ControllerKind>,
+    duration_s: Option<f64>,
+}
+
+impl StatusSeed {
+    fn status(&self, p: &Playback) -> SessionStatus {
+        SessionStatus {
+            id: self.id,
+            state: p.state,
+            source: self.source.clone(),
+            lanes: self.lanes.clone(),
+            speed: p.speed,
+            ref_t: p.ref_t,
+            duration_s: self.duration_s,
+            estop: p.estop,
+        }
+    }
 }
 
 /// The tick frame, as clients receive it.
@@ -492,17 +504,7 @@ impl Metronome {
                 if self.trace.is_none() && p.state == SessionState::Playing {
                     p.ref_t += self.period;
                 }
-                let status = SessionStatus {
-                    id: self.status.id,
-                    state: p.state,
-                    source: self.status.source.clone(),
-                    lanes: self.status.lanes.clone(),
-                    speed: p.speed,
-                    ref_t: p.ref_t,
-                    duration_s: self.trace.as_ref().map(|t| t.duration()),
-                    estop: p.estop,
-                };
-                (order, status)
+                (order, self.status.status(&p))
             };
             for lane in &mut self.lanes {
                 match lane.orders.try_send(order) {
