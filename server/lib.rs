@@ -13,6 +13,7 @@ pub mod control;
 pub mod episode;
 pub mod eval;
 pub mod link;
+pub mod record;
 pub mod reference;
 pub mod robot;
 pub mod scene;

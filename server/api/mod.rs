@@ -21,6 +21,7 @@ use tokio::sync::broadcast;
 
 use crate::config::{ControllerKind, Controllers, Setup};
 use crate::link::rtde::RobotAddress;
+use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
 use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
 use traces::TraceStore;
@@ -40,6 +41,20 @@ pub struct Console {
     next_session: AtomicU64,
     urdf: String,
     robot: Option<RobotAddress>,
+    recordings: Option<RecordingStore>,
+    meshcat: Option<String>,
+}
+
+/// How a console is set up beyond its controllers.
+#[derive(Debug, Clone, Default)]
+pub struct ConsoleOptions {
+    /// A real arm (or `sim-robot`) for the single lane of every session; `None`: simulated arms.
+    pub robot: Option<RobotAddress>,
+    /// Where every session's Rerun recording goes; `None`: sessions are not recorded.
+    pub recordings: Option<RecordingStore>,
+    /// A meshcat server (`tcp://host:port`) to mirror the arms and the scene to; see
+    /// [`crate::record::meshcat`]. Needs the cargo feature `meshcat`.
+    pub meshcat: Option<String>,
 }
 
 /// Why a request was refused (the HTTP status is chosen in [`rest`]).
@@ -69,17 +84,19 @@ impl Console {
     /// default session at once: the DRL policy following the live operator, held at home until
     /// an operator's heartbeat arrives, so that frames stream from the first moment.
     pub fn start(controllers: Controllers, urdf: String) -> Result<Arc<Self>, ApiError> {
-        Self::start_with_robot(controllers, urdf, None)
+        Self::start_with(controllers, urdf, ConsoleOptions::default())
     }
 
-    /// A console whose single lane drives the UR controller at `robot` (when given) instead of
-    /// a simulated arm. A lost connection or a stopped arm ends the lane with its reason shown;
-    /// starting a new session reconnects.
-    pub fn start_with_robot(
-        controllers: Controllers,
-        urdf: String,
-        robot: Option<RobotAddress>,
-    ) -> Result<Arc<Self>, ApiError> {
+    /// A console with `options`: with a robot, every session's single lane drives that UR
+    /// controller instead of a simulated arm (a lost connection or a stopped arm ends the lane
+    /// with its reason shown; starting a new session reconnects); with a recordings directory,
+    /// every session is recorded there.
+    pub fn start_with(controllers: Controllers, urdf: String, options: ConsoleOptions) -> Result<Arc<Self>, ApiError> {
+        let ConsoleOptions {
+            robot,
+            recordings,
+            meshcat,
+        } = options;
         let setup = controllers.setup().clone();
         let home = setup.params.episode.home;
         let (frames, _) = broadcast::channel(FRAME_BUFFER);
@@ -97,6 +114,8 @@ impl Console {
             next_session: AtomicU64::new(1),
             urdf,
             robot,
+            recordings,
+            meshcat,
         });
         console.start_session(SessionSpec {
             lanes: vec![ControllerKind::Drl],
@@ -128,6 +147,7 @@ impl Console {
             frames: self.frames.clone(),
             started: self.started,
             robot: self.robot.clone(),
+            recordings: self.recordings.clone(),
         };
         let mut current = lock(&self.session);
         let id = self.next_session.fetch_add(1, Ordering::SeqCst);
@@ -157,6 +177,16 @@ impl Console {
             let event = serde_json::json!({ "type": "session", "event": "estop", "session": status });
             let _ = self.frames.send(event.to_string().into());
         }
+    }
+
+    /// The setup sessions run in now (the scene may have been replaced).
+    pub fn setup(&self) -> Setup {
+        read(&self.setup).clone()
+    }
+
+    /// Where session recordings go, if they are kept.
+    pub fn recordings(&self) -> Option<&RecordingStore> {
+        self.recordings.as_ref()
     }
 
     /// When the server started: tick frames carry their time (`t`) in seconds since then.
@@ -194,6 +224,8 @@ pub fn router(console: Arc<Console>) -> Router {
             get(rest::get_session_by_id).delete(rest::stop_session),
         )
         .route("/api/sessions/{id}/{action}", post(rest::session_action))
+        .route("/api/recordings", get(rest::list_recordings))
+        .route("/api/recordings/{name}", get(rest::get_recording))
         .route("/ws", get(ws::upgrade))
         // Trace files up to the parser's limit, plus room for a multipart envelope.
         .layer(DefaultBodyLimit::max(MAX_TRACE_BYTES as usize + 64 * 1024))
@@ -207,6 +239,16 @@ pub async fn serve(
     shutdown: impl std::future::Future<Output = ()> + Send + 'static,
 ) -> std::io::Result<()> {
     let app = router(console.clone());
+    #[cfg(feature = "meshcat")]
+    if let Some(url) = console.meshcat.clone() {
+        let frames = console.subscribe();
+        let source = console.clone();
+        tokio::spawn(crate::record::meshcat::mirror(url, move || source.setup(), frames));
+    }
+    #[cfg(not(feature = "meshcat"))]
+    if let Some(url) = &console.meshcat {
+        tracing::warn!("not mirroring to meshcat at {url}: this build lacks the cargo feature `meshcat`");
+    }
     let result = axum::serve(listener, app).with_graceful_shutdown(shutdown).await;
     tokio::task::spawn_blocking(move || console.shutdown()).await.ok();
     result

@@ -15,6 +15,7 @@ use super::session::{SessionError, SessionSpec, lock};
 use super::traces::UploadError;
 use super::{ApiError, Console, read, write};
 use crate::config::ControllerKind;
+use crate::record::store::StoreError;
 use crate::reference::{Trace, TraceFormat};
 use crate::scene::Scene;
 
@@ -253,5 +254,69 @@ pub async fn session_action(
     match result {
         Ok(status) => Json(status).into_response(),
         Err(e) => e.into_response(),
+    }
+}
+
+/// The session recordings, newest first, each with its download URL and the command that opens
+/// it in the Rerun viewer (the viewer reads a running session's file up to its last flush).
+pub async fn list_recordings(State(console): State<Arc<Console>>) -> Response {
+    let Some(store) = console.recordings() else {
+        return Json(json!({
+            "enabled": false,
+            "message": "this server does not record sessions",
+            "recordings": [],
+        }))
+        .into_response();
+    };
+    let store = store.clone();
+    let listed = tokio::task::spawn_blocking(move || {
+        let dir = store.dir().to_owned();
+        (dir, store.list())
+    })
+    .await;
+    let Ok((dir, list)) = listed else {
+        return error(StatusCode::INTERNAL_SERVER_ERROR, "cannot list the recordings");
+    };
+    let recordings: Vec<_> = list
+        .iter()
+        .map(|r| {
+            json!({
+                "name": r.name,
+                "bytes": r.bytes,
+                "modified_unix_s": r.modified_unix_s,
+                "url": format!("/api/recordings/{}", r.name),
+                "open_command": format!("rerun {}", dir.join(&r.name).display()),
+            })
+        })
+        .collect();
+    Json(json!({
+        "enabled": true,
+        "dir": dir,
+        "viewer": "the Rerun viewer, version 0.36 (pip install rerun-sdk==0.36.3)",
+        "recordings": recordings,
+    }))
+    .into_response()
+}
+
+/// One recording's file, as a download.
+pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path<String>) -> Response {
+    let Some(store) = console.recordings() else {
+        return error(StatusCode::NOT_FOUND, "this server does not record sessions");
+    };
+    let path = match store.path_of(&name) {
+        Ok(path) => path,
+        Err(e @ StoreError::BadName(_)) => return error(StatusCode::BAD_REQUEST, e.to_string()),
+        Err(e @ StoreError::NotFound(_)) => return error(StatusCode::NOT_FOUND, e.to_string()),
+    };
+    match tokio::fs::read(&path).await {
+        Ok(bytes) => (
+            [
+                (header::CONTENT_TYPE, "application/octet-stream".to_owned()),
+                (header::CONTENT_DISPOSITION, format!("attachment; filename=\"{name}\"")),
+            ],
+            bytes,
+        )
+            .into_response(),
+        Err(e) => error(StatusCode::INTERNAL_SERVER_ERROR, format!("cannot read {name}: {e}")),
     }
 }

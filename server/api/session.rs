@@ -24,6 +24,8 @@ use crate::control::reward::Returns;
 use crate::episode::Episode;
 use crate::link::RobotLink;
 use crate::link::rtde::{RobotAddress, RtdeLink};
+use crate::record::store::RecordingStore;
+use crate::record::{LaneSample, Recording, RecordingTarget};
 use crate::reference::Trace;
 use crate::robot::JointVector;
 
@@ -115,6 +117,8 @@ pub struct SessionStatus {
     pub duration_s: Option<f64>,
     /// An e-stop has stopped this session.
     pub estop: bool,
+    /// File name of the session's Rerun recording (see `GET /api/recordings`); `null`: none.
+    pub recording: Option<String>,
 }
 
 /// What one lane reached at the last tick (part of every tick frame).
@@ -125,6 +129,8 @@ pub struct LaneFrame {
     pub q: JointVector,
     pub qd: JointVector,
     pub p_e: Point3<f64>,
+    /// The reference the reached state is scored against (p_d one period after the order's).
+    pub p_d: Point3<f64>,
     pub reward: RewardTerms,
     /// d_O (m); `null` with no obstacles.
     pub d_o: Option<f64>,
@@ -177,6 +183,8 @@ pub struct SessionContext {
     pub frames: broadcast::Sender<Arc<str>>,
     /// When the server started (frames carry time since then).
     pub started: Instant,
+    /// Where the session's Rerun recording goes; `None`: not recorded.
+    pub recordings: Option<RecordingStore>,
 }
 
 /// A running session; dropping it (or [`Session::shutdown`]) stops its arms and threads.
@@ -247,11 +255,16 @@ impl Session {
             .enumerate()
             .map(|(index, &kind)| spawn_lane(index, kind, context))
             .collect();
+        let recorder = context
+            .recordings
+            .as_ref()
+            .map(|store| SessionRecorder::spawn(store.session_path(id), id, &spec.lanes, context.controllers.setup()));
         let seed = StatusSeed {
             id,
             source: spec.source.clone(),
             lanes: spec.lanes.clone(),
             duration_s: trace.as_ref().map(|t| t.duration()),
+            recording: recorder.as_ref().map(SessionRecorder::file_name),
         };
         let metronome = {
             let playback = playback.clone();
@@ -275,6 +288,7 @@ impl Session {
                         started,
                         period,
                         status,
+                        recorder,
                     }
                     .run()
                 })
@@ -417,6 +431,7 @@ struct StatusSeed {
     source: SourceSpec,
     lanes: Vec<ControllerKind>,
     duration_s: Option<f64>,
+    recording: Option<String>,
 }
 
 impl StatusSeed {
@@ -430,6 +445,7 @@ impl StatusSeed {
             ref_t: p.ref_t,
             duration_s: self.duration_s,
             estop: p.estop,
+            recording: self.recording.clone(),
         }
     }
 }
@@ -460,6 +476,7 @@ struct Metronome {
     started: Instant,
     period: f64,
     status: StatusSeed,
+    recorder: Option<SessionRecorder>,
 }
 
 impl Metronome {
@@ -532,6 +549,9 @@ impl Metronome {
                     frame
                 })
                 .collect();
+            if let Some(recorder) = &mut self.recorder {
+                recorder.tick(k, k as f64 * self.period, order.p_d, &lanes);
+            }
             let frame = TickFrame {
                 kind: "tick",
                 t: self.started.elapsed().as_secs_f64(),
@@ -553,6 +573,8 @@ impl Metronome {
                 finished_announced = false;
             }
         }
+        // The recording is finished off the control threads, and only after the last tick.
+        drop(self.recorder.take());
         // Closing the order channels ends the lane threads, which stop their arms.
         for lane in &mut self.lanes {
             let (dead, _) = mpsc::sync_channel(1);
@@ -576,6 +598,7 @@ fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> L
         q: home,
         qd: JointVector::zeros(),
         p_e: setup.arm.tool_position(&home),
+        p_d: setup.arm.tool_position(&home),
         reward: RewardTerms::default(),
         d_o: None,
         collision: false,
@@ -658,6 +681,7 @@ fn run_lane(
                 f.q = record.q;
                 f.qd = record.qd;
                 f.p_e = record.p_e;
+                f.p_d = record.p_d;
                 f.reward = record.reward;
                 f.d_o = record.d_o.is_finite().then_some(record.d_o);
                 f.collision = record.collision;
@@ -681,5 +705,140 @@ fn run_lane(
     }
     if let Err(e) = episode.stop() {
         tracing::error!("could not stop the arm of a lane: {e}");
+    }
+}
+
+/// Ticks waiting for the recorder thread before new ones are dropped (5 s at 50 ms).
+const RECORDER_BACKLOG: usize = 100;
+
+/// One tick, as the recorder thread gets it.
+struct RecordedTick {
+    k: u64,
+    t: f64,
+    p_d: Point3<f64>,
+    lanes: Vec<Option<LaneSample>>,
+}
+
+/// Writes a session's recording on its own thread, from what the metronome hands over: disk
+/// I/O can never delay a tick. Ticks that find the backlog full are counted and dropped.
+struct SessionRecorder {
+    ticks: Option<SyncSender<RecordedTick>>,
+    thread: Option<JoinHandle<()>>,
+    path: std::path::PathBuf,
+    /// Controller steps of each lane at the last tick: a lane is recorded when it stepped.
+    steps: Vec<usize>,
+    dropped: u64,
+}
+
+impl SessionRecorder {
+    fn spawn(path: std::path::PathBuf, id: u64, lanes: &[ControllerKind], setup: &crate::config::Setup) -> Self {
+        let (ticks, inbox) = mpsc::sync_channel::<RecordedTick>(RECORDER_BACKLOG);
+        // Lane entity names: the controller, numbered when it appears more than once.
+        let names: Vec<String> = lanes
+            .iter()
+            .enumerate()
+            .map(|(i, kind)| {
+                let before = lanes[..i].iter().filter(|k| *k == kind).count();
+                if before == 0 {
+                    kind.to_string()
+                } else {
+                    format!("{kind}_{}", before + 1)
+                }
+            })
+            .collect();
+        let setup = setup.clone();
+        let file = path.clone();
+        let thread = std::thread::Builder::new()
+            .name(format!("record-{id}"))
+            .spawn(move || {
+                let target = RecordingTarget::new(format!("session-{id}"));
+                let mut recording = match Recording::create(&file, &target, &setup, &names) {
+                    Ok(r) => r,
+                    Err(e) => {
+                        tracing::warn!("session {id} is not recorded: {e}");
+                        return;
+                    }
+                };
+                while let Ok(tick) = inbox.recv() {
+                    if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.lanes) {
+                        tracing::warn!("session {id}: recording stopped at tick {}: {e}", tick.k);
+                        return;
+                    }
+                }
+                if let Err(e) = recording.finish() {
+                    tracing::warn!("session {id}: {e}");
+                }
+            })
+            .ok();
+        Self {
+            ticks: Some(ticks),
+            thread,
+            path,
+            steps: vec![0; lanes.len()],
+            dropped: 0,
+        }
+    }
+
+    fn file_name(&self) -> String {
+        self.path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    }
+
+    /// Hands tick `k` (at session time `t`) to the recorder: every lane that stepped since the
+    /// last tick, with the reference it was scored against.
+    fn tick(&mut self, k: u64, t: f64, p_d: Point3<f64>, lanes: &[LaneFrame]) {
+        let mut reference = p_d;
+        let samples = lanes
+            .iter()
+            .zip(&mut self.steps)
+            .map(|(frame, steps)| {
+                let stepped = frame.steps > *steps;
+                *steps = frame.steps;
+                stepped.then(|| {
+                    reference = frame.p_d;
+                    LaneSample {
+                        q: frame.q,
+                        qd: frame.qd,
+                        p_e: frame.p_e,
+                        reward: frame.reward,
+                        d_o: frame.d_o,
+                        j_n: frame.j_n,
+                        j_hat_n: frame.j_hat_n,
+                        compute_us: frame.compute_us,
+                    }
+                })
+            })
+            .collect();
+        let tick = RecordedTick {
+            k,
+            t,
+            p_d: reference,
+            lanes: samples,
+        };
+        if let Some(ticks) = &self.ticks
+            && let Err(TrySendError::Full(_)) = ticks.try_send(tick)
+        {
+            self.dropped += 1;
+        }
+    }
+}
+
+impl Drop for SessionRecorder {
+    fn drop(&mut self) {
+        drop(self.ticks.take());
+        if let Some(thread) = self.thread.take()
+            && thread.join().is_err()
+        {
+            tracing::error!("the recorder thread panicked");
+        }
+        if self.dropped > 0 {
+            tracing::warn!(
+                "{}: {} ticks were not recorded (the disk was too slow)",
+                self.path.display(),
+                self.dropped
+            );
+        }
     }
 }

@@ -12,6 +12,7 @@ use shared_control::config::{ControllerKind, Controllers, embedded};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::eval::results::{CURVE_FILE, Output, REPORT_FILE, Results};
 use shared_control::eval::{self, Plan, Shard, TraceSource};
+use shared_control::record::RecordFile;
 use shared_control::reference::synth::TraceSet;
 
 use super::setup::{SetupArgs, check_duration};
@@ -61,6 +62,10 @@ pub struct EvalRunArgs {
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR", required = true)]
     pub out: Option<PathBuf>,
+    /// Also write every episode to this Rerun recording: one recording per trace (`set1:0`, …),
+    /// a lane per controller. About 2 MB per trace and controller for 40 s traces.
+    #[arg(long, value_name = "FILE.rrd")]
+    pub record: Option<PathBuf>,
     /// Print the aggregate as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
@@ -168,16 +173,33 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
         ))
         .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
+    let record = match &args.record {
+        Some(path) => Some(RecordFile::create(path).with_context(|| format!("--record {}", path.display()))?),
+        None => None,
+    };
     let started = Instant::now();
-    let evaluation = eval::evaluate(&plan, args.shard, &controllers, &|| bar.inc(1))?;
+    let mut evaluation = eval::evaluate(&plan, args.shard, &controllers, record.as_ref(), &|| bar.inc(1))?;
     bar.finish_and_clear();
+    // Dropping the last handle finishes the file.
+    drop(record);
+    let record_errors = std::mem::take(&mut evaluation.record_errors);
     let wall_s = started.elapsed().as_secs_f64();
     let output = Output {
         results: Results::new(plan, args.shard, &evaluation, rayon::current_num_threads(), wall_s),
         series: evaluation.series,
         learning_curve: curve,
     };
-    finish(&output, out, args.json)
+    finish(&output, out, args.json)?;
+    if let Some(first) = record_errors.first() {
+        anyhow::bail!(
+            "the results are written, but the recording {} is incomplete ({} errors; first: {first})",
+            args.record
+                .as_deref()
+                .map_or_else(String::new, |p| p.display().to_string()),
+            record_errors.len()
+        );
+    }
+    Ok(())
 }
 
 fn run_merge(args: &MergeArgs) -> Result<()> {

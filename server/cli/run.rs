@@ -4,13 +4,14 @@
 
 use std::fs;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
 use shared_control::config::{ControllerKind, Controllers, Setup};
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
 use shared_control::link::rtde::RtdeLink;
+use shared_control::record::{Recording, RecordingTarget};
 
 use super::setup::{RobotArgs, SetupArgs, TraceArgs};
 
@@ -35,6 +36,9 @@ pub struct RunArgs {
     /// Write summary.json and steps.csv into this directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<std::path::PathBuf>,
+    /// Write a Rerun recording of the episode to this file (open it with `rerun FILE.rrd`).
+    #[arg(long, value_name = "FILE.rrd")]
+    pub record: Option<PathBuf>,
     /// Print the summary as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
@@ -46,15 +50,43 @@ pub fn run(args: &RunArgs) -> Result<()> {
         setup.params.mpc.sqp_iterations = k as usize;
     }
     let trace = args.trace.trace()?;
+    let mut recording = match &args.record {
+        Some(path) => Some(
+            Recording::create(
+                path,
+                &RecordingTarget::new(format!("{}/{}", args.controller, trace.name())),
+                &setup,
+                &[args.controller.to_string()],
+            )
+            .with_context(|| format!("--record {}", path.display()))?,
+        ),
+        None => None,
+    };
+    // A recording that fails mid-episode does not stop the arm; the error is reported at the end.
+    let mut record_error = None;
+    let mut on_step = |step: &StepRecord| {
+        if let Some(r) = recording.as_mut()
+            && record_error.is_none()
+            && let Err(e) = r.lane_step(0, step)
+        {
+            record_error = Some(e);
+        }
+    };
+    let mut controller = Controllers::new(&setup, args.policy.as_deref())?.build(args.controller);
     let log = match args.robot.address()? {
-        None => simulate(&setup, args.controller, args.policy.as_deref(), &trace)?,
+        None => episode::run(&setup, &trace, controller.as_mut(), &mut setup.sim_link(), &mut on_step)?,
         Some(address) => {
             let mut link = RtdeLink::connect(&address, setup.arm.limits().clone(), setup.period())
                 .with_context(|| format!("cannot drive the arm at ur://{}", address.host))?;
-            let mut controller = Controllers::new(&setup, args.policy.as_deref())?.build(args.controller);
-            episode::run(&setup, &trace, controller.as_mut(), &mut link, &mut |_| {})?
+            episode::run(&setup, &trace, controller.as_mut(), &mut link, &mut on_step)?
         }
     };
+    if let Some(e) = record_error {
+        return Err(e).context("the recording is incomplete");
+    }
+    if let Some(r) = recording {
+        r.finish().context("cannot finish the recording")?;
+    }
 
     if let Some(dir) = &args.out {
         write_outputs(dir, &log)?;

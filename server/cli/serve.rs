@@ -6,8 +6,9 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use shared_control::api::{self, Console};
+use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::{Controllers, embedded};
+use shared_control::record::store::RecordingStore;
 
 use super::setup::{RobotArgs, SetupArgs};
 
@@ -22,6 +23,13 @@ pub struct ServeArgs {
     /// With `--robot`, sessions have one lane, which drives that arm.
     #[command(flatten)]
     pub robot: RobotArgs,
+    /// Mirror the arms, the reference and the scene to the meshcat server at this ZeroMQ URL
+    /// (`meshcat-server` prints it; usually tcp://127.0.0.1:6000). A missing server is a warning.
+    #[arg(long, value_name = "URL")]
+    pub meshcat: Option<String>,
+    /// Directory for the Rerun recording of every session (created if needed).
+    #[arg(long, value_name = "DIR", default_value = "recordings")]
+    pub recordings: PathBuf,
     #[command(flatten)]
     pub setup: SetupArgs,
 }
@@ -42,8 +50,34 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             .await
             .with_context(|| format!("cannot listen on {}", args.addr))?;
         let addr = listener.local_addr()?;
-        let console = Console::start_with_robot(controllers, urdf, args.robot.address()?)?;
+        let recordings = if cfg!(feature = "record") {
+            Some(
+                RecordingStore::open(&args.recordings)
+                    .with_context(|| format!("cannot use {} for recordings", args.recordings.display()))?,
+            )
+        } else {
+            eprintln!("this build has no Rerun recording (cargo feature `record`): sessions are not recorded");
+            None
+        };
+        let options = ConsoleOptions {
+            robot: args.robot.address()?,
+            recordings,
+            meshcat: args.meshcat.clone(),
+        };
+        if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
+            anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");
+        }
+        let console = Console::start_with(controllers, urdf, options)?;
         eprintln!("shared-control console on http://{addr}/  (ctrl-c to stop)");
+        if let Some(url) = &args.meshcat {
+            eprintln!("mirroring to meshcat at {url} (a missing server is a warning, retried every 5 s)");
+        }
+        if let Some(store) = console.recordings() {
+            eprintln!(
+                "session recordings in {}/  (open one with `rerun FILE.rrd`)",
+                store.dir().display()
+            );
+        }
         api::serve(console, listener, async {
             let _ = tokio::signal::ctrl_c().await;
         })

@@ -24,6 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::config::{ControllerKind, Controllers};
 use crate::episode::{self, Summary};
+use crate::record::{RecordFile, Recording, RecordingTarget};
 use crate::reference::synth::{self, TraceSet};
 use crate::reference::{Trace, TraceError};
 use series::Series;
@@ -183,6 +184,8 @@ pub struct Evaluation {
     pub latency: BTreeMap<String, LatencyHistogram>,
     /// Step-by-step records of the figure trajectories (the first trace of every set).
     pub series: Vec<Series>,
+    /// What went wrong writing the Rerun recording (`evaluate`'s `record`), trace by trace.
+    pub record_errors: Vec<String>,
 }
 
 /// The key of a (controller, set) group in latency maps.
@@ -205,10 +208,13 @@ pub enum EvalError {
 
 /// Runs the plan's episodes (those of `shard`, or all), in parallel; `on_trace` is called once
 /// per finished trace (for a progress bar). An episode that fails is kept as a row with its error.
+/// With `record`, every trace becomes one recording in that file (named `set:index`, a lane per
+/// controller).
 pub fn evaluate(
     plan: &Plan,
     shard: Option<Shard>,
     controllers: &Controllers,
+    record: Option<&RecordFile>,
     on_trace: &(dyn Fn() + Sync),
 ) -> Result<Evaluation, EvalError> {
     if plan.controllers.is_empty() {
@@ -253,7 +259,14 @@ pub fn evaluate(
         .map(|t| {
             let trace = reference(t);
             let mut out = Evaluation::default();
-            for &kind in &plan.controllers {
+            let lanes: Vec<String> = plan.controllers.iter().map(ToString::to_string).collect();
+            let name = format!("{}:{}", t.set, t.index);
+            let mut recording = record.and_then(|file| {
+                Recording::in_file(file, &RecordingTarget::new(name.as_str()), setup, &lanes)
+                    .map_err(|e| out.record_errors.push(format!("{name}: {e}")))
+                    .ok()
+            });
+            for (lane, &kind) in plan.controllers.iter().enumerate() {
                 let mut controller = controllers.build(kind);
                 let result = episode::run(setup, &trace, controller.as_mut(), &mut setup.sim_link(), &mut |_| {});
                 let mut row = EpisodeRow {
@@ -265,6 +278,12 @@ pub fn evaluate(
                 };
                 match result {
                     Ok(log) => {
+                        if let Some(r) = recording.as_mut()
+                            && let Err(e) = r.episode(lane, &log.steps)
+                        {
+                            out.record_errors.push(format!("{name} {kind}: {e}"));
+                            recording = None;
+                        }
                         let histogram = out.latency.entry(latency_key(kind, &t.set)).or_default();
                         for step in &log.steps {
                             histogram.record(step.compute_us);
@@ -298,6 +317,7 @@ impl Evaluation {
             self.latency.entry(key).or_default().merge(&histogram);
         }
         self.series.extend(other.series);
+        self.record_errors.extend(other.record_errors);
     }
 
     /// Puts rows and series in plan order (sets, then trace index, then controllers), the order

@@ -247,6 +247,7 @@ impl Output {
                 rows: part.results.episodes,
                 latency: part.results.latency,
                 series: part.series,
+                record_errors: Vec::new(),
             });
         }
         all.sort(&plan);

@@ -26,7 +26,7 @@ async fn start_server() -> SocketAddr {
 }
 
 /// One HTTP/1.1 request; returns the status and the body parsed as JSON (Null when empty).
-async fn http(addr: SocketAddr, method: &str, path: &str, content_type: &str, body: &[u8]) -> (u16, Value) {
+pub(crate) async fn http(addr: SocketAddr, method: &str, path: &str, content_type: &str, body: &[u8]) -> (u16, Value) {
     let mut stream = tokio::net::TcpStream::connect(addr).await.expect("connect");
     let head = format!(
         "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: {content_type}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
@@ -48,7 +48,7 @@ async fn http(addr: SocketAddr, method: &str, path: &str, content_type: &str, bo
 }
 
 /// A JSON request body.
-async fn send_json(addr: SocketAddr, method: &str, path: &str, body: &Value) -> (u16, Value) {
+pub(crate) async fn send_json(addr: SocketAddr, method: &str, path: &str, body: &Value) -> (u16, Value) {
     http(addr, method, path, "application/json", body.to_string().as_bytes()).await
 }
 

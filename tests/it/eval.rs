@@ -220,7 +220,7 @@ fn without_timing(mut output: Output) -> Output {
 }
 
 fn run_plan(plan: &Plan, shard: Option<Shard>, controllers: &Controllers, dir: &Path) -> Output {
-    let evaluation = eval::evaluate(plan, shard, controllers, &|| {}).expect("evaluation runs");
+    let evaluation = eval::evaluate(plan, shard, controllers, None, &|| {}).expect("evaluation runs");
     let output = Output {
         results: Results::new(plan.clone(), shard, &evaluation, 1, 1.0),
         series: evaluation.series,
@@ -383,7 +383,7 @@ fn an_evaluation_without_controllers_or_traces_is_refused() {
     let setup = setup();
     let controllers = Controllers::new(&setup, None).expect("shipped policy");
     let none = plan(vec![], vec![TraceSet::Set1], 1, 10.0);
-    assert!(eval::evaluate(&none, None, &controllers, &|| {}).is_err());
+    assert!(eval::evaluate(&none, None, &controllers, None, &|| {}).is_err());
     let empty = plan(vec![ControllerKind::Direct], vec![], 1, 10.0);
-    assert!(eval::evaluate(&empty, None, &controllers, &|| {}).is_err());
+    assert!(eval::evaluate(&empty, None, &controllers, None, &|| {}).is_err());
 }

@@ -9,6 +9,7 @@ mod eval;
 mod kinematics;
 mod mpc;
 mod naf;
+mod record;
 mod reward;
 mod rtde;
 mod scene;

@@ -255,8 +255,8 @@ fn a_controller_that_goes_away_stops_the_episode_within_a_tick() {
 
 #[test]
 fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
-    use shared_control::api::Console;
     use shared_control::api::session::{SessionSpec, SourceSpec};
+    use shared_control::api::{Console, ConsoleOptions};
     use shared_control::config::{ControllerKind, Controllers, embedded};
     use shared_control::link::rtde::RobotAddress;
     let s = setup();
@@ -267,7 +267,16 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         script_port: robot.script.port(),
     };
     let controllers = Controllers::new(&s, None).expect("policy");
-    let console = Console::start_with_robot(controllers, embedded::URDF.to_owned(), Some(address)).expect("console");
+    let console = Console::start_with(
+        controllers,
+        embedded::URDF.to_owned(),
+        ConsoleOptions {
+            robot: Some(address),
+            recordings: None,
+            meshcat: None,
+        },
+    )
+    .expect("console");
     let two = SessionSpec {
         lanes: vec![ControllerKind::Drl, ControllerKind::Mpc],
         source: SourceSpec::Trace { id: "set1:0".into() },

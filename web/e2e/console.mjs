@@ -1,13 +1,17 @@
 // End-to-end test of the console in a real browser (Debian's Chromium, driven by
 // playwright-core): starts `shared-control serve` on a free port, loads the page, runs a
 // DRL-vs-MPC side-by-side session on a built-in trace, checks that both arms move and the plots
-// update, uploads a malformed trace and expects the error inline, and saves a screenshot.
+// update, finds the session's recording listed with its download link and viewer command,
+// uploads a malformed trace and expects the error inline, and saves a screenshot.
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/console.mjs [screenshot.png]
 
 import { spawn } from "node:child_process";
 import { strict as assert } from "node:assert";
+import { mkdtempSync } from "node:fs";
 import { createServer } from "node:net";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
 import { chromium } from "playwright-core";
 
 const binary = process.env.SHARED_CONTROL_BIN ?? "../target/release/shared-control";
@@ -40,7 +44,10 @@ async function waitForServer(url, child) {
 
 const port = await freePort();
 const url = `http://127.0.0.1:${port}`;
-const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`], { stdio: ["ignore", "inherit", "inherit"] });
+const recordings = mkdtempSync(join(tmpdir(), "console-e2e-"));
+const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`, "--recordings", recordings], {
+  stdio: ["ignore", "inherit", "inherit"],
+});
 let browser;
 try {
   await waitForServer(url, server);
@@ -93,6 +100,15 @@ try {
   // The summary table shows both lanes, the plots are drawn.
   assert.equal(await page.locator("#summary tr").count(), 2);
   assert.ok((await page.locator(".plot canvas").count()) >= 9, "shared and per-lane plots");
+
+  // The session's recording is listed, with its download link and the command that opens it.
+  const recording = after.frame.session.recording;
+  assert.match(recording, /^session-\d{8}-\d{6}-\d+\.rrd$/);
+  const item = page.locator(`#recordings li[data-name="${recording}"]`);
+  await item.waitFor({ timeout: 5000 });
+  assert.equal(await item.locator("a").getAttribute("href"), `/api/recordings/${recording}`);
+  assert.equal(await item.locator("code").textContent(), `rerun ${join(recordings, recording)}`);
+  assert.match(await page.textContent("#session-line"), new RegExp(`recording ${recording}`));
 
   // A malformed trace: the error appears inline, with the line.
   await page.setInputFiles("#upload", {

@@ -8,6 +8,7 @@ import { Plots } from "./plots";
 import type {
   Controller,
   Model,
+  RecordingList,
   Scene,
   ServerMessage,
   SessionStatus,
@@ -53,6 +54,8 @@ class Console {
   private readonly traceSelect = element("select", { id: "trace" });
   private readonly seek = element("input", { id: "seek", type: "range", min: "0", max: "40", step: "0.05", value: "0" });
   private readonly laneInputs: HTMLSelectElement[] = [];
+  private readonly recordings = element("ul", { id: "recordings" });
+  private readonly recordingHint = element("p", { id: "recording-hint", class: "hint" });
 
   async start(root: HTMLElement) {
     const [model, scene, controllers, urdf] = await Promise.all([
@@ -181,7 +184,55 @@ class Console {
       ),
       this.summary,
     );
-    return element("aside", {}, lanes, source, startButton, playback, view, element("h2", {}, "Summary"), table);
+    const recordings = element(
+      "section",
+      { id: "recordings-panel" },
+      element("h2", {}, "Recordings ", this.button("refresh", "refresh-recordings", () => void this.refreshRecordings())),
+      this.recordingHint,
+      this.recordings,
+    );
+    return element(
+      "aside",
+      {},
+      lanes,
+      source,
+      startButton,
+      playback,
+      view,
+      element("h2", {}, "Summary"),
+      table,
+      recordings,
+    );
+  }
+
+  /// The server's session recordings: a download link and the command that opens each one in
+  /// the Rerun viewer.
+  private async refreshRecordings() {
+    let list: RecordingList;
+    try {
+      list = await fetch("/api/recordings").then((r) => json<RecordingList>(r));
+    } catch (e) {
+      this.recordingHint.textContent = `cannot list recordings: ${(e as Error).message}`;
+      return;
+    }
+    if (!list.enabled) {
+      this.recordingHint.textContent = list.message ?? "sessions are not recorded";
+      this.recordings.replaceChildren();
+      return;
+    }
+    this.recordingHint.textContent = `Every session is recorded in ${list.dir}/. Open one in ${list.viewer}:`;
+    const current = this.session?.recording;
+    this.recordings.replaceChildren(
+      ...list.recordings.slice(0, 10).map((r) =>
+        element(
+          "li",
+          { "data-name": r.name },
+          element("a", { href: r.url, download: r.name }, r.name),
+          ` ${(r.bytes / 1024).toFixed(0)} KiB${r.name === current ? " (this session, still recording)" : ""}`,
+          element("code", {}, r.open_command),
+        ),
+      ),
+    );
   }
 
   private async refreshTraces(select?: string) {
@@ -254,6 +305,7 @@ class Console {
     this.view.clearTrail();
     this.plots.reset(status.lanes, this.model.period_s);
     this.seek.max = String(status.duration_s ?? 40);
+    void this.refreshRecordings();
   }
 
   private connect() {
@@ -271,6 +323,7 @@ class Console {
     socket.onmessage = (event) => {
       const message = JSON.parse(event.data as string) as ServerMessage;
       if (message.type === "tick") this.tick(message);
+      else if (message.type === "session") void this.refreshRecordings();
       else if (message.type === "error") this.sessionLine.textContent = `server: ${message.message}`;
     };
   }
@@ -298,7 +351,8 @@ class Console {
     const s = frame.session;
     const clock = s.duration_s ? `${s.ref_t.toFixed(1)} / ${s.duration_s.toFixed(1)} s` : `${s.ref_t.toFixed(1)} s`;
     const who = live ? (frame.operator_active ? " · operator active" : " · operator away: arms held") : "";
-    this.sessionLine.textContent = `session ${s.id} · ${s.state}${s.estop ? " (E-STOP)" : ""} · ${clock}${who}`;
+    const recording = s.recording ? ` · recording ${s.recording}` : "";
+    this.sessionLine.textContent = `session ${s.id} · ${s.state}${s.estop ? " (E-STOP)" : ""} · ${clock}${who}${recording}`;
     if (document.activeElement !== this.seek && s.duration_s) this.seek.value = String(s.ref_t);
     this.summary.replaceChildren(
       ...frame.lanes.map((l, i) =>

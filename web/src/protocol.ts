@@ -17,6 +17,7 @@ export interface LaneFrame {
   q: number[];
   qd: number[];
   p_e: Vec3;
+  p_d: Vec3;
   reward: RewardTerms;
   d_o: number | null;
   collision: boolean;
@@ -44,6 +45,7 @@ export interface SessionStatus {
   ref_t: number;
   duration_s: number | null;
   estop: boolean;
+  recording: string | null;
 }
 
 export interface TickFrame {
@@ -102,4 +104,20 @@ export interface Model {
 export interface Controller {
   name: string;
   description: string;
+}
+
+export interface RecordingInfo {
+  name: string;
+  bytes: number;
+  modified_unix_s: number;
+  url: string;
+  open_command: string;
+}
+
+export interface RecordingList {
+  enabled: boolean;
+  message?: string;
+  dir?: string;
+  viewer?: string;
+  recordings: RecordingInfo[];
 }

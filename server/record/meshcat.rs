@@ -1,0 +1,361 @@
+//! Mirrors the console to a running meshcat server (PyPI `meshcat`: `meshcat-server`), for users
+//! of Drake or Pinocchio who watch their scenes there: the table, the boxes and their
+//! ellipsoids, each lane's arm, and the reference, under `/meshcat/shared-control`.
+//!
+//! meshcat's protocol is ZeroMQ REQ/REP: each command is a three-part message
+//! `[type, path, msgpack {type, path, …}]` that the server answers with `ok`; objects are
+//! three.js JSON (geometry, material, object with a column-major matrix). It is spoken here with
+//! the pure-Rust `zeromq` crate and `rmp-serde`, not the `meshcat` crate, which builds libzmq
+//! from source, pins old nalgebra and urdf-rs, and blocks forever when no server answers.
+//!
+//! The mirror is a task on the async side fed by the console's tick frames: a slow or absent
+//! meshcat server makes it skip frames, never delays a tick. Every connect and every request is
+//! bounded by [`REQUEST_TIMEOUT`]; a failure is one warning, then a new attempt after [`RETRY`].
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use bytes::Bytes;
+use nalgebra::{Isometry3, Matrix4, Point3, UnitQuaternion, Vector3};
+use serde::Deserialize;
+use serde_json::{Value, json};
+use tokio::sync::broadcast;
+use zeromq::{ReqSocket, Socket, SocketRecv, SocketSend, ZmqMessage};
+
+use crate::config::Setup;
+use crate::robot::{JointVector, Primitive};
+
+/// How long a connect or one command may take.
+pub const REQUEST_TIMEOUT: Duration = Duration::from_secs(1);
+
+/// Wait before trying a lost or missing meshcat server again.
+pub const RETRY: Duration = Duration::from_secs(5);
+
+/// Where our scene lives in meshcat's tree.
+pub const ROOT: &str = "/meshcat/shared-control";
+
+/// Lane colours (the console's, `web/src/view3d.ts`).
+const LANE_COLORS: [u32; 4] = [0xd62728, 0x1f77b4, 0x2ca02c, 0x9467bd];
+
+/// Why a meshcat command failed.
+#[derive(Debug, thiserror::Error)]
+pub enum MeshcatError {
+    #[error("meshcat server {url}: no answer within {timeout:?} ({what})")]
+    Timeout {
+        url: String,
+        what: &'static str,
+        timeout: Duration,
+    },
+    #[error("meshcat server {url}: {message}")]
+    Zmq { url: String, message: String },
+    #[error("meshcat server {url} answered `{answer}` to {command} {path}")]
+    Refused {
+        url: String,
+        command: String,
+        path: String,
+        answer: String,
+    },
+}
+
+/// A connection to a meshcat server.
+pub struct Meshcat {
+    socket: ReqSocket,
+    url: String,
+}
+
+/// three.js wants matrices column-major.
+fn column_major(m: &Matrix4<f64>) -> Vec<f64> {
+    m.as_slice().to_vec()
+}
+
+fn material(color: u32, opacity: f64, wireframe: bool) -> Value {
+    json!({
+        "uuid": "", "type": "MeshPhongMaterial", "color": color, "reflectivity": 0.5, "side": 2,
+        "transparent": opacity < 1.0, "opacity": opacity, "linewidth": 1.0,
+        "wireframe": wireframe, "wireframeLinewidth": 1.0, "vertexColors": 0,
+    })
+}
+
+/// A three.js object: `geometry` drawn with `material`, placed by `matrix` in its parent.
+fn object(id: &str, mut geometry: Value, mut material: Value, matrix: &Matrix4<f64>) -> Value {
+    let geometry_id = format!("{id}-geometry");
+    let material_id = format!("{id}-material");
+    geometry["uuid"] = json!(geometry_id);
+    material["uuid"] = json!(material_id);
+    json!({
+        "metadata": { "version": 4.5, "type": "Object" },
+        "geometries": [geometry],
+        "materials": [material],
+        "object": {
+            "uuid": id, "type": "Mesh", "geometry": geometry_id, "material": material_id,
+            "matrix": column_major(matrix),
+        },
+    })
+}
+
+fn box_geometry(size: Vector3<f64>) -> Value {
+    json!({ "type": "BoxGeometry", "width": size.x, "height": size.y, "depth": size.z })
+}
+
+fn sphere_geometry() -> Value {
+    json!({ "type": "SphereGeometry", "radius": 1.0, "widthSegments": 20, "heightSegments": 20 })
+}
+
+/// A primitive as three.js geometry and the matrix that maps three.js's conventions to URDF's
+/// (cylinders along y there, along z here; spheres scaled from radius 1).
+fn primitive(p: Primitive) -> (Value, Matrix4<f64>) {
+    let y_to_z = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::FRAC_PI_2).to_homogeneous();
+    match p {
+        Primitive::Box { half_extents } => (box_geometry(half_extents * 2.0), Matrix4::identity()),
+        Primitive::Cylinder { radius, half_length } => (
+            json!({ "type": "CylinderGeometry", "radiusTop": radius, "radiusBottom": radius,
+                    "height": 2.0 * half_length, "radialSegments": 32 }),
+            y_to_z,
+        ),
+        // meshcat has no capsule: its bounding cylinder.
+        Primitive::Capsule { radius, half_length } => (
+            json!({ "type": "CylinderGeometry", "radiusTop": radius, "radiusBottom": radius,
+                    "height": 2.0 * (half_length + radius), "radialSegments": 32 }),
+            y_to_z,
+        ),
+        Primitive::Sphere { radius } => (sphere_geometry(), Matrix4::new_scaling(radius)),
+    }
+}
+
+fn lane_path(lane: usize) -> String {
+    format!("{ROOT}/lanes/{lane}")
+}
+
+impl Meshcat {
+    /// Connects to `url` (e.g. `tcp://127.0.0.1:6000`), waiting at most [`REQUEST_TIMEOUT`].
+    pub async fn connect(url: &str) -> Result<Self, MeshcatError> {
+        let mut socket = ReqSocket::new();
+        match tokio::time::timeout(REQUEST_TIMEOUT, socket.connect(url)).await {
+            Err(_) => Err(MeshcatError::Timeout {
+                url: url.to_owned(),
+                what: "connect",
+                timeout: REQUEST_TIMEOUT,
+            }),
+            Ok(Err(e)) => Err(MeshcatError::Zmq {
+                url: url.to_owned(),
+                message: e.to_string(),
+            }),
+            Ok(Ok(())) => Ok(Self {
+                socket,
+                url: url.to_owned(),
+            }),
+        }
+    }
+
+    fn zmq(&self, e: impl std::fmt::Display) -> MeshcatError {
+        MeshcatError::Zmq {
+            url: self.url.clone(),
+            message: e.to_string(),
+        }
+    }
+
+    /// Sends one command and waits for its `ok`.
+    pub async fn command(&mut self, kind: &str, path: &str, mut payload: Value) -> Result<(), MeshcatError> {
+        payload["type"] = json!(kind);
+        payload["path"] = json!(path);
+        let packed = rmp_serde::to_vec_named(&payload).map_err(|e| self.zmq(e))?;
+        let message = ZmqMessage::try_from(vec![
+            Bytes::copy_from_slice(kind.as_bytes()),
+            Bytes::copy_from_slice(path.as_bytes()),
+            Bytes::from(packed),
+        ])
+        .map_err(|e| self.zmq(e))?;
+        let timeout = |what| MeshcatError::Timeout {
+            url: self.url.clone(),
+            what,
+            timeout: REQUEST_TIMEOUT,
+        };
+        tokio::time::timeout(REQUEST_TIMEOUT, self.socket.send(message))
+            .await
+            .map_err(|_| timeout("send"))?
+            .map_err(|e| self.zmq(e))?;
+        let reply = tokio::time::timeout(REQUEST_TIMEOUT, self.socket.recv())
+            .await
+            .map_err(|_| timeout("reply"))?
+            .map_err(|e| self.zmq(e))?;
+        let answer = reply
+            .get(0)
+            .map(|b| String::from_utf8_lossy(b).into_owned())
+            .unwrap_or_default();
+        if answer == "ok" {
+            Ok(())
+        } else {
+            Err(MeshcatError::Refused {
+                url: self.url.clone(),
+                command: kind.to_owned(),
+                path: path.to_owned(),
+                answer,
+            })
+        }
+    }
+
+    async fn set_object(&mut self, path: &str, object: Value) -> Result<(), MeshcatError> {
+        self.command("set_object", path, json!({ "object": object })).await
+    }
+
+    async fn set_transform(&mut self, path: &str, pose: &Matrix4<f64>) -> Result<(), MeshcatError> {
+        self.command("set_transform", path, json!({ "matrix": column_major(pose) }))
+            .await
+    }
+
+    /// Draws the scene and `lanes` arms at home, replacing whatever was under [`ROOT`].
+    pub async fn draw_scene(&mut self, setup: &Setup, lanes: usize) -> Result<(), MeshcatError> {
+        self.command("delete", ROOT, json!({})).await?;
+        if let Some(table) = setup.scene.table {
+            let slab = Isometry3::translation(0.3, 0.0, table.height - 0.01).to_homogeneous();
+            let o = object(
+                "table",
+                box_geometry(Vector3::new(1.6, 1.6, 0.02)),
+                material(0x96785a, 1.0, false),
+                &slab,
+            );
+            self.set_object(&format!("{ROOT}/table"), o).await?;
+        }
+        for b in &setup.scene.boxes {
+            let at = Isometry3::translation(b.center.x, b.center.y, b.center.z).to_homogeneous();
+            let o = object(&b.name, box_geometry(b.size), material(0x787878, 1.0, false), &at);
+            self.set_object(&format!("{ROOT}/obstacles/{}", b.name), o).await?;
+            let e = b.ellipsoid();
+            let shape = at * Matrix4::new_nonuniform_scaling(&e.semi_axes);
+            let o = object(
+                &format!("{}-ellipsoid", b.name),
+                sphere_geometry(),
+                material(0xc8c8c8, 0.25, true),
+                &shape,
+            );
+            self.set_object(&format!("{ROOT}/obstacles/{}/ellipsoid", b.name), o)
+                .await?;
+        }
+        let dot = object(
+            "reference",
+            sphere_geometry(),
+            material(0xff9628, 1.0, false),
+            &Matrix4::new_scaling(0.015),
+        );
+        self.set_object(&format!("{ROOT}/reference"), dot).await?;
+        for lane in 0..lanes {
+            let color = LANE_COLORS[lane % LANE_COLORS.len()];
+            for (i, visual) in setup.arm.visual_shapes().iter().enumerate() {
+                let shape = &visual.shape;
+                let (geometry, convention) = primitive(shape.primitive);
+                let link = setup.arm.link_name(shape.link);
+                let o = object(
+                    &format!("lane{lane}-{link}-{i}"),
+                    geometry,
+                    material(color, 0.6, false),
+                    &(shape.origin.to_homogeneous() * convention),
+                );
+                self.set_object(&format!("{}/links/{link}/visual_{i}", lane_path(lane)), o)
+                    .await?;
+            }
+        }
+        let home = setup.params.episode.home;
+        let homes = vec![home; lanes];
+        self.draw_tick(setup, &homes, setup.arm.tool_position(&home)).await
+    }
+
+    /// Moves each lane's links to its configuration and the reference to `p_d`.
+    pub async fn draw_tick(
+        &mut self,
+        setup: &Setup,
+        lanes: &[JointVector],
+        p_d: Point3<f64>,
+    ) -> Result<(), MeshcatError> {
+        for (lane, q) in lanes.iter().enumerate() {
+            let pose = setup.arm.pose(q);
+            for (link, iso) in setup.arm.link_names().iter().zip(pose.links()) {
+                self.set_transform(&format!("{}/links/{link}", lane_path(lane)), &iso.to_homogeneous())
+                    .await?;
+            }
+        }
+        let at = Isometry3::translation(p_d.x, p_d.y, p_d.z).to_homogeneous();
+        self.set_transform(&format!("{ROOT}/reference"), &at).await
+    }
+}
+
+/// What the mirror reads of a console frame (`/ws` protocol): ticks and session events.
+#[derive(Deserialize)]
+struct Frame {
+    #[serde(rename = "type")]
+    kind: String,
+    session: Option<FrameSession>,
+    p_d: Option<Point3<f64>>,
+    #[serde(default)]
+    lanes: Vec<FrameLane>,
+}
+
+#[derive(Deserialize)]
+struct FrameSession {
+    id: u64,
+}
+
+#[derive(Deserialize)]
+struct FrameLane {
+    q: JointVector,
+}
+
+/// Mirrors the console's `frames` to the meshcat server at `url` until the frames end.
+/// `setup` gives the console's current setup (the scene may be replaced while it runs).
+pub async fn mirror(url: String, setup: impl Fn() -> Setup + Send, mut frames: broadcast::Receiver<Arc<str>>) {
+    let mut connection: Option<Meshcat> = None;
+    let mut drawn: Option<(u64, usize)> = None;
+    let mut next_attempt = tokio::time::Instant::now();
+    let mut warned = false;
+    loop {
+        let text = match frames.recv().await {
+            Ok(text) => text,
+            Err(broadcast::error::RecvError::Lagged(_)) => continue,
+            Err(broadcast::error::RecvError::Closed) => return,
+        };
+        let Ok(frame) = serde_json::from_str::<Frame>(&text) else {
+            continue;
+        };
+        let (Some(session), Some(p_d), "tick") = (frame.session, frame.p_d, frame.kind.as_str()) else {
+            continue;
+        };
+        if connection.is_none() {
+            if tokio::time::Instant::now() < next_attempt {
+                continue;
+            }
+            match Meshcat::connect(&url).await {
+                Ok(m) => {
+                    tracing::info!("mirroring the console to meshcat at {url}");
+                    connection = Some(m);
+                    drawn = None;
+                    warned = false;
+                }
+                Err(e) => {
+                    if !warned {
+                        tracing::warn!("{e}; trying again every {RETRY:?}");
+                        warned = true;
+                    }
+                    next_attempt = tokio::time::Instant::now() + RETRY;
+                    continue;
+                }
+            }
+        }
+        let Some(meshcat) = connection.as_mut() else { continue };
+        let setup = setup();
+        let lanes: Vec<JointVector> = frame.lanes.iter().map(|l| l.q).collect();
+        let mut result = Ok(());
+        if drawn != Some((session.id, lanes.len())) {
+            result = meshcat.draw_scene(&setup, lanes.len()).await;
+            drawn = Some((session.id, lanes.len()));
+        }
+        if result.is_ok() {
+            result = meshcat.draw_tick(&setup, &lanes, p_d).await;
+        }
+        if let Err(e) = result {
+            // A REQ socket that missed a reply cannot go on: start again later.
+            tracing::warn!("{e}; trying again in {RETRY:?}");
+            warned = true;
+            connection = None;
+            next_attempt = tokio::time::Instant::now() + RETRY;
+        }
+    }
+}

@@ -1,0 +1,263 @@
+//! Session recordings for the Rerun viewer (`.rrd` files): what a console session, a `run` or an
+//! `eval` did, step by step, to inspect later with `rerun FILE.rrd`.
+//!
+//! One recording holds one reference followed by one or more *lanes* (a controller driving its
+//! own arm), all on the `sim_time` timeline (s since the episode started). Entity paths:
+//!
+//! | path | what |
+//! |---|---|
+//! | `world` | view coordinates (z up) |
+//! | `world/table`, `world/obstacles/{box}` | the scene (static); `…/{box}/ellipsoid` the MPC's over-approximation |
+//! | `world/reference`, `world/reference/trail` | p_d, and its last [`TRAIL_SECONDS`] |
+//! | `world/lanes/{lane}/links/{link}` | each link's pose (per step) with its primitive shapes (static) |
+//! | `world/lanes/{lane}/links/{link}/spheres` | the sphere cover the MPC constrains |
+//! | `world/lanes/{lane}/tool` | p_e |
+//! | `plots/{quantity}/{lane}` | tracking error, r_T, r_U, r_O (27)–(29), J_n (39), Ĵ_n (40), d_O, compute time |
+//! | `plots/joint_speeds/{lane}/{joint}` | the joint-speed commands |
+//!
+//! A blueprint opens the 3D view beside the plots. ([`meshcat`] mirrors the console live to a
+//! meshcat server instead; feature `meshcat`.) The file is streamed while the session runs
+//! and flushed every [`FLUSH_EVERY`] steps, so a killed server leaves a file readable up to its
+//! last flush. Recording is the cargo feature `record` (on by default): without it,
+//! [`Recording::create`] says so and nothing else changes.
+
+#[cfg(feature = "meshcat")]
+pub mod meshcat;
+#[cfg(feature = "record")]
+mod rerun;
+pub mod store;
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::Point3;
+
+use crate::config::Setup;
+use crate::control::RewardTerms;
+use crate::control::reward::Returns;
+use crate::episode::StepRecord;
+use crate::robot::JointVector;
+
+/// How much of the reference's past the trail shows (s).
+pub const TRAIL_SECONDS: f64 = 2.0;
+
+/// Steps between flushes to disk (1 s at the paper's 50 ms).
+pub const FLUSH_EVERY: u64 = 20;
+
+/// Why a recording could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    #[error("this build has no Rerun recording (it was built without the cargo feature `record`)")]
+    Disabled,
+    #[error("cannot create recording {}: {message}", path.display())]
+    Create { path: PathBuf, message: String },
+    #[error("recording {}: {message}", path.display())]
+    Write { path: PathBuf, message: String },
+    #[error("a recording needs at least one lane")]
+    NoLane,
+}
+
+/// What one lane did in one step, as recorded.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LaneSample {
+    pub q: JointVector,
+    /// The joint-speed command of the step (rad/s).
+    pub qd: JointVector,
+    pub p_e: Point3<f64>,
+    pub reward: RewardTerms,
+    /// d_O (m); `None` with no obstacles.
+    pub d_o: Option<f64>,
+    /// Cumulative J_n (39) and Ĵ_n (40) up to this step.
+    pub j_n: f64,
+    pub j_hat_n: f64,
+    pub compute_us: f64,
+}
+
+impl LaneSample {
+    /// A step record, with the returns accumulated up to and including it.
+    pub fn of_step(step: &StepRecord, returns: &Returns) -> Self {
+        Self {
+            q: step.q,
+            qd: step.qd,
+            p_e: step.p_e,
+            reward: step.reward,
+            d_o: step.d_o.is_finite().then_some(step.d_o),
+            j_n: returns.j_n,
+            j_hat_n: returns.j_hat_n,
+            compute_us: step.compute_us,
+        }
+    }
+}
+
+/// The application every recording belongs to: the viewer groups them under it, and its
+/// blueprint applies to all of them.
+pub const APPLICATION: &str = "shared-control";
+
+/// What a recording is called in the viewer.
+#[derive(Debug, Clone)]
+pub struct RecordingTarget {
+    /// The recording's id and name, e.g. `session-3` or `set1:0`.
+    pub id: String,
+}
+
+impl RecordingTarget {
+    pub fn new(id: impl Into<String>) -> Self {
+        Self { id: id.into() }
+    }
+}
+
+/// One recording being written.
+pub struct Recording {
+    #[cfg(feature = "record")]
+    inner: rerun::RerunRecording,
+    path: PathBuf,
+    /// Per lane, for [`Recording::lane_step`]: the returns so far and the steps logged.
+    returns: Vec<Returns>,
+    logged: Vec<u64>,
+}
+
+/// An `.rrd` file that one or more recordings write into (`eval` writes one per trace). The
+/// file is finished, with its index footer, when the last recording and handle are dropped.
+#[derive(Clone)]
+pub struct RecordFile {
+    #[cfg(feature = "record")]
+    shared: rerun::SharedFile,
+    path: PathBuf,
+}
+
+impl RecordFile {
+    /// Creates (or truncates) `path`.
+    pub fn create(path: &Path) -> Result<Self, RecordError> {
+        #[cfg(feature = "record")]
+        {
+            Ok(Self {
+                shared: rerun::SharedFile::create(path)?,
+                path: path.to_owned(),
+            })
+        }
+        #[cfg(not(feature = "record"))]
+        {
+            let _ = path;
+            Err(RecordError::Disabled)
+        }
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl Recording {
+    /// Creates `path` for one recording: the blueprint, the scene and each lane's arm geometry.
+    pub fn create(path: &Path, target: &RecordingTarget, setup: &Setup, lanes: &[String]) -> Result<Self, RecordError> {
+        Self::in_file(&RecordFile::create(path)?, target, setup, lanes)
+    }
+
+    /// Starts a recording in `file` (the blueprint is written with the file's first recording).
+    pub fn in_file(
+        file: &RecordFile,
+        target: &RecordingTarget,
+        setup: &Setup,
+        lanes: &[String],
+    ) -> Result<Self, RecordError> {
+        if lanes.is_empty() {
+            return Err(RecordError::NoLane);
+        }
+        #[cfg(not(feature = "record"))]
+        let _ = (target, setup);
+        Ok(Self {
+            #[cfg(feature = "record")]
+            inner: rerun::RerunRecording::start(&file.shared, target, setup, lanes)?,
+            path: file.path().to_owned(),
+            returns: vec![Returns::default(); lanes.len()],
+            logged: vec![0; lanes.len()],
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Records step `k` at `t` (s): the reference and, for each lane (in [`Recording::create`]'s
+    /// order; `None` for a lane that did not step), what it did.
+    pub fn step(&mut self, k: u64, t: f64, p_d: Point3<f64>, lanes: &[Option<LaneSample>]) -> Result<(), RecordError> {
+        #[cfg(feature = "record")]
+        {
+            self.inner.step(t, p_d, true, lanes)?;
+            if (k + 1).is_multiple_of(FLUSH_EVERY) {
+                self.flush()?;
+            }
+            Ok(())
+        }
+        #[cfg(not(feature = "record"))]
+        {
+            let _ = (k, t, p_d, lanes);
+            Ok(())
+        }
+    }
+
+    /// Records the next step of lane `lane` (its index in the lanes given at creation) while an
+    /// episode runs: J_n and Ĵ_n are accumulated here, lane 0 also logs the reference, and the
+    /// file is flushed every [`FLUSH_EVERY`] steps.
+    pub fn lane_step(&mut self, lane: usize, step: &StepRecord) -> Result<(), RecordError> {
+        let lanes = self.returns.len();
+        if lane >= lanes {
+            return Err(RecordError::Write {
+                path: self.path.clone(),
+                message: format!("lane {lane} does not exist (the recording has {lanes})"),
+            });
+        }
+        self.returns[lane].add(&step.reward);
+        self.logged[lane] += 1;
+        #[cfg(feature = "record")]
+        {
+            let mut samples = vec![None; lanes];
+            samples[lane] = Some(LaneSample::of_step(step, &self.returns[lane]));
+            self.inner.step(step.t, step.p_d, lane == 0, &samples)?;
+            if self.logged[lane].is_multiple_of(FLUSH_EVERY) {
+                self.flush()?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Records a whole, finished episode of lane `lane` and flushes once.
+    pub fn episode(&mut self, lane: usize, steps: &[StepRecord]) -> Result<(), RecordError> {
+        let lanes = self.returns.len();
+        if lane >= lanes {
+            return Err(RecordError::Write {
+                path: self.path.clone(),
+                message: format!("lane {lane} does not exist (the recording has {lanes})"),
+            });
+        }
+        #[cfg(feature = "record")]
+        {
+            let mut returns = Returns::default();
+            let mut samples = vec![None; lanes];
+            for step in steps {
+                returns.add(&step.reward);
+                samples[lane] = Some(LaneSample::of_step(step, &returns));
+                self.inner.step(step.t, step.p_d, lane == 0, &samples)?;
+            }
+        }
+        #[cfg(not(feature = "record"))]
+        let _ = steps;
+        self.flush()
+    }
+
+    /// Writes what was logged so far to disk.
+    pub fn flush(&self) -> Result<(), RecordError> {
+        #[cfg(feature = "record")]
+        {
+            self.inner.flush()
+        }
+        #[cfg(not(feature = "record"))]
+        {
+            Ok(())
+        }
+    }
+
+    /// Flushes and closes the recording (the file is closed when the last recording sharing it ends).
+    pub fn finish(self) -> Result<(), RecordError> {
+        self.flush()
+    }
+}

@@ -1,0 +1,451 @@
+//! The Rerun side of [`super::Recording`]: entity paths, archetypes and the blueprint (see the
+//! table in `record/mod.rs`). Kept apart so that only this file knows the Rerun SDK.
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+use nalgebra::{Isometry3, Point3};
+use re_sdk::blueprint::{
+    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, TimeSeriesView,
+};
+use re_sdk::log::ChunkBatcherConfig;
+use re_sdk::log::LogMsg;
+use re_sdk::sink::{FileSink, LogSink, SinkFlushError};
+use re_sdk::{RecordingStream, RecordingStreamBuilder};
+use re_sdk_types::archetypes::{
+    Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, LineStrips3D, Points3D, Scalars, SeriesLines, Transform3D,
+    ViewCoordinates,
+};
+use re_sdk_types::components::{Color, FillMode};
+use re_sdk_types::datatypes::Quaternion;
+
+use super::{APPLICATION, LaneSample, RecordError, RecordingTarget, TRAIL_SECONDS};
+use crate::config::Setup;
+use crate::robot::{Arm, ArmPose, Primitive};
+
+/// The timeline every step is logged on (s since the episode started).
+pub const TIMELINE: &str = "sim_time";
+
+/// The SDK's own flush clock, a backstop behind [`super::FLUSH_EVERY`].
+const BATCH_TICK: Duration = Duration::from_secs(5);
+
+/// How long a flush may take before the recording reports an error.
+const FLUSH_TIMEOUT: Duration = Duration::from_secs(5);
+
+/// Lane colours, in lane order: the console's (`web/src/view3d.ts`).
+const LANE_COLORS: [[u8; 3]; 4] = [[214, 39, 40], [31, 119, 180], [44, 160, 44], [148, 103, 189]];
+
+/// The plotted quantities: entity under `plots/`, and the view's title.
+const PLOTS: [(&str, &str); 8] = [
+    ("tracking_error", "tracking error ‖p_e − p_d‖ (m)"),
+    ("J_n", "J_n (39)"),
+    ("J_hat_n", "Ĵ_n (40)"),
+    ("d_O", "d_O, distance to obstacles (m)"),
+    ("r_T", "r_T (27)"),
+    ("r_U", "r_U (28)"),
+    ("r_O", "r_O (29)"),
+    ("compute_us", "compute time (µs)"),
+];
+
+/// One `.rrd` file that several recordings may write into (the file sink is shared; the file
+/// is finished, with its footer, when the last of them is dropped).
+#[derive(Clone)]
+pub struct SharedFile {
+    sink: Arc<FileSink>,
+    path: PathBuf,
+    blueprint_sent: Arc<AtomicBool>,
+}
+
+impl SharedFile {
+    pub fn create(path: &Path) -> Result<Self, RecordError> {
+        let sink = FileSink::new(path).map_err(|e| RecordError::Create {
+            path: path.to_owned(),
+            message: e.to_string(),
+        })?;
+        Ok(Self {
+            sink: Arc::new(sink),
+            path: path.to_owned(),
+            blueprint_sent: Arc::new(AtomicBool::new(false)),
+        })
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+/// What a recording stream writes through: the shared file.
+struct SharedSink(Arc<FileSink>);
+
+impl LogSink for SharedSink {
+    fn send(&self, msg: LogMsg) {
+        self.0.send(msg);
+    }
+
+    fn flush_blocking(&self, timeout: Duration) -> Result<(), SinkFlushError> {
+        self.0
+            .flush_blocking(timeout)
+            .map_err(|e| SinkFlushError::failed(e.to_string()))
+    }
+}
+
+/// A recording in progress.
+pub struct RerunRecording {
+    stream: RecordingStream,
+    path: PathBuf,
+    lanes: Vec<LaneEntities>,
+    trail: VecDeque<(f64, Point3<f64>)>,
+    arm: Arc<Arm>,
+    pose: ArmPose,
+    /// Per link: some joint moves it (its pose is logged every step).
+    moving: Vec<bool>,
+}
+
+/// The entity paths of one lane, built once.
+struct LaneEntities {
+    links: Vec<String>,
+    tool: String,
+    plots: Vec<String>,
+    joint_speeds: Vec<String>,
+}
+
+fn write_error(path: &Path) -> impl Fn(re_sdk::RecordingStreamError) -> RecordError + '_ {
+    move |e| RecordError::Write {
+        path: path.to_owned(),
+        message: e.to_string(),
+    }
+}
+
+fn color([r, g, b]: [u8; 3], alpha: u8) -> Color {
+    Color::from_unmultiplied_rgba(r, g, b, alpha)
+}
+
+fn quaternion(iso: &Isometry3<f64>) -> Quaternion {
+    let q = iso.rotation.quaternion();
+    Quaternion::from_xyzw([q.i as f32, q.j as f32, q.k as f32, q.w as f32])
+}
+
+/// A rigid transform, clearing the transform's other fields (for static poses).
+fn transform(iso: &Isometry3<f64>) -> Transform3D {
+    let t = iso.translation.vector;
+    Transform3D::from_translation_rotation([t.x as f32, t.y as f32, t.z as f32], quaternion(iso))
+}
+
+/// A pose update: only translation and rotation are written (a third of a full transform's
+/// columns), as nothing else ever changes.
+fn pose_update(iso: &Isometry3<f64>) -> Transform3D {
+    let t = iso.translation.vector;
+    Transform3D::update_fields()
+        .with_translation([t.x as f32, t.y as f32, t.z as f32])
+        .with_quaternion(quaternion(iso))
+}
+
+fn point(p: &Point3<f64>) -> [f32; 3] {
+    [p.x as f32, p.y as f32, p.z as f32]
+}
+
+/// The layout the viewer opens on: the 3D scene on the left, the plots in a grid on the right.
+fn blueprint() -> Blueprint {
+    let plots: Vec<ContainerLike> = PLOTS
+        .iter()
+        .map(|(entity, title)| {
+            TimeSeriesView::new(*title)
+                .with_origin(format!("plots/{entity}"))
+                .into()
+        })
+        .chain(std::iter::once(
+            TimeSeriesView::new("joint-speed commands (rad/s)")
+                .with_origin("plots/joint_speeds")
+                .into(),
+        ))
+        .collect();
+    Blueprint::new(
+        Horizontal::new([
+            Spatial3DView::new("arms and obstacles").with_origin("world").into(),
+            Grid::new(plots).into(),
+        ])
+        .with_column_shares([3.0, 2.0]),
+    )
+    .with_auto_views(false)
+}
+
+impl RerunRecording {
+    pub fn start(
+        file: &SharedFile,
+        target: &RecordingTarget,
+        setup: &Setup,
+        lanes: &[String],
+    ) -> Result<Self, RecordError> {
+        let path = file.path().to_owned();
+        let stream = RecordingStreamBuilder::new(APPLICATION)
+            .recording_id(target.id.clone())
+            .recording_name(target.id.clone())
+            // Chunks are cut at our own flushes (every second of steps), not on the SDK's 200 ms
+            // clock: chunks of 4 rows made files three times larger.
+            .batcher_config(ChunkBatcherConfig {
+                flush_tick: BATCH_TICK,
+                ..ChunkBatcherConfig::DEFAULT
+            })
+            .buffered()
+            .map_err(|e| RecordError::Create {
+                path: path.clone(),
+                message: e.to_string(),
+            })?;
+        stream.set_sink(Box::new(SharedSink(file.sink.clone())));
+        if !file.blueprint_sent.swap(true, Ordering::SeqCst) {
+            blueprint()
+                .send(&stream, BlueprintActivation::default())
+                .map_err(write_error(&path))?;
+        }
+        let arm = setup.arm.clone();
+        let lane_entities = lanes
+            .iter()
+            .map(|lane| LaneEntities {
+                links: arm
+                    .link_names()
+                    .iter()
+                    .map(|link| format!("world/lanes/{lane}/links/{link}"))
+                    .collect(),
+                tool: format!("world/lanes/{lane}/tool"),
+                plots: PLOTS.iter().map(|(p, _)| format!("plots/{p}/{lane}")).collect(),
+                joint_speeds: arm
+                    .joint_names()
+                    .iter()
+                    .map(|j| format!("plots/joint_speeds/{lane}/{j}"))
+                    .collect(),
+            })
+            .collect();
+        let home = setup.params.episode.home;
+        let moving = arm
+            .link_names()
+            .iter()
+            .map(|name| arm.link(name).is_some_and(|l| !arm.is_mounted(l)))
+            .collect();
+        let recording = Self {
+            moving,
+            pose: arm.pose(&home),
+            stream,
+            path,
+            lanes: lane_entities,
+            trail: VecDeque::new(),
+            arm,
+        };
+        recording.log_scene(setup)?;
+        for (index, name) in lanes.iter().enumerate() {
+            recording.log_lane_statics(setup, index, name)?;
+        }
+        Ok(recording)
+    }
+
+    fn log_scene(&self, setup: &Setup) -> Result<(), RecordError> {
+        let s = &self.stream;
+        let err = write_error(&self.path);
+        s.log_static("world", &ViewCoordinates::RIGHT_HAND_Z_UP())
+            .map_err(&err)?;
+        if let Some(table) = setup.scene.table {
+            // The table is a half-space; draw a 1.6 m square slab of it around the arm's reach.
+            s.log_static(
+                "world/table",
+                &Boxes3D::from_centers_and_half_sizes([[0.3, 0.0, (table.height - 0.01) as f32]], [[0.8, 0.8, 0.01]])
+                    .with_colors([color([150, 120, 90], 255)])
+                    .with_fill_mode(FillMode::Solid),
+            )
+            .map_err(&err)?;
+        }
+        for b in &setup.scene.boxes {
+            let h = b.half_extents();
+            let entity = format!("world/obstacles/{}", b.name);
+            s.log_static(
+                entity.as_str(),
+                &Boxes3D::from_centers_and_half_sizes([point(&b.center)], [[h.x as f32, h.y as f32, h.z as f32]])
+                    .with_colors([color([120, 120, 120], 255)])
+                    .with_fill_mode(FillMode::Solid)
+                    .with_labels([b.name.as_str()]),
+            )
+            .map_err(&err)?;
+            let e = b.ellipsoid();
+            s.log_static(
+                format!("{entity}/ellipsoid").as_str(),
+                &Ellipsoids3D::from_centers_and_half_sizes(
+                    [point(&e.center)],
+                    [[e.semi_axes.x as f32, e.semi_axes.y as f32, e.semi_axes.z as f32]],
+                )
+                .with_colors([color([200, 200, 200], 90)])
+                .with_fill_mode(FillMode::MajorWireframe),
+            )
+            .map_err(&err)?;
+        }
+        let reference = color([255, 150, 40], 255);
+        s.log_static(
+            "world/reference",
+            &Points3D::update_fields().with_colors([reference]).with_radii([0.015]),
+        )
+        .map_err(&err)?;
+        s.log_static(
+            "world/reference/trail",
+            &LineStrips3D::update_fields()
+                .with_colors([color([255, 150, 40], 160)])
+                .with_radii([0.003]),
+        )
+        .map_err(&err)
+    }
+
+    /// A lane's arm geometry and cover (fixed to its link frames) and its series' styles.
+    fn log_lane_statics(&self, setup: &Setup, index: usize, name: &str) -> Result<(), RecordError> {
+        let s = &self.stream;
+        let err = write_error(&self.path);
+        let rgb = LANE_COLORS[index % LANE_COLORS.len()];
+        let body = color(rgb, 150);
+        let lane = &self.lanes[index];
+        // Links no joint moves are posed once.
+        for (link, (entity, pose)) in lane.links.iter().zip(self.pose.links()).enumerate() {
+            if !self.moving[link] {
+                s.log_static(entity.as_str(), &transform(pose)).map_err(&err)?;
+            }
+        }
+        for (i, visual) in self.arm.visual_shapes().iter().enumerate() {
+            let shape = &visual.shape;
+            let entity = format!("{}/visual_{i}", lane.links[shape.link.index()]);
+            s.log_static(entity.as_str(), &transform(&shape.origin)).map_err(&err)?;
+            match shape.primitive {
+                Primitive::Box { half_extents: h } => s.log_static(
+                    entity.as_str(),
+                    &Boxes3D::from_half_sizes([[h.x as f32, h.y as f32, h.z as f32]])
+                        .with_colors([body])
+                        .with_fill_mode(FillMode::Solid),
+                ),
+                Primitive::Cylinder { radius, half_length } => s.log_static(
+                    entity.as_str(),
+                    &Cylinders3D::from_lengths_and_radii([2.0 * half_length as f32], [radius as f32])
+                        .with_colors([body])
+                        .with_fill_mode(FillMode::Solid),
+                ),
+                // Rerun's capsule runs from its origin along +z; URDF's is centred.
+                Primitive::Capsule { radius, half_length } => s.log_static(
+                    entity.as_str(),
+                    &Capsules3D::from_lengths_and_radii([2.0 * half_length as f32], [radius as f32])
+                        .with_translations([[0.0, 0.0, -half_length as f32]])
+                        .with_colors([body]),
+                ),
+                Primitive::Sphere { radius } => s.log_static(
+                    entity.as_str(),
+                    &Ellipsoids3D::from_radii([radius as f32])
+                        .with_colors([body])
+                        .with_fill_mode(FillMode::Solid),
+                ),
+            }
+            .map_err(&err)?;
+        }
+        for (link, entity) in lane.links.iter().enumerate() {
+            let spheres: Vec<_> = setup
+                .cover
+                .spheres()
+                .iter()
+                .filter(|c| c.link.index() == link)
+                .collect();
+            if spheres.is_empty() {
+                continue;
+            }
+            s.log_static(
+                format!("{entity}/spheres").as_str(),
+                &Ellipsoids3D::from_centers_and_radii(
+                    spheres.iter().map(|c| point(&c.center)),
+                    spheres.iter().map(|c| c.radius as f32),
+                )
+                .with_colors([color(rgb, 60)])
+                .with_fill_mode(FillMode::MajorWireframe),
+            )
+            .map_err(&err)?;
+        }
+        s.log_static(
+            lane.tool.as_str(),
+            &Points3D::update_fields()
+                .with_colors([color(rgb, 255)])
+                .with_radii([0.01]),
+        )
+        .map_err(&err)?;
+        for entity in &lane.plots {
+            s.log_static(
+                entity.as_str(),
+                &SeriesLines::new().with_names([name]).with_colors([color(rgb, 255)]),
+            )
+            .map_err(&err)?;
+        }
+        for (entity, joint) in lane.joint_speeds.iter().zip(self.arm.joint_names()) {
+            s.log_static(
+                entity.as_str(),
+                &SeriesLines::new().with_names([format!("{name} {joint}")]),
+            )
+            .map_err(&err)?;
+        }
+        Ok(())
+    }
+
+    /// Logs step at `t`; the reference itself only with `with_reference` (an episode recorded
+    /// lane after lane logs it once).
+    pub fn step(
+        &mut self,
+        t: f64,
+        p_d: Point3<f64>,
+        with_reference: bool,
+        lanes: &[Option<LaneSample>],
+    ) -> Result<(), RecordError> {
+        let s = &self.stream;
+        let err = write_error(&self.path);
+        s.set_duration_secs(TIMELINE, t);
+        if with_reference {
+            s.log("world/reference", &Points3D::new([point(&p_d)])).map_err(&err)?;
+            self.trail.push_back((t, p_d));
+            while self.trail.front().is_some_and(|(t0, _)| t - t0 > TRAIL_SECONDS) {
+                self.trail.pop_front();
+            }
+            s.log(
+                "world/reference/trail",
+                &LineStrips3D::new([self.trail.iter().map(|(_, p)| point(p)).collect::<Vec<_>>()]),
+            )
+            .map_err(&err)?;
+        }
+        for (lane, sample) in self.lanes.iter().zip(lanes) {
+            let Some(sample) = sample else { continue };
+            self.arm.pose_into(&sample.q, &mut self.pose);
+            for ((entity, pose), moving) in lane.links.iter().zip(self.pose.links()).zip(&self.moving) {
+                if *moving {
+                    s.log(entity.as_str(), &pose_update(pose)).map_err(&err)?;
+                }
+            }
+            s.log(lane.tool.as_str(), &Points3D::new([point(&sample.p_e)]))
+                .map_err(&err)?;
+            let values = [
+                Some((sample.p_e - p_d).norm()),
+                Some(sample.j_n),
+                Some(sample.j_hat_n),
+                sample.d_o,
+                Some(sample.reward.r_t),
+                Some(sample.reward.r_u),
+                Some(sample.reward.r_o),
+                Some(sample.compute_us),
+            ];
+            for (entity, value) in lane.plots.iter().zip(values) {
+                if let Some(v) = value {
+                    s.log(entity.as_str(), &Scalars::single(v)).map_err(&err)?;
+                }
+            }
+            for (entity, v) in lane.joint_speeds.iter().zip(sample.qd.iter()) {
+                s.log(entity.as_str(), &Scalars::single(*v)).map_err(&err)?;
+            }
+        }
+        Ok(())
+    }
+
+    pub fn flush(&self) -> Result<(), RecordError> {
+        self.stream
+            .flush_with_timeout(FLUSH_TIMEOUT)
+            .map_err(|e| RecordError::Write {
+                path: self.path.clone(),
+                message: format!("flush: {e}"),
+            })
+    }
+}

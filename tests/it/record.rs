@@ -1,0 +1,159 @@
+//! Session recordings: the store's names (no way out of its directory), a console session
+//! streamed to its `.rrd` while it runs, listed and served by the REST API, and `run --record`.
+//! What the files hold is checked by Rerun's own reader in `tests/python/rerun_check.py`.
+
+use std::net::SocketAddr;
+use std::path::Path;
+use std::time::Duration;
+
+use serde_json::json;
+use shared_control::api::{self, Console, ConsoleOptions};
+use shared_control::config::{Controllers, embedded};
+use shared_control::record::store::{RecordingStore, StoreError, utc_stamp};
+use shared_control::record::{Recording, RecordingTarget};
+use shared_control::reference::synth::{self, TraceSet};
+
+use crate::api::{http, send_json};
+use crate::common::setup;
+
+#[test]
+fn file_names_carry_the_utc_time_and_nothing_else_is_served() {
+    assert_eq!(utc_stamp(0), "19700101-000000");
+    assert_eq!(utc_stamp(1_797_296_688), "20261215-010448");
+    assert_eq!(utc_stamp(951_782_400), "20000229-000000");
+
+    let dir = tempfile::tempdir().expect("temp dir");
+    let store = RecordingStore::open(&dir.path().join("recordings")).expect("store");
+    let path = store.session_path(7);
+    let name = path.file_name().and_then(|n| n.to_str()).expect("name").to_owned();
+    assert!(name.starts_with("session-") && name.ends_with("-7.rrd"), "{name}");
+    std::fs::write(&path, b"x").expect("write");
+    std::fs::write(store.dir().join("notes.txt"), b"x").expect("write");
+    std::fs::write(dir.path().join("outside.rrd"), b"x").expect("write");
+    let listed: Vec<String> = store.list().into_iter().map(|e| e.name).collect();
+    assert_eq!(listed, vec![name.clone()]);
+    assert_eq!(store.path_of(&name), Ok(path));
+    for bad in ["../outside.rrd", "a/b.rrd", ".hidden.rrd", "notes.txt", "..", ""] {
+        assert_eq!(store.path_of(bad), Err(StoreError::BadName(bad.to_owned())), "{bad}");
+    }
+    assert_eq!(store.path_of("gone.rrd"), Err(StoreError::NotFound("gone.rrd".into())));
+}
+
+#[test]
+fn a_recording_needs_a_lane_and_a_writable_place() {
+    let s = setup();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let target = RecordingTarget::new("test");
+    assert!(Recording::create(&dir.path().join("x.rrd"), &target, &s, &[]).is_err());
+    let e = Recording::create(&dir.path().join("missing/x.rrd"), &target, &s, &["drl".into()])
+        .err()
+        .expect("no such directory");
+    assert!(e.to_string().contains("missing/x.rrd"), "{e}");
+}
+
+#[test]
+fn an_episode_recording_grows_with_every_flush() {
+    let s = setup();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let path = dir.path().join("episode.rrd");
+    let mut recording =
+        Recording::create(&path, &RecordingTarget::new("direct/set1"), &s, &["direct".into()]).expect("recording");
+    let trace = synth::generate(TraceSet::Set1, 1, 0, 10.0);
+    let log =
+        shared_control::episode::run(&s, &trace, &mut s.direct(), &mut s.sim_link(), &mut |_| {}).expect("episode");
+    let mut sizes = Vec::new();
+    for (i, step) in log.steps.iter().enumerate() {
+        recording.lane_step(0, step).expect("step recorded");
+        if (i + 1) % 40 == 0 {
+            sizes.push(std::fs::metadata(&path).expect("file").len());
+        }
+    }
+    recording.finish().expect("finished");
+    // Flushed every 20 steps: the file is on disk, and growing, while the episode runs.
+    assert!(sizes.len() >= 4, "{sizes:?}");
+    assert!(sizes.windows(2).all(|w| w[1] > w[0]), "{sizes:?}");
+    assert!(sizes[0] > 10_000, "{sizes:?}");
+
+    // A lane the recording does not have is an error, not a panic.
+    let other = dir.path().join("other.rrd");
+    let mut recording = Recording::create(&other, &RecordingTarget::new("x"), &s, &["drl".into()]).expect("recording");
+    let e = recording.episode(1, &log.steps).expect_err("lane 1 does not exist");
+    assert!(e.to_string().contains("lane 1"), "{e}");
+}
+
+async fn recording_server(dir: &Path) -> SocketAddr {
+    let s = setup();
+    let controllers = Controllers::new(&s, None).expect("shipped policy");
+    let options = ConsoleOptions {
+        robot: None,
+        recordings: Some(RecordingStore::open(dir).expect("store")),
+        meshcat: None,
+    };
+    let console = Console::start_with(controllers, embedded::URDF.to_owned(), options).expect("console starts");
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
+    let addr = listener.local_addr().expect("address");
+    tokio::spawn(api::serve(console, listener, std::future::pending()));
+    addr
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_console_session_is_recorded_while_it_runs_and_served() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let addr = recording_server(dir.path()).await;
+    let spec = json!({ "lanes": ["drl", "mpc"], "source": { "kind": "trace", "id": "set1:0" }, "speed": 2 });
+    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
+    assert_eq!(status, 201, "{session}");
+    let name = session["recording"].as_str().expect("recording name").to_owned();
+    let path = dir.path().join(&name);
+
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let early = std::fs::metadata(&path)
+        .expect("the file exists while the session runs")
+        .len();
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    let later = std::fs::metadata(&path).expect("file").len();
+    assert!(
+        early > 0 && later > early,
+        "streamed to disk: {early} then {later} bytes"
+    );
+
+    let (status, listed) = http(addr, "GET", "/api/recordings", "text/plain", b"").await;
+    assert_eq!(status, 200);
+    let entry = listed["recordings"]
+        .as_array()
+        .and_then(|list| list.iter().find(|r| r["name"] == name.as_str()))
+        .unwrap_or_else(|| panic!("{name} listed in {listed}"));
+    assert_eq!(entry["url"], format!("/api/recordings/{name}"));
+    assert_eq!(entry["open_command"], format!("rerun {}", path.display()));
+
+    // Replacing the session finishes the file; the download is that file.
+    let live = json!({ "lanes": ["drl"], "source": { "kind": "live" } });
+    assert_eq!(send_json(addr, "POST", "/api/sessions", &live).await.0, 201);
+    let download = download(addr, &format!("/api/recordings/{name}")).await;
+    assert_eq!(download, std::fs::read(&path).expect("file"));
+
+    for (bad, code) in [("..%2Fsecret.rrd", 400), ("notes.txt", 400), ("nothing.rrd", 404)] {
+        let (status, body) = http(addr, "GET", &format!("/api/recordings/{bad}"), "text/plain", b"").await;
+        assert_eq!(status, code, "{bad}: {body}");
+        assert!(body["error"]["message"].is_string(), "{body}");
+    }
+}
+
+/// The body of a GET, as bytes.
+async fn download(addr: SocketAddr, path: &str) -> Vec<u8> {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let mut stream = tokio::net::TcpStream::connect(addr).await.expect("connect");
+    let head = format!("GET {path} HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n");
+    stream.write_all(head.as_bytes()).await.expect("write");
+    let mut response = Vec::new();
+    stream.read_to_end(&mut response).await.expect("read");
+    let split = response
+        .windows(4)
+        .position(|w| w == b"\r\n\r\n")
+        .expect("HTTP response")
+        + 4;
+    let head = String::from_utf8_lossy(&response[..split]).to_lowercase();
+    assert!(head.starts_with("http/1.1 200"), "{head}");
+    assert!(head.contains("content-disposition: attachment"), "{head}");
+    response[split..].to_vec()
+}

@@ -1,0 +1,142 @@
+"""`serve --meshcat` against the real meshcat server (PyPI `meshcat`: `meshcat-server`).
+
+Run by .ci/run. Checks that:
+1. the console mirrors the scene (table, box, its ellipsoid, the reference) and both lanes' arms
+   into meshcat's scene tree, as meshcat itself reports it (`get_scene`), and that the arms'
+   transforms change as the session plays;
+2. when the meshcat server dies, the console goes on ticking (a warning, no stall);
+3. a console started with no meshcat server listening serves normally.
+
+    python tests/python/meshcat_check.py path/to/shared-control
+"""
+
+import base64
+import json
+import re
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+
+import umsgpack
+import zmq
+
+ROOT = "/meshcat/shared-control"
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def request(url, body=None):
+    data = json.dumps(body).encode() if body is not None else None
+    req = urllib.request.Request(url, data=data, headers={"content-type": "application/json"})
+    with urllib.request.urlopen(req, timeout=10) as r:
+        return json.loads(r.read())
+
+
+def start_console(binary, meshcat_url, recordings):
+    port = free_port()
+    base = f"http://127.0.0.1:{port}"
+    console = subprocess.Popen(
+        [binary, "serve", "--addr", f"127.0.0.1:{port}", "--meshcat", meshcat_url, "--recordings", recordings],
+        stderr=subprocess.PIPE, text=True,
+    )
+    deadline = time.time() + 20
+    while time.time() < deadline:
+        try:
+            request(f"{base}/api/controllers")
+            return console, base
+        except OSError:
+            time.sleep(0.1)
+    console.kill()
+    raise AssertionError("the console did not start")
+
+
+def scene(zmq_url):
+    """meshcat's scene tree as (command, path) → last payload, from its own `get_scene`."""
+    context = zmq.Context.instance()
+    sock = context.socket(zmq.REQ)
+    sock.setsockopt(zmq.RCVTIMEO, 5000)
+    sock.connect(zmq_url)
+    sock.send(b"get_scene")
+    html = sock.recv().decode()
+    sock.close()
+    commands = {}
+    # The drawing commands are `fetch("data:application/octet-binary;base64,…")` lines.
+    for blob in re.findall(r'octet-binary;base64,([A-Za-z0-9+/=]+)"', html):
+        data = umsgpack.unpackb(base64.b64decode(blob))
+        if isinstance(data, dict) and "type" in data:
+            commands[(data["type"], data["path"])] = data
+    return commands
+
+
+def ticking(base, seconds):
+    """The session's reference time advances while we watch."""
+    t0 = request(f"{base}/api/sessions")["ref_t"]
+    time.sleep(seconds)
+    t1 = request(f"{base}/api/sessions")["ref_t"]
+    return t1 > t0 + 0.5 * seconds
+
+
+def main(binary):
+    recordings = tempfile.mkdtemp(prefix="meshcat-check-")
+    zmq_port = free_port()
+    zmq_url = f"tcp://127.0.0.1:{zmq_port}"
+    meshcat = subprocess.Popen(["meshcat-server", "--zmq-url", zmq_url], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    console = None
+    try:
+        # meshcat-server prints its URLs once it listens.
+        line = meshcat.stdout.readline()
+        assert "zmq_url" in line, line
+        console, base = start_console(binary, zmq_url, recordings)
+        request(f"{base}/api/sessions", {"lanes": ["drl", "mpc"], "source": {"kind": "trace", "id": "set1:0"}, "speed": 2})
+        time.sleep(2.0)
+        first = scene(zmq_url)
+        objects = {path for kind, path in first if kind == "set_object"}
+        for path in [f"{ROOT}/table", f"{ROOT}/obstacles/box", f"{ROOT}/obstacles/box/ellipsoid", f"{ROOT}/reference"]:
+            assert path in objects, (path, sorted(objects))
+        for lane in (0, 1):
+            visuals = [p for p in objects if p.startswith(f"{ROOT}/lanes/{lane}/links/")]
+            assert len(visuals) >= 6, (lane, visuals)
+        assert ("set_object", f"{ROOT}/lanes/2/links/wrist_3_link/visual_0") not in first
+        wrist = ("set_transform", f"{ROOT}/lanes/0/links/wrist_3_link")
+        assert wrist in first, sorted(p for k, p in first if k == "set_transform")[:10]
+        assert len(first[wrist]["matrix"]) == 16
+        time.sleep(1.0)
+        second = scene(zmq_url)
+        assert first[wrist]["matrix"] != second[wrist]["matrix"], "the mirrored arm does not move"
+        print(f"meshcat mirror: {len(objects)} objects, {sum(1 for k, _ in second if k == 'set_transform')} transforms")
+
+        # 2. The meshcat server dies: the console goes on.
+        meshcat.kill()
+        meshcat.wait()
+        assert ticking(base, 2.0), "the console stalled when meshcat died"
+        assert console.poll() is None
+        print("meshcat killed: the console kept ticking")
+    finally:
+        if meshcat.poll() is None:
+            meshcat.kill()
+        if console is not None:
+            console.kill()
+            stderr = console.communicate()[1]
+    assert "meshcat" in stderr, f"no warning about the lost meshcat server: {stderr}"
+
+    # 3. No meshcat server at all.
+    console, base = start_console(binary, f"tcp://127.0.0.1:{free_port()}", recordings)
+    try:
+        request(f"{base}/api/sessions", {"lanes": ["mpc"], "source": {"kind": "trace", "id": "set1:0"}, "speed": 1})
+        assert ticking(base, 2.0), "the console stalled without a meshcat server"
+    finally:
+        console.kill()
+        stderr = console.communicate()[1]
+    assert "meshcat" in stderr, stderr
+    print("no meshcat server: the console ticks, with a warning")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,184 @@
+"""Reads our Rerun recordings with Rerun's own Python SDK (PyPI `rerun-sdk`, the crate's version).
+
+Run by .ci/run. Three recordings are checked:
+1. `run --record`: one lane, a whole episode; its step count comes from `run --json`.
+2. A console session (`serve`, two lanes on a built-in trace at 4× speed, created over REST):
+   the file is listed by GET /api/recordings, downloads byte for byte, and holds both lanes.
+3. A session cut short by SIGKILL of the server: the file is still readable up to its last
+   flush (at least the steps flushed before the kill), and `rerun rrd optimize` completes it.
+For each: `rerun rrd verify` accepts the file, and `rerun.experimental.RrdReader` finds the
+expected entities, one row per step on the `sim_time` timeline, and our blueprint.
+
+    python tests/python/rerun_check.py path/to/shared-control
+"""
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from pathlib import Path
+
+# Nothing of Rerun's (config, analytics) may land in the user's home: set before the import.
+WORK = Path(tempfile.mkdtemp(prefix="rerun-check-"))
+os.environ["RERUN_ANALYTICS"] = "0"
+for _xdg in ["XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME", "XDG_STATE_HOME"]:
+    os.environ[_xdg] = str(WORK / _xdg.lower())
+
+import rerun.experimental as rrx  # noqa: E402
+
+LINKS = ["shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link"]
+PLOTS = ["tracking_error", "J_n", "J_hat_n", "d_O", "r_T", "r_U", "r_O", "compute_us"]
+# Recording::step flushes every FLUSH_EVERY steps (server/record/mod.rs).
+FLUSH_EVERY = 20
+
+
+def rows_by_entity(path):
+    """Rows logged per entity path (static rows included), from every chunk of the recording."""
+    rows = {}
+    for chunk in rrx.RrdReader(path).stream():
+        entity = str(chunk.entity_path)
+        rows[entity] = rows.get(entity, 0) + chunk.num_rows
+    return rows
+
+
+def verify(path, env):
+    result = subprocess.run(["rerun", "rrd", "verify", str(path)], env=env, capture_output=True, text=True)
+    assert result.returncode == 0, f"rerun rrd verify {path}: {result.stdout}{result.stderr}"
+
+
+def check_lane(rows, lane, steps, path):
+    """Every entity of a lane is there, with one row per step (+1 static row for styled ones)."""
+    for link in LINKS:
+        entity = f"/world/lanes/{lane}/links/{link}"
+        assert rows.get(entity) == steps, f"{path}: {entity} has {rows.get(entity)} rows, expected {steps}"
+    assert any(e.startswith(f"/world/lanes/{lane}/links/") and e.endswith("/spheres") for e in rows), path
+    for plot in PLOTS:
+        entity = f"/plots/{plot}/{lane}"
+        # One static SeriesLines row, then one scalar per step.
+        assert rows.get(entity) == steps + 1, f"{path}: {entity} has {rows.get(entity)} rows, expected {steps + 1}"
+    joints = [e for e in rows if e.startswith(f"/plots/joint_speeds/{lane}/")]
+    assert len(joints) == 6, (path, joints)
+
+
+def check_scene(rows, path):
+    for entity in ["/world", "/world/table", "/world/obstacles/box", "/world/obstacles/box/ellipsoid", "/world/reference", "/world/reference/trail"]:
+        assert entity in rows, f"{path}: no {entity} in {sorted(rows)[:20]}…"
+
+
+def check_blueprint(path):
+    reader = rrx.RrdReader(path)
+    assert reader.blueprints(), f"{path}: no blueprint"
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def request(url, body=None, method=None):
+    data = json.dumps(body).encode() if body is not None else None
+    req = urllib.request.Request(url, data=data, method=method, headers={"content-type": "application/json"})
+    with urllib.request.urlopen(req, timeout=10) as r:
+        return r.read()
+
+
+def wait_for_server(base):
+    deadline = time.time() + 20
+    while time.time() < deadline:
+        try:
+            request(f"{base}/api/controllers")
+            return
+        except OSError:
+            time.sleep(0.1)
+    raise AssertionError("the console did not start")
+
+
+def main(binary):
+    work = WORK
+    env = dict(os.environ)
+
+    # 1. `run --record`.
+    episode = work / "episode.rrd"
+    summary = json.loads(
+        subprocess.run(
+            [binary, "run", "--controller", "mpc", "--synth", "set1", "--duration", "12", "--record", str(episode), "--json"],
+            check=True, capture_output=True, text=True,
+        ).stdout
+    )
+    verify(episode, env)
+    rows = rows_by_entity(episode)
+    check_scene(rows, episode)
+    check_lane(rows, "mpc", summary["steps"], episode)
+    assert rows["/world/reference"] == summary["steps"] + 1, rows["/world/reference"]
+    check_blueprint(episode)
+    print(f"run --record: {summary['steps']} steps, {len(rows)} entities, {episode.stat().st_size} bytes")
+
+    # 2. A console session with two lanes, recorded while it runs.
+    recordings = work / "recordings"
+    port = free_port()
+    base = f"http://127.0.0.1:{port}"
+    server = subprocess.Popen([binary, "serve", "--addr", f"127.0.0.1:{port}", "--recordings", str(recordings)], env=env)
+    try:
+        wait_for_server(base)
+        speed = 4.0
+        status = json.loads(request(f"{base}/api/sessions", {"lanes": ["drl", "mpc"], "source": {"kind": "trace", "id": "set1:0"}, "speed": speed}))
+        name = status["recording"]
+        assert name and name.endswith(".rrd"), status
+        while json.loads(request(f"{base}/api/sessions"))["state"] != "finished":
+            time.sleep(0.2)
+        # A new session finishes the previous one's file.
+        request(f"{base}/api/sessions", {"lanes": ["drl"], "source": {"kind": "live"}, "speed": 1})
+        listed = json.loads(request(f"{base}/api/recordings"))
+        names = [r["name"] for r in listed["recordings"]]
+        assert name in names, (name, names)
+        entry = next(r for r in listed["recordings"] if r["name"] == name)
+        assert entry["open_command"] == f"rerun {recordings / name}", entry
+        path = recordings / name
+        assert request(base + entry["url"]) == path.read_bytes(), "the download differs from the file"
+        verify(path, env)
+        rows = rows_by_entity(path)
+        check_scene(rows, path)
+        # One step per tick while playing: ceil(duration / (speed · τs)).
+        duration = status["duration_s"]
+        expected = -(-round(duration / (speed * 0.05) * 1e6) // 1_000_000)
+        steps = rows["/world/lanes/drl/links/shoulder_link"]
+        assert abs(steps - expected) <= 1, (steps, expected)
+        check_lane(rows, "drl", steps, path)
+        check_lane(rows, "mpc", rows["/world/lanes/mpc/links/shoulder_link"], path)
+        assert abs(rows["/world/lanes/mpc/links/shoulder_link"] - expected) <= 1
+        check_blueprint(path)
+        print(f"console session: {steps} steps per lane (expected {expected}), {path.stat().st_size} bytes")
+
+        # 3. SIGKILL mid-session: what was flushed stays readable.
+        status = json.loads(request(f"{base}/api/sessions", {"lanes": ["drl"], "source": {"kind": "trace", "id": "set1:1"}, "speed": 1}))
+        killed = recordings / status["recording"]
+        time.sleep(3.0)
+        server.send_signal(signal.SIGKILL)
+        server.wait()
+    finally:
+        if server.poll() is None:
+            server.kill()
+    rows = rows_by_entity(killed)
+    steps = rows.get("/world/lanes/drl/links/shoulder_link", 0)
+    # About 60 ticks ran; all but the last unflushed ones must be there.
+    assert steps >= 2 * FLUSH_EVERY, f"{killed}: only {steps} steps readable after SIGKILL"
+    # The SDK batches rows per entity on its own clock, so entities may end a few steps apart.
+    for plot in PLOTS:
+        assert rows.get(f"/plots/{plot}/drl", 0) >= 2 * FLUSH_EVERY, (plot, rows.get(f"/plots/{plot}/drl"))
+    # Cut short, the file has no index footer (`rerun rrd verify` insists on one); the viewer
+    # opens it as it is, and `rerun rrd optimize` writes a complete copy.
+    repaired = work / "repaired.rrd"
+    subprocess.run(["rerun", "rrd", "optimize", str(killed), "-o", str(repaired)], env=env, check=True, capture_output=True)
+    verify(repaired, env)
+    assert rows_by_entity(repaired)["/world/lanes/drl/links/shoulder_link"] == steps
+    print(f"after SIGKILL: {steps} steps readable, {killed.stat().st_size} bytes")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
