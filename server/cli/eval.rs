@@ -63,7 +63,7 @@ pub struct EvalRunArgs {
     #[arg(long, value_name = "DIR", required = true)]
     pub out: Option<PathBuf>,
     /// Also write every episode to this Rerun recording: one recording per trace (`set1:0`, …),
-    /// a lane per controller. About 2 MB per trace and controller for 40 s traces.
+    /// a lane per controller. About 1 MB per trace and controller for 40 s traces.
     #[arg(long, value_name = "FILE.rrd")]
     pub record: Option<PathBuf>,
     /// Print the aggregate as one JSON object on stdout.
