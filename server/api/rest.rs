@@ -10,6 +10,7 @@ use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 use serde_json::json;
+use tokio::io::AsyncReadExt;
 
 use super::session::{SessionError, SessionSpec, lock};
 use super::traces::UploadError;
@@ -308,15 +309,24 @@ pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path
         Err(e @ StoreError::BadName(_)) => return error(StatusCode::BAD_REQUEST, e.to_string()),
         Err(e @ StoreError::NotFound(_)) => return error(StatusCode::NOT_FOUND, e.to_string()),
     };
-    match tokio::fs::read(&path).await {
-        Ok(bytes) => (
-            [
-                (header::CONTENT_TYPE, "application/octet-stream".to_owned()),
-                (header::CONTENT_DISPOSITION, format!("attachment; filename=\"{name}\"")),
-            ],
-            bytes,
-        )
-            .into_response(),
-        Err(e) => error(StatusCode::INTERNAL_SERVER_ERROR, format!("cannot read {name}: {e}")),
-    }
+    // Streamed from disk, so a long session's file is never held in memory; one still being
+    // written is served as far as it was flushed when asked for.
+    let opened = match tokio::fs::File::open(&path).await {
+        Ok(file) => file.metadata().await.map(|meta| (file, meta.len())),
+        Err(e) => Err(e),
+    };
+    let (file, length) = match opened {
+        Ok(opened) => opened,
+        Err(e) => return error(StatusCode::INTERNAL_SERVER_ERROR, format!("cannot read {name}: {e}")),
+    };
+    let body = axum::body::Body::from_stream(tokio_util::io::ReaderStream::new(file.take(length)));
+    (
+        [
+            (header::CONTENT_TYPE, "application/octet-stream".to_owned()),
+            (header::CONTENT_DISPOSITION, format!("attachment; filename=\"{name}\"")),
+            (header::CONTENT_LENGTH, length.to_string()),
+        ],
+        body,
+    )
+        .into_response()
 }
