@@ -5,6 +5,7 @@
 //! their frames from a broadcast channel, so no client can slow a tick.
 
 mod assets;
+pub mod authority;
 mod rest;
 pub mod session;
 pub mod traces;
@@ -14,15 +15,16 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex, RwLock};
 use std::time::Instant;
 
-use axum::Router;
 use axum::extract::DefaultBodyLimit;
 use axum::routing::{get, post};
+use axum::{Router, middleware};
 use tokio::sync::broadcast;
 
 use crate::config::{ControllerKind, Controllers, Setup};
 use crate::link::rtde::RobotAddress;
 use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
+use authority::{Access, Authority};
 use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
 use traces::TraceStore;
 
@@ -43,6 +45,7 @@ pub struct Console {
     robot: Option<RobotAddress>,
     recordings: Option<RecordingStore>,
     meshcat: Option<String>,
+    authority: Authority,
 }
 
 /// How a console is set up beyond its controllers.
@@ -55,6 +58,8 @@ pub struct ConsoleOptions {
     /// A meshcat server (`tcp://host:port`) to mirror the arms and the scene to; see
     /// [`crate::record::meshcat`]. Needs the cargo feature `meshcat`.
     pub meshcat: Option<String>,
+    /// Who may take control ([`authority`]); open by default.
+    pub access: Access,
 }
 
 /// Why a request was refused (the HTTP status is chosen in [`rest`]).
@@ -96,6 +101,7 @@ impl Console {
             robot,
             recordings,
             meshcat,
+            access,
         } = options;
         let setup = controllers.setup().clone();
         let home = setup.params.episode.home;
@@ -116,6 +122,7 @@ impl Console {
             robot,
             recordings,
             meshcat,
+            authority: Authority::new(access),
         });
         console.start_session(SessionSpec {
             lanes: vec![ControllerKind::Drl],
@@ -179,6 +186,11 @@ impl Console {
         }
     }
 
+    /// Who holds control.
+    pub fn authority(&self) -> &Authority {
+        &self.authority
+    }
+
     /// The setup sessions run in now (the scene may have been replaced).
     pub fn setup(&self) -> Setup {
         read(&self.setup).clone()
@@ -226,9 +238,11 @@ pub fn router(console: Arc<Console>) -> Router {
         .route("/api/sessions/{id}/{action}", post(rest::session_action))
         .route("/api/recordings", get(rest::list_recordings))
         .route("/api/recordings/{name}", get(rest::get_recording))
+        .route("/api/authority", get(rest::authority))
         .route("/ws", get(ws::upgrade))
         // Trace files up to the parser's limit, plus room for a multipart envelope.
         .layer(DefaultBodyLimit::max(MAX_TRACE_BYTES as usize + 64 * 1024))
+        .layer(middleware::from_fn_with_state(console.clone(), rest::require_operator))
         .with_state(console)
 }
 
@@ -249,7 +263,12 @@ pub async fn serve(
     if let Some(url) = &console.meshcat {
         tracing::warn!("not mirroring to meshcat at {url}: this build lacks the cargo feature `meshcat`");
     }
-    let result = axum::serve(listener, app).with_graceful_shutdown(shutdown).await;
+    let result = axum::serve(
+        listener,
+        app.into_make_service_with_connect_info::<std::net::SocketAddr>(),
+    )
+    .with_graceful_shutdown(shutdown)
+    .await;
     tokio::task::spawn_blocking(move || console.shutdown()).await.ok();
     result
 }

@@ -6,12 +6,14 @@ use std::sync::Arc;
 use axum::Json;
 use axum::body::Bytes;
 use axum::extract::{FromRequest, Multipart, Path, Request, State};
-use axum::http::{StatusCode, header};
+use axum::http::{Method, StatusCode, header};
+use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
 use serde_json::json;
 use tokio::io::AsyncReadExt;
 
+use super::authority::AuthorityError;
 use super::session::{SessionError, SessionSpec, lock};
 use super::traces::UploadError;
 use super::{ApiError, Console, read, write};
@@ -329,4 +331,36 @@ pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path
         body,
     )
         .into_response()
+}
+
+/// Who holds control, and whether a token is needed to take it.
+pub async fn authority(State(console): State<Arc<Console>>) -> Response {
+    Json(console.authority().status(std::time::Instant::now())).into_response()
+}
+
+/// Requests that change the console (anything but GET and HEAD under `/api/`) need control:
+/// the operator's lease (`X-Operator-Lease`, as the page sends it), or, when nobody holds
+/// control, the operator token (`Authorization: Bearer …`) if one is required.
+pub async fn require_operator(State(console): State<Arc<Console>>, request: Request, next: Next) -> Response {
+    let changes = !matches!(*request.method(), Method::GET | Method::HEAD);
+    if !changes || !request.uri().path().starts_with("/api/") {
+        return next.run(request).await;
+    }
+    let headers = request.headers();
+    let lease = headers.get("x-operator-lease").and_then(|v| v.to_str().ok());
+    let token = headers
+        .get(header::AUTHORIZATION)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.strip_prefix("Bearer "));
+    match console.authority().check(lease, token, std::time::Instant::now()) {
+        Ok(()) => next.run(request).await,
+        Err(e) => {
+            let status = match e {
+                AuthorityError::BadToken => StatusCode::UNAUTHORIZED,
+                AuthorityError::Held { .. } => StatusCode::CONFLICT,
+                AuthorityError::NotOperator => StatusCode::FORBIDDEN,
+            };
+            error(status, e.to_string())
+        }
+    }
 }

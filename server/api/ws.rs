@@ -1,28 +1,38 @@
 //! The websocket `/ws`. Server → client: every tick frame of the running session (JSON, see
 //! the README's protocol section), session events, and errors about this client's own messages.
-//! Client → server: the live target, heartbeats, e-stop and session commands. A message that
-//! cannot be understood gets an error reply naming what was wrong; the connection stays open.
+//! Client → server: the live target, heartbeats, e-stop and session commands, and claiming or
+//! releasing control ([`super::authority`]). A message that cannot be understood, or that a
+//! viewer may not send, gets an error reply naming what was wrong; the connection stays open.
+//! Browsers may connect only from the console's own origin; live targets are rate-limited.
 
+use std::net::SocketAddr;
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
-use axum::extract::State;
 use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
-use axum::response::Response;
+use axum::extract::{ConnectInfo, State};
+use axum::http::{HeaderMap, StatusCode, header};
+use axum::response::{IntoResponse, Response};
 use nalgebra::Point3;
 use serde::Deserialize;
 use tokio::sync::broadcast::error::RecvError;
 
 use super::Console;
+use super::authority::{Access, AuthorityError};
 use super::session::lock;
 use crate::reference::MAX_REACH_M;
 
 /// Largest client message accepted (bytes).
 const MAX_MESSAGE_BYTES: usize = 16 * 1024;
 
+/// Live targets accepted per second from one connection (an operator streams at 60 Hz); more
+/// are dropped with one error reply per second.
+pub const MAX_TARGETS_PER_S: f64 = 200.0;
+
 /// What a client may send.
-#[derive(Debug, Deserialize)]
-#[serde(tag = "type", rename_all = "lowercase")]
-enum ClientMessage {
+#[derive(Debug, Deserialize, PartialEq)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum ClientMessage {
     /// The live reference p_d (m, robot base frame); also counts as a heartbeat.
     Target { p: [f64; 3] },
     /// "The operator is here": a live session holds its arms 0.5 s after the last one.
@@ -36,19 +46,106 @@ enum ClientMessage {
         t: Option<f64>,
         speed: Option<f64>,
     },
+    /// Take control: `{"type": "claim", "token": …}` (the token may be left out when none is
+    /// required).
+    Claim { token: Option<String> },
+    /// Give control up.
+    Release,
 }
 
-pub async fn upgrade(State(console): State<Arc<Console>>, ws: WebSocketUpgrade) -> Response {
+impl ClientMessage {
+    /// Parses one text message; the error says what is wrong with it.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        serde_json::from_str(text).map_err(|e| format!("cannot understand the message: {e}"))
+    }
+}
+
+/// Whether a browser's `Origin` is the console's own (the `Host` it connected to). Clients
+/// that are not browsers send no origin and are let through.
+fn same_origin(headers: &HeaderMap) -> bool {
+    let Some(origin) = headers.get(header::ORIGIN) else {
+        return true;
+    };
+    let host = headers.get(header::HOST).and_then(|h| h.to_str().ok());
+    let origin_host = origin
+        .to_str()
+        .ok()
+        .and_then(|o| o.split_once("://"))
+        .map(|(_, rest)| rest.trim_end_matches('/'));
+    matches!((origin_host, host), (Some(o), Some(h)) if o.eq_ignore_ascii_case(h))
+}
+
+pub async fn upgrade(
+    State(console): State<Arc<Console>>,
+    ConnectInfo(peer): ConnectInfo<SocketAddr>,
+    headers: HeaderMap,
+    ws: WebSocketUpgrade,
+) -> Response {
+    if !same_origin(&headers) {
+        return (
+            StatusCode::FORBIDDEN,
+            "websocket connections are accepted from the console's own page only (Origin differs from Host)",
+        )
+            .into_response();
+    }
     ws.max_message_size(MAX_MESSAGE_BYTES)
-        .on_upgrade(move |socket| connection(console, socket))
+        .on_upgrade(move |socket| connection(console, socket, peer))
+}
+
+/// One connection's standing: its lease, if it is the operator, and its target budget.
+struct Client {
+    peer: SocketAddr,
+    lease: Option<String>,
+    budget: f64,
+    refilled: Instant,
+    last_rate_error: Option<Instant>,
+}
+
+impl Client {
+    /// Spends one live-target message; false when over [`MAX_TARGETS_PER_S`].
+    fn spend(&mut self, now: Instant) -> bool {
+        let elapsed = now.saturating_duration_since(self.refilled).as_secs_f64();
+        self.refilled = now;
+        self.budget = (self.budget + elapsed * MAX_TARGETS_PER_S).min(MAX_TARGETS_PER_S);
+        if self.budget >= 1.0 {
+            self.budget -= 1.0;
+            true
+        } else {
+            false
+        }
+    }
+}
+
+fn authority_message(console: &Console, lease: Option<&str>) -> Message {
+    let status = console.authority().status(Instant::now());
+    Message::text(
+        serde_json::json!({
+            "type": "authority",
+            "role": if lease.is_some() { "operator" } else { "viewer" },
+            "lease": lease,
+            "token_required": status.token_required,
+            "operator": status.operator,
+        })
+        .to_string(),
+    )
 }
 
 fn error_message(message: &str) -> Message {
     Message::text(serde_json::json!({ "type": "error", "message": message }).to_string())
 }
 
-async fn connection(console: Arc<Console>, mut socket: WebSocket) {
+async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAddr) {
     let mut frames = console.subscribe();
+    let mut client = Client {
+        peer,
+        lease: None,
+        budget: MAX_TARGETS_PER_S,
+        refilled: Instant::now(),
+        last_rate_error: None,
+    };
+    if socket.send(authority_message(&console, None)).await.is_err() {
+        return;
+    }
     loop {
         tokio::select! {
             frame = frames.recv() => match frame {
@@ -63,8 +160,14 @@ async fn connection(console: Arc<Console>, mut socket: WebSocket) {
             },
             incoming = socket.recv() => match incoming {
                 Some(Ok(Message::Text(text))) => {
-                    if let Err(message) = handle(&console, text.as_str())
-                        && socket.send(error_message(&message)).await.is_err()
+                    let had_lease = client.lease.clone();
+                    let reply = match handle(&console, &mut client, text.as_str()) {
+                        Ok(()) if client.lease != had_lease => Some(authority_message(&console, client.lease.as_deref())),
+                        Ok(()) => None,
+                        Err(message) => Some(error_message(&message)),
+                    };
+                    if let Some(reply) = reply
+                        && socket.send(reply).await.is_err()
                     {
                         break;
                     }
@@ -79,15 +182,53 @@ async fn connection(console: Arc<Console>, mut socket: WebSocket) {
             },
         }
     }
+    // A closed connection gives control up at once; its arms hold on the heartbeat timeout.
+    if let Some(lease) = client.lease {
+        console.authority().release(&lease);
+    }
+}
+
+/// Makes sure `client` holds control: renews its lease, or, when none is required, takes the
+/// free lease for it.
+fn operate(console: &Console, client: &mut Client, now: Instant) -> Result<(), String> {
+    let authority = console.authority();
+    if let Some(lease) = &client.lease {
+        match authority.renew(lease, now) {
+            Ok(()) => return Ok(()),
+            Err(e) => {
+                client.lease = None;
+                return Err(e.to_string());
+            }
+        }
+    }
+    if *authority.access() == Access::Open {
+        let holder = format!("the client at {}", client.peer);
+        client.lease = Some(authority.claim(None, &holder, now).map_err(|e| e.to_string())?);
+        return Ok(());
+    }
+    Err(AuthorityError::NotOperator.to_string())
 }
 
 /// Applies one client message; the error text goes back to the client.
-fn handle(console: &Console, text: &str) -> Result<(), String> {
-    let message: ClientMessage =
-        serde_json::from_str(text).map_err(|e| format!("cannot understand the message: {e}"))?;
-    let now = std::time::Instant::now();
+fn handle(console: &Console, client: &mut Client, text: &str) -> Result<(), String> {
+    let message = ClientMessage::parse(text)?;
+    let now = Instant::now();
     match message {
         ClientMessage::Target { p } => {
+            if !client.spend(now) {
+                // One complaint per second, not one per dropped message.
+                if client
+                    .last_rate_error
+                    .is_some_and(|t| now.saturating_duration_since(t) < Duration::from_secs(1))
+                {
+                    return Ok(());
+                }
+                client.last_rate_error = Some(now);
+                return Err(format!(
+                    "more than {MAX_TARGETS_PER_S} targets per second: the extra ones are ignored"
+                ));
+            }
+            operate(console, client, now)?;
             let target = Point3::from(p);
             if !target.iter().all(|v| v.is_finite()) {
                 return Err(format!("target {p:?} is not finite; ignored"));
@@ -102,9 +243,33 @@ fn handle(console: &Console, text: &str) -> Result<(), String> {
             operator.target = target;
             operator.last_heartbeat = Some(now);
         }
-        ClientMessage::Heartbeat => lock(&console.operator).last_heartbeat = Some(now),
+        ClientMessage::Heartbeat => {
+            operate(console, client, now)?;
+            lock(&console.operator).last_heartbeat = Some(now);
+        }
+        // Anyone watching may stop the arms.
         ClientMessage::Estop => console.estop(),
+        ClientMessage::Claim { token } => {
+            if let Some(lease) = &client.lease
+                && console.authority().renew(lease, now).is_ok()
+            {
+                return Ok(());
+            }
+            let holder = format!("the client at {}", client.peer);
+            client.lease = Some(
+                console
+                    .authority()
+                    .claim(token.as_deref(), &holder, now)
+                    .map_err(|e| e.to_string())?,
+            );
+        }
+        ClientMessage::Release => {
+            if let Some(lease) = client.lease.take() {
+                console.authority().release(&lease);
+            }
+        }
         ClientMessage::Session { command, t, speed } => {
+            operate(console, client, now)?;
             console
                 .with_session(0, |s| s.command(&command, t, speed))
                 .map_err(|e| e.to_string())?;

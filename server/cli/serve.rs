@@ -6,6 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use shared_control::api::authority::Access;
 use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::{Controllers, embedded};
 use shared_control::record::store::RecordingStore;
@@ -27,6 +28,10 @@ pub struct ServeArgs {
     /// (`meshcat-server` prints it; usually tcp://127.0.0.1:6000). A missing server is a warning.
     #[arg(long, value_name = "URL")]
     pub meshcat: Option<String>,
+    /// The operator token: only a client presenting it may drive. Required (generated and
+    /// printed when not given) with `--robot` or on an address other than loopback.
+    #[arg(long, env = "SHARED_CONTROL_TOKEN", value_name = "TOKEN", hide_env_values = true)]
+    pub token: Option<String>,
     /// Directory for the Rerun recording of every session (created if needed).
     #[arg(long, value_name = "DIR", default_value = "recordings")]
     pub recordings: PathBuf,
@@ -63,12 +68,19 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             robot: args.robot.address()?,
             recordings,
             meshcat: args.meshcat.clone(),
+            access: access(args)?,
         };
         if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
             anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");
         }
         let console = Console::start_with(controllers, urdf, options)?;
-        eprintln!("shared-control console on http://{addr}/  (ctrl-c to stop)");
+        match console.authority().access().token() {
+            Some(token) => eprintln!(
+                "shared-control console on http://{addr}/  (ctrl-c to stop)\n\
+                 operator token required: open http://{addr}/#token={token} to drive"
+            ),
+            None => eprintln!("shared-control console on http://{addr}/  (ctrl-c to stop)"),
+        }
         if let Some(url) = &args.meshcat {
             eprintln!("mirroring to meshcat at {url} (a missing server is a warning, retried every 5 s)");
         }
@@ -84,4 +96,17 @@ pub fn run(args: &ServeArgs) -> Result<()> {
         .await
         .context("server failed")
     })
+}
+
+/// Who may drive: the given token; a generated one for a real arm or a non-loopback address
+/// (anyone who can reach it could otherwise move the arm); open on loopback with the simulator.
+fn access(args: &ServeArgs) -> Result<Access> {
+    match &args.token {
+        Some(token) if token.len() < 8 || token.chars().any(|c| c.is_whitespace() || c.is_control()) => {
+            anyhow::bail!("--token: the operator token needs at least 8 characters and no spaces")
+        }
+        Some(token) => Ok(Access::Token(token.clone())),
+        None if args.robot.robot.is_some() || !args.addr.ip().is_loopback() => Ok(Access::generated()),
+        None => Ok(Access::Open),
+    }
 }

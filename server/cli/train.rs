@@ -10,8 +10,8 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use shared_control::control::naf::Trainer;
 use shared_control::control::naf::arm::ArmEnvironment;
+use shared_control::control::naf::{NafParams, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
 
@@ -30,7 +30,8 @@ pub struct TrainArgs {
     #[arg(long, value_enum, default_value_t = ObstacleArg::Exact)]
     pub obstacle_model: ObstacleArg,
     /// Directory for the policy and the learning curve (created if needed). A checkpoint is kept
-    /// in DIR/checkpoint every 50 episodes; running the same command again resumes from it.
+    /// in DIR/checkpoint every 50 episodes (running the same command again resumes from it), and
+    /// the policy as it was then in DIR/snapshots/episode-NNNN.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     #[command(flatten)]
@@ -110,27 +111,16 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             trainer
                 .save(&checkpoint, &env)
                 .with_context(|| format!("cannot write {}", checkpoint.display()))?;
+            // The policy as it was here, to choose among on validation traces later.
+            let snapshot = args
+                .out
+                .join(format!("snapshots/episode-{:04}", trainer.episodes_done()));
+            save_policy(&trainer, args, &params, &curve, wall_s, &snapshot)?;
         }
     }
     bar.finish();
     let wall_s = earlier_s + started.elapsed().as_secs_f64();
-    let last = &curve[curve.len().saturating_sub(50)..];
-    let mean_last_50 = last.iter().map(|p| p.j_n).sum::<f64>() / last.len().max(1) as f64;
-    let mut policy = trainer.policy();
-    let command: Vec<String> = std::env::args().collect();
-    let mut config = policy.config().clone();
-    config.provenance = serde_json::json!({
-        "command": command.join(" "),
-        "seed": args.seed,
-        "obstacle_model": format!("{:?}", args.obstacle_model).to_lowercase(),
-        "episodes": params.episodes,
-        "naf": params,
-        "training_wall_s": wall_s,
-        "mean_J_n_last_50": mean_last_50,
-        "version": env!("CARGO_PKG_VERSION"),
-    });
-    policy = shared_control::control::naf::Policy::new(config, policy.layers().to_vec());
-    policy.save(&args.out)?;
+    let mean_last_50 = save_policy(&trainer, args, &params, &curve, wall_s, &args.out)?;
     figures::learning_curve(&args.out.join("learning_curve.svg"), &curve)?;
     eprintln!(
         "trained {} episodes in {:.0} s; mean J_n of the last 50: {:.0}; policy in {}",
@@ -142,7 +132,37 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     Ok(())
 }
 
-/// Episodes between checkpoints.
+/// Writes the trainer's current policy into `dir` with how it was made; returns the mean J_n of
+/// the last 50 episodes.
+fn save_policy(
+    trainer: &Trainer,
+    args: &TrainArgs,
+    params: &NafParams,
+    curve: &[CurvePoint],
+    wall_s: f64,
+    dir: &Path,
+) -> Result<f64> {
+    let last = &curve[curve.len().saturating_sub(50)..];
+    let mean_last_50 = last.iter().map(|p| p.j_n).sum::<f64>() / last.len().max(1) as f64;
+    let policy = trainer.policy();
+    let command: Vec<String> = std::env::args().collect();
+    let mut config = policy.config().clone();
+    config.provenance = serde_json::json!({
+        "command": command.join(" "),
+        "seed": args.seed,
+        "obstacle_model": format!("{:?}", args.obstacle_model).to_lowercase(),
+        "episodes": trainer.episodes_done(),
+        "naf": params,
+        "training_wall_s": wall_s,
+        "mean_J_n_last_50": mean_last_50,
+        "version": env!("CARGO_PKG_VERSION"),
+    });
+    fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    shared_control::control::naf::Policy::new(config, policy.layers().to_vec()).save(dir)?;
+    Ok(mean_last_50)
+}
+
+/// Episodes between checkpoints (and policy snapshots).
 const CHECKPOINT_EVERY: usize = 50;
 
 /// The first `episodes` rows of an existing learning curve.

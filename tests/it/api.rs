@@ -27,9 +27,21 @@ async fn start_server() -> SocketAddr {
 
 /// One HTTP/1.1 request; returns the status and the body parsed as JSON (Null when empty).
 pub(crate) async fn http(addr: SocketAddr, method: &str, path: &str, content_type: &str, body: &[u8]) -> (u16, Value) {
+    http_with(addr, method, path, &[("Content-Type", content_type)], body).await
+}
+
+/// [`http`] with any headers.
+pub(crate) async fn http_with(
+    addr: SocketAddr,
+    method: &str,
+    path: &str,
+    headers: &[(&str, &str)],
+    body: &[u8],
+) -> (u16, Value) {
     let mut stream = tokio::net::TcpStream::connect(addr).await.expect("connect");
+    let extra: String = headers.iter().map(|(k, v)| format!("{k}: {v}\r\n")).collect();
     let head = format!(
-        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: {content_type}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\n{extra}Content-Length: {}\r\nConnection: close\r\n\r\n",
         body.len()
     );
     stream.write_all(head.as_bytes()).await.expect("write");
@@ -52,9 +64,9 @@ pub(crate) async fn send_json(addr: SocketAddr, method: &str, path: &str, body: 
     http(addr, method, path, "application/json", body.to_string().as_bytes()).await
 }
 
-type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
+pub(crate) type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
 
-async fn websocket(addr: SocketAddr) -> Socket {
+pub(crate) async fn websocket(addr: SocketAddr) -> Socket {
     let (socket, _) = tokio_tungstenite::connect_async(format!("ws://{addr}/ws"))
         .await
         .expect("websocket");
@@ -62,7 +74,7 @@ async fn websocket(addr: SocketAddr) -> Socket {
 }
 
 /// The next message of `kind` ("tick", "error", "session"), within 2 s.
-async fn next(socket: &mut Socket, kind: &str) -> Value {
+pub(crate) async fn next(socket: &mut Socket, kind: &str) -> Value {
     let deadline = Instant::now() + Duration::from_secs(2);
     loop {
         let left = deadline.saturating_duration_since(Instant::now());
@@ -80,7 +92,7 @@ async fn next(socket: &mut Socket, kind: &str) -> Value {
     }
 }
 
-async fn send(socket: &mut Socket, value: Value) {
+pub(crate) async fn send(socket: &mut Socket, value: Value) {
     socket.send(Message::text(value.to_string())).await.expect("send");
 }
 

@@ -372,6 +372,14 @@ fn train_writes_a_policy_that_run_accepts() {
     );
     let longer = std::fs::read_to_string(out.join("learning_curve.csv")).expect("curve");
     assert_eq!(longer.lines().count(), 7);
+    // A snapshot of the policy at every checkpoint (here: the ends of both runs), runnable.
+    for episodes in [4, 6] {
+        let snapshot = out.join(format!("snapshots/episode-{episodes:04}"));
+        let config: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(snapshot.join("policy.json")).expect("snapshot"))
+                .expect("JSON");
+        assert_eq!(config["provenance"]["episodes"], episodes);
+    }
     assert!(
         longer.starts_with(&curve),
         "the first four episodes are kept as they were"

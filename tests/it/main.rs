@@ -1,6 +1,7 @@
 //! Integration tests, as one test binary (one link step for all of them).
 
 mod api;
+mod authority;
 mod cli;
 mod common;
 mod cover;

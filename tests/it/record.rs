@@ -88,6 +88,7 @@ async fn recording_server(dir: &Path) -> SocketAddr {
         robot: None,
         recordings: Some(RecordingStore::open(dir).expect("store")),
         meshcat: None,
+        ..ConsoleOptions::default()
     };
     let console = Console::start_with(controllers, embedded::URDF.to_owned(), options).expect("console starts");
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");

@@ -274,6 +274,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
             robot: Some(address),
             recordings: None,
             meshcat: None,
+            ..ConsoleOptions::default()
         },
     )
     .expect("console");

@@ -2,7 +2,8 @@
 // playwright-core): starts `shared-control serve` on a free port, loads the page, runs a
 // DRL-vs-MPC side-by-side session on a built-in trace, checks that both arms move and the plots
 // update, finds the session's recording listed with its download link and viewer command,
-// uploads a malformed trace and expects the error inline, and saves a screenshot.
+// uploads a malformed trace and expects the error inline, saves a screenshot, and with an
+// operator token checks that only the page holding it drives.
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/console.mjs [screenshot.png]
 
@@ -123,8 +124,40 @@ try {
 
   await page.screenshot({ path: screenshot, fullPage: true });
   assert.deepEqual(pageErrors, [], "no errors in the page");
+
+  // With a token: the page opened with #token=… drives; another is a viewer and is refused.
+  const tokenPort = await freePort();
+  const tokenUrl = `http://127.0.0.1:${tokenPort}`;
+  const guarded = spawn(
+    binary,
+    ["serve", "--addr", `127.0.0.1:${tokenPort}`, "--recordings", recordings, "--token", "e2e-operator-token"],
+    { stdio: ["ignore", "inherit", "inherit"] },
+  );
+  try {
+    await waitForServer(tokenUrl, guarded);
+    const operator = await browser.newPage();
+    await operator.goto(`${tokenUrl}/#token=e2e-operator-token`);
+    await operator.waitForFunction(() => document.querySelector("#role")?.textContent === "operator", null, {
+      timeout: 10000,
+    });
+    const viewer = await browser.newPage();
+    await viewer.goto(tokenUrl);
+    await viewer.waitForFunction(() => /viewer · .* drives/.test(document.querySelector("#role")?.textContent ?? ""), null, {
+      timeout: 10000,
+    });
+    await viewer.click("#start");
+    await viewer.waitForFunction(() => /cannot start: the operator token is missing/.test(document.querySelector("#session-line")?.textContent ?? ""), null, {
+      timeout: 5000,
+    });
+    await operator.click("#start");
+    await operator.waitForFunction(() => window.consoleState?.snapshot()?.session?.lanes?.length === 2, null, {
+      timeout: 5000,
+    });
+  } finally {
+    guarded.kill("SIGINT");
+  }
   console.log(
-    `e2e ok: both arms moved, ${after.plotted} ticks plotted, upload error shown; screenshot ${screenshot}`,
+    `e2e ok: both arms moved, ${after.plotted} ticks plotted, recording listed, upload error shown, token: operator drives and viewer is refused; screenshot ${screenshot}`,
   );
 } finally {
   await browser?.close();

@@ -1,12 +1,14 @@
 // The console page: connects to the server, builds the controls, and routes tick frames to the
 // 3D view, the plots and the per-lane summary. Teleoperation: drag the orange target's gizmo,
 // use the arrow keys (x, y) and PageUp/PageDown (z), or a gamepad; heartbeats go out every
-// 100 ms while a live session runs, so closing the tab stops the arm.
+// 100 ms while a live session runs, so closing the tab stops the arm. One client at a time is
+// the operator: with a token required, open the page as /#token=… or press "Take control".
 
 import "./console.css";
 import { Plots } from "./plots";
 import type {
   Controller,
+  AuthorityMessage,
   Model,
   RecordingList,
   Scene,
@@ -47,6 +49,10 @@ class Console {
   private plots!: Plots;
   private model!: Model;
   private lastFrame: TickFrame | null = null;
+  /// This page's operator lease, when it holds control.
+  private lease: string | null = null;
+  private tokenRequired = false;
+  private readonly role = element("span", { id: "role", class: "status" }, "viewer");
   private readonly status = element("span", { id: "connection", class: "status" }, "connecting…");
   private readonly sessionLine = element("div", { id: "session-line" }, "");
   private readonly summary = element("tbody", { id: "summary" });
@@ -73,6 +79,8 @@ class Console {
         {},
         element("h1", {}, "shared-control"),
         this.status,
+        this.role,
+        this.button("Take control", "claim", () => this.claim(true)),
         this.sessionLine,
         this.button("E-STOP", "estop", () => this.send({ type: "estop" })),
       ),
@@ -88,6 +96,32 @@ class Console {
     this.connect();
     this.teleopInputs();
     (window as unknown as { consoleState: unknown }).consoleState = this;
+  }
+
+  /// Headers for requests that change the console: this page's lease, when it holds control.
+  private headers(extra: Record<string, string> = {}): Record<string, string> {
+    return this.lease ? { ...extra, "x-operator-lease": this.lease } : extra;
+  }
+
+  /// Asks for control, with the token from the page's address (#token=…) or, when asked to,
+  /// from the user.
+  private claim(ask: boolean) {
+    let token = new URLSearchParams(location.hash.slice(1)).get("token");
+    if (!token && ask && this.tokenRequired) token = window.prompt("Operator token");
+    if (this.tokenRequired && !token) return;
+    this.send(token ? { type: "claim", token } : { type: "claim" });
+  }
+
+  private authority(message: AuthorityMessage) {
+    this.lease = message.lease;
+    this.tokenRequired = message.token_required;
+    if (message.role === "operator") {
+      this.role.textContent = "operator";
+      this.role.className = "status ok";
+    } else {
+      this.role.textContent = message.operator ? `viewer · ${message.operator} drives` : "viewer";
+      this.role.className = "status";
+    }
   }
 
   private button(label: string, id: string, onClick: () => void): HTMLButtonElement {
@@ -248,7 +282,7 @@ class Console {
     this.uploadMessage.textContent = `uploading ${file.name}…`;
     const form = new FormData();
     form.append("file", file, file.name);
-    const response = await fetch("/api/traces", { method: "POST", body: form });
+    const response = await fetch("/api/traces", { method: "POST", body: form, headers: this.headers() });
     const body = await response.json();
     if (response.ok) {
       const info = body as TraceInfo;
@@ -273,7 +307,7 @@ class Console {
     try {
       const status = await fetch("/api/sessions", {
         method: "POST",
-        headers: { "content-type": "application/json" },
+        headers: this.headers({ "content-type": "application/json" }),
         body: JSON.stringify({ lanes, source, speed: 1 }),
       }).then((r) => json<SessionStatus>(r));
       this.adopt(status);
@@ -287,7 +321,7 @@ class Console {
     try {
       const status = await fetch(`/api/sessions/${this.session.id}/${name}`, {
         method: "POST",
-        headers: { "content-type": "application/json" },
+        headers: this.headers({ "content-type": "application/json" }),
         body: body ? JSON.stringify(body) : "",
       }).then((r) => json<SessionStatus>(r));
       this.session = status;
@@ -314,6 +348,7 @@ class Console {
     socket.onopen = () => {
       this.status.textContent = "connected";
       this.status.className = "status ok";
+      if (location.hash.includes("token=")) this.claim(false);
     };
     socket.onclose = () => {
       this.status.textContent = "disconnected — retrying";
@@ -324,6 +359,7 @@ class Console {
       const message = JSON.parse(event.data as string) as ServerMessage;
       if (message.type === "tick") this.tick(message);
       else if (message.type === "session") void this.refreshRecordings();
+      else if (message.type === "authority") this.authority(message);
       else if (message.type === "error") this.sessionLine.textContent = `server: ${message.message}`;
     };
   }
@@ -395,8 +431,11 @@ class Console {
       const now = performance.now();
       const dt = (now - last) / 1000;
       last = now;
+      // Heartbeats keep this page's lease (and a live session's arms) alive. A viewer's would
+      // only be refused; without a token, a live session's take control.
+      const beat = this.lease !== null || (live() && !this.tokenRequired);
+      if (beat && document.visibilityState === "visible") this.send({ type: "heartbeat" });
       if (!live()) return;
-      if (document.visibilityState === "visible") this.send({ type: "heartbeat" });
       const pad = navigator.getGamepads?.().find((g) => g);
       if (!pad) return;
       const dead = (v: number) => (Math.abs(v) < 0.15 ? 0 : v);

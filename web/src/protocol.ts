@@ -69,7 +69,15 @@ export interface ErrorEvent {
   message: string;
 }
 
-export type ServerMessage = TickFrame | SessionEvent | ErrorEvent;
+export interface AuthorityMessage {
+  type: "authority";
+  role: "operator" | "viewer";
+  lease: string | null;
+  token_required: boolean;
+  operator: string | null;
+}
+
+export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage;
 
 export interface TraceInfo {
   id: string;
