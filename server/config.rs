@@ -313,7 +313,11 @@ impl FromStr for ControllerKind {
 pub struct Controllers {
     setup: Setup,
     policy: Policy,
+    replaced: Vec<(ControllerKind, ControllerFactory)>,
 }
+
+/// Builds a controller for a setup: how [`Controllers::replace`] plugs in another controller.
+pub type ControllerFactory = Arc<dyn Fn(&Setup) -> Box<dyn Controller> + Send + Sync>;
 
 impl Controllers {
     /// Controllers for `setup`, the DRL one with the policy in `policy_dir` (the shipped policy
@@ -322,7 +326,15 @@ impl Controllers {
         Ok(Self {
             setup: setup.clone(),
             policy: Setup::policy(policy_dir)?,
+            replaced: Vec::new(),
         })
+    }
+
+    /// Builds `kind` with `factory` from now on: your own controller in the console, `run` or
+    /// `eval` under one of the three names (and how the tests inject faulty ones).
+    pub fn replace(&mut self, kind: ControllerKind, factory: ControllerFactory) {
+        self.replaced.retain(|(k, _)| *k != kind);
+        self.replaced.push((kind, factory));
     }
 
     /// The same policy, for another setup (e.g. after the scene changed).
@@ -330,6 +342,7 @@ impl Controllers {
         Self {
             setup: setup.clone(),
             policy: self.policy.clone(),
+            replaced: self.replaced.clone(),
         }
     }
 
@@ -340,6 +353,9 @@ impl Controllers {
 
     /// A controller of `kind`, in its initial state.
     pub fn build(&self, kind: ControllerKind) -> Box<dyn Controller> {
+        if let Some((_, factory)) = self.replaced.iter().find(|(k, _)| *k == kind) {
+            return factory(&self.setup);
+        }
         match kind {
             ControllerKind::Drl => Box::new(NafController::new(self.policy.clone())),
             ControllerKind::Mpc => Box::new(self.setup.mpc()),

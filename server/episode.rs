@@ -122,6 +122,21 @@ pub enum EpisodeError {
         #[source]
         source: LinkError,
     },
+    #[error("controller `{controller}` failed at step {step} ({message}); the arm was stopped")]
+    Controller {
+        step: usize,
+        controller: String,
+        message: String,
+    },
+}
+
+/// The text of a caught panic.
+fn panic_text(panic: &(dyn std::any::Any + Send)) -> String {
+    panic
+        .downcast_ref::<&str>()
+        .map(|s| (*s).to_owned())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "it panicked".to_owned())
 }
 
 /// One closed loop in progress, a tick at a time: what [`run`] does along a trace, and what the
@@ -134,6 +149,8 @@ pub struct Episode<'a> {
     state: ArmState,
     pose: ArmPose,
     steps: usize,
+    deadline: Option<f64>,
+    overruns: usize,
 }
 
 impl<'a> Episode<'a> {
@@ -149,7 +166,23 @@ impl<'a> Episode<'a> {
             state,
             pose,
             steps: 0,
+            deadline: None,
+            overruns: 0,
         }
+    }
+
+    /// For real time (the console, a real arm): a command that took the controller longer than
+    /// `deadline_s` to compute is stale by the time it would be sent, so a stop is sent instead.
+    /// (Training and evaluation keep every command, so that their results do not depend on the
+    /// machine's load.)
+    pub fn with_deadline(mut self, deadline_s: f64) -> Self {
+        self.deadline = Some(deadline_s);
+        self
+    }
+
+    /// Commands replaced by a stop because they came after the deadline.
+    pub fn overruns(&self) -> usize {
+        self.overruns
     }
 
     /// Steps taken so far.
@@ -187,8 +220,33 @@ impl<'a> Episode<'a> {
             scene: &self.setup.scene,
         };
         let started = Instant::now();
-        let mut u = self.controller.act(&observation);
+        // A controller that panics is a fault like a lost link: the arm is stopped at once and
+        // the episode ends with what happened, instead of the thread dying with the arm moving.
+        let acted = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.controller.act(&observation)));
         let compute_us = started.elapsed().as_secs_f64() * 1e6;
+        let mut u = match acted {
+            Ok(u) => u,
+            Err(panic) => {
+                if let Err(e) = self.link.stop() {
+                    tracing::error!("could not stop the arm after a controller failure: {e}");
+                }
+                return Err(EpisodeError::Controller {
+                    step: k,
+                    controller: self.controller.name().to_owned(),
+                    message: panic_text(panic.as_ref()),
+                });
+            }
+        };
+        if self.deadline.is_some_and(|d| compute_us > d * 1e6) {
+            tracing::warn!(
+                step = k,
+                controller = self.controller.name(),
+                compute_us,
+                "command computed after its tick's deadline replaced by a stop"
+            );
+            self.overruns += 1;
+            u = JointVector::zeros();
+        }
         if !u.iter().all(|v| v.is_finite()) {
             tracing::warn!(
                 step = k,

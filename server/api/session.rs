@@ -153,6 +153,8 @@ pub struct LaneFrame {
     pub held: bool,
     /// Ticks this lane missed because it was still busy with an earlier one.
     pub missed_ticks: u64,
+    /// Commands computed too late for their tick, and replaced by a stop.
+    pub overruns: usize,
     /// Set when the lane's link failed; the lane then stops.
     pub error: Option<String>,
 }
@@ -612,6 +614,7 @@ fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> L
         compute_max_us: 0.0,
         held: true,
         missed_ticks: 0,
+        overruns: 0,
         error: None,
     }));
     let controller = context.controllers.build(kind);
@@ -651,7 +654,8 @@ fn run_lane(
     operator: Arc<Mutex<Operator>>,
     frame: Arc<Mutex<LaneFrame>>,
 ) {
-    let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut());
+    let period = setup.period();
+    let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(period);
     let mut returns = Returns::default();
     let mut squared_error = 0.0;
     while let Ok(order) = inbox.recv() {
@@ -695,6 +699,7 @@ fn run_lane(
                     f.min_distance_m = Some(f.min_distance_m.map_or(d, |m| m.min(d)));
                 }
                 f.tracking_rmse_m = (squared_error / f.steps as f64).sqrt();
+                f.overruns = episode.overruns();
                 f.held = false;
             }
             Err(e) => {

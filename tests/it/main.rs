@@ -7,6 +7,7 @@ mod common;
 mod cover;
 mod episode;
 mod eval;
+mod faults;
 mod kinematics;
 mod mpc;
 mod naf;

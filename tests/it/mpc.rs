@@ -36,6 +36,7 @@ fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
         limit_acceleration,
         max_iterations: 100,
         tolerance: 1e-10,
+        time_limit_s: 10.0,
     }
 }
 
@@ -415,4 +416,25 @@ fn the_fine_cover_also_avoids_the_box() {
     let log = simulate(&s, &mut mpc(&s), &through_box_trace());
     assert_eq!(log.summary.collisions, 0);
     assert_eq!(log.summary.controller_report["mpc"]["relaxed_ticks"], 0);
+}
+
+#[test]
+fn a_solve_over_its_time_budget_is_abandoned_for_the_fallback() {
+    let mut s = setup();
+    // A budget no solve can meet (1 µs): every tick gives its QP up and falls back, so an
+    // overrunning solver cannot hold the command past its tick.
+    s.params.mpc.solver_time_limit_s = 1e-6;
+    let mut controller = mpc(&s);
+    let log = simulate(&s, &mut controller, &synth::generate(TraceSet::Set1, 4, 0, 8.0));
+    let stats = controller.stats();
+    assert_eq!(stats.fallback_ticks, log.steps.len(), "{stats:?}");
+    assert!(
+        log.steps.iter().all(|r| r.qd == JointVector::zeros()),
+        "no plan: the arm is held"
+    );
+    // The shipped budget (30 ms) is never what limits a solve on the default problem.
+    let s = setup();
+    let mut controller = mpc(&s);
+    simulate(&s, &mut controller, &synth::generate(TraceSet::Set1, 4, 0, 8.0));
+    assert_eq!(controller.stats().fallback_ticks, 0);
 }

@@ -58,6 +58,14 @@ pub struct MpcParams {
     pub solver_max_iterations: u32,
     /// Feasibility and duality-gap tolerance of each QP.
     pub solver_tolerance: f64,
+    /// Wall-clock budget of each QP (s): a solve that overruns it is abandoned and the tick
+    /// falls back to the last plan, so a slow solve can never hold the command past its tick.
+    #[serde(default = "default_solver_time_limit")]
+    pub solver_time_limit_s: f64,
+}
+
+fn default_solver_time_limit() -> f64 {
+    0.03
 }
 
 /// Counters of one episode, for the run summary.
@@ -137,6 +145,7 @@ impl Mpc {
             limit_acceleration: params.limit_acceleration,
             max_iterations: params.solver_max_iterations,
             tolerance: params.solver_tolerance,
+            time_limit_s: params.solver_time_limit_s,
         });
         let pose = arm.pose(&JointVector::zeros());
         Self {

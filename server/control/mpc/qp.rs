@@ -67,6 +67,8 @@ pub struct QpShape {
     pub max_iterations: u32,
     /// Clarabel's feasibility and duality-gap tolerance.
     pub tolerance: f64,
+    /// Clarabel's time limit per solve (s).
+    pub time_limit_s: f64,
 }
 
 /// A solved QP: the planned speeds and what it cost to find them.
@@ -317,6 +319,7 @@ impl Qp {
             tol_gap_abs: tol,
             tol_gap_rel: tol,
             tol_feas: tol,
+            time_limit: self.shape.time_limit_s,
             ..DefaultSettings::default()
         }
     }
