@@ -27,6 +27,7 @@ use crate::reference::MAX_TRACE_BYTES;
 use authority::{Access, Authority};
 use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
 use traces::TraceStore;
+pub use ws::ClientMessage;
 
 /// Frames buffered per websocket client before a slow one starts missing frames.
 const FRAME_BUFFER: usize = 64;

@@ -1,8 +1,10 @@
-//! `shared-control bench serve`: the console under many viewers. Starts the server in-process on
-//! a loopback port, plays a DRL-vs-MPC session on a built-in trace, connects N websocket
-//! viewers, and measures (1) tick jitter: how far the interval between the metronome's frames
-//! strays from the control period, and (2) tick-to-client latency: from the moment a frame is
-//! published to the moment each viewer has read it.
+//! `shared-control bench serve`: the console under load. Starts the server in-process on a
+//! loopback port with a DRL-vs-MPC session, connects N websocket viewers and, by default, an
+//! operator who drives the live session by streaming targets (along a built-in trace) at 60 Hz,
+//! and measures (1) tick jitter: how far the interval between the metronome's frames strays
+//! from the control period, (2) tick-to-client latency: from the moment a frame is published to
+//! the moment each viewer has read it, (3) ticks missed by the lanes and frames lost, and
+//! (4) the process's memory.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -21,8 +23,12 @@ use super::setup::SetupArgs;
 #[derive(Args, Debug)]
 pub struct ServeBenchArgs {
     /// Websocket viewers connected at once.
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = 100)]
     viewers: usize,
+    /// Live targets per second from an operator driving the session (0: no operator; the
+    /// session then plays the trace).
+    #[arg(long, default_value_t = 60.0)]
+    operator_hz: f64,
     /// Seconds measured (after a 1 s settling time).
     #[arg(long, default_value_t = 10.0)]
     seconds: f64,
@@ -47,10 +53,72 @@ struct ServeBench {
     latency_ms: TimingStats,
     frames_per_viewer_min: usize,
     frames_expected: usize,
+    /// Gaps in the tick numbers the first viewer saw (frames the server did not send).
+    frames_lost: u64,
+    /// Ticks the lanes missed because they were still busy (summed over lanes).
+    missed_ticks: u64,
+    operator_hz: f64,
+    /// Targets the operator sent, and error replies it got.
+    operator_targets: usize,
+    operator_errors: usize,
+    /// Resident memory at the end, and its peak (MB; Linux).
+    rss_mb: Option<f64>,
+    peak_rss_mb: Option<f64>,
 }
 
-/// What one viewer saw: (server time of the frame, local receive time since server start).
-type Seen = Vec<(f64, f64)>;
+/// A `/proc/self/status` field in MB (`VmRSS`, `VmHWM`).
+fn memory_mb(field: &str) -> Option<f64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with(field))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
+
+/// The operator: streams targets along `trace` at `hz` until `until`; returns (sent, errors).
+async fn operator(
+    url: String,
+    trace: shared_control::reference::Trace,
+    hz: f64,
+    until: Instant,
+) -> Result<(usize, usize)> {
+    use futures_util::SinkExt;
+    let (socket, _) = tokio_tungstenite::connect_async(&url)
+        .await
+        .context("operator cannot connect")?;
+    let (mut tx, mut rx) = socket.split();
+    let errors = tokio::spawn(async move {
+        let mut errors = 0;
+        while let Some(Ok(message)) = rx.next().await {
+            if let Message::Text(text) = message
+                && serde_json::from_str::<serde_json::Value>(text.as_str()).is_ok_and(|v| v["type"] == "error")
+            {
+                errors += 1;
+            }
+        }
+        errors
+    });
+    let start = Instant::now();
+    let mut every = tokio::time::interval(Duration::from_secs_f64(1.0 / hz));
+    let mut sent = 0;
+    while Instant::now() < until {
+        every.tick().await;
+        let p = trace.position_at(start.elapsed().as_secs_f64() % trace.duration());
+        let message = serde_json::json!({ "type": "target", "p": [p.x, p.y, p.z] }).to_string();
+        tx.send(Message::text(message)).await.context("operator send")?;
+        sent += 1;
+    }
+    tx.close().await.ok();
+    let errors = tokio::time::timeout(Duration::from_secs(2), errors)
+        .await
+        .ok()
+        .and_then(Result::ok)
+        .unwrap_or(0);
+    Ok((sent, errors))
+}
+
+/// What one viewer saw: (server time of the frame, local receive time since server start, tick
+/// number, missed ticks summed over the lanes).
+type Seen = Vec<(f64, f64, u64, u64)>;
 
 async fn viewer(url: String, started: Instant, until: Instant) -> Result<Seen> {
     let (mut socket, _) = tokio_tungstenite::connect_async(&url)
@@ -67,7 +135,11 @@ async fn viewer(url: String, started: Instant, until: Instant) -> Result<Seen> {
             if frame["type"] == "tick"
                 && let Some(t) = frame["t"].as_f64()
             {
-                seen.push((t, received));
+                let k = frame["k"].as_u64().unwrap_or(0);
+                let missed = frame["lanes"]
+                    .as_array()
+                    .map_or(0, |lanes| lanes.iter().filter_map(|l| l["missed_ticks"].as_u64()).sum());
+                seen.push((t, received, k, missed));
             }
         }
     }
@@ -94,10 +166,15 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             .map(|s| s.trim().parse())
             .collect::<Result<_, String>>()
             .map_err(anyhow::Error::msg)?;
+        let live = args.operator_hz > 0.0;
         let spec = api::session::SessionSpec {
             lanes,
-            source: api::session::SourceSpec::Trace {
-                id: "set1:0".to_owned(),
+            source: if live {
+                api::session::SourceSpec::Live
+            } else {
+                api::session::SourceSpec::Trace {
+                    id: "set1:0".to_owned(),
+                }
             },
             speed: 1.0,
         };
@@ -109,28 +186,47 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
         let handles: Vec<_> = (0..args.viewers)
             .map(|_| tokio::spawn(viewer(url.clone(), started, until)))
             .collect();
+        let driver = live.then(|| {
+            let trace = shared_control::reference::synth::generate(
+                shared_control::reference::synth::TraceSet::Set1,
+                2026,
+                0,
+                40.0,
+            );
+            tokio::spawn(operator(url.clone(), trace, args.operator_hz, until))
+        });
         let mut all: Vec<Seen> = Vec::new();
         for h in handles {
             all.push(h.await??);
         }
+        let (operator_targets, operator_errors) = match driver {
+            Some(h) => h.await??,
+            None => (0, 0),
+        };
         let settle_s = (settle - started).as_secs_f64();
         let mut latency = Vec::new();
         for seen in &all {
             latency.extend(
                 seen.iter()
-                    .filter(|(t, _)| *t >= settle_s)
-                    .map(|(t, received)| (received - t) * 1e3),
+                    .filter(|(t, ..)| *t >= settle_s)
+                    .map(|(t, received, ..)| (received - t) * 1e3),
             );
         }
         // Server-side jitter from the frames' own times (the first viewer saw them all).
-        let times: Vec<f64> = all
+        let first: Vec<_> = all
             .first()
-            .map(|s| s.iter().filter(|(t, _)| *t >= settle_s).map(|(t, _)| *t).collect())
+            .map(|s| s.iter().filter(|(t, ..)| *t >= settle_s).copied().collect())
             .unwrap_or_default();
+        let times: Vec<f64> = first.iter().map(|(t, ..)| *t).collect();
+        let frames_lost = first.windows(2).map(|w| w[1].2.saturating_sub(w[0].2 + 1)).sum();
+        let missed_ticks = match (first.first(), first.last()) {
+            (Some(a), Some(b)) => b.3.saturating_sub(a.3),
+            _ => 0,
+        };
         let jitter: Vec<f64> = times.windows(2).map(|w| ((w[1] - w[0]) - period).abs() * 1e3).collect();
         let min_frames = all
             .iter()
-            .map(|s| s.iter().filter(|(t, _)| *t >= settle_s).count())
+            .map(|s| s.iter().filter(|(t, ..)| *t >= settle_s).count())
             .min()
             .unwrap_or(0);
         console.shutdown();
@@ -142,6 +238,13 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             latency_ms: TimingStats::from_samples(&latency),
             frames_per_viewer_min: min_frames,
             frames_expected: (args.seconds / period).floor() as usize,
+            frames_lost,
+            missed_ticks,
+            operator_hz: args.operator_hz,
+            operator_targets,
+            operator_errors,
+            rss_mb: memory_mb("VmRSS:"),
+            peak_rss_mb: memory_mb("VmHWM:"),
         })
     })?;
     if args.json {
@@ -161,9 +264,18 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             l.mean, l.p50, l.p99, l.max
         );
         println!(
-            "frames        at least {} per viewer of {} expected",
-            result.frames_per_viewer_min, result.frames_expected
+            "frames        at least {} per viewer of {} expected; {} lost, {} ticks missed by the lanes",
+            result.frames_per_viewer_min, result.frames_expected, result.frames_lost, result.missed_ticks
         );
+        if result.operator_hz > 0.0 {
+            println!(
+                "operator      {} targets at {} Hz, {} errors",
+                result.operator_targets, result.operator_hz, result.operator_errors
+            );
+        }
+        if let (Some(rss), Some(peak)) = (result.rss_mb, result.peak_rss_mb) {
+            println!("memory        {rss:.0} MB resident, {peak:.0} MB peak");
+        }
     }
     Ok(())
 }

@@ -417,4 +417,9 @@ fn bench_serve_reports_jitter_and_latency_for_every_viewer() {
             "{key}: {t}"
         );
     }
+    // The operator drove the live session at 60 Hz, every target accepted.
+    let sent = report["operator_targets"].as_u64().expect("targets");
+    assert!((100..=170).contains(&sent), "{report}");
+    assert_eq!(report["operator_errors"], 0, "{report}");
+    assert!(report["peak_rss_mb"].as_f64().expect("memory") > 1.0, "{report}");
 }
