@@ -242,7 +242,9 @@ pub fn router(console: Arc<Console>) -> Router {
         .route("/api/authority", get(rest::authority))
         .route("/ws", get(ws::upgrade))
         // Trace files up to the parser's limit, plus room for a multipart envelope.
-        .layer(DefaultBodyLimit::max(MAX_TRACE_BYTES as usize + 64 * 1024))
+        .layer(DefaultBodyLimit::max(
+            (MAX_TRACE_BYTES + rest::UPLOAD_ENVELOPE_BYTES) as usize,
+        ))
         .layer(middleware::from_fn_with_state(console.clone(), rest::require_operator))
         .with_state(console)
 }

@@ -146,6 +146,22 @@ pub async fn delete_trace(State(console): State<Arc<Console>>, Path(id): Path<St
 /// `POST /api/traces`: the file as the body (`text/csv`, `application/json`, or anything else,
 /// told apart by content), or as the first file field of a multipart form.
 pub async fn upload_trace(State(console): State<Arc<Console>>, request: Request) -> Response {
+    // Refused from its declared length, before a byte of the body is read.
+    let declared = request
+        .headers()
+        .get(header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.parse::<u64>().ok());
+    let limit = crate::reference::MAX_TRACE_BYTES + UPLOAD_ENVELOPE_BYTES;
+    if let Some(length) = declared.filter(|l| *l > limit) {
+        return error(
+            StatusCode::PAYLOAD_TOO_LARGE,
+            format!(
+                "the upload is {length} bytes; traces of at most {} bytes are accepted (length limit)",
+                crate::reference::MAX_TRACE_BYTES
+            ),
+        );
+    }
     let content_type = request
         .headers()
         .get(header::CONTENT_TYPE)
@@ -332,6 +348,9 @@ pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path
     )
         .into_response()
 }
+
+/// Room for a multipart envelope around a trace file of the largest accepted size.
+pub const UPLOAD_ENVELOPE_BYTES: u64 = 64 * 1024;
 
 /// Who holds control, and whether a token is needed to take it.
 pub async fn authority(State(console): State<Arc<Console>>) -> Response {

@@ -15,7 +15,7 @@ use tokio_tungstenite::tungstenite::Message;
 use crate::common::setup;
 
 /// A console serving on 127.0.0.1 at a free port, until the runtime ends.
-async fn start_server() -> SocketAddr {
+pub(crate) async fn start_server() -> SocketAddr {
     let setup = setup();
     let controllers = Controllers::new(&setup, None).expect("shipped policy");
     let console = Console::start(controllers, embedded::URDF.to_owned()).expect("console starts");

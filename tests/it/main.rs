@@ -8,6 +8,7 @@ mod cover;
 mod episode;
 mod eval;
 mod faults;
+mod hostile;
 mod kinematics;
 mod mpc;
 mod naf;
