@@ -7,18 +7,26 @@ use std::time::{Duration, Instant};
 
 use futures_util::{SinkExt, StreamExt};
 use serde_json::{Value, json};
-use shared_control::api::{self, Console};
+use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::{Controllers, embedded};
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio_tungstenite::tungstenite::Message;
 
 use crate::common::setup;
 
-/// A console serving on 127.0.0.1 at a free port, until the runtime ends.
+/// A console with the shipped controllers serving on 127.0.0.1 at a free port, until the
+/// runtime ends.
 pub(crate) async fn start_server() -> SocketAddr {
-    let setup = setup();
-    let controllers = Controllers::new(&setup, None).expect("shipped policy");
-    let console = Console::start(controllers, embedded::URDF.to_owned()).expect("console starts");
+    start_console(
+        Controllers::new(&setup(), None).expect("shipped policy"),
+        ConsoleOptions::default(),
+    )
+    .await
+}
+
+/// A console over `controllers` with `options`, served like [`start_server`].
+pub(crate) async fn start_console(controllers: Controllers, options: ConsoleOptions) -> SocketAddr {
+    let console = Console::start_with(controllers, embedded::URDF.to_owned(), options).expect("console starts");
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
     let addr = listener.local_addr().expect("address");
     tokio::spawn(api::serve(console, listener, std::future::pending()));

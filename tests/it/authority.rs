@@ -7,12 +7,12 @@ use std::net::SocketAddr;
 use std::time::{Duration, Instant};
 
 use serde_json::json;
+use shared_control::api::ConsoleOptions;
 use shared_control::api::authority::{Access, Authority, AuthorityError, LEASE_TIMEOUT};
-use shared_control::api::{self, Console, ConsoleOptions};
-use shared_control::config::{Controllers, embedded};
+use shared_control::config::Controllers;
 use tokio_tungstenite::tungstenite::client::IntoClientRequest;
 
-use crate::api::{Socket, http_with, next, send, websocket};
+use crate::api::{Socket, http_with, next, send, start_console, websocket};
 use crate::common::setup;
 
 const TOKEN: &str = "correct-horse-battery";
@@ -72,17 +72,11 @@ fn one_lease_at_a_time_renewed_lapsing_and_released() {
 }
 
 async fn token_server() -> SocketAddr {
-    let s = setup();
-    let controllers = Controllers::new(&s, None).expect("shipped policy");
     let options = ConsoleOptions {
         access: Access::Token(TOKEN.into()),
         ..ConsoleOptions::default()
     };
-    let console = Console::start_with(controllers, embedded::URDF.to_owned(), options).expect("console starts");
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
-    let addr = listener.local_addr().expect("address");
-    tokio::spawn(api::serve(console, listener, std::future::pending()));
-    addr
+    start_console(Controllers::new(&setup(), None).expect("shipped policy"), options).await
 }
 
 /// The next authority message.

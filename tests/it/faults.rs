@@ -7,13 +7,13 @@ use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
-use shared_control::api::{self, Console};
-use shared_control::config::{ControllerKind, Controllers, embedded};
+use shared_control::api::ConsoleOptions;
+use shared_control::config::{ControllerKind, Controllers};
 use shared_control::control::{Controller, Observation};
 use shared_control::record::{Recording, RecordingTarget};
 use shared_control::robot::JointVector;
 
-use crate::api::{http, next, send_json, websocket};
+use crate::api::{http, next, send_json, start_console, websocket};
 use crate::common::setup;
 
 /// How a [`Faulty`] controller misbehaves after its first good steps.
@@ -72,10 +72,7 @@ async fn faulty_console(fault: Fault) -> std::net::SocketAddr {
             })
         }),
     );
-    let console = Console::start(controllers, embedded::URDF.to_owned()).expect("console starts");
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
-    let addr = listener.local_addr().expect("address");
-    tokio::spawn(api::serve(console, listener, std::future::pending()));
+    let addr = start_console(controllers, ConsoleOptions::default()).await;
     let spec = json!({ "lanes": ["direct", "mpc"], "source": { "kind": "trace", "id": "set1:0" } });
     let (status, body) = send_json(addr, "POST", "/api/sessions", &spec).await;
     assert_eq!(status, 201, "{body}");

@@ -7,13 +7,13 @@ use std::path::Path;
 use std::time::Duration;
 
 use serde_json::json;
-use shared_control::api::{self, Console, ConsoleOptions};
-use shared_control::config::{Controllers, embedded};
+use shared_control::api::ConsoleOptions;
+use shared_control::config::Controllers;
 use shared_control::record::store::{RecordingStore, StoreError, utc_stamp};
 use shared_control::record::{Recording, RecordingTarget};
 use shared_control::reference::synth::{self, TraceSet};
 
-use crate::api::{http, send_json};
+use crate::api::{http, send_json, start_console};
 use crate::common::setup;
 
 #[test]
@@ -82,19 +82,11 @@ fn an_episode_recording_grows_with_every_flush() {
 }
 
 async fn recording_server(dir: &Path) -> SocketAddr {
-    let s = setup();
-    let controllers = Controllers::new(&s, None).expect("shipped policy");
     let options = ConsoleOptions {
-        robot: None,
         recordings: Some(RecordingStore::open(dir).expect("store")),
-        meshcat: None,
         ..ConsoleOptions::default()
     };
-    let console = Console::start_with(controllers, embedded::URDF.to_owned(), options).expect("console starts");
-    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
-    let addr = listener.local_addr().expect("address");
-    tokio::spawn(api::serve(console, listener, std::future::pending()));
-    addr
+    start_console(Controllers::new(&setup(), None).expect("shipped policy"), options).await
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
