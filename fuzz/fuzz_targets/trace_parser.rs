@@ -4,8 +4,12 @@
 
 #![no_main]
 
+#[path = "../../server/reference/mod.rs"]
+#[allow(dead_code, unused_imports)]
+mod reference;
+
 use libfuzzer_sys::fuzz_target;
-use shared_control::reference::{Trace, TraceFormat};
+use reference::{Trace, TraceFormat};
 
 fuzz_target!(|data: &[u8]| {
     for format in [TraceFormat::Csv, TraceFormat::Json] {

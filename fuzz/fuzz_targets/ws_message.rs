@@ -3,8 +3,11 @@
 
 #![no_main]
 
+#[path = "../../server/api/messages.rs"]
+mod messages;
+
 use libfuzzer_sys::fuzz_target;
-use shared_control::api::ClientMessage;
+use messages::ClientMessage;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(text) = std::str::from_utf8(data) {

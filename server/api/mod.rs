@@ -6,6 +6,7 @@
 
 mod assets;
 pub mod authority;
+pub mod messages;
 mod rest;
 pub mod session;
 pub mod traces;
@@ -25,9 +26,9 @@ use crate::link::rtde::RobotAddress;
 use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
 use authority::{Access, Authority};
+pub use messages::ClientMessage;
 use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
 use traces::TraceStore;
-pub use ws::ClientMessage;
 
 /// Frames buffered per websocket client before a slow one starts missing frames.
 const FRAME_BUFFER: usize = 64;

@@ -14,11 +14,11 @@ use axum::extract::{ConnectInfo, State};
 use axum::http::{HeaderMap, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use nalgebra::Point3;
-use serde::Deserialize;
 use tokio::sync::broadcast::error::RecvError;
 
 use super::Console;
 use super::authority::{Access, AuthorityError};
+pub use super::messages::ClientMessage;
 use super::session::lock;
 use crate::reference::MAX_REACH_M;
 
@@ -28,37 +28,6 @@ const MAX_MESSAGE_BYTES: usize = 16 * 1024;
 /// Live targets accepted per second from one connection (an operator streams at 60 Hz); more
 /// are dropped with one error reply per second.
 pub const MAX_TARGETS_PER_S: f64 = 200.0;
-
-/// What a client may send.
-#[derive(Debug, Deserialize, PartialEq)]
-#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
-pub enum ClientMessage {
-    /// The live reference p_d (m, robot base frame); also counts as a heartbeat.
-    Target { p: [f64; 3] },
-    /// "The operator is here": a live session holds its arms 0.5 s after the last one.
-    Heartbeat,
-    /// Stop every arm now.
-    Estop,
-    /// Session control: `{"type": "session", "command": "play" | "pause" | "stop" | "seek" |
-    /// "speed", "t": …, "speed": …}`.
-    Session {
-        command: String,
-        t: Option<f64>,
-        speed: Option<f64>,
-    },
-    /// Take control: `{"type": "claim", "token": …}` (the token may be left out when none is
-    /// required).
-    Claim { token: Option<String> },
-    /// Give control up.
-    Release,
-}
-
-impl ClientMessage {
-    /// Parses one text message; the error says what is wrong with it.
-    pub fn parse(text: &str) -> Result<Self, String> {
-        serde_json::from_str(text).map_err(|e| format!("cannot understand the message: {e}"))
-    }
-}
 
 /// Whether a browser's `Origin` is the console's own (the `Host` it connected to). Clients
 /// that are not browsers send no origin and are let through.

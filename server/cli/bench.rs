@@ -274,7 +274,11 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         let Some(first_box) = setup.scene.boxes.first() else {
             bail!("the scene has no box to drive through");
         };
-        sweeps.push(sweep(&setup, "through-box", &[synth::through_box(first_box)?])?);
+        sweeps.push(sweep(
+            &setup,
+            "through-box",
+            &[synth::through_box(&first_box.name, first_box.center, first_box.size)?],
+        )?);
     }
 
     let report = MpcBench {

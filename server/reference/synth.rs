@@ -18,7 +18,6 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::{Trace, TraceSample};
-use crate::scene::BoxObstacle;
 
 /// Sampling rate of generated traces (Hz), like an arm-motion tracker's.
 pub const SAMPLE_RATE_HZ: f64 = 100.0;
@@ -220,13 +219,13 @@ pub fn generate(set: TraceSet, seed: u64, index: u32, duration_s: f64) -> Trace 
     Trace::new(name, samples).unwrap_or_else(|e| unreachable!("generated trace failed validation: {e}"))
 }
 
-/// A trace that drives the hand straight through the middle of `obstacle` along y, 0.05 m above
-/// its centre: 5 s idle 0.3 m to one side of it, a 6 s minimum-jerk move to 0.3 m beyond it,
-/// then 2 s still. Followed exactly, the arm would pass through the box. Fails only for a box
-/// too far from the base for its trace to be valid.
-pub fn through_box(obstacle: &BoxObstacle) -> Result<Trace, super::TraceError> {
-    let offset = nalgebra::Vector3::new(0.0, 0.3 + obstacle.half_extents().y, 0.0);
-    let middle = obstacle.center + nalgebra::Vector3::new(0.0, 0.0, 0.05);
+/// A trace that drives the hand straight through the middle of the box `name` (centre and
+/// edge lengths) along y, 0.05 m above its centre: 5 s idle 0.3 m to one side of it, a 6 s
+/// minimum-jerk move to 0.3 m beyond it, then 2 s still. Followed exactly, the arm would pass
+/// through the box. Fails only for a box too far from the base for its trace to be valid.
+pub fn through_box(name: &str, center: Point3<f64>, size: nalgebra::Vector3<f64>) -> Result<Trace, super::TraceError> {
+    let offset = nalgebra::Vector3::new(0.0, 0.3 + size.y / 2.0, 0.0);
+    let middle = center + nalgebra::Vector3::new(0.0, 0.0, 0.05);
     let (from, to) = (middle - offset, middle + offset);
     let samples = (0..=1300)
         .map(|k| {
@@ -237,5 +236,5 @@ pub fn through_box(obstacle: &BoxObstacle) -> Result<Trace, super::TraceError> {
             }
         })
         .collect();
-    Trace::new(format!("through-{}", obstacle.name), samples)
+    Trace::new(format!("through-{name}"), samples)
 }

@@ -175,5 +175,6 @@ pub fn ros_style_ur_urdf(name: &str, dh: &Dh) -> String {
 /// The library's trace straight through the default box.
 pub fn through_box_trace() -> shared_control::reference::Trace {
     let setup = setup();
-    shared_control::reference::synth::through_box(&setup.scene.boxes[0]).expect("valid trace")
+    let b = &setup.scene.boxes[0];
+    shared_control::reference::synth::through_box(&b.name, b.center, b.size).expect("valid trace")
 }

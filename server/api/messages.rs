@@ -1,0 +1,36 @@
+//! What websocket clients may send the console (the README's protocol section), and its
+//! parser. Kept free of the rest of the crate (serde only), so that the fuzz target compiles it
+//! on its own.
+
+use serde::Deserialize;
+
+/// What a client may send.
+#[derive(Debug, Deserialize, PartialEq)]
+#[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
+pub enum ClientMessage {
+    /// The live reference p_d (m, robot base frame); also counts as a heartbeat.
+    Target { p: [f64; 3] },
+    /// "The operator is here": a live session holds its arms 0.5 s after the last one.
+    Heartbeat,
+    /// Stop every arm now.
+    Estop,
+    /// Session control: `{"type": "session", "command": "play" | "pause" | "stop" | "seek" |
+    /// "speed", "t": …, "speed": …}`.
+    Session {
+        command: String,
+        t: Option<f64>,
+        speed: Option<f64>,
+    },
+    /// Take control: `{"type": "claim", "token": …}` (the token may be left out when none is
+    /// required).
+    Claim { token: Option<String> },
+    /// Give control up.
+    Release,
+}
+
+impl ClientMessage {
+    /// Parses one text message; the error says what is wrong with it.
+    pub fn parse(text: &str) -> Result<Self, String> {
+        serde_json::from_str(text).map_err(|e| format!("cannot understand the message: {e}"))
+    }
+}
