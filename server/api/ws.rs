@@ -18,7 +18,7 @@ use tokio::sync::broadcast::error::RecvError;
 
 use super::Console;
 use super::authority::{Access, AuthorityError};
-pub use super::messages::ClientMessage;
+use super::messages::ClientMessage;
 use super::session::lock;
 use crate::reference::MAX_REACH_M;
 
