@@ -81,12 +81,13 @@ pub fn run(args: &RunArgs) -> Result<()> {
             episode::run(&setup, &trace, controller.as_mut(), &mut link, &mut on_step)?
         }
     };
-    if let Some(e) = record_error {
-        return Err(e).context("the recording is incomplete");
-    }
-    if let Some(r) = recording {
-        r.finish().context("cannot finish the recording")?;
-    }
+    // The episode's figures are written and printed whatever became of the recording; a
+    // recording that failed (a full disk, say) is reported after them.
+    let recorded = match (record_error, recording) {
+        (Some(e), _) => Err(anyhow::Error::new(e).context("the recording is incomplete")),
+        (None, Some(r)) => r.finish().context("cannot finish the recording"),
+        (None, None) => Ok(()),
+    };
 
     if let Some(dir) = &args.out {
         write_outputs(dir, &log)?;
@@ -98,7 +99,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     } else {
         print_summary(&mut stdout, &log.summary)?;
     }
-    Ok(())
+    recorded
 }
 
 /// One episode of `kind` along `trace` on the simulated arm, from the home configuration.
