@@ -102,6 +102,19 @@ pub struct RerunRecording {
     pose: ArmPose,
     /// Per link: some joint moves it (its pose is logged every step).
     moving: Vec<bool>,
+    /// A write or flush failed (a full disk, say).
+    failed: std::cell::Cell<bool>,
+}
+
+impl Drop for RerunRecording {
+    /// After a failed write the SDK's own drop would wait, without a timeout, for a flush that
+    /// the dead file writer never answers; the stream is leaked instead, so that no thread that
+    /// ends a recording (a session's, at its end) can hang on a full disk.
+    fn drop(&mut self) {
+        if self.failed.get() {
+            std::mem::forget(self.stream.clone());
+        }
+    }
 }
 
 /// The entity paths of one lane, built once.
@@ -225,6 +238,7 @@ impl RerunRecording {
             .map(|name| arm.link(name).is_some_and(|l| !arm.is_mounted(l)))
             .collect();
         let recording = Self {
+            failed: std::cell::Cell::new(false),
             moving,
             pose: arm.pose(&home),
             stream,
@@ -441,11 +455,12 @@ impl RerunRecording {
     }
 
     pub fn flush(&self) -> Result<(), RecordError> {
-        self.stream
-            .flush_with_timeout(FLUSH_TIMEOUT)
-            .map_err(|e| RecordError::Write {
+        self.stream.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| {
+            self.failed.set(true);
+            RecordError::Write {
                 path: self.path.clone(),
                 message: format!("flush: {e}"),
-            })
+            }
+        })
     }
 }

@@ -12,6 +12,8 @@ mod hostile;
 mod kinematics;
 mod mpc;
 mod naf;
+// Recording tests need the cargo feature `record` (on by default).
+#[cfg(feature = "record")]
 mod record;
 mod reward;
 mod rtde;

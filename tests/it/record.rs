@@ -1,10 +1,12 @@
 //! Session recordings: the store's names (no way out of its directory), a console session
-//! streamed to its `.rrd` while it runs, listed and served by the REST API, and `run --record`.
+//! streamed to its `.rrd` while it runs, listed and served by the REST API, `run --record`, and
+//! a disk that fills while recording (the run finishes, the session goes on, the written part
+//! stays).
 //! What the files hold is checked by Rerun's own reader in `tests/python/rerun_check.py`.
 
 use std::net::SocketAddr;
 use std::path::Path;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use serde_json::json;
 use shared_control::api::ConsoleOptions;
@@ -149,4 +151,134 @@ async fn download(addr: SocketAddr, path: &str) -> Vec<u8> {
     assert!(head.starts_with("http/1.1 200"), "{head}");
     assert!(head.contains("content-disposition: attachment"), "{head}");
     response[split..].to_vec()
+}
+
+#[test]
+fn a_full_disk_is_a_clear_recording_error_not_a_hang() {
+    let s = setup();
+    let full = std::path::Path::new("/dev/full");
+    if !full.exists() {
+        eprintln!("no /dev/full here: skipped");
+        return;
+    }
+    // /dev/full opens and refuses every write with ENOSPC, as a full disk does.
+    let started = Instant::now();
+    let e = Recording::create(full, &RecordingTarget::new("full"), &s, &["direct".into()])
+        .err()
+        .expect("a full disk is an error");
+    let text = e.to_string();
+    assert!(text.contains("/dev/full") && text.contains("No space left"), "{text}");
+    assert!(
+        started.elapsed() < Duration::from_secs(6),
+        "bounded by the flush timeout"
+    );
+}
+
+/// Runs the binary with `args` under a file-size limit of `kib` KiB (`ulimit -f`, with SIGXFSZ
+/// ignored so that writes past it fail with EFBIG, as on a full disk).
+fn under_file_limit(kib: u32, args: &[&str]) -> std::process::Command {
+    let mut command = std::process::Command::new("sh");
+    command
+        .arg("-c")
+        .arg(format!("trap '' XFSZ; ulimit -f {kib}; exec \"$0\" \"$@\""))
+        .arg(env!("CARGO_BIN_EXE_shared-control"))
+        .args(args);
+    command
+}
+
+#[test]
+fn a_disk_that_fills_during_a_run_loses_the_recording_tail_only() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("full.rrd");
+    let file_arg = file.to_str().expect("utf-8");
+    let args = [
+        "run",
+        "--controller",
+        "mpc",
+        "--synth",
+        "set1",
+        "--duration",
+        "20",
+        "--record",
+        file_arg,
+        "--json",
+    ];
+    let o = under_file_limit(300, &args).output().expect("sh runs");
+    // The episode ran to its end and its figures are printed; the failure is reported after.
+    assert!(!o.status.success());
+    let summary: serde_json::Value = serde_json::from_slice(&o.stdout).expect("the summary is printed");
+    assert_eq!(summary["steps"], 400);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("the recording is incomplete") && stderr.contains(file_arg),
+        "{stderr}"
+    );
+    // What was written before the disk filled stays: an RRD stream (its magic) of whole flushes.
+    let bytes = std::fs::read(&file).expect("the file stays");
+    assert!(bytes.len() > 50_000 && bytes.len() <= 300 * 1024, "{}", bytes.len());
+    assert_eq!(&bytes[..4], b"RRF2");
+}
+
+#[test]
+fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
+    use std::io::{Read, Write};
+    let dir = tempfile::tempdir().expect("temp dir");
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .expect("free port")
+        .port();
+    let addr = format!("127.0.0.1:{port}");
+    let recordings = dir.path().to_str().expect("utf-8");
+    let mut server = under_file_limit(200, &["serve", "--addr", &addr, "--recordings", recordings])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("serve starts");
+    let request = |method: &str, path: &str, body: &str| -> Option<serde_json::Value> {
+        let mut stream = std::net::TcpStream::connect(&addr).ok()?;
+        stream.set_read_timeout(Some(Duration::from_secs(10))).ok()?;
+        let head = format!(
+            "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}",
+            body.len()
+        );
+        stream.write_all(head.as_bytes()).ok()?;
+        let mut response = String::new();
+        stream.read_to_string(&mut response).ok()?;
+        serde_json::from_str(response.split_once("\r\n\r\n")?.1).ok()
+    };
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while request("GET", "/api/controllers", "").is_none() {
+        assert!(Instant::now() < deadline, "serve did not come up");
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let spec = r#"{"lanes": ["drl", "mpc"], "source": {"kind": "trace", "id": "set1:0"}, "speed": 2}"#;
+    let started = request("POST", "/api/sessions", spec).expect("session");
+    let name = started["recording"].as_str().expect("recorded").to_owned();
+    // 200 KiB fill within about two seconds of this session; it keeps playing well past that.
+    std::thread::sleep(Duration::from_secs(4));
+    let a = request("GET", "/api/sessions", "").expect("status")["ref_t"]
+        .as_f64()
+        .expect("t");
+    std::thread::sleep(Duration::from_secs(1));
+    let b = request("GET", "/api/sessions", "").expect("status")["ref_t"]
+        .as_f64()
+        .expect("t");
+    assert!(b > a + 1.5, "the session goes on after the disk filled: {a} → {b}");
+    let size = std::fs::metadata(dir.path().join(&name)).expect("file").len();
+    assert!(size > 0 && size <= 200 * 1024, "{size}");
+    // The recorder learns of the failure at its next flush, which may wait out its 5 s timeout.
+    std::thread::sleep(Duration::from_secs(6));
+    // Ending the session whose recording failed does not hang: a new one starts at once.
+    let live = r#"{"lanes": ["mpc"], "source": {"kind": "live"}}"#;
+    let replaced = request("POST", "/api/sessions", live).expect("a new session starts");
+    assert!(replaced["id"].as_u64() > started["id"].as_u64(), "{replaced}");
+    server.kill().ok();
+    let mut stderr = String::new();
+    if let Some(mut e) = server.stderr.take() {
+        e.read_to_string(&mut stderr).ok();
+    }
+    server.wait().ok();
+    assert!(
+        stderr.contains("recording stopped") && stderr.contains("File too large"),
+        "{stderr}"
+    );
 }
