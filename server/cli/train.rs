@@ -11,7 +11,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use shared_control::control::naf::arm::ArmEnvironment;
-use shared_control::control::naf::{NafParams, Trainer};
+use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
 
@@ -111,19 +111,20 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             trainer
                 .save(&checkpoint, &env)
                 .with_context(|| format!("cannot write {}", checkpoint.display()))?;
-            // The policy as it was here, to choose among on validation traces later.
+            // μ as it was here (not averaged), to compare on validation traces later.
             let snapshot = args
                 .out
                 .join(format!("snapshots/episode-{:04}", trainer.episodes_done()));
-            save_policy(&trainer, args, &params, &curve, wall_s, &snapshot)?;
+            save_policy(&trainer.online_policy(), 0, args, &params, &curve, wall_s, &snapshot)?;
         }
     }
     bar.finish();
     let wall_s = earlier_s + started.elapsed().as_secs_f64();
-    let mean_last_50 = save_policy(&trainer, args, &params, &curve, wall_s, &args.out)?;
+    let averaged = trainer.averaged_episodes();
+    let mean_last_50 = save_policy(&trainer.policy(), averaged, args, &params, &curve, wall_s, &args.out)?;
     figures::learning_curve(&args.out.join("learning_curve.svg"), &curve)?;
     eprintln!(
-        "trained {} episodes in {:.0} s; mean J_n of the last 50: {:.0}; policy in {}",
+        "trained {} episodes in {:.0} s; mean J_n of the last 50: {:.0}; policy (μ averaged over the last {averaged} episodes) in {}",
         params.episodes,
         wall_s,
         mean_last_50,
@@ -132,10 +133,11 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     Ok(())
 }
 
-/// Writes the trainer's current policy into `dir` with how it was made; returns the mean J_n of
-/// the last 50 episodes.
+/// Writes `policy` (μ averaged over `averaged` last episodes, 0: μ as it was) into `dir` with how
+/// it was made; returns the mean J_n of the last 50 episodes.
 fn save_policy(
-    trainer: &Trainer,
+    policy: &Policy,
+    averaged: usize,
     args: &TrainArgs,
     params: &NafParams,
     curve: &[CurvePoint],
@@ -144,21 +146,21 @@ fn save_policy(
 ) -> Result<f64> {
     let last = &curve[curve.len().saturating_sub(50)..];
     let mean_last_50 = last.iter().map(|p| p.j_n).sum::<f64>() / last.len().max(1) as f64;
-    let policy = trainer.policy();
     let command: Vec<String> = std::env::args().collect();
     let mut config = policy.config().clone();
     config.provenance = serde_json::json!({
         "command": command.join(" "),
         "seed": args.seed,
         "obstacle_model": format!("{:?}", args.obstacle_model).to_lowercase(),
-        "episodes": trainer.episodes_done(),
+        "episodes": curve.len(),
+        "averaged_episodes": averaged,
         "naf": params,
         "training_wall_s": wall_s,
         "mean_J_n_last_50": mean_last_50,
         "version": env!("CARGO_PKG_VERSION"),
     });
     fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    shared_control::control::naf::Policy::new(config, policy.layers().to_vec()).save(dir)?;
+    Policy::new(config, policy.layers().to_vec()).save(dir)?;
     Ok(mean_last_50)
 }
 

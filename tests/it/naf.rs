@@ -34,7 +34,7 @@ fn random_features(rng: &mut rand_chacha::ChaCha8Rng) -> Vec<f32> {
 fn deployed_forward_pass_matches_burn() {
     let s = setup();
     let trainer = trained_a_little(&s);
-    let mut policy = trainer.policy();
+    let mut policy = trainer.online_policy();
     let config = policy.config().clone();
     let mut rng = rng(40);
     let mut action = [0.0f32; 6];
@@ -214,8 +214,11 @@ fn the_shipped_policy_avoids_what_direct_hits_on_twenty_set1_traces_and_beats_it
 #[test]
 fn training_resumes_exactly_from_a_checkpoint() {
     let s = setup();
+    // The shipped average starts in episode 1, before the checkpoint, and goes on after it.
     let params = NafParams {
         warmup_steps: 64,
+        episodes: 4,
+        average_last_episodes: 3,
         ..s.params.naf
     };
     let mut env = ArmEnvironment::new(s.clone(), 9);
@@ -240,15 +243,21 @@ fn training_resumes_exactly_from_a_checkpoint() {
         resumed.train_episode(&mut env);
     }
 
-    let (mut a, mut b) = (straight.policy(), resumed.policy());
+    assert_eq!(resumed.averaged_episodes(), 3);
+    let pairs = [
+        (straight.policy(), resumed.policy()),
+        (straight.online_policy(), resumed.online_policy()),
+    ];
     let mut rng = rng(43);
     let (mut ua, mut ub) = ([0.0f32; 6], [0.0f32; 6]);
-    for _ in 0..20 {
-        let x = random_features(&mut rng);
-        a.act(&x, &mut ua);
-        b.act(&x, &mut ub);
-        for i in 0..6 {
-            assert!((ua[i] - ub[i]).abs() < 1e-6, "resumed run differs: {ua:?} vs {ub:?}");
+    for (mut a, mut b) in pairs {
+        for _ in 0..20 {
+            let x = random_features(&mut rng);
+            a.act(&x, &mut ua);
+            b.act(&x, &mut ub);
+            for i in 0..6 {
+                assert!((ua[i] - ub[i]).abs() < 1e-6, "resumed run differs: {ua:?} vs {ub:?}");
+            }
         }
     }
     // A damaged checkpoint is refused with the file it came from.
@@ -258,4 +267,69 @@ fn training_resumes_exactly_from_a_checkpoint() {
         .resume(dir.path(), &mut env)
         .expect_err("damaged");
     assert!(err.to_string().contains("replay.safetensors"), "{err}");
+}
+
+#[test]
+fn the_clearance_margin_shapes_the_learnt_reward_but_not_the_score() {
+    use shared_control::control::naf::trainer::{Environment, EpisodeResult};
+    use shared_control::control::reward::obstacle_penalty;
+    let base = setup();
+    // The arm held at home for a whole training episode, 8.7 cm above the box: the same episode
+    // whatever the margin, so only the rewards learnt from can differ.
+    let play = |margin: f64| {
+        let mut s = base.clone();
+        s.params.naf.clearance_margin_m = margin;
+        let mut env = ArmEnvironment::new(s, 9);
+        env.episode(0, &mut |_| vec![0.0; 6])
+    };
+    let (exact, shaped) = (play(0.0), play(0.04));
+    assert_eq!(exact.score, shaped.score, "J_n is scored with the true d_O");
+    let learnt = |r: &EpisodeResult| r.transitions.iter().map(|t| f64::from(t.reward)).sum::<f64>();
+    assert!(
+        (learnt(&exact) - exact.score).abs() < 1e-4 * exact.score.abs(),
+        "without a margin the agent learns J_n itself: {} vs {}",
+        learnt(&exact),
+        exact.score
+    );
+    let home = base.params.episode.home;
+    let d_o = base.clearance.min_distance(&base.arm.pose(&home));
+    let r = base.params.reward;
+    let per_step = r.c3 * (obstacle_penalty(d_o - 0.04, r.delta_o, r.g) - obstacle_penalty(d_o, r.delta_o, r.g));
+    let expected = exact.score - per_step * exact.transitions.len() as f64;
+    assert!(
+        per_step > 1.0 && (learnt(&shaped) - expected).abs() < 1e-4 * expected.abs(),
+        "with a 4 cm margin each step costs {per_step:.2} more: learnt {} vs {expected}",
+        learnt(&shaped)
+    );
+}
+
+#[test]
+fn the_shipped_policy_is_the_mean_of_the_last_episodes_mus() {
+    let s = setup();
+    let params = NafParams {
+        warmup_steps: 64,
+        episodes: 4,
+        average_last_episodes: 2,
+        ..s.params.naf
+    };
+    let mut env = ArmEnvironment::new(s.clone(), 5);
+    let mut trainer = Trainer::new(&env, params, 5);
+    let mut mus = Vec::new();
+    for _ in 0..4 {
+        trainer.train_episode(&mut env);
+        mus.push(trainer.online_policy());
+    }
+    assert_eq!(trainer.averaged_episodes(), 2);
+    let shipped = trainer.policy();
+    let mut moved = 0.0f32;
+    for (k, (w, b)) in shipped.layers().iter().enumerate() {
+        let (w2, b2) = &mus[2].layers()[k];
+        let (w3, b3) = &mus[3].layers()[k];
+        let mean_w = (w2 + w3) * 0.5;
+        let mean_b = (b2 + b3) * 0.5;
+        assert!((w - &mean_w).amax() < 1e-6 && (b - &mean_b).amax() < 1e-6, "layer {k}");
+        moved = moved.max((w3 - w2).amax());
+    }
+    // The two averaged policies differ, so the mean is neither of them.
+    assert!(moved > 1e-4, "μ did not change between the averaged episodes ({moved})");
 }

@@ -11,6 +11,7 @@ use super::features::{self, FEATURES};
 use super::replay::Transition;
 use super::trainer::{Environment, EpisodeResult};
 use crate::config::Setup;
+use crate::control::reward::obstacle_penalty;
 use crate::control::{Controller, Observation};
 use crate::episode;
 use crate::reference::synth::{self, IDLE_S, TraceSet};
@@ -120,12 +121,15 @@ impl Environment for ArmEnvironment {
             &obstacle,
         );
         let mut transitions = Vec::with_capacity(setup.params.episode.training_steps);
+        let (reward, margin) = (setup.params.reward, setup.params.naf.clearance_margin_m);
         let mut record = |row: &episode::StepRecord| {
             let next = features::features(&row.q, &row.p_e, &row.p_d, &obstacle);
+            let learnt = row.reward.r
+                - reward.c3 * (obstacle_penalty(row.d_o - margin, reward.delta_o, reward.g) - row.reward.r_o);
             transitions.push(Transition {
                 observation: previous.to_vec(),
                 action: row.qd.iter().map(|v| *v as f32).collect(),
-                reward: row.reward.r as f32,
+                reward: learnt as f32,
                 next_observation: next.to_vec(),
             });
             previous = next;

@@ -4,6 +4,7 @@
 //! control loop.
 
 pub mod arm;
+pub mod average;
 pub mod checkpoint;
 pub mod features;
 pub mod network;

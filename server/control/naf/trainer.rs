@@ -8,6 +8,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
+use super::average::PolicyAverage;
 use super::network::{NafLearner, UpdateParams};
 use super::noise::OrnsteinUhlenbeck;
 use super::policy::{Policy, PolicyConfig};
@@ -46,6 +47,15 @@ pub struct NafParams {
     /// Q-values of −10⁴ would make the first updates explode). It does not change the optimal
     /// policy; J_n is reported unscaled.
     pub reward_scale: f32,
+    /// Clearance (m) the learning reward asks for: r_O (29) is evaluated at d_O − margin for
+    /// the transitions learnt from, as the MPC adds a safety margin to its spheres. J_n and the
+    /// learning curve are scored with the true d_O. 0 learns from (26)–(29) as they are.
+    #[serde(default)]
+    pub clearance_margin_m: f64,
+    /// The shipped policy is the average of μ over this many last episodes of training
+    /// (see [`super::average`]); 0 or 1 ships μ as the last update left it.
+    #[serde(default)]
+    pub average_last_episodes: usize,
 }
 
 /// A finished episode, for the learning curve.
@@ -104,6 +114,7 @@ pub struct Trainer {
     rng: ChaCha8Rng,
     config: PolicyConfig,
     next_episode: usize,
+    average: PolicyAverage,
 }
 
 impl Trainer {
@@ -136,6 +147,7 @@ impl Trainer {
             },
             params,
             next_episode: 0,
+            average: PolicyAverage::default(),
         }
     }
 
@@ -153,8 +165,15 @@ impl Trainer {
         std::fs::create_dir_all(dir).map_err(|e| fail(e.to_string()))?;
         self.learner.save(dir)?;
         self.replay.save(&dir.join("replay.safetensors"))?;
+        if self.average.samples() > 0 {
+            std::fs::create_dir_all(dir.join("average")).map_err(|e| fail(e.to_string()))?;
+            Policy::new(self.config.clone(), self.average.layers().to_vec())
+                .save(&dir.join("average"))
+                .map_err(|e| fail(e.to_string()))?;
+        }
         let state = serde_json::json!({
             "next_episode": self.next_episode,
+            "averaged_episodes": self.average.samples(),
             "rng_seed": self.rng.get_seed().iter().map(|b| format!("{b:02x}")).collect::<String>(),
             "rng_word_pos": self.rng.get_word_pos().to_string(),
             "environment": env.checkpoint(),
@@ -191,8 +210,15 @@ impl Trainer {
         let next_episode = state["next_episode"]
             .as_u64()
             .ok_or_else(|| fail("no next_episode".into()))? as usize;
+        let averaged = state["averaged_episodes"].as_u64().unwrap_or(0) as usize;
         self.learner.load(dir)?;
         self.replay.load(&dir.join("replay.safetensors"))?;
+        self.average = if averaged > 0 {
+            let policy = Policy::load(&dir.join("average")).map_err(|e| fail(e.to_string()))?;
+            PolicyAverage::resume(policy.layers().to_vec(), averaged)
+        } else {
+            PolicyAverage::default()
+        };
         self.rng = ChaCha8Rng::from_seed(seed);
         self.rng.set_word_pos(word_pos);
         self.next_episode = next_episode;
@@ -200,9 +226,23 @@ impl Trainer {
         Ok(())
     }
 
-    /// The greedy policy μ as learnt so far.
+    /// The policy to ship: μ averaged over the episodes of `average_last_episodes` played so
+    /// far, or μ as it is now before the first of them.
     pub fn policy(&self) -> Policy {
+        if self.average.samples() == 0 {
+            return self.online_policy();
+        }
+        Policy::new(self.config.clone(), self.average.layers().to_vec())
+    }
+
+    /// The greedy policy μ as the last update left it: the one that explores.
+    pub fn online_policy(&self) -> Policy {
         Policy::new(self.config.clone(), self.learner.export_mu())
+    }
+
+    /// Episodes whose final μ the shipped policy averages so far.
+    pub fn averaged_episodes(&self) -> usize {
+        self.average.samples()
     }
 
     /// The learner, for checks against the deployed policy.
@@ -224,7 +264,7 @@ impl Trainer {
         let episode = self.next_episode;
         self.next_episode += 1;
         let noise_level = self.params.noise_scale * (-self.params.noise_decay * episode as f32).exp();
-        let mut policy = self.policy();
+        let mut policy = self.online_policy();
         self.noise.reset();
         let (noise, rng, limit) = (&mut self.noise, &mut self.rng, self.config.action_limit.clone());
         let mut action = vec![0.0; limit.len()];
@@ -265,6 +305,13 @@ impl Trainer {
                 self.replay.sample(&mut self.rng, self.params.batch_size, &mut batch);
                 loss = self.learner.update(&batch);
             }
+        }
+        let averaging_from = self
+            .params
+            .episodes
+            .saturating_sub(self.params.average_last_episodes.max(1));
+        if episode >= averaging_from {
+            self.average.add(&self.learner.export_mu());
         }
         EpisodeReport {
             episode,
