@@ -3,6 +3,7 @@
 //! replay buffer, then `updates_per_step` minibatch updates per step of the episode are made.
 //! (Updates after, not during, the episode keep the acting policy fixed within it, so the
 //! environment can run its episode with the one episode loop; the number of updates is the same.)
+//! What ships is not the last μ but its average over the last episodes ([`super::average`]).
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
