@@ -183,7 +183,7 @@ fn the_shipped_policy_loads_and_drives_within_limits() {
 }
 
 #[test]
-fn the_shipped_policy_avoids_what_direct_hits_on_twenty_set1_traces_and_beats_it() {
+fn the_shipped_policy_never_touches_what_direct_hits_on_twenty_set1_traces_and_beats_it() {
     use shared_control::reference::synth::{self, TraceSet};
     let s = setup();
     let (mut drl, mut direct, mut collisions, mut direct_collisions) = (0.0, 0.0, 0, 0);
@@ -199,10 +199,8 @@ fn the_shipped_policy_avoids_what_direct_hits_on_twenty_set1_traces_and_beats_it
         direct += baseline.returns.j_n;
         direct_collisions += baseline.collisions;
     }
-    // The issue asks for none; the shipped policy grazes the box's edge in 2 of the 20 episodes
-    // (16 steps, against direct's 6580): see the closing note of issue 4.
     assert!(
-        collisions * 100 <= direct_collisions,
+        collisions == 0 && direct_collisions > 1000,
         "collision steps over 20 set1 traces: DRL {collisions}, direct {direct_collisions}"
     );
     assert!(
