@@ -3,8 +3,8 @@
 //!
 //! With Table 1's constant learning rate, μ keeps moving after the learning curve has levelled
 //! off: policies 50 episodes apart differ in how close they take the wrist to the box. Their
-//! average sits in the middle of that wander. On the validation traces it collided less and
-//! scored a better J_n than the final μ of every run tried (see the closing note of issue 4).
+//! average sits in the middle of that wander. On the validation traces, in every run tried, it
+//! collided no more often than the final μ and scored a better J_n (closing note of issue 4).
 //! Exploration and the learning curve are unaffected: episodes are played by the current μ.
 
 use nalgebra::{DMatrix, DVector};
