@@ -4,6 +4,7 @@
 //! The defaults are embedded in the binary, so it runs from anywhere; any of them can be
 //! replaced by a file.
 
+use std::f64::consts::PI;
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
@@ -11,9 +12,11 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+use crate::checks::{OutOfRange, count, within};
 use crate::control::naf::{NafController, Policy, PolicyError};
 use crate::control::{Controller, DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
 use crate::link::SimLink;
+use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
 use crate::sim::ServoParams;
@@ -87,6 +90,9 @@ pub struct Params {
     pub direct: DirectParams,
     pub mpc: MpcParams,
     pub naf: crate::control::naf::NafParams,
+    /// Bounds on the references a console session follows.
+    #[serde(default)]
+    pub targets: TargetParams,
 }
 
 impl Params {
@@ -97,36 +103,41 @@ impl Params {
             message,
         };
         let params: Params = toml::from_str(text).map_err(|e| fail(e.to_string()))?;
-        let positive = [
-            ("episode.time_step_s", params.episode.time_step_s),
-            ("reward.c1", params.reward.c1),
-            ("reward.c2", params.reward.c2),
-            ("reward.c3", params.reward.c3),
-            ("reward.delta_t", params.reward.delta_t),
-            ("reward.g", params.reward.g),
-            ("reward.delta_o", params.reward.delta_o),
-            ("servo.substep_s", params.servo.substep_s),
-            ("servo.lag_s", params.servo.lag_s),
-            ("direct.gain", params.direct.gain),
-            ("direct.damping", params.direct.damping),
-            ("mpc.sqp_tolerance", params.mpc.sqp_tolerance),
-            ("mpc.slack_penalty", params.mpc.slack_penalty),
-            ("mpc.solver_tolerance", params.mpc.solver_tolerance),
-        ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(fail(format!("{name} = {value} must be a positive number")));
-            }
-        }
-        if params.mpc.horizon == 0 || params.mpc.sqp_iterations == 0 {
-            return Err(fail("mpc.horizon and mpc.sqp_iterations must be at least 1".into()));
-        }
-        if params.episode.home.iter().any(|q| !q.is_finite()) {
-            return Err(fail("episode.home must be six finite joint angles".into()));
-        }
+        params.validate().map_err(|e| fail(e.to_string()))?;
         Ok(params)
     }
+
+    /// Every section's own checks, and the ones between sections (a servo sub-step and a QP
+    /// budget within the control period).
+    pub fn validate(&self) -> Result<(), OutOfRange> {
+        self.episode.validate()?;
+        let period = self.episode.time_step_s;
+        self.reward.validate()?;
+        self.servo.validate(period)?;
+        self.direct.validate()?;
+        self.mpc.validate(period)?;
+        self.naf.validate()?;
+        self.targets.validate()
+    }
 }
+
+impl EpisodeParams {
+    /// A control period from 2 ms (the fastest a UR controller takes commands) to 0.5 s, and a
+    /// home of six finite angles (checked against the arm's limits by [`Setup::load`]).
+    pub fn validate(&self) -> Result<(), OutOfRange> {
+        within("episode.time_step_s", self.time_step_s, MIN_PERIOD_S..=MAX_PERIOD_S)?;
+        count("episode.training_steps", self.training_steps, 1..=1_000_000)?;
+        for (i, q) in self.home.iter().enumerate() {
+            within(&format!("episode.home[{i}]"), *q, -4.0 * PI..=4.0 * PI)?;
+        }
+        Ok(())
+    }
+}
+
+/// Shortest control period accepted (s): a UR e-Series takes commands at 500 Hz.
+pub const MIN_PERIOD_S: f64 = 0.002;
+/// Longest control period accepted (s).
+pub const MAX_PERIOD_S: f64 = 0.5;
 
 /// Which files to load instead of the embedded defaults.
 #[derive(Debug, Clone, Default)]
@@ -184,10 +195,28 @@ impl Setup {
             Some(path) => Scene::load(path)?,
             None => Scene::parse(embedded::SCENE, "urdf/scene.toml (embedded)")?,
         };
-        let params = match &files.params {
-            Some(path) => Params::parse(&read(path)?, &path.display().to_string())?,
-            None => Params::parse(embedded::PARAMS, "urdf/params.toml (embedded)")?,
+        let (params, params_origin) = match &files.params {
+            Some(path) => (
+                Params::parse(&read(path)?, &path.display().to_string())?,
+                path.display().to_string(),
+            ),
+            None => (
+                Params::parse(embedded::PARAMS, "urdf/params.toml (embedded)")?,
+                "urdf/params.toml (embedded)".to_owned(),
+            ),
         };
+        let limits = arm.limits();
+        for (i, q) in params.episode.home.iter().enumerate() {
+            if !(limits.lower[i]..=limits.upper[i]).contains(q) {
+                return Err(ConfigError::Params {
+                    origin: params_origin,
+                    message: format!(
+                        "episode.home[{i}] = {q} is outside joint {i}'s limits ({} to {} rad)",
+                        limits.lower[i], limits.upper[i]
+                    ),
+                });
+            }
+        }
         Ok(Self::new(arm, cover, scene, params))
     }
 

@@ -8,6 +8,7 @@
 //! configured by [`config`]. Equation numbers refer to the paper (`shared/paper.md`).
 
 pub mod api;
+pub mod checks;
 pub mod config;
 pub mod control;
 pub mod episode;

@@ -6,9 +6,11 @@
 
 mod assets;
 pub mod authority;
+pub mod listener;
 pub mod messages;
 mod rest;
 pub mod session;
+pub mod site;
 pub mod traces;
 mod ws;
 
@@ -19,10 +21,13 @@ use std::time::Instant;
 use axum::extract::DefaultBodyLimit;
 use axum::routing::{get, post};
 use axum::{Router, middleware};
+use listener::{Connections, ListenerLimits};
+use site::SiteCheck;
 use tokio::sync::broadcast;
 
 use crate::config::{ControllerKind, Controllers, Setup};
 use crate::link::rtde::RobotAddress;
+use crate::link::{EstopEpoch, EstopLatch};
 use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
 use authority::{Access, Authority};
@@ -48,6 +53,13 @@ pub struct Console {
     recordings: Option<RecordingStore>,
     meshcat: Option<String>,
     authority: Authority,
+    /// The E-STOP, tripped without a lock; every lane of every session reads it.
+    estop: EstopLatch,
+    /// Held by whichever lane is connected to the real arm.
+    robot_seat: Arc<Mutex<()>>,
+    site: SiteCheck,
+    limits: ListenerLimits,
+    connections: Arc<Connections>,
 }
 
 /// How a console is set up beyond its controllers.
@@ -62,6 +74,10 @@ pub struct ConsoleOptions {
     pub meshcat: Option<String>,
     /// Who may take control ([`authority`]); open by default.
     pub access: Access,
+    /// Host names the console answers to besides IP addresses and `localhost` ([`site`]).
+    pub allowed_hosts: Vec<String>,
+    /// Connection cap and timeouts of the listener ([`listener`]).
+    pub limits: ListenerLimits,
 }
 
 /// Why a request was refused (the HTTP status is chosen in [`rest`]).
@@ -104,6 +120,8 @@ impl Console {
             recordings,
             meshcat,
             access,
+            allowed_hosts,
+            limits,
         } = options;
         let setup = controllers.setup().clone();
         let home = setup.params.episode.home;
@@ -125,6 +143,11 @@ impl Console {
             recordings,
             meshcat,
             authority: Authority::new(access),
+            estop: EstopLatch::default(),
+            robot_seat: Arc::new(Mutex::new(())),
+            site: SiteCheck::new(allowed_hosts),
+            limits,
+            connections: Arc::new(Connections::default()),
         });
         console.start_session(SessionSpec {
             lanes: vec![ControllerKind::Drl],
@@ -134,9 +157,16 @@ impl Console {
         Ok(console)
     }
 
-    /// Replaces the running session with a new one. Blocks for up to a control period while
-    /// the old session's arms stop.
+    /// Replaces the running session with a new one: the explicit reset after an E-STOP. The
+    /// old session is retired at once (its lanes can only stop their arms) and its threads are
+    /// left to finish on their own, so that neither this call nor an E-STOP waits for a slow arm.
     pub fn start_session(&self, spec: SessionSpec) -> Result<SessionStatus, ApiError> {
+        self.start_session_from(spec, self.estop.epoch())
+    }
+
+    /// [`Console::start_session`] for a request that arrived when the E-STOP latch was at
+    /// `epoch`: an E-STOP pressed while the session was being started stops it too.
+    fn start_session_from(&self, spec: SessionSpec, epoch: EstopEpoch) -> Result<SessionStatus, ApiError> {
         let trace = match &spec.source {
             SourceSpec::Live => None,
             SourceSpec::Trace { id } => Some(
@@ -157,14 +187,23 @@ impl Console {
             started: self.started,
             robot: self.robot.clone(),
             recordings: self.recordings.clone(),
+            estop: epoch,
+            robot_seat: self.robot_seat.clone(),
         };
-        let mut current = lock(&self.session);
         let id = self.next_session.fetch_add(1, Ordering::SeqCst);
         let session = Session::start(id, spec, trace, &context)?;
-        if let Some(old) = current.replace(session) {
-            old.shutdown();
+        let status = session.status();
+        // The lock is held for the swap only: an E-STOP or a status request never waits on it.
+        let old = lock(&self.session).replace(session);
+        if let Some(old) = old {
+            old.retire();
+            let name = format!("session-{}-end", old.id());
+            // Without a thread to wait on it, the retired session's threads still end by
+            // themselves (its drop only retires it).
+            if let Err(e) = std::thread::Builder::new().name(name).spawn(move || old.shutdown()) {
+                tracing::warn!("the last session's threads end unwatched: {e}");
+            }
         }
-        let status = current.as_ref().map(Session::status).ok_or(ApiError::Internal)?;
         let event = serde_json::json!({ "type": "session", "event": "started", "session": status });
         let _ = self.frames.send(event.to_string().into());
         Ok(status)
@@ -179,13 +218,34 @@ impl Console {
         }
     }
 
-    /// E-stop: the running session stops and its arms come to rest.
-    pub fn estop(&self) {
-        if let Some(s) = lock(&self.session).as_ref() {
-            let status = s.stop(true);
+    /// E-STOP: trips the latch (lock-free; every lane holds its arm from its next command on,
+    /// within a tick), then announces it with the running session's status.
+    pub fn estop(&self) -> Option<SessionStatus> {
+        self.estop.trip();
+        let status = lock(&self.session).as_ref().map(Session::status);
+        if let Some(status) = &status {
             let event = serde_json::json!({ "type": "session", "event": "estop", "session": status });
             let _ = self.frames.send(event.to_string().into());
         }
+        status
+    }
+
+    /// The E-STOP latch now (a request that may start a session takes it when it arrives).
+    pub fn estop_epoch(&self) -> EstopEpoch {
+        self.estop.epoch()
+    }
+
+    /// Restarts the running session in the current setup (after a scene change), unless it is
+    /// stopped or e-stopped: those stay stopped, and the new setup is the next session's.
+    fn restart_session(&self, epoch: EstopEpoch) -> Result<(), ApiError> {
+        let spec = match lock(&self.session).as_ref() {
+            Some(s) if !s.is_stopped() => s.spec().clone(),
+            _ => return Ok(()),
+        };
+        if epoch.tripped() {
+            return Ok(());
+        }
+        self.start_session_from(spec, epoch).map(|_| ())
     }
 
     /// Who holds control.
@@ -206,6 +266,11 @@ impl Console {
     /// When the server started: tick frames carry their time (`t`) in seconds since then.
     pub fn started(&self) -> Instant {
         self.started
+    }
+
+    /// Connections open on the listener now.
+    pub fn open_connections(&self) -> usize {
+        self.connections.open()
     }
 
     /// New frames from now on.
@@ -230,7 +295,14 @@ pub fn router(console: Arc<Console>) -> Router {
         .route("/api/controllers", get(rest::controllers))
         .route("/api/model", get(rest::model))
         .route("/api/scene", get(rest::get_scene).put(rest::put_scene))
-        .route("/api/traces", get(rest::list_traces).post(rest::upload_trace))
+        .route(
+            "/api/traces",
+            get(rest::list_traces)
+                .post(rest::upload_trace)
+                .layer(DefaultBodyLimit::max(
+                    (MAX_TRACE_BYTES + rest::UPLOAD_ENVELOPE_BYTES) as usize,
+                )),
+        )
         .route("/api/traces/{id}", get(rest::get_trace).delete(rest::delete_trace))
         .route("/api/sessions", get(rest::get_session).post(rest::create_session))
         .route(
@@ -241,12 +313,13 @@ pub fn router(console: Arc<Console>) -> Router {
         .route("/api/recordings", get(rest::list_recordings))
         .route("/api/recordings/{name}", get(rest::get_recording))
         .route("/api/authority", get(rest::authority))
+        .route("/api/estop", post(rest::estop))
         .route("/ws", get(ws::upgrade))
-        // Trace files up to the parser's limit, plus room for a multipart envelope.
-        .layer(DefaultBodyLimit::max(
-            (MAX_TRACE_BYTES + rest::UPLOAD_ENVELOPE_BYTES) as usize,
-        ))
+        // Scenes, session requests and commands are small; trace uploads (above) may be large.
+        .layer(DefaultBodyLimit::max(rest::MAX_REQUEST_BYTES))
         .layer(middleware::from_fn_with_state(console.clone(), rest::require_operator))
+        .layer(middleware::from_fn_with_state(console.clone(), rest::same_site))
+        .layer(middleware::from_fn_with_state(console.clone(), rest::within_time))
         .with_state(console)
 }
 
@@ -267,12 +340,7 @@ pub async fn serve(
     if let Some(url) = &console.meshcat {
         tracing::warn!("not mirroring to meshcat at {url}: this build lacks the cargo feature `meshcat`");
     }
-    let result = axum::serve(
-        listener,
-        app.into_make_service_with_connect_info::<std::net::SocketAddr>(),
-    )
-    .with_graceful_shutdown(shutdown)
-    .await;
+    let result = listener::serve(listener, app, console.limits, console.connections.clone(), shutdown).await;
     tokio::task::spawn_blocking(move || console.shutdown()).await.ok();
     result
 }

@@ -14,7 +14,7 @@ use serde_json::json;
 use tokio::io::AsyncReadExt;
 
 use super::authority::AuthorityError;
-use super::session::{SessionError, SessionSpec, lock};
+use super::session::{SessionError, SessionSpec};
 use super::traces::UploadError;
 use super::{ApiError, Console, read, write};
 use crate::config::ControllerKind;
@@ -88,8 +88,10 @@ pub async fn get_scene(State(console): State<Arc<Console>>) -> Response {
 }
 
 /// Replaces the scene (JSON, the fields of `urdf/scene.toml`) and restarts the running session
-/// in it, from home.
+/// in it, from home — unless that session is stopped or e-stopped: it stays stopped, and the
+/// scene is the next session's (a scene change never undoes an E-STOP).
 pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Response {
+    let epoch = console.estop_epoch();
     let Ok(text) = std::str::from_utf8(&body) else {
         return error(StatusCode::BAD_REQUEST, "the scene must be UTF-8 JSON");
     };
@@ -103,10 +105,7 @@ pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Resp
         let controllers = read(&console.controllers).with_setup(&setup);
         *write(&console.controllers) = controllers;
         *write(&console.setup) = setup;
-        let spec = lock(&console.session).as_ref().map(|s| s.spec().clone());
-        if let Some(spec) = spec {
-            console.start_session(spec)?;
-        }
+        console.restart_session(epoch)?;
         Ok::<_, ApiError>((*read(&console.setup).scene).clone())
     })
     .await;
@@ -241,7 +240,7 @@ pub async fn create_session(State(console): State<Arc<Console>>, body: Bytes) ->
 }
 
 pub async fn stop_session(State(console): State<Arc<Console>>, Path(id): Path<u64>) -> Response {
-    match console.with_session(id, |s| Ok(s.stop(false))) {
+    match console.with_session(id, |s| Ok(s.stop())) {
         Ok(status) => Json(status).into_response(),
         Err(e) => e.into_response(),
     }
@@ -322,17 +321,18 @@ pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path
     let Some(store) = console.recordings() else {
         return error(StatusCode::NOT_FOUND, "this server does not record sessions");
     };
-    let path = match store.path_of(&name) {
-        Ok(path) => path,
-        Err(e @ StoreError::BadName(_)) => return error(StatusCode::BAD_REQUEST, e.to_string()),
-        Err(e @ StoreError::NotFound(_)) => return error(StatusCode::NOT_FOUND, e.to_string()),
+    let store = store.clone();
+    let opened = match tokio::task::spawn_blocking(move || store.open_recording(&name).map(|f| (f, name))).await {
+        Ok(Ok(opened)) => opened,
+        Ok(Err(e @ StoreError::BadName(_))) => return error(StatusCode::BAD_REQUEST, e.to_string()),
+        Ok(Err(e @ StoreError::NotFound(_))) => return error(StatusCode::NOT_FOUND, e.to_string()),
+        Err(_) => return error(StatusCode::INTERNAL_SERVER_ERROR, "cannot open the recording"),
     };
+    let (file, name) = opened;
     // Streamed from disk, so a long session's file is never held in memory; one still being
     // written is served as far as it was flushed when asked for.
-    let opened = match tokio::fs::File::open(&path).await {
-        Ok(file) => file.metadata().await.map(|meta| (file, meta.len())),
-        Err(e) => Err(e),
-    };
+    let file = tokio::fs::File::from_std(file);
+    let opened = file.metadata().await.map(|meta| (file, meta.len()));
     let (file, length) = match opened {
         Ok(opened) => opened,
         Err(e) => return error(StatusCode::INTERNAL_SERVER_ERROR, format!("cannot read {name}: {e}")),
@@ -352,6 +352,42 @@ pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path
 /// Room for a multipart envelope around a trace file of the largest accepted size.
 pub const UPLOAD_ENVELOPE_BYTES: u64 = 64 * 1024;
 
+/// Largest body of any other request (a scene of the most boxes is about 3 KB).
+pub const MAX_REQUEST_BYTES: usize = 64 * 1024;
+
+/// `POST /api/estop`: the E-STOP for clients without a websocket (a script, a foot pedal).
+/// Open to everyone, like the websocket's: stopping is always safe.
+pub async fn estop(State(console): State<Arc<Console>>) -> Response {
+    let session = console.estop();
+    Json(json!({ "latched": true, "session": session })).into_response()
+}
+
+/// Refuses requests from other sites and under unknown host names ([`super::site`]).
+pub async fn same_site(State(console): State<Arc<Console>>, request: Request, next: Next) -> Response {
+    let changes = !matches!(*request.method(), Method::GET | Method::HEAD) || request.uri().path() == "/ws";
+    match console.site.check(request.headers(), changes) {
+        Ok(()) => next.run(request).await,
+        Err(e) => error(StatusCode::FORBIDDEN, e.to_string()),
+    }
+}
+
+/// Every request, its body included, is served within the listener's request timeout: a body
+/// trickled in byte by byte cannot hold a connection (downloads stream after the response head,
+/// and websockets after their upgrade, so neither is cut).
+pub async fn within_time(State(console): State<Arc<Console>>, request: Request, next: Next) -> Response {
+    let limit = console.limits.request_timeout;
+    match tokio::time::timeout(limit, next.run(request)).await {
+        Ok(response) => response,
+        Err(_) => error(
+            StatusCode::REQUEST_TIMEOUT,
+            format!(
+                "the request was not complete within {} s (the request timeout): send the body at once",
+                limit.as_secs_f64()
+            ),
+        ),
+    }
+}
+
 /// Who holds control, and whether a token is needed to take it.
 pub async fn authority(State(console): State<Arc<Console>>) -> Response {
     Json(console.authority().status(std::time::Instant::now())).into_response()
@@ -362,7 +398,7 @@ pub async fn authority(State(console): State<Arc<Console>>) -> Response {
 /// control, the operator token (`Authorization: Bearer …`) if one is required.
 pub async fn require_operator(State(console): State<Arc<Console>>, request: Request, next: Next) -> Response {
     let changes = !matches!(*request.method(), Method::GET | Method::HEAD);
-    if !changes || !request.uri().path().starts_with("/api/") {
+    if !changes || !request.uri().path().starts_with("/api/") || request.uri().path() == "/api/estop" {
         return next.run(request).await;
     }
     let headers = request.headers();

@@ -8,6 +8,11 @@
 //! Safety: a lane whose operator is lost (no heartbeat for [`HEARTBEAT_TIMEOUT`]), whose session
 //! is paused, finished or e-stopped, or whose controller output is not finite, brings its arm to
 //! rest through the link (decelerating within the limits) instead of stepping the controller.
+//! The E-STOP is a latch ([`crate::link::EstopLatch`]) read by every lane before every command,
+//! through a link that turns any motion command into a stop once it is tripped
+//! ([`HaltedLink`]): an order queued before it, a lane that was still connecting to its arm, or a
+//! session restarted for a new scene can never move an arm after it. Orders older than two periods
+//! (queued while a lane was busy, e.g. connecting) are held, never executed late.
 
 use std::sync::mpsc::{self, Receiver, SyncSender, TrySendError};
 use std::sync::{Arc, Mutex, MutexGuard};
@@ -22,11 +27,12 @@ use crate::config::{ControllerKind, Controllers};
 use crate::control::RewardTerms;
 use crate::control::reward::Returns;
 use crate::episode::Episode;
-use crate::link::RobotLink;
 use crate::link::rtde::{RobotAddress, RtdeLink};
+use crate::link::{EstopEpoch, Halt, HaltedLink, RobotLink};
 use crate::record::store::RecordingStore;
 use crate::record::{LaneSample, Recording, RecordingTarget};
 use crate::reference::Trace;
+use crate::reference::guard::{TargetParams, step_towards};
 use crate::robot::JointVector;
 
 /// A live session holds its arms when the operator's last heartbeat is older than this.
@@ -100,7 +106,6 @@ struct Playback {
     speed: f64,
     /// Reference time within the trace (s).
     ref_t: f64,
-    estop: bool,
 }
 
 /// What the session looks like to a client.
@@ -119,6 +124,8 @@ pub struct SessionStatus {
     pub estop: bool,
     /// File name of the session's Rerun recording (see `GET /api/recordings`); `null`: none.
     pub recording: Option<String>,
+    /// Why the recording failed (it is then complete up to its last flush); `null`: it did not.
+    pub recording_error: Option<String>,
 }
 
 /// What one lane reached at the last tick (part of every tick frame).
@@ -167,6 +174,8 @@ struct TickOrder {
     /// target after the tick.
     p_d_next: Option<Point3<f64>>,
     hold: bool,
+    /// When the metronome gave the order: one found older than a period is stale.
+    issued: Instant,
 }
 
 struct Lane {
@@ -187,6 +196,11 @@ pub struct SessionContext {
     pub started: Instant,
     /// Where the session's Rerun recording goes; `None`: not recorded.
     pub recordings: Option<RecordingStore>,
+    /// The E-STOP latch as it was when the session was asked for: a trip since stops it.
+    pub estop: EstopEpoch,
+    /// Held by the lane connected to the real arm, so that a new session's lane connects only
+    /// once the old one has let go of it.
+    pub robot_seat: Arc<Mutex<()>>,
 }
 
 /// A running session; dropping it (or [`Session::shutdown`]) stops its arms and threads.
@@ -196,7 +210,7 @@ pub struct Session {
     trace: Option<Arc<Trace>>,
     playback: Arc<Mutex<Playback>>,
     seed: StatusSeed,
-    shutdown: Arc<std::sync::atomic::AtomicBool>,
+    halt: Halt,
     metronome: Option<JoinHandle<()>>,
 }
 
@@ -219,6 +233,8 @@ pub enum SessionError {
     UnknownAction,
     #[error("{0} needs the field `{1}`")]
     MissingField(&'static str, &'static str),
+    #[error("cannot start the session's threads ({0}); the server is out of resources")]
+    Threads(String),
 }
 
 fn check_speed(speed: f64) -> Result<f64, SessionError> {
@@ -248,42 +264,67 @@ impl Session {
             state: SessionState::Playing,
             speed,
             ref_t: 0.0,
-            estop: false,
         }));
-        let shutdown = Arc::new(std::sync::atomic::AtomicBool::new(false));
-        let lanes: Vec<Lane> = spec
-            .lanes
-            .iter()
-            .enumerate()
-            .map(|(index, &kind)| spawn_lane(index, kind, context))
-            .collect();
+        let halt = Halt::new(context.estop.clone());
+        let mut lanes: Vec<Lane> = Vec::with_capacity(spec.lanes.len());
+        for (index, &kind) in spec.lanes.iter().enumerate() {
+            match spawn_lane(index, kind, context, &halt) {
+                Ok(lane) => lanes.push(lane),
+                Err(e) => {
+                    // The lanes already running end with their closed order channels.
+                    halt.retire();
+                    return Err(SessionError::Threads(e.to_string()));
+                }
+            }
+        }
+        let recording_error = Arc::new(Mutex::new(None));
         let recorder = context
             .recordings
             .as_ref()
-            .map(|store| SessionRecorder::spawn(store.session_path(id), id, &spec.lanes, context.controllers.setup()));
+            .and_then(|store| match store.create_session_file(id) {
+                Ok(path) => Some(SessionRecorder::spawn(
+                    path,
+                    id,
+                    &spec.lanes,
+                    context.controllers.setup(),
+                    recording_error.clone(),
+                )),
+                Err(e) => {
+                    let message = format!("cannot create a recording in {}: {e}", store.dir().display());
+                    tracing::warn!("session {id} is not recorded: {message}");
+                    *lock(&recording_error) = Some(message);
+                    None
+                }
+            });
         let seed = StatusSeed {
             id,
             source: spec.source.clone(),
             lanes: spec.lanes.clone(),
             duration_s: trace.as_ref().map(|t| t.duration()),
             recording: recorder.as_ref().map(SessionRecorder::file_name),
+            recording_error,
         };
         let metronome = {
             let playback = playback.clone();
-            let shutdown = shutdown.clone();
+            let metronome_halt = halt.clone();
             let trace = trace.clone();
             let operator = context.operator.clone();
             let frames = context.frames.clone();
             let started = context.started;
             let period = context.controllers.setup().period();
+            let targets = context.controllers.setup().params.targets;
+            let table_height = context.controllers.setup().scene.table.map(|t| t.height);
             let status = seed.clone();
             std::thread::Builder::new()
                 .name(format!("session-{id}"))
                 .spawn(move || {
                     Metronome {
                         lanes,
+                        targets,
+                        table_height,
+                        reference: None,
                         playback,
-                        shutdown,
+                        halt: metronome_halt,
                         trace,
                         operator,
                         frames,
@@ -294,7 +335,10 @@ impl Session {
                     }
                     .run()
                 })
-                .ok()
+                .map_err(|e| {
+                    halt.retire();
+                    SessionError::Threads(e.to_string())
+                })?
         };
         Ok(Self {
             id,
@@ -302,8 +346,8 @@ impl Session {
             trace,
             playback,
             seed,
-            shutdown,
-            metronome,
+            halt,
+            metronome: Some(metronome),
         })
     }
 
@@ -316,13 +360,18 @@ impl Session {
     }
 
     pub fn status(&self) -> SessionStatus {
-        self.seed.status(&lock(&self.playback))
+        self.seed.status(&lock(&self.playback), &self.halt)
+    }
+
+    /// The session is over or e-stopped: no command can move its arms again.
+    pub fn is_stopped(&self) -> bool {
+        self.halt.is_set() || lock(&self.playback).state == SessionState::Stopped
     }
 
     fn change(&self, f: impl FnOnce(&mut Playback) -> Result<(), SessionError>) -> Result<SessionStatus, SessionError> {
         {
             let mut p = lock(&self.playback);
-            if p.state == SessionState::Stopped {
+            if p.state == SessionState::Stopped || self.halt.is_set() {
                 return Err(SessionError::Stopped);
             }
             f(&mut p)?;
@@ -391,7 +440,7 @@ impl Session {
         match action {
             "play" => self.play(),
             "pause" => self.pause(),
-            "stop" => Ok(self.stop(false)),
+            "stop" => Ok(self.stop()),
             "seek" => self.seek(t.ok_or(SessionError::MissingField("seek", "t"))?),
             "speed" => self.set_speed(speed.ok_or(SessionError::MissingField("speed", "speed"))?),
             _ => Err(SessionError::UnknownAction),
@@ -399,19 +448,21 @@ impl Session {
     }
 
     /// Stops the session: every arm is brought to rest and stays there.
-    pub fn stop(&self, estop: bool) -> SessionStatus {
-        {
-            let mut p = lock(&self.playback);
-            p.state = SessionState::Stopped;
-            p.estop |= estop;
-        }
+    pub fn stop(&self) -> SessionStatus {
+        lock(&self.playback).state = SessionState::Stopped;
         self.status()
     }
 
-    /// Stops the arms, then the threads, and waits for them.
+    /// Ends the session without waiting: from now on its lanes may only stop their arms, and
+    /// its threads finish on their own (within a tick, or when a lane's link gives up).
+    pub fn retire(&self) {
+        lock(&self.playback).state = SessionState::Stopped;
+        self.halt.retire();
+    }
+
+    /// Retires the session and waits for its threads.
     pub fn shutdown(mut self) {
-        self.stop(false);
-        self.shutdown.store(true, std::sync::atomic::Ordering::SeqCst);
+        self.retire();
         if let Some(thread) = self.metronome.take()
             && thread.join().is_err()
         {
@@ -422,7 +473,7 @@ impl Session {
 
 impl Drop for Session {
     fn drop(&mut self) {
-        self.shutdown.store(true, std::sync::atomic::Ordering::SeqCst);
+        self.halt.retire();
     }
 }
 
@@ -434,20 +485,24 @@ struct StatusSeed {
     lanes: Vec<ControllerKind>,
     duration_s: Option<f64>,
     recording: Option<String>,
+    /// Set by the recorder thread when the recording fails.
+    recording_error: Arc<Mutex<Option<String>>>,
 }
 
 impl StatusSeed {
-    fn status(&self, p: &Playback) -> SessionStatus {
+    fn status(&self, p: &Playback, halt: &Halt) -> SessionStatus {
+        let estop = halt.estopped();
         SessionStatus {
             id: self.id,
-            state: p.state,
+            state: if estop { SessionState::Stopped } else { p.state },
             source: self.source.clone(),
             lanes: self.lanes.clone(),
             speed: p.speed,
             ref_t: p.ref_t,
             duration_s: self.duration_s,
-            estop: p.estop,
+            estop,
             recording: self.recording.clone(),
+            recording_error: lock(&self.recording_error).clone(),
         }
     }
 }
@@ -470,8 +525,13 @@ struct TickFrame<'a> {
 
 struct Metronome {
     lanes: Vec<Lane>,
+    /// Bounds on the reference, and the table they keep live targets above.
+    targets: TargetParams,
+    table_height: Option<f64>,
+    /// The reference of the last tick, and the trace time it was for.
+    reference: Option<(f64, Point3<f64>)>,
     playback: Arc<Mutex<Playback>>,
-    shutdown: Arc<std::sync::atomic::AtomicBool>,
+    halt: Halt,
     trace: Option<Arc<Trace>>,
     operator: Arc<Mutex<Operator>>,
     frames: broadcast::Sender<Arc<str>>,
@@ -487,7 +547,7 @@ impl Metronome {
         let mut deadline = Instant::now();
         let mut finished_announced = false;
         for k in 0u64.. {
-            if self.shutdown.load(std::sync::atomic::Ordering::SeqCst) {
+            if self.halt.retired() {
                 break;
             }
             let now = Instant::now();
@@ -496,19 +556,43 @@ impl Metronome {
             // This tick's reference, and whether the arms are held.
             let (order, status) = {
                 let mut p = lock(&self.playback);
+                if self.halt.estopped() {
+                    p.state = SessionState::Stopped;
+                }
+                let max_step = self.targets.max_step(self.period);
                 let order = match &self.trace {
-                    None => TickOrder {
-                        p_d: operator.target,
-                        p_d_next: None,
-                        hold: !operator_active || p.state != SessionState::Playing,
-                    },
+                    None => {
+                        // Whoever sent it, the target is moved into the workspace and reached at
+                        // no more than the speed limit.
+                        let target = self.targets.clamp_to_workspace(&operator.target, self.table_height);
+                        let from = self.reference.map_or(target, |(_, last)| last);
+                        let p_d = step_towards(&from, &target, max_step);
+                        self.reference = Some((p.ref_t, p_d));
+                        TickOrder {
+                            p_d,
+                            p_d_next: None,
+                            hold: !operator_active || p.state != SessionState::Playing,
+                            issued: now,
+                        }
+                    }
                     Some(trace) => {
                         let playing = p.state == SessionState::Playing;
                         let step = if playing { p.speed * self.period } else { 0.0 };
+                        let wanted = trace.position_at(p.ref_t);
+                        // What the last tick promised for this time, unless a seek moved it:
+                        // then the reference sweeps to the new point at the speed limit.
+                        let p_d = match self.reference {
+                            Some((t, promised)) if t == p.ref_t => promised,
+                            Some((_, last)) => step_towards(&last, &wanted, max_step),
+                            None => wanted,
+                        };
+                        let p_d_next = step_towards(&p_d, &trace.position_at(p.ref_t + step), max_step);
+                        self.reference = Some((p.ref_t + step, p_d_next));
                         let order = TickOrder {
-                            p_d: trace.position_at(p.ref_t),
-                            p_d_next: Some(trace.position_at(p.ref_t + step)),
+                            p_d,
+                            p_d_next: Some(p_d_next),
                             hold: !playing,
+                            issued: now,
                         };
                         if playing {
                             p.ref_t += step;
@@ -523,7 +607,7 @@ impl Metronome {
                 if self.trace.is_none() && p.state == SessionState::Playing {
                     p.ref_t += self.period;
                 }
-                (order, self.status.status(&p))
+                (order, self.status.status(&p, &self.halt))
             };
             for lane in &mut self.lanes {
                 match lane.orders.try_send(order) {
@@ -590,7 +674,7 @@ impl Metronome {
     }
 }
 
-fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> Lane {
+fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext, halt: &Halt) -> std::io::Result<Lane> {
     let (orders, inbox) = mpsc::sync_channel::<TickOrder>(1);
     let setup = context.controllers.setup().clone();
     let home = setup.params.episode.home;
@@ -621,28 +705,40 @@ fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext) -> L
     let operator = context.operator.clone();
     let published = frame.clone();
     let robot = context.robot.clone();
+    let seat = context.robot_seat.clone();
+    let halt = halt.clone();
     let thread = std::thread::Builder::new()
         .name(format!("lane-{index}-{kind}"))
         .spawn(move || {
             let link: Box<dyn RobotLink> = match robot {
                 None => Box::new(setup.sim_link()),
-                Some(r) => match RtdeLink::connect(&r, setup.arm.limits().clone(), setup.period()) {
-                    Ok(link) => Box::new(link),
-                    Err(e) => {
-                        lock(&published).error = Some(format!("cannot connect to the arm at {}: {e}", r.host));
+                Some(r) => {
+                    // One lane at a time talks to the arm: wait until the last session's has let go.
+                    let _seat = lock(&seat);
+                    if halt.is_set() {
                         return;
                     }
-                },
+                    match RtdeLink::connect(&r, setup.arm.limits().clone(), setup.period()) {
+                        Ok(link) => {
+                            let link = HaltedLink::new(Box::new(link), halt.clone());
+                            return run_lane(setup, controller, Box::new(link), inbox, operator, published, halt);
+                        }
+                        Err(e) => {
+                            lock(&published).error = Some(format!("cannot connect to the arm at {}: {e}", r.host));
+                            return;
+                        }
+                    }
+                }
             };
-            run_lane(setup, controller, link, inbox, operator, published)
-        })
-        .ok();
-    Lane {
+            let link = HaltedLink::new(link, halt.clone());
+            run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
+        })?;
+    Ok(Lane {
         orders,
         frame,
         missed: 0,
-        thread,
-    }
+        thread: Some(thread),
+    })
 }
 
 /// A lane's control thread: one episode, a step per order, until the orders stop.
@@ -653,13 +749,21 @@ fn run_lane(
     inbox: Receiver<TickOrder>,
     operator: Arc<Mutex<Operator>>,
     frame: Arc<Mutex<LaneFrame>>,
+    halt: Halt,
 ) {
     let period = setup.period();
+    // An order is picked up within a period (the lane may be finishing the last tick); two mean
+    // it waited in the channel while the lane could not take it.
+    let stale_after = Duration::from_secs_f64(2.0 * period);
+    let targets = setup.params.targets;
+    let table_height = setup.scene.table.map(|t| t.height);
     let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(period);
     let mut returns = Returns::default();
     let mut squared_error = 0.0;
     while let Ok(order) = inbox.recv() {
-        if order.hold {
+        // A halted session only stops; an order that waited two periods (the lane was connecting,
+        // or stalled) is out of date and is not executed late.
+        if order.hold || halt.is_set() || order.issued.elapsed() > stale_after {
             match episode.hold() {
                 Ok(state) => {
                     let mut f = lock(&frame);
@@ -676,7 +780,15 @@ fn run_lane(
             }
             continue;
         }
-        let step = episode.step(order.p_d, || order.p_d_next.unwrap_or_else(|| lock(&operator).target));
+        // Live: the state reached is scored against the operator's target after the tick, bounded
+        // as the metronome bounds it.
+        let reached = || {
+            order.p_d_next.unwrap_or_else(|| {
+                let target = targets.clamp_to_workspace(&lock(&operator).target, table_height);
+                step_towards(&order.p_d, &target, targets.max_step(period))
+            })
+        };
+        let step = episode.step(order.p_d, reached);
         match step {
             Ok(record) => {
                 returns.add(&record.reward);
@@ -736,7 +848,15 @@ struct SessionRecorder {
 }
 
 impl SessionRecorder {
-    fn spawn(path: std::path::PathBuf, id: u64, lanes: &[ControllerKind], setup: &crate::config::Setup) -> Self {
+    /// Starts the recorder thread; a failure (to start, to create the file, to write) is put in
+    /// `error`, which the session's status shows.
+    fn spawn(
+        path: std::path::PathBuf,
+        id: u64,
+        lanes: &[ControllerKind],
+        setup: &crate::config::Setup,
+        error: Arc<Mutex<Option<String>>>,
+    ) -> Self {
         let (ticks, inbox) = mpsc::sync_channel::<RecordedTick>(RECORDER_BACKLOG);
         // Lane entity names: the controller, numbered when it appears more than once.
         let names: Vec<String> = lanes
@@ -753,28 +873,33 @@ impl SessionRecorder {
             .collect();
         let setup = setup.clone();
         let file = path.clone();
-        let thread = std::thread::Builder::new()
-            .name(format!("record-{id}"))
-            .spawn(move || {
-                let target = RecordingTarget::new(format!("session-{id}"));
-                let mut recording = match Recording::create(&file, &target, &setup, &names) {
-                    Ok(r) => r,
-                    Err(e) => {
-                        tracing::warn!("session {id} is not recorded: {e}");
-                        return;
-                    }
-                };
-                while let Ok(tick) = inbox.recv() {
-                    if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.lanes) {
-                        tracing::warn!("session {id}: recording stopped at tick {}: {e}", tick.k);
-                        return;
-                    }
+        let failed = error.clone();
+        let fail = move |message: String| {
+            tracing::warn!("session {id}: {message}");
+            *lock(&failed) = Some(message);
+        };
+        let thread = std::thread::Builder::new().name(format!("record-{id}")).spawn(move || {
+            let target = RecordingTarget::new(format!("session-{id}"));
+            let mut recording = match Recording::create(&file, &target, &setup, &names) {
+                Ok(r) => r,
+                Err(e) => return fail(format!("not recorded: {e}")),
+            };
+            while let Ok(tick) = inbox.recv() {
+                if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.lanes) {
+                    return fail(format!("recording stopped at tick {}: {e}", tick.k));
                 }
-                if let Err(e) = recording.finish() {
-                    tracing::warn!("session {id}: {e}");
-                }
-            })
-            .ok();
+            }
+            if let Err(e) = recording.finish() {
+                fail(e.to_string());
+            }
+        });
+        let thread = match thread {
+            Ok(thread) => Some(thread),
+            Err(e) => {
+                *lock(&error) = Some(format!("not recorded: no thread for the recorder ({e})"));
+                None
+            }
+        };
         Self {
             ticks: Some(ticks),
             thread,

@@ -9,15 +9,17 @@ use std::net::SocketAddr;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+use axum::Extension;
 use axum::extract::ws::{Message, WebSocket, WebSocketUpgrade};
 use axum::extract::{ConnectInfo, State};
-use axum::http::{HeaderMap, StatusCode, header};
+use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use nalgebra::Point3;
 use tokio::sync::broadcast::error::RecvError;
 
 use super::Console;
 use super::authority::{Access, AuthorityError};
+use super::listener::ConnectionSlot;
 use super::messages::ClientMessage;
 use super::session::lock;
 use crate::reference::MAX_REACH_M;
@@ -29,36 +31,36 @@ const MAX_MESSAGE_BYTES: usize = 16 * 1024;
 /// are dropped with one error reply per second.
 pub const MAX_TARGETS_PER_S: f64 = 200.0;
 
-/// Whether a browser's `Origin` is the console's own (the `Host` it connected to). Clients
-/// that are not browsers send no origin and are let through.
-fn same_origin(headers: &HeaderMap) -> bool {
-    let Some(origin) = headers.get(header::ORIGIN) else {
-        return true;
-    };
-    let host = headers.get(header::HOST).and_then(|h| h.to_str().ok());
-    let origin_host = origin
-        .to_str()
-        .ok()
-        .and_then(|o| o.split_once("://"))
-        .map(|(_, rest)| rest.trim_end_matches('/'));
-    matches!((origin_host, host), (Some(o), Some(h)) if o.eq_ignore_ascii_case(h))
-}
-
+/// The upgrade (its Host and Origin are checked by [`super::rest::same_site`] first). A
+/// websocket keeps its connection's slot on the listener; websockets may hold all but
+/// [`super::listener::RESERVED_FOR_REQUESTS`] of them.
 pub async fn upgrade(
     State(console): State<Arc<Console>>,
     ConnectInfo(peer): ConnectInfo<SocketAddr>,
-    headers: HeaderMap,
+    slot: Option<Extension<ConnectionSlot>>,
     ws: WebSocketUpgrade,
 ) -> Response {
-    if !same_origin(&headers) {
-        return (
-            StatusCode::FORBIDDEN,
-            "websocket connections are accepted from the console's own page only (Origin differs from Host)",
-        )
-            .into_response();
-    }
+    let seat = match slot {
+        Some(Extension(slot)) => match slot.websocket(console.limits.max_websockets()) {
+            Some(seat) => Some(seat),
+            None => {
+                return (
+                    StatusCode::SERVICE_UNAVAILABLE,
+                    format!(
+                        "{} websockets are open, the most this console takes; close a tab and retry",
+                        console.limits.max_websockets()
+                    ),
+                )
+                    .into_response();
+            }
+        },
+        None => None,
+    };
     ws.max_message_size(MAX_MESSAGE_BYTES)
-        .on_upgrade(move |socket| connection(console, socket, peer))
+        .on_upgrade(move |socket| async move {
+            connection(console, socket, peer).await;
+            drop(seat);
+        })
 }
 
 /// One connection's standing: its lease, if it is the operator, and its target budget.
@@ -131,8 +133,9 @@ async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAd
                 Some(Ok(Message::Text(text))) => {
                     let had_lease = client.lease.clone();
                     let reply = match handle(&console, &mut client, text.as_str()) {
-                        Ok(()) if client.lease != had_lease => Some(authority_message(&console, client.lease.as_deref())),
-                        Ok(()) => None,
+                        Ok(Some(reply)) => Some(reply),
+                        Ok(None) if client.lease != had_lease => Some(authority_message(&console, client.lease.as_deref())),
+                        Ok(None) => None,
                         Err(message) => Some(error_message(&message)),
                     };
                     if let Some(reply) = reply
@@ -178,8 +181,8 @@ fn operate(console: &Console, client: &mut Client, now: Instant) -> Result<(), S
     Err(AuthorityError::NotOperator.to_string())
 }
 
-/// Applies one client message; the error text goes back to the client.
-fn handle(console: &Console, client: &mut Client, text: &str) -> Result<(), String> {
+/// Applies one client message; the reply, or the error text, goes back to the client.
+fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<Message>, String> {
     let message = ClientMessage::parse(text)?;
     let now = Instant::now();
     match message {
@@ -190,7 +193,7 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<(), Stri
                     .last_rate_error
                     .is_some_and(|t| now.saturating_duration_since(t) < Duration::from_secs(1))
                 {
-                    return Ok(());
+                    return Ok(None);
                 }
                 client.last_rate_error = Some(now);
                 return Err(format!(
@@ -216,13 +219,17 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<(), Stri
             operate(console, client, now)?;
             lock(&console.operator).last_heartbeat = Some(now);
         }
-        // Anyone watching may stop the arms.
-        ClientMessage::Estop => console.estop(),
+        // Anyone watching may stop the arms; the acknowledgement goes to the sender at once.
+        ClientMessage::Estop => {
+            let session = console.estop();
+            let ack = serde_json::json!({ "type": "estop", "latched": true, "session": session });
+            return Ok(Some(Message::text(ack.to_string())));
+        }
         ClientMessage::Claim { token } => {
             if let Some(lease) = &client.lease
                 && console.authority().renew(lease, now).is_ok()
             {
-                return Ok(());
+                return Ok(None);
             }
             let holder = format!("the client at {}", client.peer);
             client.lease = Some(
@@ -244,5 +251,5 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<(), Stri
                 .map_err(|e| e.to_string())?;
         }
     }
-    Ok(())
+    Ok(None)
 }

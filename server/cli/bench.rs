@@ -28,6 +28,8 @@ pub enum BenchCommand {
     Drl(DrlBenchArgs),
     /// The console under many websocket viewers: tick jitter and tick-to-client latency.
     Serve(super::bench_serve::ServeBenchArgs),
+    /// The E-STOP with a stopped and a slow arm: time to its acknowledgement.
+    Estop(super::bench_estop::EstopBenchArgs),
 }
 
 #[derive(Args, Debug)]
@@ -247,6 +249,7 @@ pub fn run(command: &BenchCommand) -> Result<()> {
         BenchCommand::Mpc(args) => bench_mpc(args),
         BenchCommand::Drl(args) => bench_drl(args),
         BenchCommand::Serve(args) => super::bench_serve::run(args),
+        BenchCommand::Estop(args) => super::bench_estop::run(args),
     }
 }
 

@@ -93,16 +93,46 @@ pub fn run(args: &EvalArgs) -> Result<()> {
     }
 }
 
-/// The files a setup came from, for the report and for checking that shards match.
-fn setup_description(args: &EvalRunArgs) -> serde_json::Value {
-    let file = |p: &Option<PathBuf>| p.as_ref().map_or("embedded".to_owned(), |p| p.display().to_string());
-    serde_json::json!({
-        "scene": file(&args.setup.scene),
-        "params": file(&args.setup.params),
-        "urdf": file(&args.setup.urdf),
-        "cover": args.setup.cover.clone().unwrap_or_else(|| "paper".to_owned()),
-        "policy": file(&args.policy),
-    })
+/// The files a setup came from, each with the SHA-256 of its contents, for the report and for
+/// checking that shards match: two shards run with different files at the same path do not.
+fn setup_description(args: &EvalRunArgs) -> Result<serde_json::Value> {
+    let file = |p: &Option<PathBuf>| -> Result<String> {
+        match p {
+            None => Ok("embedded".to_owned()),
+            Some(p) => Ok(format!("{} (sha256 {})", p.display(), digest(std::slice::from_ref(p))?)),
+        }
+    };
+    let cover = match args.setup.cover.as_deref() {
+        None => "paper".to_owned(),
+        Some(name @ ("paper" | "fine")) => name.to_owned(),
+        Some(path) => file(&Some(PathBuf::from(path)))?,
+    };
+    let policy = match &args.policy {
+        None => "embedded".to_owned(),
+        Some(dir) => format!(
+            "{} (sha256 {})",
+            dir.display(),
+            digest(&[dir.join("policy.json"), dir.join("policy.safetensors")])?
+        ),
+    };
+    Ok(serde_json::json!({
+        "scene": file(&args.setup.scene)?,
+        "params": file(&args.setup.params)?,
+        "urdf": file(&args.setup.urdf)?,
+        "cover": cover,
+        "policy": policy,
+    }))
+}
+
+/// SHA-256 of the files' contents, one after the other, in hex.
+fn digest(files: &[PathBuf]) -> Result<String> {
+    use sha2::{Digest, Sha256};
+    let mut hash = Sha256::new();
+    for path in files {
+        let mut file = std::fs::File::open(path).with_context(|| format!("cannot read {}", path.display()))?;
+        std::io::copy(&mut file, &mut hash).with_context(|| format!("cannot read {}", path.display()))?;
+    }
+    Ok(hash.finalize().iter().map(|b| format!("{b:02x}")).collect())
 }
 
 /// The learning curve of the evaluated policy: the shipped one's, or `learning_curve.csv` beside
@@ -149,7 +179,7 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
     let plan = Plan {
         controllers: controllers_in_order,
         source,
-        setup: setup_description(args),
+        setup: setup_description(args)?,
     };
     let setup = args.setup.load()?;
     let controllers = Controllers::new(&setup, args.policy.as_deref())?;
@@ -203,6 +233,17 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
 }
 
 fn run_merge(args: &MergeArgs) -> Result<()> {
+    // Writing the report over one of its inputs would destroy that shard's results.
+    if let Ok(out) = args.out.canonicalize() {
+        for shard in &args.shards {
+            if shard.canonicalize().is_ok_and(|s| s == out) {
+                anyhow::bail!(
+                    "--out {} is one of the shard outputs being merged; choose another directory",
+                    args.out.display()
+                );
+            }
+        }
+    }
     let parts = args
         .shards
         .iter()

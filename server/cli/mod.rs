@@ -2,6 +2,7 @@
 //! work itself in the library.
 
 pub mod bench;
+pub mod bench_estop;
 pub mod bench_serve;
 pub mod eval;
 pub mod run;

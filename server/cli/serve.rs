@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::Args;
 use shared_control::api::authority::Access;
+use shared_control::api::listener::{DEFAULT_MAX_CONNECTIONS, ListenerLimits};
 use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::{Controllers, embedded};
 use shared_control::record::store::RecordingStore;
@@ -35,6 +36,13 @@ pub struct ServeArgs {
     /// Directory for the Rerun recording of every session (created if needed).
     #[arg(long, value_name = "DIR", default_value = "recordings")]
     pub recordings: PathBuf,
+    /// Also answer to this host name (repeatable). IP addresses and `localhost` always work;
+    /// any other name in a request's Host is refused, against DNS rebinding.
+    #[arg(long = "allow-host", value_name = "NAME")]
+    pub allow_hosts: Vec<String>,
+    /// Open connections at most, websockets included (all but 16 may be websockets).
+    #[arg(long, default_value_t = DEFAULT_MAX_CONNECTIONS, value_parser = clap::value_parser!(u16).range(32..))]
+    pub max_connections: u16,
     #[command(flatten)]
     pub setup: SetupArgs,
 }
@@ -69,6 +77,11 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             recordings,
             meshcat: args.meshcat.clone(),
             access: access(args)?,
+            allowed_hosts: args.allow_hosts.clone(),
+            limits: ListenerLimits {
+                max_connections: usize::from(args.max_connections),
+                ..ListenerLimits::default()
+            },
         };
         if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
             anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");

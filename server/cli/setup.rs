@@ -7,8 +7,8 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use shared_control::config::{Setup, SetupFiles};
 use shared_control::link::rtde::RobotAddress;
-use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
+use shared_control::reference::{MAX_TRACE_DURATION_S, Trace};
 
 /// Files replacing the embedded defaults.
 #[derive(Args, Debug, Clone)]
@@ -39,14 +39,11 @@ impl SetupArgs {
     }
 }
 
-/// Longest trace the generator makes (s): an hour at 100 Hz is 360 000 samples.
-pub const MAX_SYNTH_DURATION_S: f64 = 3600.0;
-
 /// Checks a requested generated-trace duration.
 pub fn check_duration(duration: f64) -> Result<f64> {
-    if !(duration.is_finite() && duration > synth::IDLE_S && duration <= MAX_SYNTH_DURATION_S) {
+    if !(duration.is_finite() && duration > synth::IDLE_S && duration <= MAX_TRACE_DURATION_S) {
         bail!(
-            "--duration {duration} must be longer than the {} s idle and at most {MAX_SYNTH_DURATION_S} s",
+            "--duration {duration} must be longer than the {} s idle and at most {MAX_TRACE_DURATION_S} s",
             synth::IDLE_S
         );
     }

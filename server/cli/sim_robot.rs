@@ -23,6 +23,10 @@ pub struct SimRobotArgs {
     /// Controller software version to report: 3.x is a CB3 (RTDE up to 125 Hz), 5.x an e-Series (500 Hz).
     #[arg(long, default_value = "3.15.7.106331")]
     version: ControllerVersion,
+    /// Answer every RTDE handshake request this many milliseconds late, like a loaded or
+    /// distant controller (to see what a client does meanwhile).
+    #[arg(long, default_value_t = 0, value_parser = clap::value_parser!(u64).range(..=10_000))]
+    reply_delay_ms: u64,
     #[command(flatten)]
     setup: SetupArgs,
 }
@@ -34,6 +38,7 @@ pub fn run(args: &SimRobotArgs) -> Result<()> {
         dashboard: SocketAddr::new(args.host, args.dashboard_port),
         script: SocketAddr::new(args.host, args.script_port),
         version: args.version,
+        reply_delay: std::time::Duration::from_millis(args.reply_delay_ms),
     };
     let robot = SimRobot::start(&setup, &options)
         .with_context(|| format!("cannot listen on {} (RTDE, dashboard and script ports)", args.host))?;

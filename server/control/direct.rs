@@ -22,6 +22,13 @@ pub struct DirectParams {
     pub damping: f64,
 }
 
+impl DirectParams {
+    pub fn validate(&self) -> Result<(), crate::checks::OutOfRange> {
+        crate::checks::positive("direct.gain", self.gain, 1e3)?;
+        crate::checks::positive("direct.damping", self.damping, 10.0)
+    }
+}
+
 /// Damped-least-squares tracking that ignores obstacles.
 pub struct DirectIk {
     arm: Arc<Arm>,

@@ -5,6 +5,8 @@
 use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
 
+use crate::checks::{OutOfRange, positive};
+
 use crate::robot::JointVector;
 
 /// Weights and shape parameters of the reward (paper Table 1; `urdf/params.toml`, `[reward]`).
@@ -23,6 +25,18 @@ pub struct RewardParams {
     pub g: f64,
     /// δ_O: distance scale of the obstacle penalty (29) (m).
     pub delta_o: f64,
+}
+
+impl RewardParams {
+    /// Every weight and scale positive and finite.
+    pub fn validate(&self) -> Result<(), OutOfRange> {
+        positive("reward.c1", self.c1, 1e9)?;
+        positive("reward.c2", self.c2, 1e9)?;
+        positive("reward.c3", self.c3, 1e9)?;
+        positive("reward.delta_t", self.delta_t, 10.0)?;
+        positive("reward.g", self.g, 100.0)?;
+        positive("reward.delta_o", self.delta_o, 10.0)
+    }
 }
 
 /// The terms of one step's reward.

@@ -2,10 +2,12 @@
 //! drives it; it guarantees that every command it passes on is inside the joint speed and
 //! acceleration limits ([`CommandLimiter`]), and that [`RobotLink::stop`] brings the arm to rest.
 
+mod estop;
 mod limiter;
 pub mod rtde;
 mod sim;
 
+pub use estop::{EstopEpoch, EstopLatch, Halt, HaltedLink};
 pub use limiter::CommandLimiter;
 pub use sim::SimLink;
 

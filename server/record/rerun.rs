@@ -3,8 +3,8 @@
 
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
 use nalgebra::{Isometry3, Point3};
@@ -185,6 +185,30 @@ fn blueprint() -> Blueprint {
     .with_auto_views(false)
 }
 
+/// The viewer layout ([`blueprint`]) as log messages, made once per process and copied into
+/// every file. re_sdk 0.36 makes them through a memory-sink stream whose storage holds the
+/// stream itself, so that stream and its two threads never end: made for every recording, that
+/// leaked two threads per console session; made once, it is four for the life of the process.
+fn blueprint_messages() -> Result<&'static [LogMsg], String> {
+    static MESSAGES: OnceLock<Result<Vec<LogMsg>, String>> = OnceLock::new();
+    let made = MESSAGES.get_or_init(|| {
+        let (carrier, storage) = RecordingStreamBuilder::new(APPLICATION)
+            .memory()
+            .map_err(|e| e.to_string())?;
+        blueprint()
+            .send(&carrier, BlueprintActivation::default())
+            .map_err(|e| e.to_string())?;
+        // The carrier's own store announcement stays behind; the blueprint's messages go on.
+        let carrier_id = carrier.store_info().map(|info| info.store_id);
+        Ok(storage
+            .take()
+            .into_iter()
+            .filter(|m| Some(m.store_id()) != carrier_id.as_ref())
+            .collect())
+    });
+    made.as_deref().map_err(Clone::clone)
+}
+
 impl RerunRecording {
     pub fn start(
         file: &SharedFile,
@@ -209,9 +233,13 @@ impl RerunRecording {
             })?;
         stream.set_sink(Box::new(SharedSink(file.sink.clone())));
         if !file.blueprint_sent.swap(true, Ordering::SeqCst) {
-            blueprint()
-                .send(&stream, BlueprintActivation::default())
-                .map_err(write_error(&path))?;
+            let messages = blueprint_messages().map_err(|message| RecordError::Write {
+                path: path.clone(),
+                message,
+            })?;
+            for message in messages {
+                stream.record_msg(message.clone());
+            }
         }
         let arm = setup.arm.clone();
         let lane_entities = lanes

@@ -1,7 +1,14 @@
 //! The console's recordings directory: where each session's `.rrd` goes, and what
 //! `GET /api/recordings` lists and serves. Only names this store made up (or that look like
-//! them) are ever opened, so no request can reach outside the directory.
+//! them) are ever opened, so no request can reach outside the directory; and only files that
+//! are what the server writes — regular files (no symlink, no second hard link), owned by the
+//! server's user, beginning with Rerun's file header — are listed or served, so a link or a
+//! foreign file planted in the directory is never handed out. Each session's file is created
+//! exclusively, so two servers on one directory never write the same file.
 
+use std::fs::Metadata;
+use std::io::{Read, Seek, SeekFrom};
+use std::os::unix::fs::{MetadataExt, OpenOptionsExt};
 use std::path::{Path, PathBuf};
 use std::time::{SystemTime, UNIX_EPOCH};
 
@@ -23,6 +30,39 @@ pub enum StoreError {
     BadName(String),
     #[error("no recording named `{0}`")]
     NotFound(String),
+}
+
+/// How every `.rrd` file begins (Rerun's stream header: magic and version).
+pub const RRD_MAGIC: &[u8; 4] = b"RRF2";
+
+/// The user this server runs as.
+fn server_uid() -> u32 {
+    // SAFETY: geteuid has no preconditions and cannot fail.
+    unsafe { libc::geteuid() }
+}
+
+/// Whether `meta` (from `symlink_metadata`) is a file this server could have written.
+fn is_ours(meta: &Metadata) -> bool {
+    meta.file_type().is_file() && meta.nlink() == 1 && meta.uid() == server_uid()
+}
+
+/// Opens `path` for reading without following a symlink (nor blocking on a FIFO), if it is one
+/// of ours and begins with the Rerun header (a file just created has no header yet; it is not
+/// served until it has).
+fn open_ours(path: &Path) -> std::io::Result<Option<std::fs::File>> {
+    let mut file = std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NOFOLLOW | libc::O_NONBLOCK)
+        .open(path)?;
+    if !is_ours(&file.metadata()?) {
+        return Ok(None);
+    }
+    let mut magic = [0u8; 4];
+    if file.read_exact(&mut magic).is_err() || &magic != RRD_MAGIC {
+        return Ok(None);
+    }
+    file.seek(SeekFrom::Start(0))?;
+    Ok(Some(file))
 }
 
 /// A directory of recordings.
@@ -74,10 +114,28 @@ impl RecordingStore {
         &self.dir
     }
 
-    /// Where session `id`, started now, is recorded.
-    pub fn session_path(&self, id: u64) -> PathBuf {
+    /// Creates the file session `id`, started now, is recorded in: `session-STAMP-ID.rrd`, or
+    /// `session-STAMP-ID-N.rrd` when another server took that name. Created exclusively, so no
+    /// two sessions ever write one file, and never through a link planted in the directory.
+    pub fn create_session_file(&self, id: u64) -> std::io::Result<PathBuf> {
         let now = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
-        self.dir.join(format!("session-{}-{id}.rrd", utc_stamp(now)))
+        let stem = format!("session-{}-{id}", utc_stamp(now));
+        for n in 1..=1000 {
+            let name = if n == 1 {
+                format!("{stem}.rrd")
+            } else {
+                format!("{stem}-{n}.rrd")
+            };
+            let path = self.dir.join(name);
+            match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
+                Ok(_) => return Ok(path),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => return Err(e),
+            }
+        }
+        Err(std::io::Error::other(format!(
+            "1000 files named {stem}*.rrd exist already"
+        )))
     }
 
     /// The recordings in the directory, newest first.
@@ -89,8 +147,9 @@ impl RecordingStore {
             .filter_map(Result::ok)
             .filter_map(|entry| {
                 let name = entry.file_name().into_string().ok()?;
+                // `DirEntry::metadata` does not follow symlinks.
                 let meta = entry.metadata().ok()?;
-                (valid_name(&name) && meta.is_file()).then(|| RecordingEntry {
+                (valid_name(&name) && is_ours(&meta)).then(|| RecordingEntry {
                     name,
                     bytes: meta.len(),
                     modified_unix_s: meta
@@ -105,16 +164,14 @@ impl RecordingStore {
         list
     }
 
-    /// The file of recording `name`, if it is one of ours and exists.
-    pub fn path_of(&self, name: &str) -> Result<PathBuf, StoreError> {
+    /// Recording `name`, opened for reading, if it is one of ours (see the module's comment).
+    pub fn open_recording(&self, name: &str) -> Result<std::fs::File, StoreError> {
         if !valid_name(name) {
             return Err(StoreError::BadName(name.to_owned()));
         }
-        let path = self.dir.join(name);
-        if path.is_file() {
-            Ok(path)
-        } else {
-            Err(StoreError::NotFound(name.to_owned()))
+        match open_ours(&self.dir.join(name)) {
+            Ok(Some(file)) => Ok(file),
+            _ => Err(StoreError::NotFound(name.to_owned())),
         }
     }
 }

@@ -2,6 +2,7 @@
 //! (metres), read from hand-trace files ([`Trace::parse`]) or generated ([`synth`]), and
 //! resampled to the control period.
 
+pub mod guard;
 mod parse;
 pub mod synth;
 
@@ -14,6 +15,13 @@ pub use parse::{MAX_TRACE_BYTES, TraceFormat};
 /// Farthest a reference point may be from the base origin (m). A UR5 reaches 0.85 m; a point
 /// beyond 1.5 m is a unit or frame mistake, not an ambitious operator.
 pub const MAX_REACH_M: f64 = 1.5;
+
+/// Longest trace accepted (s): an hour of teleoperation. Bounds everything made from a trace
+/// (resampled to the control period, at least 2 ms, it is at most 1.8 million points).
+pub const MAX_TRACE_DURATION_S: f64 = 3600.0;
+
+/// Most samples a trace may have (an hour at 500 Hz and more; about 64 MB in memory).
+pub const MAX_TRACE_SAMPLES: usize = 2_000_000;
 
 /// One reference sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,6 +84,14 @@ pub enum TraceProblem {
     },
     #[error("a trace needs at least 2 samples, found {found}")]
     TooFewSamples { found: usize },
+    #[error("more than {limit} samples (the sample limit)")]
+    TooManySamples { limit: usize },
+    #[error(
+        "time {t} s is {elapsed} s after the first sample; traces of at most {limit} s are accepted (the duration limit)"
+    )]
+    TooLong { t: f64, elapsed: f64, limit: f64 },
+    #[error("not a regular file")]
+    NotAFile,
     #[error("invalid JSON: {0}")]
     Json(String),
     #[error("not valid UTF-8 text")]
@@ -100,8 +116,13 @@ pub struct Trace {
     samples: Vec<TraceSample>,
 }
 
-/// Checks one sample against the previous one; shared by every way of building a trace.
-fn check_sample(previous: Option<&TraceSample>, sample: &TraceSample) -> Result<(), TraceProblem> {
+/// Checks one sample against the first and the previous one; shared by every way of building a
+/// trace.
+fn check_sample(
+    first: Option<&TraceSample>,
+    previous: Option<&TraceSample>,
+    sample: &TraceSample,
+) -> Result<(), TraceProblem> {
     for (field, value) in [("t", sample.t), ("x", sample.p.x), ("y", sample.p.y), ("z", sample.p.z)] {
         if !value.is_finite() {
             return Err(TraceProblem::NotFinite { field, value });
@@ -113,6 +134,15 @@ fn check_sample(previous: Option<&TraceSample>, sample: &TraceSample) -> Result<
         return Err(TraceProblem::TimeNotIncreasing {
             previous: previous.t,
             t: sample.t,
+        });
+    }
+    if let Some(first) = first
+        && sample.t - first.t > MAX_TRACE_DURATION_S
+    {
+        return Err(TraceProblem::TooLong {
+            t: sample.t,
+            elapsed: sample.t - first.t,
+            limit: MAX_TRACE_DURATION_S,
         });
     }
     let distance = sample.p.coords.norm();
@@ -137,9 +167,17 @@ impl Trace {
             location,
             problem,
         };
+        if samples.len() > MAX_TRACE_SAMPLES {
+            return Err(fail(
+                Location::Sample(MAX_TRACE_SAMPLES),
+                TraceProblem::TooManySamples {
+                    limit: MAX_TRACE_SAMPLES,
+                },
+            ));
+        }
         for (i, sample) in samples.iter().enumerate() {
             let previous = i.checked_sub(1).map(|j| &samples[j]);
-            check_sample(previous, sample).map_err(|p| fail(Location::Sample(i), p))?;
+            check_sample(samples.first(), previous, sample).map_err(|p| fail(Location::Sample(i), p))?;
         }
         if samples.len() < 2 {
             return Err(fail(

@@ -9,7 +9,7 @@ use std::path::Path;
 use nalgebra::Point3;
 use serde::Deserialize;
 
-use super::{Location, Trace, TraceError, TraceProblem, TraceSample, check_sample};
+use super::{Location, MAX_TRACE_SAMPLES, Trace, TraceError, TraceProblem, TraceSample, check_sample};
 
 /// Largest trace file accepted (50 MB): a 40 s trace at 1 kHz is about 2 MB.
 pub const MAX_TRACE_BYTES: u64 = 50_000_000;
@@ -49,7 +49,8 @@ struct WrappedJsonTrace {
 const FIELDS: [&str; 4] = ["t", "x", "y", "z"];
 
 impl Trace {
-    /// Reads a trace file, CSV or JSON (by content), refusing files over [`MAX_TRACE_BYTES`].
+    /// Reads a trace file, CSV or JSON (by content), refusing files over [`MAX_TRACE_BYTES`] and
+    /// anything but a regular file (a FIFO or a device would block or never end).
     pub fn load(path: &Path) -> Result<Self, TraceError> {
         let origin = path.display().to_string();
         let fail = |problem| TraceError {
@@ -57,6 +58,10 @@ impl Trace {
             location: Location::File,
             problem,
         };
+        let meta = std::fs::metadata(path).map_err(|e| fail(TraceProblem::Io(e.to_string())))?;
+        if !meta.is_file() {
+            return Err(fail(TraceProblem::NotAFile));
+        }
         let file = std::fs::File::open(path).map_err(|e| fail(TraceProblem::Io(e.to_string())))?;
         let size = file
             .metadata()
@@ -166,9 +171,17 @@ fn parse_csv(text: &str, origin: &str) -> Result<Trace, TraceError> {
             t: values[0],
             p: Point3::new(values[1], values[2], values[3]),
         };
-        check_sample(samples.last(), &sample).map_err(|problem| {
+        if samples.len() == MAX_TRACE_SAMPLES {
+            return Err(fail(
+                Location::Line { line, column: None },
+                TraceProblem::TooManySamples {
+                    limit: MAX_TRACE_SAMPLES,
+                },
+            ));
+        }
+        check_sample(samples.first(), samples.last(), &sample).map_err(|problem| {
             let column = match problem {
-                TraceProblem::TimeNotIncreasing { .. } => Some(1),
+                TraceProblem::TimeNotIncreasing { .. } | TraceProblem::TooLong { .. } => Some(1),
                 _ => None,
             };
             fail(Location::Line { line, column }, problem)

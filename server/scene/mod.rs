@@ -29,9 +29,28 @@ pub enum SceneError {
         name: String,
         reason: String,
     },
-    #[error("scene {origin}: table height {height} is not finite")]
+    #[error("scene {origin}: table height {height} m must be a number from {} to {} m (the arm stands on the table: its top is at or below the base)", TABLE_HEIGHT_M.start(), TABLE_HEIGHT_M.end())]
     InvalidTable { origin: String, height: f64 },
+    #[error("scene {origin}: {count} boxes; at most {MAX_BOXES} are accepted (the box limit)")]
+    TooManyBoxes { origin: String, count: usize },
 }
+
+/// Table heights accepted (m, world frame): from a pedestal 1.5 m tall to the base's own plane.
+pub const TABLE_HEIGHT_M: std::ops::RangeInclusive<f64> = -1.5..=0.0;
+
+/// Most boxes a scene may have: each adds constraints to every MPC step and shapes to every
+/// distance query.
+pub const MAX_BOXES: usize = 16;
+
+/// Farthest a box's centre may be from the base along any axis (m): a UR5 reaches 0.85 m; a
+/// box farther than this is a unit or frame mistake.
+pub const MAX_BOX_OFFSET_M: f64 = 3.0;
+
+/// Edge lengths accepted for a box (m).
+pub const BOX_SIZE_M: std::ops::RangeInclusive<f64> = 0.001..=3.0;
+
+/// Longest box name accepted.
+pub const MAX_BOX_NAME: usize = 64;
 
 /// The table top: the half-space below the plane z = `height` is solid.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -112,31 +131,49 @@ impl Scene {
         Self::parse(&text, &origin)
     }
 
+    /// Every number finite and inside the bounds above, names short and distinct: a scene that
+    /// passes gives exact distances and a solvable MPC.
     fn validate(&self, origin: &str) -> Result<(), SceneError> {
         if let Some(table) = self.table
-            && !table.height.is_finite()
+            && !(table.height.is_finite() && TABLE_HEIGHT_M.contains(&table.height))
         {
             return Err(SceneError::InvalidTable {
                 origin: origin.to_owned(),
                 height: table.height,
             });
         }
-        for b in &self.boxes {
+        if self.boxes.len() > MAX_BOXES {
+            return Err(SceneError::TooManyBoxes {
+                origin: origin.to_owned(),
+                count: self.boxes.len(),
+            });
+        }
+        for (i, b) in self.boxes.iter().enumerate() {
             let invalid = |reason: String| SceneError::InvalidBox {
                 origin: origin.to_owned(),
                 name: b.name.clone(),
                 reason,
             };
-            if b.center.iter().any(|c| !c.is_finite()) {
+            if b.name.is_empty() || b.name.chars().count() > MAX_BOX_NAME || b.name.chars().any(char::is_control) {
                 return Err(invalid(format!(
-                    "centre {:?} is not finite",
+                    "a box needs a name of 1 to {MAX_BOX_NAME} printable characters"
+                )));
+            }
+            if self.boxes[..i].iter().any(|other| other.name == b.name) {
+                return Err(invalid("another box has the same name".into()));
+            }
+            if b.center.iter().any(|c| !(c.is_finite() && c.abs() <= MAX_BOX_OFFSET_M)) {
+                return Err(invalid(format!(
+                    "centre {:?} must be finite and within {MAX_BOX_OFFSET_M} m of the base along each axis",
                     b.center.coords.as_slice()
                 )));
             }
-            if b.size.iter().any(|s| !(s.is_finite() && *s > 0.0)) {
+            if b.size.iter().any(|s| !(s.is_finite() && BOX_SIZE_M.contains(s))) {
                 return Err(invalid(format!(
-                    "size {:?} must be positive in x, y and z",
-                    b.size.as_slice()
+                    "size {:?} must be from {} to {} m in x, y and z",
+                    b.size.as_slice(),
+                    BOX_SIZE_M.start(),
+                    BOX_SIZE_M.end()
                 )));
             }
         }

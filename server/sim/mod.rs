@@ -28,6 +28,15 @@ pub struct ServoParams {
     pub lag_s: f64,
 }
 
+impl ServoParams {
+    /// A sub-step that divides a control period of `period` s at least once, and a lag below a
+    /// second.
+    pub fn validate(&self, period: f64) -> Result<(), crate::checks::OutOfRange> {
+        crate::checks::positive("servo.substep_s", self.substep_s, period)?;
+        crate::checks::positive("servo.lag_s", self.lag_s, 1.0)
+    }
+}
+
 /// The simulated arm's state and servo.
 #[derive(Debug, Clone)]
 pub struct Ur5Sim {

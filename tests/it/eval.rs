@@ -356,6 +356,28 @@ fn eval_command_takes_user_traces_and_shards_merge_on_the_command_line() {
     assert!(report.contains("3 user trace files"));
     assert!(report.contains("tracking_recorded.svg"));
 
+    // The merged report cannot be written over one of its inputs.
+    let before = std::fs::read(tmp.path().join("s1/results.json")).expect("results");
+    let o = shared_control(&["eval", "merge", &dir("s0"), &dir("s1"), "--out", &dir("s1")]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is one of the shard outputs"));
+    let after = std::fs::read(tmp.path().join("s1/results.json")).expect("results");
+    assert!(before == after, "the shard's results are intact");
+    // Shards run with different parameters at the same path do not merge.
+    let params = tmp.path().join("params.toml");
+    let params_arg = params.display().to_string();
+    std::fs::write(&params, shared_control::config::embedded::PARAMS).expect("write");
+    run(&["--shard", "0/2", "--params", &params_arg, "--out", &dir("p0")]);
+    std::fs::write(
+        &params,
+        shared_control::config::embedded::PARAMS.replace("gain = 8.0", "gain = 0.5"),
+    )
+    .expect("write");
+    run(&["--shard", "1/2", "--params", &params_arg, "--out", &dir("p1")]);
+    let o = shared_control(&["eval", "merge", &dir("p0"), &dir("p1"), "--out", &dir("pm")]);
+    assert!(!o.status.success(), "gains 8.0 and 0.5 merged");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("different plan"));
+
     // A malformed file stops the run with its name and line, before anything runs.
     std::fs::write(traces.join("broken.csv"), "t,x,y,z\n0,0.4,0.1,0.3\n0.1,0.4,oops,0.3\n").expect("write");
     let o = shared_control(&[

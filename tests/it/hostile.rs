@@ -150,3 +150,153 @@ async fn no_path_leads_outside_what_is_served() {
         );
     }
 }
+
+/// A console whose listener takes 64 connections, wants a request head within 1 s and a whole
+/// request within 2 s.
+async fn small_listener() -> std::net::SocketAddr {
+    use shared_control::api::ConsoleOptions;
+    use shared_control::api::listener::ListenerLimits;
+    let options = ConsoleOptions {
+        limits: ListenerLimits {
+            max_connections: 64,
+            header_timeout: Duration::from_secs(1),
+            request_timeout: Duration::from_secs(2),
+        },
+        ..ConsoleOptions::default()
+    };
+    crate::api::start_console(
+        shared_control::config::Controllers::new(&crate::common::setup(), None).expect("policy"),
+        options,
+    )
+    .await
+}
+
+/// Whether the server closed `stream` (a read returns end of file) within `within`.
+async fn closed_by_server(stream: &mut tokio::net::TcpStream, within: Duration) -> bool {
+    use tokio::io::AsyncReadExt;
+    let mut buf = [0u8; 1024];
+    let started = Instant::now();
+    while started.elapsed() < within {
+        match tokio::time::timeout(within, stream.read(&mut buf)).await {
+            Ok(Ok(0)) | Ok(Err(_)) => return true,
+            Ok(Ok(_)) => continue,
+            Err(_) => return false,
+        }
+    }
+    false
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn half_open_connections_cannot_lock_out_the_estop() {
+    let addr = small_listener().await;
+    // The operator's page holds its websocket before the flood.
+    let mut page = websocket(addr).await;
+    next(&mut page, "tick").await;
+    let mut flood = Vec::new();
+    for _ in 0..300 {
+        let mut s = tokio::net::TcpStream::connect(addr).await.expect("connect");
+        s.write_all(b"GET / HTTP/1.1\r\n").await.expect("half a request head");
+        flood.push(s);
+    }
+    // The E-STOP over the page's websocket, and from a client that connects now.
+    for socket in [&mut page, &mut websocket(addr).await] {
+        let sent = Instant::now();
+        crate::api::send(socket, serde_json::json!({ "type": "estop" })).await;
+        let ack = next(socket, "estop").await;
+        assert_eq!(ack["latched"], true);
+        assert!(sent.elapsed() < Duration::from_millis(100), "{:?}", sent.elapsed());
+    }
+    let (status, body) = http(addr, "POST", "/api/estop", "application/json", b"").await;
+    assert_eq!((status, body["latched"].as_bool()), (200, Some(true)), "{body}");
+    // The server never held more than its cap, and a head that does not come is cut off.
+    let last = flood.last_mut().expect("flood");
+    assert!(closed_by_server(last, Duration::from_secs(3)).await, "header timeout");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_body_that_trickles_in_is_cut_off() {
+    let addr = small_listener().await;
+    let mut s = tokio::net::TcpStream::connect(addr).await.expect("connect");
+    let head = format!(
+        "POST /api/sessions HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: 100\r\n\r\n{{"
+    );
+    s.write_all(head.as_bytes()).await.expect("head");
+    let started = Instant::now();
+    let mut response = Vec::new();
+    use tokio::io::AsyncReadExt;
+    loop {
+        let mut buf = [0u8; 4096];
+        tokio::select! {
+            read = s.read(&mut buf) => match read {
+                Ok(0) | Err(_) => break,
+                Ok(n) => {
+                    response.extend_from_slice(&buf[..n]);
+                    if response.windows(4).any(|w| w == b"\r\n\r\n") { break; }
+                }
+            },
+            () = tokio::time::sleep(Duration::from_millis(300)) => {
+                let _ = s.write_all(b" ").await;
+            }
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(5),
+            "the request was not cut off"
+        );
+    }
+    let text = String::from_utf8_lossy(&response);
+    assert!(text.starts_with("HTTP/1.1 408"), "{text}");
+    assert!(
+        started.elapsed() >= Duration::from_millis(1900),
+        "{:?}",
+        started.elapsed()
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn other_sites_and_rebound_names_cannot_drive_the_console() {
+    use crate::api::http_with;
+    let addr = start_server().await;
+    let session = br#"{"lanes": ["direct"], "source": {"kind": "live"}}"#;
+    // A cross-site "simple" request from a page on another origin.
+    let (status, body) = http_with(
+        addr,
+        "POST",
+        "/api/sessions",
+        &[("Origin", "http://evil.example"), ("Content-Type", "text/plain")],
+        session,
+    )
+    .await;
+    assert_eq!(status, 403, "{body}");
+    assert!(
+        body["error"]["message"]
+            .as_str()
+            .is_some_and(|m| m.contains("own page")),
+        "{body}"
+    );
+    // The console's own page may.
+    let own = format!("http://{addr}");
+    let (status, body) = http_with(
+        addr,
+        "POST",
+        "/api/sessions",
+        &[("Origin", own.as_str()), ("Content-Type", "application/json")],
+        session,
+    )
+    .await;
+    assert_eq!(status, 201, "{body}");
+    // DNS rebinding: evil.example resolving to 127.0.0.1 is same-origin with itself, but the
+    // console does not answer to that name, for REST or the websocket.
+    let mut stream = tokio::net::TcpStream::connect(addr).await.expect("connect");
+    let head = "GET /ws HTTP/1.1\r\nHost: evil.example:8080\r\nOrigin: http://evil.example:8080\r\n\
+                Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Version: 13\r\n\
+                Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n\r\n";
+    stream.write_all(head.as_bytes()).await.expect("write");
+    let mut reply = vec![0u8; 1024];
+    use tokio::io::AsyncReadExt;
+    let n = stream.read(&mut reply).await.expect("reply");
+    let reply = String::from_utf8_lossy(&reply[..n]);
+    assert!(reply.starts_with("HTTP/1.1 403"), "{reply}");
+    assert!(reply.contains("--allow-host evil.example"), "{reply}");
+    let (status, _) = http_with(addr, "GET", "/api/scene", &[("Host", "evil.example")], b"").await;
+    assert_eq!(status, 403);
+}

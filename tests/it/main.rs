@@ -6,10 +6,12 @@ mod cli;
 mod common;
 mod cover;
 mod episode;
+mod estop;
 mod eval;
 mod faults;
 mod hostile;
 mod kinematics;
+mod limits;
 mod mpc;
 mod naf;
 // Recording tests need the cargo feature `record` (on by default).

@@ -26,19 +26,48 @@ fn file_names_carry_the_utc_time_and_nothing_else_is_served() {
 
     let dir = tempfile::tempdir().expect("temp dir");
     let store = RecordingStore::open(&dir.path().join("recordings")).expect("store");
-    let path = store.session_path(7);
+    let path = store.create_session_file(7).expect("created");
     let name = path.file_name().and_then(|n| n.to_str()).expect("name").to_owned();
     assert!(name.starts_with("session-") && name.ends_with("-7.rrd"), "{name}");
-    std::fs::write(&path, b"x").expect("write");
+    // A second server on the same directory, in the same second, with the same session number,
+    // gets a file of its own.
+    let other = RecordingStore::open(&dir.path().join("recordings")).expect("store");
+    let second = other.create_session_file(7).expect("created");
+    assert_ne!(second, path);
+    assert!(second.to_string_lossy().ends_with("-7-2.rrd"), "{}", second.display());
+    std::fs::remove_file(&second).expect("remove");
+
     std::fs::write(store.dir().join("notes.txt"), b"x").expect("write");
     std::fs::write(dir.path().join("outside.rrd"), b"x").expect("write");
+    // Planted: a link to a file outside, and a link to one inside.
+    std::os::unix::fs::symlink("/etc/passwd", store.dir().join("evil.rrd")).expect("symlink");
+    std::os::unix::fs::symlink(&path, store.dir().join("alias.rrd")).expect("symlink");
     let listed: Vec<String> = store.list().into_iter().map(|e| e.name).collect();
     assert_eq!(listed, vec![name.clone()]);
-    assert_eq!(store.path_of(&name), Ok(path));
-    for bad in ["../outside.rrd", "a/b.rrd", ".hidden.rrd", "notes.txt", "..", ""] {
-        assert_eq!(store.path_of(bad), Err(StoreError::BadName(bad.to_owned())), "{bad}");
+    // Not served until it is a Rerun file (a session that has not written its header yet).
+    assert!(matches!(store.open_recording(&name), Err(StoreError::NotFound(_))));
+    std::fs::write(&path, b"RRF2 and the rest").expect("write");
+    let mut served = String::new();
+    std::io::Read::read_to_string(&mut store.open_recording(&name).expect("served"), &mut served).expect("read");
+    assert_eq!(served, "RRF2 and the rest", "from its first byte");
+    for planted in ["evil.rrd", "alias.rrd"] {
+        assert_eq!(
+            store.open_recording(planted).err(),
+            Some(StoreError::NotFound(planted.into())),
+            "{planted}"
+        );
     }
-    assert_eq!(store.path_of("gone.rrd"), Err(StoreError::NotFound("gone.rrd".into())));
+    for bad in ["../outside.rrd", "a/b.rrd", ".hidden.rrd", "notes.txt", "..", ""] {
+        assert_eq!(
+            store.open_recording(bad).err(),
+            Some(StoreError::BadName(bad.to_owned())),
+            "{bad}"
+        );
+    }
+    assert_eq!(
+        store.open_recording("gone.rrd").err(),
+        Some(StoreError::NotFound("gone.rrd".into()))
+    );
 }
 
 #[test]
@@ -265,8 +294,12 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
     assert!(b > a + 1.5, "the session goes on after the disk filled: {a} → {b}");
     let size = std::fs::metadata(dir.path().join(&name)).expect("file").len();
     assert!(size > 0 && size <= 200 * 1024, "{size}");
-    // The recorder learns of the failure at its next flush, which may wait out its 5 s timeout.
+    // The recorder learns of the failure at its next flush, which may wait out its 5 s timeout;
+    // then the status says so.
     std::thread::sleep(Duration::from_secs(6));
+    let status = request("GET", "/api/sessions", "").expect("status");
+    let error = status["recording_error"].as_str().unwrap_or_default();
+    assert!(error.contains("recording stopped at tick"), "{status}");
     // Ending the session whose recording failed does not hang: a new one starts at once.
     let live = r#"{"lanes": ["mpc"], "source": {"kind": "live"}}"#;
     let replaced = request("POST", "/api/sessions", live).expect("a new session starts");
@@ -280,5 +313,105 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
     assert!(
         stderr.contains("recording stopped") && stderr.contains("File too large"),
         "{stderr}"
+    );
+}
+
+#[test]
+fn a_removed_recordings_directory_is_shown_as_a_failed_recording() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let store = RecordingStore::open(&dir.path().join("gone")).expect("store");
+    let controllers = Controllers::new(&setup(), None).expect("shipped policy");
+    let console = shared_control::api::Console::start_with(
+        controllers,
+        shared_control::config::embedded::URDF.to_owned(),
+        ConsoleOptions {
+            recordings: Some(store),
+            ..ConsoleOptions::default()
+        },
+    )
+    .expect("console");
+    // The directory goes away (the default session's file with it).
+    std::fs::remove_dir_all(dir.path().join("gone")).expect("removed");
+    let mut frames = console.subscribe();
+    let status = console
+        .start_session(serde_json::from_value(json!({ "lanes": ["mpc"], "source": { "kind": "live" } })).expect("spec"))
+        .expect("the session runs without its recording");
+    assert_eq!(status.recording, None);
+    let error = status.recording_error.expect("the failure is in the status");
+    assert!(
+        error.contains("cannot create a recording") && error.contains("gone"),
+        "{error}"
+    );
+    // And in every frame.
+    let deadline = Instant::now() + Duration::from_secs(2);
+    loop {
+        assert!(Instant::now() < deadline, "no frame of the session");
+        if let Ok(text) = frames.try_recv() {
+            let frame: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+            if frame["type"] == "tick" && frame["session"]["id"] == status.id {
+                assert_eq!(frame["session"]["recording_error"], error.as_str());
+                break;
+            }
+        } else {
+            std::thread::sleep(Duration::from_millis(10));
+        }
+    }
+    console.shutdown();
+}
+
+/// Threads of process `pid` now.
+fn threads_of(pid: u32) -> usize {
+    std::fs::read_dir(format!("/proc/{pid}/task")).map_or(0, |d| d.count())
+}
+
+#[test]
+fn two_hundred_sessions_leave_no_threads_behind() {
+    use std::io::{BufRead, BufReader, Read, Write};
+    let dir = tempfile::tempdir().expect("temp dir");
+    let recordings = dir.path().to_str().expect("utf-8");
+    let mut server = std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"))
+        .args(["serve", "--addr", "127.0.0.1:0", "--recordings", recordings])
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("serve starts");
+    let mut stderr = BufReader::new(server.stderr.take().expect("stderr"));
+    let mut line = String::new();
+    let addr = loop {
+        line.clear();
+        assert!(
+            stderr.read_line(&mut line).expect("read") > 0,
+            "serve printed no address"
+        );
+        if let Some(rest) = line.split("console on http://").nth(1) {
+            break rest.split('/').next().expect("address").to_owned();
+        }
+    };
+    let post = |body: &str| {
+        let mut stream = std::net::TcpStream::connect(&addr).expect("connect");
+        let head = format!(
+            "POST /api/sessions HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}",
+            body.len()
+        );
+        stream.write_all(head.as_bytes()).expect("write");
+        let mut response = String::new();
+        stream.read_to_string(&mut response).expect("read");
+        assert!(response.starts_with("HTTP/1.1 201"), "{response}");
+    };
+    let spec = r#"{"lanes": ["drl", "mpc"], "source": {"kind": "trace", "id": "set1:0"}}"#;
+    post(spec);
+    std::thread::sleep(Duration::from_secs(1));
+    let one = threads_of(server.id());
+    for _ in 0..200 {
+        post(spec);
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // The replaced sessions' threads end within a tick or two, their recordings' once flushed.
+    std::thread::sleep(Duration::from_secs(3));
+    let after = threads_of(server.id());
+    server.kill().ok();
+    server.wait().ok();
+    assert!(
+        after <= one + 4,
+        "{one} threads with one session, {after} after 200 more"
     );
 }

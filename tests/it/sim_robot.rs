@@ -20,6 +20,7 @@ fn start() -> SimRobot {
             dashboard: any,
             script: any,
             version: "5.11.1.108318".parse::<ControllerVersion>().expect("version"),
+            reply_delay: Duration::ZERO,
         },
     )
     .expect("binds")
@@ -323,4 +324,49 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
     let reason = reason.expect("the lane reports the lost arm");
     assert!(reason.contains("connection to the arm lost"), "{reason}");
     console.shutdown();
+}
+
+#[test]
+fn a_frequency_near_zero_and_an_endless_script_line_are_survived() {
+    let robot = start();
+    let mut c = Client::connect(robot.rtde);
+    assert_eq!(
+        c.ask(Package::RequestProtocolVersion { version: 2 }),
+        Package::ProtocolVersionReply { accepted: true }
+    );
+    let names = ["timestamp"].map(String::from).to_vec();
+    let Package::SetupOutputsReply { .. } = c.ask(Package::SetupOutputs {
+        frequency: 1e-300,
+        names,
+    }) else {
+        panic!("an output setup reply");
+    };
+    assert_eq!(c.ask(Package::Start), Package::StartReply { accepted: true });
+    // Streamed at 1 Hz, the slowest a controller does: the first package comes at once.
+    assert!(matches!(c.receive(), Package::DataPackage { .. }));
+
+    // A script client that never ends its line is dropped once it passes the line limit.
+    let mut script = TcpStream::connect(robot.script).expect("script port");
+    script.set_read_timeout(Some(Duration::from_secs(5))).expect("timeout");
+    let chunk = vec![b'x'; 16 * 1024];
+    let mut sent = 0u64;
+    let cut = loop {
+        if script.write_all(&chunk).is_err() {
+            break true;
+        }
+        sent += chunk.len() as u64;
+        if sent > 4 * shared_control::link::rtde::sim_robot::MAX_SCRIPT_LINE {
+            let mut buf = [0u8; 1];
+            break matches!(script.read(&mut buf), Ok(0) | Err(_));
+        }
+    };
+    assert!(cut, "the endless line was not cut off");
+    // And the controller still takes commands.
+    let mut fresh = TcpStream::connect(robot.script).expect("script port");
+    let q0 = robot.q();
+    fresh
+        .write_all(b"speedj([0.2, 0, 0, 0, 0, 0], 1.0, 0.3)\n")
+        .expect("send");
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(robot.q()[0] - q0[0] > 0.02);
 }

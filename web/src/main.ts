@@ -361,6 +361,7 @@ class Console {
       else if (message.type === "session") void this.refreshRecordings();
       else if (message.type === "authority") this.authority(message);
       else if (message.type === "error") this.sessionLine.textContent = `server: ${message.message}`;
+      else if (message.type === "estop") this.sessionLine.textContent = "E-STOP latched: every arm holds; start a new session to move again";
     };
   }
 
@@ -387,7 +388,11 @@ class Console {
     const s = frame.session;
     const clock = s.duration_s ? `${s.ref_t.toFixed(1)} / ${s.duration_s.toFixed(1)} s` : `${s.ref_t.toFixed(1)} s`;
     const who = live ? (frame.operator_active ? " · operator active" : " · operator away: arms held") : "";
-    const recording = s.recording ? ` · recording ${s.recording}` : "";
+    const recording = s.recording_error
+      ? ` · recording failed: ${s.recording_error}`
+      : s.recording
+        ? ` · recording ${s.recording}`
+        : "";
     this.sessionLine.textContent = `session ${s.id} · ${s.state}${s.estop ? " (E-STOP)" : ""} · ${clock}${who}${recording}`;
     if (document.activeElement !== this.seek && s.duration_s) this.seek.value = String(s.ref_t);
     this.summary.replaceChildren(

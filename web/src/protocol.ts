@@ -46,6 +46,8 @@ export interface SessionStatus {
   duration_s: number | null;
   estop: boolean;
   recording: string | null;
+  /** Why the session's recording failed (it is readable up to its last flush); null if it did not. */
+  recording_error: string | null;
 }
 
 export interface TickFrame {
@@ -77,7 +79,14 @@ export interface AuthorityMessage {
   operator: string | null;
 }
 
-export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage;
+/** The server's acknowledgement of this client's E-STOP: the latch is set, every arm holds. */
+export interface EstopAck {
+  type: "estop";
+  latched: true;
+  session: SessionStatus | null;
+}
+
+export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage | EstopAck;
 
 export interface TraceInfo {
   id: string;

@@ -25,6 +25,7 @@ use self::constraints::{SphereConstraint, constraints_for};
 use self::predict::{PredictorKind, ReferencePredictor};
 use self::qp::{Margin, Qp, QpShape, StageModel};
 use super::{Controller, Observation, RewardParams};
+use crate::checks::{OutOfRange, count, positive, within};
 use crate::robot::{Arm, ArmPose, JointVector, SphereCover};
 use crate::scene::Scene;
 
@@ -66,6 +67,28 @@ pub struct MpcParams {
 
 fn default_solver_time_limit() -> f64 {
     0.03
+}
+
+impl MpcParams {
+    /// The invariants the solver needs, for a control period τs of `period` (s): at least one
+    /// step, one QP and one obstacle constraint; a clearance and tolerances that are numbers;
+    /// a QP budget inside the period.
+    pub fn validate(&self, period: f64) -> Result<(), OutOfRange> {
+        count("mpc.horizon", self.horizon, 1..=200)?;
+        count("mpc.sqp_iterations", self.sqp_iterations, 1..=100)?;
+        positive("mpc.sqp_tolerance", self.sqp_tolerance, 1.0)?;
+        positive("mpc.slack_penalty", self.slack_penalty, 1e12)?;
+        within("mpc.safety_margin_m", self.safety_margin_m, 0.0..=0.2)?;
+        count("mpc.constraint_slots", self.constraint_slots, 1..=256)?;
+        count("mpc.velocity_window", self.velocity_window, 2..=1000)?;
+        count(
+            "mpc.solver_max_iterations",
+            self.solver_max_iterations as usize,
+            1..=10_000,
+        )?;
+        positive("mpc.solver_tolerance", self.solver_tolerance, 1.0)?;
+        positive("mpc.solver_time_limit_s", self.solver_time_limit_s, period)
+    }
 }
 
 /// Counters of one episode, for the run summary.

@@ -59,6 +59,33 @@ pub struct NafParams {
     pub average_last_episodes: usize,
 }
 
+impl NafParams {
+    /// Sizes that fit in memory and rates that are numbers in their ranges.
+    pub fn validate(&self) -> Result<(), crate::checks::OutOfRange> {
+        use crate::checks::{count, positive, within};
+        count("naf.episodes", self.episodes, 1..=1_000_000)?;
+        count("naf.hidden_width", self.hidden_width, 1..=4096)?;
+        within("naf.gamma", f64::from(self.gamma), 0.0..=1.0)?;
+        positive("naf.tau", f64::from(self.tau), 1.0)?;
+        positive("naf.learning_rate", self.learning_rate, 1.0)?;
+        count("naf.batch_size", self.batch_size, 1..=65_536)?;
+        count("naf.updates_per_step", self.updates_per_step, 1..=1000)?;
+        count("naf.replay_capacity", self.replay_capacity, 1..=100_000_000)?;
+        count("naf.warmup_steps", self.warmup_steps, 0..=100_000_000)?;
+        within("naf.noise_scale", f64::from(self.noise_scale), 0.0..=100.0)?;
+        within("naf.noise_decay", f64::from(self.noise_decay), 0.0..=100.0)?;
+        within("naf.ou_theta", f64::from(self.ou_theta), 0.0..=100.0)?;
+        within("naf.ou_sigma", f64::from(self.ou_sigma), 0.0..=100.0)?;
+        positive("naf.reward_scale", f64::from(self.reward_scale), 1e6)?;
+        within("naf.clearance_margin_m", self.clearance_margin_m, 0.0..=0.5)?;
+        count(
+            "naf.average_last_episodes",
+            self.average_last_episodes,
+            0..=self.episodes,
+        )
+    }
+}
+
 /// A finished episode, for the learning curve.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EpisodeResult {

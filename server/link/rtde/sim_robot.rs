@@ -72,6 +72,9 @@ pub struct SimRobotOptions {
     pub dashboard: SocketAddr,
     pub script: SocketAddr,
     pub version: ControllerVersion,
+    /// How late every RTDE handshake reply comes, as from a loaded or distant controller (0:
+    /// at once). For testing what a client does while it waits.
+    pub reply_delay: Duration,
 }
 
 /// A running speed command: joint speeds until `until` (sim time), then rest.
@@ -260,8 +263,9 @@ impl SimRobot {
             std::thread::spawn(move || physics(controller, running));
         }
         let version = options.version;
+        let reply_delay = options.reply_delay;
         spawn_acceptor(rtde, running.clone(), controller.clone(), move |s, c, r| {
-            rtde_session(s, c, r, version)
+            rtde_session(s, c, r, version, reply_delay)
         });
         spawn_acceptor(dashboard, running.clone(), controller.clone(), move |s, c, _| {
             dashboard_session(s, c, version)
@@ -332,6 +336,7 @@ fn rtde_session(
     controller: Arc<Mutex<Controller>>,
     running: Arc<AtomicBool>,
     version: ControllerVersion,
+    reply_delay: Duration,
 ) {
     let _ = stream.set_nodelay(true);
     let _ = stream.set_read_timeout(Some(Duration::from_millis(1)));
@@ -374,7 +379,13 @@ fn rtde_session(
                         .iter()
                         .map(|n| fields::output_type(n).map_or("NOT_FOUND", |t| t.name()).to_owned())
                         .collect();
-                    let frequency = if frequency > 0.0 { frequency.min(max_hz) } else { max_hz };
+                    // A UR controller streams at 1 Hz to its maximum; anything else is clamped
+                    // (a frequency near 0 would be a period of centuries).
+                    let frequency = if frequency.is_finite() && frequency > 0.0 {
+                        frequency.clamp(1.0, max_hz)
+                    } else {
+                        max_hz
+                    };
                     outputs = Recipe::from_type_names(1, &types)
                         .ok()
                         .map(|r| (r, names.clone(), frequency));
@@ -417,6 +428,9 @@ fn rtde_session(
                 Package::TextMessage { .. } => None,
                 _ => None,
             };
+            if reply.is_some() && !reply_delay.is_zero() {
+                std::thread::sleep(reply_delay);
+            }
             if let Some(reply) = reply
                 && let Ok(bytes) = reply.encode()
                 && stream.write_all(&bytes).is_err()
@@ -514,13 +528,34 @@ pub fn parse_speedj(line: &str) -> Option<(JointVector, f64, f64)> {
     Some((JointVector::from_column_slice(&speeds), a, t))
 }
 
+/// Longest script line taken (bytes); a client sending more without a newline is dropped,
+/// instead of being buffered without end.
+pub const MAX_SCRIPT_LINE: u64 = 64 * 1024;
+
 /// The script port: `speedj`/`stopj`/`speedl` lines, or a whole `def …` program (ur_rtde's).
+/// Every motion command is logged at debug level (`RUST_LOG=shared_control=debug`), so what a
+/// client sent can be read back.
 fn script_session(stream: TcpStream, controller: Arc<Mutex<Controller>>) {
-    for line in BufReader::new(stream).lines() {
-        let Ok(line) = line else {
+    let mut reader = BufReader::new(stream);
+    let mut bytes = Vec::new();
+    loop {
+        bytes.clear();
+        match (&mut reader).take(MAX_SCRIPT_LINE + 1).read_until(b'\n', &mut bytes) {
+            Ok(0) | Err(_) => return,
+            Ok(_) if !bytes.ends_with(b"\n") && bytes.len() as u64 > MAX_SCRIPT_LINE => {
+                tracing::warn!("sim-robot: a script line over {MAX_SCRIPT_LINE} bytes; closing the script connection");
+                return;
+            }
+            Ok(_) => {}
+        }
+        let Ok(line) = std::str::from_utf8(&bytes) else {
+            tracing::warn!("sim-robot: a script line that is not UTF-8; closing the script connection");
             return;
         };
         let line = line.trim();
+        if line.starts_with("speed") || line.starts_with("stop") {
+            tracing::debug!("sim-robot script: {line}");
+        }
         let mut c = lock(&controller);
         if line.starts_with("def ") {
             // A program upload: take it for ur_rtde's control script, now running and ready.
