@@ -35,6 +35,9 @@ pub use messages::ClientMessage;
 use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
 use traces::TraceStore;
 
+/// How long starting a session waits for the last one's recording to be finished.
+const RECORDING_FINISH_WAIT: std::time::Duration = std::time::Duration::from_secs(1);
+
 /// Frames buffered per websocket client before a slow one starts missing frames.
 const FRAME_BUFFER: usize = 64;
 
@@ -158,8 +161,9 @@ impl Console {
     }
 
     /// Replaces the running session with a new one: the explicit reset after an E-STOP. The
-    /// old session is retired at once (its lanes can only stop their arms) and its threads are
-    /// left to finish on their own, so that neither this call nor an E-STOP waits for a slow arm.
+    /// old session is retired at once (its lanes can only stop their arms); this waits for its
+    /// recording to be finished (a tick, up to a second on a stalled disk), not for its lanes,
+    /// which finish on their own: neither this call nor an E-STOP waits for a slow arm.
     pub fn start_session(&self, spec: SessionSpec) -> Result<SessionStatus, ApiError> {
         self.start_session_from(spec, self.estop.epoch())
     }
@@ -197,6 +201,9 @@ impl Console {
         let old = lock(&self.session).replace(session);
         if let Some(old) = old {
             old.retire();
+            // Its recording is complete when this returns (a tick, a flush), unless the disk
+            // stalls; its lanes may take longer (a slow arm), and are not waited for.
+            old.wait_for_recording(RECORDING_FINISH_WAIT);
             let name = format!("session-{}-end", old.id());
             // Without a thread to wait on it, the retired session's threads still end by
             // themselves (its drop only retires it).

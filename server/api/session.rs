@@ -212,6 +212,8 @@ pub struct Session {
     seed: StatusSeed,
     halt: Halt,
     metronome: Option<JoinHandle<()>>,
+    /// Closed by the metronome once the session's recording is finished (its last tick is past).
+    recorded: Receiver<()>,
 }
 
 /// A session request that cannot be honoured.
@@ -304,6 +306,7 @@ impl Session {
             recording: recorder.as_ref().map(SessionRecorder::file_name),
             recording_error,
         };
+        let (recorded_tx, recorded) = mpsc::channel();
         let metronome = {
             let playback = playback.clone();
             let metronome_halt = halt.clone();
@@ -332,6 +335,7 @@ impl Session {
                         period,
                         status,
                         recorder,
+                        recorded: recorded_tx,
                     }
                     .run()
                 })
@@ -348,6 +352,7 @@ impl Session {
             seed,
             halt,
             metronome: Some(metronome),
+            recorded,
         })
     }
 
@@ -455,6 +460,12 @@ impl Session {
 
     /// Ends the session without waiting: from now on its lanes may only stop their arms, and
     /// its threads finish on their own (within a tick, or when a lane's link gives up).
+    /// Waits up to `timeout` for the session's recording to be finished (after [`Session::retire`],
+    /// within a tick or a flush), so that a file is complete when the next session starts.
+    pub fn wait_for_recording(&self, timeout: Duration) {
+        let _ = self.recorded.recv_timeout(timeout);
+    }
+
     pub fn retire(&self) {
         lock(&self.playback).state = SessionState::Stopped;
         self.halt.retire();
@@ -539,6 +550,8 @@ struct Metronome {
     period: f64,
     status: StatusSeed,
     recorder: Option<SessionRecorder>,
+    /// Dropped when the recording is finished.
+    recorded: mpsc::Sender<()>,
 }
 
 impl Metronome {
@@ -661,6 +674,7 @@ impl Metronome {
         }
         // The recording is finished off the control threads, and only after the last tick.
         drop(self.recorder.take());
+        drop(self.recorded);
         // Closing the order channels ends the lane threads, which stop their arms.
         for lane in &mut self.lanes {
             let (dead, _) = mpsc::sync_channel(1);

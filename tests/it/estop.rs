@@ -273,9 +273,17 @@ async fn an_order_queued_while_the_arm_was_stopped_never_runs_after_the_estop() 
     let q0 = tokio::task::block_in_place(|| robot.q());
 
     robot.signal("-STOP");
-    let (code, created) = send_json(addr, "POST", "/api/sessions", &trace_session("direct")).await;
-    assert_eq!(code, 201, "{created}");
-    assert_eq!(created["state"], "playing");
+    // Session A, then B, on the stopped arm: neither request waits for it.
+    for _ in 0..2 {
+        let started = Instant::now();
+        let (code, created) = send_json(addr, "POST", "/api/sessions", &trace_session("direct")).await;
+        assert_eq!(code, 201, "{created}");
+        assert_eq!(created["state"], "playing");
+        assert!(
+            started.elapsed() < Duration::from_millis(500),
+            "a new session waits for no arm"
+        );
+    }
     tokio::time::sleep(Duration::from_millis(300)).await;
     let (latency, _) = estop(&mut socket).await;
     assert!(
@@ -358,8 +366,19 @@ async fn sessions_piled_on_a_slow_arm_neither_delay_the_estop_nor_move_it() {
         latency < Duration::from_millis(100),
         "E-STOP acknowledged after {latency:?}"
     );
-    tokio::time::sleep(Duration::from_millis(500)).await;
+    // Nor does a scene change undo it.
+    let (code, scene) = crate::api::http(addr, "GET", "/api/scene", "application/json", b"").await;
+    assert_eq!(code, 200);
+    let (code, _) = send_json(addr, "PUT", "/api/scene", &scene).await;
+    assert_eq!(code, 200);
+    tokio::time::sleep(Duration::from_secs(1)).await;
     assert_eq!(robot.speed_lines_after(acknowledged), Vec::<String>::new());
+    let now = status(addr).await;
+    assert_eq!(
+        (now["state"].as_str(), now["estop"].as_bool()),
+        (Some("stopped"), Some(true)),
+        "{now}"
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

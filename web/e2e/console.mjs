@@ -2,8 +2,9 @@
 // playwright-core): starts `shared-control serve` on a free port, loads the page, runs a
 // DRL-vs-MPC side-by-side session on a built-in trace, checks that both arms move and the plots
 // update, finds the session's recording listed with its download link and viewer command,
-// uploads a malformed trace and expects the error inline, saves a screenshot, and with an
-// operator token checks that only the page holding it drives.
+// uploads a malformed trace and expects the error inline, presses the E-STOP and expects the
+// page to say so and the arms to hold, saves a screenshot, and with an operator token checks
+// that only the page holding it drives.
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/console.mjs [screenshot.png]
 
@@ -122,6 +123,20 @@ try {
   assert.match(message, /broken\.csv \(line 3, column 3\)/);
   assert.match(message, /oops/);
 
+  // The E-STOP: within 2 s the page says the session is stopped by it, and the arms hold still.
+  await page.click("#estop");
+  await page.waitForFunction(() => /stopped \(E-STOP\)/.test(document.querySelector("#session-line")?.textContent ?? ""), null, {
+    timeout: 2000,
+  });
+  const held = await page.evaluate(() => window.consoleState.snapshot());
+  await page.waitForTimeout(1000);
+  const still = await page.evaluate(() => window.consoleState.snapshot());
+  for (const lane of [0, 1]) {
+    const moved = Math.max(...still.frame.lanes[lane].q.map((v, i) => Math.abs(v - held.frame.lanes[lane].q[i])));
+    assert.ok(moved < 0.02, `lane ${lane} moved ${moved} rad in the second after the E-STOP`);
+    assert.ok(still.frame.lanes[lane].held, `lane ${lane} is held`);
+  }
+
   await page.screenshot({ path: screenshot, fullPage: true });
   assert.deepEqual(pageErrors, [], "no errors in the page");
 
@@ -157,7 +172,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: both arms moved, ${after.plotted} ticks plotted, recording listed, upload error shown, token: operator drives and viewer is refused; screenshot ${screenshot}`,
+    `e2e ok: both arms moved, ${after.plotted} ticks plotted, recording listed, upload error shown, E-STOP shown and held, token: operator drives and viewer is refused; screenshot ${screenshot}`,
   );
 } finally {
   await browser?.close();
