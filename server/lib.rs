@@ -5,7 +5,8 @@
 //! Everything runs one closed loop ([`episode::run`]): reference ([`reference`]) → controller
 //! ([`control`]) → link to an arm ([`link`], simulated by [`sim`]) → reward
 //! ([`control::reward`]), over the arm model ([`robot`]) and its surroundings ([`scene`]),
-//! configured by [`config`]. Equation numbers refer to the paper (`shared/paper.md`).
+//! configured by [`config`], whose numbers are range-checked with [`checks`]. Equation numbers
+//! refer to the paper (`shared/paper.md`).
 
 pub mod api;
 pub mod checks;

@@ -2,7 +2,9 @@
 //! for the scene, controllers, traces and sessions, and one websocket (`/ws`) that streams a
 //! frame every control tick and takes the operator's target, heartbeat, e-stop and session
 //! commands. The control loops run on their own threads ([`session`]); this side only reads
-//! their frames from a broadcast channel, so no client can slow a tick.
+//! their frames from a broadcast channel, so no client can slow a tick. The listener bounds
+//! connections and their timing ([`listener`]); requests from other sites or under unknown host
+//! names are refused ([`site`]); the E-STOP trips a latch without taking a lock.
 
 mod assets;
 pub mod authority;

@@ -30,6 +30,7 @@ impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         let status = match &self {
             ApiError::Session(SessionError::Stopped) => StatusCode::CONFLICT,
+            ApiError::Session(SessionError::Threads(_)) => StatusCode::SERVICE_UNAVAILABLE,
             ApiError::Session(_) => StatusCode::BAD_REQUEST,
             ApiError::UnknownTrace(_) | ApiError::UnknownSession(_) => StatusCode::NOT_FOUND,
             ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
@@ -198,13 +199,10 @@ pub async fn upload_trace(State(console): State<Arc<Console>>, request: Request)
     };
     match Trace::parse(&bytes, format, &name) {
         Ok(trace) => match write(&console.traces).insert(trace) {
-            Some(info) => (StatusCode::CREATED, Json(info)).into_response(),
-            None => error(
+            Ok(info) => (StatusCode::CREATED, Json(info)).into_response(),
+            Err(full) => error(
                 StatusCode::INSUFFICIENT_STORAGE,
-                format!(
-                    "{} traces are stored, the most kept; DELETE /api/traces/ID one first",
-                    super::traces::MAX_UPLOADS
-                ),
+                format!("{full}; DELETE /api/traces/ID one first"),
             ),
         },
         Err(e) => (StatusCode::BAD_REQUEST, Json(json!({ "error": UploadError::from(&e) }))).into_response(),

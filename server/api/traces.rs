@@ -19,6 +19,21 @@ const BUILTIN_SETS: [TraceSet; 3] = [TraceSet::Set1, TraceSet::Set2, TraceSet::S
 /// Most uploaded traces kept at once.
 pub const MAX_UPLOADS: usize = 64;
 
+/// Most samples the uploaded traces may hold together (about 256 MB in memory): a trace may
+/// have up to [`crate::reference::MAX_TRACE_SAMPLES`], but not every upload slot at once.
+pub const MAX_STORED_SAMPLES: usize = 8_000_000;
+
+/// Why an upload cannot be kept.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StoreFull {
+    #[error("{MAX_UPLOADS} traces are stored, the most kept")]
+    Count,
+    #[error(
+        "the stored traces hold {stored} samples and this one {adding}; together they may hold {MAX_STORED_SAMPLES}"
+    )]
+    Samples { stored: usize, adding: usize },
+}
+
 /// A trace as listed to clients.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct TraceInfo {
@@ -86,16 +101,21 @@ fn builtin(id: &str) -> Option<Trace> {
 }
 
 impl TraceStore {
-    /// Keeps an uploaded trace; `None` when the store is full.
-    pub fn insert(&mut self, trace: Trace) -> Option<TraceInfo> {
+    /// Keeps an uploaded trace, unless the store is full.
+    pub fn insert(&mut self, trace: Trace) -> Result<TraceInfo, StoreFull> {
         if self.uploaded.len() >= MAX_UPLOADS {
-            return None;
+            return Err(StoreFull::Count);
+        }
+        let stored: usize = self.uploaded.values().map(|t| t.samples().len()).sum();
+        let adding = trace.samples().len();
+        if stored + adding > MAX_STORED_SAMPLES {
+            return Err(StoreFull::Samples { stored, adding });
         }
         self.next_id += 1;
         let id = self.next_id;
         let listed = info(format!("upload:{id}"), "uploaded", &trace);
         self.uploaded.insert(id, Arc::new(trace));
-        Some(listed)
+        Ok(listed)
     }
 
     /// Forgets an uploaded trace; false when there was none by that id.

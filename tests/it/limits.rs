@@ -272,3 +272,31 @@ async fn live_targets_are_slew_limited_and_kept_above_the_table() {
         "it ends on the floor of the workspace: {last:?}"
     );
 }
+
+#[test]
+fn uploads_together_hold_a_bounded_number_of_samples() {
+    use shared_control::api::traces::{MAX_STORED_SAMPLES, StoreFull, TraceStore};
+    use shared_control::reference::{MAX_TRACE_SAMPLES, TraceSample};
+    let big = || {
+        let samples = (0..MAX_TRACE_SAMPLES)
+            .map(|i| TraceSample {
+                t: i as f64 * 1e-3,
+                p: Point3::new(0.4, 0.1, 0.3),
+            })
+            .collect();
+        Trace::new("big", samples).expect("a trace at the sample limit")
+    };
+    let mut store = TraceStore::default();
+    for _ in 0..MAX_STORED_SAMPLES / MAX_TRACE_SAMPLES {
+        store.insert(big()).expect("room for it");
+    }
+    let refused = store.insert(big()).expect_err("the store is full");
+    assert_eq!(
+        refused,
+        StoreFull::Samples {
+            stored: MAX_STORED_SAMPLES,
+            adding: MAX_TRACE_SAMPLES
+        }
+    );
+    assert!(refused.to_string().contains("may hold 8000000"), "{refused}");
+}
