@@ -152,6 +152,16 @@ impl SlowController {
             .collect()
     }
 
+    /// When the first stopj line after `t` arrived.
+    fn first_stop_after(&self, t: Instant) -> Option<Instant> {
+        self.lines
+            .lock()
+            .expect("lines")
+            .iter()
+            .find(|(at, line)| *at >= t && line.starts_with("stopj"))
+            .map(|(at, _)| *at)
+    }
+
     fn speed_lines(&self) -> usize {
         self.lines
             .lock()
@@ -361,10 +371,19 @@ async fn sessions_piled_on_a_slow_arm_neither_delay_the_estop_nor_move_it() {
         assert!(Instant::now() < deadline, "the new session commands the arm");
         tokio::time::sleep(Duration::from_millis(50)).await;
     }
+    let sent = Instant::now();
     let (latency, acknowledged) = estop(&mut socket).await;
     assert!(
         latency < Duration::from_millis(100),
         "E-STOP acknowledged after {latency:?}"
+    );
+    // The lane stops its arm within a tick (plus scheduling).
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    let stopped = robot.first_stop_after(sent).expect("a stop line after the E-STOP");
+    let within = stopped.saturating_duration_since(sent);
+    assert!(
+        within < Duration::from_millis(80),
+        "the stop line came {within:?} after the E-STOP"
     );
     // Nor does a scene change undo it.
     let (code, scene) = crate::api::http(addr, "GET", "/api/scene", "application/json", b"").await;
