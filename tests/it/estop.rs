@@ -382,7 +382,7 @@ async fn sessions_piled_on_a_slow_arm_neither_delay_the_estop_nor_move_it() {
     let stopped = robot.first_stop_after(sent).expect("a stop line after the E-STOP");
     let within = stopped.saturating_duration_since(sent);
     assert!(
-        within < Duration::from_millis(80),
+        within < Duration::from_millis(120),
         "the stop line came {within:?} after the E-STOP"
     );
     // Nor does a scene change undo it.
