@@ -380,7 +380,20 @@ impl Controllers {
         &self.setup
     }
 
-    /// A controller of `kind`, in its initial state.
+    /// A controller of `kind` for real time (a live session, a real arm): with the wall-clock
+    /// budgets that keep a command inside its tick (the MPC's QP time limit). Offline drivers
+    /// use [`Controllers::build`], whose results never depend on the machine's load.
+    pub fn build_real_time(&self, kind: ControllerKind) -> Box<dyn Controller> {
+        match kind {
+            ControllerKind::Mpc if !self.replaced.iter().any(|(k, _)| *k == kind) => {
+                Box::new(self.setup.mpc().with_time_budget())
+            }
+            _ => self.build(kind),
+        }
+    }
+
+    /// A controller of `kind`, in its initial state, for offline runs: bounded by iterations,
+    /// never by the wall clock.
     pub fn build(&self, kind: ControllerKind) -> Box<dyn Controller> {
         if let Some((_, factory)) = self.replaced.iter().find(|(k, _)| *k == kind) {
             return factory(&self.setup);

@@ -319,12 +319,36 @@ impl<'a> Episode<'a> {
 
 /// Runs `controller` on `link` along `reference`, from the link's current state, for as many
 /// control periods as the reference lasts. `on_step` sees every record as it is made. The arm
-/// is stopped at the end, and when the link fails.
+/// is stopped at the end, and when the link fails. Offline: no wall-clock deadline, so the
+/// result is the same under any load (compute times are measured and reported, not acted on).
 pub fn run(
     setup: &Setup,
     reference: &Trace,
     controller: &mut dyn Controller,
     link: &mut dyn RobotLink,
+    on_step: &mut dyn FnMut(&StepRecord),
+) -> Result<EpisodeLog, EpisodeError> {
+    run_paced(setup, reference, controller, link, None, on_step)
+}
+
+/// [`run`] on a real arm, in real time: a command computed after its tick's deadline (one
+/// period) is replaced by a stop ([`Episode::with_deadline`]).
+pub fn run_in_real_time(
+    setup: &Setup,
+    reference: &Trace,
+    controller: &mut dyn Controller,
+    link: &mut dyn RobotLink,
+    on_step: &mut dyn FnMut(&StepRecord),
+) -> Result<EpisodeLog, EpisodeError> {
+    run_paced(setup, reference, controller, link, Some(setup.period()), on_step)
+}
+
+fn run_paced(
+    setup: &Setup,
+    reference: &Trace,
+    controller: &mut dyn Controller,
+    link: &mut dyn RobotLink,
+    deadline_s: Option<f64>,
     on_step: &mut dyn FnMut(&StepRecord),
 ) -> Result<EpisodeLog, EpisodeError> {
     let period = setup.period();
@@ -333,6 +357,9 @@ pub fn run(
         return Err(EpisodeError::EmptyReference);
     }
     let mut episode = Episode::start(setup, controller, link);
+    if let Some(deadline) = deadline_s {
+        episode = episode.with_deadline(deadline);
+    }
     let mut steps = Vec::with_capacity(targets.len() - 1);
     for window in targets.windows(2) {
         let record = episode.step(window[0], || window[1])?;

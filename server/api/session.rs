@@ -715,7 +715,7 @@ fn spawn_lane(index: usize, kind: ControllerKind, context: &SessionContext, halt
         overruns: 0,
         error: None,
     }));
-    let controller = context.controllers.build(kind);
+    let controller = context.controllers.build_real_time(kind);
     let operator = context.operator.clone();
     let published = frame.clone();
     let robot = context.robot.clone();

@@ -72,13 +72,19 @@ pub fn run(args: &RunArgs) -> Result<()> {
             record_error = Some(e);
         }
     };
-    let mut controller = Controllers::new(&setup, args.policy.as_deref())?.build(args.controller);
+    let controllers = Controllers::new(&setup, args.policy.as_deref())?;
+    // On the simulator the result must not depend on the machine's load; on a real arm every
+    // command must be in time for its tick.
     let log = match args.robot.address()? {
-        None => episode::run(&setup, &trace, controller.as_mut(), &mut setup.sim_link(), &mut on_step)?,
+        None => {
+            let mut controller = controllers.build(args.controller);
+            episode::run(&setup, &trace, controller.as_mut(), &mut setup.sim_link(), &mut on_step)?
+        }
         Some(address) => {
+            let mut controller = controllers.build_real_time(args.controller);
             let mut link = RtdeLink::connect(&address, setup.arm.limits().clone(), setup.period())
                 .with_context(|| format!("cannot drive the arm at ur://{}", address.host))?;
-            episode::run(&setup, &trace, controller.as_mut(), &mut link, &mut on_step)?
+            episode::run_in_real_time(&setup, &trace, controller.as_mut(), &mut link, &mut on_step)?
         }
     };
     // The episode's figures are written and printed whatever became of the recording; a

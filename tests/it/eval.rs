@@ -409,3 +409,141 @@ fn an_evaluation_without_controllers_or_traces_is_refused() {
     let empty = plan(vec![ControllerKind::Direct], vec![], 1, 10.0);
     assert!(eval::evaluate(&empty, None, &controllers, None, &|| {}).is_err());
 }
+
+/// Two processes that keep both cores busy while they live.
+struct Load(Vec<std::process::Child>);
+
+impl Load {
+    fn start() -> Self {
+        Self(
+            (0..2)
+                .map(|_| {
+                    std::process::Command::new("sh")
+                        .args(["-c", "while :; do :; done"])
+                        .spawn()
+                        .expect("a busy loop starts")
+                })
+                .collect(),
+        )
+    }
+}
+
+impl Drop for Load {
+    fn drop(&mut self) {
+        for child in &mut self.0 {
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
+}
+
+#[test]
+fn the_same_evaluation_gives_the_same_numbers_alone_and_on_a_loaded_machine() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    // A QP budget no solve meets (1 µs): were it applied offline, every MPC tick would fall back.
+    let params = tmp.path().join("params.toml");
+    std::fs::write(
+        &params,
+        shared_control::config::embedded::PARAMS
+            .replace("solver_time_limit_s = 0.03", "solver_time_limit_s = 0.000001"),
+    )
+    .expect("write");
+    let dir = |name: &str| tmp.path().join(name).display().to_string();
+    let params_arg = params.display().to_string();
+    let eval = |out: &str, params: Option<&str>| {
+        let mut args = vec![
+            "eval",
+            "--controllers",
+            "drl,mpc",
+            "--sets",
+            "set1,set2",
+            "--trajectories",
+            "2",
+            "--duration",
+            "12",
+            "--seed",
+            "2026",
+        ];
+        if let Some(p) = params {
+            args.extend(["--params", p]);
+        }
+        let out = dir(out);
+        args.extend(["--out", out.as_str()]);
+        let o = shared_control(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        without_timing(Output::read(Path::new(&out)).expect("output"))
+    };
+    let alone = eval("alone", Some(&params_arg));
+    let loaded = {
+        let _load = Load::start();
+        eval("loaded", Some(&params_arg))
+    };
+    assert_eq!(alone.results, loaded.results, "the load changed the numbers");
+    assert_eq!(alone.series, loaded.series);
+    // Nor does the number of worker threads (rayon's split of the traces, and the order in
+    // which episodes finish).
+    let one_thread = std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"))
+        .env("RAYON_NUM_THREADS", "1")
+        .args([
+            "eval",
+            "--controllers",
+            "drl,mpc",
+            "--sets",
+            "set1,set2",
+            "--trajectories",
+            "2",
+        ])
+        .args([
+            "--duration",
+            "12",
+            "--seed",
+            "2026",
+            "--params",
+            &params_arg,
+            "--out",
+            &dir("one"),
+        ])
+        .output()
+        .expect("eval runs");
+    assert!(
+        one_thread.status.success(),
+        "{}",
+        String::from_utf8_lossy(&one_thread.stderr)
+    );
+    let one = without_timing(Output::read(Path::new(&dir("one"))).expect("output"));
+    assert_eq!(alone.results, one.results, "one worker thread changed the numbers");
+    // And the budget never acted: the episodes are those of the shipped parameters.
+    let shipped = eval("shipped", None);
+    assert_eq!(alone.results.episodes, shipped.results.episodes);
+    for episode in &alone.results.episodes {
+        let summary = episode.summary.as_ref().expect("summary");
+        if let Some(mpc) = summary.controller_report.get("mpc") {
+            assert_eq!(mpc["fallback_ticks"], 0, "{mpc}");
+        }
+    }
+}
+
+#[test]
+fn training_writes_the_same_policy_alone_and_on_a_loaded_machine() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let train = |out: &str| {
+        let out = tmp.path().join(out);
+        let o = shared_control(&[
+            "train",
+            "--episodes",
+            "6",
+            "--seed",
+            "3",
+            "--out",
+            out.to_str().expect("path"),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        std::fs::read(out.join("policy.safetensors")).expect("policy written")
+    };
+    let alone = train("alone");
+    let loaded = {
+        let _load = Load::start();
+        train("loaded")
+    };
+    assert!(alone == loaded, "the policy depends on the machine's load");
+}

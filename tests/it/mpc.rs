@@ -419,22 +419,28 @@ fn the_fine_cover_also_avoids_the_box() {
 }
 
 #[test]
-fn a_solve_over_its_time_budget_is_abandoned_for_the_fallback() {
+fn a_solve_over_its_time_budget_is_abandoned_for_the_fallback_in_real_time_only() {
     let mut s = setup();
-    // A budget no solve can meet (1 µs): every tick gives its QP up and falls back, so an
-    // overrunning solver cannot hold the command past its tick.
+    // A budget no solve can meet (1 µs). In real time every tick gives its QP up and falls
+    // back, so an overrunning solver cannot hold the command past its tick.
     s.params.mpc.solver_time_limit_s = 1e-6;
-    let mut controller = mpc(&s);
-    let log = simulate(&s, &mut controller, &synth::generate(TraceSet::Set1, 4, 0, 8.0));
+    let trace = synth::generate(TraceSet::Set1, 4, 0, 8.0);
+    let mut controller = mpc(&s).with_time_budget();
+    let log = simulate(&s, &mut controller, &trace);
     let stats = controller.stats();
     assert_eq!(stats.fallback_ticks, log.steps.len(), "{stats:?}");
     assert!(
         log.steps.iter().all(|r| r.qd == JointVector::zeros()),
         "no plan: the arm is held"
     );
-    // The shipped budget (30 ms) is never what limits a solve on the default problem.
-    let s = setup();
-    let mut controller = mpc(&s);
-    simulate(&s, &mut controller, &synth::generate(TraceSet::Set1, 4, 0, 8.0));
-    assert_eq!(controller.stats().fallback_ticks, 0);
+    // Offline the budget is not applied: the same episode as with the shipped one, step for
+    // step, however long the solves took.
+    let mut offline = mpc(&s);
+    let unbudgeted = simulate(&s, &mut offline, &trace);
+    assert_eq!(offline.stats().fallback_ticks, 0);
+    let shipped = setup();
+    let mut reference = mpc(&shipped);
+    let with_shipped = simulate(&shipped, &mut reference, &trace);
+    let commands = |log: &shared_control::episode::EpisodeLog| log.steps.iter().map(|r| r.qd).collect::<Vec<_>>();
+    assert_eq!(commands(&unbudgeted), commands(&with_shipped));
 }

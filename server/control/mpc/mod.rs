@@ -59,8 +59,9 @@ pub struct MpcParams {
     pub solver_max_iterations: u32,
     /// Feasibility and duality-gap tolerance of each QP.
     pub solver_tolerance: f64,
-    /// Wall-clock budget of each QP (s): a solve that overruns it is abandoned and the tick
-    /// falls back to the last plan, so a slow solve can never hold the command past its tick.
+    /// Wall-clock budget of each QP (s) in real time ([`Mpc::with_time_budget`]): a solve that
+    /// overruns it is abandoned and the tick falls back to the last plan, so a slow solve can
+    /// never hold the command past its tick. Offline runs have no budget.
     #[serde(default = "default_solver_time_limit")]
     pub solver_time_limit_s: f64,
 }
@@ -168,7 +169,7 @@ impl Mpc {
             limit_acceleration: params.limit_acceleration,
             max_iterations: params.solver_max_iterations,
             tolerance: params.solver_tolerance,
-            time_limit_s: params.solver_time_limit_s,
+            time_limit_s: f64::INFINITY,
         });
         let pose = arm.pose(&JointVector::zeros());
         Self {
@@ -187,6 +188,15 @@ impl Mpc {
             cover,
             counters: Counters::default(),
         }
+    }
+
+    /// For real time (a live session, a real arm): every QP gets the wall-clock budget
+    /// `solver_time_limit_s`, and one that overruns it is abandoned for the last plan. Offline
+    /// (training, evaluation, `run` on the simulator) there is no budget: a solve is bounded by
+    /// `solver_max_iterations` only, so the results are the same however busy the machine is.
+    pub fn with_time_budget(mut self) -> Self {
+        self.qp.set_time_limit(self.params.solver_time_limit_s);
+        self
     }
 
     /// The obstacle constraints imposed at every predicted step.

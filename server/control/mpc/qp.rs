@@ -67,7 +67,8 @@ pub struct QpShape {
     pub max_iterations: u32,
     /// Clarabel's feasibility and duality-gap tolerance.
     pub tolerance: f64,
-    /// Clarabel's time limit per solve (s).
+    /// Clarabel's time limit per solve (s): `f64::INFINITY` offline, where only the iteration
+    /// limit bounds a solve, so that results never depend on how busy the machine is.
     pub time_limit_s: f64,
 }
 
@@ -177,6 +178,13 @@ pub struct Qp {
 }
 
 impl Qp {
+    /// Gives every solve from now on a wall-clock budget of `seconds` (see
+    /// [`QpShape::time_limit_s`]); the solver is set up again with it.
+    pub fn set_time_limit(&mut self, seconds: f64) {
+        self.shape.time_limit_s = seconds;
+        self.solver = None;
+    }
+
     pub fn new(shape: QpShape) -> Self {
         Self {
             n: STAGE * shape.horizon,
