@@ -10,7 +10,11 @@ COPY server server
 COPY urdf urdf
 COPY static static
 COPY tests tests
-RUN cargo build --release --locked --bin shared-control
+# The line tables (for developers' backtraces: 350 MB of the binary's 380) stay in the build
+# stage; the symbols go into the image, so a panic in the container's log still names its
+# functions (32 MB).
+RUN cargo build --release --locked --bin shared-control \
+ && objcopy --strip-debug target/release/shared-control
 
 FROM debian:bookworm-slim
 RUN useradd --system --create-home --home-dir /data shared-control

@@ -16,7 +16,7 @@ use std::time::{Duration, Instant};
 use rand::Rng;
 use serde::Serialize;
 
-use super::session::lock;
+use crate::sync::lock;
 
 /// A lease not renewed for this long lapses, and another client may take control.
 pub const LEASE_TIMEOUT: Duration = Duration::from_secs(2);

@@ -22,7 +22,7 @@ use tokio::net::TcpListener;
 use tokio::sync::oneshot;
 use tower::ServiceExt;
 
-use super::session::lock;
+use crate::sync::lock;
 
 /// Slots that websockets may never take, so that plain requests (a page load, a REST E-STOP)
 /// always find room.

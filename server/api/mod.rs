@@ -1,7 +1,7 @@
 //! The browser console's server (axum): the static app and the robot description, a REST API
 //! for the scene, controllers, traces and sessions, and one websocket (`/ws`) that streams a
 //! frame every control tick and takes the operator's target, heartbeat, e-stop and session
-//! commands. The control loops run on their own threads ([`session`]); this side only reads
+//! commands. The control loops run on their own threads ([`crate::live`]); this side only reads
 //! their frames from a broadcast channel, so no client can slow a tick. The listener bounds
 //! connections and their timing ([`listener`]); requests from other sites or under unknown host
 //! names are refused ([`site`]); the E-STOP trips a latch without taking a lock.
@@ -11,7 +11,6 @@ pub mod authority;
 pub mod listener;
 pub mod messages;
 mod rest;
-pub mod session;
 pub mod site;
 pub mod traces;
 mod ws;
@@ -30,11 +29,12 @@ use tokio::sync::broadcast;
 use crate::config::{ControllerKind, Controllers, Setup};
 use crate::link::rtde::RobotAddress;
 use crate::link::{EstopEpoch, EstopLatch};
+use crate::live::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec};
 use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
+use crate::sync::{lock, read};
 use authority::{Access, Authority};
 pub use messages::ClientMessage;
-use session::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, lock};
 use traces::TraceStore;
 
 /// How long starting a session waits for the last one's recording to be finished.
@@ -96,15 +96,6 @@ pub enum ApiError {
     UnknownSession(u64),
     #[error("the session thread could not be joined")]
     Internal,
-}
-
-/// Only `std::sync` locks here: a poisoned one still holds valid data (see [`lock`]).
-fn read<T>(l: &RwLock<T>) -> std::sync::RwLockReadGuard<'_, T> {
-    l.read().unwrap_or_else(|p| p.into_inner())
-}
-
-fn write<T>(l: &RwLock<T>) -> std::sync::RwLockWriteGuard<'_, T> {
-    l.write().unwrap_or_else(|p| p.into_inner())
 }
 
 impl Console {

@@ -14,13 +14,14 @@ use serde_json::json;
 use tokio::io::AsyncReadExt;
 
 use super::authority::AuthorityError;
-use super::session::{SessionError, SessionSpec};
 use super::traces::UploadError;
-use super::{ApiError, Console, read, write};
+use super::{ApiError, Console};
 use crate::config::ControllerKind;
+use crate::live::{HEARTBEAT_TIMEOUT, SessionError, SessionSpec};
 use crate::record::store::StoreError;
 use crate::reference::{Trace, TraceFormat};
 use crate::scene::Scene;
+use crate::sync::{read, write};
 
 fn error(status: StatusCode, message: impl Into<String>) -> Response {
     (status, Json(json!({ "error": { "message": message.into() } }))).into_response()
@@ -79,7 +80,7 @@ pub async fn model(State(console): State<Arc<Console>>) -> Response {
         "period_s": setup.period(),
         "home": setup.params.episode.home,
         "tool_link": setup.arm.link_name(setup.arm.tool_link()),
-        "heartbeat_timeout_s": super::session::HEARTBEAT_TIMEOUT.as_secs_f64(),
+        "heartbeat_timeout_s": HEARTBEAT_TIMEOUT.as_secs_f64(),
     }))
     .into_response()
 }

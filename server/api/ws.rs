@@ -21,8 +21,8 @@ use super::Console;
 use super::authority::{Access, AuthorityError};
 use super::listener::ConnectionSlot;
 use super::messages::ClientMessage;
-use super::session::lock;
 use crate::reference::MAX_REACH_M;
+use crate::sync::lock;
 
 /// Largest client message accepted (bytes).
 const MAX_MESSAGE_BYTES: usize = 16 * 1024;

@@ -14,11 +14,11 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use futures_util::{SinkExt, StreamExt};
 use serde::Serialize;
-use shared_control::api::session::{SessionSpec, SourceSpec};
 use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::{ControllerKind, Controllers, embedded};
 use shared_control::episode::TimingStats;
 use shared_control::link::rtde::RobotAddress;
+use shared_control::live::{SessionSpec, SourceSpec};
 use tokio_tungstenite::tungstenite::Message;
 
 use super::setup::SetupArgs;

@@ -167,12 +167,12 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             .collect::<Result<_, String>>()
             .map_err(anyhow::Error::msg)?;
         let live = args.operator_hz > 0.0;
-        let spec = api::session::SessionSpec {
+        let spec = shared_control::live::SessionSpec {
             lanes,
             source: if live {
-                api::session::SourceSpec::Live
+                shared_control::live::SourceSpec::Live
             } else {
-                api::session::SourceSpec::Trace {
+                shared_control::live::SourceSpec::Trace {
                     id: "set1:0".to_owned(),
                 }
             },

@@ -25,6 +25,7 @@
 pub mod meshcat;
 #[cfg(feature = "record")]
 mod rerun;
+pub mod sink;
 pub mod store;
 
 use std::path::{Path, PathBuf};

@@ -12,6 +12,7 @@ mod faults;
 mod hostile;
 mod kinematics;
 mod limits;
+mod live;
 mod mpc;
 mod naf;
 // Recording tests need the cargo feature `record` (on by default).

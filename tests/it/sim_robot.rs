@@ -256,10 +256,10 @@ fn a_controller_that_goes_away_stops_the_episode_within_a_tick() {
 
 #[test]
 fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
-    use shared_control::api::session::{SessionSpec, SourceSpec};
     use shared_control::api::{Console, ConsoleOptions};
     use shared_control::config::{ControllerKind, Controllers, embedded};
     use shared_control::link::rtde::RobotAddress;
+    use shared_control::live::{SessionSpec, SourceSpec};
     let s = setup();
     let robot = start();
     let address = RobotAddress {

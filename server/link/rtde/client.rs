@@ -17,6 +17,7 @@ use std::time::{Duration, Instant};
 use super::codec::{self, Direction, Package, Recipe, Value};
 use crate::link::{ArmState, CommandLimiter, LinkError, RobotLink};
 use crate::robot::{JointLimits, JointVector};
+use crate::sync::lock;
 
 /// The fields read from the controller.
 const OUTPUTS: [&str; 7] = [
@@ -78,10 +79,6 @@ pub struct RtdeLink {
     period: Duration,
     next_tick: Instant,
     started: Instant,
-}
-
-fn lock(m: &Mutex<Latest>) -> std::sync::MutexGuard<'_, Latest> {
-    m.lock().unwrap_or_else(|p| p.into_inner())
 }
 
 fn io(what: &str, addr: impl std::fmt::Display) -> impl Fn(std::io::Error) -> LinkError {

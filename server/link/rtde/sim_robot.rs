@@ -20,6 +20,7 @@ use super::fields;
 use crate::config::Setup;
 use crate::robot::JointVector;
 use crate::sim::Ur5Sim;
+use crate::sync::lock;
 
 /// The physics rate (Hz), an e-Series controller's.
 pub const PHYSICS_HZ: f64 = 500.0;
@@ -215,10 +216,6 @@ fn zero(t: DataType) -> Value {
         DataType::Vector6Int32 => Value::Vector6Int32([0; 6]),
         DataType::Vector6Uint32 => Value::Vector6Uint32([0; 6]),
     }
-}
-
-fn lock(c: &Mutex<Controller>) -> std::sync::MutexGuard<'_, Controller> {
-    c.lock().unwrap_or_else(|p| p.into_inner())
 }
 
 /// A running simulated controller; [`SimRobot::shutdown`] stops its threads.

@@ -1,0 +1,236 @@
+//! A lane: one controller driving one arm (simulated, or a real one over RTDE) on its own
+//! control thread, one episode step per order from the metronome. It publishes what it reached
+//! in its [`LaneFrame`]. Every order and every command is checked against the session's
+//! [`Halt`] (E-STOP or retirement); an order older than two periods is held, never run late.
+
+use std::sync::mpsc::{self, Receiver, SyncSender};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use nalgebra::Point3;
+use serde::Serialize;
+
+use super::{Operator, SessionContext};
+use crate::config::ControllerKind;
+use crate::control::RewardTerms;
+use crate::control::reward::Returns;
+use crate::episode::Episode;
+use crate::link::rtde::RtdeLink;
+use crate::link::{Halt, HaltedLink, RobotLink};
+use crate::reference::guard::step_towards;
+use crate::robot::JointVector;
+use crate::sync::lock;
+
+/// What one lane reached at the last tick (part of every tick frame).
+#[derive(Debug, Clone, Serialize)]
+pub struct LaneFrame {
+    pub lane: usize,
+    pub controller: ControllerKind,
+    pub q: JointVector,
+    pub qd: JointVector,
+    pub p_e: Point3<f64>,
+    /// The reference the reached state is scored against (p_d one period after the order's).
+    pub p_d: Point3<f64>,
+    pub reward: RewardTerms,
+    /// d_O (m); `null` with no obstacles.
+    pub d_o: Option<f64>,
+    pub collision: bool,
+    #[serde(rename = "J_n")]
+    pub j_n: f64,
+    #[serde(rename = "J_hat_n")]
+    pub j_hat_n: f64,
+    pub compute_us: f64,
+    /// Controller steps taken (held ticks do not count).
+    pub steps: usize,
+    pub collision_steps: usize,
+    /// Smallest d_O so far (m).
+    pub min_distance_m: Option<f64>,
+    /// RMS of ‖p_e − p_d‖ over the steps so far (m).
+    pub tracking_rmse_m: f64,
+    /// Largest compute time so far (µs).
+    pub compute_max_us: f64,
+    /// The arm is being held at rest this tick (operator lost, paused, finished, e-stop).
+    pub held: bool,
+    /// Ticks this lane missed because it was still busy with an earlier one.
+    pub missed_ticks: u64,
+    /// Commands computed too late for their tick, and replaced by a stop.
+    pub overruns: usize,
+    /// Set when the lane's link failed; the lane then stops.
+    pub error: Option<String>,
+}
+
+/// One tick's instruction to a lane.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct TickOrder {
+    pub p_d: Point3<f64>,
+    /// p_d one period on, for scoring the state reached; `None` for live: read the operator's
+    /// target after the tick.
+    pub p_d_next: Option<Point3<f64>>,
+    pub hold: bool,
+    /// When the metronome gave the order: one found older than a period is stale.
+    pub issued: Instant,
+}
+
+pub(super) struct Lane {
+    pub orders: SyncSender<TickOrder>,
+    pub frame: Arc<Mutex<LaneFrame>>,
+    pub missed: u64,
+    pub thread: Option<JoinHandle<()>>,
+}
+
+pub(super) fn spawn_lane(
+    index: usize,
+    kind: ControllerKind,
+    context: &SessionContext,
+    halt: &Halt,
+) -> std::io::Result<Lane> {
+    let (orders, inbox) = mpsc::sync_channel::<TickOrder>(1);
+    let setup = context.controllers.setup().clone();
+    let home = setup.params.episode.home;
+    let frame = Arc::new(Mutex::new(LaneFrame {
+        lane: index,
+        controller: kind,
+        q: home,
+        qd: JointVector::zeros(),
+        p_e: setup.arm.tool_position(&home),
+        p_d: setup.arm.tool_position(&home),
+        reward: RewardTerms::default(),
+        d_o: None,
+        collision: false,
+        j_n: 0.0,
+        j_hat_n: 0.0,
+        compute_us: 0.0,
+        steps: 0,
+        collision_steps: 0,
+        min_distance_m: None,
+        tracking_rmse_m: 0.0,
+        compute_max_us: 0.0,
+        held: true,
+        missed_ticks: 0,
+        overruns: 0,
+        error: None,
+    }));
+    let controller = context.controllers.build_real_time(kind);
+    let operator = context.operator.clone();
+    let published = frame.clone();
+    let robot = context.robot.clone();
+    let seat = context.robot_seat.clone();
+    let halt = halt.clone();
+    let thread = std::thread::Builder::new()
+        .name(format!("lane-{index}-{kind}"))
+        .spawn(move || {
+            let link: Box<dyn RobotLink> = match robot {
+                None => Box::new(setup.sim_link()),
+                Some(r) => {
+                    // One lane at a time talks to the arm: wait until the last session's has let go.
+                    let _seat = lock(&seat);
+                    if halt.is_set() {
+                        return;
+                    }
+                    match RtdeLink::connect(&r, setup.arm.limits().clone(), setup.period()) {
+                        Ok(link) => {
+                            let link = HaltedLink::new(Box::new(link), halt.clone());
+                            return run_lane(setup, controller, Box::new(link), inbox, operator, published, halt);
+                        }
+                        Err(e) => {
+                            lock(&published).error = Some(format!("cannot connect to the arm at {}: {e}", r.host));
+                            return;
+                        }
+                    }
+                }
+            };
+            let link = HaltedLink::new(link, halt.clone());
+            run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
+        })?;
+    Ok(Lane {
+        orders,
+        frame,
+        missed: 0,
+        thread: Some(thread),
+    })
+}
+
+/// A lane's control thread: one episode, a step per order, until the orders stop.
+fn run_lane(
+    setup: crate::config::Setup,
+    mut controller: Box<dyn crate::control::Controller>,
+    mut link: Box<dyn RobotLink>,
+    inbox: Receiver<TickOrder>,
+    operator: Arc<Mutex<Operator>>,
+    frame: Arc<Mutex<LaneFrame>>,
+    halt: Halt,
+) {
+    let period = setup.period();
+    // An order is picked up within a period (the lane may be finishing the last tick); two mean
+    // it waited in the channel while the lane could not take it.
+    let stale_after = Duration::from_secs_f64(2.0 * period);
+    let targets = setup.params.targets;
+    let table_height = setup.scene.table.map(|t| t.height);
+    let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(period);
+    let mut returns = Returns::default();
+    let mut squared_error = 0.0;
+    while let Ok(order) = inbox.recv() {
+        // A halted session only stops; an order that waited two periods (the lane was connecting,
+        // or stalled) is out of date and is not executed late.
+        if order.hold || halt.is_set() || order.issued.elapsed() > stale_after {
+            match episode.hold() {
+                Ok(state) => {
+                    let mut f = lock(&frame);
+                    f.q = state.q;
+                    f.qd = JointVector::zeros();
+                    f.p_e = episode.tool_position();
+                    f.held = true;
+                    f.reward = RewardTerms::default();
+                }
+                Err(e) => {
+                    lock(&frame).error = Some(e.to_string());
+                    break;
+                }
+            }
+            continue;
+        }
+        // Live: the state reached is scored against the operator's target after the tick, bounded
+        // as the metronome bounds it.
+        let reached = || {
+            order.p_d_next.unwrap_or_else(|| {
+                let target = targets.clamp_to_workspace(&lock(&operator).target, table_height);
+                step_towards(&order.p_d, &target, targets.max_step(period))
+            })
+        };
+        let step = episode.step(order.p_d, reached);
+        match step {
+            Ok(record) => {
+                returns.add(&record.reward);
+                squared_error += (record.p_e - record.p_d).norm_squared();
+                let mut f = lock(&frame);
+                f.q = record.q;
+                f.qd = record.qd;
+                f.p_e = record.p_e;
+                f.p_d = record.p_d;
+                f.reward = record.reward;
+                f.d_o = record.d_o.is_finite().then_some(record.d_o);
+                f.collision = record.collision;
+                f.j_n = returns.j_n;
+                f.j_hat_n = returns.j_hat_n;
+                f.compute_us = record.compute_us;
+                f.compute_max_us = f.compute_max_us.max(record.compute_us);
+                f.steps += 1;
+                f.collision_steps += usize::from(record.collision);
+                if let Some(d) = f.d_o {
+                    f.min_distance_m = Some(f.min_distance_m.map_or(d, |m| m.min(d)));
+                }
+                f.tracking_rmse_m = (squared_error / f.steps as f64).sqrt();
+                f.overruns = episode.overruns();
+                f.held = false;
+            }
+            Err(e) => {
+                lock(&frame).error = Some(e.to_string());
+                break;
+            }
+        }
+    }
+    if let Err(e) = episode.stop() {
+        tracing::error!("could not stop the arm of a lane: {e}");
+    }
+}

@@ -1,0 +1,221 @@
+//! The metronome: the session's clock thread. Every control period it decides the tick's
+//! reference p_d (the trace's, or the operator's target, bounded by [`TargetParams`]), hands it
+//! to every lane, and one period later publishes what the lanes reached as one JSON frame on the
+//! broadcast channel, and to the recording. Nothing a client does can delay a tick: frames are
+//! fire-and-forget, and a lane that is still busy simply misses the tick.
+
+use std::sync::mpsc::{self, TrySendError};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use nalgebra::Point3;
+use serde::Serialize;
+use tokio::sync::broadcast;
+
+use super::lane::{Lane, LaneFrame, TickOrder};
+use super::playback::{Playback, SessionState};
+use super::{Operator, SessionStatus, StatusSeed};
+use crate::link::Halt;
+use crate::record::LaneSample;
+use crate::record::sink::SessionRecorder;
+use crate::reference::Trace;
+use crate::reference::guard::{TargetParams, step_towards};
+use crate::sync::lock;
+
+/// The tick frame, as clients receive it.
+#[derive(Serialize)]
+struct TickFrame<'a> {
+    #[serde(rename = "type")]
+    kind: &'static str,
+    /// Seconds since the server started.
+    t: f64,
+    /// Tick number within the session.
+    k: u64,
+    session: SessionStatus,
+    p_d: Point3<f64>,
+    /// Live sessions: whether the operator's heartbeat is current.
+    operator_active: bool,
+    lanes: &'a [LaneFrame],
+}
+
+pub(super) struct Metronome {
+    pub(super) lanes: Vec<Lane>,
+    /// Bounds on the reference, and the table they keep live targets above.
+    pub(super) targets: TargetParams,
+    pub(super) table_height: Option<f64>,
+    /// The reference of the last tick, and the trace time it was for.
+    pub(super) reference: Option<(f64, Point3<f64>)>,
+    pub(super) playback: Arc<Mutex<Playback>>,
+    pub(super) halt: Halt,
+    pub(super) trace: Option<Arc<Trace>>,
+    pub(super) operator: Arc<Mutex<Operator>>,
+    pub(super) frames: broadcast::Sender<Arc<str>>,
+    pub(super) started: Instant,
+    pub(super) period: f64,
+    pub(super) status: StatusSeed,
+    pub(super) recorder: Option<SessionRecorder>,
+    /// Controller steps of each lane at the last recorded tick: a lane is recorded when it stepped.
+    pub(super) recorded_steps: Vec<usize>,
+    /// Dropped when the recording is finished.
+    pub(super) recorded: mpsc::Sender<()>,
+}
+
+impl Metronome {
+    /// What the recording gets of this tick: every lane that stepped since the last tick, and
+    /// the reference it was scored against (the tick's `p_d` when none stepped).
+    fn stepped(&mut self, p_d: Point3<f64>, lanes: &[LaneFrame]) -> (Point3<f64>, Vec<Option<LaneSample>>) {
+        let mut reference = p_d;
+        let samples = lanes
+            .iter()
+            .zip(&mut self.recorded_steps)
+            .map(|(frame, steps)| {
+                let stepped = frame.steps > *steps;
+                *steps = frame.steps;
+                stepped.then(|| {
+                    reference = frame.p_d;
+                    LaneSample {
+                        q: frame.q,
+                        qd: frame.qd,
+                        p_e: frame.p_e,
+                        reward: frame.reward,
+                        d_o: frame.d_o,
+                        j_n: frame.j_n,
+                        j_hat_n: frame.j_hat_n,
+                        compute_us: frame.compute_us,
+                    }
+                })
+            })
+            .collect();
+        (reference, samples)
+    }
+
+    pub(super) fn run(mut self) {
+        let period = Duration::from_secs_f64(self.period);
+        let mut deadline = Instant::now();
+        let mut finished_announced = false;
+        for k in 0u64.. {
+            if self.halt.retired() {
+                break;
+            }
+            let now = Instant::now();
+            let operator = *lock(&self.operator);
+            let operator_active = operator.active(now);
+            // This tick's reference, and whether the arms are held.
+            let (order, status) = {
+                let mut p = lock(&self.playback);
+                if self.halt.estopped() {
+                    p.state = SessionState::Stopped;
+                }
+                let max_step = self.targets.max_step(self.period);
+                let order = match &self.trace {
+                    None => {
+                        // Whoever sent it, the target is moved into the workspace and reached at
+                        // no more than the speed limit.
+                        let target = self.targets.clamp_to_workspace(&operator.target, self.table_height);
+                        let from = self.reference.map_or(target, |(_, last)| last);
+                        let p_d = step_towards(&from, &target, max_step);
+                        self.reference = Some((p.ref_t, p_d));
+                        TickOrder {
+                            p_d,
+                            p_d_next: None,
+                            hold: !operator_active || p.state != SessionState::Playing,
+                            issued: now,
+                        }
+                    }
+                    Some(trace) => {
+                        let playing = p.state == SessionState::Playing;
+                        let step = if playing { p.speed * self.period } else { 0.0 };
+                        let wanted = trace.position_at(p.ref_t);
+                        // What the last tick promised for this time, unless a seek moved it:
+                        // then the reference sweeps to the new point at the speed limit.
+                        let p_d = match self.reference {
+                            Some((t, promised)) if t == p.ref_t => promised,
+                            Some((_, last)) => step_towards(&last, &wanted, max_step),
+                            None => wanted,
+                        };
+                        let p_d_next = step_towards(&p_d, &trace.position_at(p.ref_t + step), max_step);
+                        self.reference = Some((p.ref_t + step, p_d_next));
+                        let order = TickOrder {
+                            p_d,
+                            p_d_next: Some(p_d_next),
+                            hold: !playing,
+                            issued: now,
+                        };
+                        p.advance(step, Some(trace.duration()));
+                        order
+                    }
+                };
+                if self.trace.is_none() {
+                    p.advance(self.period, None);
+                }
+                (order, self.status.status(&p, &self.halt))
+            };
+            for lane in &mut self.lanes {
+                match lane.orders.try_send(order) {
+                    Ok(()) => {}
+                    Err(TrySendError::Full(_)) => lane.missed += 1,
+                    Err(TrySendError::Disconnected(_)) => {}
+                }
+            }
+
+            deadline += period;
+            let now = Instant::now();
+            if deadline > now {
+                std::thread::sleep(deadline - now);
+            } else if now - deadline > period {
+                // Far behind (the machine stalled): start counting periods from now.
+                deadline = now;
+            }
+
+            let lanes: Vec<LaneFrame> = self
+                .lanes
+                .iter()
+                .map(|lane| {
+                    let mut frame = lock(&lane.frame).clone();
+                    frame.missed_ticks = lane.missed;
+                    frame
+                })
+                .collect();
+            if self.recorder.is_some() {
+                let (reference, samples) = self.stepped(order.p_d, &lanes);
+                let t = k as f64 * self.period;
+                if let Some(recorder) = &mut self.recorder {
+                    recorder.tick(k, t, reference, samples);
+                }
+            }
+            let frame = TickFrame {
+                kind: "tick",
+                t: self.started.elapsed().as_secs_f64(),
+                k,
+                session: status.clone(),
+                p_d: order.p_d,
+                operator_active,
+                lanes: &lanes,
+            };
+            if let Ok(json) = serde_json::to_string(&frame) {
+                // No receiver is fine: nobody is watching.
+                let _ = self.frames.send(json.into());
+            }
+            if status.state == SessionState::Finished && !finished_announced {
+                finished_announced = true;
+                let event = serde_json::json!({ "type": "session", "event": "finished", "session": status });
+                let _ = self.frames.send(event.to_string().into());
+            } else if status.state != SessionState::Finished {
+                finished_announced = false;
+            }
+        }
+        // The recording is finished off the control threads, and only after the last tick.
+        drop(self.recorder.take());
+        drop(self.recorded);
+        // Closing the order channels ends the lane threads, which stop their arms.
+        for lane in &mut self.lanes {
+            let (dead, _) = mpsc::sync_channel(1);
+            lane.orders = dead;
+            if let Some(thread) = lane.thread.take()
+                && thread.join().is_err()
+            {
+                tracing::error!("lane thread panicked");
+            }
+        }
+    }
+}

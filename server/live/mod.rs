@@ -1,0 +1,431 @@
+//! The live driver: a console session. one reference source (a trace played back, or the live operator) and one
+//! or more lanes, each lane one controller driving its own simulated arm on its own control
+//! thread (DESIGN.md, "Real time"). A metronome thread ticks every control period: it decides
+//! the reference p_d of the tick, hands it to every lane, and one period later publishes what
+//! the lanes reached as one JSON frame on a broadcast channel. Nothing a client does can delay
+//! a tick: frames are fire-and-forget, and a lane that is still busy simply misses the tick.
+//!
+//! Safety: a lane whose operator is lost (no heartbeat for [`HEARTBEAT_TIMEOUT`]), whose session
+//! is paused, finished or e-stopped, or whose controller output is not finite, brings its arm to
+//! rest through the link (decelerating within the limits) instead of stepping the controller.
+//! The E-STOP is a latch ([`crate::link::EstopLatch`]) read by every lane before every command,
+//! through a link that turns any motion command into a stop once it is tripped
+//! ([`HaltedLink`]): an order queued before it, a lane that was still connecting to its arm, or a
+//! session restarted for a new scene can never move an arm after it. Orders older than two periods
+//! (queued while a lane was busy, e.g. connecting) are held, never executed late.
+
+mod lane;
+mod metronome;
+mod playback;
+
+use std::sync::mpsc::{self, Receiver};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use nalgebra::Point3;
+use serde::{Deserialize, Serialize};
+use tokio::sync::broadcast;
+
+use crate::config::{ControllerKind, Controllers};
+use crate::link::rtde::RobotAddress;
+use crate::link::{EstopEpoch, Halt};
+use crate::record::sink::SessionRecorder;
+use crate::record::store::RecordingStore;
+use crate::reference::Trace;
+use crate::sync::lock;
+pub use lane::LaneFrame;
+use lane::{Lane, spawn_lane};
+use metronome::Metronome;
+pub use playback::Playback;
+pub use playback::SessionState;
+
+/// A live session holds its arms when the operator's last heartbeat is older than this.
+pub const HEARTBEAT_TIMEOUT: Duration = Duration::from_millis(500);
+
+/// Most lanes one session may have.
+pub const MAX_LANES: usize = 4;
+
+/// Where a session's reference comes from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum SourceSpec {
+    /// The operator's target, sent over the websocket (teleoperation).
+    Live,
+    /// A trace from the store (uploaded, or a built-in one such as `set1:0`).
+    Trace { id: String },
+}
+
+/// What a client asks for when it creates a session.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SessionSpec {
+    /// One controller per lane; the same controller may appear twice.
+    pub lanes: Vec<ControllerKind>,
+    pub source: SourceSpec,
+    /// Playback speed of a trace (1 = real time).
+    #[serde(default = "one")]
+    pub speed: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// The operator of live sessions: the latest target and heartbeat.
+#[derive(Debug, Clone, Copy)]
+pub struct Operator {
+    pub target: Point3<f64>,
+    pub last_heartbeat: Option<Instant>,
+}
+
+impl Operator {
+    pub fn active(&self, now: Instant) -> bool {
+        self.last_heartbeat
+            .is_some_and(|t| now.saturating_duration_since(t) < HEARTBEAT_TIMEOUT)
+    }
+}
+
+/// What the session looks like to a client.
+#[derive(Debug, Clone, Serialize)]
+pub struct SessionStatus {
+    pub id: u64,
+    pub state: SessionState,
+    pub source: SourceSpec,
+    pub lanes: Vec<ControllerKind>,
+    pub speed: f64,
+    /// Reference time within the trace (s); for live sessions, time since the session started.
+    pub ref_t: f64,
+    /// Length of the trace (s); `null` for live sessions.
+    pub duration_s: Option<f64>,
+    /// An e-stop has stopped this session.
+    pub estop: bool,
+    /// File name of the session's Rerun recording (see `GET /api/recordings`); `null`: none.
+    pub recording: Option<String>,
+    /// Why the recording failed (it is then complete up to its last flush); `null`: it did not.
+    pub recording_error: Option<String>,
+}
+
+/// Everything a session needs from the console.
+pub struct SessionContext {
+    pub controllers: Controllers,
+    /// A real arm (or `sim-robot`) for the session's single lane; `None`: simulated arms.
+    pub robot: Option<RobotAddress>,
+    pub operator: Arc<Mutex<Operator>>,
+    pub frames: broadcast::Sender<Arc<str>>,
+    /// When the server started (frames carry time since then).
+    pub started: Instant,
+    /// Where the session's Rerun recording goes; `None`: not recorded.
+    pub recordings: Option<RecordingStore>,
+    /// The E-STOP latch as it was when the session was asked for: a trip since stops it.
+    pub estop: EstopEpoch,
+    /// Held by the lane connected to the real arm, so that a new session's lane connects only
+    /// once the old one has let go of it.
+    pub robot_seat: Arc<Mutex<()>>,
+}
+
+/// A running session; dropping it (or [`Session::shutdown`]) stops its arms and threads.
+pub struct Session {
+    id: u64,
+    spec: SessionSpec,
+    trace: Option<Arc<Trace>>,
+    playback: Arc<Mutex<Playback>>,
+    seed: StatusSeed,
+    halt: Halt,
+    metronome: Option<JoinHandle<()>>,
+    /// Closed by the metronome once the session's recording is finished (its last tick is past).
+    recorded: Receiver<()>,
+}
+
+/// A session request that cannot be honoured.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum SessionError {
+    #[error("a session needs 1 to {MAX_LANES} lanes, {0} were asked for")]
+    LaneCount(usize),
+    #[error("speed {0} must be finite and between 0.05 and 20")]
+    Speed(f64),
+    #[error("seek to {t} s is outside the trace (0 to {duration} s)")]
+    Seek { t: f64, duration: f64 },
+    #[error("a live session follows the operator; it cannot {0}")]
+    Live(&'static str),
+    #[error("the session is stopped; start a new one")]
+    Stopped,
+    #[error("one arm is connected: a session on it has exactly one lane, {0} were asked for")]
+    OneLaneOnRealArm(usize),
+    #[error("unknown session action (expected play, pause, stop, seek or speed)")]
+    UnknownAction,
+    #[error("{0} needs the field `{1}`")]
+    MissingField(&'static str, &'static str),
+    #[error("cannot start the session's threads ({0}); the server is out of resources")]
+    Threads(String),
+}
+
+fn check_speed(speed: f64) -> Result<f64, SessionError> {
+    if speed.is_finite() && (0.05..=20.0).contains(&speed) {
+        Ok(speed)
+    } else {
+        Err(SessionError::Speed(speed))
+    }
+}
+
+impl Session {
+    /// Starts the lanes and the metronome. `trace` is the resolved trace of a trace source.
+    pub fn start(
+        id: u64,
+        spec: SessionSpec,
+        trace: Option<Arc<Trace>>,
+        context: &SessionContext,
+    ) -> Result<Self, SessionError> {
+        if spec.lanes.is_empty() || spec.lanes.len() > MAX_LANES {
+            return Err(SessionError::LaneCount(spec.lanes.len()));
+        }
+        if context.robot.is_some() && spec.lanes.len() != 1 {
+            return Err(SessionError::OneLaneOnRealArm(spec.lanes.len()));
+        }
+        let speed = check_speed(spec.speed)?;
+        let playback = Arc::new(Mutex::new(Playback {
+            state: SessionState::Playing,
+            speed,
+            ref_t: 0.0,
+        }));
+        let halt = Halt::new(context.estop.clone());
+        let mut lanes: Vec<Lane> = Vec::with_capacity(spec.lanes.len());
+        for (index, &kind) in spec.lanes.iter().enumerate() {
+            match spawn_lane(index, kind, context, &halt) {
+                Ok(lane) => lanes.push(lane),
+                Err(e) => {
+                    // The lanes already running end with their closed order channels.
+                    halt.retire();
+                    return Err(SessionError::Threads(e.to_string()));
+                }
+            }
+        }
+        let recording_error = Arc::new(Mutex::new(None));
+        let recorder = context
+            .recordings
+            .as_ref()
+            .and_then(|store| match store.create_session_file(id) {
+                Ok(path) => Some(SessionRecorder::spawn(
+                    path,
+                    id,
+                    &spec.lanes,
+                    context.controllers.setup(),
+                    recording_error.clone(),
+                )),
+                Err(e) => {
+                    let message = format!("cannot create a recording in {}: {e}", store.dir().display());
+                    tracing::warn!("session {id} is not recorded: {message}");
+                    *lock(&recording_error) = Some(message);
+                    None
+                }
+            });
+        let seed = StatusSeed {
+            id,
+            source: spec.source.clone(),
+            lanes: spec.lanes.clone(),
+            duration_s: trace.as_ref().map(|t| t.duration()),
+            recording: recorder.as_ref().map(SessionRecorder::file_name),
+            recording_error,
+        };
+        let (recorded_tx, recorded) = mpsc::channel();
+        let lane_count = spec.lanes.len();
+        let metronome = {
+            let playback = playback.clone();
+            let metronome_halt = halt.clone();
+            let trace = trace.clone();
+            let operator = context.operator.clone();
+            let frames = context.frames.clone();
+            let started = context.started;
+            let period = context.controllers.setup().period();
+            let targets = context.controllers.setup().params.targets;
+            let table_height = context.controllers.setup().scene.table.map(|t| t.height);
+            let status = seed.clone();
+            std::thread::Builder::new()
+                .name(format!("session-{id}"))
+                .spawn(move || {
+                    Metronome {
+                        lanes,
+                        targets,
+                        table_height,
+                        reference: None,
+                        playback,
+                        halt: metronome_halt,
+                        trace,
+                        operator,
+                        frames,
+                        started,
+                        period,
+                        status,
+                        recorder,
+                        recorded_steps: vec![0; lane_count],
+                        recorded: recorded_tx,
+                    }
+                    .run()
+                })
+                .map_err(|e| {
+                    halt.retire();
+                    SessionError::Threads(e.to_string())
+                })?
+        };
+        Ok(Self {
+            id,
+            spec,
+            trace,
+            playback,
+            seed,
+            halt,
+            metronome: Some(metronome),
+            recorded,
+        })
+    }
+
+    pub fn id(&self) -> u64 {
+        self.id
+    }
+
+    pub fn spec(&self) -> &SessionSpec {
+        &self.spec
+    }
+
+    pub fn status(&self) -> SessionStatus {
+        self.seed.status(&lock(&self.playback), &self.halt)
+    }
+
+    /// The session is over or e-stopped: no command can move its arms again.
+    pub fn is_stopped(&self) -> bool {
+        self.halt.is_set() || lock(&self.playback).state == SessionState::Stopped
+    }
+
+    fn change(&self, f: impl FnOnce(&mut Playback) -> Result<(), SessionError>) -> Result<SessionStatus, SessionError> {
+        {
+            let mut p = lock(&self.playback);
+            if p.state == SessionState::Stopped || self.halt.is_set() {
+                return Err(SessionError::Stopped);
+            }
+            f(&mut p)?;
+        }
+        Ok(self.status())
+    }
+
+    pub fn play(&self) -> Result<SessionStatus, SessionError> {
+        let duration = self.trace.as_ref().map(|t| t.duration());
+        self.change(|p| {
+            p.play(duration);
+            Ok(())
+        })
+    }
+
+    pub fn pause(&self) -> Result<SessionStatus, SessionError> {
+        if self.trace.is_none() {
+            return Err(SessionError::Live("pause"));
+        }
+        self.change(|p| {
+            p.pause();
+            Ok(())
+        })
+    }
+
+    pub fn seek(&self, t: f64) -> Result<SessionStatus, SessionError> {
+        let duration = self
+            .trace
+            .as_ref()
+            .map(|t| t.duration())
+            .ok_or(SessionError::Live("seek"))?;
+        if !(t.is_finite() && (0.0..=duration).contains(&t)) {
+            return Err(SessionError::Seek { t, duration });
+        }
+        self.change(|p| {
+            p.seek(t);
+            Ok(())
+        })
+    }
+
+    pub fn set_speed(&self, speed: f64) -> Result<SessionStatus, SessionError> {
+        if self.trace.is_none() {
+            return Err(SessionError::Live("change speed"));
+        }
+        let speed = check_speed(speed)?;
+        self.change(|p| {
+            p.speed = speed;
+            Ok(())
+        })
+    }
+
+    /// A named command, as REST and the websocket take it: `play`, `pause`, `stop`, `seek`
+    /// (with `t`), `speed` (with `speed`).
+    pub fn command(&self, action: &str, t: Option<f64>, speed: Option<f64>) -> Result<SessionStatus, SessionError> {
+        match action {
+            "play" => self.play(),
+            "pause" => self.pause(),
+            "stop" => Ok(self.stop()),
+            "seek" => self.seek(t.ok_or(SessionError::MissingField("seek", "t"))?),
+            "speed" => self.set_speed(speed.ok_or(SessionError::MissingField("speed", "speed"))?),
+            _ => Err(SessionError::UnknownAction),
+        }
+    }
+
+    /// Stops the session: every arm is brought to rest and stays there.
+    pub fn stop(&self) -> SessionStatus {
+        lock(&self.playback).state = SessionState::Stopped;
+        self.status()
+    }
+
+    /// Waits up to `timeout` for the session's recording to be finished (after [`Session::retire`],
+    /// within a tick or a flush), so that a file is complete when the next session starts.
+    pub fn wait_for_recording(&self, timeout: Duration) {
+        let _ = self.recorded.recv_timeout(timeout);
+    }
+
+    /// Ends the session without waiting: from now on its lanes may only stop their arms, and
+    /// its threads finish on their own (within a tick, or when a lane's link gives up).
+    pub fn retire(&self) {
+        lock(&self.playback).state = SessionState::Stopped;
+        self.halt.retire();
+    }
+
+    /// Retires the session and waits for its threads.
+    pub fn shutdown(mut self) {
+        self.retire();
+        if let Some(thread) = self.metronome.take()
+            && thread.join().is_err()
+        {
+            tracing::error!(session = self.id, "session thread panicked");
+        }
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        self.halt.retire();
+    }
+}
+
+/// What a session's status is made of besides its playback state.
+#[derive(Debug, Clone)]
+struct StatusSeed {
+    id: u64,
+    source: SourceSpec,
+    lanes: Vec<ControllerKind>,
+    duration_s: Option<f64>,
+    recording: Option<String>,
+    /// Set by the recorder thread when the recording fails.
+    recording_error: Arc<Mutex<Option<String>>>,
+}
+
+impl StatusSeed {
+    fn status(&self, p: &Playback, halt: &Halt) -> SessionStatus {
+        let estop = halt.estopped();
+        SessionStatus {
+            id: self.id,
+            state: if estop { SessionState::Stopped } else { p.state },
+            source: self.source.clone(),
+            lanes: self.lanes.clone(),
+            speed: p.speed,
+            ref_t: p.ref_t,
+            duration_s: self.duration_s,
+            estop,
+            recording: self.recording.clone(),
+            recording_error: lock(&self.recording_error).clone(),
+        }
+    }
+}

@@ -1,0 +1,67 @@
+//! Where a session is in its life, and where its reference is in the trace: the state the
+//! metronome advances every tick and the API's commands change, as plain transitions (no
+//! clock, no I/O). The session holds it behind a lock shared by both.
+
+use serde::Serialize;
+
+/// Where a session is in its life.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SessionState {
+    Playing,
+    Paused,
+    /// The trace has ended; the arms are at rest.
+    Finished,
+    /// Stopped by the operator or an e-stop; the arms are at rest until a new session starts.
+    Stopped,
+}
+
+/// Playback state, shared between the metronome and the API.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Playback {
+    pub state: SessionState,
+    pub speed: f64,
+    /// Reference time within the trace (s).
+    pub ref_t: f64,
+}
+
+impl Playback {
+    /// Plays from where it is; a finished trace, or one at its end (`duration`), starts over.
+    pub fn play(&mut self, duration: Option<f64>) {
+        if self.state == SessionState::Finished || duration.is_some_and(|d| self.ref_t >= d) {
+            self.ref_t = 0.0;
+        }
+        self.state = SessionState::Playing;
+    }
+
+    /// Pauses a playing trace.
+    pub fn pause(&mut self) {
+        if self.state == SessionState::Playing {
+            self.state = SessionState::Paused;
+        }
+    }
+
+    /// Moves to `t` (checked by the caller to be inside the trace); a finished trace is paused
+    /// there.
+    pub fn seek(&mut self, t: f64) {
+        self.ref_t = t;
+        if self.state == SessionState::Finished {
+            self.state = SessionState::Paused;
+        }
+    }
+
+    /// One tick: a playing session moves its reference time by `step` (s); a trace of
+    /// `duration` that reaches its end is finished there.
+    pub fn advance(&mut self, step: f64, duration: Option<f64>) {
+        if self.state != SessionState::Playing {
+            return;
+        }
+        self.ref_t += step;
+        if let Some(d) = duration
+            && self.ref_t >= d
+        {
+            self.ref_t = d;
+            self.state = SessionState::Finished;
+        }
+    }
+}

@@ -1,0 +1,131 @@
+//! A session's recording written on a thread of its own, from what the live metronome hands
+//! over each tick: disk I/O can never delay a tick. Ticks that find the backlog full are counted
+//! and dropped; a failure (to start, to create the file, to write) is put where the session's
+//! status shows it.
+
+use std::sync::mpsc::{self, SyncSender, TrySendError};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+
+use nalgebra::Point3;
+
+use super::{LaneSample, Recording, RecordingTarget};
+use crate::config::ControllerKind;
+use crate::sync::lock;
+
+/// Ticks waiting for the recorder thread before new ones are dropped (5 s at 50 ms).
+const RECORDER_BACKLOG: usize = 100;
+
+/// One tick, as the recorder thread gets it.
+struct RecordedTick {
+    k: u64,
+    t: f64,
+    p_d: Point3<f64>,
+    lanes: Vec<Option<LaneSample>>,
+}
+
+/// A session's recording, written on its own thread.
+pub struct SessionRecorder {
+    ticks: Option<SyncSender<RecordedTick>>,
+    thread: Option<JoinHandle<()>>,
+    path: std::path::PathBuf,
+    dropped: u64,
+}
+
+impl SessionRecorder {
+    /// Starts the recorder thread; a failure (to start, to create the file, to write) is put in
+    /// `error`, which the session's status shows.
+    pub fn spawn(
+        path: std::path::PathBuf,
+        id: u64,
+        lanes: &[ControllerKind],
+        setup: &crate::config::Setup,
+        error: Arc<Mutex<Option<String>>>,
+    ) -> Self {
+        let (ticks, inbox) = mpsc::sync_channel::<RecordedTick>(RECORDER_BACKLOG);
+        // Lane entity names: the controller, numbered when it appears more than once.
+        let names: Vec<String> = lanes
+            .iter()
+            .enumerate()
+            .map(|(i, kind)| {
+                let before = lanes[..i].iter().filter(|k| *k == kind).count();
+                if before == 0 {
+                    kind.to_string()
+                } else {
+                    format!("{kind}_{}", before + 1)
+                }
+            })
+            .collect();
+        let setup = setup.clone();
+        let file = path.clone();
+        let failed = error.clone();
+        let fail = move |message: String| {
+            tracing::warn!("session {id}: {message}");
+            *lock(&failed) = Some(message);
+        };
+        let thread = std::thread::Builder::new().name(format!("record-{id}")).spawn(move || {
+            let target = RecordingTarget::new(format!("session-{id}"));
+            let mut recording = match Recording::create(&file, &target, &setup, &names) {
+                Ok(r) => r,
+                Err(e) => return fail(format!("not recorded: {e}")),
+            };
+            while let Ok(tick) = inbox.recv() {
+                if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.lanes) {
+                    return fail(format!("recording stopped at tick {}: {e}", tick.k));
+                }
+            }
+            if let Err(e) = recording.finish() {
+                fail(e.to_string());
+            }
+        });
+        let thread = match thread {
+            Ok(thread) => Some(thread),
+            Err(e) => {
+                *lock(&error) = Some(format!("not recorded: no thread for the recorder ({e})"));
+                None
+            }
+        };
+        Self {
+            ticks: Some(ticks),
+            thread,
+            path,
+            dropped: 0,
+        }
+    }
+
+    pub fn file_name(&self) -> String {
+        self.path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    }
+
+    /// Hands tick `k` (at session time `t`) to the recorder: the reference `p_d` and, per lane,
+    /// its sample if it stepped since the last tick.
+    pub fn tick(&mut self, k: u64, t: f64, p_d: Point3<f64>, lanes: Vec<Option<LaneSample>>) {
+        let tick = RecordedTick { k, t, p_d, lanes };
+        if let Some(ticks) = &self.ticks
+            && let Err(TrySendError::Full(_)) = ticks.try_send(tick)
+        {
+            self.dropped += 1;
+        }
+    }
+}
+
+impl Drop for SessionRecorder {
+    fn drop(&mut self) {
+        drop(self.ticks.take());
+        if let Some(thread) = self.thread.take()
+            && thread.join().is_err()
+        {
+            tracing::error!("the recorder thread panicked");
+        }
+        if self.dropped > 0 {
+            tracing::warn!(
+                "{}: {} ticks were not recorded (the disk was too slow)",
+                self.path.display(),
+                self.dropped
+            );
+        }
+    }
+}

@@ -1,0 +1,55 @@
+//! The live driver's playback: the transitions the API's commands and the metronome's ticks
+//! make, without a clock or a thread.
+
+use shared_control::live::{Playback, SessionState};
+
+fn at(state: SessionState, ref_t: f64) -> Playback {
+    Playback {
+        state,
+        speed: 1.0,
+        ref_t,
+    }
+}
+
+#[test]
+fn a_trace_plays_to_its_end_finishes_and_starts_over_when_played_again() {
+    let mut p = at(SessionState::Playing, 0.0);
+    for _ in 0..3 {
+        p.advance(0.5, Some(1.2));
+    }
+    assert_eq!(p, at(SessionState::Finished, 1.2), "clamped at the end");
+    p.advance(0.5, Some(1.2));
+    assert_eq!(p.ref_t, 1.2, "a finished trace does not move");
+    p.play(Some(1.2));
+    assert_eq!(p, at(SessionState::Playing, 0.0));
+}
+
+#[test]
+fn pause_and_seek_move_only_what_they_say() {
+    let mut p = at(SessionState::Playing, 3.0);
+    p.pause();
+    assert_eq!(p, at(SessionState::Paused, 3.0));
+    p.advance(0.05, Some(10.0));
+    assert_eq!(p.ref_t, 3.0, "a paused trace holds");
+    p.play(Some(10.0));
+    assert_eq!(p, at(SessionState::Playing, 3.0), "resumes where it was");
+    let mut finished = at(SessionState::Finished, 10.0);
+    finished.seek(4.0);
+    assert_eq!(
+        finished,
+        at(SessionState::Paused, 4.0),
+        "a seek into a finished trace pauses there"
+    );
+    let mut stopped = at(SessionState::Stopped, 2.0);
+    stopped.pause();
+    assert_eq!(
+        stopped.state,
+        SessionState::Stopped,
+        "pause does not revive a stopped session"
+    );
+    // A live session's time runs while it plays, with no end.
+    let mut live = at(SessionState::Playing, 0.0);
+    live.advance(0.05, None);
+    live.advance(0.05, None);
+    assert!((live.ref_t - 0.1).abs() < 1e-12);
+}
