@@ -22,3 +22,4 @@ pub mod robot;
 pub mod scene;
 pub mod sim;
 pub mod sync;
+pub mod train;

@@ -66,9 +66,9 @@ struct DrlBench {
 }
 
 fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
-    use shared_control::control::naf::arm::ArmEnvironment;
     use shared_control::control::naf::{NafController, Trainer};
     use shared_control::control::{Controller, Observation};
+    use shared_control::train::arm::ArmEnvironment;
 
     let setup = args.setup.load()?;
     // Observations from a real episode, so the timed inputs are ones the policy meets.

@@ -10,10 +10,10 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use shared_control::control::naf::arm::ArmEnvironment;
 use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
+use shared_control::train::arm::ArmEnvironment;
 
 use super::setup::SetupArgs;
 

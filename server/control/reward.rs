@@ -86,6 +86,15 @@ impl RewardParams {
     }
 }
 
+impl RewardParams {
+    /// The reward (26) with r_O (29) evaluated at d_O − `margin` instead: what the NAF learner
+    /// is taught with, so that it keeps that much clearance (`[naf] clearance_margin_m`), as the
+    /// MPC pads its spheres. J_n and every evaluation score (26) as it is.
+    pub fn with_clearance_margin(&self, terms: &RewardTerms, d_o: f64, margin: f64) -> f64 {
+        terms.r - self.c3 * (obstacle_penalty(d_o - margin, self.delta_o, self.g) - terms.r_o)
+    }
+}
+
 /// Running sums J_n = Σ r_t (39) and Ĵ_n = Σ r̂_t (40), undiscounted.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Returns {

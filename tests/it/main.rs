@@ -11,10 +11,13 @@ mod eval;
 mod faults;
 mod hostile;
 mod kinematics;
+mod layers;
 mod limits;
 mod live;
 mod mpc;
 mod naf;
+mod pendulum;
+mod protocol;
 // Recording tests need the cargo feature `record` (on by default).
 #[cfg(feature = "record")]
 mod record;

@@ -2,12 +2,12 @@
 //! burn's, policy files and their errors, the Pendulum known-answer check of the trainer, and
 //! the shipped policy in the loop.
 
+use crate::pendulum::Pendulum;
 use rand::Rng;
 use shared_control::config::Setup;
-use shared_control::control::naf::arm::ArmEnvironment;
 use shared_control::control::naf::features::FEATURES;
-use shared_control::control::naf::pendulum::Pendulum;
 use shared_control::control::naf::{NafParams, Policy, PolicyError, Trainer};
+use shared_control::train::arm::ArmEnvironment;
 
 use crate::common::{rng, setup};
 

@@ -31,6 +31,8 @@ export interface LaneFrame {
   compute_max_us: number;
   held: boolean;
   missed_ticks: number;
+  /** Commands computed too late for their tick, and replaced by a stop. */
+  overruns: number;
   error: string | null;
 }
 

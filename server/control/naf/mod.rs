@@ -3,13 +3,11 @@
 //! one reward; [`Policy`] runs the learnt μ in microseconds; [`NafController`] puts it in the
 //! control loop.
 
-pub mod arm;
 pub mod average;
 pub mod checkpoint;
 pub mod features;
 pub mod network;
 pub mod noise;
-pub mod pendulum;
 pub mod policy;
 pub mod replay;
 pub mod trainer;

@@ -7,11 +7,10 @@ use nalgebra::Point3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::features::{self, FEATURES};
-use super::replay::Transition;
-use super::trainer::{Environment, EpisodeResult};
 use crate::config::Setup;
-use crate::control::reward::obstacle_penalty;
+use crate::control::naf::features::{self, FEATURES};
+use crate::control::naf::replay::Transition;
+use crate::control::naf::trainer::{Environment, EpisodeResult};
 use crate::control::{Controller, Observation};
 use crate::episode;
 use crate::reference::synth::{self, IDLE_S, TraceSet};
@@ -124,8 +123,7 @@ impl Environment for ArmEnvironment {
         let (reward, margin) = (setup.params.reward, setup.params.naf.clearance_margin_m);
         let mut record = |row: &episode::StepRecord| {
             let next = features::features(&row.q, &row.p_e, &row.p_d, &obstacle);
-            let learnt = row.reward.r
-                - reward.c3 * (obstacle_penalty(row.d_o - margin, reward.delta_o, reward.g) - row.reward.r_o);
+            let learnt = reward.with_clearance_margin(&row.reward, row.d_o, margin);
             transitions.push(Transition {
                 observation: previous.to_vec(),
                 action: row.qd.iter().map(|v| *v as f32).collect(),

@@ -5,8 +5,8 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::replay::Transition;
-use super::trainer::{Environment, EpisodeResult};
+use shared_control::control::naf::replay::Transition;
+use shared_control::control::naf::trainer::{Environment, EpisodeResult};
 
 const G: f32 = 10.0;
 const DT: f32 = 0.05;

@@ -1,0 +1,118 @@
+//! The layers of `shared/DESIGN.md`, checked over the sources: a module may `use crate::` only
+//! modules on its own layer or below. The few upward imports that remain are listed with why;
+//! the check fails on any other, and on a listed one that is gone (so the list only shrinks).
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+/// Each top-level module of `server/`, and its layer (DESIGN.md, "Layers").
+const LAYERS: [(&str, u8); 19] = [
+    ("cli", 5),
+    ("api", 4),
+    ("eval", 4),
+    ("train", 4),
+    ("live", 4),
+    ("record", 3),
+    ("episode", 3),
+    ("control", 2),
+    ("shield", 2),
+    ("link", 2),
+    ("reference", 1),
+    ("scene", 1),
+    ("sim", 1),
+    ("robot", 0),
+    // Drawn on layer 0, but it "imports nothing above 1": the parameter types of the scene, the
+    // servo and the references are its data.
+    ("config", 1),
+    ("checks", 0),
+    ("sync", 0),
+    ("lib", 6),
+    ("main", 6),
+];
+
+/// Upward imports that remain, as (importing module, imported module): `config.rs` is still
+/// the composition root that builds controllers and the simulated link from the parameters
+/// (issue 17, item 4: a controller registry in `control/` and a link spec opened in one place
+/// take them away).
+const KNOWN: [(&str, &str); 2] = [("config", "control"), ("config", "link")];
+
+fn layer(module: &str) -> Option<u8> {
+    LAYERS.iter().find(|(m, _)| *m == module).map(|(_, l)| *l)
+}
+
+fn sources(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("server/ is readable").flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            sources(&path, out);
+        } else if path.extension().is_some_and(|e| e == "rs") {
+            out.push(path);
+        }
+    }
+}
+
+/// The top-level module a file of `server/` belongs to.
+fn module_of(server: &Path, file: &Path) -> String {
+    let relative = file.strip_prefix(server).expect("under server/");
+    let first = relative
+        .components()
+        .next()
+        .expect("a path")
+        .as_os_str()
+        .to_string_lossy();
+    first.trim_end_matches(".rs").to_owned()
+}
+
+/// Every top-level module named by a `crate::` path in `text` (in `use` lines and in code).
+fn imported(text: &str) -> BTreeSet<String> {
+    let mut found = BTreeSet::new();
+    for line in text.lines() {
+        let code = line.split("//").next().unwrap_or("");
+        let mut rest = code;
+        while let Some(at) = rest.find("crate::") {
+            let after = &rest[at + "crate::".len()..];
+            let name: String = after.chars().take_while(|c| c.is_alphanumeric() || *c == '_').collect();
+            if !name.is_empty() {
+                found.insert(name);
+            }
+            rest = after;
+        }
+    }
+    found
+}
+
+#[test]
+fn modules_import_only_their_own_layer_and_below() {
+    let server = Path::new(env!("CARGO_MANIFEST_DIR")).join("server");
+    let mut files = Vec::new();
+    sources(&server, &mut files);
+    files.sort();
+    let mut upward = BTreeSet::new();
+    for file in &files {
+        let from = module_of(&server, file);
+        let from_layer =
+            layer(&from).unwrap_or_else(|| panic!("{from} (in {}) has no layer in DESIGN.md", file.display()));
+        let text = std::fs::read_to_string(file).expect("source is readable");
+        for to in imported(&text) {
+            let Some(to_layer) = layer(&to) else { continue };
+            if to != from && to_layer > from_layer {
+                upward.insert((
+                    from.clone(),
+                    to,
+                    file.strip_prefix(&server).expect("under server/").display().to_string(),
+                ));
+            }
+        }
+    }
+    let unexpected: Vec<_> = upward
+        .iter()
+        .filter(|(from, to, _)| !KNOWN.contains(&(from.as_str(), to.as_str())))
+        .collect();
+    assert!(unexpected.is_empty(), "imports up the layers: {unexpected:?}");
+    for (from, to) in KNOWN {
+        assert!(
+            upward.iter().any(|(f, t, _)| f == from && t == to),
+            "{from} no longer imports {to}: take it off KNOWN"
+        );
+    }
+}
