@@ -74,13 +74,21 @@ impl TimingStats {
         }
         let mut sorted = samples.to_vec();
         sorted.sort_by(f64::total_cmp);
-        let rank = |p: f64| sorted[((p * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1];
         Self {
             mean: sorted.iter().sum::<f64>() / sorted.len() as f64,
-            p50: rank(0.5),
-            p99: rank(0.99),
+            p50: Self::percentile(&sorted, 0.5),
+            p99: Self::percentile(&sorted, 0.99),
             max: sorted[sorted.len() - 1],
         }
+    }
+
+    /// The `p`-quantile (nearest rank) of `sorted` (ascending); 0 when it is empty. The one
+    /// percentile of the crate: summaries, benchmarks and reports all read theirs with it.
+    pub fn percentile(sorted: &[f64], p: f64) -> f64 {
+        if sorted.is_empty() {
+            return 0.0;
+        }
+        sorted[((p * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1]
     }
 }
 

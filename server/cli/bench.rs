@@ -104,7 +104,7 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
     std::hint::black_box(sink);
     let mut sorted = times.clone();
     sorted.sort_by(f64::total_cmp);
-    let p999 = sorted.get(sorted.len() * 999 / 1000).copied().unwrap_or(0.0);
+    let p999 = TimingStats::percentile(&sorted, 0.999);
     let over_20_us = times.iter().filter(|t| **t > 20.0).count();
 
     eprintln!("timing training…");
