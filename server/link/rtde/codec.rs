@@ -2,6 +2,8 @@
 //! §3): the 3-byte header (`u16` size counting the header, `u8` type, big endian), every package
 //! type in both directions, the data types, and data packages decoded against a recipe. A pure
 //! codec: no I/O, no panics, no allocation larger than the package being read (at most 64 KiB).
+//! One file past 500 lines on purpose: each package's encoder and decoder sit side by side, to
+//! be read against UR's table of packages, and the fuzz target compiles this file on its own.
 
 use std::fmt;
 

@@ -8,6 +8,9 @@
 //! (`shared/ur5-facts.md` §4.2–§4.3): `output_int_register_0` says ready (1) or done (2);
 //! `input_int_register_0` carries the command — 9 speedJ (qd = double registers 0–5, a = 6,
 //! t = 7), 15 speedStop, 255 stop script, 0 clear.
+//!
+//! One file past 500 lines on purpose: the three servers share one simulated controller and its
+//! lock, and each is a short loop over it.
 
 use std::io::{BufRead, BufReader, ErrorKind, Read, Write};
 use std::net::{SocketAddr, TcpListener, TcpStream};
