@@ -15,7 +15,6 @@ use serde::{Deserialize, Serialize};
 use crate::checks::{OutOfRange, count, within};
 use crate::control::naf::{NafController, Policy, PolicyError};
 use crate::control::{Controller, DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
-use crate::link::SimLink;
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
@@ -252,16 +251,6 @@ impl Setup {
     /// The control period τs (s).
     pub fn period(&self) -> f64 {
         self.params.episode.time_step_s
-    }
-
-    /// A simulated arm at rest at the home configuration.
-    pub fn sim_link(&self) -> SimLink {
-        SimLink::new(
-            self.arm.limits().clone(),
-            self.params.servo,
-            self.period(),
-            self.params.episode.home,
-        )
     }
 
     /// The `direct` baseline for this setup.

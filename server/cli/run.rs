@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use shared_control::config::{ControllerKind, Controllers, Setup};
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
-use shared_control::link::rtde::RtdeLink;
+use shared_control::link::{LinkSpec, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
 
 use super::setup::{RobotArgs, SetupArgs, TraceArgs};
@@ -75,17 +75,17 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let controllers = Controllers::new(&setup, args.policy.as_deref())?;
     // On the simulator the result must not depend on the machine's load; on a real arm every
     // command must be in time for its tick.
-    let log = match args.robot.address()? {
-        None => {
-            let mut controller = controllers.build(args.controller);
-            episode::run(&setup, &trace, controller.as_mut(), &mut setup.sim_link(), &mut on_step)?
-        }
-        Some(address) => {
-            let mut controller = controllers.build_real_time(args.controller);
-            let mut link = RtdeLink::connect(&address, setup.arm.limits().clone(), setup.period())
-                .with_context(|| format!("cannot drive the arm at ur://{}", address.host))?;
-            episode::run_in_real_time(&setup, &trace, controller.as_mut(), &mut link, &mut on_step)?
-        }
+    let spec = LinkSpec::from_robot(args.robot.address()?);
+    let mut link = spec.open(&setup).with_context(|| match &spec {
+        LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
+        LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
+    })?;
+    let log = if spec.is_real_time() {
+        let mut controller = controllers.build_real_time(args.controller);
+        episode::run_in_real_time(&setup, &trace, controller.as_mut(), link.as_mut(), &mut on_step)?
+    } else {
+        let mut controller = controllers.build(args.controller);
+        episode::run(&setup, &trace, controller.as_mut(), link.as_mut(), &mut on_step)?
     };
     // The episode's figures are written and printed whatever became of the recording; a
     // recording that failed (a full disk, say) is reported after them.
@@ -120,7 +120,7 @@ pub fn simulate(
         setup,
         trace,
         controller.as_mut(),
-        &mut setup.sim_link(),
+        &mut SimLink::at_home(setup),
         &mut |_| {},
     )?)
 }

@@ -14,6 +14,7 @@ pub mod results;
 pub mod series;
 pub mod stats;
 
+use crate::link::SimLink;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -268,7 +269,13 @@ pub fn evaluate(
             });
             for (lane, &kind) in plan.controllers.iter().enumerate() {
                 let mut controller = controllers.build(kind);
-                let result = episode::run(setup, &trace, controller.as_mut(), &mut setup.sim_link(), &mut |_| {});
+                let result = episode::run(
+                    setup,
+                    &trace,
+                    controller.as_mut(),
+                    &mut SimLink::at_home(setup),
+                    &mut |_| {},
+                );
                 let mut row = EpisodeRow {
                     set: t.set.clone(),
                     trace_index: t.index,

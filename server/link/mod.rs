@@ -11,7 +11,43 @@ pub use estop::{EstopEpoch, EstopLatch, Halt, HaltedLink};
 pub use limiter::CommandLimiter;
 pub use sim::SimLink;
 
+use crate::config::Setup;
 use crate::robot::JointVector;
+use rtde::{RobotAddress, RtdeLink};
+
+/// Which arm a driver commands: the simulated UR5 in this process, or a UR controller (a real
+/// arm, URSim, `sim-robot`) over RTDE. Decided and opened in this one place for every driver.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum LinkSpec {
+    Sim,
+    Rtde(RobotAddress),
+}
+
+impl LinkSpec {
+    /// A real arm when an address is given, the simulator otherwise.
+    pub fn from_robot(robot: Option<RobotAddress>) -> Self {
+        robot.map_or(Self::Sim, Self::Rtde)
+    }
+
+    /// A real arm runs in real time: its commands must be in time for their tick (the
+    /// simulator waits for the controller, so offline results never depend on the machine).
+    pub fn is_real_time(&self) -> bool {
+        matches!(self, Self::Rtde(_))
+    }
+
+    /// Opens the link for `setup`: the simulated arm at rest at home, or a connection to the
+    /// controller (which may take seconds, or fail with the reason).
+    pub fn open(&self, setup: &Setup) -> Result<Box<dyn RobotLink>, LinkError> {
+        match self {
+            Self::Sim => Ok(Box::new(SimLink::at_home(setup))),
+            Self::Rtde(address) => Ok(Box::new(RtdeLink::connect(
+                address,
+                setup.arm.limits().clone(),
+                setup.period(),
+            )?)),
+        }
+    }
+}
 
 /// What the arm reports at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,6 +2,7 @@
 //! period of the servo model.
 
 use super::{ArmState, CommandLimiter, LinkError, RobotLink};
+use crate::config::Setup;
 use crate::robot::{JointLimits, JointVector};
 use crate::sim::{ServoParams, Ur5Sim};
 
@@ -14,6 +15,16 @@ pub struct SimLink {
 }
 
 impl SimLink {
+    /// The simulated UR5 of `setup`, at rest at its home configuration.
+    pub fn at_home(setup: &Setup) -> Self {
+        Self::new(
+            setup.arm.limits().clone(),
+            setup.params.servo,
+            setup.period(),
+            setup.params.episode.home,
+        )
+    }
+
     /// A simulated arm at rest at `q`, ticked every `period` seconds.
     pub fn new(limits: JointLimits, servo: ServoParams, period: f64, q: JointVector) -> Self {
         Self {

@@ -16,8 +16,7 @@ use crate::config::ControllerKind;
 use crate::control::RewardTerms;
 use crate::control::reward::Returns;
 use crate::episode::Episode;
-use crate::link::rtde::RtdeLink;
-use crate::link::{Halt, HaltedLink, RobotLink};
+use crate::link::{Halt, HaltedLink, LinkSpec, RobotLink};
 use crate::reference::guard::step_towards;
 use crate::robot::JointVector;
 use crate::sync::lock;
@@ -120,28 +119,25 @@ pub(super) fn spawn_lane(
     let thread = std::thread::Builder::new()
         .name(format!("lane-{index}-{kind}"))
         .spawn(move || {
-            let link: Box<dyn RobotLink> = match robot {
-                None => Box::new(setup.sim_link()),
-                Some(r) => {
-                    // One lane at a time talks to the arm: wait until the last session's has let go.
-                    let _seat = lock(&seat);
-                    if halt.is_set() {
-                        return;
-                    }
-                    match RtdeLink::connect(&r, setup.arm.limits().clone(), setup.period()) {
-                        Ok(link) => {
-                            let link = HaltedLink::new(Box::new(link), halt.clone());
-                            return run_lane(setup, controller, Box::new(link), inbox, operator, published, halt);
-                        }
-                        Err(e) => {
-                            lock(&published).error = Some(format!("cannot connect to the arm at {}: {e}", r.host));
-                            return;
-                        }
-                    }
+            let spec = LinkSpec::from_robot(robot);
+            // One lane at a time talks to a real arm: wait until the last session's has let go.
+            let _seat = spec.is_real_time().then(|| lock(&seat));
+            if halt.is_set() {
+                return;
+            }
+            match spec.open(&setup) {
+                Ok(link) => {
+                    let link = HaltedLink::new(link, halt.clone());
+                    run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
                 }
-            };
-            let link = HaltedLink::new(link, halt.clone());
-            run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
+                Err(e) => {
+                    let at = match &spec {
+                        LinkSpec::Rtde(address) => format!(" at {}", address.host),
+                        LinkSpec::Sim => String::new(),
+                    };
+                    lock(&published).error = Some(format!("cannot connect to the arm{at}: {e}"));
+                }
+            }
         })?;
     Ok(Lane {
         orders,

@@ -3,6 +3,7 @@
 //! one reward, along an 18 s reference: 5 s idling at the start of a random segment of the
 //! `train` set, then 13 s of that segment (the paper's training episodes).
 
+use crate::link::SimLink;
 use nalgebra::Point3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -133,7 +134,13 @@ impl Environment for ArmEnvironment {
             previous = next;
         };
         let mut controller = Exploring { act };
-        match episode::run(&setup, &reference, &mut controller, &mut setup.sim_link(), &mut record) {
+        match episode::run(
+            &setup,
+            &reference,
+            &mut controller,
+            &mut SimLink::at_home(&setup),
+            &mut record,
+        ) {
             Ok(log) => EpisodeResult {
                 transitions,
                 score: log.summary.returns.j_n,

@@ -11,7 +11,7 @@ use shared_control::robot::JointVector;
 use crate::common::{setup, through_box_trace};
 
 fn sim_link(s: &shared_control::config::Setup) -> SimLink {
-    s.sim_link()
+    SimLink::at_home(s)
 }
 
 fn direct(s: &shared_control::config::Setup) -> DirectIk {

@@ -31,10 +31,9 @@ const LAYERS: [(&str, u8); 19] = [
 ];
 
 /// Upward imports that remain, as (importing module, imported module): `config.rs` is still
-/// the composition root that builds controllers and the simulated link from the parameters
-/// (issue 17, item 4: a controller registry in `control/` and a link spec opened in one place
-/// take them away).
-const KNOWN: [(&str, &str); 2] = [("config", "control"), ("config", "link")];
+/// where controllers are built from the parameters, and the parameter types of the controllers
+/// live in `control/` (issue 17, item 4: a controller registry in `control/` takes this away).
+const KNOWN: [(&str, &str); 1] = [("config", "control")];
 
 fn layer(module: &str) -> Option<u8> {
     LAYERS.iter().find(|(m, _)| *m == module).map(|(_, l)| *l)

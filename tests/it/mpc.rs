@@ -9,6 +9,7 @@ use shared_control::control::mpc::predict::{PredictorKind, ReferencePredictor};
 use shared_control::control::mpc::qp::{Margin, Qp, QpShape, StageModel};
 use shared_control::control::{Controller, Mpc, Observation};
 use shared_control::episode::{self, EpisodeLog};
+use shared_control::link::SimLink;
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
 use shared_control::robot::{DOF, JointVector};
@@ -20,7 +21,7 @@ fn mpc(s: &Setup) -> Mpc {
 }
 
 fn simulate(s: &Setup, controller: &mut dyn Controller, trace: &Trace) -> EpisodeLog {
-    episode::run(s, trace, controller, &mut s.sim_link(), &mut |_| {}).expect("episode runs")
+    episode::run(s, trace, controller, &mut SimLink::at_home(s), &mut |_| {}).expect("episode runs")
 }
 
 fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {

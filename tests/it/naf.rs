@@ -7,6 +7,7 @@ use rand::Rng;
 use shared_control::config::Setup;
 use shared_control::control::naf::features::FEATURES;
 use shared_control::control::naf::{NafParams, Policy, PolicyError, Trainer};
+use shared_control::link::SimLink;
 use shared_control::train::arm::ArmEnvironment;
 
 use crate::common::{rng, setup};
@@ -170,7 +171,7 @@ fn the_shipped_policy_loads_and_drives_within_limits() {
         &s,
         &crate::common::through_box_trace(),
         &mut controller,
-        &mut s.sim_link(),
+        &mut SimLink::at_home(&s),
         &mut |_| {},
     )
     .expect("runs");
@@ -190,12 +191,14 @@ fn the_shipped_policy_never_touches_what_direct_hits_on_twenty_set1_traces_and_b
     for i in 0..20 {
         let trace = synth::generate(TraceSet::Set1, 2026, i, 40.0);
         let mut naf = shared_control::control::naf::NafController::new(Setup::policy(None).expect("loads"));
-        let log = shared_control::episode::run(&s, &trace, &mut naf, &mut s.sim_link(), &mut |_| {}).expect("runs");
+        let log =
+            shared_control::episode::run(&s, &trace, &mut naf, &mut SimLink::at_home(&s), &mut |_| {}).expect("runs");
         drl += log.summary.returns.j_n;
         collisions += log.summary.collisions;
-        let baseline = shared_control::episode::run(&s, &trace, &mut s.direct(), &mut s.sim_link(), &mut |_| {})
-            .expect("runs")
-            .summary;
+        let baseline =
+            shared_control::episode::run(&s, &trace, &mut s.direct(), &mut SimLink::at_home(&s), &mut |_| {})
+                .expect("runs")
+                .summary;
         direct += baseline.returns.j_n;
         direct_collisions += baseline.collisions;
     }

@@ -4,6 +4,7 @@
 //! stays).
 //! What the files hold is checked by Rerun's own reader in `tests/python/rerun_check.py`.
 
+use shared_control::link::SimLink;
 use std::net::SocketAddr;
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -90,8 +91,8 @@ fn an_episode_recording_grows_with_every_flush() {
     let mut recording =
         Recording::create(&path, &RecordingTarget::new("direct/set1"), &s, &["direct".into()]).expect("recording");
     let trace = synth::generate(TraceSet::Set1, 1, 0, 10.0);
-    let log =
-        shared_control::episode::run(&s, &trace, &mut s.direct(), &mut s.sim_link(), &mut |_| {}).expect("episode");
+    let log = shared_control::episode::run(&s, &trace, &mut s.direct(), &mut SimLink::at_home(&s), &mut |_| {})
+        .expect("episode");
     let mut sizes = Vec::new();
     for (i, step) in log.steps.iter().enumerate() {
         recording.lane_step(0, step).expect("step recorded");

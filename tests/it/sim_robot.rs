@@ -2,6 +2,7 @@
 //! NOT_FOUND for unknown fields, input recipes numbered from 1), output streaming at the
 //! requested rate, speedj on the script port, the dashboard, and a malformed stream.
 
+use shared_control::link::SimLink;
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::time::{Duration, Instant};
@@ -213,7 +214,7 @@ fn a_trace_driven_through_rtde_matches_the_in_process_simulator() {
     let over_rtde =
         shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut link, &mut |_| {}).expect("runs over RTDE");
     let in_process =
-        shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut s.sim_link(), &mut |_| {}).expect("runs");
+        shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut SimLink::at_home(&s), &mut |_| {}).expect("runs");
     let (a, b) = (over_rtde.summary, in_process.summary);
     assert_eq!((a.collisions, b.collisions), (0, 0));
     assert!(
