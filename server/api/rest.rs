@@ -17,7 +17,7 @@ use super::authority::AuthorityError;
 use super::traces::UploadError;
 use super::{ApiError, Console};
 use crate::config::ControllerKind;
-use crate::live::{HEARTBEAT_TIMEOUT, SessionError, SessionSpec};
+use crate::live::{HEARTBEAT_TIMEOUT, SessionCommand, SessionError, SessionSpec};
 use crate::record::store::StoreError;
 use crate::reference::{Trace, TraceFormat};
 use crate::scene::Scene;
@@ -267,7 +267,10 @@ pub async fn session_action(
             Err(e) => return error(StatusCode::BAD_REQUEST, format!("bad {action} request: {e}")),
         }
     };
-    let result = console.with_session(id, |s| s.command(&action, body.t, body.speed));
+    let result = SessionCommand::parse(&action, body.t, body.speed)
+        .map_err(SessionError::from)
+        .map_err(ApiError::from)
+        .and_then(|command| console.with_session(id, |s| s.command(command)));
     match result {
         Ok(status) => Json(status).into_response(),
         Err(e) => e.into_response(),

@@ -21,6 +21,7 @@ use super::Console;
 use super::authority::{Access, AuthorityError};
 use super::listener::ConnectionSlot;
 use super::messages::ClientMessage;
+use crate::live::SessionCommand;
 use crate::reference::MAX_REACH_M;
 use crate::sync::lock;
 
@@ -247,7 +248,7 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
         ClientMessage::Session { command, t, speed } => {
             operate(console, client, now)?;
             console
-                .with_session(0, |s| s.command(&command, t, speed))
+                .with_session(0, |s| s.command(SessionCommand::parse(&command, t, speed)?))
                 .map_err(|e| e.to_string())?;
         }
     }

@@ -38,7 +38,7 @@ pub use lane::LaneFrame;
 use lane::{Lane, spawn_lane};
 use metronome::Metronome;
 pub use playback::Playback;
-pub use playback::SessionState;
+pub use playback::{CommandError, SessionCommand, SessionState};
 
 /// A live session holds its arms when the operator's last heartbeat is older than this.
 pub const HEARTBEAT_TIMEOUT: Duration = Duration::from_millis(500);
@@ -152,10 +152,8 @@ pub enum SessionError {
     Stopped,
     #[error("one arm is connected: a session on it has exactly one lane, {0} were asked for")]
     OneLaneOnRealArm(usize),
-    #[error("unknown session action (expected play, pause, stop, seek or speed)")]
-    UnknownAction,
-    #[error("{0} needs the field `{1}`")]
-    MissingField(&'static str, &'static str),
+    #[error(transparent)]
+    Command(#[from] CommandError),
     #[error("cannot start the session's threads ({0}); the server is out of resources")]
     Threads(String),
 }
@@ -351,16 +349,14 @@ impl Session {
         })
     }
 
-    /// A named command, as REST and the websocket take it: `play`, `pause`, `stop`, `seek`
-    /// (with `t`), `speed` (with `speed`).
-    pub fn command(&self, action: &str, t: Option<f64>, speed: Option<f64>) -> Result<SessionStatus, SessionError> {
-        match action {
-            "play" => self.play(),
-            "pause" => self.pause(),
-            "stop" => Ok(self.stop()),
-            "seek" => self.seek(t.ok_or(SessionError::MissingField("seek", "t"))?),
-            "speed" => self.set_speed(speed.ok_or(SessionError::MissingField("speed", "speed"))?),
-            _ => Err(SessionError::UnknownAction),
+    /// Carries out a playback command.
+    pub fn command(&self, command: SessionCommand) -> Result<SessionStatus, SessionError> {
+        match command {
+            SessionCommand::Play => self.play(),
+            SessionCommand::Pause => self.pause(),
+            SessionCommand::Stop => Ok(self.stop()),
+            SessionCommand::Seek { t } => self.seek(t),
+            SessionCommand::Speed { speed } => self.set_speed(speed),
         }
     }
 

@@ -65,3 +65,48 @@ impl Playback {
         }
     }
 }
+
+/// A playback command, typed: what REST (`POST /api/sessions/{id}/{command}`, with `t` or
+/// `speed` in the body) and the websocket (`{"type": "session", "command": …}`) ask for, once
+/// their words are understood ([`SessionCommand::parse`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SessionCommand {
+    Play,
+    Pause,
+    Stop,
+    /// To `t` seconds into the trace.
+    Seek {
+        t: f64,
+    },
+    /// Playback at `speed` × real time.
+    Speed {
+        speed: f64,
+    },
+}
+
+/// Words that are not a [`SessionCommand`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum CommandError {
+    #[error("unknown session action (expected play, pause, stop, seek or speed)")]
+    Unknown,
+    #[error("{0} needs the field `{1}`")]
+    MissingField(&'static str, &'static str),
+}
+
+impl SessionCommand {
+    /// The command named `name`, with the fields it needs.
+    pub fn parse(name: &str, t: Option<f64>, speed: Option<f64>) -> Result<Self, CommandError> {
+        match name {
+            "play" => Ok(Self::Play),
+            "pause" => Ok(Self::Pause),
+            "stop" => Ok(Self::Stop),
+            "seek" => Ok(Self::Seek {
+                t: t.ok_or(CommandError::MissingField("seek", "t"))?,
+            }),
+            "speed" => Ok(Self::Speed {
+                speed: speed.ok_or(CommandError::MissingField("speed", "speed"))?,
+            }),
+            _ => Err(CommandError::Unknown),
+        }
+    }
+}

@@ -53,3 +53,21 @@ fn pause_and_seek_move_only_what_they_say() {
     live.advance(0.05, None);
     assert!((live.ref_t - 0.1).abs() < 1e-12);
 }
+
+#[test]
+fn session_commands_are_typed_at_the_edge_with_what_is_missing() {
+    use shared_control::live::{CommandError, SessionCommand};
+    assert_eq!(SessionCommand::parse("play", None, None), Ok(SessionCommand::Play));
+    assert_eq!(
+        SessionCommand::parse("seek", Some(2.5), None),
+        Ok(SessionCommand::Seek { t: 2.5 })
+    );
+    assert_eq!(
+        SessionCommand::parse("speed", None, Some(2.0)),
+        Ok(SessionCommand::Speed { speed: 2.0 })
+    );
+    let missing = SessionCommand::parse("seek", None, Some(1.0)).expect_err("no t");
+    assert_eq!(missing, CommandError::MissingField("seek", "t"));
+    assert_eq!(missing.to_string(), "seek needs the field `t`");
+    assert_eq!(SessionCommand::parse("jump", None, None), Err(CommandError::Unknown));
+}
