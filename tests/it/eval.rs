@@ -450,8 +450,11 @@ fn the_same_evaluation_gives_the_same_numbers_alone_and_on_a_loaded_machine() {
     .expect("write");
     let dir = |name: &str| tmp.path().join(name).display().to_string();
     let params_arg = params.display().to_string();
-    let eval = |out: &str, params: Option<&str>| {
-        let mut args = vec![
+    // The same command each time; `threads` sets rayon's worker threads.
+    let eval = |out: &str, params: Option<&str>, threads: Option<&str>| {
+        let out = dir(out);
+        let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"));
+        command.args([
             "eval",
             "--controllers",
             "drl,mpc",
@@ -459,61 +462,31 @@ fn the_same_evaluation_gives_the_same_numbers_alone_and_on_a_loaded_machine() {
             "set1,set2",
             "--trajectories",
             "2",
-            "--duration",
-            "12",
-            "--seed",
-            "2026",
-        ];
+        ]);
+        command.args(["--duration", "12", "--seed", "2026", "--out", out.as_str()]);
         if let Some(p) = params {
-            args.extend(["--params", p]);
+            command.args(["--params", p]);
         }
-        let out = dir(out);
-        args.extend(["--out", out.as_str()]);
-        let o = shared_control(&args);
+        if let Some(n) = threads {
+            command.env("RAYON_NUM_THREADS", n);
+        }
+        let o = command.output().expect("eval runs");
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         without_timing(Output::read(Path::new(&out)).expect("output"))
     };
-    let alone = eval("alone", Some(&params_arg));
+    let alone = eval("alone", Some(&params_arg), None);
     let loaded = {
         let _load = Load::start();
-        eval("loaded", Some(&params_arg))
+        eval("loaded", Some(&params_arg), None)
     };
     assert_eq!(alone.results, loaded.results, "the load changed the numbers");
     assert_eq!(alone.series, loaded.series);
     // Nor does the number of worker threads (rayon's split of the traces, and the order in
     // which episodes finish).
-    let one_thread = std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"))
-        .env("RAYON_NUM_THREADS", "1")
-        .args([
-            "eval",
-            "--controllers",
-            "drl,mpc",
-            "--sets",
-            "set1,set2",
-            "--trajectories",
-            "2",
-        ])
-        .args([
-            "--duration",
-            "12",
-            "--seed",
-            "2026",
-            "--params",
-            &params_arg,
-            "--out",
-            &dir("one"),
-        ])
-        .output()
-        .expect("eval runs");
-    assert!(
-        one_thread.status.success(),
-        "{}",
-        String::from_utf8_lossy(&one_thread.stderr)
-    );
-    let one = without_timing(Output::read(Path::new(&dir("one"))).expect("output"));
+    let one = eval("one", Some(&params_arg), Some("1"));
     assert_eq!(alone.results, one.results, "one worker thread changed the numbers");
     // And the budget never acted: the episodes are those of the shipped parameters.
-    let shipped = eval("shipped", None);
+    let shipped = eval("shipped", None, None);
     assert_eq!(alone.results.episodes, shipped.results.episodes);
     for episode in &alone.results.episodes {
         let summary = episode.summary.as_ref().expect("summary");
