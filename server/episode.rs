@@ -369,47 +369,116 @@ fn run_paced(
         episode = episode.with_deadline(deadline);
     }
     let mut steps = Vec::with_capacity(targets.len() - 1);
+    let mut tally = Tally::with_timings();
     for window in targets.windows(2) {
         let record = episode.step(window[0], || window[1])?;
         on_step(&record);
+        tally.add(&record);
         steps.push(record);
     }
     episode.stop()?;
 
-    let mut summary = summarize(episode.controller_name(), reference.name(), period, &steps);
+    let mut summary = tally.summary(episode.controller_name(), reference.name(), period);
     if let Some((key, report)) = episode.controller_report() {
         summary.controller_report.insert(key.to_owned(), report);
     }
     Ok(EpisodeLog { steps, summary })
 }
 
-/// The summary of a list of step records.
-fn summarize(controller: &str, trace: &str, period: f64, steps: &[StepRecord]) -> Summary {
-    let mut returns = Returns::default();
-    let mut squared = Vector3::zeros();
-    for s in steps {
-        returns.add(&s.reward);
-        squared += (s.p_e - s.p_d).map(|e| e * e);
+/// The running figures of an episode, a step at a time: what [`run`] sums into its
+/// [`Summary`], what a console lane shows every tick, what a recording logs with each step. One
+/// tally, so that all of them add up the same way.
+#[derive(Debug, Clone)]
+pub struct Tally {
+    /// J_n (39) and Ĵ_n (40) so far.
+    pub returns: Returns,
+    squared: Vector3<f64>,
+    steps: usize,
+    collisions: usize,
+    min_distance: f64,
+    compute_max_us: f64,
+    /// Every compute time, for the percentiles of a summary; `None` for a tally that may run
+    /// for hours (a console lane).
+    compute_samples: Option<Vec<f64>>,
+}
+
+impl Tally {
+    /// A tally of running figures only (no per-step memory).
+    pub fn running() -> Self {
+        Self {
+            returns: Returns::default(),
+            squared: Vector3::zeros(),
+            steps: 0,
+            collisions: 0,
+            min_distance: f64::INFINITY,
+            compute_max_us: 0.0,
+            compute_samples: None,
+        }
     }
-    let n = steps.len().max(1) as f64;
-    let mean = squared / n;
-    let min_distance = steps.iter().map(|s| s.d_o).fold(f64::INFINITY, f64::min);
-    let compute: Vec<f64> = steps.iter().map(|s| s.compute_us).collect();
-    Summary {
-        controller: controller.to_owned(),
-        trace: trace.to_owned(),
-        steps: steps.len(),
-        duration_s: steps.len() as f64 * period,
-        returns,
-        collisions: steps.iter().filter(|s| s.collision).count(),
-        min_distance_m: min_distance.is_finite().then_some(min_distance),
-        tracking_rmse_m: AxisRmse {
+
+    /// A tally that also keeps every compute time, for [`Tally::summary`].
+    pub fn with_timings() -> Self {
+        Self {
+            compute_samples: Some(Vec::new()),
+            ..Self::running()
+        }
+    }
+
+    pub fn add(&mut self, step: &StepRecord) {
+        self.returns.add(&step.reward);
+        self.squared += (step.p_e - step.p_d).map(|e| e * e);
+        self.steps += 1;
+        self.collisions += usize::from(step.collision);
+        self.min_distance = self.min_distance.min(step.d_o);
+        self.compute_max_us = self.compute_max_us.max(step.compute_us);
+        if let Some(samples) = &mut self.compute_samples {
+            samples.push(step.compute_us);
+        }
+    }
+
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Steps with d_O ≤ 0.
+    pub fn collisions(&self) -> usize {
+        self.collisions
+    }
+
+    /// Smallest d_O so far (m); `None` with nothing to collide with.
+    pub fn min_distance_m(&self) -> Option<f64> {
+        self.min_distance.is_finite().then_some(self.min_distance)
+    }
+
+    /// Largest compute time so far (µs).
+    pub fn compute_max_us(&self) -> f64 {
+        self.compute_max_us
+    }
+
+    /// RMS of p_e − p_d per axis, and of its norm (m).
+    pub fn tracking_rmse(&self) -> AxisRmse {
+        let mean = self.squared / self.steps.max(1) as f64;
+        AxisRmse {
             x: mean.x.sqrt(),
             y: mean.y.sqrt(),
             z: mean.z.sqrt(),
             norm: mean.sum().sqrt(),
-        },
-        compute_us: TimingStats::from_samples(&compute),
-        controller_report: serde_json::Map::new(),
+        }
+    }
+
+    /// The episode's summary (compute-time percentiles from a [`Tally::with_timings`]).
+    pub fn summary(&self, controller: &str, trace: &str, period: f64) -> Summary {
+        Summary {
+            controller: controller.to_owned(),
+            trace: trace.to_owned(),
+            steps: self.steps,
+            duration_s: self.steps as f64 * period,
+            returns: self.returns,
+            collisions: self.collisions,
+            min_distance_m: self.min_distance_m(),
+            tracking_rmse_m: self.tracking_rmse(),
+            compute_us: TimingStats::from_samples(self.compute_samples.as_deref().unwrap_or(&[])),
+            controller_report: serde_json::Map::new(),
+        }
     }
 }

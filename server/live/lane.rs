@@ -14,8 +14,7 @@ use serde::Serialize;
 use super::{Operator, SessionContext};
 use crate::config::ControllerKind;
 use crate::control::RewardTerms;
-use crate::control::reward::Returns;
-use crate::episode::Episode;
+use crate::episode::{Episode, Tally};
 use crate::link::{Halt, HaltedLink, LinkSpec, RobotLink};
 use crate::reference::guard::step_towards;
 use crate::robot::JointVector;
@@ -164,8 +163,7 @@ fn run_lane(
     let targets = setup.params.targets;
     let table_height = setup.scene.table.map(|t| t.height);
     let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(period);
-    let mut returns = Returns::default();
-    let mut squared_error = 0.0;
+    let mut tally = Tally::running();
     while let Ok(order) = inbox.recv() {
         // A halted session only stops; an order that waited two periods (the lane was connecting,
         // or stalled) is out of date and is not executed late.
@@ -197,8 +195,7 @@ fn run_lane(
         let step = episode.step(order.p_d, reached);
         match step {
             Ok(record) => {
-                returns.add(&record.reward);
-                squared_error += (record.p_e - record.p_d).norm_squared();
+                tally.add(&record);
                 let mut f = lock(&frame);
                 f.q = record.q;
                 f.qd = record.qd;
@@ -207,16 +204,14 @@ fn run_lane(
                 f.reward = record.reward;
                 f.d_o = record.d_o.is_finite().then_some(record.d_o);
                 f.collision = record.collision;
-                f.j_n = returns.j_n;
-                f.j_hat_n = returns.j_hat_n;
+                f.j_n = tally.returns.j_n;
+                f.j_hat_n = tally.returns.j_hat_n;
                 f.compute_us = record.compute_us;
-                f.compute_max_us = f.compute_max_us.max(record.compute_us);
-                f.steps += 1;
-                f.collision_steps += usize::from(record.collision);
-                if let Some(d) = f.d_o {
-                    f.min_distance_m = Some(f.min_distance_m.map_or(d, |m| m.min(d)));
-                }
-                f.tracking_rmse_m = (squared_error / f.steps as f64).sqrt();
+                f.compute_max_us = tally.compute_max_us();
+                f.steps = tally.steps();
+                f.collision_steps = tally.collisions();
+                f.min_distance_m = tally.min_distance_m();
+                f.tracking_rmse_m = tally.tracking_rmse().norm;
                 f.overruns = episode.overruns();
                 f.held = false;
             }

@@ -35,7 +35,7 @@ use nalgebra::Point3;
 use crate::config::Setup;
 use crate::control::RewardTerms;
 use crate::control::reward::Returns;
-use crate::episode::StepRecord;
+use crate::episode::{StepRecord, Tally};
 use crate::robot::JointVector;
 
 /// How much of the reference's past the trail shows (s).
@@ -111,8 +111,8 @@ pub struct Recording {
     #[cfg(feature = "record")]
     inner: rerun::RerunRecording,
     path: PathBuf,
-    /// Per lane, for [`Recording::lane_step`]: the returns so far and the steps logged.
-    returns: Vec<Returns>,
+    /// Per lane, for [`Recording::lane_step`]: the episode's tally so far and the steps logged.
+    tallies: Vec<Tally>,
     logged: Vec<u64>,
 }
 
@@ -169,7 +169,7 @@ impl Recording {
             #[cfg(feature = "record")]
             inner: rerun::RerunRecording::start(&file.shared, target, setup, lanes)?,
             path: file.path().to_owned(),
-            returns: vec![Returns::default(); lanes.len()],
+            tallies: vec![Tally::running(); lanes.len()],
             logged: vec![0; lanes.len()],
         })
     }
@@ -200,19 +200,19 @@ impl Recording {
     /// episode runs: J_n and Ĵ_n are accumulated here, lane 0 also logs the reference, and the
     /// file is flushed every [`FLUSH_EVERY`] steps.
     pub fn lane_step(&mut self, lane: usize, step: &StepRecord) -> Result<(), RecordError> {
-        let lanes = self.returns.len();
+        let lanes = self.tallies.len();
         if lane >= lanes {
             return Err(RecordError::Write {
                 path: self.path.clone(),
                 message: format!("lane {lane} does not exist (the recording has {lanes})"),
             });
         }
-        self.returns[lane].add(&step.reward);
+        self.tallies[lane].add(step);
         self.logged[lane] += 1;
         #[cfg(feature = "record")]
         {
             let mut samples = vec![None; lanes];
-            samples[lane] = Some(LaneSample::of_step(step, &self.returns[lane]));
+            samples[lane] = Some(LaneSample::of_step(step, &self.tallies[lane].returns));
             self.inner.step(step.t, step.p_d, lane == 0, &samples)?;
             if self.logged[lane].is_multiple_of(FLUSH_EVERY) {
                 self.flush()?;
@@ -223,7 +223,7 @@ impl Recording {
 
     /// Records a whole, finished episode of lane `lane` and flushes once.
     pub fn episode(&mut self, lane: usize, steps: &[StepRecord]) -> Result<(), RecordError> {
-        let lanes = self.returns.len();
+        let lanes = self.tallies.len();
         if lane >= lanes {
             return Err(RecordError::Write {
                 path: self.path.clone(),
@@ -232,11 +232,11 @@ impl Recording {
         }
         #[cfg(feature = "record")]
         {
-            let mut returns = Returns::default();
+            let mut tally = Tally::running();
             let mut samples = vec![None; lanes];
             for step in steps {
-                returns.add(&step.reward);
-                samples[lane] = Some(LaneSample::of_step(step, &returns));
+                tally.add(step);
+                samples[lane] = Some(LaneSample::of_step(step, &tally.returns));
                 self.inner.step(step.t, step.p_d, lane == 0, &samples)?;
             }
         }
