@@ -194,16 +194,11 @@ impl Setup {
             Some(path) => Scene::load(path)?,
             None => Scene::parse(embedded::SCENE, "urdf/scene.toml (embedded)")?,
         };
-        let (params, params_origin) = match &files.params {
-            Some(path) => (
-                Params::parse(&read(path)?, &path.display().to_string())?,
-                path.display().to_string(),
-            ),
-            None => (
-                Params::parse(embedded::PARAMS, "urdf/params.toml (embedded)")?,
-                "urdf/params.toml (embedded)".to_owned(),
-            ),
+        let (params_text, params_origin) = match &files.params {
+            Some(path) => (read(path)?, path.display().to_string()),
+            None => (embedded::PARAMS.to_owned(), "urdf/params.toml (embedded)".to_owned()),
         };
+        let params = Params::parse(&params_text, &params_origin)?;
         let limits = arm.limits();
         for (i, q) in params.episode.home.iter().enumerate() {
             if !(limits.lower[i]..=limits.upper[i]).contains(q) {

@@ -137,11 +137,6 @@ impl ConnectionSlot {
 }
 
 impl Connections {
-    /// Open connections now.
-    pub fn open(&self) -> usize {
-        lock(&self.entries).len()
-    }
-
     /// A slot for a new connection, evicting the oldest idle one when `max` are open; `None`
     /// when every open connection is busy.
     fn admit(self: &Arc<Self>, max: usize) -> Option<(Arc<Slot>, oneshot::Receiver<()>)> {

@@ -268,11 +268,6 @@ impl Console {
         self.started
     }
 
-    /// Connections open on the listener now.
-    pub fn open_connections(&self) -> usize {
-        self.connections.open()
-    }
-
     /// New frames from now on.
     pub fn subscribe(&self) -> broadcast::Receiver<Arc<str>> {
         self.frames.subscribe()

@@ -323,14 +323,13 @@ pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path
     let Some(store) = console.recordings() else {
         return error(StatusCode::NOT_FOUND, "this server does not record sessions");
     };
-    let store = store.clone();
-    let opened = match tokio::task::spawn_blocking(move || store.open_recording(&name).map(|f| (f, name))).await {
-        Ok(Ok(opened)) => opened,
+    let (store, wanted) = (store.clone(), name.clone());
+    let file = match tokio::task::spawn_blocking(move || store.open_recording(&wanted)).await {
+        Ok(Ok(file)) => file,
         Ok(Err(e @ StoreError::BadName(_))) => return error(StatusCode::BAD_REQUEST, e.to_string()),
         Ok(Err(e @ StoreError::NotFound(_))) => return error(StatusCode::NOT_FOUND, e.to_string()),
         Err(_) => return error(StatusCode::INTERNAL_SERVER_ERROR, "cannot open the recording"),
     };
-    let (file, name) = opened;
     // Streamed from disk, so a long session's file is never held in memory; one still being
     // written is served as far as it was flushed when asked for.
     let file = tokio::fs::File::from_std(file);

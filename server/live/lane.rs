@@ -66,7 +66,7 @@ pub(super) struct TickOrder {
     /// target after the tick.
     pub p_d_next: Option<Point3<f64>>,
     pub hold: bool,
-    /// When the metronome gave the order: one found older than a period is stale.
+    /// When the metronome gave the order: one found older than two periods is stale.
     pub issued: Instant,
 }
 

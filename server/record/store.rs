@@ -33,7 +33,7 @@ pub enum StoreError {
 }
 
 /// How every `.rrd` file begins (Rerun's stream header: magic and version).
-pub const RRD_MAGIC: &[u8; 4] = b"RRF2";
+const RRD_MAGIC: &[u8; 4] = b"RRF2";
 
 /// The user this server runs as.
 fn server_uid() -> u32 {

@@ -85,8 +85,10 @@ impl TargetParams {
 pub fn step_towards(from: &Point3<f64>, to: &Point3<f64>, max_step: f64) -> Point3<f64> {
     let d = to - from;
     let length = d.norm();
-    if length <= max_step || !length.is_finite() {
-        if length.is_finite() { *to } else { *from }
+    if !length.is_finite() {
+        *from
+    } else if length <= max_step {
+        *to
     } else {
         from + d * (max_step / length)
     }
