@@ -440,3 +440,47 @@ async fn a_scene_change_does_not_undo_an_estop() {
         "{now}"
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn on_the_simulator_the_estop_holds_every_lane_from_the_next_tick() {
+    let addr = crate::api::start_server().await;
+    let mut socket = websocket(addr).await;
+    let (code, _) = send_json(
+        addr,
+        "POST",
+        "/api/sessions",
+        &json!({ "lanes": ["direct", "mpc"], "source": { "kind": "trace", "id": "set1:0" }, "speed": 2 }),
+    )
+    .await;
+    assert_eq!(code, 201);
+    // The arms are moving.
+    let deadline = Instant::now() + Duration::from_secs(5);
+    loop {
+        let tick = next(&mut socket, "tick").await;
+        if tick["lanes"]
+            .as_array()
+            .is_some_and(|l| l.iter().all(|l| l["held"] == false))
+        {
+            break;
+        }
+        assert!(Instant::now() < deadline, "the lanes never stepped");
+    }
+    let (latency, _) = estop(&mut socket).await;
+    assert!(
+        latency < Duration::from_millis(100),
+        "E-STOP acknowledged after {latency:?}"
+    );
+    // The first frame after the E-STOP may still show the order given before it; the next one
+    // is the tick after: every lane held, the session stopped by the E-STOP, and it stays so.
+    next(&mut socket, "tick").await;
+    for _ in 0..10 {
+        let tick = next(&mut socket, "tick").await;
+        assert_eq!(tick["session"]["state"], "stopped", "{tick}");
+        assert_eq!(tick["session"]["estop"], true, "{tick}");
+        for lane in tick["lanes"].as_array().expect("lanes") {
+            assert_eq!(lane["held"], true, "{lane}");
+        }
+    }
+    let (code, refused) = send_json(addr, "POST", "/api/sessions/0/play", &json!({})).await;
+    assert_eq!(code, 409, "play after the E-STOP: {refused}");
+}

@@ -3,14 +3,16 @@
 // DRL-vs-MPC side-by-side session on a built-in trace, checks that both arms move and the plots
 // update, finds the session's recording listed with its download link and viewer command,
 // uploads a malformed trace and expects the error inline, presses the E-STOP and expects the
-// page to say so and the arms to hold, saves a screenshot, and with an operator token checks
+// page to say so and the arms to hold (the button and the state on screen at 1600×1000 and
+// 390×844), removes the recordings directory and expects the failed recording on screen, saves a
+// screenshot, and with an operator token checks
 // that only the page holding it drives.
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/console.mjs [screenshot.png]
 
 import { spawn } from "node:child_process";
 import { strict as assert } from "node:assert";
-import { mkdtempSync } from "node:fs";
+import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { createServer } from "node:net";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
@@ -137,6 +139,29 @@ try {
     assert.ok(still.frame.lanes[lane].held, `lane ${lane} is held`);
   }
 
+  // On a desktop and on a phone, the E-STOP button and the stopped state are on screen.
+  for (const viewport of [{ width: 1600, height: 1000 }, { width: 390, height: 844 }]) {
+    await page.setViewportSize(viewport);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const button = await page.locator("#estop").boundingBox();
+    assert.ok(
+      button && button.x >= 0 && button.y >= 0 && button.x + button.width <= viewport.width && button.y + button.height <= viewport.height,
+      `E-STOP button inside the ${viewport.width}×${viewport.height} viewport: ${JSON.stringify(button)}`,
+    );
+    assert.ok(await page.locator("#session-line").isVisible(), `session line visible at ${viewport.width}×${viewport.height}`);
+    assert.match(await page.textContent("#session-line"), /stopped \(E-STOP\)/);
+  }
+  await page.setViewportSize({ width: 1400, height: 1000 });
+
+  // A recording that fails is said on screen: the recordings directory goes away, and the next
+  // session's line says its recording failed, within 2 s.
+  rmSync(recordings, { recursive: true, force: true });
+  await page.click("#start");
+  await page.waitForFunction(() => /recording failed: cannot create a recording/.test(document.querySelector("#session-line")?.textContent ?? ""), null, {
+    timeout: 2000,
+  });
+  mkdirSync(recordings, { recursive: true });
+
   await page.screenshot({ path: screenshot, fullPage: true });
   assert.deepEqual(pageErrors, [], "no errors in the page");
 
@@ -172,7 +197,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: both arms moved, ${after.plotted} ticks plotted, recording listed, upload error shown, E-STOP shown and held, token: operator drives and viewer is refused; screenshot ${screenshot}`,
+    `e2e ok: both arms moved, ${after.plotted} ticks plotted, recording listed, upload error shown, E-STOP shown and held at 1600×1000 and 390×844, failed recording shown, token: operator drives and viewer is refused; screenshot ${screenshot}`,
   );
 } finally {
   await browser?.close();
