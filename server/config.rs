@@ -5,16 +5,15 @@
 //! replaced by a file.
 
 use std::f64::consts::PI;
-use std::fmt;
 use std::path::{Path, PathBuf};
-use std::str::FromStr;
 use std::sync::Arc;
 
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 
 use crate::checks::{OutOfRange, count, within};
-use crate::control::naf::{NafController, Policy, PolicyError};
-use crate::control::{Controller, DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
+use crate::control::naf::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyError};
+use crate::control::{Controllers, DirectParams, MpcParams, Plant, RewardParams};
+use crate::link::ArmSetup;
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
@@ -248,144 +247,55 @@ impl Setup {
         self.params.episode.time_step_s
     }
 
-    /// The `direct` baseline for this setup.
-    pub fn direct(&self) -> DirectIk {
-        DirectIk::new(self.arm.clone(), self.params.direct, self.period())
-    }
-
-    /// The shipped NAF policy, or the one in `dir` (its `policy.json` and `policy.safetensors`).
-    pub fn policy(dir: Option<&Path>) -> Result<Policy, PolicyError> {
-        match dir {
-            Some(dir) => Policy::load(dir),
-            None => Policy::from_bytes(
-                embedded::POLICY_CONFIG,
-                embedded::POLICY_WEIGHTS,
-                "urdf/naf-policy (embedded)",
-            ),
+    /// What the controllers are built for: the arm, cover, scene, period and their parameters.
+    pub fn plant(&self) -> Plant {
+        Plant {
+            arm: self.arm.clone(),
+            cover: self.cover.clone(),
+            scene: self.scene.clone(),
+            reward: self.params.reward,
+            mpc: self.params.mpc,
+            direct: self.params.direct,
+            period: self.period(),
         }
     }
 
-    /// The MPC for this setup (its cover, scene, Table 1 weights and `[mpc]` parameters).
-    pub fn mpc(&self) -> Mpc {
-        Mpc::new(
-            self.arm.clone(),
-            self.cover.clone(),
-            &self.scene,
-            &self.params.reward,
-            self.params.mpc,
-            self.period(),
-        )
-    }
-}
-
-/// The controllers an arm can be driven with, by the names the command line, the reports and
-/// the console use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ControllerKind {
-    /// The deep-RL policy (NAF), eqs. (31)–(35).
-    Drl,
-    /// Model predictive control, eqs. (36)–(38).
-    Mpc,
-    /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
-    Direct,
-}
-
-impl ControllerKind {
-    /// Every kind, in the order reports list them.
-    pub const ALL: [ControllerKind; 3] = [ControllerKind::Drl, ControllerKind::Mpc, ControllerKind::Direct];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            ControllerKind::Drl => "drl",
-            ControllerKind::Mpc => "mpc",
-            ControllerKind::Direct => "direct",
+    /// What a link drives: the arm's limits, the servo model, the period and home.
+    pub fn arm_setup(&self) -> ArmSetup {
+        ArmSetup {
+            arm: self.arm.clone(),
+            servo: self.params.servo,
+            period: self.period(),
+            home: self.params.episode.home,
         }
     }
-}
 
-impl fmt::Display for ControllerKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+    /// Every controller for this setup, the DRL one with the policy in `policy_dir` (the
+    /// shipped policy when `None`).
+    pub fn controllers(&self, policy_dir: Option<&Path>) -> Result<Controllers, PolicyError> {
+        Ok(Controllers::new(self.plant(), load_policy(policy_dir)?))
     }
 }
 
-impl FromStr for ControllerKind {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        ControllerKind::ALL
-            .into_iter()
-            .find(|kind| kind.name() == s)
-            .ok_or_else(|| format!("unknown controller `{s}` (expected drl, mpc or direct)"))
-    }
-}
-
-/// Builds fresh controllers of every kind for one setup. The NAF policy is read once, here, so
-/// that building a controller cannot fail and many episodes share one parsed policy.
-#[derive(Clone)]
-pub struct Controllers {
-    setup: Setup,
-    policy: Policy,
-    replaced: Vec<(ControllerKind, ControllerFactory)>,
-}
-
-/// Builds a controller for a setup: how [`Controllers::replace`] plugs in another controller.
-pub type ControllerFactory = Arc<dyn Fn(&Setup) -> Box<dyn Controller> + Send + Sync>;
-
-impl Controllers {
-    /// Controllers for `setup`, the DRL one with the policy in `policy_dir` (the shipped policy
-    /// when `None`).
-    pub fn new(setup: &Setup, policy_dir: Option<&Path>) -> Result<Self, PolicyError> {
-        Ok(Self {
-            setup: setup.clone(),
-            policy: Setup::policy(policy_dir)?,
-            replaced: Vec::new(),
+/// The shipped NAF policy, or the one in `dir` (its `policy.json` and `policy.safetensors`).
+pub fn load_policy(dir: Option<&Path>) -> Result<Policy, PolicyError> {
+    let Some(dir) = dir else {
+        return Policy::from_bytes(
+            embedded::POLICY_CONFIG,
+            embedded::POLICY_WEIGHTS,
+            "urdf/naf-policy (embedded)",
+        );
+    };
+    let file = |name: &str| {
+        let path = dir.join(name);
+        std::fs::read(&path).map_err(|source| PolicyError::Io {
+            path: path.display().to_string(),
+            source,
         })
-    }
-
-    /// Builds `kind` with `factory` from now on: your own controller in the console, `run` or
-    /// `eval` under one of the three names (and how the tests inject faulty ones).
-    pub fn replace(&mut self, kind: ControllerKind, factory: ControllerFactory) {
-        self.replaced.retain(|(k, _)| *k != kind);
-        self.replaced.push((kind, factory));
-    }
-
-    /// The same policy, for another setup (e.g. after the scene changed).
-    pub fn with_setup(&self, setup: &Setup) -> Self {
-        Self {
-            setup: setup.clone(),
-            policy: self.policy.clone(),
-            replaced: self.replaced.clone(),
-        }
-    }
-
-    /// The setup the controllers are built for.
-    pub fn setup(&self) -> &Setup {
-        &self.setup
-    }
-
-    /// A controller of `kind` for real time (a live session, a real arm): with the wall-clock
-    /// budgets that keep a command inside its tick (the MPC's QP time limit). Offline drivers
-    /// use [`Controllers::build`], whose results never depend on the machine's load.
-    pub fn build_real_time(&self, kind: ControllerKind) -> Box<dyn Controller> {
-        match kind {
-            ControllerKind::Mpc if !self.replaced.iter().any(|(k, _)| *k == kind) => {
-                Box::new(self.setup.mpc().with_time_budget())
-            }
-            _ => self.build(kind),
-        }
-    }
-
-    /// A controller of `kind`, in its initial state, for offline runs: bounded by iterations,
-    /// never by the wall clock.
-    pub fn build(&self, kind: ControllerKind) -> Box<dyn Controller> {
-        if let Some((_, factory)) = self.replaced.iter().find(|(k, _)| *k == kind) {
-            return factory(&self.setup);
-        }
-        match kind {
-            ControllerKind::Drl => Box::new(NafController::new(self.policy.clone())),
-            ControllerKind::Mpc => Box::new(self.setup.mpc()),
-            ControllerKind::Direct => Box::new(self.setup.direct()),
-        }
-    }
+    };
+    Policy::from_bytes(
+        &file(POLICY_CONFIG_FILE)?,
+        &file(POLICY_WEIGHTS_FILE)?,
+        &dir.display().to_string(),
+    )
 }

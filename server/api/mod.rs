@@ -8,6 +8,7 @@
 
 mod assets;
 pub mod authority;
+pub mod bodies;
 pub mod listener;
 pub mod messages;
 mod rest;
@@ -26,9 +27,11 @@ use listener::{Connections, ListenerLimits};
 use site::SiteCheck;
 use tokio::sync::broadcast;
 
-use crate::config::{ControllerKind, Controllers, Setup};
+use crate::config::Setup;
+use crate::control::{ControllerKind, Controllers};
 use crate::link::rtde::RobotAddress;
 use crate::link::{EstopEpoch, EstopLatch};
+use crate::live::wire::{EstopAck, ServerMessage, SessionEvent};
 use crate::live::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec};
 use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
@@ -99,18 +102,23 @@ pub enum ApiError {
 }
 
 impl Console {
-    /// A console over `controllers` (and their setup), drawing the arm from `urdf`. Starts the
+    /// A console over `setup` and its `controllers`, drawing the arm from `urdf`. Starts the
     /// default session at once: the DRL policy following the live operator, held at home until
     /// an operator's heartbeat arrives, so that frames stream from the first moment.
-    pub fn start(controllers: Controllers, urdf: String) -> Result<Arc<Self>, ApiError> {
-        Self::start_with(controllers, urdf, ConsoleOptions::default())
+    pub fn start(setup: Setup, controllers: Controllers, urdf: String) -> Result<Arc<Self>, ApiError> {
+        Self::start_with(setup, controllers, urdf, ConsoleOptions::default())
     }
 
     /// A console with `options`: with a robot, every session's single lane drives that UR
     /// controller instead of a simulated arm (a lost connection or a stopped arm ends the lane
     /// with its reason shown; starting a new session reconnects); with a recordings directory,
     /// every session is recorded there.
-    pub fn start_with(controllers: Controllers, urdf: String, options: ConsoleOptions) -> Result<Arc<Self>, ApiError> {
+    pub fn start_with(
+        setup: Setup,
+        controllers: Controllers,
+        urdf: String,
+        options: ConsoleOptions,
+    ) -> Result<Arc<Self>, ApiError> {
         let ConsoleOptions {
             robot,
             recordings,
@@ -119,7 +127,6 @@ impl Console {
             allowed_hosts,
             limits,
         } = options;
-        let setup = controllers.setup().clone();
         let home = setup.params.episode.home;
         let (frames, _) = broadcast::channel(FRAME_BUFFER);
         let console = Arc::new(Self {
@@ -178,6 +185,7 @@ impl Console {
             lock(&self.operator).target = setup.arm.tool_position(&setup.params.episode.home);
         }
         let context = SessionContext {
+            setup: read(&self.setup).clone(),
             controllers: read(&self.controllers).clone(),
             operator: self.operator.clone(),
             frames: self.frames.clone(),
@@ -204,8 +212,11 @@ impl Console {
                 tracing::warn!("the last session's threads end unwatched: {e}");
             }
         }
-        let event = serde_json::json!({ "type": "session", "event": "started", "session": status });
-        let _ = self.frames.send(event.to_string().into());
+        let event = ServerMessage::Session {
+            event: SessionEvent::Started,
+            session: &status,
+        };
+        let _ = self.frames.send(event.to_text());
         Ok(status)
     }
 
@@ -220,14 +231,20 @@ impl Console {
 
     /// E-STOP: trips the latch (lock-free; every lane holds its arm from its next command on,
     /// within a tick), then announces it with the running session's status.
-    pub fn estop(&self) -> Option<SessionStatus> {
+    pub fn estop(&self) -> EstopAck {
         self.estop.trip();
         let status = lock(&self.session).as_ref().map(Session::status);
         if let Some(status) = &status {
-            let event = serde_json::json!({ "type": "session", "event": "estop", "session": status });
-            let _ = self.frames.send(event.to_string().into());
+            let event = ServerMessage::Session {
+                event: SessionEvent::Estop,
+                session: status,
+            };
+            let _ = self.frames.send(event.to_text());
         }
-        status
+        EstopAck {
+            latched: true,
+            session: status,
+        }
     }
 
     /// The E-STOP latch now (a request that may start a session takes it when it arrives).

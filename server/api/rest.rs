@@ -10,21 +10,20 @@ use axum::http::{Method, StatusCode, header};
 use axum::middleware::Next;
 use axum::response::{IntoResponse, Response};
 use serde::Deserialize;
-use serde_json::json;
 use tokio::io::AsyncReadExt;
 
 use super::authority::AuthorityError;
+use super::bodies::{ControllerInfo, ErrorBody, ModelBody, RecordingList, TracePath, UploadErrorBody};
 use super::traces::UploadError;
 use super::{ApiError, Console};
-use crate::config::ControllerKind;
-use crate::live::{HEARTBEAT_TIMEOUT, SessionCommand, SessionError, SessionSpec};
+use crate::live::{SessionCommand, SessionError, SessionSpec};
 use crate::record::store::StoreError;
 use crate::reference::{Trace, TraceFormat};
 use crate::scene::Scene;
 use crate::sync::{read, write};
 
 fn error(status: StatusCode, message: impl Into<String>) -> Response {
-    (status, Json(json!({ "error": { "message": message.into() } }))).into_response()
+    (status, Json(ErrorBody::new(message))).into_response()
 }
 
 impl IntoResponse for ApiError {
@@ -41,48 +40,13 @@ impl IntoResponse for ApiError {
 }
 
 pub async fn controllers() -> Response {
-    let described: Vec<_> = ControllerKind::ALL
-        .iter()
-        .map(|k| {
-            let description = match k {
-                ControllerKind::Drl => "deep RL (NAF) policy, eqs. (31)–(35)",
-                ControllerKind::Mpc => "model predictive control, eqs. (36)–(38)",
-                ControllerKind::Direct => "tracking that ignores obstacles (no shared control)",
-            };
-            json!({ "name": k.name(), "description": description })
-        })
-        .collect();
-    Json(described).into_response()
+    Json(ControllerInfo::all()).into_response()
 }
 
 /// What the browser needs to draw the scene and the MPC's model: the sphere cover (per link,
 /// in the link's frame), each box's ellipsoid, the period and the home configuration.
 pub async fn model(State(console): State<Arc<Console>>) -> Response {
-    let setup = read(&console.setup).clone();
-    let spheres: Vec<_> = setup
-        .cover
-        .spheres()
-        .iter()
-        .map(|s| json!({ "link": setup.arm.link_name(s.link), "center": s.center, "radius": s.radius }))
-        .collect();
-    let ellipsoids: Vec<_> = setup
-        .scene
-        .boxes
-        .iter()
-        .map(|b| {
-            let e = b.ellipsoid();
-            json!({ "name": b.name, "center": e.center, "semi_axes": e.semi_axes })
-        })
-        .collect();
-    Json(json!({
-        "cover": { "name": setup.cover.name(), "spheres": spheres },
-        "ellipsoids": ellipsoids,
-        "period_s": setup.period(),
-        "home": setup.params.episode.home,
-        "tool_link": setup.arm.link_name(setup.arm.tool_link()),
-        "heartbeat_timeout_s": HEARTBEAT_TIMEOUT.as_secs_f64(),
-    }))
-    .into_response()
+    Json(ModelBody::of(&read(&console.setup))).into_response()
 }
 
 pub async fn get_scene(State(console): State<Arc<Console>>) -> Response {
@@ -104,7 +68,7 @@ pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Resp
     };
     let restart = tokio::task::spawn_blocking(move || {
         let setup = read(&console.setup).with_scene(scene);
-        let controllers = read(&console.controllers).with_setup(&setup);
+        let controllers = read(&console.controllers).with_plant(setup.plant());
         *write(&console.controllers) = controllers;
         *write(&console.setup) = setup;
         console.restart_session(epoch)?;
@@ -127,13 +91,7 @@ pub async fn get_trace(State(console): State<Arc<Console>>, Path(id): Path<Strin
     let Some(trace) = read(&console.traces).get(&id) else {
         return ApiError::UnknownTrace(id).into_response();
     };
-    let points: Vec<_> = trace
-        .resample(0.1)
-        .iter()
-        .enumerate()
-        .map(|(i, p)| json!({ "t": i as f64 * 0.1, "x": p.x, "y": p.y, "z": p.z }))
-        .collect();
-    Json(json!({ "id": id, "name": trace.name(), "duration_s": trace.duration(), "samples": points })).into_response()
+    Json(TracePath::of(id, &trace)).into_response()
 }
 
 pub async fn delete_trace(State(console): State<Arc<Console>>, Path(id): Path<String>) -> Response {
@@ -206,7 +164,12 @@ pub async fn upload_trace(State(console): State<Arc<Console>>, request: Request)
                 format!("{full}; DELETE /api/traces/ID one first"),
             ),
         },
-        Err(e) => (StatusCode::BAD_REQUEST, Json(json!({ "error": UploadError::from(&e) }))).into_response(),
+        Err(e) => {
+            let body = UploadErrorBody {
+                error: UploadError::from(&e),
+            };
+            (StatusCode::BAD_REQUEST, Json(body)).into_response()
+        }
     }
 }
 
@@ -281,41 +244,14 @@ pub async fn session_action(
 /// it in the Rerun viewer (the viewer reads a running session's file up to its last flush).
 pub async fn list_recordings(State(console): State<Arc<Console>>) -> Response {
     let Some(store) = console.recordings() else {
-        return Json(json!({
-            "enabled": false,
-            "message": "this server does not record sessions",
-            "recordings": [],
-        }))
-        .into_response();
+        return Json(RecordingList::disabled()).into_response();
     };
     let store = store.clone();
-    let listed = tokio::task::spawn_blocking(move || {
-        let dir = store.dir().to_owned();
-        (dir, store.list())
-    })
-    .await;
-    let Ok((dir, list)) = listed else {
-        return error(StatusCode::INTERNAL_SERVER_ERROR, "cannot list the recordings");
-    };
-    let recordings: Vec<_> = list
-        .iter()
-        .map(|r| {
-            json!({
-                "name": r.name,
-                "bytes": r.bytes,
-                "modified_unix_s": r.modified_unix_s,
-                "url": format!("/api/recordings/{}", r.name),
-                "open_command": format!("rerun {}", dir.join(&r.name).display()),
-            })
-        })
-        .collect();
-    Json(json!({
-        "enabled": true,
-        "dir": dir,
-        "viewer": "the Rerun viewer, version 0.36 (pip install rerun-sdk==0.36.3)",
-        "recordings": recordings,
-    }))
-    .into_response()
+    let listed = tokio::task::spawn_blocking(move || RecordingList::of(store.dir(), store.list())).await;
+    match listed {
+        Ok(list) => Json(list).into_response(),
+        Err(_) => error(StatusCode::INTERNAL_SERVER_ERROR, "cannot list the recordings"),
+    }
 }
 
 /// One recording's file, as a download.
@@ -359,8 +295,7 @@ pub const MAX_REQUEST_BYTES: usize = 64 * 1024;
 /// `POST /api/estop`: the E-STOP for clients without a websocket (a script, a foot pedal).
 /// Open to everyone, like the websocket's: stopping is always safe.
 pub async fn estop(State(console): State<Arc<Console>>) -> Response {
-    let session = console.estop();
-    Json(json!({ "latched": true, "session": session })).into_response()
+    Json(console.estop()).into_response()
 }
 
 /// Refuses requests from other sites and under unknown host names ([`super::site`]).

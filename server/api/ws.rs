@@ -22,6 +22,7 @@ use super::authority::{Access, AuthorityError};
 use super::listener::ConnectionSlot;
 use super::messages::ClientMessage;
 use crate::live::SessionCommand;
+use crate::live::wire::{Role, ServerMessage};
 use crate::reference::MAX_REACH_M;
 use crate::sync::lock;
 
@@ -90,20 +91,17 @@ impl Client {
 
 fn authority_message(console: &Console, lease: Option<&str>) -> Message {
     let status = console.authority().status(Instant::now());
-    Message::text(
-        serde_json::json!({
-            "type": "authority",
-            "role": if lease.is_some() { "operator" } else { "viewer" },
-            "lease": lease,
-            "token_required": status.token_required,
-            "operator": status.operator,
-        })
-        .to_string(),
-    )
+    let message = ServerMessage::Authority {
+        role: if lease.is_some() { Role::Operator } else { Role::Viewer },
+        lease,
+        token_required: status.token_required,
+        operator: status.operator.as_deref(),
+    };
+    Message::text(message.to_text().as_ref())
 }
 
 fn error_message(message: &str) -> Message {
-    Message::text(serde_json::json!({ "type": "error", "message": message }).to_string())
+    Message::text(ServerMessage::Error { message }.to_text().as_ref())
 }
 
 async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAddr) {
@@ -222,9 +220,8 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
         }
         // Anyone watching may stop the arms; the acknowledgement goes to the sender at once.
         ClientMessage::Estop => {
-            let session = console.estop();
-            let ack = serde_json::json!({ "type": "estop", "latched": true, "session": session });
-            return Ok(Some(Message::text(ack.to_string())));
+            let ack = console.estop();
+            return Ok(Some(Message::text(ServerMessage::Estop(&ack).to_text().as_ref())));
         }
         ClientMessage::Claim { token } => {
             if let Some(lease) = &client.lease

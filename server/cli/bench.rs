@@ -11,14 +11,14 @@ use std::io::Write;
 use anyhow::{Result, bail};
 use clap::{Args, Subcommand};
 use serde::Serialize;
-use shared_control::config::Setup;
+use shared_control::config::{Setup, load_policy};
 use shared_control::episode::{EpisodeLog, TimingStats};
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
 
 use super::run::simulate;
 use super::setup::SetupArgs;
-use shared_control::config::ControllerKind;
+use shared_control::control::ControllerKind;
 
 #[derive(Subcommand, Debug)]
 pub enum BenchCommand {
@@ -78,7 +78,7 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
         None,
         &synth::generate(TraceSet::Set1, 7, 0, 40.0),
     )?;
-    let mut controller = NafController::new(Setup::policy(args.policy.as_deref())?);
+    let mut controller = NafController::new(load_policy(args.policy.as_deref())?);
     let observations: Vec<Observation<'_>> = log
         .steps
         .iter()

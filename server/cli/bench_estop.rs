@@ -15,7 +15,9 @@ use clap::Args;
 use futures_util::{SinkExt, StreamExt};
 use serde::Serialize;
 use shared_control::api::{self, Console, ConsoleOptions};
-use shared_control::config::{ControllerKind, Controllers, embedded};
+use shared_control::config::{Setup, embedded};
+use shared_control::control::ControllerKind;
+use shared_control::control::Controllers;
 use shared_control::episode::TimingStats;
 use shared_control::link::rtde::RobotAddress;
 use shared_control::live::{SessionSpec, SourceSpec};
@@ -98,12 +100,18 @@ impl Drop for RobotProcess {
 }
 
 /// Times `rounds` E-STOPs against `robot`, each after two new sessions.
-async fn time_estops(controllers: Controllers, robot: &RobotProcess, stopped: bool, rounds: u32) -> Result<Vec<f64>> {
+async fn time_estops(
+    setup: Setup,
+    controllers: Controllers,
+    robot: &RobotProcess,
+    stopped: bool,
+    rounds: u32,
+) -> Result<Vec<f64>> {
     let options = ConsoleOptions {
         robot: Some(robot.address.clone()),
         ..ConsoleOptions::default()
     };
-    let console: Arc<Console> = Console::start_with(controllers, embedded::URDF.to_owned(), options)?;
+    let console: Arc<Console> = Console::start_with(setup, controllers, embedded::URDF.to_owned(), options)?;
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await?;
     let addr = listener.local_addr()?;
     tokio::spawn(api::serve(console.clone(), listener, std::future::pending()));
@@ -145,7 +153,7 @@ async fn time_estops(controllers: Controllers, robot: &RobotProcess, stopped: bo
 
 pub fn run(args: &EstopBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let controllers = Controllers::new(&setup, None)?;
+    let controllers = setup.controllers(None)?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()
@@ -153,7 +161,13 @@ pub fn run(args: &EstopBenchArgs) -> Result<()> {
     let mut figures = Vec::new();
     for (robot, reply_delay_ms, stopped) in [("stopped (SIGSTOP)", 0, true), ("slow (0.6 s per reply)", 600, false)] {
         let process = RobotProcess::start(reply_delay_ms)?;
-        let acks = runtime.block_on(time_estops(controllers.clone(), &process, stopped, args.rounds))?;
+        let acks = runtime.block_on(time_estops(
+            setup.clone(),
+            controllers.clone(),
+            &process,
+            stopped,
+            args.rounds,
+        ))?;
         figures.push(EstopFigures {
             robot,
             rounds: args.rounds,

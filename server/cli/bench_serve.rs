@@ -14,7 +14,7 @@ use clap::Args;
 use futures_util::StreamExt;
 use serde::Serialize;
 use shared_control::api::{self, Console};
-use shared_control::config::{Controllers, embedded};
+use shared_control::config::embedded;
 use shared_control::episode::TimingStats;
 use tokio_tungstenite::tungstenite::Message;
 
@@ -149,7 +149,7 @@ async fn viewer(url: String, started: Instant, until: Instant) -> Result<Seen> {
 pub fn run(args: &ServeBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
     let period = setup.period();
-    let controllers = Controllers::new(&setup, None)?;
+    let controllers = setup.controllers(None)?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()
@@ -157,7 +157,7 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
     let result = runtime.block_on(async {
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await?;
         let addr = listener.local_addr()?;
-        let console: Arc<Console> = Console::start(controllers, embedded::URDF.to_owned())?;
+        let console: Arc<Console> = Console::start(setup.clone(), controllers, embedded::URDF.to_owned())?;
         let started = console.started();
         tokio::spawn(api::serve(console.clone(), listener, std::future::pending()));
         let lanes: Vec<_> = args

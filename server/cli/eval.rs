@@ -8,7 +8,8 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use shared_control::config::{ControllerKind, Controllers, embedded};
+use shared_control::config::embedded;
+use shared_control::control::ControllerKind;
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::eval::results::{CURVE_FILE, Output, REPORT_FILE, Results};
 use shared_control::eval::{self, Plan, Shard, TraceSource};
@@ -182,7 +183,7 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
         setup: setup_description(args)?,
     };
     let setup = args.setup.load()?;
-    let controllers = Controllers::new(&setup, args.policy.as_deref())?;
+    let controllers = setup.controllers(args.policy.as_deref())?;
     let curve = if plan.controllers.contains(&ControllerKind::Drl) {
         learning_curve(args.policy.as_deref())?
     } else {
@@ -208,7 +209,7 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
         None => None,
     };
     let started = Instant::now();
-    let mut evaluation = eval::evaluate(&plan, args.shard, &controllers, record.as_ref(), &|| bar.inc(1))?;
+    let mut evaluation = eval::evaluate(&plan, args.shard, &setup, &controllers, record.as_ref(), &|| bar.inc(1))?;
     bar.finish_and_clear();
     // Dropping the last handle finishes the file.
     drop(record);

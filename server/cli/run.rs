@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use shared_control::config::{ControllerKind, Controllers, Setup};
+use shared_control::config::Setup;
+use shared_control::control::ControllerKind;
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
 use shared_control::link::{LinkSpec, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
@@ -72,11 +73,11 @@ pub fn run(args: &RunArgs) -> Result<()> {
             record_error = Some(e);
         }
     };
-    let controllers = Controllers::new(&setup, args.policy.as_deref())?;
+    let controllers = setup.controllers(args.policy.as_deref())?;
     // On the simulator the result must not depend on the machine's load; on a real arm every
     // command must be in time for its tick.
     let spec = LinkSpec::from_robot(args.robot.address()?);
-    let mut link = spec.open(&setup).with_context(|| match &spec {
+    let mut link = spec.open(&setup.arm_setup()).with_context(|| match &spec {
         LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
         LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
     })?;
@@ -115,12 +116,12 @@ pub fn simulate(
     policy: Option<&Path>,
     trace: &shared_control::reference::Trace,
 ) -> Result<EpisodeLog> {
-    let mut controller = Controllers::new(setup, policy)?.build(kind);
+    let mut controller = setup.controllers(policy)?.build(kind);
     Ok(episode::run(
         setup,
         trace,
         controller.as_mut(),
-        &mut SimLink::at_home(setup),
+        &mut SimLink::at_home(&setup.arm_setup()),
         &mut |_| {},
     )?)
 }

@@ -9,7 +9,7 @@ use clap::Args;
 use shared_control::api::authority::Access;
 use shared_control::api::listener::{DEFAULT_MAX_CONNECTIONS, ListenerLimits};
 use shared_control::api::{self, Console, ConsoleOptions};
-use shared_control::config::{Controllers, embedded};
+use shared_control::config::embedded;
 use shared_control::record::store::RecordingStore;
 
 use super::setup::{RobotArgs, SetupArgs};
@@ -49,7 +49,7 @@ pub struct ServeArgs {
 
 pub fn run(args: &ServeArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let controllers = Controllers::new(&setup, args.policy.as_deref())?;
+    let controllers = setup.controllers(args.policy.as_deref())?;
     let urdf = match &args.setup.urdf {
         Some(path) => std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?,
         None => embedded::URDF.to_owned(),
@@ -86,7 +86,7 @@ pub fn run(args: &ServeArgs) -> Result<()> {
         if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
             anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");
         }
-        let console = Console::start_with(controllers, urdf, options)?;
+        let console = Console::start_with(setup, controllers, urdf, options)?;
         match console.authority().access().token() {
             Some(token) => eprintln!(
                 "shared-control console on http://{addr}/  (ctrl-c to stop)\n\

@@ -40,7 +40,7 @@ pub fn run(args: &SimRobotArgs) -> Result<()> {
         version: args.version,
         reply_delay: std::time::Duration::from_millis(args.reply_delay_ms),
     };
-    let robot = SimRobot::start(&setup, &options)
+    let robot = SimRobot::start(&setup.arm_setup(), &options)
         .with_context(|| format!("cannot listen on {} (RTDE, dashboard and script ports)", args.host))?;
     eprintln!(
         "simulated UR controller {}.{}.{}: RTDE {}, dashboard {}, script {} (ctrl-c to stop)",

@@ -10,10 +10,12 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use shared_control::control::naf::trainer::STATE_PART;
 use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
 use shared_control::train::arm::ArmEnvironment;
+use shared_control::train::files;
 
 use super::setup::SetupArgs;
 
@@ -62,9 +64,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let checkpoint = args.out.join("checkpoint");
     let curve_path = args.out.join("learning_curve.csv");
     let mut curve: Vec<CurvePoint> = Vec::with_capacity(params.episodes);
-    if checkpoint.join("trainer.json").exists() {
+    if checkpoint.join(STATE_PART).exists() {
+        let state = files::read_checkpoint(&checkpoint)?;
         trainer
-            .resume(&checkpoint, &mut env)
+            .restore(&state, &mut env)
             .with_context(|| format!("cannot resume from {}", checkpoint.display()))?;
         curve = read_curve(&curve_path, trainer.episodes_done())?;
         eprintln!(
@@ -108,9 +111,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         curve_file.flush()?;
         curve.push(point);
         if trainer.episodes_done().is_multiple_of(CHECKPOINT_EVERY) || trainer.episodes_done() == params.episodes {
-            trainer
-                .save(&checkpoint, &env)
-                .with_context(|| format!("cannot write {}", checkpoint.display()))?;
+            let state = trainer
+                .checkpoint(&env)
+                .with_context(|| format!("cannot make the checkpoint for {}", checkpoint.display()))?;
+            files::write_checkpoint(&checkpoint, &state)?;
             // μ as it was here (not averaged), to compare on validation traces later.
             let snapshot = args
                 .out
@@ -159,8 +163,7 @@ fn save_policy(
         "mean_J_n_last_50": mean_last_50,
         "version": env!("CARGO_PKG_VERSION"),
     });
-    fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    Policy::new(config, policy.layers().to_vec()).save(dir)?;
+    files::write_policy(dir, &Policy::new(config, policy.layers().to_vec()))?;
     Ok(mean_last_50)
 }
 

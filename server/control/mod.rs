@@ -1,10 +1,11 @@
 //! Controllers: what turns an observation x = {q, p_e, p_d, O} (eq. 24) into a joint-speed
-//! reference u = q̇_d (eq. 25), and the one reward (26)–(29) every driver scores them with.
-//! Nothing here does I/O.
+//! reference u = q̇_d (eq. 25), the one reward (26)–(29) every driver scores them with, and the
+//! registry of controllers by name ([`registry`]). Nothing here does I/O.
 
 pub mod direct;
 pub mod mpc;
 pub mod naf;
+pub mod registry;
 pub mod reward;
 
 use nalgebra::Point3;
@@ -14,6 +15,7 @@ use crate::scene::Scene;
 
 pub use direct::{DirectIk, DirectParams};
 pub use mpc::{Mpc, MpcParams};
+pub use registry::{ControllerFactory, ControllerKind, Controllers, Plant, Timing};
 pub use reward::{RewardParams, RewardTerms};
 
 /// The state x_t a controller sees at one tick (eq. 24).

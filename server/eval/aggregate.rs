@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::stats::{ComputeFigures, LatencyHistogram, MeanStd, relative_change};
 use super::{EpisodeRow, Plan, latency_key};
-use crate::config::ControllerKind;
+use crate::control::ControllerKind;
 use crate::episode::AxisRmse;
 
 /// The set every other set is compared with (Table 3).

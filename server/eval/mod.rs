@@ -23,7 +23,8 @@ use std::str::FromStr;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::config::{ControllerKind, Controllers};
+use crate::config::Setup;
+use crate::control::{ControllerKind, Controllers};
 use crate::episode::{self, Summary};
 use crate::record::{RecordFile, Recording, RecordingTarget};
 use crate::reference::synth::{self, TraceSet};
@@ -207,13 +208,14 @@ pub enum EvalError {
     NoTrace,
 }
 
-/// Runs the plan's episodes (those of `shard`, or all), in parallel; `on_trace` is called once
+/// Runs the plan's episodes (those of `shard`, or all) on `setup`'s simulated arm, in parallel; `on_trace` is called once
 /// per finished trace (for a progress bar). An episode that fails is kept as a row with its error.
 /// With `record`, every trace becomes one recording in that file (named `set:index`, a lane per
 /// controller).
 pub fn evaluate(
     plan: &Plan,
     shard: Option<Shard>,
+    setup: &Setup,
     controllers: &Controllers,
     record: Option<&RecordFile>,
     on_trace: &(dyn Fn() + Sync),
@@ -254,7 +256,6 @@ pub fn evaluate(
         }
     };
 
-    let setup = controllers.setup();
     let per_trace: Vec<Evaluation> = traces
         .par_iter()
         .map(|t| {
@@ -273,7 +274,7 @@ pub fn evaluate(
                     setup,
                     &trace,
                     controller.as_mut(),
-                    &mut SimLink::at_home(setup),
+                    &mut SimLink::at_home(&setup.arm_setup()),
                     &mut |_| {},
                 );
                 let mut row = EpisodeRow {

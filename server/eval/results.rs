@@ -13,7 +13,7 @@ use super::figures::{self, CurvePoint};
 use super::series::Series;
 use super::stats::{ComputeFigures, LatencyHistogram};
 use super::{EpisodeRow, Evaluation, Plan, Shard};
-use crate::config::ControllerKind;
+use crate::control::ControllerKind;
 
 /// Compute time per tick of one controller over all sets.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -5,7 +5,7 @@
 
 use nalgebra::Point3;
 
-use crate::config::ControllerKind;
+use crate::control::ControllerKind;
 use crate::episode::EpisodeLog;
 use crate::robot::JointVector;
 

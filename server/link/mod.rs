@@ -11,9 +11,23 @@ pub use estop::{EstopEpoch, EstopLatch, Halt, HaltedLink};
 pub use limiter::CommandLimiter;
 pub use sim::SimLink;
 
-use crate::config::Setup;
-use crate::robot::JointVector;
+use std::sync::Arc;
+
+use crate::robot::{Arm, JointVector};
+use crate::sim::ServoParams;
 use rtde::{RobotAddress, RtdeLink};
+
+/// What a link drives: the arm (its limits bound every command), the servo model a simulated
+/// arm follows, the control period and where a simulated arm starts.
+#[derive(Clone)]
+pub struct ArmSetup {
+    pub arm: Arc<Arm>,
+    pub servo: ServoParams,
+    /// τs (s).
+    pub period: f64,
+    /// The home configuration (rad).
+    pub home: JointVector,
+}
 
 /// Which arm a driver commands: the simulated UR5 in this process, or a UR controller (a real
 /// arm, URSim, `sim-robot`) over RTDE. Decided and opened in this one place for every driver.
@@ -35,15 +49,15 @@ impl LinkSpec {
         matches!(self, Self::Rtde(_))
     }
 
-    /// Opens the link for `setup`: the simulated arm at rest at home, or a connection to the
-    /// controller (which may take seconds, or fail with the reason).
-    pub fn open(&self, setup: &Setup) -> Result<Box<dyn RobotLink>, LinkError> {
+    /// Opens the link to the arm of `setup`: the simulated arm at rest at home, or a connection
+    /// to the controller (which may take seconds, or fail with the reason).
+    pub fn open(&self, setup: &ArmSetup) -> Result<Box<dyn RobotLink>, LinkError> {
         match self {
             Self::Sim => Ok(Box::new(SimLink::at_home(setup))),
             Self::Rtde(address) => Ok(Box::new(RtdeLink::connect(
                 address,
                 setup.arm.limits().clone(),
-                setup.period(),
+                setup.period,
             )?)),
         }
     }

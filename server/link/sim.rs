@@ -1,8 +1,7 @@
 //! An in-process link to the simulated UR5 ([`Ur5Sim`]): each tick integrates one control
 //! period of the servo model.
 
-use super::{ArmState, CommandLimiter, LinkError, RobotLink};
-use crate::config::Setup;
+use super::{ArmSetup, ArmState, CommandLimiter, LinkError, RobotLink};
 use crate::robot::{JointLimits, JointVector};
 use crate::sim::{ServoParams, Ur5Sim};
 
@@ -15,14 +14,9 @@ pub struct SimLink {
 }
 
 impl SimLink {
-    /// The simulated UR5 of `setup`, at rest at its home configuration.
-    pub fn at_home(setup: &Setup) -> Self {
-        Self::new(
-            setup.arm.limits().clone(),
-            setup.params.servo,
-            setup.period(),
-            setup.params.episode.home,
-        )
+    /// The simulated arm of `setup`, at rest at its home configuration.
+    pub fn at_home(setup: &ArmSetup) -> Self {
+        Self::new(setup.arm.limits().clone(), setup.servo, setup.period, setup.home)
     }
 
     /// A simulated arm at rest at `q`, ticked every `period` seconds.

@@ -12,42 +12,23 @@ use nalgebra::Point3;
 use serde::Serialize;
 
 use super::{Operator, SessionContext};
-use crate::config::ControllerKind;
-use crate::control::RewardTerms;
-use crate::episode::{Episode, Tally};
+use crate::control::ControllerKind;
+use crate::episode::{Episode, Reached, RunningFigures, Tally};
 use crate::link::{Halt, HaltedLink, LinkSpec, RobotLink};
 use crate::reference::guard::step_towards;
-use crate::robot::JointVector;
 use crate::sync::lock;
 
-/// What one lane reached at the last tick (part of every tick frame).
+/// What one lane reached at the last tick (part of every tick frame): the step, the running
+/// figures of its tally, and the lane's own state.
 #[derive(Debug, Clone, Serialize)]
 pub struct LaneFrame {
     pub lane: usize,
     pub controller: ControllerKind,
-    pub q: JointVector,
-    pub qd: JointVector,
-    pub p_e: Point3<f64>,
-    /// The reference the reached state is scored against (p_d one period after the order's).
-    pub p_d: Point3<f64>,
-    pub reward: RewardTerms,
-    /// d_O (m); `null` with no obstacles.
-    pub d_o: Option<f64>,
-    pub collision: bool,
-    #[serde(rename = "J_n")]
-    pub j_n: f64,
-    #[serde(rename = "J_hat_n")]
-    pub j_hat_n: f64,
-    pub compute_us: f64,
-    /// Controller steps taken (held ticks do not count).
-    pub steps: usize,
-    pub collision_steps: usize,
-    /// Smallest d_O so far (m).
-    pub min_distance_m: Option<f64>,
-    /// RMS of ‖p_e − p_d‖ over the steps so far (m).
-    pub tracking_rmse_m: f64,
-    /// Largest compute time so far (µs).
-    pub compute_max_us: f64,
+    /// The last step (p_d: the reference it is scored against, one period after the order's).
+    #[serde(flatten)]
+    pub reached: Reached,
+    #[serde(flatten)]
+    pub figures: RunningFigures,
     /// The arm is being held at rest this tick (operator lost, paused, finished, e-stop).
     pub held: bool,
     /// Ticks this lane missed because it was still busy with an earlier one.
@@ -84,26 +65,14 @@ pub(super) fn spawn_lane(
     halt: &Halt,
 ) -> std::io::Result<Lane> {
     let (orders, inbox) = mpsc::sync_channel::<TickOrder>(1);
-    let setup = context.controllers.setup().clone();
+    let setup = context.setup.clone();
     let home = setup.params.episode.home;
+    let tool = setup.arm.tool_position(&home);
     let frame = Arc::new(Mutex::new(LaneFrame {
         lane: index,
         controller: kind,
-        q: home,
-        qd: JointVector::zeros(),
-        p_e: setup.arm.tool_position(&home),
-        p_d: setup.arm.tool_position(&home),
-        reward: RewardTerms::default(),
-        d_o: None,
-        collision: false,
-        j_n: 0.0,
-        j_hat_n: 0.0,
-        compute_us: 0.0,
-        steps: 0,
-        collision_steps: 0,
-        min_distance_m: None,
-        tracking_rmse_m: 0.0,
-        compute_max_us: 0.0,
+        reached: Reached::at_rest(home, tool, tool),
+        figures: RunningFigures::default(),
         held: true,
         missed_ticks: 0,
         overruns: 0,
@@ -124,7 +93,7 @@ pub(super) fn spawn_lane(
             if halt.is_set() {
                 return;
             }
-            match spec.open(&setup) {
+            match spec.open(&setup.arm_setup()) {
                 Ok(link) => {
                     let link = HaltedLink::new(link, halt.clone());
                     run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
@@ -171,11 +140,15 @@ fn run_lane(
             match episode.hold() {
                 Ok(state) => {
                     let mut f = lock(&frame);
-                    f.q = state.q;
-                    f.qd = JointVector::zeros();
-                    f.p_e = episode.tool_position();
+                    // Still scored against the last reference: a held arm shows its error.
+                    let held = Reached::at_rest(state.q, episode.tool_position(), f.reached.p_d);
+                    f.reached = Reached {
+                        d_o: f.reached.d_o,
+                        collision: f.reached.collision,
+                        compute_us: f.reached.compute_us,
+                        ..held
+                    };
                     f.held = true;
-                    f.reward = RewardTerms::default();
                 }
                 Err(e) => {
                     lock(&frame).error = Some(e.to_string());
@@ -197,21 +170,8 @@ fn run_lane(
             Ok(record) => {
                 tally.add(&record);
                 let mut f = lock(&frame);
-                f.q = record.q;
-                f.qd = record.qd;
-                f.p_e = record.p_e;
-                f.p_d = record.p_d;
-                f.reward = record.reward;
-                f.d_o = record.d_o.is_finite().then_some(record.d_o);
-                f.collision = record.collision;
-                f.j_n = tally.returns.j_n;
-                f.j_hat_n = tally.returns.j_hat_n;
-                f.compute_us = record.compute_us;
-                f.compute_max_us = tally.compute_max_us();
-                f.steps = tally.steps();
-                f.collision_steps = tally.collisions();
-                f.min_distance_m = tally.min_distance_m();
-                f.tracking_rmse_m = tally.tracking_rmse().norm;
+                f.reached = Reached::from(&record);
+                f.figures = tally.figures();
                 f.overruns = episode.overruns();
                 f.held = false;
             }

@@ -9,34 +9,18 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use nalgebra::Point3;
-use serde::Serialize;
 use tokio::sync::broadcast;
 
 use super::lane::{Lane, LaneFrame, TickOrder};
 use super::playback::{Playback, SessionState};
-use super::{Operator, SessionStatus, StatusSeed};
+use super::wire::{ServerMessage, SessionEvent, TickFrame};
+use super::{Operator, StatusSeed};
 use crate::link::Halt;
 use crate::record::LaneSample;
 use crate::record::sink::SessionRecorder;
 use crate::reference::Trace;
 use crate::reference::guard::{TargetParams, step_towards};
 use crate::sync::lock;
-
-/// The tick frame, as clients receive it.
-#[derive(Serialize)]
-struct TickFrame<'a> {
-    #[serde(rename = "type")]
-    kind: &'static str,
-    /// Seconds since the server started.
-    t: f64,
-    /// Tick number within the session.
-    k: u64,
-    session: SessionStatus,
-    p_d: Point3<f64>,
-    /// Live sessions: whether the operator's heartbeat is current.
-    operator_active: bool,
-    lanes: &'a [LaneFrame],
-}
 
 pub(super) struct Metronome {
     pub(super) lanes: Vec<Lane>,
@@ -69,19 +53,13 @@ impl Metronome {
             .iter()
             .zip(&mut self.recorded_steps)
             .map(|(frame, steps)| {
-                let stepped = frame.steps > *steps;
-                *steps = frame.steps;
+                let stepped = frame.figures.steps > *steps;
+                *steps = frame.figures.steps;
                 stepped.then(|| {
-                    reference = frame.p_d;
+                    reference = frame.reached.p_d;
                     LaneSample {
-                        q: frame.q,
-                        qd: frame.qd,
-                        p_e: frame.p_e,
-                        reward: frame.reward,
-                        d_o: frame.d_o,
-                        j_n: frame.j_n,
-                        j_hat_n: frame.j_hat_n,
-                        compute_us: frame.compute_us,
+                        reached: frame.reached,
+                        returns: frame.figures.returns,
                     }
                 })
             })
@@ -183,23 +161,23 @@ impl Metronome {
                     recorder.tick(k, t, reference, samples);
                 }
             }
-            let frame = TickFrame {
-                kind: "tick",
+            let frame = ServerMessage::Tick(TickFrame {
                 t: self.started.elapsed().as_secs_f64(),
                 k,
-                session: status.clone(),
+                session: &status,
                 p_d: order.p_d,
                 operator_active,
                 lanes: &lanes,
-            };
-            if let Ok(json) = serde_json::to_string(&frame) {
-                // No receiver is fine: nobody is watching.
-                let _ = self.frames.send(json.into());
-            }
+            });
+            // No receiver is fine: nobody is watching.
+            let _ = self.frames.send(frame.to_text());
             if status.state == SessionState::Finished && !finished_announced {
                 finished_announced = true;
-                let event = serde_json::json!({ "type": "session", "event": "finished", "session": status });
-                let _ = self.frames.send(event.to_string().into());
+                let event = ServerMessage::Session {
+                    event: SessionEvent::Finished,
+                    session: &status,
+                };
+                let _ = self.frames.send(event.to_text());
             } else if status.state != SessionState::Finished {
                 finished_announced = false;
             }

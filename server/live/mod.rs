@@ -17,6 +17,7 @@
 mod lane;
 mod metronome;
 mod playback;
+pub mod wire;
 
 use std::sync::mpsc::{self, Receiver};
 use std::sync::{Arc, Mutex};
@@ -27,7 +28,8 @@ use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
 use tokio::sync::broadcast;
 
-use crate::config::{ControllerKind, Controllers};
+use crate::config::Setup;
+use crate::control::{ControllerKind, Controllers};
 use crate::link::rtde::RobotAddress;
 use crate::link::{EstopEpoch, Halt};
 use crate::record::sink::SessionRecorder;
@@ -108,6 +110,9 @@ pub struct SessionStatus {
 
 /// Everything a session needs from the console.
 pub struct SessionContext {
+    /// The arm, scene and parameters the session runs on.
+    pub setup: Setup,
+    /// Its controllers (built for the same setup).
     pub controllers: Controllers,
     /// A real arm (or `sim-robot`) for the session's single lane; `None`: simulated arms.
     pub robot: Option<RobotAddress>,
@@ -207,7 +212,7 @@ impl Session {
                     path,
                     id,
                     &spec.lanes,
-                    context.controllers.setup(),
+                    &context.setup,
                     recording_error.clone(),
                 )),
                 Err(e) => {
@@ -234,9 +239,9 @@ impl Session {
             let operator = context.operator.clone();
             let frames = context.frames.clone();
             let started = context.started;
-            let period = context.controllers.setup().period();
-            let targets = context.controllers.setup().params.targets;
-            let table_height = context.controllers.setup().scene.table.map(|t| t.height);
+            let period = context.setup.period();
+            let targets = context.setup.params.targets;
+            let table_height = context.setup.scene.table.map(|t| t.height);
             let status = seed.clone();
             std::thread::Builder::new()
                 .name(format!("session-{id}"))

@@ -33,10 +33,8 @@ use std::path::{Path, PathBuf};
 use nalgebra::Point3;
 
 use crate::config::Setup;
-use crate::control::RewardTerms;
 use crate::control::reward::Returns;
-use crate::episode::{StepRecord, Tally};
-use crate::robot::JointVector;
+use crate::episode::{Reached, StepRecord, Tally};
 
 /// How much of the reference's past the trail shows (s).
 pub const TRAIL_SECONDS: f64 = 2.0;
@@ -57,34 +55,20 @@ pub enum RecordError {
     NoLane,
 }
 
-/// What one lane did in one step, as recorded.
+/// What one lane did in one step, as recorded: the step, and J_n (39) and Ĵ_n (40) up to and
+/// including it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LaneSample {
-    pub q: JointVector,
-    /// The joint-speed command of the step (rad/s).
-    pub qd: JointVector,
-    pub p_e: Point3<f64>,
-    pub reward: RewardTerms,
-    /// d_O (m); `None` with no obstacles.
-    pub d_o: Option<f64>,
-    /// Cumulative J_n (39) and Ĵ_n (40) up to this step.
-    pub j_n: f64,
-    pub j_hat_n: f64,
-    pub compute_us: f64,
+    pub reached: Reached,
+    pub returns: Returns,
 }
 
 impl LaneSample {
     /// A step record, with the returns accumulated up to and including it.
     pub fn of_step(step: &StepRecord, returns: &Returns) -> Self {
         Self {
-            q: step.q,
-            qd: step.qd,
-            p_e: step.p_e,
-            reward: step.reward,
-            d_o: step.d_o.is_finite().then_some(step.d_o),
-            j_n: returns.j_n,
-            j_hat_n: returns.j_hat_n,
-            compute_us: step.compute_us,
+            reached: Reached::from(step),
+            returns: *returns,
         }
     }
 }

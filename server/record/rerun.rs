@@ -452,30 +452,30 @@ impl RerunRecording {
         }
         for (lane, sample) in self.lanes.iter().zip(lanes) {
             let Some(sample) = sample else { continue };
-            self.arm.pose_into(&sample.q, &mut self.pose);
+            self.arm.pose_into(&sample.reached.q, &mut self.pose);
             for ((entity, pose), moving) in lane.links.iter().zip(self.pose.links()).zip(&self.moving) {
                 if *moving {
                     s.log(entity.as_str(), &pose_update(pose)).map_err(&err)?;
                 }
             }
-            s.log(lane.tool.as_str(), &Points3D::new([point(&sample.p_e)]))
+            s.log(lane.tool.as_str(), &Points3D::new([point(&sample.reached.p_e)]))
                 .map_err(&err)?;
             let values = [
-                Some((sample.p_e - p_d).norm()),
-                Some(sample.j_n),
-                Some(sample.j_hat_n),
-                sample.d_o,
-                Some(sample.reward.r_t),
-                Some(sample.reward.r_u),
-                Some(sample.reward.r_o),
-                Some(sample.compute_us),
+                Some((sample.reached.p_e - p_d).norm()),
+                Some(sample.returns.j_n),
+                Some(sample.returns.j_hat_n),
+                sample.reached.d_o,
+                Some(sample.reached.reward.r_t),
+                Some(sample.reached.reward.r_u),
+                Some(sample.reached.reward.r_o),
+                Some(sample.reached.compute_us),
             ];
             for (entity, value) in lane.plots.iter().zip(values) {
                 if let Some(v) = value {
                     s.log(entity.as_str(), &Scalars::single(v)).map_err(&err)?;
                 }
             }
-            for (entity, v) in lane.joint_speeds.iter().zip(sample.qd.iter()) {
+            for (entity, v) in lane.joint_speeds.iter().zip(sample.reached.qd.iter()) {
                 s.log(entity.as_str(), &Scalars::single(*v)).map_err(&err)?;
             }
         }

@@ -10,7 +10,7 @@ use std::thread::JoinHandle;
 use nalgebra::Point3;
 
 use super::{LaneSample, Recording, RecordingTarget};
-use crate::config::ControllerKind;
+use crate::control::ControllerKind;
 use crate::sync::lock;
 
 /// Ticks waiting for the recorder thread before new ones are dropped (5 s at 50 ms).

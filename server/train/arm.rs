@@ -7,6 +7,7 @@ use crate::link::SimLink;
 use nalgebra::Point3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
 
 use crate::config::Setup;
 use crate::control::naf::features::{self, FEATURES};
@@ -70,9 +71,11 @@ impl ArmEnvironment {
     }
 }
 
-/// Plays the trainer's exploring policy as a [`Controller`].
+/// Plays the trainer's exploring policy as a [`Controller`], keeping the features of every
+/// observation the loop showed it: the x_t of the transitions learnt from.
 struct Exploring<'a> {
     act: &'a mut (dyn FnMut(&[f32]) -> Vec<f32> + Send),
+    seen: Vec<[f32; FEATURES]>,
 }
 
 impl Controller for Exploring<'_> {
@@ -81,9 +84,18 @@ impl Controller for Exploring<'_> {
     }
     fn reset(&mut self) {}
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
-        let u = (self.act)(&features::of_observation(obs));
+        let x = features::of_observation(obs);
+        self.seen.push(x);
+        let u = (self.act)(&x);
         JointVector::from_iterator(u.iter().map(|v| f64::from(*v)))
     }
+}
+
+/// The environment's own part of a checkpoint: where its random generator is.
+#[derive(Debug, Serialize, Deserialize)]
+struct EnvironmentState {
+    /// The ChaCha8 position (a u128 as decimal text).
+    rng_word_pos: String,
 }
 
 impl Environment for ArmEnvironment {
@@ -100,47 +112,63 @@ impl Environment for ArmEnvironment {
     }
 
     fn checkpoint(&self) -> serde_json::Value {
-        serde_json::json!({ "rng_word_pos": self.rng.get_word_pos().to_string() })
+        let state = EnvironmentState {
+            rng_word_pos: self.rng.get_word_pos().to_string(),
+        };
+        serde_json::to_value(state).unwrap_or_default()
     }
 
-    fn resume(&mut self, state: &serde_json::Value) {
-        if let Some(pos) = state["rng_word_pos"].as_str().and_then(|v| v.parse::<u128>().ok()) {
-            self.rng.set_word_pos(pos);
-        }
+    fn resume(&mut self, state: &serde_json::Value) -> Result<(), String> {
+        let state = EnvironmentState::deserialize(state).map_err(|e| e.to_string())?;
+        let position = state
+            .rng_word_pos
+            .parse::<u128>()
+            .map_err(|_| format!("rng_word_pos `{}` is not a number", state.rng_word_pos))?;
+        self.rng.set_word_pos(position);
+        Ok(())
     }
 
+    /// One episode of the loop; transition k is (x_k, u_k, r_k, x_{k+1}) with x_k the features of
+    /// the observation the policy acted on at tick k (the last x_{k+1}, which no tick observes,
+    /// from the state the last step reached), u_k the command the arm was sent and r_k the
+    /// learning reward of the step (eqs. (26)–(29) with the clearance margin).
     fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult {
         let reference = self.reference(index);
         let setup = self.setup.clone();
         let obstacle = setup.scene.boxes.first().map_or(Point3::origin(), |b| b.center);
-        let home = setup.params.episode.home;
-        let mut previous = features::features(
-            &home,
-            &setup.arm.tool_position(&home),
-            &reference.samples()[0].p,
-            &obstacle,
-        );
-        let mut transitions = Vec::with_capacity(setup.params.episode.training_steps);
+        let steps = setup.params.episode.training_steps;
+        let mut taken: Vec<(Vec<f32>, f32)> = Vec::with_capacity(steps);
+        let mut last_reached = None;
         let (reward, margin) = (setup.params.reward, setup.params.naf.clearance_margin_m);
         let mut record = |row: &episode::StepRecord| {
-            let next = features::features(&row.q, &row.p_e, &row.p_d, &obstacle);
             let learnt = reward.with_clearance_margin(&row.reward, row.d_o, margin);
-            transitions.push(Transition {
-                observation: previous.to_vec(),
-                action: row.qd.iter().map(|v| *v as f32).collect(),
-                reward: learnt as f32,
-                next_observation: next.to_vec(),
-            });
-            previous = next;
+            taken.push((row.qd.iter().map(|v| *v as f32).collect(), learnt as f32));
+            last_reached = Some(features::features(&row.q, &row.p_e, &row.p_d, &obstacle));
         };
-        let mut controller = Exploring { act };
-        match episode::run(
+        let mut controller = Exploring {
+            act,
+            seen: Vec::with_capacity(steps + 1),
+        };
+        let played = episode::run(
             &setup,
             &reference,
             &mut controller,
-            &mut SimLink::at_home(&setup),
+            &mut SimLink::at_home(&setup.arm_setup()),
             &mut record,
-        ) {
+        );
+        let mut seen = controller.seen;
+        seen.extend(last_reached);
+        let transitions = taken
+            .into_iter()
+            .zip(seen.windows(2))
+            .map(|((action, reward), pair)| Transition {
+                observation: pair[0].to_vec(),
+                action,
+                reward,
+                next_observation: pair[1].to_vec(),
+            })
+            .collect();
+        match played {
             Ok(log) => EpisodeResult {
                 transitions,
                 score: log.summary.returns.j_n,

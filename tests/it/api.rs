@@ -8,7 +8,8 @@ use std::time::{Duration, Instant};
 use futures_util::{SinkExt, StreamExt};
 use serde_json::{Value, json};
 use shared_control::api::{self, Console, ConsoleOptions};
-use shared_control::config::{Controllers, embedded};
+use shared_control::config::embedded;
+use shared_control::control::Controllers;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio_tungstenite::tungstenite::Message;
 
@@ -18,7 +19,7 @@ use crate::common::setup;
 /// runtime ends.
 pub(crate) async fn start_server() -> SocketAddr {
     start_console(
-        Controllers::new(&setup(), None).expect("shipped policy"),
+        setup().controllers(None).expect("shipped policy"),
         ConsoleOptions::default(),
     )
     .await
@@ -26,7 +27,8 @@ pub(crate) async fn start_server() -> SocketAddr {
 
 /// A console over `controllers` with `options`, served like [`start_server`].
 pub(crate) async fn start_console(controllers: Controllers, options: ConsoleOptions) -> SocketAddr {
-    let console = Console::start_with(controllers, embedded::URDF.to_owned(), options).expect("console starts");
+    let console =
+        Console::start_with(setup(), controllers, embedded::URDF.to_owned(), options).expect("console starts");
     let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.expect("bind");
     let addr = listener.local_addr().expect("address");
     tokio::spawn(api::serve(console, listener, std::future::pending()));

@@ -9,7 +9,6 @@ use std::time::{Duration, Instant};
 use serde_json::json;
 use shared_control::api::ConsoleOptions;
 use shared_control::api::authority::{Access, Authority, AuthorityError, LEASE_TIMEOUT};
-use shared_control::config::Controllers;
 use tokio_tungstenite::tungstenite::client::IntoClientRequest;
 
 use crate::api::{Socket, http_with, next, send, start_console, websocket};
@@ -76,7 +75,7 @@ async fn token_server() -> SocketAddr {
         access: Access::Token(TOKEN.into()),
         ..ConsoleOptions::default()
     };
-    start_console(Controllers::new(&setup(), None).expect("shipped policy"), options).await
+    start_console(setup().controllers(None).expect("shipped policy"), options).await
 }
 
 /// The next authority message.

@@ -11,11 +11,11 @@ use shared_control::robot::JointVector;
 use crate::common::{setup, through_box_trace};
 
 fn sim_link(s: &shared_control::config::Setup) -> SimLink {
-    SimLink::at_home(s)
+    SimLink::at_home(&s.arm_setup())
 }
 
 fn direct(s: &shared_control::config::Setup) -> DirectIk {
-    s.direct()
+    s.plant().direct()
 }
 
 #[test]

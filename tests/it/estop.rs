@@ -11,7 +11,6 @@ use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
 use shared_control::api::ConsoleOptions;
-use shared_control::config::Controllers;
 use shared_control::link::rtde::{Direction, Package, Recipe, RobotAddress, RtdeLink, Value as RtdeValue, decode};
 use shared_control::robot::JointVector;
 
@@ -246,7 +245,7 @@ async fn robot_console(address: RobotAddress) -> SocketAddr {
         robot: Some(address),
         ..ConsoleOptions::default()
     };
-    start_console(Controllers::new(&setup(), None).expect("shipped policy"), options).await
+    start_console(setup().controllers(None).expect("shipped policy"), options).await
 }
 
 fn trace_session(controller: &str) -> Value {

@@ -3,8 +3,9 @@
 
 use std::path::Path;
 
-use shared_control::config::{ControllerKind, Controllers};
+use shared_control::config::Setup;
 use shared_control::control::reward::Returns;
+use shared_control::control::{ControllerKind, Controllers};
 use shared_control::episode::{AxisRmse, Summary, TimingStats};
 use shared_control::eval::aggregate::{self, GroupStats};
 use shared_control::eval::results::{Output, Results};
@@ -219,8 +220,8 @@ fn without_timing(mut output: Output) -> Output {
     output
 }
 
-fn run_plan(plan: &Plan, shard: Option<Shard>, controllers: &Controllers, dir: &Path) -> Output {
-    let evaluation = eval::evaluate(plan, shard, controllers, None, &|| {}).expect("evaluation runs");
+fn run_plan(plan: &Plan, shard: Option<Shard>, setup: &Setup, controllers: &Controllers, dir: &Path) -> Output {
+    let evaluation = eval::evaluate(plan, shard, setup, controllers, None, &|| {}).expect("evaluation runs");
     let output = Output {
         results: Results::new(plan.clone(), shard, &evaluation, 1, 1.0),
         series: evaluation.series,
@@ -233,7 +234,7 @@ fn run_plan(plan: &Plan, shard: Option<Shard>, controllers: &Controllers, dir: &
 #[test]
 fn merged_shards_equal_one_unsharded_run() {
     let setup = setup();
-    let controllers = Controllers::new(&setup, None).expect("shipped policy");
+    let controllers = setup.controllers(None).expect("shipped policy");
     let plan = plan(
         vec![ControllerKind::Drl, ControllerKind::Mpc, ControllerKind::Direct],
         vec![TraceSet::Set1, TraceSet::Set3],
@@ -241,13 +242,19 @@ fn merged_shards_equal_one_unsharded_run() {
         8.0,
     );
     let tmp = tempfile::tempdir().expect("tempdir");
-    let whole = run_plan(&plan, None, &controllers, &tmp.path().join("whole"));
+    let whole = run_plan(&plan, None, &setup, &controllers, &tmp.path().join("whole"));
     assert_eq!(whole.results.episodes.len(), 18);
     assert_eq!(whole.series.len(), 6, "first trace of each set, every controller");
     let shards: Vec<Output> = (0..2)
         .map(|i| {
             let shard = Shard { index: i, count: 2 };
-            run_plan(&plan, Some(shard), &controllers, &tmp.path().join(format!("shard{i}")))
+            run_plan(
+                &plan,
+                Some(shard),
+                &setup,
+                &controllers,
+                &tmp.path().join(format!("shard{i}")),
+            )
         })
         .collect();
     assert_eq!(shards[0].results.episodes.len() + shards[1].results.episodes.len(), 18);
@@ -403,11 +410,11 @@ fn eval_command_takes_user_traces_and_shards_merge_on_the_command_line() {
 #[test]
 fn an_evaluation_without_controllers_or_traces_is_refused() {
     let setup = setup();
-    let controllers = Controllers::new(&setup, None).expect("shipped policy");
+    let controllers = setup.controllers(None).expect("shipped policy");
     let none = plan(vec![], vec![TraceSet::Set1], 1, 10.0);
-    assert!(eval::evaluate(&none, None, &controllers, None, &|| {}).is_err());
+    assert!(eval::evaluate(&none, None, &setup, &controllers, None, &|| {}).is_err());
     let empty = plan(vec![ControllerKind::Direct], vec![], 1, 10.0);
-    assert!(eval::evaluate(&empty, None, &controllers, None, &|| {}).is_err());
+    assert!(eval::evaluate(&empty, None, &setup, &controllers, None, &|| {}).is_err());
 }
 
 /// Two processes that keep both cores busy while they live.

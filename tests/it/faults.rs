@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
 use shared_control::api::ConsoleOptions;
-use shared_control::config::{ControllerKind, Controllers};
+use shared_control::control::ControllerKind;
 use shared_control::control::{Controller, Observation};
 use shared_control::robot::JointVector;
 
@@ -60,7 +60,7 @@ impl Controller for Faulty {
 /// A console whose `direct` is the faulty controller, running `direct` beside `mpc` on a trace.
 async fn faulty_console(fault: Fault) -> std::net::SocketAddr {
     let s = setup();
-    let mut controllers = Controllers::new(&s, None).expect("shipped policy");
+    let mut controllers = s.controllers(None).expect("shipped policy");
     controllers.replace(
         ControllerKind::Direct,
         Arc::new(move |_| {

@@ -5,7 +5,8 @@
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-/// Each top-level module of `server/`, and its layer (DESIGN.md, "Layers").
+/// Each top-level module of `server/`, and its layer (DESIGN.md, "Layers", as `server/lib.rs`
+/// draws it).
 const LAYERS: [(&str, u8); 19] = [
     ("cli", 5),
     ("api", 4),
@@ -21,19 +22,18 @@ const LAYERS: [(&str, u8); 19] = [
     ("scene", 1),
     ("sim", 1),
     ("robot", 0),
-    // Drawn on layer 0, but it "imports nothing above 1": the parameter types of the scene, the
-    // servo and the references are its data.
-    ("config", 1),
+    // Above what it configures: the `Setup` holds the parameter types of every layer below
+    // (the controllers' among them), and only drivers and subscribers of the loop read it.
+    ("config", 3),
     ("checks", 0),
     ("sync", 0),
     ("lib", 6),
     ("main", 6),
 ];
 
-/// Upward imports that remain, as (importing module, imported module): `config.rs` is still
-/// where controllers are built from the parameters, and the parameter types of the controllers
-/// live in `control/` (issue 17, item 4: a controller registry in `control/` takes this away).
-const KNOWN: [(&str, &str); 1] = [("config", "control")];
+/// Upward imports that remain, as (importing module, imported module), each with why. None
+/// remain; an entry added here must say why it cannot point down.
+const KNOWN: [(&str, &str); 0] = [];
 
 fn layer(module: &str) -> Option<u8> {
     LAYERS.iter().find(|(m, _)| *m == module).map(|(_, l)| *l)
@@ -114,4 +114,34 @@ fn modules_import_only_their_own_layer_and_below() {
             "{from} no longer imports {to}: take it off KNOWN"
         );
     }
+}
+
+/// DESIGN.md: "control (pure: no I/O, no threads)": controllers, the reward and the learner
+/// compute; files, sockets and threads belong to the drivers above them.
+#[test]
+fn control_does_no_io_and_starts_no_threads() {
+    let control = Path::new(env!("CARGO_MANIFEST_DIR")).join("server/control");
+    let mut files = Vec::new();
+    sources(&control, &mut files);
+    assert!(files.len() > 5, "control/ is where DESIGN.md says");
+    let forbidden = [
+        "std::fs",
+        "std::net",
+        "std::thread",
+        "std::process",
+        "File::",
+        "tokio",
+        "rayon",
+    ];
+    let mut found = Vec::new();
+    for file in &files {
+        let text = std::fs::read_to_string(file).expect("source is readable");
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            for word in forbidden.iter().filter(|w| code.contains(**w)) {
+                found.push(format!("{}:{}: {word}", file.display(), n + 1));
+            }
+        }
+    }
+    assert!(found.is_empty(), "I/O or threads in control/: {found:?}");
 }

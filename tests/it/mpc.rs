@@ -17,11 +17,11 @@ use shared_control::robot::{DOF, JointVector};
 use crate::common::{random_q, rng, setup, through_box_trace};
 
 fn mpc(s: &Setup) -> Mpc {
-    s.mpc()
+    s.plant().mpc()
 }
 
 fn simulate(s: &Setup, controller: &mut dyn Controller, trace: &Trace) -> EpisodeLog {
-    episode::run(s, trace, controller, &mut SimLink::at_home(s), &mut |_| {}).expect("episode runs")
+    episode::run(s, trace, controller, &mut SimLink::at_home(&s.arm_setup()), &mut |_| {}).expect("episode runs")
 }
 
 fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
@@ -283,7 +283,7 @@ impl Controller for Checked {
 fn mpc_avoids_the_box_where_direct_collides_and_keeps_its_margin_along_every_plan() {
     let s = setup();
     let trace = through_box_trace();
-    let direct = simulate(&s, &mut s.direct(), &trace);
+    let direct = simulate(&s, &mut s.plant().direct(), &trace);
     let mut checked = Checked {
         mpc: mpc(&s),
         setup: s.clone(),

@@ -5,10 +5,12 @@
 use crate::pendulum::Pendulum;
 use rand::Rng;
 use shared_control::config::Setup;
+use shared_control::config::load_policy;
 use shared_control::control::naf::features::FEATURES;
 use shared_control::control::naf::{NafParams, Policy, PolicyError, Trainer};
 use shared_control::link::SimLink;
 use shared_control::train::arm::ArmEnvironment;
+use shared_control::train::files;
 
 use crate::common::{rng, setup};
 
@@ -91,8 +93,8 @@ fn policy_files_round_trip_and_bad_ones_say_what_is_wrong() {
     let s = setup();
     let mut policy = trained_a_little(&s).policy();
     let dir = tempfile::tempdir().expect("temp dir");
-    policy.save(dir.path()).expect("saves");
-    let mut loaded = Policy::load(dir.path()).expect("loads");
+    files::write_policy(dir.path(), &policy).expect("saves");
+    let mut loaded = load_policy(Some(dir.path())).expect("loads");
     let mut rng = rng(42);
     let (mut a, mut b) = ([0.0f32; 6], [0.0f32; 6]);
     for _ in 0..20 {
@@ -117,7 +119,7 @@ fn policy_files_round_trip_and_bad_ones_say_what_is_wrong() {
     let wider = serde_json::to_vec(&wider).expect("JSON");
     let err = Policy::from_bytes(&wider, &weights, "wider").expect_err("shape mismatch");
     assert!(err.to_string().contains("has shape"), "{err}");
-    let err = Policy::load(&dir.path().join("absent")).expect_err("missing");
+    let err = load_policy(Some(&dir.path().join("absent"))).expect_err("missing");
     assert!(
         matches!(err, PolicyError::Io { .. }) && err.to_string().contains("absent"),
         "{err}"
@@ -159,7 +161,7 @@ fn naf_learns_pendulum() {
 #[test]
 fn the_shipped_policy_loads_and_drives_within_limits() {
     let s = setup();
-    let policy = Setup::policy(None).expect("shipped policy loads");
+    let policy = load_policy(None).expect("shipped policy loads");
     assert_eq!(policy.config().layers.first(), Some(&FEATURES));
     assert!(
         policy.config().provenance["command"]
@@ -171,7 +173,7 @@ fn the_shipped_policy_loads_and_drives_within_limits() {
         &s,
         &crate::common::through_box_trace(),
         &mut controller,
-        &mut SimLink::at_home(&s),
+        &mut SimLink::at_home(&s.arm_setup()),
         &mut |_| {},
     )
     .expect("runs");
@@ -190,15 +192,21 @@ fn the_shipped_policy_never_touches_what_direct_hits_on_twenty_set1_traces_and_b
     let (mut drl, mut direct, mut collisions, mut direct_collisions) = (0.0, 0.0, 0, 0);
     for i in 0..20 {
         let trace = synth::generate(TraceSet::Set1, 2026, i, 40.0);
-        let mut naf = shared_control::control::naf::NafController::new(Setup::policy(None).expect("loads"));
+        let mut naf = shared_control::control::naf::NafController::new(load_policy(None).expect("loads"));
         let log =
-            shared_control::episode::run(&s, &trace, &mut naf, &mut SimLink::at_home(&s), &mut |_| {}).expect("runs");
+            shared_control::episode::run(&s, &trace, &mut naf, &mut SimLink::at_home(&s.arm_setup()), &mut |_| {})
+                .expect("runs");
         drl += log.summary.returns.j_n;
         collisions += log.summary.collisions;
-        let baseline =
-            shared_control::episode::run(&s, &trace, &mut s.direct(), &mut SimLink::at_home(&s), &mut |_| {})
-                .expect("runs")
-                .summary;
+        let baseline = shared_control::episode::run(
+            &s,
+            &trace,
+            &mut s.plant().direct(),
+            &mut SimLink::at_home(&s.arm_setup()),
+            &mut |_| {},
+        )
+        .expect("runs")
+        .summary;
         direct += baseline.returns.j_n;
         direct_collisions += baseline.collisions;
     }
@@ -234,11 +242,14 @@ fn training_resumes_exactly_from_a_checkpoint() {
     for _ in 0..2 {
         first.train_episode(&mut env);
     }
-    first.save(dir.path(), &env).expect("checkpoint written");
+    let checkpoint = first.checkpoint(&env).expect("checkpoint made");
+    files::write_checkpoint(dir.path(), &checkpoint).expect("checkpoint written");
     drop(first);
     let mut env = ArmEnvironment::new(s.clone(), 9);
     let mut resumed = Trainer::new(&env, params, 9);
-    resumed.resume(dir.path(), &mut env).expect("checkpoint read");
+    let read = files::read_checkpoint(dir.path()).expect("checkpoint read");
+    assert_eq!(read, checkpoint, "a checkpoint reads back as it was written");
+    resumed.restore(&read, &mut env).expect("checkpoint restored");
     assert_eq!(resumed.episodes_done(), 2);
     for _ in 0..2 {
         resumed.train_episode(&mut env);
@@ -262,12 +273,27 @@ fn training_resumes_exactly_from_a_checkpoint() {
         }
     }
     // A damaged checkpoint is refused with the file it came from.
-    std::fs::write(dir.path().join("replay.safetensors"), b"not a checkpoint").expect("write");
+    let mut damaged = checkpoint.clone();
+    damaged.replay = b"not a checkpoint".to_vec();
     let mut env = ArmEnvironment::new(s.clone(), 9);
     let err = Trainer::new(&env, params, 9)
-        .resume(dir.path(), &mut env)
+        .restore(&damaged, &mut env)
         .expect_err("damaged");
     assert!(err.to_string().contains("replay.safetensors"), "{err}");
+    // An environment state without its generator's position is refused, not ignored.
+    let mut damaged = checkpoint.clone();
+    damaged.state.environment = serde_json::json!({});
+    let err = Trainer::new(&env, params, 9)
+        .restore(&damaged, &mut env)
+        .expect_err("no position");
+    assert!(
+        err.to_string().contains("environment") && err.to_string().contains("rng_word_pos"),
+        "{err}"
+    );
+    // A checkpoint directory missing a part names the file.
+    std::fs::remove_file(dir.path().join("optimizer.bpk")).expect("removed");
+    let err = files::read_checkpoint(dir.path()).expect_err("incomplete");
+    assert!(err.to_string().contains("optimizer.bpk"), "{err}");
 }
 
 #[test]

@@ -11,7 +11,6 @@ use std::time::{Duration, Instant};
 
 use serde_json::json;
 use shared_control::api::ConsoleOptions;
-use shared_control::config::Controllers;
 use shared_control::record::store::{RecordingStore, StoreError, utc_stamp};
 use shared_control::record::{Recording, RecordingTarget};
 use shared_control::reference::synth::{self, TraceSet};
@@ -91,8 +90,14 @@ fn an_episode_recording_grows_with_every_flush() {
     let mut recording =
         Recording::create(&path, &RecordingTarget::new("direct/set1"), &s, &["direct".into()]).expect("recording");
     let trace = synth::generate(TraceSet::Set1, 1, 0, 10.0);
-    let log = shared_control::episode::run(&s, &trace, &mut s.direct(), &mut SimLink::at_home(&s), &mut |_| {})
-        .expect("episode");
+    let log = shared_control::episode::run(
+        &s,
+        &trace,
+        &mut s.plant().direct(),
+        &mut SimLink::at_home(&s.arm_setup()),
+        &mut |_| {},
+    )
+    .expect("episode");
     let mut sizes = Vec::new();
     for (i, step) in log.steps.iter().enumerate() {
         recording.lane_step(0, step).expect("step recorded");
@@ -118,7 +123,7 @@ async fn recording_server(dir: &Path) -> SocketAddr {
         recordings: Some(RecordingStore::open(dir).expect("store")),
         ..ConsoleOptions::default()
     };
-    start_console(Controllers::new(&setup(), None).expect("shipped policy"), options).await
+    start_console(setup().controllers(None).expect("shipped policy"), options).await
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -321,8 +326,9 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
 fn a_removed_recordings_directory_is_shown_as_a_failed_recording() {
     let dir = tempfile::tempdir().expect("temp dir");
     let store = RecordingStore::open(&dir.path().join("gone")).expect("store");
-    let controllers = Controllers::new(&setup(), None).expect("shipped policy");
+    let controllers = setup().controllers(None).expect("shipped policy");
     let console = shared_control::api::Console::start_with(
+        setup(),
         controllers,
         shared_control::config::embedded::URDF.to_owned(),
         ConsoleOptions {

@@ -15,7 +15,7 @@ use crate::common::setup;
 fn start() -> SimRobot {
     let any: SocketAddr = "127.0.0.1:0".parse().expect("address");
     SimRobot::start(
-        &setup(),
+        &setup().arm_setup(),
         &SimRobotOptions {
             rtde: any,
             dashboard: any,
@@ -212,9 +212,15 @@ fn a_trace_driven_through_rtde_matches_the_in_process_simulator() {
     let trace = synth::generate(TraceSet::Set1, 2026, 0, 40.0);
     let mut link = rtde_link(&robot);
     let over_rtde =
-        shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut link, &mut |_| {}).expect("runs over RTDE");
-    let in_process =
-        shared_control::episode::run(&s, &trace, &mut s.mpc(), &mut SimLink::at_home(&s), &mut |_| {}).expect("runs");
+        shared_control::episode::run(&s, &trace, &mut s.plant().mpc(), &mut link, &mut |_| {}).expect("runs over RTDE");
+    let in_process = shared_control::episode::run(
+        &s,
+        &trace,
+        &mut s.plant().mpc(),
+        &mut SimLink::at_home(&s.arm_setup()),
+        &mut |_| {},
+    )
+    .expect("runs");
     let (a, b) = (over_rtde.summary, in_process.summary);
     assert_eq!((a.collisions, b.collisions), (0, 0));
     assert!(
@@ -237,7 +243,7 @@ fn a_controller_that_goes_away_stops_the_episode_within_a_tick() {
     let robot = start();
     let trace = synth::generate(TraceSet::Set1, 3, 0, 20.0);
     let mut link = rtde_link(&robot);
-    let mut controller = s.mpc();
+    let mut controller = s.plant().mpc();
     let killer = std::thread::spawn(move || {
         std::thread::sleep(Duration::from_millis(1000));
         robot.shutdown();
@@ -258,7 +264,8 @@ fn a_controller_that_goes_away_stops_the_episode_within_a_tick() {
 #[test]
 fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
     use shared_control::api::{Console, ConsoleOptions};
-    use shared_control::config::{ControllerKind, Controllers, embedded};
+    use shared_control::config::embedded;
+    use shared_control::control::ControllerKind;
     use shared_control::link::rtde::RobotAddress;
     use shared_control::live::{SessionSpec, SourceSpec};
     let s = setup();
@@ -268,8 +275,9 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         rtde_port: robot.rtde.port(),
         script_port: robot.script.port(),
     };
-    let controllers = Controllers::new(&s, None).expect("policy");
+    let controllers = s.controllers(None).expect("policy");
     let console = Console::start_with(
+        s.clone(),
         controllers,
         embedded::URDF.to_owned(),
         ConsoleOptions {

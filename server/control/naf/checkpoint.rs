@@ -1,9 +1,9 @@
-//! Training checkpoints: everything needed to continue a run exactly where it stopped: the
-//! networks with their parameter ids, Adam's state, the replay buffer, the random generators'
-//! positions and the episode count. Tensors go into safetensors files, the rest into JSON.
+//! Training checkpoints as bytes: everything needed to continue a run exactly where it stopped
+//! (the networks with their parameter ids, Adam's state, the replay buffer, the random
+//! generators' positions and the episode count). Tensors are encoded as safetensors, the rest is
+//! the typed [`super::trainer::TrainerState`]; `train::checkpoint` puts them in files.
 
 use std::collections::HashMap;
-use std::path::Path;
 
 use safetensors::tensor::{Dtype, SafeTensors, TensorView};
 
@@ -16,17 +16,21 @@ pub struct StoredParam {
     pub values: Vec<f32>,
 }
 
-/// Why a checkpoint could not be written or read.
+/// Why a part of a checkpoint could not be encoded or decoded.
 #[derive(Debug, thiserror::Error)]
-pub enum CheckpointError {
-    #[error("checkpoint {path}: {message}")]
-    File { path: String, message: String },
+#[error("{part}: {message}")]
+pub struct CheckpointError {
+    /// The part: a file name of the checkpoint (`networks.safetensors`, `trainer.json`, …).
+    pub part: &'static str,
+    pub message: String,
 }
 
-fn fail(path: &Path, message: impl ToString) -> CheckpointError {
-    CheckpointError::File {
-        path: path.display().to_string(),
-        message: message.to_string(),
+impl CheckpointError {
+    pub fn new(part: &'static str, message: impl ToString) -> Self {
+        Self {
+            part,
+            message: message.to_string(),
+        }
     }
 }
 
@@ -72,42 +76,26 @@ pub fn decode_arrays(bytes: &[u8]) -> Result<(Arrays, HashMap<String, String>), 
     Ok((out, metadata))
 }
 
-/// Writes named f32 arrays and metadata to a file.
-pub fn write_arrays(
-    path: &Path,
-    arrays: &[(String, Vec<usize>, &[f32])],
-    metadata: HashMap<String, String>,
-) -> Result<(), CheckpointError> {
-    let bytes = encode_arrays(arrays, Some(metadata)).map_err(|e| fail(path, e))?;
-    std::fs::write(path, bytes).map_err(|e| fail(path, e))
-}
-
-/// Reads every array of a file written by [`write_arrays`], and its metadata.
-pub fn read_arrays(path: &Path) -> Result<(Arrays, HashMap<String, String>), CheckpointError> {
-    let bytes = std::fs::read(path).map_err(|e| fail(path, e))?;
-    decode_arrays(&bytes).map_err(|e| fail(path, e))
-}
-
-/// Writes network parameters, their ids in the metadata.
-pub fn write_params(path: &Path, params: &[StoredParam]) -> Result<(), CheckpointError> {
+/// Network parameters as safetensors bytes, their ids in the metadata.
+pub fn encode_params(params: &[StoredParam]) -> Result<Vec<u8>, String> {
     let arrays: Vec<(String, Vec<usize>, &[f32])> = params
         .iter()
         .map(|p| (p.name.clone(), p.shape.clone(), p.values.as_slice()))
         .collect();
     let ids = params.iter().map(|p| (p.name.clone(), p.id.to_string())).collect();
-    write_arrays(path, &arrays, ids)
+    encode_arrays(&arrays, Some(ids))
 }
 
-/// Reads what [`write_params`] wrote.
-pub fn read_params(path: &Path) -> Result<Vec<StoredParam>, CheckpointError> {
-    let (arrays, ids) = read_arrays(path)?;
+/// Reads what [`encode_params`] wrote.
+pub fn decode_params(bytes: &[u8]) -> Result<Vec<StoredParam>, String> {
+    let (arrays, ids) = decode_arrays(bytes)?;
     arrays
         .into_iter()
         .map(|(name, (shape, values))| {
             let id = ids
                 .get(&name)
                 .and_then(|v| v.parse().ok())
-                .ok_or_else(|| fail(path, format!("no parameter id for `{name}`")))?;
+                .ok_or_else(|| format!("no parameter id for `{name}`"))?;
             Ok(StoredParam {
                 name,
                 id,

@@ -12,8 +12,9 @@ pub mod policy;
 pub mod replay;
 pub mod trainer;
 
-pub use policy::{Policy, PolicyConfig, PolicyError};
-pub use trainer::{NafParams, Trainer};
+pub use checkpoint::CheckpointError;
+pub use policy::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyBytes, PolicyConfig, PolicyError};
+pub use trainer::{NafParams, Trainer, TrainerCheckpoint, TrainerState};
 
 use super::{Controller, Observation};
 use crate::robot::JointVector;

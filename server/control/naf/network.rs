@@ -11,10 +11,15 @@ use burn::module::{Module, Param, ParamId};
 use burn::nn::{Linear, LinearConfig};
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::activation::relu;
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Bytes, Device, Tensor, TensorData};
 use nalgebra::{DMatrix, DVector};
 
 use super::checkpoint::{CheckpointError, StoredParam};
+
+/// The checkpoint part the networks are stored in.
+pub const NETWORKS_PART: &str = "networks.safetensors";
+/// The checkpoint part Adam's state is stored in.
+pub const OPTIMIZER_PART: &str = "optimizer.bpk";
 use super::replay::Batch;
 
 /// A fully connected network with ReLU between layers.
@@ -248,27 +253,33 @@ impl NafLearner {
         value
     }
 
-    /// Writes the networks (with their parameter ids) and the optimiser state into `dir`.
-    pub fn save(&self, dir: &std::path::Path) -> Result<(), CheckpointError> {
+    /// The networks with their parameter ids (safetensors bytes: [`NETWORKS_PART`]).
+    pub fn networks_bytes(&self) -> Result<Vec<u8>, CheckpointError> {
         let mut params = self.nets.v.parameters("v");
         params.extend(self.nets.mu.parameters("mu"));
         params.extend(self.nets.l.parameters("l"));
         params.extend(self.target_v.parameters("target_v"));
-        super::checkpoint::write_params(&dir.join("networks.safetensors"), &params)?;
-        let path = dir.join("optimizer.bpk");
-        self.optimizer.save(&path).map_err(|e| CheckpointError::File {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })
+        super::checkpoint::encode_params(&params).map_err(|e| CheckpointError::new(NETWORKS_PART, e))
     }
 
-    /// Reads what [`NafLearner::save`] wrote into this (same-architecture) learner.
-    pub fn load(&mut self, dir: &std::path::Path) -> Result<(), CheckpointError> {
-        let path = dir.join("networks.safetensors");
-        let params = super::checkpoint::read_params(&path)?;
-        let missing = |name: String| CheckpointError::File {
-            path: path.display().to_string(),
-            message: format!("parameter `{name}` is missing or has another shape"),
+    /// Adam's state (burnpack bytes: [`OPTIMIZER_PART`]).
+    pub fn optimizer_bytes(&self) -> Result<Vec<u8>, CheckpointError> {
+        let bytes = self
+            .optimizer
+            .into_bytes()
+            .map_err(|e| CheckpointError::new(OPTIMIZER_PART, e))?;
+        Ok(bytes.to_vec())
+    }
+
+    /// Puts what [`NafLearner::networks_bytes`] and [`NafLearner::optimizer_bytes`] made into
+    /// this (same-architecture) learner.
+    pub fn restore(&mut self, networks: &[u8], optimizer: &[u8]) -> Result<(), CheckpointError> {
+        let params = super::checkpoint::decode_params(networks).map_err(|e| CheckpointError::new(NETWORKS_PART, e))?;
+        let missing = |name: String| {
+            CheckpointError::new(
+                NETWORKS_PART,
+                format!("parameter `{name}` is missing or has another shape"),
+            )
         };
         self.nets.v.restore("v", &params, &self.device).map_err(missing)?;
         self.nets.mu.restore("mu", &params, &self.device).map_err(missing)?;
@@ -276,14 +287,10 @@ impl NafLearner {
         self.target_v
             .restore("target_v", &params, &self.device)
             .map_err(missing)?;
-        let path = dir.join("optimizer.bpk");
         self.optimizer = AdamConfig::new()
             .init()
-            .load(&path)
-            .map_err(|e| CheckpointError::File {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })?;
+            .from_bytes(Bytes::from_bytes_vec(optimizer.to_vec()))
+            .map_err(|e| CheckpointError::new(OPTIMIZER_PART, e))?;
         Ok(())
     }
 

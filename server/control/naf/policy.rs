@@ -4,8 +4,6 @@
 //! allocates. Stored as `policy.safetensors` (the weights, by layer) next to `policy.json`
 //! (architecture, normalisation, action limits, provenance).
 
-use std::path::Path;
-
 use super::checkpoint::{Arrays, decode_arrays, encode_arrays};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
@@ -29,6 +27,18 @@ pub enum PolicyError {
         name: String,
         problem: String,
     },
+}
+
+/// The file a policy's description is stored in, next to its weights.
+pub const POLICY_CONFIG_FILE: &str = "policy.json";
+/// The file a policy's weights are stored in.
+pub const POLICY_WEIGHTS_FILE: &str = "policy.safetensors";
+
+/// A policy as the contents of its two files (see [`Policy::to_bytes`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PolicyBytes {
+    pub config: String,
+    pub weights: Vec<u8>,
 }
 
 /// What `policy.json` holds.
@@ -107,13 +117,10 @@ impl Policy {
         }
     }
 
-    /// Writes `dir/policy.safetensors` and `dir/policy.json`.
-    pub fn save(&self, dir: &Path) -> Result<(), PolicyError> {
-        let io = |path: &Path| {
-            let path = path.display().to_string();
-            move |source| PolicyError::Io { path, source }
-        };
-        // Row-major [out, in], as PyTorch's nn.Linear stores it.
+    /// The contents of the policy's two files, [`POLICY_CONFIG_FILE`] (pretty JSON) and
+    /// [`POLICY_WEIGHTS_FILE`] (safetensors, each layer's weight row-major `[out, in]` as
+    /// PyTorch's `nn.Linear` stores it): what [`Policy::from_bytes`] reads back.
+    pub fn to_bytes(&self) -> Result<PolicyBytes, PolicyError> {
         let row_major: Vec<Vec<f32>> = self
             .layers
             .iter()
@@ -124,45 +131,29 @@ impl Policy {
             arrays.push((format!("mu.{k}.weight"), vec![w.nrows(), w.ncols()], data));
             arrays.push((format!("mu.{k}.bias"), vec![b.len()], b.as_slice()));
         }
-        let weights_path = dir.join("policy.safetensors");
-        let serialized = encode_arrays(&arrays, None).map_err(|message| PolicyError::Weights {
-            path: weights_path.display().to_string(),
+        let weights = encode_arrays(&arrays, None).map_err(|message| PolicyError::Weights {
+            path: POLICY_WEIGHTS_FILE.to_owned(),
             message,
         })?;
-        std::fs::write(&weights_path, serialized).map_err(io(&weights_path))?;
-        let config_path = dir.join("policy.json");
-        let json = serde_json::to_string_pretty(&self.config).map_err(|e| PolicyError::Config {
-            path: config_path.display().to_string(),
+        let config = serde_json::to_string_pretty(&self.config).map_err(|e| PolicyError::Config {
+            path: POLICY_CONFIG_FILE.to_owned(),
             message: e.to_string(),
         })?;
-        std::fs::write(&config_path, json + "\n").map_err(io(&config_path))
-    }
-
-    /// Loads `policy.json` and `policy.safetensors` from `dir`.
-    pub fn load(dir: &Path) -> Result<Self, PolicyError> {
-        let read = |name: &str| {
-            let path = dir.join(name);
-            std::fs::read(&path).map_err(|source| PolicyError::Io {
-                path: path.display().to_string(),
-                source,
-            })
-        };
-        Self::from_bytes(
-            &read("policy.json")?,
-            &read("policy.safetensors")?,
-            &dir.display().to_string(),
-        )
+        Ok(PolicyBytes {
+            config: config + "\n",
+            weights,
+        })
     }
 
     /// Parses a policy from the contents of its two files; `origin` names them in errors.
     pub fn from_bytes(config: &[u8], weights: &[u8], origin: &str) -> Result<Self, PolicyError> {
         let config: PolicyConfig = serde_json::from_slice(config).map_err(|e| PolicyError::Config {
-            path: format!("{origin}/policy.json"),
+            path: format!("{origin}/{POLICY_CONFIG_FILE}"),
             message: e.to_string(),
         })?;
-        let path = format!("{origin}/policy.safetensors");
+        let path = format!("{origin}/{POLICY_WEIGHTS_FILE}");
         let bad_config = |message: String| PolicyError::Config {
-            path: format!("{origin}/policy.json"),
+            path: format!("{origin}/{POLICY_CONFIG_FILE}"),
             message,
         };
         let widths = &config.layers;

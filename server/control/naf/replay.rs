@@ -4,6 +4,11 @@
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 
+use super::checkpoint::{CheckpointError, decode_arrays, encode_arrays};
+
+/// The checkpoint part the replay buffer is stored in.
+pub const REPLAY_PART: &str = "replay.safetensors";
+
 /// One transition, as the learner stores it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Transition {
@@ -72,8 +77,8 @@ impl ReplayBuffer {
         self.len = (self.len + 1).min(self.capacity);
     }
 
-    /// Writes the stored transitions to `path` (safetensors).
-    pub fn save(&self, path: &std::path::Path) -> Result<(), super::checkpoint::CheckpointError> {
+    /// The stored transitions as safetensors bytes ([`REPLAY_PART`]).
+    pub fn to_bytes(&self) -> Result<Vec<u8>, CheckpointError> {
         let (o, a, n) = (self.observation_dim, self.action_dim, self.capacity);
         let meta = [
             ("len", self.len),
@@ -85,25 +90,23 @@ impl ReplayBuffer {
         .into_iter()
         .map(|(k, v)| (k.to_owned(), v.to_string()))
         .collect();
-        super::checkpoint::write_arrays(
-            path,
+        encode_arrays(
             &[
                 ("observations".into(), vec![n, o], &self.observations),
                 ("actions".into(), vec![n, a], &self.actions),
                 ("rewards".into(), vec![n], &self.rewards),
                 ("next_observations".into(), vec![n, o], &self.next_observations),
             ],
-            meta,
+            Some(meta),
         )
+        .map_err(|e| CheckpointError::new(REPLAY_PART, e))
     }
 
-    /// Reads a buffer written by [`ReplayBuffer::save`]; its dimensions must match this one's.
-    pub fn load(&mut self, path: &std::path::Path) -> Result<(), super::checkpoint::CheckpointError> {
-        let (mut arrays, meta) = super::checkpoint::read_arrays(path)?;
-        let fail = |message: String| super::checkpoint::CheckpointError::File {
-            path: path.display().to_string(),
-            message,
-        };
+    /// Puts the transitions of [`ReplayBuffer::to_bytes`] into this buffer; its dimensions must
+    /// match this one's.
+    pub fn restore(&mut self, bytes: &[u8]) -> Result<(), CheckpointError> {
+        let fail = |message: String| CheckpointError::new(REPLAY_PART, message);
+        let (mut arrays, meta) = decode_arrays(bytes).map_err(fail)?;
         let number = |key: &str| {
             meta.get(key)
                 .and_then(|v| v.parse::<usize>().ok())

@@ -10,10 +10,48 @@ use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use super::average::PolicyAverage;
+use super::checkpoint::CheckpointError;
 use super::network::{NafLearner, UpdateParams};
 use super::noise::OrnsteinUhlenbeck;
-use super::policy::{Policy, PolicyConfig};
+use super::policy::{Policy, PolicyBytes, PolicyConfig};
 use super::replay::{Batch, ReplayBuffer, Transition};
+
+/// The checkpoint part the trainer's own state is stored in.
+pub const STATE_PART: &str = "trainer.json";
+/// The checkpoint part (a policy directory) the running average of μ is stored in.
+pub const AVERAGE_PART: &str = "average";
+
+/// The trainer's own state in a checkpoint ([`STATE_PART`]): where the episodes, the average
+/// and the random generator are.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainerState {
+    /// The next episode to play.
+    pub next_episode: usize,
+    /// Episodes whose μ the average holds.
+    #[serde(default)]
+    pub averaged_episodes: usize,
+    /// The ChaCha8 generator's seed, as 64 hex digits.
+    pub rng_seed: String,
+    /// Its position in its stream (a u128, as decimal text: JSON numbers stop at 2⁵³).
+    pub rng_word_pos: String,
+    /// The environment's own state ([`Environment::checkpoint`]).
+    pub environment: serde_json::Value,
+}
+
+/// Everything needed to continue a training run exactly where it stopped, as the contents of
+/// the checkpoint's parts (`train::checkpoint` keeps them as files in a directory).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainerCheckpoint {
+    pub state: TrainerState,
+    /// [`super::network::NETWORKS_PART`].
+    pub networks: Vec<u8>,
+    /// [`super::network::OPTIMIZER_PART`].
+    pub optimizer: Vec<u8>,
+    /// [`super::replay::REPLAY_PART`].
+    pub replay: Vec<u8>,
+    /// [`AVERAGE_PART`]: the running average of μ, once it holds an episode.
+    pub average: Option<PolicyBytes>,
+}
 
 /// NAF hyperparameters (`urdf/params.toml`, `[naf]`); Table 1's where it gives them.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -113,8 +151,10 @@ pub trait Environment {
         serde_json::Value::Null
     }
 
-    /// Restores what [`Environment::checkpoint`] returned.
-    fn resume(&mut self, _state: &serde_json::Value) {}
+    /// Restores what [`Environment::checkpoint`] returned, or says what is wrong with it.
+    fn resume(&mut self, _state: &serde_json::Value) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// One row of the learning curve.
@@ -184,74 +224,70 @@ impl Trainer {
         self.next_episode
     }
 
-    /// Writes a checkpoint of the whole training state into `dir` (created if needed).
-    pub fn save(&self, dir: &std::path::Path, env: &dyn Environment) -> Result<(), super::checkpoint::CheckpointError> {
-        let fail = |message: String| super::checkpoint::CheckpointError::File {
-            path: dir.display().to_string(),
-            message,
+    /// The whole training state, to continue exactly from here with [`Trainer::restore`].
+    pub fn checkpoint(&self, env: &dyn Environment) -> Result<TrainerCheckpoint, CheckpointError> {
+        let average = if self.average.samples() > 0 {
+            Some(
+                Policy::new(self.config.clone(), self.average.layers().to_vec())
+                    .to_bytes()
+                    .map_err(|e| CheckpointError::new(AVERAGE_PART, e))?,
+            )
+        } else {
+            None
         };
-        std::fs::create_dir_all(dir).map_err(|e| fail(e.to_string()))?;
-        self.learner.save(dir)?;
-        self.replay.save(&dir.join("replay.safetensors"))?;
-        if self.average.samples() > 0 {
-            std::fs::create_dir_all(dir.join("average")).map_err(|e| fail(e.to_string()))?;
-            Policy::new(self.config.clone(), self.average.layers().to_vec())
-                .save(&dir.join("average"))
-                .map_err(|e| fail(e.to_string()))?;
-        }
-        let state = serde_json::json!({
-            "next_episode": self.next_episode,
-            "averaged_episodes": self.average.samples(),
-            "rng_seed": self.rng.get_seed().iter().map(|b| format!("{b:02x}")).collect::<String>(),
-            "rng_word_pos": self.rng.get_word_pos().to_string(),
-            "environment": env.checkpoint(),
-        });
-        let path = dir.join("trainer.json");
-        std::fs::write(&path, state.to_string()).map_err(|e| fail(e.to_string()))
+        Ok(TrainerCheckpoint {
+            state: TrainerState {
+                next_episode: self.next_episode,
+                averaged_episodes: self.average.samples(),
+                rng_seed: self.rng.get_seed().iter().map(|b| format!("{b:02x}")).collect(),
+                rng_word_pos: self.rng.get_word_pos().to_string(),
+                environment: env.checkpoint(),
+            },
+            networks: self.learner.networks_bytes()?,
+            optimizer: self.learner.optimizer_bytes()?,
+            replay: self.replay.to_bytes()?,
+            average,
+        })
     }
 
-    /// Continues from a checkpoint written by [`Trainer::save`] with the same parameters.
-    pub fn resume(
+    /// Continues from a [`Trainer::checkpoint`] of a trainer with the same parameters.
+    pub fn restore(
         &mut self,
-        dir: &std::path::Path,
+        checkpoint: &TrainerCheckpoint,
         env: &mut dyn Environment,
-    ) -> Result<(), super::checkpoint::CheckpointError> {
-        let path = dir.join("trainer.json");
-        let fail = |message: String| super::checkpoint::CheckpointError::File {
-            path: path.display().to_string(),
-            message,
-        };
-        let text = std::fs::read_to_string(&path).map_err(|e| fail(e.to_string()))?;
-        let state: serde_json::Value = serde_json::from_str(&text).map_err(|e| fail(e.to_string()))?;
-        let seed_hex = state["rng_seed"].as_str().ok_or_else(|| fail("no rng_seed".into()))?;
+    ) -> Result<(), CheckpointError> {
+        let state = &checkpoint.state;
+        let fail = |message: &str| CheckpointError::new(STATE_PART, message);
         let mut seed = [0u8; 32];
         for (i, byte) in seed.iter_mut().enumerate() {
-            *byte = seed_hex
+            *byte = state
+                .rng_seed
                 .get(2 * i..2 * i + 2)
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| fail("rng_seed is not 64 hex digits".into()))?;
+                .ok_or_else(|| fail("rng_seed is not 64 hex digits"))?;
         }
-        let word_pos: u128 = state["rng_word_pos"]
-            .as_str()
-            .and_then(|v| v.parse().ok())
-            .ok_or_else(|| fail("no rng_word_pos".into()))?;
-        let next_episode = state["next_episode"]
-            .as_u64()
-            .ok_or_else(|| fail("no next_episode".into()))? as usize;
-        let averaged = state["averaged_episodes"].as_u64().unwrap_or(0) as usize;
-        self.learner.load(dir)?;
-        self.replay.load(&dir.join("replay.safetensors"))?;
-        self.average = if averaged > 0 {
-            let policy = Policy::load(&dir.join("average")).map_err(|e| fail(e.to_string()))?;
-            PolicyAverage::resume(policy.layers().to_vec(), averaged)
-        } else {
-            PolicyAverage::default()
+        let word_pos: u128 = state
+            .rng_word_pos
+            .parse()
+            .map_err(|_| fail("rng_word_pos is not a number"))?;
+        self.learner.restore(&checkpoint.networks, &checkpoint.optimizer)?;
+        self.replay.restore(&checkpoint.replay)?;
+        self.average = match (&checkpoint.average, state.averaged_episodes) {
+            (Some(files), averaged) if averaged > 0 => {
+                let policy = Policy::from_bytes(files.config.as_bytes(), &files.weights, AVERAGE_PART)
+                    .map_err(|e| CheckpointError::new(AVERAGE_PART, e))?;
+                PolicyAverage::resume(policy.layers().to_vec(), averaged)
+            }
+            (None, averaged) if averaged > 0 => {
+                return Err(CheckpointError::new(AVERAGE_PART, "is missing"));
+            }
+            _ => PolicyAverage::default(),
         };
         self.rng = ChaCha8Rng::from_seed(seed);
         self.rng.set_word_pos(word_pos);
-        self.next_episode = next_episode;
-        env.resume(&state["environment"]);
-        Ok(())
+        self.next_episode = state.next_episode;
+        env.resume(&state.environment)
+            .map_err(|e| CheckpointError::new(STATE_PART, format!("environment: {e}")))
     }
 
     /// The policy to ship: μ averaged over the episodes of `average_last_episodes` played so

@@ -20,7 +20,7 @@ use std::time::{Duration, Instant};
 
 use super::codec::{self, DataType, Direction, Package, Recipe, Value};
 use super::fields;
-use crate::config::Setup;
+use crate::link::ArmSetup;
 use crate::robot::JointVector;
 use crate::sim::Ur5Sim;
 use crate::sync::lock;
@@ -232,13 +232,9 @@ pub struct SimRobot {
 
 impl SimRobot {
     /// Binds the three ports and starts the physics at the setup's home configuration.
-    pub fn start(setup: &Setup, options: &SimRobotOptions) -> std::io::Result<Self> {
+    pub fn start(setup: &ArmSetup, options: &SimRobotOptions) -> std::io::Result<Self> {
         let controller = Arc::new(Mutex::new(Controller {
-            sim: Ur5Sim::new(
-                setup.arm.limits().clone(),
-                setup.params.servo,
-                setup.params.episode.home,
-            ),
+            sim: Ur5Sim::new(setup.arm.limits().clone(), setup.servo, setup.home),
             arm: setup.arm.clone(),
             command: None,
             runtime_state: RUNTIME_STOPPED,

@@ -1,0 +1,177 @@
+//! The controllers an arm can be driven with, in one table: the name the command line, the
+//! reports and the console use, what the console says of each, and how each is built for a
+//! [`Plant`]. Adding a controller means a variant here (and its name in `web/src/protocol.ts`,
+//! which `tests/it/protocol.rs` checks against `GET /api/controllers`).
+
+use std::fmt;
+use std::str::FromStr;
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use super::naf::{NafController, Policy};
+use super::{Controller, DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
+use crate::robot::{Arm, SphereCover};
+use crate::scene::Scene;
+
+/// What a controller is built for: the arm and its sphere cover, the obstacles, the control
+/// period τs and the parameters of every controller (`urdf/params.toml`).
+#[derive(Clone)]
+pub struct Plant {
+    pub arm: Arc<Arm>,
+    pub cover: Arc<SphereCover>,
+    pub scene: Arc<Scene>,
+    /// The one reward (26)–(29): the MPC's cost weights are its weights.
+    pub reward: RewardParams,
+    pub mpc: MpcParams,
+    pub direct: DirectParams,
+    /// τs (s).
+    pub period: f64,
+}
+
+impl Plant {
+    /// The MPC (36)–(38) for this plant, bounded by iterations only (offline).
+    pub fn mpc(&self) -> Mpc {
+        Mpc::new(
+            self.arm.clone(),
+            self.cover.clone(),
+            &self.scene,
+            &self.reward,
+            self.mpc,
+            self.period,
+        )
+    }
+
+    /// The `direct` baseline for this plant.
+    pub fn direct(&self) -> DirectIk {
+        DirectIk::new(self.arm.clone(), self.direct, self.period)
+    }
+}
+
+/// Whether a controller runs offline (its result depends only on its inputs) or against the
+/// wall clock (a live session, a real arm), where budgets keep a command inside its tick.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Timing {
+    Offline,
+    RealTime,
+}
+
+/// The controllers, by the names the command line, the reports and the console use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ControllerKind {
+    /// The deep-RL policy (NAF), eqs. (31)–(35).
+    Drl,
+    /// Model predictive control, eqs. (36)–(38).
+    Mpc,
+    /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
+    Direct,
+}
+
+impl ControllerKind {
+    /// Every kind, in the order reports and the console list them.
+    pub const ALL: [ControllerKind; 3] = [ControllerKind::Drl, ControllerKind::Mpc, ControllerKind::Direct];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Drl => "drl",
+            ControllerKind::Mpc => "mpc",
+            ControllerKind::Direct => "direct",
+        }
+    }
+
+    /// One line for the console's controller picker (`GET /api/controllers`).
+    pub fn description(self) -> &'static str {
+        match self {
+            ControllerKind::Drl => "deep RL (NAF) policy, eqs. (31)–(35)",
+            ControllerKind::Mpc => "model predictive control, eqs. (36)–(38)",
+            ControllerKind::Direct => "tracking that ignores obstacles (no shared control)",
+        }
+    }
+
+    /// A controller of this kind in its initial state. `policy` is the learnt μ the DRL
+    /// controller deploys; in real time the MPC's QP gets its wall-clock budget.
+    pub fn build(self, plant: &Plant, policy: &Policy, timing: Timing) -> Box<dyn Controller> {
+        match (self, timing) {
+            (ControllerKind::Drl, _) => Box::new(NafController::new(policy.clone())),
+            (ControllerKind::Mpc, Timing::Offline) => Box::new(plant.mpc()),
+            (ControllerKind::Mpc, Timing::RealTime) => Box::new(plant.mpc().with_time_budget()),
+            (ControllerKind::Direct, _) => Box::new(plant.direct()),
+        }
+    }
+}
+
+impl fmt::Display for ControllerKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for ControllerKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        ControllerKind::ALL
+            .into_iter()
+            .find(|kind| kind.name() == s)
+            .ok_or_else(|| format!("unknown controller `{s}` (expected drl, mpc or direct)"))
+    }
+}
+
+/// Builds a controller for a plant: how [`Controllers::replace`] plugs in another controller.
+pub type ControllerFactory = Arc<dyn Fn(&Plant) -> Box<dyn Controller> + Send + Sync>;
+
+/// Fresh controllers of every kind for one plant. The NAF policy is parsed once, before, so that
+/// building a controller cannot fail and many episodes share one policy.
+#[derive(Clone)]
+pub struct Controllers {
+    plant: Plant,
+    policy: Policy,
+    replaced: Vec<(ControllerKind, ControllerFactory)>,
+}
+
+impl Controllers {
+    /// Controllers for `plant`, the DRL one deploying `policy`.
+    pub fn new(plant: Plant, policy: Policy) -> Self {
+        Self {
+            plant,
+            policy,
+            replaced: Vec::new(),
+        }
+    }
+
+    /// Builds `kind` with `factory` from now on: your own controller in the console, `run` or
+    /// `eval` under one of the three names (and how the tests inject faulty ones).
+    pub fn replace(&mut self, kind: ControllerKind, factory: ControllerFactory) {
+        self.replaced.retain(|(k, _)| *k != kind);
+        self.replaced.push((kind, factory));
+    }
+
+    /// The same policy and replacements, for another plant (e.g. after the scene changed).
+    pub fn with_plant(&self, plant: Plant) -> Self {
+        Self {
+            plant,
+            policy: self.policy.clone(),
+            replaced: self.replaced.clone(),
+        }
+    }
+
+    /// A controller of `kind` for real time (a live session, a real arm): with the wall-clock
+    /// budgets that keep a command inside its tick (the MPC's QP time limit). Offline drivers
+    /// use [`Controllers::build`], whose results never depend on the machine's load.
+    pub fn build_real_time(&self, kind: ControllerKind) -> Box<dyn Controller> {
+        self.build_for(kind, Timing::RealTime)
+    }
+
+    /// A controller of `kind`, in its initial state, for offline runs: bounded by iterations,
+    /// never by the wall clock.
+    pub fn build(&self, kind: ControllerKind) -> Box<dyn Controller> {
+        self.build_for(kind, Timing::Offline)
+    }
+
+    fn build_for(&self, kind: ControllerKind, timing: Timing) -> Box<dyn Controller> {
+        match self.replaced.iter().find(|(k, _)| *k == kind) {
+            Some((_, factory)) => factory(&self.plant),
+            None => kind.build(&self.plant, &self.policy, timing),
+        }
+    }
+}

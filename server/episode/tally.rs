@@ -1,0 +1,206 @@
+//! The figures of an episode: one incremental [`Tally`] of its steps, read as it runs
+//! ([`RunningFigures`], what a console lane shows) or at its end ([`Summary`], the `run --json`
+//! contract, with J_n (39), Ĵ_n (40), collisions, the tracking error and the compute times).
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use super::StepRecord;
+use crate::control::reward::Returns;
+
+/// A [`Tally`]'s running figures, as a console lane shows them every tick.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct RunningFigures {
+    /// J_n (39) and Ĵ_n (40) so far.
+    #[serde(flatten)]
+    pub returns: Returns,
+    /// Controller steps taken.
+    pub steps: usize,
+    /// Steps with d_O ≤ 0.
+    pub collision_steps: usize,
+    /// Smallest d_O so far (m); `None` with no obstacles.
+    pub min_distance_m: Option<f64>,
+    /// RMS of ‖p_e − p_d‖ over the steps so far (m).
+    pub tracking_rmse_m: f64,
+    /// Largest compute time so far (µs).
+    pub compute_max_us: f64,
+}
+
+/// Per-axis root-mean-square tracking error ‖p_e − p_d‖ (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AxisRmse {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub norm: f64,
+}
+
+/// Distribution of the controller's compute time per tick (µs).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TimingStats {
+    pub mean: f64,
+    pub p50: f64,
+    pub p99: f64,
+    pub max: f64,
+}
+
+impl TimingStats {
+    /// Mean, median, 99th percentile (nearest rank) and maximum of `samples`.
+    pub fn from_samples(samples: &[f64]) -> Self {
+        if samples.is_empty() {
+            return Self {
+                mean: 0.0,
+                p50: 0.0,
+                p99: 0.0,
+                max: 0.0,
+            };
+        }
+        let mut sorted = samples.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        Self {
+            mean: sorted.iter().sum::<f64>() / sorted.len() as f64,
+            p50: Self::percentile(&sorted, 0.5),
+            p99: Self::percentile(&sorted, 0.99),
+            max: sorted[sorted.len() - 1],
+        }
+    }
+
+    /// The `p`-quantile (nearest rank) of `sorted` (ascending); 0 when it is empty. The one
+    /// percentile of the crate: summaries, benchmarks and reports all read theirs with it.
+    pub fn percentile(sorted: &[f64], p: f64) -> f64 {
+        if sorted.is_empty() {
+            return 0.0;
+        }
+        sorted[((p * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1]
+    }
+}
+
+/// What an episode amounts to. Serialises to the `run --json` contract.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    pub controller: String,
+    pub trace: String,
+    pub steps: usize,
+    pub duration_s: f64,
+    #[serde(flatten)]
+    pub returns: Returns,
+    /// Steps with d_O ≤ 0.
+    pub collisions: usize,
+    /// Smallest d_O over the episode (m); `null` when there is nothing to collide with.
+    pub min_distance_m: Option<f64>,
+    pub tracking_rmse_m: AxisRmse,
+    pub compute_us: TimingStats,
+    /// The controller's own figures (see [`Controller::report`]), e.g. `"mpc": {…}`.
+    #[serde(flatten)]
+    pub controller_report: serde_json::Map<String, serde_json::Value>,
+}
+
+/// The running figures of an episode, a step at a time: what [`run`] sums into its
+/// [`Summary`], what a console lane shows every tick, what a recording logs with each step. One
+/// tally, so that all of them add up the same way.
+#[derive(Debug, Clone)]
+pub struct Tally {
+    /// J_n (39) and Ĵ_n (40) so far.
+    pub returns: Returns,
+    squared: Vector3<f64>,
+    steps: usize,
+    collisions: usize,
+    min_distance: f64,
+    compute_max_us: f64,
+    /// Every compute time, for the percentiles of a summary; `None` for a tally that may run
+    /// for hours (a console lane).
+    compute_samples: Option<Vec<f64>>,
+}
+
+impl Tally {
+    /// A tally of running figures only (no per-step memory).
+    pub fn running() -> Self {
+        Self {
+            returns: Returns::default(),
+            squared: Vector3::zeros(),
+            steps: 0,
+            collisions: 0,
+            min_distance: f64::INFINITY,
+            compute_max_us: 0.0,
+            compute_samples: None,
+        }
+    }
+
+    /// A tally that also keeps every compute time, for [`Tally::summary`].
+    pub fn with_timings() -> Self {
+        Self {
+            compute_samples: Some(Vec::new()),
+            ..Self::running()
+        }
+    }
+
+    pub fn add(&mut self, step: &StepRecord) {
+        self.returns.add(&step.reward);
+        self.squared += (step.p_e - step.p_d).map(|e| e * e);
+        self.steps += 1;
+        self.collisions += usize::from(step.collision);
+        self.min_distance = self.min_distance.min(step.d_o);
+        self.compute_max_us = self.compute_max_us.max(step.compute_us);
+        if let Some(samples) = &mut self.compute_samples {
+            samples.push(step.compute_us);
+        }
+    }
+
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Steps with d_O ≤ 0.
+    pub fn collisions(&self) -> usize {
+        self.collisions
+    }
+
+    /// Smallest d_O so far (m); `None` with nothing to collide with.
+    pub fn min_distance_m(&self) -> Option<f64> {
+        self.min_distance.is_finite().then_some(self.min_distance)
+    }
+
+    /// Largest compute time so far (µs).
+    pub fn compute_max_us(&self) -> f64 {
+        self.compute_max_us
+    }
+
+    /// RMS of p_e − p_d per axis, and of its norm (m).
+    pub fn tracking_rmse(&self) -> AxisRmse {
+        let mean = self.squared / self.steps.max(1) as f64;
+        AxisRmse {
+            x: mean.x.sqrt(),
+            y: mean.y.sqrt(),
+            z: mean.z.sqrt(),
+            norm: mean.sum().sqrt(),
+        }
+    }
+
+    /// The figures so far.
+    pub fn figures(&self) -> RunningFigures {
+        RunningFigures {
+            returns: self.returns,
+            steps: self.steps,
+            collision_steps: self.collisions,
+            min_distance_m: self.min_distance_m(),
+            tracking_rmse_m: self.tracking_rmse().norm,
+            compute_max_us: self.compute_max_us,
+        }
+    }
+
+    /// The episode's summary (compute-time percentiles from a [`Tally::with_timings`]).
+    pub fn summary(&self, controller: &str, trace: &str, period: f64) -> Summary {
+        Summary {
+            controller: controller.to_owned(),
+            trace: trace.to_owned(),
+            steps: self.steps,
+            duration_s: self.steps as f64 * period,
+            returns: self.returns,
+            collisions: self.collisions,
+            min_distance_m: self.min_distance_m(),
+            tracking_rmse_m: self.tracking_rmse(),
+            compute_us: TimingStats::from_samples(self.compute_samples.as_deref().unwrap_or(&[])),
+            controller_report: serde_json::Map::new(),
+        }
+    }
+}
