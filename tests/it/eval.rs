@@ -1,5 +1,7 @@
 //! Evaluation: the report's arithmetic against hand-computed numbers, shards that merge into
 //! exactly what one run produces, and the `eval` command's report with every table and figure.
+//! Past 500 lines on purpose: the shard, merge and determinism tests share one plan-and-compare
+//! helper set, which a split would have to make public to both halves.
 
 use std::path::Path;
 
