@@ -70,6 +70,8 @@ pub struct ModelBody {
     pub ellipsoids: Vec<EllipsoidInfo>,
     pub period_s: f64,
     pub home: JointVector,
+    /// The link whose frame every streamed position is in (UR's `base`), and the tool's.
+    pub world_link: String,
     pub tool_link: String,
     pub heartbeat_timeout_s: f64,
 }
@@ -128,6 +130,7 @@ impl ModelBody {
             ellipsoids,
             period_s: setup.period(),
             home: setup.params.episode.home,
+            world_link: setup.arm.link_name(setup.arm.world_link()).to_owned(),
             tool_link: setup.arm.link_name(setup.arm.tool_link()).to_owned(),
             heartbeat_timeout_s: HEARTBEAT_TIMEOUT.as_secs_f64(),
         }

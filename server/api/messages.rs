@@ -21,9 +21,12 @@ pub enum ClientMessage {
         t: Option<f64>,
         speed: Option<f64>,
     },
-    /// Take control: `{"type": "claim", "token": …}` (the token may be left out when none is
-    /// required).
-    Claim { token: Option<String> },
+    /// Take control: `{"type": "claim", "token": …, "name": …}` (the token may be left out when
+    /// none is required; the name is what others see, `client N` without one).
+    Claim {
+        token: Option<String>,
+        name: Option<String>,
+    },
     /// Give control up.
     Release,
 }

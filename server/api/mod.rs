@@ -35,7 +35,8 @@ use crate::live::wire::{EstopAck, ServerMessage, SessionEvent};
 use crate::live::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec};
 use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
-use crate::sync::{lock, read};
+use crate::scene::Scene;
+use crate::sync::{lock, read, write};
 use authority::{Access, Authority};
 pub use messages::ClientMessage;
 use traces::TraceStore;
@@ -56,6 +57,7 @@ pub struct Console {
     frames: broadcast::Sender<Arc<str>>,
     started: Instant,
     next_session: AtomicU64,
+    next_client: AtomicU64,
     urdf: String,
     robot: Option<RobotAddress>,
     recordings: Option<RecordingStore>,
@@ -141,6 +143,7 @@ impl Console {
             frames,
             started: Instant::now(),
             next_session: AtomicU64::new(1),
+            next_client: AtomicU64::new(1),
             urdf,
             robot,
             recordings,
@@ -254,15 +257,38 @@ impl Console {
 
     /// Restarts the running session in the current setup (after a scene change), unless it is
     /// stopped or e-stopped: those stay stopped, and the new setup is the next session's.
-    fn restart_session(&self, epoch: EstopEpoch) -> Result<(), ApiError> {
+    fn restart_session(&self, epoch: EstopEpoch) -> Result<Option<SessionStatus>, ApiError> {
         let spec = match lock(&self.session).as_ref() {
             Some(s) if !s.is_stopped() => s.spec().clone(),
-            _ => return Ok(()),
+            _ => return Ok(None),
         };
         if epoch.tripped() {
-            return Ok(());
+            return Ok(None);
         }
-        self.start_session_from(spec, epoch).map(|_| ())
+        self.start_session_from(spec, epoch).map(Some)
+    }
+
+    /// Replaces the scene: the controllers are rebuilt for it, the running session restarts in
+    /// it from home (unless it is stopped or e-stopped: it stays stopped), and every client is
+    /// told, so that every page draws the scene the arms now run in.
+    pub fn replace_scene(&self, scene: Scene, epoch: EstopEpoch) -> Result<Scene, ApiError> {
+        let setup = read(&self.setup).with_scene(scene);
+        let controllers = read(&self.controllers).with_plant(setup.plant());
+        *write(&self.controllers) = controllers;
+        *write(&self.setup) = setup;
+        let restarted = self.restart_session(epoch)?;
+        let scene = (*read(&self.setup).scene).clone();
+        let event = ServerMessage::Scene {
+            scene: &scene,
+            restarted: restarted.as_ref(),
+        };
+        let _ = self.frames.send(event.to_text());
+        Ok(scene)
+    }
+
+    /// A number for the next websocket client's name (`client N`).
+    pub fn next_client_number(&self) -> u64 {
+        self.next_client.fetch_add(1, Ordering::Relaxed)
     }
 
     /// Who holds control.

@@ -66,15 +66,7 @@ pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Resp
         Ok(_) => return error(StatusCode::BAD_REQUEST, "the scene must be a JSON object"),
         Err(e) => return error(StatusCode::BAD_REQUEST, e.to_string()),
     };
-    let restart = tokio::task::spawn_blocking(move || {
-        let setup = read(&console.setup).with_scene(scene);
-        let controllers = read(&console.controllers).with_plant(setup.plant());
-        *write(&console.controllers) = controllers;
-        *write(&console.setup) = setup;
-        console.restart_session(epoch)?;
-        Ok::<_, ApiError>((*read(&console.setup).scene).clone())
-    })
-    .await;
+    let restart = tokio::task::spawn_blocking(move || console.replace_scene(scene, epoch)).await;
     match restart {
         Ok(Ok(scene)) => Json(scene).into_response(),
         Ok(Err(e)) => e.into_response(),

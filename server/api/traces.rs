@@ -43,6 +43,8 @@ pub struct TraceInfo {
     pub kind: &'static str,
     pub duration_s: f64,
     pub samples: usize,
+    /// What the trace is: its set's description, or the uploaded file's name.
+    pub description: String,
 }
 
 /// An upload refused, as a client receives it.
@@ -81,13 +83,14 @@ pub struct TraceStore {
     next_id: u64,
 }
 
-fn info(id: String, kind: &'static str, trace: &Trace) -> TraceInfo {
+fn info(id: String, kind: &'static str, trace: &Trace, description: String) -> TraceInfo {
     TraceInfo {
         id,
         name: trace.name().to_owned(),
         kind,
         duration_s: trace.duration(),
         samples: trace.samples().len(),
+        description,
     }
 }
 
@@ -113,7 +116,12 @@ impl TraceStore {
         }
         self.next_id += 1;
         let id = self.next_id;
-        let listed = info(format!("upload:{id}"), "uploaded", &trace);
+        let listed = info(
+            format!("upload:{id}"),
+            "uploaded",
+            &trace,
+            format!("uploaded {}", trace.name()),
+        );
         self.uploaded.insert(id, Arc::new(trace));
         Ok(listed)
     }
@@ -136,13 +144,13 @@ impl TraceStore {
         let mut all: Vec<TraceInfo> = self
             .uploaded
             .iter()
-            .map(|(id, t)| info(format!("upload:{id}"), "uploaded", t))
+            .map(|(id, t)| info(format!("upload:{id}"), "uploaded", t, format!("uploaded {}", t.name())))
             .collect();
         for set in BUILTIN_SETS {
             for index in 0..BUILTIN_PER_SET {
                 let id = format!("{set}:{index}");
                 if let Some(trace) = builtin(&id) {
-                    all.push(info(id, "builtin", &trace));
+                    all.push(info(id, "builtin", &trace, set.description().to_owned()));
                 }
             }
         }

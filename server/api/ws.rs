@@ -68,13 +68,37 @@ pub async fn upgrade(
 /// One connection's standing: its lease, if it is the operator, and its target budget.
 struct Client {
     peer: SocketAddr,
+    /// What others see of this client when it drives: a name it gave (`claim`'s `name`) or
+    /// `client N`, numbered from the server's start.
+    name: String,
     lease: Option<String>,
     budget: f64,
     refilled: Instant,
     last_rate_error: Option<Instant>,
 }
 
+/// Longest name a client may give itself (characters).
+const MAX_NAME_CHARS: usize = 40;
+
+/// A name as others will read it: trimmed, 1 to [`MAX_NAME_CHARS`] characters, no control
+/// characters.
+fn readable_name(name: &str) -> Result<String, String> {
+    let name = name.trim();
+    if name.is_empty() || name.chars().count() > MAX_NAME_CHARS || name.chars().any(char::is_control) {
+        return Err(format!(
+            "a name must be 1 to {MAX_NAME_CHARS} printable characters, not {:?}",
+            name.chars().take(MAX_NAME_CHARS + 1).collect::<String>()
+        ));
+    }
+    Ok(name.to_owned())
+}
+
 impl Client {
+    /// Who this client is to the others: its name and address.
+    fn holder(&self) -> String {
+        format!("{} at {}", self.name, self.peer.ip())
+    }
+
     /// Spends one live-target message; false when over [`MAX_TARGETS_PER_S`].
     fn spend(&mut self, now: Instant) -> bool {
         let elapsed = now.saturating_duration_since(self.refilled).as_secs_f64();
@@ -108,6 +132,7 @@ async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAd
     let mut frames = console.subscribe();
     let mut client = Client {
         peer,
+        name: format!("client {}", console.next_client_number()),
         lease: None,
         budget: MAX_TARGETS_PER_S,
         refilled: Instant::now(),
@@ -173,8 +198,11 @@ fn operate(console: &Console, client: &mut Client, now: Instant) -> Result<(), S
         }
     }
     if *authority.access() == Access::Open {
-        let holder = format!("the client at {}", client.peer);
-        client.lease = Some(authority.claim(None, &holder, now).map_err(|e| e.to_string())?);
+        client.lease = Some(
+            authority
+                .claim(None, &client.holder(), now)
+                .map_err(|e| e.to_string())?,
+        );
         return Ok(());
     }
     Err(AuthorityError::NotOperator.to_string())
@@ -223,17 +251,19 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
             let ack = console.estop();
             return Ok(Some(Message::text(ServerMessage::Estop(&ack).to_text().as_ref())));
         }
-        ClientMessage::Claim { token } => {
+        ClientMessage::Claim { token, name } => {
+            if let Some(name) = name {
+                client.name = readable_name(&name)?;
+            }
             if let Some(lease) = &client.lease
                 && console.authority().renew(lease, now).is_ok()
             {
                 return Ok(None);
             }
-            let holder = format!("the client at {}", client.peer);
             client.lease = Some(
                 console
                     .authority()
-                    .claim(token.as_deref(), &holder, now)
+                    .claim(token.as_deref(), &client.holder(), now)
                     .map_err(|e| e.to_string())?,
             );
         }

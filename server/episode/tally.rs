@@ -18,10 +18,14 @@ pub struct RunningFigures {
     pub steps: usize,
     /// Steps with d_O ≤ 0.
     pub collision_steps: usize,
+    /// Contacts: runs of steps with d_O ≤ 0, counted once each.
+    pub contact_events: usize,
     /// Smallest d_O so far (m); `None` with no obstacles.
     pub min_distance_m: Option<f64>,
     /// RMS of ‖p_e − p_d‖ over the steps so far (m).
     pub tracking_rmse_m: f64,
+    /// Mean compute time per step so far (µs).
+    pub compute_mean_us: f64,
     /// Largest compute time so far (µs).
     pub compute_max_us: f64,
 }
@@ -105,8 +109,12 @@ pub struct Tally {
     squared: Vector3<f64>,
     steps: usize,
     collisions: usize,
+    /// Contacts begun: steps in contact whose step before was not.
+    contact_events: usize,
+    in_contact: bool,
     min_distance: f64,
     compute_max_us: f64,
+    compute_sum_us: f64,
     /// Every compute time, for the percentiles of a summary; `None` for a tally that may run
     /// for hours (a console lane).
     compute_samples: Option<Vec<f64>>,
@@ -120,8 +128,11 @@ impl Tally {
             squared: Vector3::zeros(),
             steps: 0,
             collisions: 0,
+            contact_events: 0,
+            in_contact: false,
             min_distance: f64::INFINITY,
             compute_max_us: 0.0,
+            compute_sum_us: 0.0,
             compute_samples: None,
         }
     }
@@ -139,6 +150,9 @@ impl Tally {
         self.squared += (step.p_e - step.p_d).map(|e| e * e);
         self.steps += 1;
         self.collisions += usize::from(step.collision);
+        self.contact_events += usize::from(step.collision && !self.in_contact);
+        self.in_contact = step.collision;
+        self.compute_sum_us += step.compute_us;
         self.min_distance = self.min_distance.min(step.d_o);
         self.compute_max_us = self.compute_max_us.max(step.compute_us);
         if let Some(samples) = &mut self.compute_samples {
@@ -182,8 +196,10 @@ impl Tally {
             returns: self.returns,
             steps: self.steps,
             collision_steps: self.collisions,
+            contact_events: self.contact_events,
             min_distance_m: self.min_distance_m(),
             tracking_rmse_m: self.tracking_rmse().norm,
+            compute_mean_us: self.compute_sum_us / self.steps.max(1) as f64,
             compute_max_us: self.compute_max_us,
         }
     }

@@ -8,6 +8,7 @@ use nalgebra::Point3;
 use serde::Serialize;
 
 use super::{LaneFrame, SessionStatus};
+use crate::scene::Scene;
 
 /// A message to websocket clients.
 #[derive(Debug, Serialize)]
@@ -19,6 +20,13 @@ pub enum ServerMessage<'a> {
     Session {
         event: SessionEvent,
         session: &'a SessionStatus,
+    },
+    /// The scene was replaced (`PUT /api/scene`): every page redraws it. `restarted` is the
+    /// session that restarted in it from home; `null` when the running one was stopped (it
+    /// stays stopped, and the scene is the next session's).
+    Scene {
+        scene: &'a Scene,
+        restarted: Option<&'a SessionStatus>,
     },
     /// The acknowledgement of an E-STOP, to its sender.
     Estop(&'a EstopAck),

@@ -1,7 +1,8 @@
 //! A session's recording written on a thread of its own, from what the live metronome hands
 //! over each tick: disk I/O can never delay a tick. Ticks that find the backlog full are counted
 //! and dropped; a failure (to start, to create the file, to write) is put where the session's
-//! status shows it.
+//! status shows it. A session in which no arm ever stepped (the default session of a server
+//! nobody drove, one replaced at once) leaves no file behind.
 
 use std::sync::mpsc::{self, SyncSender, TrySendError};
 use std::sync::{Arc, Mutex};
@@ -69,13 +70,17 @@ impl SessionRecorder {
                 Ok(r) => r,
                 Err(e) => return fail(format!("not recorded: {e}")),
             };
+            let mut stepped = false;
             while let Ok(tick) = inbox.recv() {
+                stepped |= tick.lanes.iter().any(Option::is_some);
                 if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.lanes) {
                     return fail(format!("recording stopped at tick {}: {e}", tick.k));
                 }
             }
             if let Err(e) = recording.finish() {
                 fail(e.to_string());
+            } else if !stepped && let Err(e) = std::fs::remove_file(&file) {
+                tracing::warn!("{}: cannot remove the empty recording: {e}", file.display());
             }
         });
         let thread = match thread {

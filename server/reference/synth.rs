@@ -49,6 +49,16 @@ impl TraceSet {
         }
     }
 
+    /// What the set is, in a line (the console lists it with each built-in trace).
+    pub fn description(self) -> &'static str {
+        match self {
+            TraceSet::Train => "training distribution: sweeps in front of the box",
+            TraceSet::Set1 => "test set 1: like training (in distribution)",
+            TraceSet::Set2 => "test set 2: like set 1, about twice as fast",
+            TraceSet::Set3 => "test set 3: higher above the table (out of distribution)",
+        }
+    }
+
     fn shape(self) -> SetShape {
         let train = SetShape {
             salt: 0x7472_6169_6e00_0000,

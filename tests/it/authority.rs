@@ -208,3 +208,53 @@ async fn foreign_origins_are_refused_and_targets_are_rate_limited() {
         "one complaint per second at most: {more_errors:?}"
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_operator_is_named_as_it_asks_and_a_bad_name_is_refused() {
+    let addr = token_server().await;
+    let mut viewer = websocket(addr).await;
+    authority(&mut viewer).await;
+    let mut operator = websocket(addr).await;
+    authority(&mut operator).await;
+    // A name with a control character, or too long, is refused with what a name must be.
+    for bad in ["Al\u{7}ice", &"x".repeat(41), "   "] {
+        send(&mut operator, json!({ "type": "claim", "token": TOKEN, "name": bad })).await;
+        let refused = next(&mut operator, "error").await;
+        assert!(
+            refused["message"]
+                .as_str()
+                .expect("text")
+                .contains("printable characters"),
+            "{refused}"
+        );
+    }
+    send(
+        &mut operator,
+        json!({ "type": "claim", "token": TOKEN, "name": " Alice " }),
+    )
+    .await;
+    assert_eq!(authority(&mut operator).await["role"], "operator");
+    // The others read who drives by that name, and where from.
+    let (_, status) = http_with(addr, "GET", "/api/authority", &[], b"").await;
+    assert_eq!(status["operator"], "Alice at 127.0.0.1", "{status}");
+    send(&mut viewer, json!({ "type": "claim", "token": TOKEN })).await;
+    let refused = next(&mut viewer, "error").await;
+    assert!(
+        refused["message"]
+            .as_str()
+            .expect("text")
+            .starts_with("Alice at 127.0.0.1 is the operator"),
+        "{refused}"
+    );
+    // Without a name, a client is numbered.
+    let mut third = websocket(addr).await;
+    authority(&mut third).await;
+    send(&mut operator, json!({ "type": "release" })).await;
+    // The release is handled on the operator's connection; give it that moment.
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    send(&mut third, json!({ "type": "claim", "token": TOKEN })).await;
+    assert_eq!(authority(&mut third).await["role"], "operator");
+    let (_, status) = http_with(addr, "GET", "/api/authority", &[], b"").await;
+    let name = status["operator"].as_str().expect("a holder");
+    assert!(name.starts_with("client ") && name.ends_with(" at 127.0.0.1"), "{name}");
+}

@@ -75,6 +75,11 @@ async fn the_pages_protocol_types_match_what_the_server_sends() {
     same("Controller", &controllers[0]);
     let (_, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
     same("Scene", &scene);
+    let (code, _) = send_json(addr, "PUT", "/api/scene", &scene).await;
+    assert_eq!(code, 200);
+    let event = next(&mut socket, "scene").await;
+    same("SceneEvent", &event);
+    same("Scene", &event["scene"]);
     let (_, refused) = http(addr, "POST", "/api/traces", "text/csv", b"t,x,y\n").await;
     same("UploadError", &refused["error"]);
 }

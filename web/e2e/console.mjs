@@ -1,12 +1,20 @@
 // End-to-end test of the console in a real browser (Debian's Chromium, driven by
-// playwright-core): starts `shared-control serve` on a free port, loads the page, runs a
-// DRL-vs-MPC side-by-side session on a built-in trace, checks that both arms move and the plots
-// update, finds the session's recording listed with its download link and viewer command,
-// uploads a malformed trace and expects the error inline, presses the E-STOP and expects the
-// page to say so and the arms to hold (the button and the state on screen at 1600×1000 and
-// 390×844), removes the recordings directory and expects the failed recording on screen, saves a
-// screenshot, and with an operator token checks
-// that only the page holding it drives.
+// playwright-core): starts `shared-control serve` on a free port and loads the page. It checks
+// what the user sees, not that elements exist:
+// - no arm moves when a page merely opens;
+// - in a DRL-vs-MPC session on a built-in trace, every lane's drawn tool0 is at the tick's p_e
+//   (within 1 mm), the drawn reference at p_d, and the table and boxes as in the scene; both arms
+//   move and the plots update;
+// - the recording is listed with its download link and viewer commands;
+// - a malformed trace's error is shown inline and in the message log;
+// - a scene change is drawn by every page (a second tab too) and said;
+// - live teleop: one key press moves the reference by one small step from where it was, and no
+//   arm lunges;
+// - the E-STOP holds the arms, a refused Play is still on screen 2 s later, and at 390×844 the
+//   E-STOP is in the viewport and clicking it stops the session;
+// - a failed recording is shown on screen;
+// - with an operator token, only the page holding it drives, and the viewer sees who does.
+// Screenshots at 1600×1000, 1280×720 and 390×844 are saved next to the first one.
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/console.mjs [screenshot.png]
 
@@ -75,6 +83,23 @@ try {
   page.on("pageerror", (e) => pageErrors.push(e.message));
   await page.goto(url);
   await page.waitForSelector("#connection.ok", { timeout: 10000 });
+  const model = await (await fetch(`${url}/api/model`)).json();
+  const scene = await (await fetch(`${url}/api/scene`)).json();
+
+  // A page that merely opens moves no arm: the default live session holds its arm at home.
+  await page.waitForFunction(() => window.consoleState?.snapshot()?.frame, null, { timeout: 5000 });
+  await page.waitForTimeout(1500);
+  const opened = await page.evaluate(() => window.consoleState.snapshot());
+  assert.equal(opened.session.source.kind, "live");
+  for (const lane of opened.frame.lanes) {
+    assert.ok(lane.held, "an arm is held while nobody holds the dead-man");
+    const off = Math.max(...lane.q.map((v, i) => Math.abs(v - model.home[i])));
+    assert.ok(off < 1e-6, `an arm moved ${off} rad when the page opened`);
+  }
+  // The form shows the running session.
+  assert.ok(await page.isChecked("#source-live"), "the form shows the running live session");
+  assert.equal(await page.inputValue("#lane-0"), "drl");
+  assert.equal(await page.inputValue("#lane-1"), "");
 
   // DRL and MPC side by side on set1 #0.
   await page.selectOption("#lane-0", "drl");
@@ -104,6 +129,29 @@ try {
   // The summary table shows both lanes, the plots are drawn.
   assert.equal(await page.locator("#summary tr").count(), 2);
   assert.ok((await page.locator(".plot canvas").count()) >= 9, "shared and per-lane plots");
+  // What is drawn is where the loop says: every tool0 at its p_e, the marker at p_d, the scene.
+  const close = (a, b, what, tolerance = 0.001) => {
+    const d = Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    assert.ok(d <= tolerance, `${what}: drawn ${JSON.stringify(a)}, streamed ${JSON.stringify(b)} (${(d * 1000).toFixed(2)} mm apart)`);
+  };
+  for (let i = 0; i < 3; i++) {
+    const s = await page.evaluate(() => window.consoleState.snapshot());
+    s.frame.lanes.forEach((l, lane) => close(s.drawn.tools[lane], l.p_e, `lane ${lane} tool0`));
+    close(s.drawn.reference, s.frame.p_d, "reference p_d");
+    assert.ok(Math.abs(s.drawn.table - scene.table.height) < 1e-9, `the drawn table top ${s.drawn.table} is the scene's`);
+    assert.deepEqual(
+      s.drawn.boxes.map((b) => ({ name: b.name, center: b.center, size: b.size })),
+      scene.box.map((b) => ({ name: b.name, center: b.center, size: b.size })),
+      "the drawn boxes are the scene's",
+    );
+    await page.waitForTimeout(300);
+  }
+  // The plots run on session time, not ticks since the start.
+  const plotTime = await page.evaluate(() => {
+    const s = window.consoleState.snapshot();
+    return { ref_t: s.frame.session.ref_t };
+  });
+  assert.ok(plotTime.ref_t > 2, "session time advances");
 
   // The session's recording is listed, with its download link and the command that opens it.
   const recording = after.frame.session.recording;
@@ -111,7 +159,8 @@ try {
   const item = page.locator(`#recordings li[data-name="${recording}"]`);
   await item.waitFor({ timeout: 5000 });
   assert.equal(await item.locator("a").getAttribute("href"), `/api/recordings/${recording}`);
-  assert.equal(await item.locator("code").textContent(), `rerun ${join(recordings, recording)}`);
+  assert.equal(await item.locator("code.on-server").textContent(), `rerun ${join(recordings, recording)}`);
+  assert.equal(await item.locator("code.downloaded").textContent(), `rerun ${recording}`);
   assert.match(await page.textContent("#session-line"), new RegExp(`recording ${recording}`));
 
   // A malformed trace: the error appears inline, with the line.
@@ -124,6 +173,63 @@ try {
   const message = await page.textContent("#upload-message");
   assert.match(message, /broken\.csv \(line 3, column 3\)/);
   assert.match(message, /oops/);
+  assert.match(await page.textContent("#messages"), /Upload refused: broken\.csv \(line 3, column 3\)/);
+
+  // A scene change is drawn by every page, a second tab too, and said.
+  const second = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+  second.on("pageerror", (e) => pageErrors.push(e.message));
+  await second.goto(url);
+  await second.waitForFunction(() => window.consoleState?.snapshot()?.frame, null, { timeout: 10000 });
+  const moved = structuredClone(scene);
+  moved.box[0].center = [moved.box[0].center[0], moved.box[0].center[1] - 0.1, moved.box[0].center[2]];
+  const put = await page.evaluate(async (body) => {
+    const headers = window.consoleState.headers({ "content-type": "application/json" });
+    const r = await fetch("/api/scene", { method: "PUT", headers, body: JSON.stringify(body) });
+    return r.status;
+  }, moved);
+  assert.equal(put, 200);
+  for (const p of [page, second]) {
+    await p.waitForFunction(
+      (y) => Math.abs(window.consoleState.snapshot().drawn.boxes[0].center[1] - y) < 1e-9,
+      moved.box[0].center[1],
+      { timeout: 2000 },
+    );
+    await p.waitForFunction(
+      () => /Scene changed \(1 boxes\): session \d+ restarted in it from home/.test(document.querySelector("#messages")?.textContent ?? ""),
+      null,
+      { timeout: 2000 },
+    );
+  }
+  await page.waitForFunction(() => window.consoleState.snapshot().plotted > 5, null, { timeout: 5000 });
+  const restarted = await page.evaluate(() => window.consoleState.snapshot());
+  restarted.frame.lanes.forEach((l, lane) => close(restarted.drawn.tools[lane], l.p_e, `lane ${lane} tool0 after the scene change`));
+  await second.close();
+
+  // Live teleop: one key press moves the reference one small step from where it was.
+  await page.check("#source-live");
+  await page.click("#start");
+  await page.waitForFunction(() => window.consoleState.snapshot().session?.source.kind === "live" && window.consoleState.snapshot().frame?.session.source.kind === "live", null, { timeout: 5000 });
+  await page.waitForTimeout(500);
+  const idle = await page.evaluate(() => window.consoleState.snapshot());
+  await page.evaluate(() => document.activeElement?.blur());
+  await page.keyboard.press("ArrowUp");
+  await page.waitForTimeout(800);
+  const stepped = await page.evaluate(() => window.consoleState.snapshot());
+  const step = Math.hypot(...stepped.frame.p_d.map((v, i) => v - idle.frame.p_d[i]));
+  assert.ok(step > 0.008 && step < 0.012, `one key press moved the reference ${(step * 1000).toFixed(1)} mm (one 10 mm step)`);
+  assert.ok(Math.abs(stepped.frame.p_d[2] - idle.frame.p_d[2]) < 1e-9, "an arrow key moves in the table plane");
+  stepped.frame.lanes.forEach((l, lane) => {
+    const travel = Math.hypot(...l.p_e.map((v, i) => v - idle.frame.lanes[lane].p_e[i]));
+    assert.ok(travel < 0.03, `lane ${lane}'s tool travelled ${(travel * 1000).toFixed(0)} mm for one 10 mm step: no lunge`);
+  });
+  await page.waitForTimeout(1200);
+  const settled = await page.evaluate(() => window.consoleState.snapshot());
+  close(settled.drawn.reference, settled.frame.p_d, "the live reference drawn after the step");
+
+  // Back to a trace for the E-STOP.
+  await page.check("#source-trace");
+  await page.click("#start");
+  await page.waitForFunction(() => window.consoleState.snapshot().frame?.session.source.kind === "trace" && window.consoleState.snapshot().plotted > 5, null, { timeout: 5000 });
 
   // The E-STOP: within 2 s the page says the session is stopped by it, and the arms hold still.
   await page.click("#estop");
@@ -139,8 +245,14 @@ try {
     assert.ok(still.frame.lanes[lane].held, `lane ${lane} is held`);
   }
 
+  // A refused action is still on screen 2 s later: Play after the E-STOP.
+  await page.click("#play");
+  await page.waitForTimeout(2000);
+  assert.match(await page.textContent("#messages"), /Play refused: .*start a new session/);
+  assert.ok(await page.locator("#messages li").first().isVisible(), "the refusal is visible");
+
   // On a desktop and on a phone, the E-STOP button and the stopped state are on screen.
-  for (const viewport of [{ width: 1600, height: 1000 }, { width: 390, height: 844 }]) {
+  for (const viewport of [{ width: 1600, height: 1000 }, { width: 1280, height: 720 }, { width: 390, height: 844 }]) {
     await page.setViewportSize(viewport);
     await page.evaluate(() => window.scrollTo(0, 0));
     const button = await page.locator("#estop").boundingBox();
@@ -150,7 +262,25 @@ try {
     );
     assert.ok(await page.locator("#session-line").isVisible(), `session line visible at ${viewport.width}×${viewport.height}`);
     assert.match(await page.textContent("#session-line"), /stopped \(E-STOP\)/);
+    const view = await page.locator("#viewport").boundingBox();
+    assert.ok(view && view.width >= Math.min(300, viewport.width - 20), `the 3D view is ${view?.width} px wide at ${viewport.width}`);
+    await page.screenshot({ path: screenshot.replace(/\.png$/, `-${viewport.width}x${viewport.height}.png`) });
   }
+  // At 390×844, clicking the E-STOP stops a running session.
+  const fresh = await page.evaluate(async () => {
+    // As the page itself asks: with its lease, which it holds since it drove the live session.
+    const r = await fetch("/api/sessions", {
+      method: "POST",
+      headers: window.consoleState.headers({ "content-type": "application/json" }),
+      body: JSON.stringify({ lanes: ["mpc"], source: { kind: "trace", id: "set1:0" } }),
+    });
+    const body = await r.json();
+    if (r.status !== 201) throw new Error(`session refused: ${r.status} ${JSON.stringify(body)}`);
+    return body.id;
+  });
+  await page.waitForFunction((id) => window.consoleState.snapshot().frame?.session.id === id && window.consoleState.snapshot().frame.session.state === "playing", fresh, { timeout: 5000 });
+  await page.click("#estop");
+  await page.waitForFunction(() => /stopped \(E-STOP\)/.test(document.querySelector("#session-line")?.textContent ?? ""), null, { timeout: 2000 });
   await page.setViewportSize({ width: 1400, height: 1000 });
 
   // A recording that fails is said on screen: the recordings directory goes away, and the next
@@ -176,19 +306,19 @@ try {
   try {
     await waitForServer(tokenUrl, guarded);
     const operator = await browser.newPage();
-    await operator.goto(`${tokenUrl}/#token=e2e-operator-token`);
+    await operator.goto(`${tokenUrl}/#token=e2e-operator-token&name=Alice`);
     await operator.waitForFunction(() => document.querySelector("#role")?.textContent === "operator", null, {
       timeout: 10000,
     });
     const viewer = await browser.newPage();
     await viewer.goto(tokenUrl);
-    await viewer.waitForFunction(() => /viewer · .* drives/.test(document.querySelector("#role")?.textContent ?? ""), null, {
+    await viewer.waitForFunction(() => /viewer · Alice at 127\.0\.0\.1 drives/.test(document.querySelector("#role")?.textContent ?? ""), null, {
       timeout: 10000,
     });
     await viewer.click("#start");
-    await viewer.waitForFunction(() => /cannot start: the operator token is missing/.test(document.querySelector("#session-line")?.textContent ?? ""), null, {
-      timeout: 5000,
-    });
+    await viewer.waitForTimeout(2000);
+    assert.match(await viewer.textContent("#messages"), /Cannot start the session: the operator token is missing/);
+    await operator.selectOption("#lane-1", "mpc");
     await operator.click("#start");
     await operator.waitForFunction(() => window.consoleState?.snapshot()?.session?.lanes?.length === 2, null, {
       timeout: 5000,
@@ -197,7 +327,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: both arms moved, ${after.plotted} ticks plotted, recording listed, upload error shown, E-STOP shown and held at 1600×1000 and 390×844, failed recording shown, token: operator drives and viewer is refused; screenshot ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

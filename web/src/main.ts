@@ -1,45 +1,42 @@
 // The console page: connects to the server, builds the controls, and routes tick frames to the
-// 3D view, the plots and the per-lane summary. Teleoperation: drag the orange target's gizmo,
-// use the arrow keys (x, y) and PageUp/PageDown (z), or a gamepad; heartbeats go out every
-// 100 ms while a live session runs, so closing the tab stops the arm. One client at a time is
-// the operator: with a token required, open the page as /#token=… or press "Take control".
+// 3D view, the plots and the per-lane summary. Every page draws the streamed reference p_d;
+// the operator (one client at a time) also gets its gizmo. Teleoperation moves the target from
+// where the server's reference is, by small steps: drag the gizmo, use the arrow keys (in the
+// camera's directions) and PageUp/PageDown (z), type a target, or a gamepad. With the dead-man
+// on (the default), the arms follow only while it is held (the "Hold to move" button, the
+// space bar, a key or the gizmo being moved): heartbeats go out every 100 ms only then, and the
+// server holds the arms 0.5 s after the last one. With a token required, open the page as
+// /#token=… or press "Take control"; /#name=… names this page to the others.
 
 import "./console.css";
+import { button, element, json } from "./dom";
+import { Messages } from "./messages";
 import { Plots } from "./plots";
 import type {
-  Controller,
   AuthorityMessage,
+  Controller,
   Model,
   RecordingList,
   Scene,
+  SceneEvent,
   ServerMessage,
   SessionStatus,
   TickFrame,
   TraceInfo,
   UploadError,
+  Vec3,
 } from "./protocol";
-import { LANE_COLOURS, View3d } from "./view3d";
+import { SceneEditor } from "./scene_editor";
+import { Summary } from "./summary";
+import { type CameraPreset, LANE_COLOURS, View3d } from "./view3d";
 
 const KEY_STEP_M = 0.01;
 const GAMEPAD_SPEED_M_S = 0.25;
 const HEARTBEAT_MS = 100;
-
-function element<K extends keyof HTMLElementTagNameMap>(
-  tag: K,
-  attributes: Record<string, string> = {},
-  ...children: (Node | string)[]
-): HTMLElementTagNameMap[K] {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attributes)) e.setAttribute(k, v);
-  e.append(...children);
-  return e;
-}
-
-async function json<T>(response: Response): Promise<T> {
-  const body = await response.json();
-  if (!response.ok) throw new Error(body?.error?.message ?? `HTTP ${response.status}`);
-  return body as T;
-}
+/// A key press holds the dead-man this long (longer than the keyboard's repeat interval).
+const KEY_HOLD_MS = 300;
+/// After this long without a local move, the next one starts from the streamed reference again.
+const RESYNC_MS = 1000;
 
 class Console {
   private socket: WebSocket | null = null;
@@ -48,20 +45,38 @@ class Console {
   private view!: View3d;
   private plots!: Plots;
   private model!: Model;
+  private urdf = "";
   private lastFrame: TickFrame | null = null;
+  private formFilled = false;
   /// This page's operator lease, when it holds control.
   private lease: string | null = null;
   private tokenRequired = false;
+  private operatorElsewhere = false;
+  /// The operator's target (world frame) and when this page last moved it.
+  private target: Vec3 | null = null;
+  private lastMove = 0;
+  private deadmanButton = false;
+  private deadmanKey = false;
+  private lastKey = 0;
+  private readonly messages = new Messages();
+  private readonly summary = new Summary();
+  private readonly sceneEditor = new SceneEditor();
   private readonly role = element("span", { id: "role", class: "status" }, "viewer");
   private readonly status = element("span", { id: "connection", class: "status" }, "connecting…");
   private readonly sessionLine = element("div", { id: "session-line" }, "");
-  private readonly summary = element("tbody", { id: "summary" });
   private readonly uploadMessage = element("div", { id: "upload-message", role: "status" });
   private readonly traceSelect = element("select", { id: "trace" });
+  private readonly liveRadio = element("input", { type: "radio", name: "source", value: "live", id: "source-live" });
+  private readonly traceRadio = element("input", { type: "radio", name: "source", value: "trace", id: "source-trace" });
   private readonly seek = element("input", { id: "seek", type: "range", min: "0", max: "40", step: "0.05", value: "0" });
+  private readonly speed = element("select", { id: "speed", "aria-label": "speed" });
   private readonly laneInputs: HTMLSelectElement[] = [];
   private readonly recordings = element("ul", { id: "recordings" });
   private readonly recordingHint = element("p", { id: "recording-hint", class: "hint" });
+  private readonly deadmanSwitch = element("input", { type: "checkbox", id: "deadman" });
+  private readonly typed = [0, 1, 2].map((k) =>
+    element("input", { type: "number", step: "0.01", id: `target-${"xyz"[k]}`, "aria-label": `target ${"xyz"[k]} (m)` }),
+  );
 
   async start(root: HTMLElement) {
     const [model, scene, controllers, urdf] = await Promise.all([
@@ -71,26 +86,36 @@ class Console {
       fetch("/urdf/ur5.urdf").then((r) => r.text()),
     ]);
     this.model = model;
+    this.urdf = urdf;
     const viewport = element("div", { id: "viewport" });
     const plotArea = element("div", { id: "plots" });
+    const menu = button("☰ Controls", "toggle-controls", () => document.body.classList.toggle("controls-open"));
     root.append(
       element(
         "header",
         {},
         element("h1", {}, "shared-control"),
+        this.button("E-STOP", "estop", () => this.estop()),
+        menu,
         this.status,
         this.role,
         this.button("Take control", "claim", () => this.claim(true)),
         this.sessionLine,
-        this.button("E-STOP", "estop", () => this.send({ type: "estop" })),
       ),
+      this.messages.list,
       element("main", {}, this.controls(controllers), viewport),
       plotArea,
     );
     this.view = new View3d(viewport);
+    viewport.append(this.summary.panel, this.cameraBar());
     this.view.setModel(urdf, model);
     this.view.setScene(scene);
-    this.view.onTargetDragged = (p) => this.sendTarget(p);
+    this.sceneEditor.show(scene);
+    this.view.onTargetDragged = (p) => this.moveTo(p);
+    this.view.onSceneEdited = (s) => void this.applyScene(s);
+    this.sceneEditor.onApply = (s) => void this.applyScene(s);
+    this.sceneEditor.onDragging = (on) => this.view.setEditing(on);
+    this.summary.onVisibility = (visible) => visible.forEach((v, i) => this.view.setLaneVisible(i, v));
     this.plots = new Plots(plotArea);
     await this.refreshTraces();
     this.connect();
@@ -103,31 +128,66 @@ class Console {
     return this.lease ? { ...extra, "x-operator-lease": this.lease } : extra;
   }
 
+  private hashParameter(name: string): string | null {
+    return new URLSearchParams(location.hash.slice(1)).get(name);
+  }
+
   /// Asks for control, with the token from the page's address (#token=…) or, when asked to,
-  /// from the user.
+  /// from the user, and this page's name (#name=…).
   private claim(ask: boolean) {
-    let token = new URLSearchParams(location.hash.slice(1)).get("token");
+    let token = this.hashParameter("token");
     if (!token && ask && this.tokenRequired) token = window.prompt("Operator token");
-    if (this.tokenRequired && !token) return;
-    this.send(token ? { type: "claim", token } : { type: "claim" });
+    if (this.tokenRequired && !token) {
+      if (ask) this.messages.show("Take control: an operator token is needed (open the page as /#token=…)", "warning");
+      return;
+    }
+    const name = this.hashParameter("name");
+    this.send({ type: "claim", ...(token ? { token } : {}), ...(name ? { name } : {}) });
   }
 
   private authority(message: AuthorityMessage) {
+    const was = this.lease;
     this.lease = message.lease;
     this.tokenRequired = message.token_required;
+    this.operatorElsewhere = message.role !== "operator" && message.operator !== null;
     if (message.role === "operator") {
       this.role.textContent = "operator";
       this.role.className = "status ok";
     } else {
       this.role.textContent = message.operator ? `viewer · ${message.operator} drives` : "viewer";
       this.role.className = "status";
+      if (was) this.messages.show("Control was lost: another client holds it now, or the lease lapsed", "warning");
     }
+    this.updateTeleop();
+  }
+
+  /// Whether this page may move the target: it holds control, or may take it (no token, nobody else).
+  private mayDrive(): boolean {
+    return this.lease !== null || (!this.tokenRequired && !this.operatorElsewhere);
+  }
+
+  private live(): boolean {
+    return this.session?.source.kind === "live";
+  }
+
+  private updateTeleop() {
+    this.view?.setTeleop(this.live() && this.mayDrive());
   }
 
   private button(label: string, id: string, onClick: () => void): HTMLButtonElement {
-    const b = element("button", { id, type: "button" }, label);
-    b.addEventListener("click", onClick);
-    return b;
+    return button(label, id, onClick);
+  }
+
+  private cameraBar(): HTMLElement {
+    const follow = element("input", { type: "checkbox", id: "camera-follow" });
+    follow.addEventListener("change", () => this.view.setFollow(follow.checked));
+    const presets: [string, CameraPreset][] = [["Iso", "iso"], ["Front", "front"], ["Side", "side"], ["Top", "top"]];
+    return element(
+      "div",
+      { id: "camera-bar" },
+      ...presets.map(([label, preset]) => button(label, `camera-${preset}`, () => this.view.setCamera(preset), { class: "small" })),
+      element("label", {}, follow, " follow tool"),
+    );
   }
 
   private controls(controllers: Controller[]): HTMLElement {
@@ -147,9 +207,7 @@ class Console {
     });
 
     const source = element("fieldset", {}, element("legend", {}, "Reference"));
-    const liveRadio = element("input", { type: "radio", name: "source", value: "live", id: "source-live" });
-    const traceRadio = element("input", { type: "radio", name: "source", value: "trace", id: "source-trace" });
-    traceRadio.checked = true;
+    this.traceRadio.checked = true;
     const file = element("input", { type: "file", id: "upload", accept: ".csv,.json,text/csv,application/json" });
     file.addEventListener("change", () => {
       const f = file.files?.[0];
@@ -168,13 +226,13 @@ class Console {
       if (f) void this.upload(f);
     });
     source.append(
-      element("label", {}, liveRadio, " Live teleop (drag the orange target, arrows/PgUp/PgDn, gamepad)"),
-      element("label", {}, traceRadio, " Trace ", this.traceSelect),
+      element("label", {}, this.liveRadio, " Live teleop (gizmo, arrows/PgUp/PgDn, typed target, gamepad)"),
+      element("label", {}, this.traceRadio, " Trace ", this.traceSelect),
       drop,
       this.uploadMessage,
     );
 
-    const startButton = this.button("Start session", "start", () => void this.startSession(liveRadio.checked));
+    const startButton = this.button("Start session", "start", () => void this.startSession(this.liveRadio.checked));
     const playback = element(
       "fieldset",
       {},
@@ -183,15 +241,38 @@ class Console {
       this.button("Pause", "pause", () => void this.action("pause")),
       this.button("Stop", "stop", () => void this.action("stop")),
     );
-    const speed = element("select", { id: "speed", "aria-label": "speed" });
     for (const s of ["0.25", "0.5", "1", "2", "4"]) {
       const o = element("option", { value: s }, `${s}×`);
       if (s === "1") o.selected = true;
-      speed.append(o);
+      this.speed.append(o);
     }
-    speed.addEventListener("change", () => void this.action("speed", { speed: Number(speed.value) }));
+    this.speed.addEventListener("change", () => void this.action("speed", { speed: Number(this.speed.value) }));
     this.seek.addEventListener("change", () => void this.action("seek", { t: Number(this.seek.value) }));
-    playback.append(element("label", {}, " speed ", speed), element("label", { class: "wide" }, "seek ", this.seek));
+    playback.append(element("label", {}, " speed ", this.speed), element("label", { class: "wide" }, "seek ", this.seek));
+
+    this.deadmanSwitch.checked = true;
+    const hold = element("button", { type: "button", id: "hold" }, "Hold to move");
+    const press = (on: boolean) => (e: Event) => {
+      e.preventDefault();
+      this.deadmanButton = on;
+      hold.classList.toggle("held", on);
+    };
+    hold.addEventListener("pointerdown", press(true));
+    for (const end of ["pointerup", "pointerleave", "pointercancel"]) hold.addEventListener(end, press(false));
+    const teleop = element(
+      "fieldset",
+      { id: "teleop" },
+      element("legend", {}, "Live teleop"),
+      element("label", {}, this.deadmanSwitch, " dead-man: the arms move only while held (button, space, a key, the gizmo)"),
+      hold,
+      element(
+        "div",
+        { class: "row" },
+        "target ",
+        ...this.typed,
+        this.button("Go", "target-go", () => this.goToTyped()),
+      ),
+    );
 
     const view = element("fieldset", {}, element("legend", {}, "Show"));
     const toggle = (label: string, id: string, on: (v: boolean) => void) => {
@@ -202,22 +283,6 @@ class Console {
     toggle("MPC ellipsoid", "show-ellipsoid", (v) => this.view.showEllipsoids(v));
     toggle("sphere cover", "show-spheres", (v) => this.view.showSphereCover(v));
 
-    const table = element(
-      "table",
-      { id: "summary-table" },
-      element(
-        "thead",
-        {},
-        element(
-          "tr",
-          {},
-          ...["lane", "J_n", "Ĵ_n", "collisions", "min d_O", "RMSE", "compute mean/max"].map((h) =>
-            element("th", {}, h),
-          ),
-        ),
-      ),
-      this.summary,
-    );
     const recordings = element(
       "section",
       { id: "recordings-panel" },
@@ -225,22 +290,11 @@ class Console {
       this.recordingHint,
       this.recordings,
     );
-    return element(
-      "aside",
-      {},
-      lanes,
-      source,
-      startButton,
-      playback,
-      view,
-      element("h2", {}, "Summary"),
-      table,
-      recordings,
-    );
+    return element("aside", {}, lanes, source, startButton, playback, teleop, this.sceneEditor.panel, view, recordings);
   }
 
-  /// The server's session recordings: a download link and the command that opens each one in
-  /// the Rerun viewer.
+  /// The server's session recordings: a download link, and the command that opens the
+  /// downloaded file in the Rerun viewer (and the file on the server, for a local one).
   private async refreshRecordings() {
     let list: RecordingList;
     try {
@@ -254,7 +308,7 @@ class Console {
       this.recordings.replaceChildren();
       return;
     }
-    this.recordingHint.textContent = `Every session is recorded in ${list.dir}/. Open one in ${list.viewer}:`;
+    this.recordingHint.textContent = `Every session is recorded on the server in ${list.dir}/. Download one and open it in ${list.viewer}:`;
     const current = this.session?.recording;
     this.recordings.replaceChildren(
       ...list.recordings.slice(0, 10).map((r) =>
@@ -263,7 +317,8 @@ class Console {
           { "data-name": r.name },
           element("a", { href: r.url, download: r.name }, r.name),
           ` ${(r.bytes / 1024).toFixed(0)} KiB${r.name === current ? " (this session, still recording)" : ""}`,
-          element("code", {}, r.open_command),
+          element("code", { class: "downloaded" }, `rerun ${r.name}`),
+          element("code", { class: "on-server", title: "on the server's machine" }, r.open_command),
         ),
       ),
     );
@@ -271,10 +326,17 @@ class Console {
 
   private async refreshTraces(select?: string) {
     const traces = await fetch("/api/traces").then((r) => json<TraceInfo[]>(r));
+    const chosen = select ?? this.traceSelect.value;
     this.traceSelect.replaceChildren(
-      ...traces.map((t) => element("option", { value: t.id }, `${t.name} — ${t.duration_s.toFixed(1)} s`)),
+      ...traces.map((t) =>
+        element(
+          "option",
+          { value: t.id, title: t.description },
+          `${t.name} — ${t.duration_s.toFixed(1)} s — ${t.description}`,
+        ),
+      ),
     );
-    if (select) this.traceSelect.value = select;
+    if (chosen && traces.some((t) => t.id === chosen)) this.traceSelect.value = chosen;
   }
 
   private async upload(file: File) {
@@ -283,7 +345,7 @@ class Console {
     const form = new FormData();
     form.append("file", file, file.name);
     const response = await fetch("/api/traces", { method: "POST", body: form, headers: this.headers() });
-    const body = await response.json();
+    const body = await response.json().catch(() => ({ error: { message: `HTTP ${response.status}` } }));
     if (response.ok) {
       const info = body as TraceInfo;
       this.uploadMessage.className = "ok";
@@ -292,15 +354,17 @@ class Console {
     } else {
       const e = body.error as UploadError;
       const where = e.line ? `line ${e.line}${e.column ? `, column ${e.column}` : ""}` : e.sample !== null && e.sample !== undefined ? `sample ${e.sample}` : "";
+      const text = `${file.name}${where ? ` (${where})` : ""}: ${e.reason ?? e.message}`;
       this.uploadMessage.className = "error";
-      this.uploadMessage.textContent = `${file.name}${where ? ` (${where})` : ""}: ${e.reason ?? e.message}`;
+      this.uploadMessage.textContent = text;
+      this.messages.show(`Upload refused: ${text}. Fix the file and drop it again.`);
     }
   }
 
   private async startSession(live: boolean) {
     const lanes = this.laneInputs.map((s) => s.value).filter((v) => v !== "");
     if (lanes.length === 0) {
-      this.sessionLine.textContent = "choose at least one controller";
+      this.messages.show("Cannot start: choose at least one controller for a lane", "warning");
       return;
     }
     const source = live ? { kind: "live" } : { kind: "trace", id: this.traceSelect.value };
@@ -308,11 +372,13 @@ class Console {
       const status = await fetch("/api/sessions", {
         method: "POST",
         headers: this.headers({ "content-type": "application/json" }),
-        body: JSON.stringify({ lanes, source, speed: 1 }),
+        body: JSON.stringify({ lanes, source, speed: Number(this.speed.value) }),
       }).then((r) => json<SessionStatus>(r));
       this.adopt(status);
     } catch (e) {
-      this.sessionLine.textContent = `cannot start: ${(e as Error).message}`;
+      const message = (e as Error).message;
+      this.messages.show(`Cannot start the session: ${message}`);
+      if (/trace/.test(message)) void this.refreshTraces();
     }
   }
 
@@ -326,19 +392,71 @@ class Console {
       }).then((r) => json<SessionStatus>(r));
       this.session = status;
     } catch (e) {
-      this.sessionLine.textContent = (e as Error).message;
+      const hint = this.session.estop ? " (after an E-STOP, start a new session)" : "";
+      this.messages.show(`${name[0].toUpperCase()}${name.slice(1)} refused: ${(e as Error).message}${hint}`);
     }
   }
 
-  /// A new session: arms, plots and trail for its lanes.
+  private async applyScene(scene: Scene) {
+    try {
+      await fetch("/api/scene", {
+        method: "PUT",
+        headers: this.headers({ "content-type": "application/json" }),
+        body: JSON.stringify(scene),
+      }).then((r) => json<Scene>(r));
+    } catch (e) {
+      this.messages.show(`Scene refused: ${(e as Error).message}`);
+      // Back to the scene the server runs.
+      const current = await fetch("/api/scene").then((r) => json<Scene>(r)).catch(() => null);
+      if (current) this.showScene(current);
+    }
+  }
+
+  private showScene(scene: Scene) {
+    this.view.setScene(scene);
+    this.sceneEditor.show(scene);
+  }
+
+  /// Every page redraws a replaced scene (and the MPC's ellipsoids of it) and says what happened.
+  private async sceneChanged(event: SceneEvent) {
+    this.showScene(event.scene);
+    const model = await fetch("/api/model").then((r) => json<Model>(r)).catch(() => null);
+    if (model) {
+      this.model = model;
+      this.view.setModel(this.urdf, model);
+    }
+    const what = event.restarted
+      ? `session ${event.restarted.id} restarted in it from home`
+      : "the stopped session stays stopped; the next session runs in it";
+    this.messages.show(`Scene changed (${event.scene.box.length} boxes): ${what}`, "info");
+  }
+
+  /// The form shows the running session, as found on first load.
+  private fillForm(status: SessionStatus) {
+    this.laneInputs.forEach((select, i) => (select.value = status.lanes[i] ?? ""));
+    if (status.source.kind === "live") this.liveRadio.checked = true;
+    else {
+      this.traceRadio.checked = true;
+      this.traceSelect.value = status.source.id;
+    }
+    this.speed.value = String(status.speed);
+  }
+
+  /// A new session: arms, plots and trails for its lanes; the target starts at its reference.
   private adopt(status: SessionStatus) {
+    if (!this.formFilled) {
+      this.fillForm(status);
+      this.formFilled = true;
+    }
     this.session = status;
     this.lanes = status.lanes;
+    this.target = null;
     this.view.setLanes(status.lanes.length);
-    this.view.setTeleop(status.source.kind === "live");
-    this.view.clearTrail();
-    this.plots.reset(status.lanes, this.model.period_s);
+    this.view.clearTrails();
+    this.summary.reset(status.lanes.length);
+    this.plots.reset(status.lanes);
     this.seek.max = String(status.duration_s ?? 40);
+    this.updateTeleop();
     void this.refreshRecordings();
   }
 
@@ -348,7 +466,9 @@ class Console {
     socket.onopen = () => {
       this.status.textContent = "connected";
       this.status.className = "status ok";
-      if (location.hash.includes("token=")) this.claim(false);
+      if (location.hash.includes("token=") || location.hash.includes("name=")) this.claim(false);
+      // A restarted server has lost its uploads: list what it has.
+      void this.refreshTraces();
     };
     socket.onclose = () => {
       this.status.textContent = "disconnected — retrying";
@@ -360,8 +480,10 @@ class Console {
       if (message.type === "tick") this.tick(message);
       else if (message.type === "session") void this.refreshRecordings();
       else if (message.type === "authority") this.authority(message);
-      else if (message.type === "error") this.sessionLine.textContent = `server: ${message.message}`;
-      else if (message.type === "estop") this.sessionLine.textContent = "E-STOP latched: every arm holds; start a new session to move again";
+      else if (message.type === "scene") void this.sceneChanged(message);
+      else if (message.type === "error") this.messages.show(`Server: ${message.message}`);
+      else if (message.type === "estop")
+        this.messages.show("E-STOP latched: every arm holds; start a new session to move again", "warning");
     };
   }
 
@@ -369,8 +491,57 @@ class Console {
     if (this.socket?.readyState === WebSocket.OPEN) this.socket.send(JSON.stringify(message));
   }
 
-  private sendTarget(p: [number, number, number]) {
+  private estop() {
+    if (this.socket?.readyState === WebSocket.OPEN) this.send({ type: "estop" });
+    else
+      void fetch("/api/estop", { method: "POST" }).catch((e) =>
+        this.messages.show(`E-STOP could not reach the server: ${(e as Error).message}`),
+      );
+  }
+
+  /// Where a move starts: the target this page moved lately, else the server's reference.
+  private moveBase(): Vec3 | null {
+    if (this.target && performance.now() - this.lastMove < RESYNC_MS) return this.target;
+    return this.lastFrame ? [...this.lastFrame.p_d] : null;
+  }
+
+  /// Sets the live target (world frame), when this page may drive.
+  private moveTo(p: Vec3) {
+    if (!this.live()) return;
+    if (!this.mayDrive()) {
+      this.messages.show("Take control to move the target: another client drives", "warning");
+      return;
+    }
+    this.target = p;
+    this.lastMove = performance.now();
+    this.view.setTarget(p, false);
     this.send({ type: "target", p });
+  }
+
+  private moveBy(delta: Vec3) {
+    const base = this.moveBase();
+    if (base) this.moveTo([base[0] + delta[0], base[1] + delta[1], base[2] + delta[2]]);
+  }
+
+  private goToTyped() {
+    const p = this.typed.map((i) => Number(i.value));
+    if (!this.live()) {
+      this.messages.show("Typed targets are for live sessions: start one with the live reference", "warning");
+      return;
+    }
+    if (p.some((v, k) => !Number.isFinite(v) || this.typed[k].value === "")) {
+      this.messages.show("Target: type x, y and z in metres", "warning");
+      return;
+    }
+    this.moveTo(p as Vec3);
+  }
+
+  /// Whether the operator holds the dead-man now (or it is switched off).
+  private deadmanHeld(): boolean {
+    if (!this.deadmanSwitch.checked) return true;
+    return (
+      this.deadmanButton || this.deadmanKey || performance.now() - this.lastKey < KEY_HOLD_MS || this.view.dragging()
+    );
   }
 
   private tick(frame: TickFrame) {
@@ -379,15 +550,17 @@ class Console {
     }
     this.session = frame.session;
     this.lastFrame = frame;
-    const live = frame.session.source.kind === "live";
-    // While teleoperating, the view's target is the truth; otherwise the server's reference.
-    if (!live) this.view.setTarget(frame.p_d, frame.session.state === "playing");
-    else if (frame.lanes.some((l) => !l.held)) this.view.setTarget(this.view.target(), true);
-    frame.lanes.forEach((l, i) => this.view.setArm(i, l.q, l.d_o, l.collision));
-    if (frame.session.state === "playing" && frame.lanes.some((l) => !l.held)) this.plots.push(frame);
+    const playing = frame.session.state === "playing" && frame.lanes.some((l) => !l.held);
+    // Every page draws the streamed reference; the operator's own move shows until it streams.
+    const moving = this.target !== null && performance.now() - this.lastMove < RESYNC_MS;
+    if (!moving) this.view.setTarget(frame.p_d, playing);
+    frame.lanes.forEach((l, i) => this.view.setArm(i, l.q, l.d_o, l.collision, playing));
+    if (playing) this.plots.push(frame);
+    this.summary.update(frame);
     const s = frame.session;
     const clock = s.duration_s ? `${s.ref_t.toFixed(1)} / ${s.duration_s.toFixed(1)} s` : `${s.ref_t.toFixed(1)} s`;
-    const who = live ? (frame.operator_active ? " · operator active" : " · operator away: arms held") : "";
+    const live = s.source.kind === "live";
+    const who = live ? (frame.operator_active ? " · operator active" : " · arms held (no operator holding the dead-man)") : "";
     const recording = s.recording_error
       ? ` · recording failed: ${s.recording_error}`
       : s.recording
@@ -395,67 +568,71 @@ class Console {
         : "";
     this.sessionLine.textContent = `session ${s.id} · ${s.state}${s.estop ? " (E-STOP)" : ""} · ${clock}${who}${recording}`;
     if (document.activeElement !== this.seek && s.duration_s) this.seek.value = String(s.ref_t);
-    this.summary.replaceChildren(
-      ...frame.lanes.map((l, i) =>
-        element(
-          "tr",
-          { "data-lane": String(i), "data-q": l.q.map((v) => v.toFixed(4)).join(",") },
-          element("td", { style: `color:${LANE_COLOURS[i]}` }, `${i + 1}: ${l.controller}${l.error ? ` (${l.error})` : ""}`),
-          element("td", {}, l.J_n.toFixed(0)),
-          element("td", {}, l.J_hat_n.toFixed(0)),
-          element("td", {}, String(l.collision_steps)),
-          element("td", {}, l.min_distance_m === null ? "–" : `${(l.min_distance_m * 1000).toFixed(0)} mm`),
-          element("td", {}, `${(l.tracking_rmse_m * 1000).toFixed(0)} mm`),
-          element("td", {}, `${l.compute_us.toFixed(0)} / ${l.compute_max_us.toFixed(0)} µs`),
-        ),
-      ),
-    );
+    for (const [k, input] of this.typed.entries()) {
+      if (document.activeElement !== input && input.value === "") input.placeholder = frame.p_d[k].toFixed(3);
+    }
   }
 
-  /// Keys, gamepad and heartbeats for live sessions.
+  /// Keys, gamepad, the dead-man and heartbeats for live sessions.
   private teleopInputs() {
-    const live = () => this.session?.source.kind === "live";
+    const typing = (e: KeyboardEvent) => ["INPUT", "SELECT", "TEXTAREA"].includes((e.target as HTMLElement)?.tagName ?? "");
     window.addEventListener("keydown", (e) => {
-      if (!live() || (e.target as HTMLElement)?.tagName === "INPUT") return;
-      const d: Record<string, [number, number, number]> = {
-        ArrowUp: [KEY_STEP_M, 0, 0],
-        ArrowDown: [-KEY_STEP_M, 0, 0],
-        ArrowLeft: [0, KEY_STEP_M, 0],
-        ArrowRight: [0, -KEY_STEP_M, 0],
-        PageUp: [0, 0, KEY_STEP_M],
-        PageDown: [0, 0, -KEY_STEP_M],
+      if (!this.live() || typing(e)) return;
+      if (e.key === " ") {
+        e.preventDefault();
+        this.deadmanKey = true;
+        return;
+      }
+      // Arrows move in the camera's directions on the table plane; PageUp/PageDown in z.
+      const { forward, right } = this.view.screenAxes();
+      const s = KEY_STEP_M;
+      const d: Record<string, Vec3> = {
+        ArrowUp: [forward[0] * s, forward[1] * s, 0],
+        ArrowDown: [-forward[0] * s, -forward[1] * s, 0],
+        ArrowRight: [right[0] * s, right[1] * s, 0],
+        ArrowLeft: [-right[0] * s, -right[1] * s, 0],
+        PageUp: [0, 0, s],
+        PageDown: [0, 0, -s],
       };
       const delta = d[e.key];
       if (!delta) return;
       e.preventDefault();
-      this.view.moveTarget(delta);
-      this.sendTarget(this.view.target());
+      this.lastKey = performance.now();
+      this.moveBy(delta);
+    });
+    window.addEventListener("keyup", (e) => {
+      if (e.key === " ") this.deadmanKey = false;
+    });
+    window.addEventListener("blur", () => {
+      this.deadmanKey = false;
+      this.deadmanButton = false;
     });
     let last = performance.now();
     setInterval(() => {
       const now = performance.now();
       const dt = (now - last) / 1000;
       last = now;
-      // Heartbeats keep this page's lease (and a live session's arms) alive. A viewer's would
-      // only be refused; without a token, a live session's take control.
-      const beat = this.lease !== null || (live() && !this.tokenRequired);
-      if (beat && document.visibilityState === "visible") this.send({ type: "heartbeat" });
-      if (!live()) return;
-      const pad = navigator.getGamepads?.().find((g) => g);
-      if (!pad) return;
-      const dead = (v: number) => (Math.abs(v) < 0.15 ? 0 : v);
-      const [lx, ly, , ry] = pad.axes.map(dead);
-      if (lx || ly || ry) {
-        const v = GAMEPAD_SPEED_M_S * dt;
-        this.view.moveTarget([-ly * v, -lx * v, -ry * v]);
-        this.sendTarget(this.view.target());
+      const pad = this.live() ? navigator.getGamepads?.().find((g) => g) : undefined;
+      if (pad) {
+        const dead = (v: number) => (Math.abs(v) < 0.15 ? 0 : v);
+        const [lx, ly, , ry] = pad.axes.map(dead);
+        if (lx || ly || ry) {
+          const v = GAMEPAD_SPEED_M_S * dt;
+          this.lastKey = now;
+          this.moveBy([-ly * v, -lx * v, -ry * v]);
+        }
       }
+      // A heartbeat says "the operator is here": sent only while the dead-man is held in a live
+      // session. Otherwise a page holding control only renews its lease.
+      const visible = document.visibilityState === "visible";
+      if (this.live() && this.mayDrive() && this.deadmanHeld() && visible) this.send({ type: "heartbeat" });
+      else if (this.lease !== null && visible) this.send({ type: "claim" });
     }, HEARTBEAT_MS);
   }
 
-  /// For tests and the curious: the latest frame and how many ticks were plotted.
+  /// For tests and the curious: the latest frame, how many ticks were plotted, and what is drawn.
   snapshot() {
-    return { frame: this.lastFrame, plotted: this.plots.points, session: this.session };
+    return { frame: this.lastFrame, plotted: this.plots.points, session: this.session, drawn: this.view.drawn() };
   }
 }
 

@@ -1,17 +1,32 @@
-// Live plots (uPlot): the last 20 s of every lane. Shared charts carry one series per lane
-// (tracking error, J_n, Ĵ_n, d_O, compute time); each lane also has its own charts of the
-// reward terms and the joint speeds. Redrawn at most once per animation frame.
+// Live plots (uPlot): the last 20 s of every lane, on the session's reference time (the trace
+// time, which pause, seek and speed change; a jump back starts the window afresh). Shared
+// charts carry one series per lane (tracking error, J_n, Ĵ_n, d_O, compute time on a log axis);
+// each lane also has its own charts of the reward terms and the joint speeds. The cursor is
+// shared between charts, dragging zooms (double-click resets), and each chart exports as CSV
+// or PNG. Redrawn at most once per animation frame.
 
 import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
+import { button, download, element } from "./dom";
 import type { TickFrame } from "./protocol";
 import { LANE_COLOURS } from "./view3d";
+
+/// Axis labels that keep their sign and stay short: 1.2k, −35k, 0.004.
+export function axisLabel(v: number): string {
+  if (v === 0) return "0";
+  const a = Math.abs(v);
+  const sign = v < 0 ? "−" : "";
+  if (a >= 1e6) return `${sign}${+(a / 1e6).toPrecision(3)}M`;
+  if (a >= 1e3) return `${sign}${+(a / 1e3).toPrecision(3)}k`;
+  return `${sign}${+a.toPrecision(3)}`;
+}
 
 const WINDOW = 400; // ticks: 20 s at 50 ms
 const TERM_COLOURS = ["#e76f51", "#2a9d8f", "#264653"];
 const JOINT_COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf"];
 
 interface Chart {
+  title: string;
   plot: uPlot;
   columns: number[][]; // [time, ...series]
   pick: (frame: TickFrame) => (number | null)[];
@@ -22,7 +37,7 @@ export class Plots {
   private dirty = false;
   /// Ticks plotted since the session started (for tests and the status line).
   points = 0;
-  private period = 0.05;
+  private lastT = -Infinity;
 
   constructor(private readonly container: HTMLElement) {
     new ResizeObserver(() => this.resize()).observe(container);
@@ -45,8 +60,8 @@ export class Plots {
   }
 
   /// New charts for these lanes' controllers.
-  reset(lanes: string[], period: number) {
-    this.period = period;
+  reset(lanes: string[]) {
+    this.lastT = -Infinity;
     for (const c of this.charts) c.plot.destroy();
     this.charts = [];
     this.container.replaceChildren();
@@ -56,7 +71,7 @@ export class Plots {
       stroke: LANE_COLOURS[i % LANE_COLOURS.length],
       width: 1.5,
     }));
-    const shared: [string, (f: TickFrame, lane: number) => number | null][] = [
+    const shared: [string, (f: TickFrame, lane: number) => number | null, boolean?][] = [
       ["Tracking error ‖p_e − p_d‖ (m)", (f, l) => {
         const e = f.lanes[l].p_e;
         return Math.hypot(e[0] - f.p_d[0], e[1] - f.p_d[1], e[2] - f.p_d[2]);
@@ -64,10 +79,10 @@ export class Plots {
       ["Cumulative J_n (39)", (f, l) => f.lanes[l].J_n],
       ["Cumulative Ĵ_n (40)", (f, l) => f.lanes[l].J_hat_n],
       ["Obstacle distance d_O (m)", (f, l) => f.lanes[l].d_o],
-      ["Controller compute time (µs)", (f, l) => f.lanes[l].compute_us],
+      ["Controller compute time (µs, log)", (f, l) => Math.max(f.lanes[l].compute_us, 0.1), true],
     ];
-    for (const [title, value] of shared) {
-      this.add(title, laneSeries, (f) => lanes.map((_, l) => (f.lanes[l] ? value(f, l) : null)));
+    for (const [title, value, log] of shared) {
+      this.add(title, laneSeries, (f) => lanes.map((_, l) => (f.lanes[l] ? value(f, l) : null)), log ?? false);
     }
     lanes.forEach((name, l) => {
       this.add(
@@ -86,29 +101,67 @@ export class Plots {
     });
   }
 
-  private add(title: string, series: uPlot.Series[], pick: Chart["pick"]) {
-    const element = document.createElement("div");
-    element.className = "plot";
-    this.container.appendChild(element);
+  private add(title: string, series: uPlot.Series[], pick: Chart["pick"], log = false) {
+    const box = element("div", { class: "plot" });
+    this.container.appendChild(box);
     const columns: number[][] = [[], ...series.map(() => [])];
+    const labels = (_: uPlot, values: number[]) => values.map(axisLabel);
     const plot = new uPlot(
       {
         title,
         width: this.width(),
         height: 170,
-        scales: { x: { time: false } },
-        axes: [{ label: "t (s)" }, { size: 64 }],
+        scales: { x: { time: false }, y: log ? { distr: 3 } : {} },
+        axes: [
+          { label: "session time (s)", values: labels },
+          { size: 56, values: labels, space: 24 },
+        ],
+        cursor: { sync: { key: "console-plots" } },
         legend: { live: false },
         series: [{ label: "t" }, ...series],
       },
       columns as uPlot.AlignedData,
-      element,
+      box,
     );
-    this.charts.push({ plot, columns, pick });
+    const chart: Chart = { title, plot, columns, pick };
+    box.append(
+      element(
+        "div",
+        { class: "plot-export" },
+        button("CSV", "", () => this.exportCsv(chart), { class: "small" }),
+        button("PNG", "", () => this.exportPng(chart), { class: "small" }),
+      ),
+    );
+    this.charts.push(chart);
   }
 
+  private fileName(chart: Chart, extension: string): string {
+    return `${chart.title.replace(/[^A-Za-z0-9]+/g, "-").replace(/^-|-$/g, "").toLowerCase()}.${extension}`;
+  }
+
+  private exportCsv(chart: Chart) {
+    const header = chart.plot.series.map((s) => String(s.label ?? ""));
+    const lines = [header.join(",")];
+    for (let i = 0; i < chart.columns[0].length; i++) {
+      lines.push(chart.columns.map((c) => (Number.isFinite(c[i]) ? String(c[i]) : "")).join(","));
+    }
+    download(this.fileName(chart, "csv"), "text/csv", lines.join("\n") + "\n");
+  }
+
+  private exportPng(chart: Chart) {
+    const canvas = chart.plot.root.querySelector("canvas");
+    if (!canvas) return;
+    const a = element("a", { href: canvas.toDataURL("image/png"), download: this.fileName(chart, "png") });
+    document.body.append(a);
+    a.click();
+    a.remove();
+  }
+
+  /// Adds a tick at its session time; a jump back in time (a seek) starts the window afresh.
   push(frame: TickFrame) {
-    const t = frame.k * this.period;
+    const t = frame.session.ref_t;
+    if (t < this.lastT) for (const c of this.charts) for (const col of c.columns) col.length = 0;
+    this.lastT = t;
     for (const c of this.charts) {
       c.columns[0].push(t);
       c.pick(frame).forEach((v, i) => c.columns[i + 1].push(v ?? NaN));

@@ -26,8 +26,11 @@ export interface LaneFrame {
   compute_us: number;
   steps: number;
   collision_steps: number;
+  /** Contacts: runs of steps with d_O ≤ 0, counted once each. */
+  contact_events: number;
   min_distance_m: number | null;
   tracking_rmse_m: number;
+  compute_mean_us: number;
   compute_max_us: number;
   held: boolean;
   missed_ticks: number;
@@ -88,7 +91,14 @@ export interface EstopAck {
   session: SessionStatus | null;
 }
 
-export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage | EstopAck;
+/** The scene was replaced; `restarted` is the session that restarted in it (null: it stayed stopped). */
+export interface SceneEvent {
+  type: "scene";
+  scene: Scene;
+  restarted: SessionStatus | null;
+}
+
+export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage | EstopAck | SceneEvent;
 
 export interface TraceInfo {
   id: string;
@@ -96,6 +106,7 @@ export interface TraceInfo {
   kind: "builtin" | "uploaded";
   duration_s: number;
   samples: number;
+  description: string;
 }
 
 export interface UploadError {
@@ -116,6 +127,8 @@ export interface Model {
   ellipsoids: { name: string; center: Vec3; semi_axes: Vec3 }[];
   period_s: number;
   home: number[];
+  /** The link whose frame every streamed position is in (UR's `base`). */
+  world_link: string;
   tool_link: string;
   heartbeat_timeout_s: number;
 }

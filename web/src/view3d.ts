@@ -1,15 +1,23 @@
 // The 3D view: table, boxes, one UR5 per lane (drawn from the server's URDF with the streamed
-// joint angles), the reference marker with its trail, the MPC's ellipsoids and sphere cover,
-// and a gizmo to drag the live target. The robot's base frame is z-up; three.js is y-up, so
-// everything robot-side lives in a group turned -90° about x.
+// joint angles), the streamed reference p_d with its trail, each lane's tool trail, a metric
+// grid and frame triads (x red, y green, z blue, as in RViz), the MPC's ellipsoids and sphere
+// cover, a gizmo on the reference for the operator, and one on a box for editing the scene.
+//
+// Frames: every position the server streams is in the arm's world link (UR's `base`, which
+// `base_link` holds turned by π about z). `world` is that frame; each robot model, whose root
+// is `base_link`, hangs in it through the inverse of its root→world transform, so that a drawn
+// `tool0` is where the server says the tool is. three.js is y-up; `world` is turned −90° about x.
 
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { TransformControls } from "three/examples/jsm/controls/TransformControls.js";
 import URDFLoader, { URDFRobot } from "urdf-loader";
-import type { Model, Scene } from "./protocol";
+import type { Model, Scene, Vec3 } from "./protocol";
 
-export const LANE_COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd"];
+/// Lane colours: none of them red or orange, the contact and near-contact glows.
+export const LANE_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#8c564b"];
+const CONTACT_GLOW = "#ff0000";
+const NEAR_GLOW = "#ff8c00";
 const JOINTS = [
   "shoulder_pan_joint",
   "shoulder_lift_joint",
@@ -21,11 +29,64 @@ const JOINTS = [
 const TRAIL_POINTS = 200;
 /// Below this distance to an obstacle an arm glows (m).
 const NEAR_M = 0.05;
+/// Size of the table drawn under the scene's table plane (m).
+const TABLE_SIZE: Vec3 = [1.8, 1.4, 0.04];
+const TABLE_CENTRE_XY = [0.3, 0.1];
+
+export type CameraPreset = "iso" | "front" | "side" | "top";
 
 interface Arm {
+  holder: THREE.Group;
   robot: URDFRobot;
   materials: THREE.MeshStandardMaterial[];
   spheres: THREE.Object3D[];
+  trail: Trail;
+  tool: THREE.Object3D | null;
+}
+
+/// A polyline of the last positions of something.
+class Trail {
+  readonly line: THREE.Line;
+  private readonly points: THREE.Vector3[] = [];
+
+  constructor(colour: string) {
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute("position", new THREE.BufferAttribute(new Float32Array(TRAIL_POINTS * 3), 3));
+    geometry.setDrawRange(0, 0);
+    this.line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: colour }));
+  }
+
+  push(p: THREE.Vector3) {
+    this.points.push(p.clone());
+    if (this.points.length > TRAIL_POINTS) this.points.shift();
+    this.draw();
+  }
+
+  clear() {
+    this.points.length = 0;
+    this.draw();
+  }
+
+  private draw() {
+    const position = this.line.geometry.getAttribute("position") as THREE.BufferAttribute;
+    this.points.forEach((v, i) => position.setXYZ(i, v.x, v.y, v.z));
+    position.needsUpdate = true;
+    this.line.geometry.setDrawRange(0, this.points.length);
+    this.line.geometry.computeBoundingSphere();
+  }
+}
+
+/// What the view draws, in the world frame: for tests and the readout.
+export interface Drawn {
+  tools: (Vec3 | null)[];
+  reference: Vec3;
+  table: number | null;
+  boxes: { name: string; center: Vec3; size: Vec3 }[];
+  visible: boolean[];
+}
+
+function triple(v: THREE.Vector3): Vec3 {
+  return [v.x, v.y, v.z];
 }
 
 export class View3d {
@@ -35,17 +96,24 @@ export class View3d {
   private readonly world = new THREE.Group();
   private readonly obstacles = new THREE.Group();
   private readonly ellipsoids = new THREE.Group();
+  private readonly grid: THREE.GridHelper;
   private readonly arms: Arm[] = [];
   private readonly marker: THREE.Mesh;
-  private readonly trail: THREE.Line;
-  private readonly trailPoints: THREE.Vector3[] = [];
+  private readonly referenceTrail = new Trail("#ff9f1c");
   private readonly gizmo: TransformControls;
+  private readonly boxGizmo: TransformControls;
   private readonly orbit: OrbitControls;
   private urdfText = "";
   private model: Model | null = null;
+  private sceneData: Scene = { table: null, box: [] };
+  private boxMeshes: THREE.Mesh[] = [];
   private showCover = false;
-  /// Called with the new target (robot frame) while the operator drags the gizmo.
-  onTargetDragged: (p: [number, number, number]) => void = () => {};
+  private follow = false;
+  private editing = false;
+  /// Called with the new target (world frame) while the operator drags the reference's gizmo.
+  onTargetDragged: (p: Vec3) => void = () => {};
+  /// Called with the edited scene when a dragged box is let go.
+  onSceneEdited: (scene: Scene) => void = () => {};
 
   constructor(private readonly container: HTMLElement) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -53,7 +121,6 @@ export class View3d {
     container.appendChild(this.renderer.domElement);
     this.scene.background = new THREE.Color("#f4f5f7");
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
-    this.camera.position.set(1.6, 1.2, 1.4);
     this.scene.add(new THREE.HemisphereLight("#ffffff", "#888888", 2.0));
     const sun = new THREE.DirectionalLight("#ffffff", 1.5);
     sun.position.set(2, 4, 3);
@@ -63,34 +130,47 @@ export class View3d {
     this.world.add(this.obstacles, this.ellipsoids);
     this.ellipsoids.visible = false;
 
+    // A 2 m grid of 10 cm cells in the table plane, and the world frame's triad.
+    this.grid = new THREE.GridHelper(2, 20, "#868e96", "#ced4da");
+    this.grid.rotation.x = Math.PI / 2;
+    this.grid.position.set(TABLE_CENTRE_XY[0], TABLE_CENTRE_XY[1], 0.001);
+    this.world.add(this.grid, new THREE.AxesHelper(0.2));
+
     this.marker = new THREE.Mesh(
       new THREE.SphereGeometry(0.03, 24, 16),
       new THREE.MeshStandardMaterial({ color: "#ff9f1c", emissive: "#ff9f1c", emissiveIntensity: 0.4 }),
     );
-    this.world.add(this.marker);
-    const trail = new THREE.BufferGeometry();
-    trail.setAttribute("position", new THREE.BufferAttribute(new Float32Array(TRAIL_POINTS * 3), 3));
-    trail.setDrawRange(0, 0);
-    this.trail = new THREE.Line(trail, new THREE.LineBasicMaterial({ color: "#ff9f1c" }));
-    this.world.add(this.trail);
+    this.world.add(this.marker, this.referenceTrail.line);
 
     this.orbit = new OrbitControls(this.camera, this.renderer.domElement);
-    this.orbit.target.set(0.3, 0.2, -0.1);
-    this.orbit.update();
-    this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
-    this.gizmo.setSize(0.7);
-    this.gizmo.addEventListener("dragging-changed", (e) => {
-      this.orbit.enabled = !(e as unknown as { value: boolean }).value;
+    this.setCamera("iso");
+    this.gizmo = this.transformControls(() => {});
+    this.gizmo.addEventListener("objectChange", () => this.onTargetDragged(triple(this.marker.position)));
+    this.boxGizmo = this.transformControls((dragging) => {
+      if (!dragging) this.boxEdited();
     });
-    this.gizmo.addEventListener("objectChange", () => {
-      const p = this.marker.position;
-      this.onTargetDragged([p.x, p.y, p.z]);
-    });
-    this.scene.add(this.gizmo.getHelper());
+    this.renderer.domElement.addEventListener("pointerdown", (e) => this.pick(e));
 
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
-    this.renderer.setAnimationLoop(() => this.renderer.render(this.scene, this.camera));
+    this.renderer.setAnimationLoop(() => {
+      if (this.follow) this.followTool();
+      this.renderer.render(this.scene, this.camera);
+    });
+  }
+
+  private transformControls(onDragging: (dragging: boolean) => void): TransformControls {
+    const controls = new TransformControls(this.camera, this.renderer.domElement);
+    controls.setSize(0.7);
+    // In the world frame's axes, so that red, green and blue are x, y and z as in RViz.
+    controls.setSpace("local");
+    controls.addEventListener("dragging-changed", (e) => {
+      const dragging = (e as unknown as { value: boolean }).value;
+      this.orbit.enabled = !dragging;
+      onDragging(dragging);
+    });
+    this.scene.add(controls.getHelper());
+    return controls;
   }
 
   private resize() {
@@ -99,6 +179,51 @@ export class View3d {
     this.renderer.setSize(w, h);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+  }
+
+  /// A world-frame point (z up) in three.js's frame (y up).
+  private toThree(p: Vec3): THREE.Vector3 {
+    return new THREE.Vector3(p[0], p[2], -p[1]);
+  }
+
+  setCamera(preset: CameraPreset) {
+    const target: Vec3 = [0.35, 0.1, 0.15];
+    const from: Record<CameraPreset, Vec3> = {
+      iso: [1.7, -1.3, 1.2],
+      front: [2.0, 0.1, 0.4],
+      side: [0.35, -2.0, 0.4],
+      top: [0.35, 0.1001, 2.4],
+    };
+    this.camera.position.copy(this.toThree(from[preset]));
+    this.orbit.target.copy(this.toThree(target));
+    this.orbit.update();
+  }
+
+  /// Keeps the camera's target on lane 0's tool.
+  setFollow(on: boolean) {
+    this.follow = on;
+  }
+
+  private followTool() {
+    const tool = this.arms.find((a) => a.holder.visible)?.tool;
+    if (!tool) return;
+    const p = tool.getWorldPosition(new THREE.Vector3());
+    const shift = p.clone().sub(this.orbit.target);
+    this.orbit.target.copy(p);
+    this.camera.position.add(shift);
+    this.orbit.update();
+  }
+
+  /// The camera's forward and right directions, projected on the world's xy plane (unit).
+  screenAxes(): { forward: [number, number]; right: [number, number] } {
+    const look = this.orbit.target.clone().sub(this.camera.position);
+    // three (x, y, z) → world (x, −z, y)
+    let fx = look.x;
+    let fy = -look.z;
+    const n = Math.hypot(fx, fy) || 1;
+    fx /= n;
+    fy /= n;
+    return { forward: [fx, fy], right: [fy, -fx] };
   }
 
   setModel(urdf: string, model: Model) {
@@ -117,38 +242,74 @@ export class View3d {
   }
 
   setScene(scene: Scene) {
+    this.sceneData = structuredClone(scene);
+    this.boxGizmo.detach();
     this.obstacles.clear();
+    this.boxMeshes = [];
     if (scene.table) {
       const table = new THREE.Mesh(
-        new THREE.BoxGeometry(1.8, 1.4, 0.04),
+        new THREE.BoxGeometry(...TABLE_SIZE),
         new THREE.MeshStandardMaterial({ color: "#c8b89a" }),
       );
-      table.position.set(0.3, 0.1, scene.table.height - 0.02);
+      table.position.set(TABLE_CENTRE_XY[0], TABLE_CENTRE_XY[1], scene.table.height - TABLE_SIZE[2] / 2);
       this.obstacles.add(table);
+      this.grid.position.z = scene.table.height + 0.001;
     }
-    for (const b of scene.box) {
+    scene.box.forEach((b, i) => {
       const mesh = new THREE.Mesh(
         new THREE.BoxGeometry(b.size[0], b.size[1], b.size[2]),
         new THREE.MeshStandardMaterial({ color: "#8d99ae" }),
       );
       mesh.position.set(b.center[0], b.center[1], b.center[2]);
+      mesh.userData.box = i;
       this.obstacles.add(mesh);
-    }
+      this.boxMeshes.push(mesh);
+    });
+  }
+
+  /// Boxes can be picked and dragged (then the edited scene goes to `onSceneEdited`).
+  setEditing(on: boolean) {
+    this.editing = on;
+    if (!on) this.boxGizmo.detach();
+  }
+
+  private pick(event: PointerEvent) {
+    if (!this.editing || this.boxGizmo.dragging) return;
+    const rect = this.renderer.domElement.getBoundingClientRect();
+    const pointer = new THREE.Vector2(
+      ((event.clientX - rect.left) / rect.width) * 2 - 1,
+      -((event.clientY - rect.top) / rect.height) * 2 + 1,
+    );
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(pointer, this.camera);
+    const hit = ray.intersectObjects(this.boxMeshes, false)[0];
+    if (hit) this.boxGizmo.attach(hit.object);
+  }
+
+  private boxEdited() {
+    const mesh = this.boxGizmo.object as THREE.Mesh | undefined;
+    if (!mesh || mesh.userData.box === undefined) return;
+    const scene = structuredClone(this.sceneData);
+    const box = scene.box[mesh.userData.box as number];
+    if (!box) return;
+    box.center = [mesh.position.x, mesh.position.y, mesh.position.z].map((v) => Math.round(v * 1000) / 1000) as Vec3;
+    this.onSceneEdited(scene);
   }
 
   /// One arm per lane, coloured by lane.
   setLanes(count: number) {
-    for (const arm of this.arms) this.world.remove(arm.robot);
+    for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line);
     this.arms.length = 0;
     const loader = new URDFLoader();
     for (let lane = 0; lane < count; lane++) {
+      const colour = LANE_COLOURS[lane % LANE_COLOURS.length];
       const robot = loader.parse(this.urdfText);
       const materials: THREE.MeshStandardMaterial[] = [];
       robot.traverse((o) => {
         const mesh = o as THREE.Mesh;
         if (!mesh.isMesh) return;
         const material = new THREE.MeshStandardMaterial({
-          color: LANE_COLOURS[lane % LANE_COLOURS.length],
+          color: colour,
           transparent: count > 1,
           opacity: count > 1 ? 0.75 : 1,
         });
@@ -168,58 +329,79 @@ export class View3d {
         link.add(ball);
         spheres.push(ball);
       }
-      this.world.add(robot);
-      this.arms.push({ robot, materials, spheres });
+      // The model hangs from its root; the world frame is its `world_link`.
+      const holder = new THREE.Group();
+      robot.updateMatrixWorld(true);
+      const worldLink = this.model ? robot.links[this.model.world_link] : undefined;
+      if (worldLink) holder.applyMatrix4(worldLink.matrixWorld.clone().invert());
+      holder.add(robot);
+      const tool = this.model ? (robot.links[this.model.tool_link] ?? null) : null;
+      if (tool) tool.add(new THREE.AxesHelper(0.08));
+      const trail = new Trail(colour);
+      this.world.add(holder, trail.line);
+      this.arms.push({ holder, robot, materials, spheres, trail, tool });
     }
   }
 
-  setArm(lane: number, q: number[], distance: number | null, collision: boolean) {
+  setLaneVisible(lane: number, visible: boolean) {
+    const arm = this.arms[lane];
+    if (!arm) return;
+    arm.holder.visible = visible;
+    arm.trail.line.visible = visible;
+  }
+
+  setArm(lane: number, q: number[], distance: number | null, collision: boolean, trail: boolean) {
     const arm = this.arms[lane];
     if (!arm) return;
     JOINTS.forEach((name, i) => arm.robot.setJointValue(name, q[i]));
-    const glow = collision ? "#ff0000" : distance !== null && distance < NEAR_M ? "#ff8c00" : "#000000";
+    const glow = collision ? CONTACT_GLOW : distance !== null && distance < NEAR_M ? NEAR_GLOW : "#000000";
     for (const m of arm.materials) m.emissive.set(glow);
+    if (trail && arm.tool) {
+      this.world.updateMatrixWorld(true);
+      arm.trail.push(this.world.worldToLocal(arm.tool.getWorldPosition(new THREE.Vector3())));
+    }
   }
 
-  setTarget(p: number[], recordTrail: boolean) {
-    if (!this.gizmoActive()) this.marker.position.set(p[0], p[1], p[2]);
-    if (!recordTrail) return;
-    this.trailPoints.push(new THREE.Vector3(p[0], p[1], p[2]));
-    if (this.trailPoints.length > TRAIL_POINTS) this.trailPoints.shift();
-    this.drawTrail();
+  /// The reference p_d (world frame), unless the operator is dragging it.
+  setTarget(p: Vec3, recordTrail: boolean) {
+    if (!this.gizmo.dragging) this.marker.position.set(p[0], p[1], p[2]);
+    if (recordTrail) this.referenceTrail.push(new THREE.Vector3(p[0], p[1], p[2]));
   }
 
-  clearTrail() {
-    this.trailPoints.length = 0;
-    this.drawTrail();
+  clearTrails() {
+    this.referenceTrail.clear();
+    for (const arm of this.arms) arm.trail.clear();
   }
 
-  private drawTrail() {
-    const position = this.trail.geometry.getAttribute("position") as THREE.BufferAttribute;
-    this.trailPoints.forEach((v, i) => position.setXYZ(i, v.x, v.y, v.z));
-    position.needsUpdate = true;
-    this.trail.geometry.setDrawRange(0, this.trailPoints.length);
-    this.trail.geometry.computeBoundingSphere();
-  }
-
-  /// The marker as a draggable live target (or not).
+  /// The reference's gizmo for the operator of a live session (or not).
   setTeleop(on: boolean) {
     if (on) this.gizmo.attach(this.marker);
     else this.gizmo.detach();
   }
 
-  private gizmoActive(): boolean {
+  dragging(): boolean {
     return this.gizmo.dragging;
   }
 
-  /// The target as it stands in the view (robot frame).
-  target(): [number, number, number] {
-    const p = this.marker.position;
-    return [p.x, p.y, p.z];
-  }
-
-  moveTarget(delta: [number, number, number]) {
-    this.marker.position.add(new THREE.Vector3(...delta));
+  /// What is drawn, in the world frame.
+  drawn(): Drawn {
+    this.world.updateMatrixWorld(true);
+    const local = (o: THREE.Object3D) => triple(this.world.worldToLocal(o.getWorldPosition(new THREE.Vector3())));
+    const table = this.sceneData.table ? this.obstacles.children[0] : null;
+    return {
+      tools: this.arms.map((a) => (a.tool ? local(a.tool) : null)),
+      reference: triple(this.marker.position),
+      table: table ? table.position.z + TABLE_SIZE[2] / 2 : null,
+      boxes: this.boxMeshes.map((m, i) => {
+        const size = (m.geometry as THREE.BoxGeometry).parameters;
+        return {
+          name: this.sceneData.box[i]?.name ?? "",
+          center: triple(m.position),
+          size: [size.width, size.height, size.depth],
+        };
+      }),
+      visible: this.arms.map((a) => a.holder.visible),
+    };
   }
 
   showEllipsoids(on: boolean) {

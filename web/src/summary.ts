@@ -1,0 +1,123 @@
+// The per-lane summary over the 3D view: each lane's figures so far, its show/solo switches,
+// the live readout of the reference and the tools, and the table as CSV or JSON.
+
+import { button, download, element } from "./dom";
+import type { LaneFrame, TickFrame, Vec3 } from "./protocol";
+import { LANE_COLOURS } from "./view3d";
+
+const HEADERS = ["lane", "show", "J_n", "Ĵ_n", "contacts", "min d_O", "RMSE", "compute mean / max"];
+
+function mm(v: number | null): string {
+  return v === null ? "–" : `${(v * 1000).toFixed(0)} mm`;
+}
+
+function position(p: Vec3): string {
+  return p.map((v) => v.toFixed(3)).join(", ");
+}
+
+export class Summary {
+  readonly panel: HTMLElement;
+  private readonly body = element("tbody", { id: "summary" });
+  private readonly readout = element("div", { id: "readout" });
+  private visible: boolean[] = [];
+  private last: TickFrame | null = null;
+  /// Called when a lane is shown or hidden.
+  onVisibility: (visible: boolean[]) => void = () => {};
+
+  constructor() {
+    const table = element(
+      "table",
+      { id: "summary-table" },
+      element("thead", {}, element("tr", {}, ...HEADERS.map((h) => element("th", {}, h)))),
+      this.body,
+    );
+    // Folded on a phone, where it would cover the arms; open elsewhere.
+    const fold = element("details", { id: "hud-fold" }, element("summary", {}, "Summary"), table);
+    fold.open = !window.matchMedia("(max-width: 700px)").matches;
+    this.panel = element(
+      "section",
+      { id: "hud" },
+      fold,
+      this.readout,
+      element(
+        "div",
+        { class: "row" },
+        button("CSV", "summary-csv", () => this.export("csv")),
+        button("JSON", "summary-json", () => this.export("json")),
+      ),
+    );
+  }
+
+  reset(lanes: number) {
+    this.visible = Array.from({ length: lanes }, () => true);
+    this.last = null;
+    this.body.replaceChildren();
+  }
+
+  private setVisible(visible: boolean[]) {
+    this.visible = visible;
+    this.onVisibility(visible);
+    if (this.last) this.update(this.last);
+  }
+
+  update(frame: TickFrame) {
+    this.last = frame;
+    this.body.replaceChildren(
+      ...frame.lanes.map((l, i) => {
+        const show = element("input", { type: "checkbox", "aria-label": `show lane ${i + 1}`, "data-show": String(i) });
+        show.checked = this.visible[i] ?? true;
+        show.addEventListener("change", () => this.setVisible(this.visible.map((v, j) => (j === i ? show.checked : v))));
+        const solo = button("solo", `solo-${i}`, () => this.setVisible(this.visible.map((_, j) => j === i)), {
+          class: "small",
+        });
+        return element(
+          "tr",
+          { "data-lane": String(i), "data-q": l.q.map((v) => v.toFixed(4)).join(",") },
+          element("td", { style: `color:${LANE_COLOURS[i % LANE_COLOURS.length]}` }, `${i + 1}: ${l.controller}${l.error ? ` (${l.error})` : ""}`),
+          element("td", {}, show, solo),
+          element("td", {}, l.J_n.toFixed(0)),
+          element("td", {}, l.J_hat_n.toFixed(0)),
+          element("td", { title: `${l.collision_steps} ticks in contact` }, String(l.contact_events)),
+          element("td", {}, mm(l.min_distance_m)),
+          element("td", {}, mm(l.tracking_rmse_m)),
+          element("td", {}, `${l.compute_mean_us.toFixed(0)} / ${l.compute_max_us.toFixed(0)} µs`),
+        );
+      }),
+    );
+    const tools = frame.lanes.map((l, i) => {
+      const e = Math.hypot(l.p_e[0] - frame.p_d[0], l.p_e[1] - frame.p_d[1], l.p_e[2] - frame.p_d[2]);
+      return element("div", { "data-tool": String(i) }, `tool ${i + 1}: ${position(l.p_e)} m · |e| ${mm(e)}`);
+    });
+    this.readout.replaceChildren(element("div", { id: "readout-reference" }, `p_d: ${position(frame.p_d)} m`), ...tools);
+  }
+
+  private rows(): Record<string, unknown>[] {
+    return (this.last?.lanes ?? []).map((l: LaneFrame, i) => ({
+      lane: i + 1,
+      controller: l.controller,
+      J_n: l.J_n,
+      J_hat_n: l.J_hat_n,
+      steps: l.steps,
+      contact_events: l.contact_events,
+      collision_steps: l.collision_steps,
+      min_distance_m: l.min_distance_m,
+      tracking_rmse_m: l.tracking_rmse_m,
+      compute_mean_us: l.compute_mean_us,
+      compute_max_us: l.compute_max_us,
+      overruns: l.overruns,
+      missed_ticks: l.missed_ticks,
+    }));
+  }
+
+  private export(format: "csv" | "json") {
+    const rows = this.rows();
+    const name = `session-${this.last?.session.id ?? 0}-summary.${format}`;
+    if (format === "json") {
+      download(name, "application/json", JSON.stringify(rows, null, 2));
+      return;
+    }
+    const keys = Object.keys(rows[0] ?? { lane: 0 });
+    const lines = [keys.join(","), ...rows.map((r) => keys.map((k) => String(r[k] ?? "")).join(","))];
+    download(name, "text/csv", lines.join("\n") + "\n");
+  }
+}
