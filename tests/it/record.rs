@@ -169,6 +169,32 @@ async fn a_console_session_is_recorded_while_it_runs_and_served() {
     }
 }
 
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_session_in_which_no_arm_moved_leaves_no_recording() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let addr = recording_server(dir.path()).await;
+    // The default session (live, held: nobody is driving) is recorded while it runs…
+    let (_, first) = http(addr, "GET", "/api/sessions", "text/plain", b"").await;
+    let idle = first["recording"].as_str().expect("a recording name").to_owned();
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    assert!(dir.path().join(&idle).exists(), "{idle} exists while its session runs");
+    // …and leaves nothing once it is replaced without an arm having stepped.
+    let spec = json!({ "lanes": ["mpc"], "source": { "kind": "trace", "id": "set1:0" } });
+    let (status, second) = send_json(addr, "POST", "/api/sessions", &spec).await;
+    assert_eq!(status, 201, "{second}");
+    let played = second["recording"].as_str().expect("a recording name").to_owned();
+    tokio::time::sleep(Duration::from_millis(800)).await;
+    assert!(!dir.path().join(&idle).exists(), "the idle session's {idle} is gone");
+    let (_, listed) = http(addr, "GET", "/api/recordings", "text/plain", b"").await;
+    let names: Vec<&str> = listed["recordings"]
+        .as_array()
+        .expect("a list")
+        .iter()
+        .filter_map(|r| r["name"].as_str())
+        .collect();
+    assert_eq!(names, [played.as_str()], "only the session that moved is listed");
+}
+
 /// The body of a GET, as bytes.
 async fn download(addr: SocketAddr, path: &str) -> Vec<u8> {
     use tokio::io::{AsyncReadExt, AsyncWriteExt};

@@ -200,6 +200,16 @@ try {
       { timeout: 2000 },
     );
   }
+  // The scene edited in the page: a box added in the form and applied is drawn and said.
+  await page.click("#scene-add");
+  await page.click("#scene-apply");
+  await page.waitForFunction(() => window.consoleState.snapshot().drawn.boxes.length === 2, null, { timeout: 2000 });
+  await page.waitForFunction(() => /Scene changed \(2 boxes\)/.test(document.querySelector("#messages")?.textContent ?? ""), null, {
+    timeout: 2000,
+  });
+  const served = await (await fetch(`${url}/api/scene`)).json();
+  assert.equal(served.box.length, 2, "the server runs the edited scene");
+  assert.deepEqual((await page.evaluate(() => window.consoleState.snapshot().drawn.boxes)).map((b) => b.center), served.box.map((b) => b.center));
   await page.waitForFunction(() => window.consoleState.snapshot().plotted > 5, null, { timeout: 5000 });
   const restarted = await page.evaluate(() => window.consoleState.snapshot());
   restarted.frame.lanes.forEach((l, lane) => close(restarted.drawn.tools[lane], l.p_e, `lane ${lane} tool0 after the scene change`));
