@@ -38,6 +38,7 @@ pub mod record;
 pub mod reference;
 pub mod robot;
 pub mod scene;
+pub mod shield;
 pub mod sim;
 pub mod sync;
 pub mod train;

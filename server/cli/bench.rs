@@ -30,6 +30,8 @@ pub enum BenchCommand {
     Serve(super::bench_serve::ServeBenchArgs),
     /// The E-STOP with a stopped and a slow arm: time to its acknowledgement.
     Estop(super::bench_estop::EstopBenchArgs),
+    /// The safety shield: time per call at 500 Hz, collisions of `direct` with and without it.
+    Shield(super::bench_shield::ShieldBenchArgs),
 }
 
 #[derive(Args, Debug)]
@@ -250,6 +252,7 @@ pub fn run(command: &BenchCommand) -> Result<()> {
         BenchCommand::Drl(args) => bench_drl(args),
         BenchCommand::Serve(args) => super::bench_serve::run(args),
         BenchCommand::Estop(args) => super::bench_estop::run(args),
+        BenchCommand::Shield(args) => super::bench_shield::run(args),
     }
 }
 

@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod bench_estop;
 pub mod bench_serve;
+pub mod bench_shield;
 pub mod eval;
 pub mod run;
 pub mod serve;

@@ -183,3 +183,38 @@ fn a_reference_shorter_than_a_period_is_refused() {
     let err = episode::run(&s, &short, &mut direct(&s), &mut sim_link(&s), &mut |_| {}).expect_err("too short");
     assert!(matches!(err, EpisodeError::EmptyReference));
 }
+
+/// A console lane's figures: contacts count runs of steps in contact, not ticks, and the mean
+/// compute time is over the steps so far.
+#[test]
+fn running_figures_count_contacts_as_events_and_average_compute_times() {
+    let s = setup();
+    let trace = through_box_trace();
+    let log = episode::run(&s, &trace, &mut direct(&s), &mut sim_link(&s), &mut |_| {}).expect("runs");
+    let mut tally = episode::Tally::running();
+    for row in &log.steps {
+        tally.add(row);
+    }
+    let figures = tally.figures();
+    let runs = log
+        .steps
+        .iter()
+        .enumerate()
+        .filter(|(i, row)| row.collision && (*i == 0 || !log.steps[i - 1].collision))
+        .count();
+    assert!(
+        runs >= 1 && figures.collision_steps > runs,
+        "{runs} contacts over {} ticks",
+        figures.collision_steps
+    );
+    assert_eq!(figures.contact_events, runs);
+    assert_eq!(figures.collision_steps, log.summary.collisions);
+    let mean = log.steps.iter().map(|r| r.compute_us).sum::<f64>() / log.steps.len() as f64;
+    assert!(
+        (figures.compute_mean_us - mean).abs() < 1e-9,
+        "{} vs {mean}",
+        figures.compute_mean_us
+    );
+    assert!(figures.compute_max_us >= figures.compute_mean_us);
+    assert_eq!(figures.returns, log.summary.returns);
+}

@@ -24,6 +24,7 @@ mod record;
 mod reward;
 mod rtde;
 mod scene;
+mod shield;
 mod sim;
 mod sim_robot;
 mod traces;

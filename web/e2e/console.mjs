@@ -130,8 +130,10 @@ try {
   assert.equal(await page.locator("#summary tr").count(), 2);
   assert.ok((await page.locator(".plot canvas").count()) >= 9, "shared and per-lane plots");
   // What is drawn is where the loop says: every tool0 at its p_e, the marker at p_d, the scene.
+  let worstDrawn = 0;
   const close = (a, b, what, tolerance = 0.001) => {
     const d = Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    worstDrawn = Math.max(worstDrawn, d);
     assert.ok(d <= tolerance, `${what}: drawn ${JSON.stringify(a)}, streamed ${JSON.stringify(b)} (${(d * 1000).toFixed(2)} mm apart)`);
   };
   for (let i = 0; i < 3; i++) {
@@ -337,7 +339,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

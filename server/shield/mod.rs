@@ -1,0 +1,304 @@
+//! The safety shield (issue 19): a model-based filter between any controller's joint-speed
+//! command u_nom and the link, so that safety no longer depends on the controller (a policy
+//! trained in one scene, a baseline that ignores obstacles). Each call solves the control
+//! barrier function QP of OSCBF (Morton & Pavone 2025) over the six joint speeds u:
+//!
+//! ```text
+//! minimise   ½ (u − u_nom)ᵀ W (u − u_nom),   W = I + β JᵀJ        (J: the tool's Jacobian)
+//! s.t.       ∇h_i(q) · u ≥ −α (h_i(q) − margin)   for every (cover sphere, obstacle) pair i
+//!                                                 with h_i < activation
+//!            u_j ≥ −α_q (q_j − q_lo,j),  u_j ≤ α_q (q_hi,j − q_j)   (position limits as barriers)
+//!            |u_j| ≤ v_max,j,  |u_j − u_prev,j| ≤ a_max,j Δt           (speed and acceleration)
+//! ```
+//!
+//! h_i is the exact distance from sphere i (its centre c, radius r) to the table plane or an
+//! axis-aligned box, minus r; ∇h_i = n_iᵀ J_c with n_i the unit direction from the obstacle's
+//! nearest point to c and J_c the centre's point Jacobian. β makes a correction that changes the
+//! tool's velocity cost more than one in the null space, so the tool stays on the operator's path
+//! as long as the arm can keep it there, and the arm slides along an obstacle instead of stopping.
+//!
+//! Transparent in free space: with no pair inside the activation distance and no joint near a
+//! limit, the command passes unchanged. Always defined: when the QP cannot be solved with the
+//! acceleration bounds it is solved without them (the link's limiter then spreads the change),
+//! and when that fails too the shield commands a stop — never u_nom.
+
+pub mod trial;
+
+use std::sync::Arc;
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::{Matrix6, Point3, RowVector6, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::checks::{OutOfRange, within};
+use crate::robot::{Arm, ArmPose, DOF, JointVector, SphereCover};
+use crate::scene::Scene;
+
+/// The shield's parameters (`[shield]` in `urdf/params.toml` once it is wired in).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ShieldParams {
+    /// Pairs closer than this (m) are constrained; farther ones cannot matter within a call.
+    pub activation_m: f64,
+    /// Clearance (m) the barrier keeps: h ≥ margin in steady state. Covers the servo's lag.
+    pub margin_m: f64,
+    /// α (1/s): how fast h may shrink towards the margin (ḣ ≥ −α (h − margin)).
+    pub alpha: f64,
+    /// α_q (1/s) of the joint position barriers.
+    pub joint_alpha: f64,
+    /// Joints closer than this to a limit (rad) switch the shield on.
+    pub joint_activation_rad: f64,
+    /// β (s²/m²·…): the weight of the tool's velocity change in W = I + β JᵀJ.
+    pub tool_weight: f64,
+}
+
+impl Default for ShieldParams {
+    fn default() -> Self {
+        Self {
+            activation_m: 0.15,
+            margin_m: 0.02,
+            alpha: 8.0,
+            joint_alpha: 4.0,
+            joint_activation_rad: 0.3,
+            tool_weight: 50.0,
+        }
+    }
+}
+
+impl ShieldParams {
+    pub fn validate(&self) -> Result<(), OutOfRange> {
+        within("shield.activation_m", self.activation_m, 0.01..=1.0)?;
+        within("shield.margin_m", self.margin_m, 0.0..=self.activation_m)?;
+        within("shield.alpha", self.alpha, 0.1..=1000.0)?;
+        within("shield.joint_alpha", self.joint_alpha, 0.1..=1000.0)?;
+        within("shield.joint_activation_rad", self.joint_activation_rad, 0.0..=1.0)?;
+        within("shield.tool_weight", self.tool_weight, 0.0..=1e6)
+    }
+}
+
+/// What the shield did with one command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    /// Nothing near: the command passed unchanged.
+    Free,
+    /// The QP ran; the command is its solution (possibly equal to u_nom).
+    Filtered,
+    /// Solved without the acceleration bounds (they made the barrier infeasible).
+    Relaxed,
+    /// No safe command was found: stop.
+    Stopped,
+}
+
+/// One filtered command.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shielded {
+    pub u: JointVector,
+    pub verdict: Verdict,
+    /// Barrier rows in the QP (obstacle pairs and joint limits).
+    pub constraints: usize,
+    /// The smallest h over the pairs the joints can change (m); +∞ with none.
+    pub min_h: f64,
+}
+
+/// Below this ‖∇h‖ (m/rad) a pair cannot be changed by the joints at this configuration.
+const MIN_GRADIENT: f64 = 1e-6;
+
+/// Distance from a sphere's centre to an obstacle and the unit direction that increases it.
+fn distance_to_box(c: &Point3<f64>, center: &Point3<f64>, half: &Vector3<f64>) -> (f64, Vector3<f64>) {
+    let d = c - center;
+    let outside = d.abs() - half;
+    if outside.max() > 0.0 {
+        let nearest = Point3::from(d.zip_map(half, |v, h| v.clamp(-h, h))) + center.coords;
+        let v = c - nearest;
+        let dist = v.norm();
+        if dist > 1e-12 {
+            return (dist, v / dist);
+        }
+    }
+    // Inside (or on the surface): out through the nearest face.
+    let axis = outside.imax();
+    let mut n = Vector3::zeros();
+    n[axis] = if d[axis] >= 0.0 { 1.0 } else { -1.0 };
+    (outside[axis], n)
+}
+
+/// The shield for one arm, cover and scene.
+pub struct Shield {
+    arm: Arc<Arm>,
+    cover: Arc<SphereCover>,
+    scene: Arc<Scene>,
+    params: ShieldParams,
+    pose: ArmPose,
+}
+
+impl Shield {
+    pub fn new(arm: Arc<Arm>, cover: Arc<SphereCover>, scene: Arc<Scene>, params: ShieldParams) -> Self {
+        let pose = arm.pose(&JointVector::zeros());
+        Self {
+            arm,
+            cover,
+            scene,
+            params,
+            pose,
+        }
+    }
+
+    /// The barrier rows at `q`: (∇h, α(h − margin)) for every pair inside the activation distance,
+    /// and the smallest h.
+    fn barriers(&mut self, q: &JointVector) -> (Vec<(RowVector6<f64>, f64)>, f64) {
+        self.arm.pose_into(q, &mut self.pose);
+        let p = self.params;
+        let mut rows = Vec::new();
+        let mut min_h = f64::INFINITY;
+        for sphere in self.cover.spheres() {
+            let c = self.pose.link(sphere.link) * sphere.center;
+            let mut pairs: Vec<(f64, Vector3<f64>)> = Vec::with_capacity(self.scene.boxes.len() + 1);
+            if let Some(table) = self.scene.table {
+                pairs.push((c.z - table.height, Vector3::z()));
+            }
+            for b in &self.scene.boxes {
+                pairs.push(distance_to_box(&c, &b.center, &b.half_extents()));
+            }
+            let mut jacobian = None;
+            for (dist, n) in pairs {
+                let h = dist - sphere.radius;
+                if h >= p.activation_m {
+                    min_h = min_h.min(h);
+                    continue;
+                }
+                let j = *jacobian.get_or_insert_with(|| self.arm.point_jacobian(&self.pose, sphere.link, &c));
+                let gradient = n.transpose() * j;
+                // A pair no joint can change (a sphere on the base, the shoulder above the
+                // table it turns parallel to) is not the arm's to avoid; the exact clearance
+                // of the reward leaves such pairs out too.
+                if gradient.norm() < MIN_GRADIENT {
+                    continue;
+                }
+                min_h = min_h.min(h);
+                rows.push((gradient, p.alpha * (h - p.margin_m)));
+            }
+        }
+        (rows, min_h)
+    }
+
+    /// Filters `u_nom` at joint positions `q`, the last command sent being `u_prev` and the next
+    /// check `dt` seconds away.
+    pub fn filter(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector, dt: f64) -> Shielded {
+        let limits = self.arm.limits().clone();
+        let p = self.params;
+        let (rows, min_h) = self.barriers(q);
+        let near_limit = (0..DOF).any(|j| {
+            q[j] - limits.lower[j] < p.joint_activation_rad || limits.upper[j] - q[j] < p.joint_activation_rad
+        });
+        if rows.is_empty() && !near_limit {
+            return Shielded {
+                u: *u_nom,
+                verdict: Verdict::Free,
+                constraints: 0,
+                min_h,
+            };
+        }
+        let constraints = rows.len() + 2 * DOF;
+        let jacobian = self
+            .arm
+            .point_jacobian(&self.pose, self.arm.tool_link(), &self.arm_tool_position());
+        let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
+        // Bounds on each speed: the speed limit, the position barrier, and (first) the reach of
+        // one acceleration-limited change from the last command.
+        let bounds = |accel: bool| -> Vec<(f64, f64)> {
+            (0..DOF)
+                .map(|j| {
+                    let v = limits.velocity[j];
+                    let mut lo = (-v).max(-p.joint_alpha * (q[j] - limits.lower[j]));
+                    let mut hi = v.min(p.joint_alpha * (limits.upper[j] - q[j]));
+                    if accel {
+                        let reach = limits.acceleration[j] * dt;
+                        lo = lo.max(u_prev[j] - reach);
+                        hi = hi.min(u_prev[j] + reach);
+                    }
+                    (lo, hi)
+                })
+                .collect()
+        };
+        for (accel, verdict) in [(true, Verdict::Filtered), (false, Verdict::Relaxed)] {
+            if let Some(u) = solve(&weight, u_nom, &rows, &bounds(accel)) {
+                return Shielded {
+                    u,
+                    verdict,
+                    constraints,
+                    min_h,
+                };
+            }
+        }
+        Shielded {
+            u: JointVector::zeros(),
+            verdict: Verdict::Stopped,
+            constraints,
+            min_h,
+        }
+    }
+
+    fn arm_tool_position(&self) -> Point3<f64> {
+        Point3::from(self.pose.link(self.arm.tool_link()).translation.vector)
+    }
+}
+
+/// The QP in clarabel's form: P = W (upper triangle), q = −W u_nom; each barrier row
+/// −∇h u ≤ α(h − margin) and each bound as two rows, in the nonnegative cone. `None` when it
+/// is not solved to a finite point.
+fn solve(
+    weight: &Matrix6<f64>,
+    u_nom: &JointVector,
+    rows: &[(RowVector6<f64>, f64)],
+    bounds: &[(f64, f64)],
+) -> Option<JointVector> {
+    if bounds.iter().any(|(lo, hi)| lo > hi) {
+        return None;
+    }
+    let n = DOF;
+    let m = rows.len() + 2 * n;
+    // P: upper triangle, column by column.
+    let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
+    for col in 0..n {
+        for row in 0..=col {
+            rowval.push(row);
+            nzval.push(weight[(row, col)]);
+        }
+        colptr.push(rowval.len());
+    }
+    let p = CscMatrix::new(n, n, colptr, rowval, nzval);
+    let q: Vec<f64> = (-(weight * u_nom)).iter().copied().collect();
+    // A: dense columns over the barrier rows, then +e_j (u_j ≤ hi) and −e_j (−u_j ≤ −lo).
+    let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
+    for col in 0..n {
+        for (i, (gradient, _)) in rows.iter().enumerate() {
+            rowval.push(i);
+            nzval.push(-gradient[col]);
+        }
+        rowval.push(rows.len() + col);
+        nzval.push(1.0);
+        rowval.push(rows.len() + n + col);
+        nzval.push(-1.0);
+        colptr.push(rowval.len());
+    }
+    let a = CscMatrix::new(m, n, colptr, rowval, nzval);
+    let mut b: Vec<f64> = rows.iter().map(|(_, rhs)| *rhs).collect();
+    b.extend(bounds.iter().map(|(_, hi)| *hi));
+    b.extend(bounds.iter().map(|(lo, _)| -lo));
+    let cones = [SupportedConeT::NonnegativeConeT(m)];
+    let settings = DefaultSettings {
+        verbose: false,
+        max_iter: 50,
+        ..DefaultSettings::default()
+    };
+    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
+    solver.solve();
+    let solution = &solver.solution;
+    if !matches!(solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+        return None;
+    }
+    let u = JointVector::from_iterator(solution.x.iter().copied());
+    u.iter().all(|v| v.is_finite()).then_some(u)
+}

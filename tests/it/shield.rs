@@ -1,0 +1,133 @@
+//! The safety shield (issue 19, first part): transparent in free space, stops a controller that
+//! drives into the box short of it, moves an arm that starts inside its margin out, and stops
+//! (never passes the command through) when no safe command exists.
+
+use nalgebra::Point3;
+use shared_control::config::Setup;
+use shared_control::robot::JointVector;
+use shared_control::scene::{BoxObstacle, Scene};
+use shared_control::shield::{Shield, ShieldParams, Verdict, trial};
+
+use crate::common::{setup, through_box_trace};
+
+fn shield(s: &Setup, params: ShieldParams) -> Shield {
+    Shield::new(s.arm.clone(), s.cover.clone(), s.scene.clone(), params)
+}
+
+#[test]
+fn with_nothing_near_the_command_passes_unchanged() {
+    let s = setup().with_scene(Scene {
+        table: None,
+        boxes: Vec::new(),
+    });
+    let mut shield = shield(&s, ShieldParams::default());
+    let home = s.params.episode.home;
+    let u = JointVector::from_column_slice(&[0.3, -0.2, 0.1, 0.5, -0.4, 0.25]);
+    let out = shield.filter(&home, &u, &u, 0.002);
+    assert_eq!(out.verdict, Verdict::Free);
+    assert_eq!(out.u, u, "bit for bit");
+    assert_eq!(out.constraints, 0);
+}
+
+/// `direct` along the trace that runs through the box, with the shield between it and the arm at
+/// every 2 ms sub-step: it touches nothing, while unshielded it hits the box.
+#[test]
+fn a_controller_driving_into_the_box_is_stopped_short_of_it() {
+    let s = setup();
+    let trace = through_box_trace();
+    let targets = trace.resample(s.period());
+    let run = |shielded: bool| {
+        let mut shield = shield(&s, ShieldParams::default());
+        let mut controller = s.plant().direct();
+        trial::run_substepped(
+            &s.arm_setup(),
+            &s.scene,
+            &s.clearance,
+            &mut controller,
+            &targets,
+            25,
+            shielded.then_some(&mut shield),
+        )
+        .expect("simulated")
+    };
+    let raw = run(false);
+    assert!(raw.collision_substeps > 0, "unshielded, direct hits the box");
+    let shielded = run(true);
+    assert_eq!(
+        shielded.collision_substeps, 0,
+        "shielded, nothing is touched (closest {} m)",
+        shielded.min_distance_m
+    );
+    assert_eq!(shielded.stopped, 0, "a safe command exists at every sub-step");
+    assert!(shielded.filtered > 0, "the shield acted");
+    assert_eq!(shielded.calls, targets.len() * 25);
+}
+
+/// The scene with one box whose face is `gap` metres from the tool-most sphere at home.
+fn box_beside_the_tool(s: &Setup, gap: f64) -> (Setup, Point3<f64>) {
+    let home = s.params.episode.home;
+    let pose = s.arm.pose(&home);
+    let (centre, radius) = s
+        .cover
+        .world_spheres(&pose)
+        .max_by(|a, b| a.0.z.total_cmp(&b.0.z))
+        .expect("a sphere");
+    let size = 0.1;
+    let b = BoxObstacle {
+        name: "beside".into(),
+        center: Point3::new(centre.x, centre.y, centre.z + radius + gap + size / 2.0),
+        size: nalgebra::Vector3::new(size, size, size),
+    };
+    let scene = Scene {
+        table: None,
+        boxes: vec![b],
+    };
+    (s.with_scene(scene), centre)
+}
+
+#[test]
+fn an_arm_started_inside_the_margin_is_moved_out() {
+    let (s, _) = box_beside_the_tool(&setup(), 0.005);
+    let params = ShieldParams::default();
+    let mut shield = shield(&s, params);
+    let mut q = s.params.episode.home;
+    let first = shield.filter(&q, &JointVector::zeros(), &JointVector::zeros(), 0.002);
+    assert!(
+        first.min_h < params.margin_m,
+        "starts inside the margin: h = {}",
+        first.min_h
+    );
+    let mut u_prev = JointVector::zeros();
+    let mut h = first.min_h;
+    for _ in 0..500 {
+        let out = shield.filter(&q, &JointVector::zeros(), &u_prev, 0.002);
+        assert_ne!(out.verdict, Verdict::Stopped);
+        q += out.u * 0.002;
+        u_prev = out.u;
+        h = out.min_h;
+    }
+    assert!(
+        h > first.min_h + 0.5 * (params.margin_m - first.min_h),
+        "h grew from {} towards the margin {}: {h}",
+        first.min_h,
+        params.margin_m
+    );
+}
+
+#[test]
+fn with_no_safe_command_it_stops_and_never_passes_the_command_through() {
+    // A box the tool-most sphere is inside of, and a barrier asking for more speed out of it
+    // than the joints have.
+    let (s, _) = box_beside_the_tool(&setup(), -0.06);
+    let params = ShieldParams {
+        alpha: 1000.0,
+        ..ShieldParams::default()
+    };
+    let mut shield = shield(&s, params);
+    let home = s.params.episode.home;
+    let u_nom = JointVector::from_element(0.5);
+    let out = shield.filter(&home, &u_nom, &JointVector::zeros(), 0.002);
+    assert_eq!(out.verdict, Verdict::Stopped, "{out:?}");
+    assert_eq!(out.u, JointVector::zeros());
+    assert!(out.min_h < 0.0);
+}
