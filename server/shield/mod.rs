@@ -18,7 +18,8 @@
 //! as long as the arm can keep it there, and the arm slides along an obstacle instead of stopping.
 //!
 //! Transparent in free space: with no pair inside the activation distance and no joint near a
-//! limit, the command passes unchanged. Always defined: when the QP cannot be solved with the
+//! limit, the command passes unchanged; so does one that already meets every constraint (it is
+//! the QP's solution), without solving. Always defined: when the QP cannot be solved with the
 //! acceleration bounds it is solved without them (the link's limiter then spreads the change),
 //! and when that fails too the shield commands a stop — never u_nom.
 
@@ -83,6 +84,9 @@ impl ShieldParams {
 pub enum Verdict {
     /// Nothing near: the command passed unchanged.
     Free,
+    /// Constraints were near, and the command met all of them: it passed unchanged (it is the
+    /// QP's solution, without solving it).
+    Checked,
     /// The QP ran; the command is its solution (possibly equal to u_nom).
     Filtered,
     /// Solved without the acceleration bounds (they made the barrier infeasible).
@@ -222,6 +226,17 @@ impl Shield {
                 })
                 .collect()
         };
+        let bounded = bounds(true);
+        let safe = rows.iter().all(|(gradient, rhs)| -(gradient * u_nom)[0] <= *rhs)
+            && bounded.iter().zip(u_nom.iter()).all(|((lo, hi), u)| lo <= u && u <= hi);
+        if safe {
+            return Shielded {
+                u: *u_nom,
+                verdict: Verdict::Checked,
+                constraints,
+                min_h,
+            };
+        }
         for (accel, verdict) in [(true, Verdict::Filtered), (false, Verdict::Relaxed)] {
             if let Some(u) = solve(&weight, u_nom, &rows, &bounds(accel)) {
                 return Shielded {

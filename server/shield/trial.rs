@@ -67,7 +67,7 @@ pub fn run_substepped(
                     figures.call_us.push(started.elapsed().as_secs_f64() * 1e6);
                     figures.calls += 1;
                     match out.verdict {
-                        Verdict::Free => {}
+                        Verdict::Free | Verdict::Checked => {}
                         Verdict::Filtered => figures.filtered += 1,
                         Verdict::Relaxed => figures.relaxed += 1,
                         Verdict::Stopped => figures.stopped += 1,

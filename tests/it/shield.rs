@@ -131,3 +131,20 @@ fn with_no_safe_command_it_stops_and_never_passes_the_command_through() {
     assert_eq!(out.u, JointVector::zeros());
     assert!(out.min_h < 0.0);
 }
+
+#[test]
+fn near_an_obstacle_a_command_that_keeps_clear_passes_unchanged() {
+    let (s, _) = box_beside_the_tool(&setup(), 0.06);
+    let params = ShieldParams::default();
+    let mut shield = shield(&s, params);
+    let home = s.params.episode.home;
+    let still = shield.filter(&home, &JointVector::zeros(), &JointVector::zeros(), 0.002);
+    assert!(
+        still.min_h > params.margin_m && still.min_h < params.activation_m,
+        "h = {}",
+        still.min_h
+    );
+    assert_eq!(still.verdict, Verdict::Checked);
+    assert_eq!(still.u, JointVector::zeros());
+    assert!(still.constraints > 0);
+}
