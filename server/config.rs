@@ -17,6 +17,7 @@ use crate::link::ArmSetup;
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
+use crate::shield::{Shield, ShieldParams};
 use crate::sim::ServoParams;
 
 /// The default files, as shipped under `urdf/`.
@@ -91,6 +92,9 @@ pub struct Params {
     /// Bounds on the references a console session follows.
     #[serde(default)]
     pub targets: TargetParams,
+    /// The safety shield's barrier (`[shield]`; its defaults when the section is absent).
+    #[serde(default)]
+    pub shield: ShieldParams,
 }
 
 impl Params {
@@ -115,7 +119,8 @@ impl Params {
         self.direct.validate()?;
         self.mpc.validate(period)?;
         self.naf.validate()?;
-        self.targets.validate()
+        self.targets.validate()?;
+        self.shield.validate()
     }
 }
 
@@ -268,6 +273,16 @@ impl Setup {
             period: self.period(),
             home: self.params.episode.home,
         }
+    }
+
+    /// The safety shield for this arm, cover and scene.
+    pub fn shield(&self) -> Shield {
+        Shield::new(
+            self.arm.clone(),
+            self.cover.clone(),
+            self.scene.clone(),
+            self.params.shield,
+        )
     }
 
     /// Every controller for this setup, the DRL one with the policy in `policy_dir` (the

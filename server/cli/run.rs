@@ -11,8 +11,9 @@ use clap::Args;
 use shared_control::config::Setup;
 use shared_control::control::ControllerKind;
 use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
-use shared_control::link::{LinkSpec, SimLink};
+use shared_control::link::{LinkSpec, RobotLink, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
+use shared_control::shield::{self, link::ShieldedLink};
 
 use super::setup::{RobotArgs, SetupArgs, TraceArgs};
 
@@ -40,9 +41,19 @@ pub struct RunArgs {
     /// Write a Rerun recording of the episode to this file (open it with `rerun FILE.rrd`).
     #[arg(long, value_name = "FILE.rrd")]
     pub record: Option<PathBuf>,
+    /// The safety shield between the controller and the simulated arm, filtering every 2 ms
+    /// sub-step (off by default, so that the paper's numbers stay what they are).
+    #[arg(long, value_enum, default_value_t = Switch::Off)]
+    pub shield: Switch,
     /// Print the summary as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Switch {
+    On,
+    Off,
 }
 
 pub fn run(args: &RunArgs) -> Result<()> {
@@ -77,10 +88,20 @@ pub fn run(args: &RunArgs) -> Result<()> {
     // On the simulator the result must not depend on the machine's load; on a real arm every
     // command must be in time for its tick.
     let spec = LinkSpec::from_robot(args.robot.address()?);
-    let mut link = spec.open(&setup.arm_setup()).with_context(|| match &spec {
-        LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
-        LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
-    })?;
+    let mut link: Box<dyn RobotLink> = match (&spec, args.shield) {
+        (LinkSpec::Sim, Switch::On) => Box::new(ShieldedLink::simulated(
+            &setup.arm_setup(),
+            setup.shield(),
+            shield::link::SUBSTEPS,
+        )),
+        (LinkSpec::Rtde(_), Switch::On) => anyhow::bail!(
+            "--shield on drives the simulated arm only so far: the shield in the RTDE link is not built yet (run with --shield off)"
+        ),
+        (_, Switch::Off) => spec.open(&setup.arm_setup()).with_context(|| match &spec {
+            LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
+            LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
+        })?,
+    };
     let log = if spec.is_real_time() {
         let mut controller = controllers.build_real_time(args.controller);
         episode::run_in_real_time(&setup, &trace, controller.as_mut(), link.as_mut(), &mut on_step)?
@@ -216,5 +237,22 @@ fn print_summary(out: &mut impl Write, s: &Summary) -> Result<()> {
         "compute      mean {:.1} µs, p50 {:.1}, p99 {:.1}, max {:.1}",
         c.mean, c.p50, c.p99, c.max
     )?;
+    if let Some(f) = s.controller_report.get("shield") {
+        let number = |key: &str| f[key].as_f64().unwrap_or(f64::NAN);
+        writeln!(
+            out,
+            "shield       {} of {} sub-steps changed ({} ticks; {} relaxed, {} stopped), |u − u_nom| mean {:.3} max {:.3} rad/s; per call mean {:.1} µs, p99 {:.0}, max {:.0}",
+            number("modified_substeps"),
+            number("calls"),
+            number("modified_ticks"),
+            number("relaxed_substeps"),
+            number("stopped_substeps"),
+            number("correction_mean"),
+            number("correction_max"),
+            number("compute_mean_us"),
+            number("compute_p99_us"),
+            number("compute_max_us"),
+        )?;
+    }
     Ok(())
 }

@@ -303,6 +303,11 @@ impl<'a> Episode<'a> {
         self.controller.report()
     }
 
+    /// The link's own figures (the shield's), for the summary.
+    pub fn link_report(&self) -> Option<(&'static str, serde_json::Value)> {
+        self.link.report()
+    }
+
     pub fn controller_name(&self) -> &str {
         self.controller.name()
     }
@@ -362,7 +367,10 @@ fn run_paced(
     episode.stop()?;
 
     let mut summary = tally.summary(episode.controller_name(), reference.name(), period);
-    if let Some((key, report)) = episode.controller_report() {
+    for (key, report) in [episode.controller_report(), episode.link_report()]
+        .into_iter()
+        .flatten()
+    {
         summary.controller_report.insert(key.to_owned(), report);
     }
     Ok(EpisodeLog { steps, summary })

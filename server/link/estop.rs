@@ -118,4 +118,8 @@ impl RobotLink for HaltedLink {
     fn stop(&mut self) -> Result<(), LinkError> {
         self.inner.stop()
     }
+
+    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+        self.inner.report()
+    }
 }

@@ -99,4 +99,10 @@ pub trait RobotLink: Send {
 
     /// Brings the arm to a controlled stop (decelerating within the acceleration limits).
     fn stop(&mut self) -> Result<(), LinkError>;
+
+    /// Figures of this link's own for the episode summary, under a key of its own (the
+    /// shield's under `"shield"`).
+    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+        None
+    }
 }

@@ -23,6 +23,7 @@
 //! acceleration bounds it is solved without them (the link's limiter then spreads the change),
 //! and when that fails too the shield commands a stop — never u_nom.
 
+pub mod link;
 pub mod trial;
 
 use std::sync::Arc;

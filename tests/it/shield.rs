@@ -8,7 +8,7 @@ use shared_control::robot::JointVector;
 use shared_control::scene::{BoxObstacle, Scene};
 use shared_control::shield::{Shield, ShieldParams, Verdict, trial};
 
-use crate::common::{setup, through_box_trace};
+use crate::common::{setup, shared_control, through_box_trace};
 
 fn shield(s: &Setup, params: ShieldParams) -> Shield {
     Shield::new(s.arm.clone(), s.cover.clone(), s.scene.clone(), params)
@@ -147,4 +147,53 @@ fn near_an_obstacle_a_command_that_keeps_clear_passes_unchanged() {
     assert_eq!(still.verdict, Verdict::Checked);
     assert_eq!(still.u, JointVector::zeros());
     assert!(still.constraints > 0);
+}
+
+/// `run --shield on`: `direct`, which hits the table and the box on this set1 trace, touches
+/// nothing, and the summary carries the shield's figures; a real arm is refused until the
+/// shield runs in the RTDE link.
+#[test]
+fn run_with_the_shield_on_touches_nothing_and_reports_it() {
+    let run = |shield: &str| {
+        let o = shared_control(&[
+            "run",
+            "--controller",
+            "direct",
+            "--synth",
+            "set1",
+            "--seed",
+            "3",
+            "--shield",
+            shield,
+            "--json",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).expect("the summary is JSON")
+    };
+    let raw = run("off");
+    assert!(raw["collisions"].as_u64().expect("collisions") > 0, "{raw}");
+    assert!(raw.get("shield").is_none(), "no shield figures without the shield");
+    let shielded = run("on");
+    assert_eq!(shielded["collisions"], 0, "{shielded}");
+    let figures = &shielded["shield"];
+    assert_eq!(
+        figures["calls"],
+        800 * 25,
+        "every 2 ms sub-step of the 40 s episode: {figures}"
+    );
+    assert!(figures["modified_substeps"].as_u64().expect("a count") > 0, "{figures}");
+    assert_eq!(figures["stopped_substeps"], 0, "{figures}");
+    assert!(figures["compute_p99_us"].as_f64().expect("a time") > 0.0, "{figures}");
+
+    let o = shared_control(&[
+        "run",
+        "--controller",
+        "direct",
+        "--shield",
+        "on",
+        "--robot",
+        "ur://127.0.0.1",
+    ]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("the shield in the RTDE link is not built yet"));
 }
