@@ -16,7 +16,7 @@ use shared_control::eval::{self, Plan, Shard, TraceSource};
 use shared_control::record::RecordFile;
 use shared_control::reference::synth::TraceSet;
 
-use super::setup::{SetupArgs, check_duration};
+use super::setup::{SetupArgs, Switch, check_duration};
 
 #[derive(Args, Debug)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -67,6 +67,10 @@ pub struct EvalRunArgs {
     /// a lane per controller. About 1 MB per trace and controller for 40 s traces.
     #[arg(long, value_name = "FILE.rrd")]
     pub record: Option<PathBuf>,
+    /// Filter every command with the safety shield at 2 ms sub-steps (off by default: the
+    /// paper's tables are without it).
+    #[arg(long, value_enum, default_value_t = Switch::Off)]
+    pub shield: Switch,
     /// Print the aggregate as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
@@ -181,6 +185,7 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
         controllers: controllers_in_order,
         source,
         setup: setup_description(args)?,
+        shield: args.shield == Switch::On,
     };
     let setup = args.setup.load()?;
     let controllers = setup.controllers(args.policy.as_deref())?;

@@ -15,7 +15,7 @@ use shared_control::link::{LinkSpec, RobotLink, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
 use shared_control::shield::{self, link::ShieldedLink};
 
-use super::setup::{RobotArgs, SetupArgs, TraceArgs};
+use super::setup::{RobotArgs, SetupArgs, Switch, TraceArgs};
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
@@ -48,12 +48,6 @@ pub struct RunArgs {
     /// Print the summary as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum Switch {
-    On,
-    Off,
 }
 
 pub fn run(args: &RunArgs) -> Result<()> {

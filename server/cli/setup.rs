@@ -105,3 +105,10 @@ impl RobotArgs {
             .transpose()
     }
 }
+
+/// On or off (`--shield on|off`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Switch {
+    On,
+    Off,
+}

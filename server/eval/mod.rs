@@ -14,7 +14,7 @@ pub mod results;
 pub mod series;
 pub mod stats;
 
-use crate::link::SimLink;
+use crate::link::{RobotLink, SimLink};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -29,6 +29,7 @@ use crate::episode::{self, Summary};
 use crate::record::{RecordFile, Recording, RecordingTarget};
 use crate::reference::synth::{self, TraceSet};
 use crate::reference::{Trace, TraceError};
+use crate::shield::link::{SUBSTEPS, ShieldedLink};
 use series::Series;
 use stats::LatencyHistogram;
 
@@ -126,6 +127,10 @@ pub struct Plan {
     /// The files the setup came from (scene, parameters, robot, cover, policy), as the caller
     /// names them; shards merge only when this matches.
     pub setup: serde_json::Value,
+    /// Every command filtered by the safety shield at 2 ms sub-steps (`eval --shield on`); the
+    /// paper's tables are without it.
+    #[serde(default)]
+    pub shield: bool,
 }
 
 /// The i-th (from 0) of n disjoint slices of a plan's traces.
@@ -270,13 +275,12 @@ pub fn evaluate(
             });
             for (lane, &kind) in plan.controllers.iter().enumerate() {
                 let mut controller = controllers.build(kind);
-                let result = episode::run(
-                    setup,
-                    &trace,
-                    controller.as_mut(),
-                    &mut SimLink::at_home(&setup.arm_setup()),
-                    &mut |_| {},
-                );
+                let mut link: Box<dyn RobotLink> = if plan.shield {
+                    Box::new(ShieldedLink::simulated(&setup.arm_setup(), setup.shield(), SUBSTEPS))
+                } else {
+                    Box::new(SimLink::at_home(&setup.arm_setup()))
+                };
+                let result = episode::run(setup, &trace, controller.as_mut(), link.as_mut(), &mut |_| {});
                 let mut row = EpisodeRow {
                     set: t.set.clone(),
                     trace_index: t.index,

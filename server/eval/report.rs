@@ -55,6 +55,12 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
     let controllers: Vec<String> = r.plan.controllers.iter().map(|c| c.to_string()).collect();
     let sets = r.plan.source.sets();
     let _ = writeln!(md, "# Evaluation: {} on {}\n", controllers.join(", "), sets.join(", "));
+    if r.plan.shield {
+        let _ = writeln!(
+            md,
+            "**With the safety shield**: every command was filtered against the scene at 2 ms sub-steps (`--shield on`); the paper's tables are without it. Each episode's shield figures are under `shield` in `results.json`.\n"
+        );
+    }
     match &r.plan.source {
         TraceSource::Generated {
             trajectories,

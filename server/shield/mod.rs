@@ -60,7 +60,7 @@ impl Default for ShieldParams {
         Self {
             activation_m: 0.15,
             margin_m: 0.02,
-            alpha: 8.0,
+            alpha: 4.0,
             joint_alpha: 4.0,
             joint_activation_rad: 0.3,
             tool_weight: 50.0,

@@ -137,7 +137,7 @@ fn parameters_that_would_break_the_loop_are_refused_with_the_field() {
         ("substep_s = 0.002", "substep_s = 0.5", "servo.substep_s"),
         ("max_speed_m_s = 1.0", "max_speed_m_s = inf", "targets.max_speed_m_s"),
         ("gamma = 0.99", "gamma = 1.5", "naf.gamma"),
-        ("alpha = 8.0", "alpha = nan", "shield.alpha"),
+        ("alpha = 4.0", "alpha = nan", "shield.alpha"),
         ("margin_m = 0.02", "margin_m = 0.5", "shield.margin_m"),
         ("home = [3.3304,", "home = [1e10,", "episode.home[0]"),
     ] {

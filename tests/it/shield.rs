@@ -197,3 +197,45 @@ fn run_with_the_shield_on_touches_nothing_and_reports_it() {
     assert!(!o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("the shield in the RTDE link is not built yet"));
 }
+
+/// `eval --shield on`: every episode is shielded and carries the shield's figures; `direct`
+/// touches nothing on traces where it collides unshielded.
+#[test]
+fn a_shielded_evaluation_keeps_direct_clear_and_says_so() {
+    use shared_control::control::ControllerKind;
+    use shared_control::eval::{self, Plan, TraceSource};
+    use shared_control::reference::synth::TraceSet;
+
+    let s = setup();
+    let controllers = s.controllers(None).expect("shipped policy");
+    let plan = |shield: bool| Plan {
+        controllers: vec![ControllerKind::Direct],
+        source: TraceSource::Generated {
+            sets: vec![TraceSet::Set1],
+            trajectories: 2,
+            duration_s: 20.0,
+            seed: 5,
+        },
+        setup: serde_json::json!({ "scene": "embedded" }),
+        shield,
+    };
+    let collisions = |shield: bool| -> Vec<(usize, bool)> {
+        eval::evaluate(&plan(shield), None, &s, &controllers, None, &|| {})
+            .expect("runs")
+            .rows
+            .iter()
+            .map(|row| {
+                let summary = row.summary.as_ref().expect("the episode ran");
+                (summary.collisions, summary.controller_report.contains_key("shield"))
+            })
+            .collect()
+    };
+    let raw = collisions(false);
+    assert!(
+        raw.iter().any(|(c, _)| *c > 0),
+        "unshielded, direct collides on these traces: {raw:?}"
+    );
+    assert!(raw.iter().all(|(_, figures)| !figures));
+    let shielded = collisions(true);
+    assert!(shielded.iter().all(|(c, figures)| *c == 0 && *figures), "{shielded:?}");
+}
