@@ -69,6 +69,7 @@ pub struct Console {
     robot_seat: Arc<Mutex<()>>,
     site: SiteCheck,
     limits: ListenerLimits,
+    shield_live: bool,
     connections: Arc<Connections>,
 }
 
@@ -88,6 +89,8 @@ pub struct ConsoleOptions {
     pub allowed_hosts: Vec<String>,
     /// Connection cap and timeouts of the listener ([`listener`]).
     pub limits: ListenerLimits,
+    /// Live sessions' lanes run under the safety shield (`serve --shield`, on by default).
+    pub shield_live: bool,
 }
 
 /// Why a request was refused (the HTTP status is chosen in [`rest`]).
@@ -128,6 +131,7 @@ impl Console {
             access,
             allowed_hosts,
             limits,
+            shield_live,
         } = options;
         let home = setup.params.episode.home;
         let (frames, _) = broadcast::channel(FRAME_BUFFER);
@@ -153,6 +157,7 @@ impl Console {
             robot_seat: Arc::new(Mutex::new(())),
             site: SiteCheck::new(allowed_hosts),
             limits,
+            shield_live,
             connections: Arc::new(Connections::default()),
         });
         console.start_session(SessionSpec {
@@ -190,6 +195,7 @@ impl Console {
         let context = SessionContext {
             setup: read(&self.setup).clone(),
             controllers: read(&self.controllers).clone(),
+            shield_live: self.shield_live,
             operator: self.operator.clone(),
             frames: self.frames.clone(),
             started: self.started,

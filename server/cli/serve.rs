@@ -12,7 +12,7 @@ use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::embedded;
 use shared_control::record::store::RecordingStore;
 
-use super::setup::{RobotArgs, SetupArgs};
+use super::setup::{RobotArgs, SetupArgs, Switch};
 
 #[derive(Args, Debug)]
 pub struct ServeArgs {
@@ -22,6 +22,10 @@ pub struct ServeArgs {
     /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
     #[arg(long, value_name = "DIR")]
     pub policy: Option<PathBuf>,
+    /// The safety shield under every lane of a live session (simulated arms; 2 ms sub-steps).
+    /// Trace sessions play the controllers as they are.
+    #[arg(long, value_enum, default_value_t = Switch::On)]
+    pub shield: Switch,
     /// With `--robot`, sessions have one lane, which drives that arm.
     #[command(flatten)]
     pub robot: RobotArgs,
@@ -82,7 +86,14 @@ pub fn run(args: &ServeArgs) -> Result<()> {
                 max_connections: usize::from(args.max_connections),
                 ..ListenerLimits::default()
             },
+            shield_live: args.shield == Switch::On,
         };
+        if options.shield_live && options.robot.is_some() {
+            eprintln!(
+                "the safety shield does not run on real arms yet: live lanes on {} are not shielded",
+                args.robot.robot.as_deref().unwrap_or("the robot")
+            );
+        }
         if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
             anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");
         }

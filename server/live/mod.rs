@@ -114,6 +114,8 @@ pub struct SessionContext {
     pub setup: Setup,
     /// Its controllers (built for the same setup).
     pub controllers: Controllers,
+    /// Live sessions' lanes run under the safety shield (simulated arms only, so far).
+    pub shield_live: bool,
     /// A real arm (or `sim-robot`) for the session's single lane; `None`: simulated arms.
     pub robot: Option<RobotAddress>,
     pub operator: Arc<Mutex<Operator>>,
@@ -194,7 +196,8 @@ impl Session {
         let halt = Halt::new(context.estop.clone());
         let mut lanes: Vec<Lane> = Vec::with_capacity(spec.lanes.len());
         for (index, &kind) in spec.lanes.iter().enumerate() {
-            match spawn_lane(index, kind, context, &halt) {
+            let shielded = context.shield_live && matches!(spec.source, SourceSpec::Live);
+            match spawn_lane(index, kind, context, &halt, shielded) {
                 Ok(lane) => lanes.push(lane),
                 Err(e) => {
                     // The lanes already running end with their closed order channels.

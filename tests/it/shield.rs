@@ -239,3 +239,31 @@ fn a_shielded_evaluation_keeps_direct_clear_and_says_so() {
     let shielded = collisions(true);
     assert!(shielded.iter().all(|(c, figures)| *c == 0 && *figures), "{shielded:?}");
 }
+
+/// `serve` shields live sessions by default: their lanes say so in every frame; a trace
+/// session plays the controllers as they are.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn live_lanes_run_under_the_shield_and_trace_lanes_do_not() {
+    use crate::api::{next, send_json, start_console, websocket};
+    use shared_control::api::ConsoleOptions;
+
+    let options = ConsoleOptions {
+        shield_live: true,
+        ..ConsoleOptions::default()
+    };
+    let addr = start_console(setup().controllers(None).expect("shipped policy"), options).await;
+    let mut socket = websocket(addr).await;
+    let tick = next(&mut socket, "tick").await;
+    assert_eq!(tick["session"]["source"]["kind"], "live");
+    assert_eq!(tick["lanes"][0]["shielded"], true, "{}", tick["lanes"][0]);
+    let spec = serde_json::json!({ "lanes": ["direct"], "source": { "kind": "trace", "id": "set1:0" } });
+    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
+    assert_eq!(status, 201, "{session}");
+    loop {
+        let tick = next(&mut socket, "tick").await;
+        if tick["session"]["id"] == session["id"] {
+            assert_eq!(tick["lanes"][0]["shielded"], false);
+            break;
+        }
+    }
+}

@@ -116,6 +116,7 @@ try {
     { timeout: 10000 },
   );
   const before = await page.evaluate(() => window.consoleState.snapshot());
+  assert.ok(before.frame.lanes.every((l) => !l.shielded), "a trace session plays the controllers as they are");
   await page.waitForTimeout(2500);
   const after = await page.evaluate(() => window.consoleState.snapshot());
   assert.equal(after.frame.lanes.length, 2);
@@ -223,6 +224,9 @@ try {
   await page.waitForFunction(() => window.consoleState.snapshot().session?.source.kind === "live" && window.consoleState.snapshot().frame?.session.source.kind === "live", null, { timeout: 5000 });
   await page.waitForTimeout(500);
   const idle = await page.evaluate(() => window.consoleState.snapshot());
+  // `serve` shields live lanes by default, and the summary says so.
+  assert.ok(idle.frame.lanes.every((l) => l.shielded), "live lanes run under the shield");
+  assert.match(await page.textContent("#summary"), /1: drl \+shield/);
   await page.evaluate(() => document.activeElement?.blur());
   await page.keyboard.press("ArrowUp");
   await page.waitForTimeout(800);

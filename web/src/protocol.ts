@@ -36,6 +36,8 @@ export interface LaneFrame {
   missed_ticks: number;
   /** Commands computed too late for their tick, and replaced by a stop. */
   overruns: number;
+  /** The safety shield filters this lane's commands. */
+  shielded: boolean;
   error: string | null;
 }
 

@@ -73,7 +73,7 @@ export class Summary {
         return element(
           "tr",
           { "data-lane": String(i), "data-q": l.q.map((v) => v.toFixed(4)).join(",") },
-          element("td", { style: `color:${LANE_COLOURS[i % LANE_COLOURS.length]}` }, `${i + 1}: ${l.controller}${l.error ? ` (${l.error})` : ""}`),
+          element("td", { style: `color:${LANE_COLOURS[i % LANE_COLOURS.length]}` }, `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`),
           element("td", {}, show, solo),
           element("td", {}, l.J_n.toFixed(0)),
           element("td", {}, l.J_hat_n.toFixed(0)),
