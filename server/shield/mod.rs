@@ -19,9 +19,10 @@
 //!
 //! Transparent in free space: with no pair inside the activation distance and no joint near a
 //! limit, the command passes unchanged; so does one that already meets every constraint (it is
-//! the QP's solution), without solving. Always defined: when the QP cannot be solved with the
-//! acceleration bounds it is solved without them (the link's limiter then spreads the change),
-//! and when that fails too the shield commands a stop — never u_nom.
+//! the QP's solution), without solving. Always defined: when the barrier cannot be met within the
+//! acceleration limits, one slack on all barrier rows (paid for far above any correction) makes
+//! the command the hardest braking the joints can do, still within every bound the link's limiter
+//! enforces; when even that fails the shield commands a stop — never u_nom.
 
 pub mod link;
 pub mod trial;
@@ -90,7 +91,8 @@ pub enum Verdict {
     Checked,
     /// The QP ran; the command is its solution (possibly equal to u_nom).
     Filtered,
-    /// Solved without the acceleration bounds (they made the barrier infeasible).
+    /// The barrier could not be met within the acceleration limits (the arm came too fast):
+    /// the command brakes as hard as the joints can, the barrier softened by the least slack.
     Relaxed,
     /// No safe command was found: stop.
     Stopped,
@@ -106,6 +108,11 @@ pub struct Shielded {
     /// The smallest h over the pairs the joints can change (m); +∞ with none.
     pub min_h: f64,
 }
+
+/// The price of the barrier's slack per m/s, far above any correction's, and a small quadratic
+/// term on it: σ is non-zero only when the barrier cannot be met within the bounds.
+const SLACK_PRICE: f64 = 1e4;
+const SLACK_QUADRATIC: f64 = 1.0;
 
 /// Below this ‖∇h‖ (m/rad) a pair cannot be changed by the joints at this configuration.
 const MIN_GRADIENT: f64 = 1e-6;
@@ -210,24 +217,19 @@ impl Shield {
             .arm
             .point_jacobian(&self.pose, self.arm.tool_link(), &self.arm_tool_position());
         let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
-        // Bounds on each speed: the speed limit, the position barrier, and (first) the reach of
-        // one acceleration-limited change from the last command.
-        let bounds = |accel: bool| -> Vec<(f64, f64)> {
-            (0..DOF)
-                .map(|j| {
-                    let v = limits.velocity[j];
-                    let mut lo = (-v).max(-p.joint_alpha * (q[j] - limits.lower[j]));
-                    let mut hi = v.min(p.joint_alpha * (limits.upper[j] - q[j]));
-                    if accel {
-                        let reach = limits.acceleration[j] * dt;
-                        lo = lo.max(u_prev[j] - reach);
-                        hi = hi.min(u_prev[j] + reach);
-                    }
-                    (lo, hi)
-                })
-                .collect()
-        };
-        let bounded = bounds(true);
+        // Bounds on each speed: the speed limit, the position barrier, and the reach of one
+        // acceleration-limited change from the last command.
+        let bounded: Vec<(f64, f64)> = (0..DOF)
+            .map(|j| {
+                let v = limits.velocity[j];
+                let reach = limits.acceleration[j] * dt;
+                let lo = (-v)
+                    .max(-p.joint_alpha * (q[j] - limits.lower[j]))
+                    .max(u_prev[j] - reach);
+                let hi = v.min(p.joint_alpha * (limits.upper[j] - q[j])).min(u_prev[j] + reach);
+                (lo, hi)
+            })
+            .collect();
         let safe = rows.iter().all(|(gradient, rhs)| -(gradient * u_nom)[0] <= *rhs)
             && bounded.iter().zip(u_nom.iter()).all(|((lo, hi), u)| lo <= u && u <= hi);
         if safe {
@@ -238,8 +240,8 @@ impl Shield {
                 min_h,
             };
         }
-        for (accel, verdict) in [(true, Verdict::Filtered), (false, Verdict::Relaxed)] {
-            if let Some(u) = solve(&weight, u_nom, &rows, &bounds(accel)) {
+        for (slack, verdict) in [(false, Verdict::Filtered), (true, Verdict::Relaxed)] {
+            if let Some(u) = solve(&weight, u_nom, &rows, &bounded, slack) {
                 return Shielded {
                     u,
                     verdict,
@@ -269,33 +271,53 @@ fn solve(
     u_nom: &JointVector,
     rows: &[(RowVector6<f64>, f64)],
     bounds: &[(f64, f64)],
+    slack: bool,
 ) -> Option<JointVector> {
     if bounds.iter().any(|(lo, hi)| lo > hi) {
         return None;
     }
-    let n = DOF;
-    let m = rows.len() + 2 * n;
-    // P: upper triangle, column by column.
+    // Variables: u (DOF), and with `slack` one σ ≥ 0 shared by the barrier rows.
+    let n = DOF + usize::from(slack);
+    let m = rows.len() + 2 * DOF + usize::from(slack);
+    // P: upper triangle, column by column (σ: a small quadratic term keeps P definite).
     let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
-    for col in 0..n {
+    for col in 0..DOF {
         for row in 0..=col {
             rowval.push(row);
             nzval.push(weight[(row, col)]);
         }
         colptr.push(rowval.len());
     }
+    if slack {
+        rowval.push(DOF);
+        nzval.push(SLACK_QUADRATIC);
+        colptr.push(rowval.len());
+    }
     let p = CscMatrix::new(n, n, colptr, rowval, nzval);
-    let q: Vec<f64> = (-(weight * u_nom)).iter().copied().collect();
-    // A: dense columns over the barrier rows, then +e_j (u_j ≤ hi) and −e_j (−u_j ≤ −lo).
+    let mut q: Vec<f64> = (-(weight * u_nom)).iter().copied().collect();
+    if slack {
+        q.push(SLACK_PRICE);
+    }
+    // A: dense columns over the barrier rows, then +e_j (u_j ≤ hi) and −e_j (−u_j ≤ −lo); σ
+    // enters every barrier row (−∇h u − σ ≤ α(h − margin)) and its own −σ ≤ 0.
     let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
-    for col in 0..n {
+    for col in 0..DOF {
         for (i, (gradient, _)) in rows.iter().enumerate() {
             rowval.push(i);
             nzval.push(-gradient[col]);
         }
         rowval.push(rows.len() + col);
         nzval.push(1.0);
-        rowval.push(rows.len() + n + col);
+        rowval.push(rows.len() + DOF + col);
+        nzval.push(-1.0);
+        colptr.push(rowval.len());
+    }
+    if slack {
+        for i in 0..rows.len() {
+            rowval.push(i);
+            nzval.push(-1.0);
+        }
+        rowval.push(rows.len() + 2 * DOF);
         nzval.push(-1.0);
         colptr.push(rowval.len());
     }
@@ -303,6 +325,9 @@ fn solve(
     let mut b: Vec<f64> = rows.iter().map(|(_, rhs)| *rhs).collect();
     b.extend(bounds.iter().map(|(_, hi)| *hi));
     b.extend(bounds.iter().map(|(lo, _)| -lo));
+    if slack {
+        b.push(0.0);
+    }
     let cones = [SupportedConeT::NonnegativeConeT(m)];
     let settings = DefaultSettings {
         verbose: false,
@@ -315,6 +340,6 @@ fn solve(
     if !matches!(solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
         return None;
     }
-    let u = JointVector::from_iterator(solution.x.iter().copied());
+    let u = JointVector::from_iterator(solution.x.iter().take(DOF).copied());
     u.iter().all(|v| v.is_finite()).then_some(u)
 }

@@ -115,9 +115,9 @@ fn an_arm_started_inside_the_margin_is_moved_out() {
 }
 
 #[test]
-fn with_no_safe_command_it_stops_and_never_passes_the_command_through() {
-    // A box the tool-most sphere is inside of, and a barrier asking for more speed out of it
-    // than the joints have.
+fn when_the_barrier_cannot_be_met_it_brakes_hardest_or_stops_never_passing_the_command_through() {
+    // The tool-most sphere inside a box, and a barrier asking for more speed out of it than the
+    // joints can reach in one sub-step: the hardest move out the bounds allow, not u_nom.
     let (s, _) = box_beside_the_tool(&setup(), -0.06);
     let params = ShieldParams {
         alpha: 1000.0,
@@ -127,9 +127,27 @@ fn with_no_safe_command_it_stops_and_never_passes_the_command_through() {
     let home = s.params.episode.home;
     let u_nom = JointVector::from_element(0.5);
     let out = shield.filter(&home, &u_nom, &JointVector::zeros(), 0.002);
+    assert_eq!(out.verdict, Verdict::Relaxed, "{out:?}");
+    assert_ne!(out.u, u_nom);
+    let limits = s.arm.limits();
+    for j in 0..6 {
+        assert!(
+            out.u[j].abs() <= limits.acceleration[j] * 0.002 + 1e-6,
+            "within one sub-step's acceleration: {out:?}"
+        );
+    }
+    let after = shield.filter(&(home + out.u * 0.002), &JointVector::zeros(), &out.u, 0.002);
+    assert!(
+        after.min_h > out.min_h,
+        "it moves out: h {} then {}",
+        out.min_h,
+        after.min_h
+    );
+    // Bounds that contradict each other (a last command far beyond the speed limit): a stop.
+    let wild = JointVector::from_element(50.0);
+    let out = shield.filter(&home, &u_nom, &wild, 0.002);
     assert_eq!(out.verdict, Verdict::Stopped, "{out:?}");
     assert_eq!(out.u, JointVector::zeros());
-    assert!(out.min_h < 0.0);
 }
 
 #[test]
