@@ -1,14 +1,15 @@
 //! `shared-control bench shield`: the safety shield's cost per call and what it achieves, on the
 //! simulated arm ticked at 500 Hz (2 ms sub-steps): `direct` (which ignores obstacles) along the
-//! trace through the box and along set1 traces, with and without the shield.
+//! trace through the box and along set1 traces, through the one episode loop, with and without
+//! the shield under it.
 
 use anyhow::Result;
 use clap::Args;
 use serde::Serialize;
-use shared_control::episode::TimingStats;
+use shared_control::episode;
+use shared_control::link::SimLink;
 use shared_control::reference::synth::{self, TraceSet};
-use shared_control::shield::trial::{self, TrialFigures};
-use shared_control::shield::{Shield, ShieldParams};
+use shared_control::shield::link::{CallTimes, ShieldFigures, ShieldedLink};
 
 use super::setup::SetupArgs;
 
@@ -30,115 +31,105 @@ pub struct ShieldBenchArgs {
 #[derive(Serialize)]
 struct Case {
     name: String,
-    raw_collision_substeps: usize,
-    raw_min_distance_m: f64,
-    shielded_collision_substeps: usize,
-    shielded_min_distance_m: f64,
-    calls: usize,
-    filtered: usize,
-    relaxed: usize,
-    stopped: usize,
+    /// Ticks with d_O ≤ 0 (exact geometry, as the reward measures it), and the smallest d_O.
+    raw_collision_ticks: usize,
+    raw_min_distance_m: Option<f64>,
+    shielded_collision_ticks: usize,
+    shielded_min_distance_m: Option<f64>,
+    shield: ShieldFigures,
+}
+
+#[derive(Serialize)]
+struct Timing {
+    calls: u64,
+    mean_us: f64,
+    p50_us: f64,
+    p99_us: f64,
+    p999_us: f64,
+    max_us: f64,
 }
 
 #[derive(Serialize)]
 struct ShieldBench {
     substeps: u32,
     cases: Vec<Case>,
-    /// Every call (free-space ones pass through at once).
-    call_us: TimingStats,
-    call_p999_us: f64,
-    /// The calls that solved the QP.
-    qp_calls: usize,
+    /// Every call (free-space ones pass through at once), 1 µs resolution.
+    per_call: Timing,
 }
 
 pub fn run(args: &ShieldBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let mut traces = vec![("through-box".to_owned(), {
+    let mut traces = vec![{
         let b = setup
             .scene
             .boxes
             .first()
             .ok_or_else(|| anyhow::anyhow!("the scene has no box to run through"))?;
         synth::through_box(&b.name, b.center, b.size)?
-    })];
+    }];
     for i in 0..args.traces {
-        traces.push((format!("set1:{i}"), synth::generate(TraceSet::Set1, 2026, i, 40.0)));
+        traces.push(synth::generate(TraceSet::Set1, 2026, i, 40.0));
     }
     let mut cases = Vec::new();
-    let mut all_us = Vec::new();
-    let mut qp_calls = 0;
-    for (name, trace) in &traces {
-        eprintln!("{name}…");
-        let targets = trace.resample(setup.period());
-        let episode = |shield: Option<&mut Shield>| -> Result<TrialFigures> {
-            let mut controller = setup.plant().direct();
-            Ok(trial::run_substepped(
-                &setup.arm_setup(),
-                &setup.scene,
-                &setup.clearance,
-                &mut controller,
-                &targets,
-                args.substeps as usize,
-                shield,
-            )?)
-        };
-        let raw = episode(None)?;
-        let mut shield = Shield::new(
-            setup.arm.clone(),
-            setup.cover.clone(),
-            setup.scene.clone(),
-            ShieldParams::default(),
-        );
-        let shielded = episode(Some(&mut shield))?;
-        qp_calls += shielded.filtered + shielded.relaxed + shielded.stopped;
-        all_us.extend(&shielded.call_us);
+    let mut times = CallTimes::default();
+    for trace in &traces {
+        eprintln!("{}…", trace.name());
+        let mut controller = setup.plant().direct();
+        let raw = episode::run(
+            &setup,
+            trace,
+            &mut controller,
+            &mut SimLink::at_home(&setup.arm_setup()),
+            &mut |_| {},
+        )?;
+        let mut link = ShieldedLink::simulated(&setup.arm_setup(), setup.shield(), args.substeps as usize);
+        let shielded = episode::run(&setup, trace, &mut controller, &mut link, &mut |_| {})?;
+        times.merge(link.call_times());
         cases.push(Case {
-            name: name.clone(),
-            raw_collision_substeps: raw.collision_substeps,
-            raw_min_distance_m: raw.min_distance_m,
-            shielded_collision_substeps: shielded.collision_substeps,
-            shielded_min_distance_m: shielded.min_distance_m,
-            calls: shielded.calls,
-            filtered: shielded.filtered,
-            relaxed: shielded.relaxed,
-            stopped: shielded.stopped,
+            name: trace.name().to_owned(),
+            raw_collision_ticks: raw.summary.collisions,
+            raw_min_distance_m: raw.summary.min_distance_m,
+            shielded_collision_ticks: shielded.summary.collisions,
+            shielded_min_distance_m: shielded.summary.min_distance_m,
+            shield: link.figures(),
         });
     }
-    all_us.sort_by(f64::total_cmp);
     let bench = ShieldBench {
         substeps: args.substeps,
-        call_us: TimingStats::from_samples(&all_us),
-        call_p999_us: TimingStats::percentile(&all_us, 0.999),
-        qp_calls,
+        per_call: Timing {
+            calls: times.calls(),
+            mean_us: times.mean_us(),
+            p50_us: times.quantile_us(0.5),
+            p99_us: times.quantile_us(0.99),
+            p999_us: times.quantile_us(0.999),
+            max_us: times.max_us(),
+        },
         cases,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&bench)?);
         return Ok(());
     }
+    let t = &bench.per_call;
+    let solved: usize = bench.cases.iter().map(|c| c.shield.modified_substeps).sum();
     println!("shield benchmark: direct at {} sub-steps per period", bench.substeps);
-    let t = &bench.call_us;
     println!(
-        "  per call   mean {:.1} µs  median {:.1}  p99 {:.1}  p99.9 {:.1}  worst {:.1}  ({} of {} calls solved the QP)",
-        t.mean,
-        t.p50,
-        t.p99,
-        bench.call_p999_us,
-        t.max,
-        bench.qp_calls,
-        all_us.len()
+        "  per call   mean {:.1} µs  median {:.0}  p99 {:.0}  p99.9 {:.0}  worst {:.1}  ({solved} of {} calls solved the QP)",
+        t.mean_us, t.p50_us, t.p99_us, t.p999_us, t.max_us, t.calls
     );
+    let mm = |d: Option<f64>| d.map_or("–".to_owned(), |d| format!("{:.1} mm", d * 1000.0));
     for c in &bench.cases {
         println!(
-            "  {:<12} raw {:>5} collision sub-steps (min d_O {:>6.1} mm); shielded {:>3} (min d_O {:>5.1} mm), {} filtered, {} relaxed, {} stopped",
+            "  {:<24} raw {:>4} collision ticks (min d_O {}); shielded {} (min d_O {}, min h {}), {} sub-steps changed, {} relaxed, {} stopped",
             c.name,
-            c.raw_collision_substeps,
-            c.raw_min_distance_m * 1000.0,
-            c.shielded_collision_substeps,
-            c.shielded_min_distance_m * 1000.0,
-            c.filtered,
-            c.relaxed,
-            c.stopped
+            c.raw_collision_ticks,
+            mm(c.raw_min_distance_m),
+            c.shielded_collision_ticks,
+            mm(c.shielded_min_distance_m),
+            mm(c.shield.min_h_m),
+            c.shield.modified_substeps,
+            c.shield.relaxed_substeps,
+            c.shield.stopped_substeps
         );
     }
     Ok(())

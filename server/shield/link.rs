@@ -17,6 +17,71 @@ pub const SUBSTEPS: usize = 25;
 /// Compute-time buckets of 1 µs, up to 10 ms (calls beyond fall in the last one).
 const BUCKETS: usize = 10_000;
 
+/// The time of every shield call, in 1 µs buckets: bounded memory for a session of hours, and
+/// histograms of several episodes add up.
+#[derive(Debug, Clone)]
+pub struct CallTimes {
+    counts: Vec<u32>,
+    calls: u64,
+    sum_us: f64,
+    max_us: f64,
+}
+
+impl Default for CallTimes {
+    fn default() -> Self {
+        Self {
+            counts: vec![0; BUCKETS],
+            calls: 0,
+            sum_us: 0.0,
+            max_us: 0.0,
+        }
+    }
+}
+
+impl CallTimes {
+    pub fn record(&mut self, us: f64) {
+        self.counts[(us as usize).min(BUCKETS - 1)] += 1;
+        self.calls += 1;
+        self.sum_us += us;
+        self.max_us = self.max_us.max(us);
+    }
+
+    pub fn merge(&mut self, other: &CallTimes) {
+        for (a, b) in self.counts.iter_mut().zip(&other.counts) {
+            *a += b;
+        }
+        self.calls += other.calls;
+        self.sum_us += other.sum_us;
+        self.max_us = self.max_us.max(other.max_us);
+    }
+
+    pub fn calls(&self) -> u64 {
+        self.calls
+    }
+
+    pub fn mean_us(&self) -> f64 {
+        self.sum_us / self.calls.max(1) as f64
+    }
+
+    pub fn max_us(&self) -> f64 {
+        self.max_us
+    }
+
+    /// The `p`-quantile (nearest rank, to the bucket's upper edge, at most the worst); 0 with
+    /// no calls.
+    pub fn quantile_us(&self, p: f64) -> f64 {
+        let wanted = ((p * self.calls as f64).ceil() as u64).max(1);
+        let mut seen = 0u64;
+        for (us, count) in self.counts.iter().enumerate() {
+            seen += u64::from(*count);
+            if seen >= wanted {
+                return (us as f64 + 1.0).min(self.max_us);
+            }
+        }
+        0.0
+    }
+}
+
 /// The shield's figures over an episode.
 #[derive(Debug, Clone, Serialize)]
 pub struct ShieldFigures {
@@ -31,6 +96,9 @@ pub struct ShieldFigures {
     /// ‖u − u_nom‖ over the modified sub-steps (rad/s).
     pub correction_mean: f64,
     pub correction_max: f64,
+    /// The smallest h the shield saw at any sub-step (m): its own model's clearance, sphere to
+    /// obstacle; `None` with nothing to collide with.
+    pub min_h_m: Option<f64>,
     /// Time per call (µs): mean, median and 99th percentile (to 1 µs), worst.
     pub compute_mean_us: f64,
     pub compute_p50_us: f64,
@@ -51,18 +119,16 @@ pub struct ShieldedLink {
     figures: Tally,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 struct Tally {
-    calls: usize,
     modified: usize,
     modified_ticks: usize,
     relaxed: usize,
     stopped: usize,
     correction_sum: f64,
     correction_max: f64,
-    compute_sum: f64,
-    compute_max: f64,
-    histogram: Vec<u32>,
+    min_h: Option<f64>,
+    times: CallTimes,
 }
 
 impl ShieldedLink {
@@ -80,18 +146,7 @@ impl ShieldedLink {
             sent: JointVector::zeros(),
             stopping: false,
             tick_modified: false,
-            figures: Tally {
-                calls: 0,
-                modified: 0,
-                modified_ticks: 0,
-                relaxed: 0,
-                stopped: 0,
-                correction_sum: 0.0,
-                correction_max: 0.0,
-                compute_sum: 0.0,
-                compute_max: 0.0,
-                histogram: vec![0; BUCKETS],
-            },
+            figures: Tally::default(),
         }
     }
 
@@ -102,10 +157,10 @@ impl ShieldedLink {
         let out = self.shield.filter(&q, &self.nominal, &self.sent, self.sub_period);
         let us = started.elapsed().as_secs_f64() * 1e6;
         let f = &mut self.figures;
-        f.calls += 1;
-        f.compute_sum += us;
-        f.compute_max = f.compute_max.max(us);
-        f.histogram[(us as usize).min(BUCKETS - 1)] += 1;
+        f.times.record(us);
+        if out.min_h.is_finite() {
+            f.min_h = Some(f.min_h.map_or(out.min_h, |h| h.min(out.min_h)));
+        }
         if !matches!(out.verdict, Verdict::Free | Verdict::Checked) {
             let correction = (out.u - self.nominal).norm();
             f.modified += 1;
@@ -122,38 +177,25 @@ impl ShieldedLink {
     /// The figures so far.
     pub fn figures(&self) -> ShieldFigures {
         let f = &self.figures;
-        let quantile = |p: f64| {
-            let wanted = (p * f.calls as f64).ceil() as u64;
-            let mut seen = 0u64;
-            for (us, count) in f.histogram.iter().enumerate() {
-                seen += u64::from(*count);
-                if seen >= wanted.max(1) {
-                    return us as f64 + 1.0;
-                }
-            }
-            f.compute_max
-        };
         ShieldFigures {
-            calls: f.calls,
+            calls: f.times.calls() as usize,
             modified_substeps: f.modified,
             modified_ticks: f.modified_ticks,
             relaxed_substeps: f.relaxed,
             stopped_substeps: f.stopped,
             correction_mean: f.correction_sum / f.modified.max(1) as f64,
             correction_max: f.correction_max,
-            compute_mean_us: f.compute_sum / f.calls.max(1) as f64,
-            compute_p50_us: if f.calls == 0 {
-                0.0
-            } else {
-                quantile(0.5).min(f.compute_max)
-            },
-            compute_p99_us: if f.calls == 0 {
-                0.0
-            } else {
-                quantile(0.99).min(f.compute_max)
-            },
-            compute_max_us: f.compute_max,
+            min_h_m: f.min_h,
+            compute_mean_us: f.times.mean_us(),
+            compute_p50_us: f.times.quantile_us(0.5),
+            compute_p99_us: f.times.quantile_us(0.99),
+            compute_max_us: f.times.max_us(),
         }
+    }
+
+    /// The time of every call so far.
+    pub fn call_times(&self) -> &CallTimes {
+        &self.figures.times
     }
 }
 

@@ -25,7 +25,6 @@
 //! enforces; when even that fails the shield commands a stop — never u_nom.
 
 pub mod link;
-pub mod trial;
 
 use std::sync::Arc;
 
@@ -143,6 +142,8 @@ pub struct Shield {
     scene: Arc<Scene>,
     params: ShieldParams,
     pose: ArmPose,
+    /// The barrier rows of the last call (kept to reuse their memory).
+    rows: Vec<(RowVector6<f64>, f64)>,
 }
 
 impl Shield {
@@ -154,27 +155,28 @@ impl Shield {
             scene,
             params,
             pose,
+            rows: Vec::new(),
         }
     }
 
-    /// The barrier rows at `q`: (∇h, α(h − margin)) for every pair inside the activation distance,
-    /// and the smallest h.
-    fn barriers(&mut self, q: &JointVector) -> (Vec<(RowVector6<f64>, f64)>, f64) {
+    /// Fills `self.rows` with the barrier rows at `q`: (∇h, α(h − margin)) for every pair inside
+    /// the activation distance; returns the smallest h. Allocates nothing once the rows have
+    /// grown to the scene's size.
+    fn barriers(&mut self, q: &JointVector) -> f64 {
         self.arm.pose_into(q, &mut self.pose);
         let p = self.params;
-        let mut rows = Vec::new();
+        self.rows.clear();
         let mut min_h = f64::INFINITY;
         for sphere in self.cover.spheres() {
             let c = self.pose.link(sphere.link) * sphere.center;
-            let mut pairs: Vec<(f64, Vector3<f64>)> = Vec::with_capacity(self.scene.boxes.len() + 1);
-            if let Some(table) = self.scene.table {
-                pairs.push((c.z - table.height, Vector3::z()));
-            }
-            for b in &self.scene.boxes {
-                pairs.push(distance_to_box(&c, &b.center, &b.half_extents()));
-            }
+            let table = self.scene.table.iter().map(|t| (c.z - t.height, Vector3::z()));
+            let boxes = self
+                .scene
+                .boxes
+                .iter()
+                .map(|b| distance_to_box(&c, &b.center, &b.half_extents()));
             let mut jacobian = None;
-            for (dist, n) in pairs {
+            for (dist, n) in table.chain(boxes) {
                 let h = dist - sphere.radius;
                 if h >= p.activation_m {
                     min_h = min_h.min(h);
@@ -189,18 +191,17 @@ impl Shield {
                     continue;
                 }
                 min_h = min_h.min(h);
-                rows.push((gradient, p.alpha * (h - p.margin_m)));
+                self.rows.push((gradient, p.alpha * (h - p.margin_m)));
             }
         }
-        (rows, min_h)
+        min_h
     }
 
     /// Filters `u_nom` at joint positions `q`, the last command sent being `u_prev` and the next
     /// check `dt` seconds away.
     pub fn filter(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector, dt: f64) -> Shielded {
-        let limits = self.arm.limits().clone();
-        let p = self.params;
-        let (rows, min_h) = self.barriers(q);
+        let min_h = self.barriers(q);
+        let (p, limits, rows) = (self.params, self.arm.limits(), &self.rows);
         let near_limit = (0..DOF).any(|j| {
             q[j] - limits.lower[j] < p.joint_activation_rad || limits.upper[j] - q[j] < p.joint_activation_rad
         });
@@ -213,23 +214,17 @@ impl Shield {
             };
         }
         let constraints = rows.len() + 2 * DOF;
-        let jacobian = self
-            .arm
-            .point_jacobian(&self.pose, self.arm.tool_link(), &self.arm_tool_position());
-        let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
         // Bounds on each speed: the speed limit, the position barrier, and the reach of one
         // acceleration-limited change from the last command.
-        let bounded: Vec<(f64, f64)> = (0..DOF)
-            .map(|j| {
-                let v = limits.velocity[j];
-                let reach = limits.acceleration[j] * dt;
-                let lo = (-v)
-                    .max(-p.joint_alpha * (q[j] - limits.lower[j]))
-                    .max(u_prev[j] - reach);
-                let hi = v.min(p.joint_alpha * (limits.upper[j] - q[j])).min(u_prev[j] + reach);
-                (lo, hi)
-            })
-            .collect();
+        let bounded: [(f64, f64); DOF] = std::array::from_fn(|j| {
+            let v = limits.velocity[j];
+            let reach = limits.acceleration[j] * dt;
+            let lo = (-v)
+                .max(-p.joint_alpha * (q[j] - limits.lower[j]))
+                .max(u_prev[j] - reach);
+            let hi = v.min(p.joint_alpha * (limits.upper[j] - q[j])).min(u_prev[j] + reach);
+            (lo, hi)
+        });
         let safe = rows.iter().all(|(gradient, rhs)| -(gradient * u_nom)[0] <= *rhs)
             && bounded.iter().zip(u_nom.iter()).all(|((lo, hi), u)| lo <= u && u <= hi);
         if safe {
@@ -240,8 +235,13 @@ impl Shield {
                 min_h,
             };
         }
+        let tool = self.pose.link(self.arm.tool_link()).translation.vector;
+        let jacobian = self
+            .arm
+            .point_jacobian(&self.pose, self.arm.tool_link(), &Point3::from(tool));
+        let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
         for (slack, verdict) in [(false, Verdict::Filtered), (true, Verdict::Relaxed)] {
-            if let Some(u) = solve(&weight, u_nom, &rows, &bounded, slack) {
+            if let Some(u) = solve(&weight, u_nom, rows, &bounded, slack) {
                 return Shielded {
                     u,
                     verdict,
@@ -256,10 +256,6 @@ impl Shield {
             constraints,
             min_h,
         }
-    }
-
-    fn arm_tool_position(&self) -> Point3<f64> {
-        Point3::from(self.pose.link(self.arm.tool_link()).translation.vector)
     }
 }
 

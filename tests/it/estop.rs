@@ -483,3 +483,78 @@ async fn on_the_simulator_the_estop_holds_every_lane_from_the_next_tick() {
     let (code, refused) = send_json(addr, "POST", "/api/sessions/0/play", &json!({})).await;
     assert_eq!(code, 409, "play after the E-STOP: {refused}");
 }
+
+/// The q of every lane in a frame.
+fn lane_qs(tick: &Value) -> Vec<JointVector> {
+    tick["lanes"]
+        .as_array()
+        .expect("lanes")
+        .iter()
+        .map(|l| {
+            let q: Vec<f64> = serde_json::from_value(l["q"].clone()).expect("six angles");
+            JointVector::from_column_slice(&q)
+        })
+        .collect()
+}
+
+/// Live lanes under the safety shield (as `serve` runs them): the operator drives them, the
+/// E-STOP holds every one from the next tick while the operator keeps sending targets, and the
+/// arms come to rest within the acceleration limits (the shield never turns a stop into motion).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn under_the_shield_the_estop_holds_every_live_lane_from_the_next_tick() {
+    let options = ConsoleOptions {
+        shield_live: true,
+        ..ConsoleOptions::default()
+    };
+    let addr = start_console(setup().controllers(None).expect("shipped policy"), options).await;
+    let mut socket = websocket(addr).await;
+    let live = json!({ "lanes": ["direct", "mpc"], "source": { "kind": "live" } });
+    let (code, session) = send_json(addr, "POST", "/api/sessions", &live).await;
+    assert_eq!(code, 201, "{session}");
+    // The operator moves the target away from home until both lanes step.
+    let deadline = Instant::now() + Duration::from_secs(5);
+    let mut k = 0.0;
+    loop {
+        k += 1.0;
+        send(
+            &mut socket,
+            json!({ "type": "target", "p": [0.45, 0.10 + 0.002 * k, 0.45] }),
+        )
+        .await;
+        let tick = next(&mut socket, "tick").await;
+        let lanes = tick["lanes"].as_array().expect("lanes");
+        assert!(lanes.iter().all(|l| l["shielded"] == true), "{tick}");
+        if tick["session"]["id"] == session["id"] && lanes.iter().all(|l| l["held"] == false) && k > 10.0 {
+            break;
+        }
+        assert!(Instant::now() < deadline, "the lanes never stepped");
+    }
+    let (latency, _) = estop(&mut socket).await;
+    assert!(
+        latency < Duration::from_millis(100),
+        "E-STOP acknowledged after {latency:?}"
+    );
+    // The frame in flight may show the order before it; every one after is held and stopped,
+    // though targets and heartbeats keep coming.
+    next(&mut socket, "tick").await;
+    let mut previous = lane_qs(&next(&mut socket, "tick").await);
+    let mut last_step = f64::INFINITY;
+    for i in 0..20 {
+        send(&mut socket, json!({ "type": "target", "p": [0.45, 0.30, 0.45] })).await;
+        let tick = next(&mut socket, "tick").await;
+        assert_eq!(tick["session"]["estop"], true, "{tick}");
+        for lane in tick["lanes"].as_array().expect("lanes") {
+            assert_eq!(lane["held"], true, "{lane}");
+        }
+        let qs = lane_qs(&tick);
+        last_step = qs.iter().zip(&previous).map(|(a, b)| moved(a, b)).fold(0.0, f64::max);
+        previous = qs;
+        if i >= 10 {
+            assert!(
+                last_step < 1e-6,
+                "the arms rest half a second after the E-STOP: moved {last_step} rad in a tick"
+            );
+        }
+    }
+    assert!(last_step < 1e-6);
+}

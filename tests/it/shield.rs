@@ -4,9 +4,12 @@
 
 use nalgebra::Point3;
 use shared_control::config::Setup;
+use shared_control::episode;
+use shared_control::link::SimLink;
 use shared_control::robot::JointVector;
 use shared_control::scene::{BoxObstacle, Scene};
-use shared_control::shield::{Shield, ShieldParams, Verdict, trial};
+use shared_control::shield::link::{SUBSTEPS, ShieldedLink};
+use shared_control::shield::{Shield, ShieldParams, Verdict};
 
 use crate::common::{setup, shared_control, through_box_trace};
 
@@ -35,32 +38,30 @@ fn with_nothing_near_the_command_passes_unchanged() {
 fn a_controller_driving_into_the_box_is_stopped_short_of_it() {
     let s = setup();
     let trace = through_box_trace();
-    let targets = trace.resample(s.period());
-    let run = |shielded: bool| {
-        let mut shield = shield(&s, ShieldParams::default());
-        let mut controller = s.plant().direct();
-        trial::run_substepped(
-            &s.arm_setup(),
-            &s.scene,
-            &s.clearance,
-            &mut controller,
-            &targets,
-            25,
-            shielded.then_some(&mut shield),
-        )
-        .expect("simulated")
-    };
-    let raw = run(false);
-    assert!(raw.collision_substeps > 0, "unshielded, direct hits the box");
-    let shielded = run(true);
+    let mut controller = s.plant().direct();
+    let raw = episode::run(
+        &s,
+        &trace,
+        &mut controller,
+        &mut SimLink::at_home(&s.arm_setup()),
+        &mut |_| {},
+    )
+    .expect("simulated");
+    assert!(raw.summary.collisions > 0, "unshielded, direct hits the box");
+    let mut link = ShieldedLink::simulated(&s.arm_setup(), shield(&s, ShieldParams::default()), SUBSTEPS);
+    let shielded = episode::run(&s, &trace, &mut controller, &mut link, &mut |_| {}).expect("simulated");
+    let figures = link.figures();
     assert_eq!(
-        shielded.collision_substeps, 0,
-        "shielded, nothing is touched (closest {} m)",
-        shielded.min_distance_m
+        shielded.summary.collisions, 0,
+        "shielded, nothing is touched (closest {:?} m)",
+        shielded.summary.min_distance_m
     );
-    assert_eq!(shielded.stopped, 0, "a safe command exists at every sub-step");
-    assert!(shielded.filtered > 0, "the shield acted");
-    assert_eq!(shielded.calls, targets.len() * 25);
+    // At every sub-step, not only at the ticks: the shield's own clearance stayed positive.
+    let min_h = figures.min_h_m.expect("obstacles near");
+    assert!(min_h > 0.0, "every sub-step kept clear of the obstacles: h ≥ {min_h} m");
+    assert_eq!(figures.stopped_substeps, 0, "a safe command exists at every sub-step");
+    assert!(figures.modified_substeps > 0, "the shield acted");
+    assert_eq!(figures.calls, shielded.steps.len() * SUBSTEPS);
 }
 
 /// The scene with one box whose face is `gap` metres from the tool-most sphere at home.
