@@ -25,17 +25,18 @@
 //! enforces; when even that fails the shield commands a stop — never u_nom.
 
 pub mod link;
+pub mod qp;
 
 use std::sync::Arc;
 
-use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
-use nalgebra::{Matrix6, Point3, RowVector6, Vector3};
+use nalgebra::{Matrix6, Point3, SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::checks::{OutOfRange, within};
 use crate::robot::{Arm, ArmPose, DOF, JointVector, SphereCover};
 use crate::scene::Scene;
+
+use qp::Row;
 
 /// The shield's parameters (`[shield]` in `urdf/params.toml` once it is wired in).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -142,8 +143,10 @@ pub struct Shield {
     scene: Arc<Scene>,
     params: ShieldParams,
     pose: ArmPose,
-    /// The barrier rows of the last call (kept to reuse their memory).
-    rows: Vec<(RowVector6<f64>, f64)>,
+    /// The barrier rows of the last call, ∇h_i u ≥ −α(h_i − margin) (kept to reuse their
+    /// memory), and the QP's rows.
+    rows: Vec<Row<DOF>>,
+    qp_rows: QpRows,
 }
 
 impl Shield {
@@ -156,10 +159,11 @@ impl Shield {
             params,
             pose,
             rows: Vec::new(),
+            qp_rows: QpRows::default(),
         }
     }
 
-    /// Fills `self.rows` with the barrier rows at `q`: (∇h, α(h − margin)) for every pair inside
+    /// Fills `self.rows` with the barrier rows at `q`: (∇h, −α(h − margin)) for every pair inside
     /// the activation distance; returns the smallest h. Allocates nothing once the rows have
     /// grown to the scene's size.
     fn barriers(&mut self, q: &JointVector) -> f64 {
@@ -191,7 +195,7 @@ impl Shield {
                     continue;
                 }
                 min_h = min_h.min(h);
-                self.rows.push((gradient, p.alpha * (h - p.margin_m)));
+                self.rows.push((gradient.transpose(), -p.alpha * (h - p.margin_m)));
             }
         }
         min_h
@@ -201,7 +205,8 @@ impl Shield {
     /// check `dt` seconds away.
     pub fn filter(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector, dt: f64) -> Shielded {
         let min_h = self.barriers(q);
-        let (p, limits, rows) = (self.params, self.arm.limits(), &self.rows);
+        let (p, limits) = (self.params, self.arm.limits());
+        let rows = &self.rows;
         let near_limit = (0..DOF).any(|j| {
             q[j] - limits.lower[j] < p.joint_activation_rad || limits.upper[j] - q[j] < p.joint_activation_rad
         });
@@ -225,7 +230,7 @@ impl Shield {
             let hi = v.min(p.joint_alpha * (limits.upper[j] - q[j])).min(u_prev[j] + reach);
             (lo, hi)
         });
-        let safe = rows.iter().all(|(gradient, rhs)| -(gradient * u_nom)[0] <= *rhs)
+        let safe = rows.iter().all(|(gradient, bound)| gradient.dot(u_nom) >= *bound)
             && bounded.iter().zip(u_nom.iter()).all(|((lo, hi), u)| lo <= u && u <= hi);
         if safe {
             return Shielded {
@@ -240,15 +245,13 @@ impl Shield {
             .arm
             .point_jacobian(&self.pose, self.arm.tool_link(), &Point3::from(tool));
         let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
-        for (slack, verdict) in [(false, Verdict::Filtered), (true, Verdict::Relaxed)] {
-            if let Some(u) = solve(&weight, u_nom, rows, &bounded, slack) {
-                return Shielded {
-                    u,
-                    verdict,
-                    constraints,
-                    min_h,
-                };
-            }
+        if let Some((u, relaxed)) = solve(&weight, u_nom, rows, &bounded, &mut self.qp_rows) {
+            return Shielded {
+                u,
+                verdict: if relaxed { Verdict::Relaxed } else { Verdict::Filtered },
+                constraints,
+                min_h,
+            };
         }
         Shielded {
             u: JointVector::zeros(),
@@ -259,83 +262,55 @@ impl Shield {
     }
 }
 
-/// The QP in clarabel's form: P = W (upper triangle), q = −W u_nom; each barrier row
-/// −∇h u ≤ α(h − margin) and each bound as two rows, in the nonnegative cone. `None` when it
-/// is not solved to a finite point.
+/// The QP over u in the dedicated solver's form: ½ uᵀWu − (W u_nom)ᵀu over the barrier rows
+/// ∇h u ≥ −α(h − margin) and the bounds lo ≤ u ≤ hi; with `slack`, one σ ≥ 0 shared by the
+/// barrier rows (∇h u + σ ≥ …), priced far above any correction. `None` when it has no
+/// solution (infeasible, or contradictory bounds).
 fn solve(
     weight: &Matrix6<f64>,
     u_nom: &JointVector,
-    rows: &[(RowVector6<f64>, f64)],
-    bounds: &[(f64, f64)],
-    slack: bool,
-) -> Option<JointVector> {
+    barriers: &[Row<DOF>],
+    bounds: &[(f64, f64); DOF],
+    buffers: &mut QpRows,
+) -> Option<(JointVector, bool)> {
     if bounds.iter().any(|(lo, hi)| lo > hi) {
         return None;
     }
-    // Variables: u (DOF), and with `slack` one σ ≥ 0 shared by the barrier rows.
-    let n = DOF + usize::from(slack);
-    let m = rows.len() + 2 * DOF + usize::from(slack);
-    // P: upper triangle, column by column (σ: a small quadratic term keeps P definite).
-    let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
-    for col in 0..DOF {
-        for row in 0..=col {
-            rowval.push(row);
-            nzval.push(weight[(row, col)]);
-        }
-        colptr.push(rowval.len());
+    let rows = &mut buffers.exact;
+    rows.clear();
+    rows.extend_from_slice(barriers);
+    for (j, (lo, hi)) in bounds.iter().enumerate() {
+        let e = JointVector::ith(j, 1.0);
+        rows.push((e, *lo));
+        rows.push((-e, -hi));
     }
-    if slack {
-        rowval.push(DOF);
-        nzval.push(SLACK_QUADRATIC);
-        colptr.push(rowval.len());
+    let c = -(weight * u_nom);
+    if let Ok(u) = qp::solve(weight, &c, rows) {
+        return Some((u, false));
     }
-    let p = CscMatrix::new(n, n, colptr, rowval, nzval);
-    let mut q: Vec<f64> = (-(weight * u_nom)).iter().copied().collect();
-    if slack {
-        q.push(SLACK_PRICE);
+    let rows = &mut buffers.relaxed;
+    rows.clear();
+    rows.extend(barriers.iter().map(|(g, b)| (g.push(1.0), *b)));
+    for (j, (lo, hi)) in bounds.iter().enumerate() {
+        let e = SVector::<f64, RELAXED>::ith(j, 1.0);
+        rows.push((e, *lo));
+        rows.push((-e, -hi));
     }
-    // A: dense columns over the barrier rows, then +e_j (u_j ≤ hi) and −e_j (−u_j ≤ −lo); σ
-    // enters every barrier row (−∇h u − σ ≤ α(h − margin)) and its own −σ ≤ 0.
-    let (mut colptr, mut rowval, mut nzval) = (vec![0], Vec::new(), Vec::new());
-    for col in 0..DOF {
-        for (i, (gradient, _)) in rows.iter().enumerate() {
-            rowval.push(i);
-            nzval.push(-gradient[col]);
-        }
-        rowval.push(rows.len() + col);
-        nzval.push(1.0);
-        rowval.push(rows.len() + DOF + col);
-        nzval.push(-1.0);
-        colptr.push(rowval.len());
-    }
-    if slack {
-        for i in 0..rows.len() {
-            rowval.push(i);
-            nzval.push(-1.0);
-        }
-        rowval.push(rows.len() + 2 * DOF);
-        nzval.push(-1.0);
-        colptr.push(rowval.len());
-    }
-    let a = CscMatrix::new(m, n, colptr, rowval, nzval);
-    let mut b: Vec<f64> = rows.iter().map(|(_, rhs)| *rhs).collect();
-    b.extend(bounds.iter().map(|(_, hi)| *hi));
-    b.extend(bounds.iter().map(|(lo, _)| -lo));
-    if slack {
-        b.push(0.0);
-    }
-    let cones = [SupportedConeT::NonnegativeConeT(m)];
-    let settings = DefaultSettings {
-        verbose: false,
-        max_iter: 50,
-        ..DefaultSettings::default()
-    };
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).ok()?;
-    solver.solve();
-    let solution = &solver.solution;
-    if !matches!(solution.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
-        return None;
-    }
-    let u = JointVector::from_iterator(solution.x.iter().take(DOF).copied());
-    u.iter().all(|v| v.is_finite()).then_some(u)
+    rows.push((SVector::<f64, RELAXED>::ith(DOF, 1.0), 0.0));
+    let mut w = SMatrix::<f64, RELAXED, RELAXED>::zeros();
+    w.fixed_view_mut::<DOF, DOF>(0, 0).copy_from(weight);
+    w[(DOF, DOF)] = SLACK_QUADRATIC;
+    let c = c.push(SLACK_PRICE);
+    let x = qp::solve(&w, &c, rows).ok()?;
+    Some((x.fixed_rows::<DOF>(0).into_owned(), true))
+}
+
+/// Variables of the relaxed QP: the joint speeds and the barrier's slack.
+const RELAXED: usize = DOF + 1;
+
+/// The rows of the last QP, kept to reuse their memory.
+#[derive(Default)]
+struct QpRows {
+    exact: Vec<Row<DOF>>,
+    relaxed: Vec<Row<RELAXED>>,
 }

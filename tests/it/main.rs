@@ -25,6 +25,7 @@ mod reward;
 mod rtde;
 mod scene;
 mod shield;
+mod shield_qp;
 mod sim;
 mod sim_robot;
 mod traces;
