@@ -10,6 +10,7 @@ use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use shared_control::config::embedded;
 use shared_control::control::ControllerKind;
+use shared_control::eval::Contender;
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::eval::results::{CURVE_FILE, Output, REPORT_FILE, Results};
 use shared_control::eval::{self, Plan, Shard, TraceSource};
@@ -35,9 +36,10 @@ pub enum EvalCommand {
 
 #[derive(Args, Debug)]
 pub struct EvalRunArgs {
-    /// Controllers to compare, comma-separated: drl, mpc, direct.
+    /// Controllers to compare, comma-separated: drl, mpc, direct, each also as `drl+shield`
+    /// (with the safety shield under it).
     #[arg(long, value_delimiter = ',', default_value = "drl,mpc,direct")]
-    pub controllers: Vec<ControllerKind>,
+    pub controllers: Vec<Contender>,
     /// Generated test sets, comma-separated: set1 (in-distribution), set2 (faster), set3 (higher z), train.
     #[arg(long, value_delimiter = ',', default_value = "set1,set2,set3")]
     pub sets: Vec<TraceSet>,
@@ -67,8 +69,9 @@ pub struct EvalRunArgs {
     /// a lane per controller. About 1 MB per trace and controller for 40 s traces.
     #[arg(long, value_name = "FILE.rrd")]
     pub record: Option<PathBuf>,
-    /// Filter every command with the safety shield at 2 ms sub-steps (off by default: the
-    /// paper's tables are without it).
+    /// `on`: beside every raw controller, the same with the safety shield under it (`drl` and
+    /// `drl+shield`, …), every command filtered at 2 ms sub-steps. Off by default: the paper's
+    /// tables are of the raw controllers.
     #[arg(long, value_enum, default_value_t = Switch::Off)]
     pub shield: Switch,
     /// Print the aggregate as one JSON object on stdout.
@@ -176,20 +179,27 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
         }
     };
     let mut controllers_in_order = Vec::new();
-    for c in &args.controllers {
-        if !controllers_in_order.contains(c) {
-            controllers_in_order.push(*c);
+    let mut add = |c: Contender| {
+        if !controllers_in_order.contains(&c) {
+            controllers_in_order.push(c);
+        }
+    };
+    for &c in &args.controllers {
+        add(c);
+    }
+    if args.shield == Switch::On {
+        for c in &args.controllers {
+            add(Contender::shielded(c.controller));
         }
     }
     let plan = Plan {
         controllers: controllers_in_order,
         source,
         setup: setup_description(args)?,
-        shield: args.shield == Switch::On,
     };
     let setup = args.setup.load()?;
     let controllers = setup.controllers(args.policy.as_deref())?;
-    let curve = if plan.controllers.contains(&ControllerKind::Drl) {
+    let curve = if plan.controllers.iter().any(|c| c.controller == ControllerKind::Drl) {
         learning_curve(args.policy.as_deref())?
     } else {
         None

@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use clap::Args;
 use shared_control::config::Setup;
 use shared_control::control::ControllerKind;
-use shared_control::episode::{self, EpisodeLog, StepRecord, Summary};
+use shared_control::episode::{self, EpisodeLog, FREE_SPACE_M, StepRecord, Summary};
 use shared_control::link::{LinkSpec, RobotLink, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
 use shared_control::shield::{self, link::ShieldedLink};
@@ -225,6 +225,22 @@ fn print_summary(out: &mut impl Write, s: &Summary) -> Result<()> {
         e.z * 1e3,
         e.norm * 1e3
     )?;
+    match &s.free_space_error_m {
+        Some(f) => writeln!(
+            out,
+            "free space   |e| median {:.1} mm, p95 {:.1}, max {:.1} over {} steps with the reference ≥ {:.0} cm from every obstacle",
+            f.median_m * 1e3,
+            f.p95_m * 1e3,
+            f.max_m * 1e3,
+            f.steps,
+            FREE_SPACE_M * 100.0
+        )?,
+        None => writeln!(
+            out,
+            "free space   no step with the reference ≥ {:.0} cm from every obstacle",
+            FREE_SPACE_M * 100.0
+        )?,
+    }
     let c = &s.compute_us;
     writeln!(
         out,
@@ -235,12 +251,13 @@ fn print_summary(out: &mut impl Write, s: &Summary) -> Result<()> {
         let number = |key: &str| f[key].as_f64().unwrap_or(f64::NAN);
         writeln!(
             out,
-            "shield       {} of {} sub-steps changed ({} ticks; {} relaxed, {} stopped), |u − u_nom| mean {:.3} max {:.3} rad/s; per call mean {:.1} µs, p99 {:.0}, max {:.0}",
+            "shield       {} of {} sub-steps changed ({} ticks; {} relaxed, {} stopped; tool held back {:.2} s), |u − u_nom| mean {:.3} max {:.3} rad/s; per call mean {:.1} µs, p99 {:.0}, max {:.0}",
             number("modified_substeps"),
             number("calls"),
             number("modified_ticks"),
             number("relaxed_substeps"),
             number("stopped_substeps"),
+            number("stalled_s"),
             number("correction_mean"),
             number("correction_max"),
             number("compute_mean_us"),

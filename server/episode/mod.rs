@@ -20,7 +20,7 @@ use crate::robot::ArmPose;
 use crate::robot::JointVector;
 
 mod tally;
-pub use tally::{AxisRmse, RunningFigures, Summary, Tally, TimingStats};
+pub use tally::{AxisRmse, FREE_SPACE_M, FreeSpaceError, RunningFigures, Summary, Tally, TimingStats};
 
 /// One step of an episode: the state reached at `t`, and what led there.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +41,9 @@ pub struct StepRecord {
     pub d_o: f64,
     /// d_O ≤ 0: the arm touches or penetrates the table or a box.
     pub collision: bool,
+    /// Distance from p_d to the nearest obstacle (m); +∞ with none. Where it is large, nothing
+    /// stops a controller from tracking exactly (the free-space tracking error).
+    pub reference_clearance_m: f64,
     /// Time the controller took to compute `qd` (µs).
     pub compute_us: f64,
 }
@@ -272,6 +275,7 @@ impl<'a> Episode<'a> {
             reward: self.setup.params.reward.reward(&p_e, &p_d_next, &sent, d_o),
             d_o,
             collision: d_o <= 0.0,
+            reference_clearance_m: self.setup.scene.distance_to_point(&p_d_next),
             compute_us,
         })
     }

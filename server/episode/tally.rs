@@ -79,6 +79,21 @@ impl TimingStats {
     }
 }
 
+/// A reference at least this far (m) from every obstacle is in free space: a controller has no
+/// reason not to track it exactly (issue 19: `direct+shield` ≤ 1 cm there, as `direct`).
+pub const FREE_SPACE_M: f64 = 0.10;
+
+/// The tracking error ‖p_e − p_d‖ over the steps whose reference is in free space (at least
+/// [`FREE_SPACE_M`] from every obstacle): what a shield must not cost, and what separates a
+/// controller that tracks from one that keeps away from everything.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FreeSpaceError {
+    pub steps: usize,
+    pub median_m: f64,
+    pub p95_m: f64,
+    pub max_m: f64,
+}
+
 /// What an episode amounts to. Serialises to the `run --json` contract.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
@@ -93,6 +108,9 @@ pub struct Summary {
     /// Smallest d_O over the episode (m); `null` when there is nothing to collide with.
     pub min_distance_m: Option<f64>,
     pub tracking_rmse_m: AxisRmse,
+    /// The tracking error where the reference is in free space; `null` when it never is.
+    #[serde(default)]
+    pub free_space_error_m: Option<FreeSpaceError>,
     pub compute_us: TimingStats,
     /// The controller's own figures (see [`Controller::report`]), e.g. `"mpc": {…}`.
     #[serde(flatten)]
@@ -115,9 +133,15 @@ pub struct Tally {
     min_distance: f64,
     compute_max_us: f64,
     compute_sum_us: f64,
-    /// Every compute time, for the percentiles of a summary; `None` for a tally that may run
-    /// for hours (a console lane).
-    compute_samples: Option<Vec<f64>>,
+    /// Every compute time, and every free-space tracking error, for the percentiles of a
+    /// summary; `None` for a tally that may run for hours (a console lane).
+    samples: Option<Samples>,
+}
+
+#[derive(Debug, Clone, Default)]
+struct Samples {
+    compute_us: Vec<f64>,
+    free_space_error_m: Vec<f64>,
 }
 
 impl Tally {
@@ -133,14 +157,14 @@ impl Tally {
             min_distance: f64::INFINITY,
             compute_max_us: 0.0,
             compute_sum_us: 0.0,
-            compute_samples: None,
+            samples: None,
         }
     }
 
-    /// A tally that also keeps every compute time, for [`Tally::summary`].
+    /// A tally that also keeps every compute time and free-space error, for [`Tally::summary`].
     pub fn with_timings() -> Self {
         Self {
-            compute_samples: Some(Vec::new()),
+            samples: Some(Samples::default()),
             ..Self::running()
         }
     }
@@ -155,8 +179,11 @@ impl Tally {
         self.compute_sum_us += step.compute_us;
         self.min_distance = self.min_distance.min(step.d_o);
         self.compute_max_us = self.compute_max_us.max(step.compute_us);
-        if let Some(samples) = &mut self.compute_samples {
-            samples.push(step.compute_us);
+        if let Some(samples) = &mut self.samples {
+            samples.compute_us.push(step.compute_us);
+            if step.reference_clearance_m >= FREE_SPACE_M {
+                samples.free_space_error_m.push((step.p_e - step.p_d).norm());
+            }
         }
     }
 
@@ -215,7 +242,17 @@ impl Tally {
             collisions: self.collisions,
             min_distance_m: self.min_distance_m(),
             tracking_rmse_m: self.tracking_rmse(),
-            compute_us: TimingStats::from_samples(self.compute_samples.as_deref().unwrap_or(&[])),
+            free_space_error_m: self.samples.as_ref().and_then(|s| {
+                let mut errors = s.free_space_error_m.clone();
+                errors.sort_by(f64::total_cmp);
+                Some(FreeSpaceError {
+                    steps: errors.len(),
+                    median_m: TimingStats::percentile(&errors, 0.5),
+                    p95_m: TimingStats::percentile(&errors, 0.95),
+                    max_m: *errors.last()?,
+                })
+            }),
+            compute_us: TimingStats::from_samples(self.samples.as_ref().map_or(&[], |s| &s.compute_us)),
             controller_report: serde_json::Map::new(),
         }
     }

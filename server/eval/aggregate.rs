@@ -6,10 +6,12 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use super::Contender;
 use super::stats::{ComputeFigures, LatencyHistogram, MeanStd, relative_change};
 use super::{EpisodeRow, Plan, latency_key};
 use crate::control::ControllerKind;
-use crate::episode::AxisRmse;
+use crate::episode::{AxisRmse, FreeSpaceError, Summary, TimingStats};
+use crate::shield::link::ShieldFigures;
 
 /// The set every other set is compared with (Table 3).
 pub const BASE_SET: &str = "set1";
@@ -27,7 +29,7 @@ pub struct Change {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GroupStats {
     pub set: String,
-    pub controller: ControllerKind,
+    pub controller: Contender,
     /// Episodes that ran to their end (the statistics are over these).
     pub episodes: usize,
     /// Episodes that failed (see the rows' `error`).
@@ -48,7 +50,92 @@ pub struct GroupStats {
     pub mean_min_distance_m: Option<f64>,
     /// RMS tracking error over every step of every episode (m).
     pub tracking_rmse_m: Option<AxisRmse>,
+    /// The tracking error where the reference is in free space (see
+    /// [`crate::episode::FREE_SPACE_M`]).
+    #[serde(default)]
+    pub free_space_error_m: Option<FreeSpaceFigures>,
+    /// What the shield did, for a shielded contender.
+    #[serde(default)]
+    pub shield: Option<ShieldGroup>,
     pub compute: ComputeFigures,
+}
+
+/// A group's tracking error over the steps whose reference is at least
+/// [`crate::episode::FREE_SPACE_M`] from
+/// every obstacle: the median over episodes of each episode's median, the worst episode's
+/// median, and the largest error of any such step (m).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FreeSpaceFigures {
+    pub steps: usize,
+    pub median_m: f64,
+    pub worst_episode_median_m: f64,
+    pub max_m: f64,
+}
+
+impl FreeSpaceFigures {
+    fn of(episodes: &[&FreeSpaceError]) -> Option<Self> {
+        let mut medians: Vec<f64> = episodes.iter().map(|e| e.median_m).collect();
+        medians.sort_by(f64::total_cmp);
+        Some(Self {
+            steps: episodes.iter().map(|e| e.steps).sum(),
+            median_m: TimingStats::percentile(&medians, 0.5),
+            worst_episode_median_m: *medians.last()?,
+            max_m: episodes.iter().map(|e| e.max_m).fold(0.0, f64::max),
+        })
+    }
+}
+
+/// The shield's figures over a group's episodes.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ShieldGroup {
+    /// Share of the control periods in which the shield changed a command.
+    pub modified_tick_share: f64,
+    /// Time the tool was held back (no motion towards the reference was safe), over all
+    /// episodes and in the worst one (s).
+    pub stalled_s: f64,
+    pub worst_episode_stalled_s: f64,
+    pub relaxed_substeps: usize,
+    pub stopped_substeps: usize,
+    /// The smallest h the shield saw at any sub-step of any episode (m).
+    pub min_h_m: Option<f64>,
+    /// Time per call (µs): the mean over every call, the worst episode's p99, the worst call.
+    pub compute_mean_us: f64,
+    pub compute_p99_us: f64,
+    pub compute_max_us: f64,
+}
+
+impl ShieldGroup {
+    /// `None` when no episode carries shield figures.
+    fn of(summaries: &[&Summary]) -> Option<Self> {
+        let figures: Vec<(usize, ShieldFigures)> = summaries
+            .iter()
+            .filter_map(|s| {
+                let value = s.controller_report.get("shield")?.clone();
+                Some((s.steps, serde_json::from_value::<ShieldFigures>(value).ok()?))
+            })
+            .collect();
+        if figures.is_empty() {
+            return None;
+        }
+        let ticks: usize = figures.iter().map(|(steps, _)| steps).sum();
+        let calls: usize = figures.iter().map(|(_, f)| f.calls).sum();
+        Some(Self {
+            modified_tick_share: figures.iter().map(|(_, f)| f.modified_ticks).sum::<usize>() as f64
+                / ticks.max(1) as f64,
+            stalled_s: figures.iter().map(|(_, f)| f.stalled_s).sum(),
+            worst_episode_stalled_s: figures.iter().map(|(_, f)| f.stalled_s).fold(0.0, f64::max),
+            relaxed_substeps: figures.iter().map(|(_, f)| f.relaxed_substeps).sum(),
+            stopped_substeps: figures.iter().map(|(_, f)| f.stopped_substeps).sum(),
+            min_h_m: figures.iter().filter_map(|(_, f)| f.min_h_m).reduce(f64::min),
+            compute_mean_us: figures
+                .iter()
+                .map(|(_, f)| f.compute_mean_us * f.calls as f64)
+                .sum::<f64>()
+                / calls.max(1) as f64,
+            compute_p99_us: figures.iter().map(|(_, f)| f.compute_p99_us).fold(0.0, f64::max),
+            compute_max_us: figures.iter().map(|(_, f)| f.compute_max_us).fold(0.0, f64::max),
+        })
+    }
 }
 
 /// The groups of `plan` over `rows`, sets in plan order, controllers in plan order within each.
@@ -91,6 +178,13 @@ pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, Laten
                     z: pooled(|e| e.z),
                     norm: pooled(|e| e.norm),
                 }),
+                free_space_error_m: FreeSpaceFigures::of(
+                    &done
+                        .iter()
+                        .filter_map(|s| s.free_space_error_m.as_ref())
+                        .collect::<Vec<_>>(),
+                ),
+                shield: ShieldGroup::of(&done),
                 compute: latency
                     .get(&latency_key(controller, &set))
                     .cloned()
@@ -116,7 +210,7 @@ pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, Laten
 pub fn compute_by_controller(
     plan: &Plan,
     latency: &BTreeMap<String, LatencyHistogram>,
-) -> Vec<(ControllerKind, ComputeFigures)> {
+) -> Vec<(Contender, ComputeFigures)> {
     plan.controllers
         .iter()
         .map(|&controller| {
@@ -149,7 +243,7 @@ pub struct Finding {
 /// The paper's two findings: DRL beats MPC in-distribution (Table 2, Set 1 of Table 3), and DRL
 /// degrades out of distribution (set3) while MPC does not (Table 3).
 pub fn findings(groups: &[GroupStats]) -> Vec<Finding> {
-    let find = |set: &str, controller: ControllerKind| {
+    let find = |set: &str, controller: Contender| {
         groups
             .iter()
             .find(|g| g.set == set && g.controller == controller && g.episodes > 0)
@@ -158,7 +252,7 @@ pub fn findings(groups: &[GroupStats]) -> Vec<Finding> {
 
     let claim = "DRL achieves a better (higher) J_n and Ĵ_n than MPC in-distribution (set1)".to_owned();
     let paper = "25 real-arm runs: J_n −1.70·10⁴ (DRL) vs −1.84·10⁴ (MPC), Ĵ_n −2.24 vs −2.48·10⁴".to_owned();
-    out.push(match (find(BASE_SET, ControllerKind::Drl), find(BASE_SET, ControllerKind::Mpc)) {
+    out.push(match (find(BASE_SET, Contender::raw(ControllerKind::Drl)), find(BASE_SET, Contender::raw(ControllerKind::Mpc))) {
         (Some(drl), Some(mpc)) => {
             let (d, m) = (drl.j_n.map_or(f64::NAN, |v| v.mean), mpc.j_n.map_or(f64::NAN, |v| v.mean));
             let (dh, mh) = (
@@ -194,7 +288,7 @@ pub fn findings(groups: &[GroupStats]) -> Vec<Finding> {
         DEGRADATION_THRESHOLD * 100.0
     );
     let paper = "|J_n| +41 % (DRL) and −19 % (MPC) from Set 1 to Set 3; |Ĵ_n| +67 % and −22 %".to_owned();
-    out.push(match (find("set3", ControllerKind::Drl), find("set3", ControllerKind::Mpc)) {
+    out.push(match (find("set3", Contender::raw(ControllerKind::Drl)), find("set3", Contender::raw(ControllerKind::Mpc))) {
         (Some(drl), Some(mpc)) => match (drl.change_vs_set1, mpc.change_vs_set1) {
             (Some(d), Some(m)) => Finding {
                 claim,

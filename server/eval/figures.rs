@@ -175,7 +175,8 @@ pub fn joint_speeds(path: &Path, set: &str, series: &[&Series]) -> Result<(), Fi
         0.2,
     );
     for (s, area) in series.iter().zip(panels.iter()) {
-        let mut chart = time_panel(area, s.controller.name(), end, (lo, hi), "q̇_d (rad/s)", 1).map_err(|e| fail(&e))?;
+        let mut chart =
+            time_panel(area, &s.controller.to_string(), end, (lo, hi), "q̇_d (rad/s)", 1).map_err(|e| fail(&e))?;
         for (joint, &colour) in PALETTE.iter().enumerate() {
             chart
                 .draw_series(LineSeries::new(s.samples.iter().map(|x| (x.t, x.qd[joint])), colour))

@@ -8,11 +8,14 @@
 //! separate jobs; [`results::Results::merge`] adds their outputs up to what one run writes.
 
 pub mod aggregate;
+pub mod contender;
 pub mod figures;
 pub mod report;
 pub mod results;
 pub mod series;
 pub mod stats;
+
+pub use contender::Contender;
 
 use crate::link::{RobotLink, SimLink};
 use std::collections::BTreeMap;
@@ -24,7 +27,7 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::config::Setup;
-use crate::control::{ControllerKind, Controllers};
+use crate::control::Controllers;
 use crate::episode::{self, Summary};
 use crate::record::{RecordFile, Recording, RecordingTarget};
 use crate::reference::synth::{self, TraceSet};
@@ -122,15 +125,12 @@ pub struct TraceId {
 /// What to evaluate: controllers × traces, on a setup the caller describes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Plan {
-    pub controllers: Vec<ControllerKind>,
+    /// Raw controllers and shielded ones (`drl+shield`), in the report's order.
+    pub controllers: Vec<Contender>,
     pub source: TraceSource,
     /// The files the setup came from (scene, parameters, robot, cover, policy), as the caller
     /// names them; shards merge only when this matches.
     pub setup: serde_json::Value,
-    /// Every command filtered by the safety shield at 2 ms sub-steps (`eval --shield on`); the
-    /// paper's tables are without it.
-    #[serde(default)]
-    pub shield: bool,
 }
 
 /// The i-th (from 0) of n disjoint slices of a plan's traces.
@@ -173,7 +173,7 @@ impl FromStr for Shard {
 pub struct EpisodeRow {
     pub set: String,
     pub trace_index: usize,
-    pub controller: ControllerKind,
+    pub controller: Contender,
     /// The `run` contract; absent when the episode failed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub summary: Option<Summary>,
@@ -196,7 +196,7 @@ pub struct Evaluation {
 }
 
 /// The key of a (controller, set) group in latency maps.
-pub fn latency_key(controller: ControllerKind, set: &str) -> String {
+pub fn latency_key(controller: Contender, set: &str) -> String {
     format!("{controller}/{set}")
 }
 
@@ -274,8 +274,8 @@ pub fn evaluate(
                     .ok()
             });
             for (lane, &kind) in plan.controllers.iter().enumerate() {
-                let mut controller = controllers.build(kind);
-                let mut link: Box<dyn RobotLink> = if plan.shield {
+                let mut controller = controllers.build(kind.controller);
+                let mut link: Box<dyn RobotLink> = if kind.shielded {
                     Box::new(ShieldedLink::simulated(&setup.arm_setup(), setup.shield(), SUBSTEPS))
                 } else {
                     Box::new(SimLink::at_home(&setup.arm_setup()))
@@ -337,7 +337,7 @@ impl Evaluation {
     pub fn sort(&mut self, plan: &Plan) {
         let sets = plan.source.sets();
         let set_rank = |s: &str| sets.iter().position(|x| x == s).unwrap_or(usize::MAX);
-        let controller_rank = |c: ControllerKind| plan.controllers.iter().position(|x| *x == c).unwrap_or(usize::MAX);
+        let controller_rank = |c: Contender| plan.controllers.iter().position(|x| *x == c).unwrap_or(usize::MAX);
         self.rows
             .sort_by_key(|r| (set_rank(&r.set), r.trace_index, controller_rank(r.controller)));
         self.series

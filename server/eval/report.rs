@@ -5,12 +5,13 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::TraceSource;
 use super::aggregate::{BASE_SET, GroupStats};
 use super::figures;
 use super::results::{Output, OutputError};
 use super::series::Series;
 use super::stats::MeanStd;
+use super::{Contender, TraceSource};
+use crate::episode::FREE_SPACE_M;
 
 /// Draws every figure the output has data for into `dir`; returns their file names.
 pub fn draw_figures(dir: &Path, output: &Output) -> Result<Vec<String>, OutputError> {
@@ -55,10 +56,10 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
     let controllers: Vec<String> = r.plan.controllers.iter().map(|c| c.to_string()).collect();
     let sets = r.plan.source.sets();
     let _ = writeln!(md, "# Evaluation: {} on {}\n", controllers.join(", "), sets.join(", "));
-    if r.plan.shield {
+    if r.plan.controllers.iter().any(|c| c.shielded) {
         let _ = writeln!(
             md,
-            "**With the safety shield**: every command was filtered against the scene at 2 ms sub-steps (`--shield on`); the paper's tables are without it. Each episode's shield figures are under `shield` in `results.json`.\n"
+            "**`+shield`** marks a controller with the safety shield under it: every command filtered against the scene at the arm's 2 ms sub-steps. The raw controllers are the paper's; Tables 2 and 3 are theirs. Each shielded episode's shield figures are under `shield` in `results.json`.\n"
         );
     }
     match &r.plan.source {
@@ -173,14 +174,15 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
     let _ = writeln!(md, "## Collisions and tracking\n");
     let _ = writeln!(
         md,
-        "| set | controller | collision steps | colliding episodes | min d_O (mm) | mean of episode min d_O (mm) | RMSE x (mm) | RMSE y (mm) | RMSE z (mm) | RMSE ‖e‖ (mm) |"
+        "| set | controller | collision steps | colliding episodes | min d_O (mm) | mean of episode min d_O (mm) | RMSE x (mm) | RMSE y (mm) | RMSE z (mm) | RMSE ‖e‖ (mm) | free-space ‖e‖ median (mm) | worst episode's (mm) |"
     );
-    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for g in &r.groups {
         let e = g.tracking_rmse_m;
+        let free = g.free_space_error_m;
         let _ = writeln!(
             md,
-            "| {} | {} | {} | {} / {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} / {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             g.set,
             g.controller,
             g.collision_steps,
@@ -191,13 +193,57 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
             millimetres(e.map(|e| e.x)),
             millimetres(e.map(|e| e.y)),
             millimetres(e.map(|e| e.z)),
-            millimetres(e.map(|e| e.norm))
+            millimetres(e.map(|e| e.norm)),
+            millimetres(free.map(|f| f.median_m)),
+            millimetres(free.map(|f| f.worst_episode_median_m))
         );
     }
     let _ = writeln!(
         md,
-        "\nA collision step is one with d_O ≤ 0: the arm's exact geometry touches the table or the box.\n"
+        "\nA collision step is one with d_O ≤ 0: the arm's exact geometry touches the table or the box. The free-space error is ‖p_e − p_d‖ over the steps whose reference is at least {:.0} cm from every obstacle (the table included), where nothing stops a controller from tracking: the median over episodes of each episode's median, and the worst episode's.\n",
+        FREE_SPACE_M * 100.0
     );
+
+    let shielded: Vec<_> = r.groups.iter().filter_map(|g| Some((g, g.shield?))).collect();
+    if !shielded.is_empty() {
+        let _ = writeln!(
+            md,
+            "## The safety shield
+"
+        );
+        let _ = writeln!(
+            md,
+            "| set | controller | J_n mean (×10⁴) | raw J_n mean (×10⁴) | ticks changed | stalled (s, all episodes) | worst episode stalled (s) | relaxed sub-steps | stopped sub-steps | min h (mm) | call mean (µs) | call p99, worst episode (µs) | worst call (µs) |"
+        );
+        let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
+        for (g, s) in shielded {
+            let raw = r
+                .groups
+                .iter()
+                .find(|b| b.set == g.set && b.controller == Contender::raw(g.controller.controller));
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} | {:.1} % | {:.2} | {:.2} | {} | {} | {} | {:.1} | {:.0} | {:.0} |",
+                g.set,
+                g.controller,
+                e4(g.j_n, |v| v.mean),
+                e4(raw.and_then(|b| b.j_n), |v| v.mean),
+                s.modified_tick_share * 100.0,
+                s.stalled_s,
+                s.worst_episode_stalled_s,
+                s.relaxed_substeps,
+                s.stopped_substeps,
+                millimetres(s.min_h_m),
+                s.compute_mean_us,
+                s.compute_p99_us,
+                s.compute_max_us
+            );
+        }
+        let _ = writeln!(
+            md,
+            "\nStalled: sub-steps where the controller's command would move the tool and the filtered one keeps less than a tenth of that speed (no motion towards the reference was safe). h is the shield's own clearance, cover sphere to obstacle, at every 2 ms sub-step (it keeps `[shield] margin_m`). Relaxed: the barrier met with slack, braking as hard as the joints can; stopped: no safe command found.\n"
+        );
+    }
 
     let _ = writeln!(md, "## Compute time per tick\n");
     let _ = writeln!(md, "| controller | ticks | mean (µs) | p99 (µs) | worst (µs) |");

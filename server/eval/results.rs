@@ -8,17 +8,17 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use super::Contender;
 use super::aggregate::{self, Finding, GroupStats};
 use super::figures::{self, CurvePoint};
 use super::series::Series;
 use super::stats::{ComputeFigures, LatencyHistogram};
 use super::{EpisodeRow, Evaluation, Plan, Shard};
-use crate::control::ControllerKind;
 
 /// Compute time per tick of one controller over all sets.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ControllerCompute {
-    pub controller: ControllerKind,
+    pub controller: Contender,
     #[serde(flatten)]
     pub figures: ComputeFigures,
 }

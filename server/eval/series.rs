@@ -5,7 +5,7 @@
 
 use nalgebra::Point3;
 
-use crate::control::ControllerKind;
+use super::Contender;
 use crate::episode::EpisodeLog;
 use crate::robot::JointVector;
 
@@ -27,7 +27,7 @@ pub struct SeriesSample {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Series {
     pub set: String,
-    pub controller: ControllerKind,
+    pub controller: Contender,
     pub samples: Vec<SeriesSample>,
 }
 
@@ -41,7 +41,7 @@ pub struct SeriesError {
 }
 
 impl Series {
-    pub fn of(set: &str, controller: ControllerKind, log: &EpisodeLog) -> Self {
+    pub fn of(set: &str, controller: Contender, log: &EpisodeLog) -> Self {
         Self {
             set: set.to_owned(),
             controller,
@@ -59,7 +59,7 @@ impl Series {
     }
 
     /// The file name the series is kept under.
-    pub fn file_name(set: &str, controller: ControllerKind) -> String {
+    pub fn file_name(set: &str, controller: Contender) -> String {
         format!("{set}_{controller}.csv")
     }
 
@@ -80,7 +80,7 @@ impl Series {
     }
 
     /// Reads back what [`Series::to_csv`] wrote.
-    pub fn parse(text: &str, set: &str, controller: ControllerKind, origin: &str) -> Result<Self, SeriesError> {
+    pub fn parse(text: &str, set: &str, controller: Contender, origin: &str) -> Result<Self, SeriesError> {
         let fail = |line: usize, message: String| SeriesError {
             origin: origin.to_owned(),
             line,

@@ -82,6 +82,28 @@ impl BoxObstacle {
         self.size / 2.0
     }
 
+    /// Distance from `point` to the box (m; inside, minus the depth below the nearest face)
+    /// and the unit direction in which it grows fastest. Exact: the shield's barriers and the
+    /// free-space test of the tracking error both measure with it.
+    pub fn distance_and_direction(&self, point: &Point3<f64>) -> (f64, Vector3<f64>) {
+        let half = self.half_extents();
+        let d = point - self.center;
+        let outside = d.abs() - half;
+        if outside.max() > 0.0 {
+            let nearest = self.center + d.zip_map(&half, |v, h| v.clamp(-h, h));
+            let v = point - nearest;
+            let dist = v.norm();
+            if dist > 1e-12 {
+                return (dist, v / dist);
+            }
+        }
+        // Inside (or on the surface): out through the nearest face.
+        let axis = outside.imax();
+        let mut n = Vector3::zeros();
+        n[axis] = if d[axis] >= 0.0 { 1.0 } else { -1.0 };
+        (outside[axis], n)
+    }
+
     /// The smallest axis-aligned ellipsoid through the box's corners with the box's aspect
     /// ratio: semi-axes = half-extents × √3, so that every corner h satisfies Σ (h_i/a_i)² = 1.
     /// This is the over-approximation the MPC avoids (paper, "Model predictive control design").
@@ -119,6 +141,14 @@ impl Scene {
         };
         scene.validate(origin)?;
         Ok(scene)
+    }
+
+    /// Distance from `point` to the nearest obstacle, the table's plane or a box (m; negative
+    /// inside one), +∞ with none.
+    pub fn distance_to_point(&self, point: &Point3<f64>) -> f64 {
+        let table = self.table.map(|t| point.z - t.height);
+        let boxes = self.boxes.iter().map(|b| b.distance_and_direction(point).0);
+        table.into_iter().chain(boxes).fold(f64::INFINITY, f64::min)
     }
 
     /// Reads and parses a scene file (see [`Scene::parse`]).

@@ -4,7 +4,7 @@
 //! sub-step. The episode loop drives it like any link and never knows it is there; its figures
 //! go into the episode's summary under `"shield"`.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::{Shield, Verdict};
 use crate::link::{ArmSetup, ArmState, LinkError, RobotLink, SimLink};
@@ -82,8 +82,8 @@ impl CallTimes {
     }
 }
 
-/// The shield's figures over an episode.
-#[derive(Debug, Clone, Serialize)]
+/// The shield's figures over an episode (`shield` in a summary).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ShieldFigures {
     /// Sub-steps filtered (each one shield call).
     pub calls: usize,
@@ -93,6 +93,10 @@ pub struct ShieldFigures {
     /// Of them: solved without the acceleration bounds, or stopped (no safe command found).
     pub relaxed_substeps: usize,
     pub stopped_substeps: usize,
+    /// Time (s) the tool was held back: sub-steps where the controller's command would move
+    /// the tool and the filtered one keeps under a tenth of that speed (no motion towards the
+    /// reference is safe), times the sub-step.
+    pub stalled_s: f64,
     /// ‖u − u_nom‖ over the modified sub-steps (rad/s).
     pub correction_mean: f64,
     pub correction_max: f64,
@@ -125,6 +129,7 @@ struct Tally {
     modified_ticks: usize,
     relaxed: usize,
     stopped: usize,
+    held_back: usize,
     correction_sum: f64,
     correction_max: f64,
     min_h: Option<f64>,
@@ -168,6 +173,7 @@ impl ShieldedLink {
             f.correction_max = f.correction_max.max(correction);
             f.relaxed += usize::from(out.verdict == Verdict::Relaxed);
             f.stopped += usize::from(out.verdict == Verdict::Stopped);
+            f.held_back += usize::from(out.held_back);
             self.tick_modified = true;
         }
         self.sent = self.inner.command(&out.u)?;
@@ -183,6 +189,7 @@ impl ShieldedLink {
             modified_ticks: f.modified_ticks,
             relaxed_substeps: f.relaxed,
             stopped_substeps: f.stopped,
+            stalled_s: f.held_back as f64 * self.sub_period,
             correction_mean: f.correction_sum / f.modified.max(1) as f64,
             correction_max: f.correction_max,
             min_h_m: f.min_h,

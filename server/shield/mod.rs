@@ -107,34 +107,30 @@ pub struct Shielded {
     pub constraints: usize,
     /// The smallest h over the pairs the joints can change (m); +∞ with none.
     pub min_h: f64,
+    /// The tool is held back: the nominal command would move it (faster than
+    /// [`STALL_TOOL_SPEED`]) and the filtered one moves it at under [`STALL_SHARE`] of that
+    /// speed — where no motion towards the reference is safe.
+    pub held_back: bool,
 }
+
+/// Tool speed (m/s) below which a nominal command is not asking to go anywhere.
+pub const STALL_TOOL_SPEED: f64 = 0.01;
+/// A filtered command that keeps less than this share of the nominal tool speed holds the
+/// tool back.
+pub const STALL_SHARE: f64 = 0.1;
 
 /// The price of the barrier's slack per m/s, far above any correction's, and a small quadratic
 /// term on it: σ is non-zero only when the barrier cannot be met within the bounds.
 const SLACK_PRICE: f64 = 1e4;
 const SLACK_QUADRATIC: f64 = 1.0;
 
+/// A pair (or a joint limit) farther than the activation distance is still constrained once it is
+/// approached faster than this share of the rate its barrier allows, α (h − margin): half, so that
+/// the row is in the QP well before it binds.
+const APPROACH_WATCH: f64 = 0.5;
+
 /// Below this ‖∇h‖ (m/rad) a pair cannot be changed by the joints at this configuration.
 const MIN_GRADIENT: f64 = 1e-6;
-
-/// Distance from a sphere's centre to an obstacle and the unit direction that increases it.
-fn distance_to_box(c: &Point3<f64>, center: &Point3<f64>, half: &Vector3<f64>) -> (f64, Vector3<f64>) {
-    let d = c - center;
-    let outside = d.abs() - half;
-    if outside.max() > 0.0 {
-        let nearest = Point3::from(d.zip_map(half, |v, h| v.clamp(-h, h))) + center.coords;
-        let v = c - nearest;
-        let dist = v.norm();
-        if dist > 1e-12 {
-            return (dist, v / dist);
-        }
-    }
-    // Inside (or on the surface): out through the nearest face.
-    let axis = outside.imax();
-    let mut n = Vector3::zeros();
-    n[axis] = if d[axis] >= 0.0 { 1.0 } else { -1.0 };
-    (outside[axis], n)
-}
 
 /// The shield for one arm, cover and scene.
 pub struct Shield {
@@ -163,10 +159,14 @@ impl Shield {
         }
     }
 
-    /// Fills `self.rows` with the barrier rows at `q`: (∇h, −α(h − margin)) for every pair inside
-    /// the activation distance; returns the smallest h. Allocates nothing once the rows have
-    /// grown to the scene's size.
-    fn barriers(&mut self, q: &JointVector) -> f64 {
+    /// Fills `self.rows` with the barrier rows at `q`: (∇h, −α(h − margin)) for every pair that
+    /// matters now: inside the activation distance, or approached (by the last command or the
+    /// nominal one) faster than [`APPROACH_WATCH`] of the rate the barrier allows. The second
+    /// kind is why an arm arriving fast is not caught by a barrier it can no longer meet within
+    /// its acceleration limits: its row binds from the moment the approach speed reaches the
+    /// allowed rate, whatever the distance. Returns the smallest h. Allocates nothing once the
+    /// rows have grown to the scene's size.
+    fn barriers(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector) -> f64 {
         self.arm.pose_into(q, &mut self.pose);
         let p = self.params;
         self.rows.clear();
@@ -174,20 +174,11 @@ impl Shield {
         for sphere in self.cover.spheres() {
             let c = self.pose.link(sphere.link) * sphere.center;
             let table = self.scene.table.iter().map(|t| (c.z - t.height, Vector3::z()));
-            let boxes = self
-                .scene
-                .boxes
-                .iter()
-                .map(|b| distance_to_box(&c, &b.center, &b.half_extents()));
-            let mut jacobian = None;
+            let boxes = self.scene.boxes.iter().map(|b| b.distance_and_direction(&c));
+            let jacobian = self.arm.point_jacobian(&self.pose, sphere.link, &c);
             for (dist, n) in table.chain(boxes) {
                 let h = dist - sphere.radius;
-                if h >= p.activation_m {
-                    min_h = min_h.min(h);
-                    continue;
-                }
-                let j = *jacobian.get_or_insert_with(|| self.arm.point_jacobian(&self.pose, sphere.link, &c));
-                let gradient = n.transpose() * j;
+                let gradient = (n.transpose() * jacobian).transpose();
                 // A pair no joint can change (a sphere on the base, the shoulder above the
                 // table it turns parallel to) is not the arm's to avoid; the exact clearance
                 // of the reward leaves such pairs out too.
@@ -195,7 +186,11 @@ impl Shield {
                     continue;
                 }
                 min_h = min_h.min(h);
-                self.rows.push((gradient.transpose(), -p.alpha * (h - p.margin_m)));
+                let bound = -p.alpha * (h - p.margin_m);
+                let approached = gradient.dot(u_nom).min(gradient.dot(u_prev)) < APPROACH_WATCH * bound;
+                if h < p.activation_m || approached {
+                    self.rows.push((gradient, bound));
+                }
             }
         }
         min_h
@@ -204,11 +199,19 @@ impl Shield {
     /// Filters `u_nom` at joint positions `q`, the last command sent being `u_prev` and the next
     /// check `dt` seconds away.
     pub fn filter(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector, dt: f64) -> Shielded {
-        let min_h = self.barriers(q);
+        let min_h = self.barriers(q, u_nom, u_prev);
         let (p, limits) = (self.params, self.arm.limits());
         let rows = &self.rows;
+        // A joint matters near its limit, or when it approaches it faster than the watched
+        // share of the rate its position barrier allows (as for the obstacle pairs).
         let near_limit = (0..DOF).any(|j| {
-            q[j] - limits.lower[j] < p.joint_activation_rad || limits.upper[j] - q[j] < p.joint_activation_rad
+            let (below, above) = (q[j] - limits.lower[j], limits.upper[j] - q[j]);
+            let fastest_down = -u_nom[j].min(u_prev[j]);
+            let fastest_up = u_nom[j].max(u_prev[j]);
+            below < p.joint_activation_rad
+                || above < p.joint_activation_rad
+                || fastest_down > APPROACH_WATCH * p.joint_alpha * below
+                || fastest_up > APPROACH_WATCH * p.joint_alpha * above
         });
         if rows.is_empty() && !near_limit {
             return Shielded {
@@ -216,6 +219,7 @@ impl Shield {
                 verdict: Verdict::Free,
                 constraints: 0,
                 min_h,
+                held_back: false,
             };
         }
         let constraints = rows.len() + 2 * DOF;
@@ -238,12 +242,17 @@ impl Shield {
                 verdict: Verdict::Checked,
                 constraints,
                 min_h,
+                held_back: false,
             };
         }
         let tool = self.pose.link(self.arm.tool_link()).translation.vector;
         let jacobian = self
             .arm
             .point_jacobian(&self.pose, self.arm.tool_link(), &Point3::from(tool));
+        let nominal_tool_speed = (jacobian * u_nom).norm();
+        let held_back = |u: &JointVector| {
+            nominal_tool_speed > STALL_TOOL_SPEED && (jacobian * u).norm() < STALL_SHARE * nominal_tool_speed
+        };
         let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
         if let Some((u, relaxed)) = solve(&weight, u_nom, rows, &bounded, &mut self.qp_rows) {
             return Shielded {
@@ -251,6 +260,7 @@ impl Shield {
                 verdict: if relaxed { Verdict::Relaxed } else { Verdict::Filtered },
                 constraints,
                 min_h,
+                held_back: held_back(&u),
             };
         }
         Shielded {
@@ -258,6 +268,7 @@ impl Shield {
             verdict: Verdict::Stopped,
             constraints,
             min_h,
+            held_back: held_back(&JointVector::zeros()),
         }
     }
 }

@@ -19,7 +19,7 @@ fn write_through_box(dir: &Path) -> String {
     path.display().to_string()
 }
 
-const SUMMARY_KEYS: [&str; 10] = [
+const SUMMARY_KEYS: [&str; 11] = [
     "controller",
     "trace",
     "steps",
@@ -29,6 +29,7 @@ const SUMMARY_KEYS: [&str; 10] = [
     "collisions",
     "min_distance_m",
     "tracking_rmse_m",
+    "free_space_error_m",
     "compute_us",
 ];
 

@@ -12,7 +12,7 @@ use shared_control::episode::{AxisRmse, Summary, TimingStats};
 use shared_control::eval::aggregate::{self, GroupStats};
 use shared_control::eval::results::{Output, Results};
 use shared_control::eval::stats::{LatencyHistogram, MeanStd, relative_change};
-use shared_control::eval::{self, EpisodeRow, Plan, Shard, TraceSource};
+use shared_control::eval::{self, Contender, EpisodeRow, Plan, Shard, TraceSource};
 use shared_control::reference::synth::{self, TraceSet};
 
 use crate::common::{setup, shared_control};
@@ -32,6 +32,7 @@ fn summary(j_n: f64, j_hat_n: f64, collisions: usize, min_distance: f64, rmse_x:
             z: 0.0,
             norm: rmse_x,
         },
+        free_space_error_m: None,
         compute_us: TimingStats {
             mean: 1.0,
             p50: 1.0,
@@ -46,7 +47,7 @@ fn row(set: &str, index: usize, controller: ControllerKind, s: Summary) -> Episo
     EpisodeRow {
         set: set.to_owned(),
         trace_index: index,
-        controller,
+        controller: controller.into(),
         summary: Some(s),
         error: None,
     }
@@ -54,7 +55,7 @@ fn row(set: &str, index: usize, controller: ControllerKind, s: Summary) -> Episo
 
 fn plan(controllers: Vec<ControllerKind>, sets: Vec<TraceSet>, trajectories: usize, duration_s: f64) -> Plan {
     Plan {
-        controllers,
+        controllers: controllers.into_iter().map(Contender::from).collect(),
         source: TraceSource::Generated {
             sets,
             trajectories,
@@ -62,7 +63,6 @@ fn plan(controllers: Vec<ControllerKind>, sets: Vec<TraceSet>, trajectories: usi
             seed: 11,
         },
         setup: serde_json::json!({ "scene": "embedded" }),
-        shield: false,
     }
 }
 
@@ -102,7 +102,7 @@ fn groups_aggregate_rows_per_set_and_controller() {
         EpisodeRow {
             set: "set3".to_owned(),
             trace_index: 1,
-            controller: drl,
+            controller: drl.into(),
             summary: None,
             error: Some("link failed".to_owned()),
         },
@@ -110,7 +110,10 @@ fn groups_aggregate_rows_per_set_and_controller() {
         row("set3", 1, mpc, summary(-13.0, -33.0, 0, 0.03, 0.2, 100)),
     ];
     let groups = aggregate::groups(&plan, &rows, &Default::default());
-    let names: Vec<(String, ControllerKind)> = groups.iter().map(|g| (g.set.clone(), g.controller)).collect();
+    let names: Vec<(String, ControllerKind)> = groups
+        .iter()
+        .map(|g| (g.set.clone(), g.controller.controller))
+        .collect();
     assert_eq!(
         names,
         vec![

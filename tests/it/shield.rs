@@ -60,6 +60,12 @@ fn a_controller_driving_into_the_box_is_stopped_short_of_it() {
     let min_h = figures.min_h_m.expect("obstacles near");
     assert!(min_h > 0.0, "every sub-step kept clear of the obstacles: h ≥ {min_h} m");
     assert_eq!(figures.stopped_substeps, 0, "a safe command exists at every sub-step");
+    // The trace arrives at the box fast; the rows bind from the moment the approach speed
+    // reaches the barrier's rate, so braking never needs more than the joints can give.
+    assert_eq!(
+        figures.relaxed_substeps, 0,
+        "the barrier is met at every sub-step, without slack"
+    );
     assert!(figures.modified_substeps > 0, "the shield acted");
     assert_eq!(figures.calls, shielded.steps.len() * SUBSTEPS);
 }
@@ -217,18 +223,22 @@ fn run_with_the_shield_on_touches_nothing_and_reports_it() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("the shield in the RTDE link is not built yet"));
 }
 
-/// `eval --shield on`: every episode is shielded and carries the shield's figures; `direct`
-/// touches nothing on traces where it collides unshielded.
+/// An evaluation of `direct` and `direct+shield` side by side: the shielded episodes carry the
+/// shield's figures and touch nothing on traces where the raw controller collides.
 #[test]
-fn a_shielded_evaluation_keeps_direct_clear_and_says_so() {
+fn a_shielded_contender_runs_beside_the_raw_one_and_keeps_clear() {
     use shared_control::control::ControllerKind;
-    use shared_control::eval::{self, Plan, TraceSource};
+    use shared_control::eval::{self, Contender, Plan, TraceSource};
     use shared_control::reference::synth::TraceSet;
 
     let s = setup();
     let controllers = s.controllers(None).expect("shipped policy");
-    let plan = |shield: bool| Plan {
-        controllers: vec![ControllerKind::Direct],
+    let (raw, shielded) = (
+        Contender::raw(ControllerKind::Direct),
+        Contender::shielded(ControllerKind::Direct),
+    );
+    let plan = Plan {
+        controllers: vec![raw, shielded],
         source: TraceSource::Generated {
             sets: vec![TraceSet::Set1],
             trajectories: 2,
@@ -236,27 +246,37 @@ fn a_shielded_evaluation_keeps_direct_clear_and_says_so() {
             seed: 5,
         },
         setup: serde_json::json!({ "scene": "embedded" }),
-        shield,
     };
-    let collisions = |shield: bool| -> Vec<(usize, bool)> {
-        eval::evaluate(&plan(shield), None, &s, &controllers, None, &|| {})
-            .expect("runs")
-            .rows
-            .iter()
+    let rows = eval::evaluate(&plan, None, &s, &controllers, None, &|| {})
+        .expect("runs")
+        .rows;
+    let of = |contender: Contender| -> Vec<(usize, bool)> {
+        rows.iter()
+            .filter(|row| row.controller == contender)
             .map(|row| {
                 let summary = row.summary.as_ref().expect("the episode ran");
                 (summary.collisions, summary.controller_report.contains_key("shield"))
             })
             .collect()
     };
-    let raw = collisions(false);
+    let (raw, shielded) = (of(raw), of(shielded));
+    assert_eq!((raw.len(), shielded.len()), (2, 2), "both contenders on both traces");
     assert!(
         raw.iter().any(|(c, _)| *c > 0),
         "unshielded, direct collides on these traces: {raw:?}"
     );
     assert!(raw.iter().all(|(_, figures)| !figures));
-    let shielded = collisions(true);
     assert!(shielded.iter().all(|(c, figures)| *c == 0 && *figures), "{shielded:?}");
+    assert_eq!(
+        "direct+shield".parse::<Contender>(),
+        Ok(Contender::shielded(ControllerKind::Direct))
+    );
+    assert!(
+        "mpc+sheild"
+            .parse::<Contender>()
+            .unwrap_err()
+            .contains("unknown controller `mpc+sheild`")
+    );
 }
 
 /// `serve` shields live sessions by default: their lanes say so in every frame; a trace
@@ -285,4 +305,102 @@ async fn live_lanes_run_under_the_shield_and_trace_lanes_do_not() {
             break;
         }
     }
+}
+
+/// The free-space tracking error counts exactly the steps whose reference is at least 10 cm
+/// from every obstacle (the table included), and `direct` tracks there to well under 1 cm.
+#[test]
+fn the_free_space_error_counts_only_steps_whose_reference_is_clear_of_every_obstacle() {
+    use shared_control::episode::FREE_SPACE_M;
+    use shared_control::reference::synth::{self, TraceSet};
+
+    let s = setup();
+    let trace = synth::generate(TraceSet::Set1, 2026, 1, 20.0);
+    let run = |s: &Setup| {
+        let mut controller = s.plant().direct();
+        episode::run(
+            s,
+            &trace,
+            &mut controller,
+            &mut SimLink::at_home(&s.arm_setup()),
+            &mut |_| {},
+        )
+        .expect("simulated")
+    };
+    let log = run(&s);
+    let free = log.summary.free_space_error_m.expect("some steps are in free space");
+    let mut expected: Vec<f64> = log
+        .steps
+        .iter()
+        .filter(|step| s.scene.distance_to_point(&step.p_d) >= FREE_SPACE_M)
+        .map(|step| (step.p_e - step.p_d).norm())
+        .collect();
+    expected.sort_by(f64::total_cmp);
+    assert!(
+        0 < free.steps && free.steps < log.steps.len(),
+        "the trace passes near the box and the table: {} of {} steps free",
+        free.steps,
+        log.steps.len()
+    );
+    assert_eq!(free.steps, expected.len());
+    assert_eq!(free.median_m, expected[expected.len().div_ceil(2) - 1]);
+    assert_eq!(free.max_m, expected[expected.len() - 1]);
+    assert!(free.median_m < 0.01, "direct tracks in free space: {} m", free.median_m);
+
+    // With nothing around, every step is in free space.
+    let empty = s.with_scene(Scene {
+        table: None,
+        boxes: vec![],
+    });
+    let log = run(&empty);
+    assert_eq!(log.summary.free_space_error_m.map(|f| f.steps), Some(log.steps.len()));
+}
+
+/// `eval --shield on` puts every controller's shielded version beside the raw one, and the
+/// report and results say what the shield did and cost.
+#[test]
+fn eval_with_the_shield_adds_shielded_contenders_beside_the_raw_ones() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let out = tmp.path().join("report");
+    let o = shared_control(&[
+        "eval",
+        "--controllers",
+        "direct",
+        "--sets",
+        "set1",
+        "--trajectories",
+        "2",
+        "--duration",
+        "20",
+        "--seed",
+        "5",
+        "--shield",
+        "on",
+        "--out",
+        &out.display().to_string(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let aggregate: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON object");
+    let groups = aggregate["groups"].as_array().expect("groups");
+    let names: Vec<&str> = groups.iter().filter_map(|g| g["controller"].as_str()).collect();
+    assert_eq!(names, ["direct", "direct+shield"]);
+    let (raw, shielded) = (&groups[0], &groups[1]);
+    assert!(raw["collision_steps"].as_u64().expect("count") > 0, "{raw}");
+    assert!(raw["shield"].is_null(), "the raw controller has no shield figures");
+    assert_eq!(shielded["collision_steps"], 0, "{shielded}");
+    let figures = &shielded["shield"];
+    assert_eq!(figures["stopped_substeps"], 0, "{figures}");
+    assert!(figures["min_h_m"].as_f64().expect("h") > 0.0, "{figures}");
+    assert!(figures["compute_max_us"].as_f64().expect("time") > 0.0, "{figures}");
+    for g in groups {
+        let median = g["free_space_error_m"]["median_m"]
+            .as_f64()
+            .expect("a free-space median");
+        assert!(median < 0.01, "{} tracks in free space: {median} m", g["controller"]);
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).expect("report.md");
+    assert!(report.contains("## The safety shield"), "{report}");
+    assert!(report.contains("| set1 | direct+shield |"), "{report}");
+    assert!(out.join("series").join("set1_direct+shield.csv").exists());
 }
