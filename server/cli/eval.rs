@@ -10,10 +10,9 @@ use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use shared_control::config::embedded;
 use shared_control::control::ControllerKind;
-use shared_control::eval::Contender;
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::eval::results::{CURVE_FILE, Output, REPORT_FILE, Results};
-use shared_control::eval::{self, Plan, Shard, TraceSource};
+use shared_control::eval::{self, Contender, Plan, Scenes, Shard, TraceSource};
 use shared_control::record::RecordFile;
 use shared_control::reference::synth::TraceSet;
 
@@ -74,11 +73,22 @@ pub struct EvalRunArgs {
     /// tables are of the raw controllers.
     #[arg(long, value_enum, default_value_t = Switch::Off)]
     pub shield: Switch,
+    /// `random`: each trace in a scene of its own, 1–3 boxes of random size and place on the
+    /// table (some thin posts), drawn from `--seed`; `setup`: the scene of `--scene` (or the
+    /// paper's) for all.
+    #[arg(long, value_enum, default_value_t = SceneChoice::Setup)]
+    pub scenes: SceneChoice,
     /// Print the aggregate as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
     #[command(flatten)]
     pub setup: SetupArgs,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum SceneChoice {
+    Setup,
+    Random,
 }
 
 #[derive(Args, Debug)]
@@ -196,6 +206,10 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
         controllers: controllers_in_order,
         source,
         setup: setup_description(args)?,
+        scenes: match args.scenes {
+            SceneChoice::Setup => Scenes::Setup,
+            SceneChoice::Random => Scenes::Random { seed: args.seed },
+        },
     };
     let setup = args.setup.load()?;
     let controllers = setup.controllers(args.policy.as_deref())?;

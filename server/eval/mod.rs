@@ -112,6 +112,38 @@ impl TraceSource {
     }
 }
 
+/// Which scene each trace runs in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum Scenes {
+    /// The setup's scene (`--scene`, or the paper's) for every trace.
+    #[default]
+    Setup,
+    /// Trace k of the plan in the k-th random scene of `seed` ([`crate::scene::random`]): one
+    /// to three boxes, some of them thin posts, on the setup's table, the arm at home at least
+    /// [`RANDOM_SCENE_HOME_CLEARANCE_M`] from each.
+    Random { seed: u64 },
+}
+
+/// How far (m) the arm at home must be from a random scene's boxes: every episode starts free.
+pub const RANDOM_SCENE_HOME_CLEARANCE_M: f64 = 0.05;
+
+impl Scenes {
+    /// The setup trace `t` runs on: `setup` itself, or the same in `t`'s random scene.
+    pub fn setup_for(&self, setup: &Setup, t: &TraceId) -> Result<Option<Setup>, EvalError> {
+        let Scenes::Random { seed } = *self else {
+            return Ok(None);
+        };
+        let table_height = setup.scene.table.map_or(0.0, |t| t.height);
+        let home = setup.arm.pose(&setup.arm_setup().home);
+        let scene = crate::scene::random::random_scene(seed, t.ordinal as u64, table_height, |scene| {
+            crate::scene::Clearance::new(&setup.arm, scene).min_distance(&home) >= RANDOM_SCENE_HOME_CLEARANCE_M
+        })
+        .ok_or(EvalError::NoRandomScene { ordinal: t.ordinal })?;
+        Ok(Some(setup.with_scene(scene)))
+    }
+}
+
 /// One trace of a plan.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TraceId {
@@ -131,6 +163,9 @@ pub struct Plan {
     /// The files the setup came from (scene, parameters, robot, cover, policy), as the caller
     /// names them; shards merge only when this matches.
     pub setup: serde_json::Value,
+    /// The scene of every trace, or a random one per trace.
+    #[serde(default)]
+    pub scenes: Scenes,
 }
 
 /// The i-th (from 0) of n disjoint slices of a plan's traces.
@@ -211,6 +246,8 @@ pub enum EvalError {
     NoController,
     #[error("the plan holds no trace")]
     NoTrace,
+    #[error("no random scene for trace {ordinal} keeps the arm at home clear of it")]
+    NoRandomScene { ordinal: usize },
 }
 
 /// Runs the plan's episodes (those of `shard`, or all) on `setup`'s simulated arm, in parallel; `on_trace` is called once
@@ -261,10 +298,23 @@ pub fn evaluate(
         }
     };
 
+    // Each trace's scene, made (and checked) before anything runs.
+    let scenes: BTreeMap<usize, (Setup, Controllers)> = traces
+        .iter()
+        .filter_map(|t| match plan.scenes.setup_for(setup, t) {
+            Ok(Some(own)) => {
+                let controllers = controllers.with_plant(own.plant());
+                Some(Ok((t.ordinal, (own, controllers))))
+            }
+            Ok(None) => None,
+            Err(e) => Some(Err(e)),
+        })
+        .collect::<Result<_, EvalError>>()?;
     let per_trace: Vec<Evaluation> = traces
         .par_iter()
         .map(|t| {
             let trace = reference(t);
+            let (setup, controllers) = scenes.get(&t.ordinal).map_or((setup, controllers), |(s, c)| (s, c));
             let mut out = Evaluation::default();
             let lanes: Vec<String> = plan.controllers.iter().map(ToString::to_string).collect();
             let name = format!("{}:{}", t.set, t.index);

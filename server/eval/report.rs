@@ -10,7 +10,7 @@ use super::figures;
 use super::results::{Output, OutputError};
 use super::series::Series;
 use super::stats::MeanStd;
-use super::{Contender, TraceSource};
+use super::{Contender, RANDOM_SCENE_HOME_CLEARANCE_M, Scenes, TraceSource};
 use crate::episode::FREE_SPACE_M;
 
 /// Draws every figure the output has data for into `dir`; returns their file names.
@@ -81,6 +81,13 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
                 files.len()
             );
         }
+    }
+    if let Scenes::Random { seed } = r.plan.scenes {
+        let _ = writeln!(
+            md,
+            "**Random scenes** (seed {seed}): each trace runs in a scene of its own, one to three boxes of random size and place on the table, a third of them thin posts, the arm at home at least {:.0} cm from each. No controller was made for them; the DRL policy observes only the first box.",
+            RANDOM_SCENE_HOME_CLEARANCE_M * 100.0
+        );
     }
     let shard = r
         .shard

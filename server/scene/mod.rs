@@ -4,6 +4,7 @@
 //! the MPC constrains against (an ellipsoid over each box, [`BoxObstacle::ellipsoid`]).
 
 mod clearance;
+pub mod random;
 
 use std::path::Path;
 

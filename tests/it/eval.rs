@@ -63,6 +63,7 @@ fn plan(controllers: Vec<ControllerKind>, sets: Vec<TraceSet>, trajectories: usi
             seed: 11,
         },
         setup: serde_json::json!({ "scene": "embedded" }),
+        scenes: Default::default(),
     }
 }
 

@@ -246,6 +246,7 @@ fn a_shielded_contender_runs_beside_the_raw_one_and_keeps_clear() {
             seed: 5,
         },
         setup: serde_json::json!({ "scene": "embedded" }),
+        scenes: Default::default(),
     };
     let rows = eval::evaluate(&plan, None, &s, &controllers, None, &|| {})
         .expect("runs")
@@ -403,4 +404,128 @@ fn eval_with_the_shield_adds_shielded_contenders_beside_the_raw_ones() {
     assert!(report.contains("## The safety shield"), "{report}");
     assert!(report.contains("| set1 | direct+shield |"), "{report}");
     assert!(out.join("series").join("set1_direct+shield.csv").exists());
+}
+
+/// Random scenes are reproducible, stand on the table away from the base, leave the arm at
+/// home clear, and vary (boxes and thin posts); in them the shield keeps `direct` clear where
+/// it collides raw.
+#[test]
+fn in_random_scenes_the_shield_keeps_direct_clear() {
+    use shared_control::control::ControllerKind;
+    use shared_control::eval::{self, Contender, Plan, RANDOM_SCENE_HOME_CLEARANCE_M, Scenes, TraceId, TraceSource};
+    use shared_control::reference::synth::TraceSet;
+    use shared_control::scene::Clearance;
+
+    let s = setup();
+    let scenes = Scenes::Random { seed: 9 };
+    let home = s.arm.pose(&s.arm_setup().home);
+    let mut posts = 0;
+    let mut counts = std::collections::BTreeSet::new();
+    for ordinal in 0..30 {
+        let t = TraceId {
+            ordinal,
+            set: "set1".into(),
+            index: ordinal,
+        };
+        let own = scenes.setup_for(&s, &t).expect("a scene").expect("random");
+        let again = scenes.setup_for(&s, &t).expect("a scene").expect("random");
+        assert_eq!(own.scene, again.scene, "the same scene for the same trace");
+        let boxes = &own.scene.boxes;
+        assert!((1..=3).contains(&boxes.len()), "{boxes:?}");
+        counts.insert(boxes.len());
+        for b in boxes {
+            assert!(
+                (b.center.z - b.size.z / 2.0).abs() < 1e-12,
+                "{} stands on the table",
+                b.name
+            );
+            assert!(b.center.coords.xy().norm() > 0.2, "{} is away from the base", b.name);
+            posts += usize::from(b.name.starts_with("post"));
+        }
+        assert!(Clearance::new(&own.arm, &own.scene).min_distance(&home) >= RANDOM_SCENE_HOME_CLEARANCE_M);
+    }
+    assert!(posts > 0 && counts.len() == 3, "posts and 1, 2 and 3 boxes all occur");
+
+    let controllers = s.controllers(None).expect("shipped policy");
+    let plan = Plan {
+        controllers: vec![
+            Contender::raw(ControllerKind::Direct),
+            Contender::shielded(ControllerKind::Direct),
+        ],
+        source: TraceSource::Generated {
+            sets: vec![TraceSet::Set1],
+            trajectories: 3,
+            duration_s: 20.0,
+            seed: 4,
+        },
+        setup: serde_json::json!({ "scene": "embedded" }),
+        scenes,
+    };
+    let rows = eval::evaluate(&plan, None, &s, &controllers, None, &|| {})
+        .expect("runs")
+        .rows;
+    let collisions = |shielded: bool| -> usize {
+        rows.iter()
+            .filter(|r| r.controller.shielded == shielded)
+            .map(|r| r.summary.as_ref().expect("ran").collisions)
+            .sum()
+    };
+    assert!(collisions(false) > 0, "raw direct runs into the random obstacles");
+    assert_eq!(collisions(true), 0);
+}
+
+/// The scene of the measurement: the paper's box and a thin post beside it, which the
+/// shipped policy never saw, and a figure-eight through both (5 s still, then 30 s of loops).
+fn two_obstacle_figure_eight(s: &Setup) -> (Setup, shared_control::reference::Trace) {
+    use shared_control::reference::{Trace, TraceSample};
+    use std::f64::consts::TAU;
+
+    let mut scene = (*s.scene).clone();
+    scene.boxes.push(BoxObstacle {
+        name: "post".into(),
+        center: Point3::new(0.35, -0.15, 0.25),
+        size: nalgebra::Vector3::new(0.08, 0.08, 0.50),
+    });
+    let centre = Point3::new(0.40, 0.05, 0.30);
+    let samples = (0..=3500)
+        .map(|k| {
+            let t = k as f64 / 100.0;
+            let phase = TAU * (t - 5.0).max(0.0) / 10.0;
+            TraceSample {
+                t,
+                p: centre + nalgebra::Vector3::new(0.0, 0.30 * phase.sin(), 0.10 * (2.0 * phase).sin()),
+            }
+        })
+        .collect();
+    (
+        s.with_scene(scene),
+        Trace::new("figure-eight", samples).expect("a valid trace"),
+    )
+}
+
+#[test]
+fn the_policy_runs_the_figure_eight_past_an_obstacle_it_never_saw_without_touching_it() {
+    let (s, trace) = two_obstacle_figure_eight(&setup());
+    let controllers = s.controllers(None).expect("shipped policy");
+    let mut drl = controllers.build(shared_control::control::ControllerKind::Drl);
+    let raw = episode::run(
+        &s,
+        &trace,
+        drl.as_mut(),
+        &mut SimLink::at_home(&s.arm_setup()),
+        &mut |_| {},
+    )
+    .expect("simulated");
+    assert!(raw.summary.collisions > 0, "raw, the policy runs into the post");
+    let mut drl = controllers.build(shared_control::control::ControllerKind::Drl);
+    let mut link = ShieldedLink::simulated(&s.arm_setup(), s.shield(), SUBSTEPS);
+    let shielded = episode::run(&s, &trace, drl.as_mut(), &mut link, &mut |_| {}).expect("simulated");
+    assert_eq!(
+        shielded.summary.collisions, 0,
+        "shielded: {} collision steps raw, none now (closest {:?} m)",
+        raw.summary.collisions, shielded.summary.min_distance_m
+    );
+    let figures = link.figures();
+    assert_eq!(figures.stopped_substeps, 0, "{figures:?}");
+    assert!(figures.min_h_m.is_some_and(|h| h > 0.0), "{figures:?}");
 }

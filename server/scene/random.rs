@@ -1,0 +1,81 @@
+//! Random scenes: obstacles no controller was made for, to test what keeps the arm out of them
+//! (the shield, issue 19). One to three boxes of random size and place stand on the table in
+//! the region the test traces sweep, away from the base; a third of them are thin posts.
+//! Deterministic for a (seed, index).
+
+use nalgebra::{Point3, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::{BoxObstacle, Scene, Table};
+
+/// Where box centres may stand (m, base frame): the x and y the generated traces sweep.
+const X_RANGE: (f64, f64) = (0.25, 0.65);
+const Y_RANGE: (f64, f64) = (-0.30, 0.50);
+/// No part of a box nearer the base's vertical axis than this (m): the arm's shoulder turns there.
+const BASE_CLEARANCE_M: f64 = 0.20;
+/// Edge lengths of a box (m), and of a post: a thin footprint, tall.
+const BOX_EDGE: (f64, f64) = (0.06, 0.25);
+const BOX_HEIGHT: (f64, f64) = (0.05, 0.35);
+const POST_EDGE: (f64, f64) = (0.03, 0.06);
+const POST_HEIGHT: (f64, f64) = (0.30, 0.60);
+/// Candidates tried before giving up on `accept`.
+const ATTEMPTS: u64 = 1000;
+
+fn uniform(rng: &mut ChaCha8Rng, (lo, hi): (f64, f64)) -> f64 {
+    rng.random_range(lo..hi)
+}
+
+/// One candidate scene: the table at `table_height`, 1–3 boxes standing on it.
+fn candidate(rng: &mut ChaCha8Rng, table_height: f64) -> Scene {
+    let count = rng.random_range(1..=3);
+    let boxes = (0..count)
+        .map(|i| {
+            let post = rng.random_bool(1.0 / 3.0);
+            let (edge, height) = if post {
+                (POST_EDGE, POST_HEIGHT)
+            } else {
+                (BOX_EDGE, BOX_HEIGHT)
+            };
+            let size = Vector3::new(uniform(rng, edge), uniform(rng, edge), uniform(rng, height));
+            let center = Point3::new(
+                uniform(rng, X_RANGE),
+                uniform(rng, Y_RANGE),
+                table_height + size.z / 2.0,
+            );
+            BoxObstacle {
+                name: format!("{}{}", if post { "post" } else { "box" }, i + 1),
+                center,
+                size,
+            }
+        })
+        .collect();
+    Scene {
+        table: Some(Table { height: table_height }),
+        boxes,
+    }
+}
+
+/// Whether every box keeps [`BASE_CLEARANCE_M`] from the base's axis.
+fn clear_of_base(scene: &Scene) -> bool {
+    scene.boxes.iter().all(|b| {
+        // Distance in the table's plane from the axis (0, 0) to the box's footprint.
+        let half = b.half_extents();
+        let dx = (b.center.x.abs() - half.x).max(0.0);
+        let dy = (b.center.y.abs() - half.y).max(0.0);
+        dx.hypot(dy) >= BASE_CLEARANCE_M
+    })
+}
+
+/// The `index`-th random scene of `seed`, on a table at `table_height`: the first candidate
+/// clear of the base that `accept` takes (the caller's test, e.g. that the arm at home keeps
+/// clear of it). `None` if none of [`ATTEMPTS`] candidates is accepted.
+pub fn random_scene(seed: u64, index: u64, table_height: f64, accept: impl Fn(&Scene) -> bool) -> Option<Scene> {
+    (0..ATTEMPTS).find_map(|attempt| {
+        let stream = index.wrapping_mul(ATTEMPTS).wrapping_add(attempt);
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        rng.set_stream(stream);
+        let scene = candidate(&mut rng, table_height);
+        (clear_of_base(&scene) && accept(&scene)).then_some(scene)
+    })
+}
