@@ -89,7 +89,8 @@ pub struct ConsoleOptions {
     pub allowed_hosts: Vec<String>,
     /// Connection cap and timeouts of the listener ([`listener`]).
     pub limits: ListenerLimits,
-    /// Live sessions' lanes run under the safety shield (`serve --shield`, on by default).
+    /// Live sessions' lanes, and every lane on a real arm, run under the safety shield
+    /// (`serve --shield`, on by default).
     pub shield_live: bool,
 }
 

@@ -1,7 +1,8 @@
 //! `shared-control bench shield`: the safety shield's cost per call and what it achieves, on the
 //! simulated arm ticked at 500 Hz (2 ms sub-steps): `direct` (which ignores obstacles) along the
 //! trace through the box and along set1 traces, through the one episode loop, with and without
-//! the shield under it.
+//! the shield under it; then the shield in the RTDE link, against a `sim-robot` of the
+//! e-Series (500 Hz state packets) in real time: whether every packet is filtered as it comes.
 
 use anyhow::Result;
 use clap::Args;
@@ -21,6 +22,10 @@ pub struct ShieldBenchArgs {
     /// Sub-steps per control period (25: 2 ms at the 50 ms period, a 500 Hz arm).
     #[arg(long, default_value_t = 25, value_parser = clap::value_parser!(u32).range(1..=100))]
     substeps: u32,
+    /// Seconds of `direct` over RTDE against an in-process `sim-robot --version 5.11.1` (500 Hz
+    /// state packets), the shield at every packet; 0 skips it.
+    #[arg(long, default_value_t = 60, value_parser = clap::value_parser!(u32).range(0..=3600))]
+    rtde_seconds: u32,
     #[command(flatten)]
     setup: SetupArgs,
     /// Print the results as one JSON object.
@@ -55,6 +60,58 @@ struct ShieldBench {
     cases: Vec<Case>,
     /// Every call (free-space ones pass through at once), 1 µs resolution.
     per_call: Timing,
+    /// The shield at every RTDE state packet; `None` when skipped.
+    rtde: Option<RtdeCase>,
+}
+
+/// `direct` along a set1 trace over RTDE, shielded at every state packet.
+#[derive(Serialize)]
+struct RtdeCase {
+    seconds: f64,
+    collision_ticks: usize,
+    min_distance_m: Option<f64>,
+    /// The link's and the shield's figures (`packets`: received, missed, late, lines sent).
+    shield: serde_json::Value,
+}
+
+/// Runs `direct` for `seconds` on a `sim-robot` of the e-Series over RTDE, shielded.
+fn over_rtde(setup: &shared_control::config::Setup, seconds: u32) -> Result<RtdeCase> {
+    use shared_control::link::LinkSpec;
+    use shared_control::link::rtde::RobotAddress;
+    use shared_control::link::rtde::sim_robot::{SimRobot, SimRobotOptions};
+
+    let any: std::net::SocketAddr = "127.0.0.1:0".parse()?;
+    let robot = SimRobot::start(
+        &setup.arm_setup(),
+        &SimRobotOptions {
+            rtde: any,
+            dashboard: any,
+            script: any,
+            version: "5.11.1".parse().map_err(anyhow::Error::msg)?,
+            reply_delay: std::time::Duration::ZERO,
+        },
+    )?;
+    let spec = LinkSpec::Rtde(RobotAddress {
+        host: "127.0.0.1".into(),
+        rtde_port: robot.rtde.port(),
+        script_port: robot.script.port(),
+    });
+    let mut link = shared_control::shield::link::open(&spec, &setup.arm_setup(), Some(setup.shield()))?;
+    let trace = synth::generate(TraceSet::Set1, 2026, 0, f64::from(seconds));
+    eprintln!("{} s over RTDE…", seconds);
+    let log = episode::run_in_real_time(setup, &trace, &mut setup.plant().direct(), link.as_mut(), &mut |_| {})?;
+    let shield = log
+        .summary
+        .controller_report
+        .get("shield")
+        .cloned()
+        .ok_or_else(|| anyhow::anyhow!("the RTDE link reported no shield figures"))?;
+    Ok(RtdeCase {
+        seconds: log.summary.duration_s,
+        collision_ticks: log.summary.collisions,
+        min_distance_m: log.summary.min_distance_m,
+        shield,
+    })
 }
 
 pub fn run(args: &ShieldBenchArgs) -> Result<()> {
@@ -105,6 +162,9 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
             max_us: times.max_us(),
         },
         cases,
+        rtde: (args.rtde_seconds > 0)
+            .then(|| over_rtde(&setup, args.rtde_seconds))
+            .transpose()?,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&bench)?);
@@ -130,6 +190,25 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
             c.shield.modified_substeps,
             c.shield.relaxed_substeps,
             c.shield.stopped_substeps
+        );
+    }
+    if let Some(r) = &bench.rtde {
+        let (p, s) = (&r.shield["packets"], &r.shield);
+        println!(
+            "  over RTDE  {:.0} s at {} Hz: {} packets, {} missed, {} late, {} lines sent by the shield; handling mean {:.1} µs, worst {:.0}; shield per call p99 {} µs, worst {:.0}; {} collision ticks (min d_O {}), {} stopped",
+            r.seconds,
+            p["frequency_hz"],
+            p["packets"],
+            p["missed"],
+            p["late"],
+            p["lines_sent"],
+            p["handling_mean_us"].as_f64().unwrap_or(f64::NAN),
+            p["handling_max_us"].as_f64().unwrap_or(f64::NAN),
+            s["compute_p99_us"],
+            s["compute_max_us"].as_f64().unwrap_or(f64::NAN),
+            r.collision_ticks,
+            mm(r.min_distance_m),
+            s["stopped_substeps"],
         );
     }
     Ok(())

@@ -13,7 +13,7 @@ use shared_control::control::ControllerKind;
 use shared_control::episode::{self, EpisodeLog, FREE_SPACE_M, StepRecord, Summary};
 use shared_control::link::{LinkSpec, RobotLink, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
-use shared_control::shield::{self, link::ShieldedLink};
+use shared_control::shield;
 
 use super::setup::{RobotArgs, SetupArgs, Switch, TraceArgs};
 
@@ -41,10 +41,11 @@ pub struct RunArgs {
     /// Write a Rerun recording of the episode to this file (open it with `rerun FILE.rrd`).
     #[arg(long, value_name = "FILE.rrd")]
     pub record: Option<PathBuf>,
-    /// The safety shield between the controller and the simulated arm, filtering every 2 ms
-    /// sub-step (off by default, so that the paper's numbers stay what they are).
-    #[arg(long, value_enum, default_value_t = Switch::Off)]
-    pub shield: Switch,
+    /// The safety shield between the controller and the arm, filtering every 2 ms sub-step of
+    /// the simulated arm or every state packet of a real one. On by default with `--robot`;
+    /// off on the simulator, so that the paper's numbers stay what they are.
+    #[arg(long, value_enum)]
+    pub shield: Option<Switch>,
     /// Print the summary as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
@@ -82,20 +83,15 @@ pub fn run(args: &RunArgs) -> Result<()> {
     // On the simulator the result must not depend on the machine's load; on a real arm every
     // command must be in time for its tick.
     let spec = LinkSpec::from_robot(args.robot.address()?);
-    let mut link: Box<dyn RobotLink> = match (&spec, args.shield) {
-        (LinkSpec::Sim, Switch::On) => Box::new(ShieldedLink::simulated(
-            &setup.arm_setup(),
-            setup.shield(),
-            shield::link::SUBSTEPS,
-        )),
-        (LinkSpec::Rtde(_), Switch::On) => anyhow::bail!(
-            "--shield on drives the simulated arm only so far: the shield in the RTDE link is not built yet (run with --shield off)"
-        ),
-        (_, Switch::Off) => spec.open(&setup.arm_setup()).with_context(|| match &spec {
+    let shielded = args
+        .shield
+        .unwrap_or(if spec.is_real_time() { Switch::On } else { Switch::Off })
+        == Switch::On;
+    let mut link: Box<dyn RobotLink> = shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield()))
+        .with_context(|| match &spec {
             LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
             LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
-        })?,
-    };
+        })?;
     let log = if spec.is_real_time() {
         let mut controller = controllers.build_real_time(args.controller);
         episode::run_in_real_time(&setup, &trace, controller.as_mut(), link.as_mut(), &mut on_step)?

@@ -22,8 +22,9 @@ pub struct ServeArgs {
     /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
     #[arg(long, value_name = "DIR")]
     pub policy: Option<PathBuf>,
-    /// The safety shield under every lane of a live session (simulated arms; 2 ms sub-steps).
-    /// Trace sessions play the controllers as they are.
+    /// The safety shield under every lane of a live session (every 2 ms sub-step of a
+    /// simulated arm) and under every lane on a real arm (`--robot`: every state packet).
+    /// Trace sessions on simulated arms play the controllers as they are.
     #[arg(long, value_enum, default_value_t = Switch::On)]
     pub shield: Switch,
     /// With `--robot`, sessions have one lane, which drives that arm.
@@ -88,12 +89,6 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             },
             shield_live: args.shield == Switch::On,
         };
-        if options.shield_live && options.robot.is_some() {
-            eprintln!(
-                "the safety shield does not run on real arms yet: live lanes on {} are not shielded",
-                args.robot.robot.as_deref().unwrap_or("the robot")
-            );
-        }
         if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
             anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");
         }

@@ -16,7 +16,7 @@ use crate::control::ControllerKind;
 use crate::episode::{Episode, Reached, RunningFigures, Tally};
 use crate::link::{Halt, HaltedLink, LinkSpec, RobotLink};
 use crate::reference::guard::step_towards;
-use crate::shield::link::{SUBSTEPS, ShieldedLink};
+use crate::shield;
 use crate::sync::lock;
 
 /// What one lane reached at the last tick (part of every tick frame): the step, the running
@@ -36,7 +36,8 @@ pub struct LaneFrame {
     pub missed_ticks: u64,
     /// Commands computed too late for their tick, and replaced by a stop.
     pub overruns: usize,
-    /// The safety shield filters this lane's commands (every 2 ms of its simulated arm).
+    /// The safety shield filters this lane's commands (every 2 ms of its simulated arm, every
+    /// state packet of a real one).
     pub shielded: bool,
     /// Set when the lane's link failed; the lane then stops.
     pub error: Option<String>,
@@ -70,8 +71,6 @@ pub(super) fn spawn_lane(
 ) -> std::io::Result<Lane> {
     let (orders, inbox) = mpsc::sync_channel::<TickOrder>(1);
     let setup = context.setup.clone();
-    // The shield runs under simulated arms so far (not yet in the RTDE link).
-    let shielded = shielded && context.robot.is_none();
     let home = setup.params.episode.home;
     let tool = setup.arm.tool_position(&home);
     let frame = Arc::new(Mutex::new(LaneFrame {
@@ -100,16 +99,7 @@ pub(super) fn spawn_lane(
             if halt.is_set() {
                 return;
             }
-            let opened: Result<Box<dyn RobotLink>, _> = if shielded {
-                Ok(Box::new(ShieldedLink::simulated(
-                    &setup.arm_setup(),
-                    setup.shield(),
-                    SUBSTEPS,
-                )))
-            } else {
-                spec.open(&setup.arm_setup())
-            };
-            match opened {
+            match shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield())) {
                 Ok(link) => {
                     let link = HaltedLink::new(link, halt.clone());
                     run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)

@@ -114,7 +114,7 @@ pub struct SessionContext {
     pub setup: Setup,
     /// Its controllers (built for the same setup).
     pub controllers: Controllers,
-    /// Live sessions' lanes run under the safety shield (simulated arms only, so far).
+    /// Lanes run under the safety shield: live sessions' lanes, and every lane on a real arm.
     pub shield_live: bool,
     /// A real arm (or `sim-robot`) for the session's single lane; `None`: simulated arms.
     pub robot: Option<RobotAddress>,
@@ -196,7 +196,7 @@ impl Session {
         let halt = Halt::new(context.estop.clone());
         let mut lanes: Vec<Lane> = Vec::with_capacity(spec.lanes.len());
         for (index, &kind) in spec.lanes.iter().enumerate() {
-            let shielded = context.shield_live && matches!(spec.source, SourceSpec::Live);
+            let shielded = context.shield_live && (matches!(spec.source, SourceSpec::Live) || context.robot.is_some());
             match spawn_lane(index, kind, context, &halt, shielded) {
                 Ok(lane) => lanes.push(lane),
                 Err(e) => {

@@ -2,12 +2,14 @@
 //! every control period is `substeps` sub-steps of the simulated servo, each command the
 //! controller's held command filtered by the [`Shield`] against the state reached at that
 //! sub-step. The episode loop drives it like any link and never knows it is there; its figures
-//! go into the episode's summary under `"shield"`.
+//! go into the episode's summary under `"shield"`. On a real arm the same [`Guard`] runs in the
+//! RTDE link at every state packet ([`open`]).
 
 use serde::{Deserialize, Serialize};
 
 use super::{Shield, Verdict};
-use crate::link::{ArmSetup, ArmState, LinkError, RobotLink, SimLink};
+use crate::link::rtde::{CommandFilter, RtdeLink};
+use crate::link::{ArmSetup, ArmState, LinkError, LinkSpec, RobotLink, SimLink};
 use crate::robot::JointVector;
 
 /// Sub-steps per control period of the simulated arm: 25 × 2 ms at the paper's 50 ms, a
@@ -110,17 +112,12 @@ pub struct ShieldFigures {
     pub compute_max_us: f64,
 }
 
-/// A simulated arm with the shield between the controller and the servo.
-pub struct ShieldedLink {
-    inner: SimLink,
+/// The shield with its figures: one filtered command at a time, wherever the state comes from
+/// (a simulated arm's sub-step, a real arm's state packet).
+pub struct Guard {
     shield: Shield,
-    substeps: usize,
-    sub_period: f64,
-    nominal: JointVector,
-    sent: JointVector,
-    stopping: bool,
-    tick_modified: bool,
     figures: Tally,
+    tick_modified: bool,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -129,37 +126,27 @@ struct Tally {
     modified_ticks: usize,
     relaxed: usize,
     stopped: usize,
-    held_back: usize,
+    stalled_s: f64,
     correction_sum: f64,
     correction_max: f64,
     min_h: Option<f64>,
     times: CallTimes,
 }
 
-impl ShieldedLink {
-    /// The simulated arm of `setup` at rest at home, shielded by `shield` every
-    /// `τs / substeps`.
-    pub fn simulated(setup: &ArmSetup, shield: Shield, substeps: usize) -> Self {
-        let substeps = substeps.max(1);
-        let sub_period = setup.period / substeps as f64;
+impl Guard {
+    pub fn new(shield: Shield) -> Self {
         Self {
-            inner: SimLink::new(setup.arm.limits().clone(), setup.servo, sub_period, setup.home),
             shield,
-            substeps,
-            sub_period,
-            nominal: JointVector::zeros(),
-            sent: JointVector::zeros(),
-            stopping: false,
-            tick_modified: false,
             figures: Tally::default(),
+            tick_modified: false,
         }
     }
 
-    /// Filters the held command against the state now and sends it.
-    fn send_filtered(&mut self) -> Result<(), LinkError> {
-        let q = self.inner.state().q;
+    /// The command to send at `q`: `nominal` filtered, `last` the one sent last, the next
+    /// check `dt` s away.
+    pub fn filter(&mut self, q: &JointVector, nominal: &JointVector, last: &JointVector, dt: f64) -> JointVector {
         let started = std::time::Instant::now();
-        let out = self.shield.filter(&q, &self.nominal, &self.sent, self.sub_period);
+        let out = self.shield.filter(q, nominal, last, dt);
         let us = started.elapsed().as_secs_f64() * 1e6;
         let f = &mut self.figures;
         f.times.record(us);
@@ -167,17 +154,24 @@ impl ShieldedLink {
             f.min_h = Some(f.min_h.map_or(out.min_h, |h| h.min(out.min_h)));
         }
         if !matches!(out.verdict, Verdict::Free | Verdict::Checked) {
-            let correction = (out.u - self.nominal).norm();
+            let correction = (out.u - nominal).norm();
             f.modified += 1;
             f.correction_sum += correction;
             f.correction_max = f.correction_max.max(correction);
             f.relaxed += usize::from(out.verdict == Verdict::Relaxed);
             f.stopped += usize::from(out.verdict == Verdict::Stopped);
-            f.held_back += usize::from(out.held_back);
+            if out.held_back {
+                f.stalled_s += dt;
+            }
             self.tick_modified = true;
         }
-        self.sent = self.inner.command(&out.u)?;
-        Ok(())
+        out.u
+    }
+
+    /// A control period ended: it counts as modified if any of its commands was.
+    pub fn end_tick(&mut self) {
+        self.figures.modified_ticks += usize::from(self.tick_modified);
+        self.tick_modified = false;
     }
 
     /// The figures so far.
@@ -186,10 +180,10 @@ impl ShieldedLink {
         ShieldFigures {
             calls: f.times.calls() as usize,
             modified_substeps: f.modified,
-            modified_ticks: f.modified_ticks,
+            modified_ticks: f.modified_ticks + usize::from(self.tick_modified),
             relaxed_substeps: f.relaxed,
             stopped_substeps: f.stopped,
-            stalled_s: f.held_back as f64 * self.sub_period,
+            stalled_s: f.stalled_s,
             correction_mean: f.correction_sum / f.modified.max(1) as f64,
             correction_max: f.correction_max,
             min_h_m: f.min_h,
@@ -206,6 +200,83 @@ impl ShieldedLink {
     }
 }
 
+/// On a real arm, the guard re-checks the command at every RTDE state packet.
+impl CommandFilter for Guard {
+    fn filter(&mut self, q: &JointVector, nominal: &JointVector, last: &JointVector, dt: f64) -> JointVector {
+        Guard::filter(self, q, nominal, last, dt)
+    }
+
+    fn new_tick(&mut self) {
+        self.end_tick();
+    }
+
+    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+        serde_json::to_value(self.figures()).ok().map(|v| ("shield", v))
+    }
+}
+
+/// Opens the link `spec` names with the shield under it (`Some`), or without: a simulated arm
+/// shielded at [`SUBSTEPS`] sub-steps per period, a real one at every state packet.
+pub fn open(spec: &LinkSpec, setup: &ArmSetup, shield: Option<Shield>) -> Result<Box<dyn RobotLink>, LinkError> {
+    match (spec, shield) {
+        (_, None) => spec.open(setup),
+        (LinkSpec::Sim, Some(shield)) => Ok(Box::new(ShieldedLink::simulated(setup, shield, SUBSTEPS))),
+        (LinkSpec::Rtde(address), Some(shield)) => Ok(Box::new(RtdeLink::connect_filtered(
+            address,
+            setup.arm.limits().clone(),
+            setup.period,
+            Some(Box::new(Guard::new(shield))),
+        )?)),
+    }
+}
+
+/// A simulated arm with the shield between the controller and the servo.
+pub struct ShieldedLink {
+    inner: SimLink,
+    guard: Guard,
+    substeps: usize,
+    sub_period: f64,
+    nominal: JointVector,
+    sent: JointVector,
+    stopping: bool,
+}
+
+impl ShieldedLink {
+    /// The simulated arm of `setup` at rest at home, shielded by `shield` every
+    /// `τs / substeps`.
+    pub fn simulated(setup: &ArmSetup, shield: Shield, substeps: usize) -> Self {
+        let substeps = substeps.max(1);
+        let sub_period = setup.period / substeps as f64;
+        Self {
+            inner: SimLink::new(setup.arm.limits().clone(), setup.servo, sub_period, setup.home),
+            guard: Guard::new(shield),
+            substeps,
+            sub_period,
+            nominal: JointVector::zeros(),
+            sent: JointVector::zeros(),
+            stopping: false,
+        }
+    }
+
+    /// Filters the held command against the state now and sends it.
+    fn send_filtered(&mut self) -> Result<(), LinkError> {
+        let q = self.inner.state().q;
+        let u = self.guard.filter(&q, &self.nominal, &self.sent, self.sub_period);
+        self.sent = self.inner.command(&u)?;
+        Ok(())
+    }
+
+    /// The figures so far.
+    pub fn figures(&self) -> ShieldFigures {
+        self.guard.figures()
+    }
+
+    /// The time of every call so far.
+    pub fn call_times(&self) -> &CallTimes {
+        self.guard.call_times()
+    }
+}
+
 impl RobotLink for ShieldedLink {
     fn state(&self) -> ArmState {
         self.inner.state()
@@ -216,7 +287,6 @@ impl RobotLink for ShieldedLink {
     fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
         self.nominal = *qd;
         self.stopping = false;
-        self.tick_modified = false;
         self.send_filtered()?;
         Ok(self.sent)
     }
@@ -228,8 +298,7 @@ impl RobotLink for ShieldedLink {
             }
             self.inner.tick()?;
         }
-        self.figures.modified_ticks += usize::from(self.tick_modified);
-        self.tick_modified = false;
+        self.guard.end_tick();
         Ok(self.inner.state())
     }
 

@@ -363,8 +363,14 @@ fn a_removed_recordings_directory_is_shown_as_a_failed_recording() {
         },
     )
     .expect("console");
-    // The directory goes away (the default session's file with it).
-    std::fs::remove_dir_all(dir.path().join("gone")).expect("removed");
+    // The directory goes away (the default session's file with it). Its recording may be
+    // writing a file there as we remove it: try again until it is gone.
+    let gone = dir.path().join("gone");
+    let deadline = Instant::now() + Duration::from_secs(2);
+    while let Err(e) = std::fs::remove_dir_all(&gone) {
+        assert!(Instant::now() < deadline, "cannot remove {}: {e}", gone.display());
+        std::thread::sleep(Duration::from_millis(20));
+    }
     let mut frames = console.subscribe();
     let status = console
         .start_session(serde_json::from_value(json!({ "lanes": ["mpc"], "source": { "kind": "live" } })).expect("spec"))

@@ -209,18 +209,119 @@ fn run_with_the_shield_on_touches_nothing_and_reports_it() {
     assert!(figures["modified_substeps"].as_u64().expect("a count") > 0, "{figures}");
     assert_eq!(figures["stopped_substeps"], 0, "{figures}");
     assert!(figures["compute_p99_us"].as_f64().expect("a time") > 0.0, "{figures}");
+}
 
-    let o = shared_control(&[
-        "run",
-        "--controller",
-        "direct",
-        "--shield",
-        "on",
-        "--robot",
-        "ur://127.0.0.1",
-    ]);
-    assert!(!o.status.success());
-    assert!(String::from_utf8_lossy(&o.stderr).contains("the shield in the RTDE link is not built yet"));
+/// A sim-robot of the e-Series (500 Hz state packets) on free ports.
+fn sim_robot() -> shared_control::link::rtde::sim_robot::SimRobot {
+    use shared_control::link::rtde::sim_robot::{SimRobot, SimRobotOptions};
+    let any: std::net::SocketAddr = "127.0.0.1:0".parse().expect("address");
+    SimRobot::start(
+        &setup().arm_setup(),
+        &SimRobotOptions {
+            rtde: any,
+            dashboard: any,
+            script: any,
+            version: "5.11.1".parse().expect("version"),
+            reply_delay: std::time::Duration::ZERO,
+        },
+    )
+    .expect("binds")
+}
+
+/// The trace through the box from 1 s before its move: 9 s in real time.
+fn short_through_box() -> shared_control::reference::Trace {
+    use shared_control::reference::{Trace, TraceSample};
+    let full = through_box_trace();
+    let samples = full
+        .samples()
+        .iter()
+        .filter(|p| p.t >= 4.0)
+        .map(|p| TraceSample { t: p.t - 4.0, p: p.p })
+        .collect();
+    Trace::new("through-box-short", samples).expect("valid")
+}
+
+/// On a real arm the shield runs in the RTDE link at every state packet: `direct` driven
+/// through the box over RTDE touches nothing, every 500 Hz packet is filtered as it arrives,
+/// and when the episode ends the arm comes to rest (the shield's lines never outlive the
+/// tick's own).
+#[test]
+fn over_rtde_the_shield_filters_every_state_packet_and_keeps_the_arm_out_of_the_box() {
+    use shared_control::link::LinkSpec;
+    use shared_control::link::rtde::RobotAddress;
+
+    let s = setup();
+    let robot = sim_robot();
+    let spec = LinkSpec::Rtde(RobotAddress {
+        host: "127.0.0.1".into(),
+        rtde_port: robot.rtde.port(),
+        script_port: robot.script.port(),
+    });
+    let trace = short_through_box();
+    let mut link = shared_control::shield::link::open(&spec, &s.arm_setup(), Some(s.shield())).expect("connects");
+    let log = episode::run(&s, &trace, &mut s.plant().direct(), link.as_mut(), &mut |_| {}).expect("runs");
+    assert_eq!(log.summary.collisions, 0, "closest {:?} m", log.summary.min_distance_m);
+    let shield = &log.summary.controller_report["shield"];
+    let packets = &shield["packets"];
+    assert_eq!(packets["frequency_hz"], 500.0, "{packets}");
+    let received = packets["packets"].as_u64().expect("a count");
+    let expected = (log.summary.duration_s * 500.0) as u64;
+    assert!(
+        received >= expected * 9 / 10,
+        "{received} packets in {} s",
+        log.summary.duration_s
+    );
+    assert!(
+        packets["lines_sent"].as_u64().expect("a count") > 0,
+        "the shield corrected between ticks"
+    );
+    // Every packet while a tick's line runs, and every tick's own command.
+    let calls = shield["calls"].as_u64().expect("a count");
+    assert!(
+        calls >= expected * 9 / 10 && calls <= received + log.steps.len() as u64,
+        "{shield}"
+    );
+    assert_eq!(shield["stopped_substeps"], 0, "{shield}");
+    link.stop().expect("stops");
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let q = robot.q();
+    std::thread::sleep(std::time::Duration::from_millis(200));
+    assert!((robot.q() - q).amax() < 1e-6, "the arm is at rest after the stop");
+}
+
+/// `run --robot` puts the shield under the arm unless told `--shield off`.
+#[test]
+fn run_on_a_robot_is_shielded_by_default() {
+    let robot = sim_robot();
+    let dir = tempfile::tempdir().expect("tempdir");
+    let trace = dir.path().join("short.csv");
+    std::fs::write(&trace, short_through_box().to_csv()).expect("written");
+    let (rtde, script) = (robot.rtde.port().to_string(), robot.script.port().to_string());
+    let run = |shield: &[&str]| {
+        let mut args = vec![
+            "run",
+            "--controller",
+            "direct",
+            "--trace",
+            trace.to_str().expect("utf-8"),
+            "--robot",
+            "ur://127.0.0.1",
+            "--rtde-port",
+            &rtde,
+            "--script-port",
+            &script,
+            "--json",
+        ];
+        args.extend_from_slice(shield);
+        let o = shared_control(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).expect("the summary is JSON")
+    };
+    let shielded = run(&[]);
+    assert_eq!(shielded["collisions"], 0, "{shielded}");
+    assert!(shielded["shield"]["packets"]["packets"].as_u64().expect("a count") > 0);
+    let raw = run(&["--shield", "off"]);
+    assert!(raw.get("shield").is_none(), "{raw}");
 }
 
 /// An evaluation of `direct` and `direct+shield` side by side: the shielded episodes carry the

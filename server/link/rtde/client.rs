@@ -7,6 +7,11 @@
 //! two control periods, so if commands stop (this process dies, the network drops) the arm
 //! decelerates by itself. The cost is that the controller compiles each line (a few ms), which is
 //! well inside a 50 ms period. Every command is clamped by [`CommandLimiter`] before it leaves.
+//!
+//! With a [`CommandFilter`] (the safety shield), the tick's command is re-checked against every
+//! state packet as it arrives (125 Hz on a CB3, 500 Hz on an e-Series), and a new line goes out
+//! whenever the filtered command changes; such a line runs only until the tick's own line would
+//! have lapsed, so the dead-man's switch is unchanged.
 
 use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
@@ -69,9 +74,109 @@ impl RobotAddress {
     }
 }
 
+/// Re-checks the command at every state packet of the arm: what the safety shield does on a
+/// real arm. (The shield lives above the link layer; this is the hook it fills.)
+pub trait CommandFilter: Send {
+    /// The command to send with the arm at `q`: `nominal` is the tick's clamped command,
+    /// `last` the one sent last, `dt` the time to the next state packet (s).
+    fn filter(&mut self, q: &JointVector, nominal: &JointVector, last: &JointVector, dt: f64) -> JointVector;
+
+    /// A new control period begins (its command is about to be filtered).
+    fn new_tick(&mut self) {}
+
+    /// The filter's figures for the episode summary, under its key.
+    fn report(&self) -> Option<(&'static str, serde_json::Value)>;
+}
+
+/// A filtered command that differs from the last line by less than this (rad/s, any joint) is
+/// not sent again: a real controller compiles every line.
+const RESEND_TOLERANCE: f64 = 1e-4;
+
+/// How the state stream kept up, with a filter: every packet was filtered as it arrived.
+#[derive(Debug, Clone, Default, serde::Serialize)]
+pub struct PacketFigures {
+    /// State packets received, and the stream's rate (Hz).
+    pub packets: u64,
+    pub frequency_hz: f64,
+    /// Packets the controller's clock says it sent that never arrived: the periods its
+    /// timestamps span, less the packets received.
+    pub missed: u64,
+    /// Packets whose filtering and sending took longer than the packet period (the reader
+    /// would fall behind the stream).
+    pub late: u64,
+    /// Lines sent by the filter between the ticks' own lines.
+    pub lines_sent: u64,
+    /// Time to filter a packet and send its line (µs): mean and worst.
+    pub handling_mean_us: f64,
+    pub handling_max_us: f64,
+}
+
+/// What the tick's command and the filter share between the control thread and the reader.
+struct Commanding {
+    script: TcpStream,
+    filter: Option<Box<dyn CommandFilter>>,
+    nominal: JointVector,
+    sent: JointVector,
+    /// When the tick's line lapses; `None` once stopped (the filter sends nothing then).
+    lapses: Option<Instant>,
+    acceleration: f64,
+    packets: PacketFigures,
+    handling_sum_us: f64,
+    first_timestamp: Option<f64>,
+}
+
+impl Commanding {
+    fn send(&mut self, u: &JointVector, t: f64) -> Result<(), LinkError> {
+        let v: Vec<String> = u.iter().map(|v| format!("{v:.6}")).collect();
+        let line = format!("speedj([{}], {:.3}, {t:.4})\n", v.join(","), self.acceleration);
+        self.script
+            .write_all(line.as_bytes())
+            .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))?;
+        self.sent = *u;
+        Ok(())
+    }
+
+    /// A state packet at controller time `timestamp`: count it, and re-filter the tick's
+    /// command against it.
+    fn packet(&mut self, q: &JointVector, timestamp: f64) -> Result<(), LinkError> {
+        let started = Instant::now();
+        let frequency = self.packets.frequency_hz;
+        let first = *self.first_timestamp.get_or_insert(timestamp);
+        let sent = self.refilter(q, started);
+        let us = started.elapsed().as_secs_f64() * 1e6;
+        self.handling_sum_us += us;
+        let p = &mut self.packets;
+        p.packets += 1;
+        let spanned = ((timestamp - first) * frequency).round().max(0.0) as u64 + 1;
+        p.missed = spanned.saturating_sub(p.packets);
+        p.handling_max_us = p.handling_max_us.max(us);
+        p.handling_mean_us = self.handling_sum_us / p.packets as f64;
+        p.late += u64::from(us > 1e6 / frequency);
+        sent
+    }
+
+    /// While the tick's line runs, the filter's command against the state at `q`, sent when it
+    /// changed, to run until the tick's line would have lapsed.
+    fn refilter(&mut self, q: &JointVector, now: Instant) -> Result<(), LinkError> {
+        let (Some(lapses), Some(filter)) = (self.lapses, self.filter.as_mut()) else {
+            return Ok(());
+        };
+        let remaining = lapses.saturating_duration_since(now).as_secs_f64();
+        if remaining <= 0.0 {
+            return Ok(());
+        }
+        let u = filter.filter(q, &self.nominal, &self.sent, 1.0 / self.packets.frequency_hz);
+        if (u - self.sent).amax() > RESEND_TOLERANCE {
+            self.send(&u, remaining)?;
+            self.packets.lines_sent += 1;
+        }
+        Ok(())
+    }
+}
+
 /// A UR arm over RTDE and URScript.
 pub struct RtdeLink {
-    script: TcpStream,
+    commanding: Arc<Mutex<Commanding>>,
     latest: Arc<Mutex<Latest>>,
     running: Arc<AtomicBool>,
     limiter: CommandLimiter,
@@ -114,6 +219,16 @@ impl RtdeLink {
     /// Connects to the controller at `address`, negotiates protocol 2 and starts the state
     /// stream. Commands are sent every `period` s.
     pub fn connect(address: &RobotAddress, limits: JointLimits, period: f64) -> Result<Self, LinkError> {
+        Self::connect_filtered(address, limits, period, None)
+    }
+
+    /// [`RtdeLink::connect`], with `filter` re-checking the command at every state packet.
+    pub fn connect_filtered(
+        address: &RobotAddress,
+        limits: JointLimits,
+        period: f64,
+        filter: Option<Box<dyn CommandFilter>>,
+    ) -> Result<Self, LinkError> {
         let host = address.host.as_str();
         let resolve = |port: u16| -> Result<SocketAddr, LinkError> {
             (host, port)
@@ -177,14 +292,33 @@ impl RtdeLink {
             closed: None,
         }));
         let running = Arc::new(AtomicBool::new(true));
+        let commanding = Arc::new(Mutex::new(Commanding {
+            script,
+            filter,
+            nominal: JointVector::zeros(),
+            sent: JointVector::zeros(),
+            lapses: None,
+            acceleration: limits.acceleration.max(),
+            packets: PacketFigures {
+                frequency_hz: frequency,
+                ..PacketFigures::default()
+            },
+            handling_sum_us: 0.0,
+            first_timestamp: None,
+        }));
         {
-            let (latest, running) = (latest.clone(), running.clone());
-            std::thread::spawn(move || read_states(rtde, buffer, recipe, latest, running));
+            let (latest, running, commanding) = (latest.clone(), running.clone(), commanding.clone());
+            let stream = StateStream {
+                recipe,
+                latest,
+                commanding,
+            };
+            std::thread::spawn(move || read_states(rtde, buffer, stream, running));
         }
         let period_s = period;
         let period = Duration::from_secs_f64(period);
         let link = Self {
-            script,
+            commanding,
             latest,
             running,
             limiter: CommandLimiter::new(limits.clone(), period_s),
@@ -237,20 +371,25 @@ impl RtdeLink {
         l.state.ok_or_else(|| LinkError::Disconnected("no state yet".into()))
     }
 
-    fn send_script(&mut self, line: &str) -> Result<(), LinkError> {
-        self.script
-            .write_all(line.as_bytes())
-            .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))
+    /// How the state stream kept up (with a filter).
+    pub fn packet_figures(&self) -> PacketFigures {
+        lock(&self.commanding).packets.clone()
     }
 }
 
-fn read_states(
-    mut stream: TcpStream,
-    mut buffer: Vec<u8>,
+/// What the reader thread works with.
+struct StateStream {
     recipe: Recipe,
     latest: Arc<Mutex<Latest>>,
-    running: Arc<AtomicBool>,
-) {
+    commanding: Arc<Mutex<Commanding>>,
+}
+
+fn read_states(mut stream: TcpStream, mut buffer: Vec<u8>, states: StateStream, running: Arc<AtomicBool>) {
+    let StateStream {
+        recipe,
+        latest,
+        commanding,
+    } = states;
     let started = Instant::now();
     while running.load(Ordering::SeqCst) {
         let package = match receive(&mut stream, &mut buffer) {
@@ -268,7 +407,7 @@ fn read_states(
             return;
         };
         if let [
-            Value::Double(_),
+            Value::Double(timestamp),
             Value::Vector6d(q),
             Value::Vector6d(qd),
             Value::Int32(robot_mode),
@@ -287,6 +426,12 @@ fn read_states(
             l.safety_mode = safety_mode;
             l.speed_scaling = speed_scaling;
             l.received = Instant::now();
+            drop(l);
+            let q = JointVector::from_column_slice(&q);
+            if let Err(e) = lock(&commanding).packet(&q, timestamp) {
+                lock(&latest).closed = Some(e.to_string());
+                return;
+            }
         } else {
             lock(&latest).closed = Some(format!("the controller sent fields of unexpected types: {values:?}"));
             return;
@@ -303,14 +448,25 @@ impl RobotLink for RtdeLink {
         })
     }
 
+    /// Clamps the command, filters it against the latest state (with a filter) and sends it
+    /// as a line that runs for two periods unless the next tick's replaces it.
     fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
         let state = self.checked()?;
-        let sent = self.limiter.clamp(qd, &state.q);
-        let a = self.limits.acceleration.max();
-        let t = 2.0 * self.period.as_secs_f64();
-        let v: Vec<String> = sent.iter().map(|v| format!("{v:.6}")).collect();
-        self.send_script(&format!("speedj([{}], {a:.3}, {t:.3})\n", v.join(",")))?;
-        Ok(sent)
+        let nominal = self.limiter.clamp(qd, &state.q);
+        let hold = 2.0 * self.period.as_secs_f64();
+        let mut c = lock(&self.commanding);
+        c.nominal = nominal;
+        let (last, frequency) = (c.sent, c.packets.frequency_hz);
+        let u = match c.filter.as_mut() {
+            Some(filter) => {
+                filter.new_tick();
+                filter.filter(&state.q, &nominal, &last, 1.0 / frequency)
+            }
+            None => nominal,
+        };
+        c.send(&u, hold)?;
+        c.lapses = Some(Instant::now() + Duration::from_secs_f64(hold));
+        Ok(u)
     }
 
     fn tick(&mut self) -> Result<ArmState, LinkError> {
@@ -327,7 +483,23 @@ impl RobotLink for RtdeLink {
     fn stop(&mut self) -> Result<(), LinkError> {
         self.limiter.reset();
         let a = self.limits.acceleration.max();
-        self.send_script(&format!("stopj({a:.3})\n"))
+        let mut c = lock(&self.commanding);
+        c.lapses = None;
+        c.nominal = JointVector::zeros();
+        c.sent = JointVector::zeros();
+        c.script
+            .write_all(format!("stopj({a:.3})\n").as_bytes())
+            .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))
+    }
+
+    /// The filter's figures, with how the state stream kept up under `packets`.
+    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+        let c = lock(&self.commanding);
+        let (key, mut value) = c.filter.as_ref()?.report()?;
+        if let (Some(object), Ok(packets)) = (value.as_object_mut(), serde_json::to_value(&c.packets)) {
+            object.insert("packets".to_owned(), packets);
+        }
+        Some((key, value))
     }
 }
 

@@ -338,11 +338,28 @@ fn rtde_session(
     let _ = stream.set_read_timeout(Some(Duration::from_millis(1)));
     let mut buffer: Vec<u8> = Vec::with_capacity(4096);
     let mut chunk = [0u8; 4096];
-    let mut outputs: Option<(Recipe, Vec<String>, f64)> = None;
+    let mut outputs: Option<OutputPlan> = None;
     let mut inputs: Vec<(Recipe, Vec<String>)> = Vec::new();
-    let mut streaming = false;
-    let mut next_output = Instant::now();
     let max_hz = if version.major < 5 { 125.0 } else { 500.0 };
+    let Ok(writer) = stream.try_clone() else {
+        return;
+    };
+    let writer = Arc::new(Mutex::new(writer));
+    // The stream is written by its own thread, on its own clock: reading (with its
+    // coarse timeout) never delays a state package.
+    let streaming: Arc<Mutex<Option<OutputPlan>>> = Arc::new(Mutex::new(None));
+    let session_open = Arc::new(AtomicBool::new(true));
+    let _close = CloseOnDrop(session_open.clone());
+    {
+        let (controller, running, writer, streaming, open) = (
+            controller.clone(),
+            running.clone(),
+            writer.clone(),
+            streaming.clone(),
+            session_open.clone(),
+        );
+        std::thread::spawn(move || stream_outputs(controller, running, open, writer, streaming));
+    }
     while running.load(Ordering::SeqCst) {
         match stream.read(&mut chunk) {
             Ok(0) => return,
@@ -382,9 +399,11 @@ fn rtde_session(
                     } else {
                         max_hz
                     };
-                    outputs = Recipe::from_type_names(1, &types)
-                        .ok()
-                        .map(|r| (r, names.clone(), frequency));
+                    outputs = Recipe::from_type_names(1, &types).ok().map(|recipe| OutputPlan {
+                        recipe,
+                        names: names.clone(),
+                        frequency,
+                    });
                     Some(Package::SetupOutputsReply { recipe_id: 1, types })
                 }
                 Package::SetupInputs { names } => {
@@ -401,12 +420,13 @@ fn rtde_session(
                     Some(Package::SetupInputsReply { recipe_id: id, types })
                 }
                 Package::Start => {
-                    streaming = outputs.is_some();
-                    next_output = Instant::now();
-                    Some(Package::StartReply { accepted: streaming })
+                    *lock(&streaming) = outputs.clone();
+                    Some(Package::StartReply {
+                        accepted: outputs.is_some(),
+                    })
                 }
                 Package::Pause => {
-                    streaming = false;
+                    *lock(&streaming) = None;
                     Some(Package::PauseReply { accepted: true })
                 }
                 Package::DataPackage { recipe_id, payload } => {
@@ -429,25 +449,64 @@ fn rtde_session(
             }
             if let Some(reply) = reply
                 && let Ok(bytes) = reply.encode()
-                && stream.write_all(&bytes).is_err()
+                && lock(&writer).write_all(&bytes).is_err()
             {
                 return;
             }
         }
-        if streaming
-            && let Some((recipe, names, frequency)) = &outputs
-            && Instant::now() >= next_output
+    }
+}
+
+/// What a session streams once started: the output recipe, its field names and rate.
+#[derive(Clone)]
+struct OutputPlan {
+    recipe: Recipe,
+    names: Vec<String>,
+    frequency: f64,
+}
+
+/// Marks the session closed when its reader returns, which ends its streaming thread.
+struct CloseOnDrop(Arc<AtomicBool>);
+
+impl Drop for CloseOnDrop {
+    fn drop(&mut self) {
+        self.0.store(false, Ordering::SeqCst);
+    }
+}
+
+/// Streams the session's output recipe at its rate while it is started: one package every
+/// period on the controller's schedule (late ones go out at once, as a burst).
+fn stream_outputs(
+    controller: Arc<Mutex<Controller>>,
+    running: Arc<AtomicBool>,
+    open: Arc<AtomicBool>,
+    writer: Arc<Mutex<TcpStream>>,
+    streaming: Arc<Mutex<Option<OutputPlan>>>,
+) {
+    let mut next = Instant::now();
+    while running.load(Ordering::SeqCst) && open.load(Ordering::SeqCst) {
+        let Some(plan) = lock(&streaming).clone() else {
+            std::thread::sleep(Duration::from_millis(1));
+            next = Instant::now();
+            continue;
+        };
+        let values: Vec<Value> = {
+            let c = lock(&controller);
+            plan.names
+                .iter()
+                .zip(&plan.recipe.types)
+                .map(|(n, t)| c.output(n, *t))
+                .collect()
+        };
+        if let Ok(bytes) = plan.recipe.encode(&values).and_then(|p| p.encode())
+            && lock(&writer).write_all(&bytes).is_err()
         {
-            next_output += Duration::from_secs_f64(1.0 / frequency);
-            let values: Vec<Value> = {
-                let c = lock(&controller);
-                names.iter().zip(&recipe.types).map(|(n, t)| c.output(n, *t)).collect()
-            };
-            if let Ok(bytes) = recipe.encode(&values).and_then(|p| p.encode())
-                && stream.write_all(&bytes).is_err()
-            {
-                return;
-            }
+            return;
+        }
+        next += Duration::from_secs_f64(1.0 / plan.frequency);
+        let now = Instant::now();
+        if next > now {
+            std::thread::sleep(next - now);
         }
     }
 }
