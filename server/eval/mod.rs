@@ -121,7 +121,8 @@ pub enum Scenes {
     Setup,
     /// Trace k of the plan in the k-th random scene of `seed` ([`crate::scene::random`]): one
     /// to three boxes, some of them thin posts, on the setup's table, the arm at home at least
-    /// [`RANDOM_SCENE_HOME_CLEARANCE_M`] from each.
+    /// [`RANDOM_SCENE_HOME_CLEARANCE_M`] from each, and its sphere cover (the shield's model)
+    /// outside the shield's margin.
     Random { seed: u64 },
 }
 
@@ -136,8 +137,11 @@ impl Scenes {
         };
         let table_height = setup.scene.table.map_or(0.0, |t| t.height);
         let home = setup.arm.pose(&setup.arm_setup().home);
+        let home_q = setup.arm_setup().home;
         let scene = crate::scene::random::random_scene(seed, t.ordinal as u64, table_height, |scene| {
+            let candidate = setup.with_scene(scene.clone());
             crate::scene::Clearance::new(&setup.arm, scene).min_distance(&home) >= RANDOM_SCENE_HOME_CLEARANCE_M
+                && candidate.shield().min_clearance(&home_q) > setup.params.shield.margin_m
         })
         .ok_or(EvalError::NoRandomScene { ordinal: t.ordinal })?;
         Ok(Some(setup.with_scene(scene)))

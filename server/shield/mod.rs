@@ -196,6 +196,13 @@ impl Shield {
         min_h
     }
 
+    /// The smallest h at `q` over the pairs the joints can change (m): the clearance of the
+    /// shield's own model, sphere to obstacle; +∞ with nothing near.
+    pub fn min_clearance(&mut self, q: &JointVector) -> f64 {
+        let rest = JointVector::zeros();
+        self.barriers(q, &rest, &rest)
+    }
+
     /// Filters `u_nom` at joint positions `q`, the last command sent being `u_prev` and the next
     /// check `dt` seconds away.
     pub fn filter(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector, dt: f64) -> Shielded {
@@ -223,16 +230,26 @@ impl Shield {
             };
         }
         let constraints = rows.len() + 2 * DOF;
-        // Bounds on each speed: the speed limit, the position barrier, and the reach of one
-        // acceleration-limited change from the last command.
+        // Bounds on each speed: the speed limit and the reach of one acceleration-limited
+        // change from the last command, within which the position barrier cuts. A joint that
+        // comes at its limit faster than the barrier allows, beyond what one change can undo,
+        // brakes as hard as it can: its bounds close on the reachable speed nearest the barrier.
+        let mut braking_hard = false;
         let bounded: [(f64, f64); DOF] = std::array::from_fn(|j| {
             let v = limits.velocity[j];
             let reach = limits.acceleration[j] * dt;
-            let lo = (-v)
-                .max(-p.joint_alpha * (q[j] - limits.lower[j]))
-                .max(u_prev[j] - reach);
-            let hi = v.min(p.joint_alpha * (limits.upper[j] - q[j])).min(u_prev[j] + reach);
-            (lo, hi)
+            let (reach_lo, reach_hi) = ((-v).max(u_prev[j] - reach), v.min(u_prev[j] + reach));
+            let barrier_lo = -p.joint_alpha * (q[j] - limits.lower[j]);
+            let barrier_hi = p.joint_alpha * (limits.upper[j] - q[j]);
+            let (lo, hi) = (reach_lo.max(barrier_lo), reach_hi.min(barrier_hi));
+            // An empty reach (a last command beyond the speed limit) contradicts itself: the
+            // QP refuses it and the shield stops.
+            if lo <= hi || reach_lo > reach_hi {
+                return (lo, hi);
+            }
+            braking_hard = true;
+            let nearest = if reach_lo > barrier_hi { reach_lo } else { reach_hi };
+            (nearest, nearest)
         });
         let safe = rows.iter().all(|(gradient, bound)| gradient.dot(u_nom) >= *bound)
             && bounded.iter().zip(u_nom.iter()).all(|((lo, hi), u)| lo <= u && u <= hi);
@@ -257,7 +274,11 @@ impl Shield {
         if let Some((u, relaxed)) = solve(&weight, u_nom, rows, &bounded, &mut self.qp_rows) {
             return Shielded {
                 u,
-                verdict: if relaxed { Verdict::Relaxed } else { Verdict::Filtered },
+                verdict: if relaxed || braking_hard {
+                    Verdict::Relaxed
+                } else {
+                    Verdict::Filtered
+                },
                 constraints,
                 min_h,
                 held_back: held_back(&u),

@@ -150,6 +150,23 @@ fn when_the_barrier_cannot_be_met_it_brakes_hardest_or_stops_never_passing_the_c
         out.min_h,
         after.min_h
     );
+    // A joint coming at its limit faster than its barrier allows, beyond what one sub-step
+    // can undo: it brakes as hard as it can (not a stop the servo would have to clamp).
+    let mut near_limit = home;
+    near_limit[0] = limits.upper[0] - 0.05;
+    let mut coming = JointVector::zeros();
+    coming[0] = 2.0;
+    let empty = s.with_scene(Scene {
+        table: None,
+        boxes: vec![],
+    });
+    let mut free = empty.shield();
+    let out = free.filter(&near_limit, &coming, &coming, 0.002);
+    assert_eq!(out.verdict, Verdict::Relaxed, "{out:?}");
+    assert!(
+        (out.u[0] - (2.0 - limits.acceleration[0] * 0.002)).abs() < 1e-9,
+        "{out:?}"
+    );
     // Bounds that contradict each other (a last command far beyond the speed limit): a stop.
     let wild = JointVector::from_element(50.0);
     let out = shield.filter(&home, &u_nom, &wild, 0.002);
