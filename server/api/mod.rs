@@ -73,8 +73,9 @@ pub struct Console {
     connections: Arc<Connections>,
 }
 
-/// How a console is set up beyond its controllers.
-#[derive(Debug, Clone, Default)]
+/// How a console is set up beyond its controllers. The default: simulated arms, no recordings,
+/// open access, and the shield on (as `serve` starts).
+#[derive(Debug, Clone)]
 pub struct ConsoleOptions {
     /// A real arm (or `sim-robot`) for the single lane of every session; `None`: simulated arms.
     pub robot: Option<RobotAddress>,
@@ -92,6 +93,20 @@ pub struct ConsoleOptions {
     /// Live sessions' lanes, and every lane on a real arm, run under the safety shield
     /// (`serve --shield`, on by default).
     pub shield_live: bool,
+}
+
+impl Default for ConsoleOptions {
+    fn default() -> Self {
+        Self {
+            robot: None,
+            recordings: None,
+            meshcat: None,
+            access: Access::default(),
+            allowed_hosts: Vec::new(),
+            limits: ListenerLimits::default(),
+            shield_live: true,
+        }
+    }
 }
 
 /// Why a request was refused (the HTTP status is chosen in [`rest`]).
@@ -165,6 +180,7 @@ impl Console {
             lanes: vec![ControllerKind::Drl],
             source: SourceSpec::Live,
             speed: 1.0,
+            shield: None,
         })?;
         Ok(console)
     }

@@ -125,6 +125,7 @@ async fn time_estops(
         lanes: vec![ControllerKind::Direct],
         source: SourceSpec::Trace { id: "set1:0".into() },
         speed: 1.0,
+        shield: None,
     };
     let mut acks = Vec::new();
     for _ in 0..rounds {

@@ -96,7 +96,7 @@ fn over_rtde(setup: &shared_control::config::Setup, seconds: u32) -> Result<Rtde
         rtde_port: robot.rtde.port(),
         script_port: robot.script.port(),
     });
-    let mut link = shared_control::shield::link::open(&spec, &setup.arm_setup(), Some(setup.shield()))?;
+    let mut link = shared_control::shield::link::open(&spec, &setup.arm_setup(), Some(setup.shield()), None)?;
     let trace = synth::generate(TraceSet::Set1, 2026, 0, f64::from(seconds));
     eprintln!("{} s over RTDE…", seconds);
     let log = episode::run_in_real_time(setup, &trace, &mut setup.plant().direct(), link.as_mut(), &mut |_| {})?;

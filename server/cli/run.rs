@@ -87,10 +87,12 @@ pub fn run(args: &RunArgs) -> Result<()> {
         .shield
         .unwrap_or(if spec.is_real_time() { Switch::On } else { Switch::Off })
         == Switch::On;
-    let mut link: Box<dyn RobotLink> = shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield()))
-        .with_context(|| match &spec {
-            LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
-            LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
+    let mut link: Box<dyn RobotLink> =
+        shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield()), None).with_context(|| {
+            match &spec {
+                LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
+                LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
+            }
         })?;
     let log = if spec.is_real_time() {
         let mut controller = controllers.build_real_time(args.controller);

@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use crate::config::Setup;
 use crate::control::{Controller, Observation, RewardTerms};
-use crate::link::{ArmState, LinkError, RobotLink};
+use crate::link::{ArmState, Intervention, LinkError, RobotLink};
 use crate::reference::Trace;
 use crate::robot::ArmPose;
 use crate::robot::JointVector;
@@ -44,6 +44,8 @@ pub struct StepRecord {
     /// Distance from p_d to the nearest obstacle (m); +∞ with none. Where it is large, nothing
     /// stops a controller from tracking exactly (the free-space tracking error).
     pub reference_clearance_m: f64,
+    /// What the safety shield did during the step; `None` without one.
+    pub intervention: Option<Intervention>,
     /// Time the controller took to compute `qd` (µs).
     pub compute_us: f64,
 }
@@ -62,6 +64,8 @@ pub struct Reached {
     /// d_O (m); `None` with no obstacles.
     pub d_o: Option<f64>,
     pub collision: bool,
+    /// What the safety shield did during the step; `None` without one.
+    pub intervention: Option<Intervention>,
     /// Time the controller took (µs).
     pub compute_us: f64,
 }
@@ -78,6 +82,7 @@ impl Reached {
             reward: RewardTerms::default(),
             d_o: None,
             collision: false,
+            intervention: None,
             compute_us: 0.0,
         }
     }
@@ -93,6 +98,7 @@ impl From<&StepRecord> for Reached {
             reward: step.reward,
             d_o: step.d_o.is_finite().then_some(step.d_o),
             collision: step.collision,
+            intervention: step.intervention,
             compute_us: step.compute_us,
         }
     }
@@ -276,6 +282,7 @@ impl<'a> Episode<'a> {
             d_o,
             collision: d_o <= 0.0,
             reference_clearance_m: self.setup.scene.distance_to_point(&p_d_next),
+            intervention: self.link.intervention(),
             compute_us,
         })
     }

@@ -122,4 +122,8 @@ impl RobotLink for HaltedLink {
     fn report(&self) -> Option<(&'static str, serde_json::Value)> {
         self.inner.report()
     }
+
+    fn intervention(&self) -> Option<super::Intervention> {
+        self.inner.intervention()
+    }
 }

@@ -84,6 +84,23 @@ pub enum LinkError {
     Fault(String),
 }
 
+/// What a filter between the controller and the arm (the safety shield) did during one control
+/// period: for the console's plot, the drawn spheres and the recordings.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Intervention {
+    /// Commands checked in the period (sub-steps or state packets), and those changed.
+    pub checks: u32,
+    pub modified: u32,
+    /// The largest change ‖u − u_nom‖ (rad/s); 0 when none.
+    pub correction_max: f64,
+    /// The smallest clearance h of the filter's own model (m); `None` with nothing near.
+    pub min_h_m: Option<f64>,
+    /// The tool was held back at some point (no motion towards the reference was safe).
+    pub held_back: bool,
+    /// The arm's cover spheres whose barrier bound the command, one bit per sphere index.
+    pub constraining: u64,
+}
+
 /// One arm, ticked by the episode loop every control period.
 pub trait RobotLink: Send {
     /// The latest state of the arm.
@@ -103,6 +120,11 @@ pub trait RobotLink: Send {
     /// Figures of this link's own for the episode summary, under a key of its own (the
     /// shield's under `"shield"`).
     fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+        None
+    }
+
+    /// What a filter in the link did during the last period; `None` without one.
+    fn intervention(&self) -> Option<Intervention> {
         None
     }
 }

@@ -12,10 +12,12 @@ use nalgebra::Point3;
 use serde::Serialize;
 
 use super::{Operator, SessionContext};
+use crate::config::Setup;
 use crate::control::ControllerKind;
 use crate::episode::{Episode, Reached, RunningFigures, Tally};
 use crate::link::{Halt, HaltedLink, LinkSpec, RobotLink};
 use crate::reference::guard::step_towards;
+use crate::robot::JointVector;
 use crate::shield;
 use crate::sync::lock;
 
@@ -39,6 +41,9 @@ pub struct LaneFrame {
     /// The safety shield filters this lane's commands (every 2 ms of its simulated arm, every
     /// state packet of a real one).
     pub shielded: bool,
+    /// The cover spheres whose barriers bound this tick's command, as drawn: world-frame
+    /// centre and radius (m). Empty when the shield let the command pass.
+    pub shield_spheres: Vec<[f64; 4]>,
     /// Set when the lane's link failed; the lane then stops.
     pub error: Option<String>,
 }
@@ -82,6 +87,7 @@ pub(super) fn spawn_lane(
         missed_ticks: 0,
         overruns: 0,
         shielded,
+        shield_spheres: Vec::new(),
         error: None,
     }));
     let controller = context.controllers.build_real_time(kind);
@@ -99,7 +105,7 @@ pub(super) fn spawn_lane(
             if halt.is_set() {
                 return;
             }
-            match shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield())) {
+            match shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield()), Some(&halt)) {
                 Ok(link) => {
                     let link = HaltedLink::new(link, halt.clone());
                     run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
@@ -175,8 +181,13 @@ fn run_lane(
         match step {
             Ok(record) => {
                 tally.add(&record);
+                let spheres = record
+                    .intervention
+                    .map(|i| constraining_spheres(&setup, &record.q, i.constraining))
+                    .unwrap_or_default();
                 let mut f = lock(&frame);
                 f.reached = Reached::from(&record);
+                f.shield_spheres = spheres;
                 f.figures = tally.figures();
                 f.overruns = episode.overruns();
                 f.held = false;
@@ -190,4 +201,19 @@ fn run_lane(
     if let Err(e) = episode.stop() {
         tracing::error!("could not stop the arm of a lane: {e}");
     }
+}
+
+/// The cover spheres of `mask` (one bit per sphere index) at `q`: centre and radius.
+fn constraining_spheres(setup: &Setup, q: &JointVector, mask: u64) -> Vec<[f64; 4]> {
+    if mask == 0 {
+        return Vec::new();
+    }
+    let pose = setup.arm.pose(q);
+    setup
+        .cover
+        .world_spheres(&pose)
+        .enumerate()
+        .filter(|(i, _)| *i < 64 && mask & (1 << i) != 0)
+        .map(|(_, (c, r))| [c.x, c.y, c.z, r])
+        .collect()
 }

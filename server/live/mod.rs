@@ -68,6 +68,11 @@ pub struct SessionSpec {
     /// Playback speed of a trace (1 = real time).
     #[serde(default = "one")]
     pub speed: f64,
+    /// The safety shield under each lane (one per lane), on simulated arms; absent: the
+    /// console's default (`serve --shield`: live lanes shielded, trace lanes raw). On a real
+    /// arm the shield is the console's to set, never a client's: a spec may only repeat it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shield: Option<Vec<bool>>,
 }
 
 fn one() -> f64 {
@@ -159,6 +164,10 @@ pub enum SessionError {
     Stopped,
     #[error("one arm is connected: a session on it has exactly one lane, {0} were asked for")]
     OneLaneOnRealArm(usize),
+    #[error("`shield` names {given} lanes, the session has {lanes}: one true/false per lane")]
+    ShieldCount { given: usize, lanes: usize },
+    #[error("the shield on the real arm is set when the console starts (`serve --shield`), not by a session")]
+    ShieldOnRealArm,
     #[error(transparent)]
     Command(#[from] CommandError),
     #[error("cannot start the session's threads ({0}); the server is out of resources")]
@@ -174,6 +183,29 @@ fn check_speed(speed: f64) -> Result<f64, SessionError> {
 }
 
 impl Session {
+    /// Which lanes run under the shield: the spec's choice on simulated arms, checked; the
+    /// console's on a real arm (every lane, unless `serve --shield off`).
+    fn shielded_lanes(spec: &SessionSpec, context: &SessionContext) -> Result<Vec<bool>, SessionError> {
+        let lanes = spec.lanes.len();
+        if context.robot.is_some() {
+            return match &spec.shield {
+                Some(given) if given.iter().any(|&on| on != context.shield_live) => Err(SessionError::ShieldOnRealArm),
+                _ => Ok(vec![context.shield_live; lanes]),
+            };
+        }
+        match &spec.shield {
+            Some(given) if given.len() != lanes => Err(SessionError::ShieldCount {
+                given: given.len(),
+                lanes,
+            }),
+            Some(given) => Ok(given.clone()),
+            None => Ok(vec![
+                context.shield_live && matches!(spec.source, SourceSpec::Live);
+                lanes
+            ]),
+        }
+    }
+
     /// Starts the lanes and the metronome. `trace` is the resolved trace of a trace source.
     pub fn start(
         id: u64,
@@ -187,6 +219,7 @@ impl Session {
         if context.robot.is_some() && spec.lanes.len() != 1 {
             return Err(SessionError::OneLaneOnRealArm(spec.lanes.len()));
         }
+        let shielded = Self::shielded_lanes(&spec, context)?;
         let speed = check_speed(spec.speed)?;
         let playback = Arc::new(Mutex::new(Playback {
             state: SessionState::Playing,
@@ -195,8 +228,7 @@ impl Session {
         }));
         let halt = Halt::new(context.estop.clone());
         let mut lanes: Vec<Lane> = Vec::with_capacity(spec.lanes.len());
-        for (index, &kind) in spec.lanes.iter().enumerate() {
-            let shielded = context.shield_live && (matches!(spec.source, SourceSpec::Live) || context.robot.is_some());
+        for (index, (&kind, &shielded)) in spec.lanes.iter().zip(&shielded).enumerate() {
             match spawn_lane(index, kind, context, &halt, shielded) {
                 Ok(lane) => lanes.push(lane),
                 Err(e) => {

@@ -39,7 +39,7 @@ const FLUSH_TIMEOUT: Duration = Duration::from_secs(5);
 const LANE_COLORS: [[u8; 3]; 4] = [[214, 39, 40], [31, 119, 180], [44, 160, 44], [148, 103, 189]];
 
 /// The plotted quantities: entity under `plots/`, and the view's title.
-const PLOTS: [(&str, &str); 8] = [
+const PLOTS: [(&str, &str); 10] = [
     ("tracking_error", "tracking error ‖p_e − p_d‖ (m)"),
     ("J_n", "J_n (39)"),
     ("J_hat_n", "Ĵ_n (40)"),
@@ -48,6 +48,10 @@ const PLOTS: [(&str, &str); 8] = [
     ("r_U", "r_U (28)"),
     ("r_O", "r_O (29)"),
     ("compute_us", "compute time (µs)"),
+    // The safety shield's, on shielded lanes: its largest change to the command in each tick,
+    // and the smallest clearance of its sphere model.
+    ("shield_correction", "shield: largest ‖u − u_nom‖ per tick (rad/s)"),
+    ("shield_min_h", "shield: smallest clearance h (m)"),
 ];
 
 /// One `.rrd` file that several recordings may write into (the file sink is shared; the file
@@ -469,6 +473,8 @@ impl RerunRecording {
                 Some(sample.reached.reward.r_u),
                 Some(sample.reached.reward.r_o),
                 Some(sample.reached.compute_us),
+                sample.reached.intervention.map(|i| i.correction_max),
+                sample.reached.intervention.and_then(|i| i.min_h_m),
             ];
             for (entity, value) in lane.plots.iter().zip(values) {
                 if let Some(v) = value {

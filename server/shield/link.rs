@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{Shield, Verdict};
 use crate::link::rtde::{CommandFilter, RtdeLink};
-use crate::link::{ArmSetup, ArmState, LinkError, LinkSpec, RobotLink, SimLink};
+use crate::link::{ArmSetup, ArmState, Halt, Intervention, LinkError, LinkSpec, RobotLink, SimLink};
 use crate::robot::JointVector;
 
 /// Sub-steps per control period of the simulated arm: 25 × 2 ms at the paper's 50 ms, a
@@ -117,7 +117,8 @@ pub struct ShieldFigures {
 pub struct Guard {
     shield: Shield,
     figures: Tally,
-    tick_modified: bool,
+    /// What the shield did since the current period began.
+    tick: Intervention,
 }
 
 #[derive(Debug, Clone, Default)]
@@ -138,7 +139,7 @@ impl Guard {
         Self {
             shield,
             figures: Tally::default(),
-            tick_modified: false,
+            tick: Intervention::default(),
         }
     }
 
@@ -148,10 +149,12 @@ impl Guard {
         let started = std::time::Instant::now();
         let out = self.shield.filter(q, nominal, last, dt);
         let us = started.elapsed().as_secs_f64() * 1e6;
-        let f = &mut self.figures;
+        let (f, tick) = (&mut self.figures, &mut self.tick);
         f.times.record(us);
+        tick.checks += 1;
         if out.min_h.is_finite() {
             f.min_h = Some(f.min_h.map_or(out.min_h, |h| h.min(out.min_h)));
+            tick.min_h_m = Some(tick.min_h_m.map_or(out.min_h, |h| h.min(out.min_h)));
         }
         if !matches!(out.verdict, Verdict::Free | Verdict::Checked) {
             let correction = (out.u - nominal).norm();
@@ -163,15 +166,23 @@ impl Guard {
             if out.held_back {
                 f.stalled_s += dt;
             }
-            self.tick_modified = true;
+            tick.modified += 1;
+            tick.correction_max = tick.correction_max.max(correction);
+            tick.held_back |= out.held_back;
+            tick.constraining |= out.constraining;
         }
         out.u
     }
 
-    /// A control period ended: it counts as modified if any of its commands was.
-    pub fn end_tick(&mut self) {
-        self.figures.modified_ticks += usize::from(self.tick_modified);
-        self.tick_modified = false;
+    /// A control period begins: the last one counts as modified if any of its commands was.
+    pub fn begin_tick(&mut self) {
+        self.figures.modified_ticks += usize::from(self.tick.modified > 0);
+        self.tick = Intervention::default();
+    }
+
+    /// What the shield did since the current period began.
+    pub fn intervention(&self) -> Intervention {
+        self.tick
     }
 
     /// The figures so far.
@@ -180,7 +191,7 @@ impl Guard {
         ShieldFigures {
             calls: f.times.calls() as usize,
             modified_substeps: f.modified,
-            modified_ticks: f.modified_ticks + usize::from(self.tick_modified),
+            modified_ticks: f.modified_ticks + usize::from(self.tick.modified > 0),
             relaxed_substeps: f.relaxed,
             stopped_substeps: f.stopped,
             stalled_s: f.stalled_s,
@@ -207,7 +218,11 @@ impl CommandFilter for Guard {
     }
 
     fn new_tick(&mut self) {
-        self.end_tick();
+        self.begin_tick();
+    }
+
+    fn intervention(&self) -> Option<Intervention> {
+        Some(self.tick)
     }
 
     fn report(&self) -> Option<(&'static str, serde_json::Value)> {
@@ -216,8 +231,17 @@ impl CommandFilter for Guard {
 }
 
 /// Opens the link `spec` names with the shield under it (`Some`), or without: a simulated arm
-/// shielded at [`SUBSTEPS`] sub-steps per period, a real one at every state packet.
-pub fn open(spec: &LinkSpec, setup: &ArmSetup, shield: Option<Shield>) -> Result<Box<dyn RobotLink>, LinkError> {
+/// shielded at [`SUBSTEPS`] sub-steps per period, a real one at every state packet. Once `halt`
+/// is set the shield sends nothing of its own between ticks (the caller's [`HaltedLink`]
+/// stops the arm).
+///
+/// [`HaltedLink`]: crate::link::HaltedLink
+pub fn open(
+    spec: &LinkSpec,
+    setup: &ArmSetup,
+    shield: Option<Shield>,
+    halt: Option<&Halt>,
+) -> Result<Box<dyn RobotLink>, LinkError> {
     match (spec, shield) {
         (_, None) => spec.open(setup),
         (LinkSpec::Sim, Some(shield)) => Ok(Box::new(ShieldedLink::simulated(setup, shield, SUBSTEPS))),
@@ -226,6 +250,7 @@ pub fn open(spec: &LinkSpec, setup: &ArmSetup, shield: Option<Shield>) -> Result
             setup.arm.limits().clone(),
             setup.period,
             Some(Box::new(Guard::new(shield))),
+            halt.cloned(),
         )?)),
     }
 }
@@ -287,6 +312,7 @@ impl RobotLink for ShieldedLink {
     fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
         self.nominal = *qd;
         self.stopping = false;
+        self.guard.begin_tick();
         self.send_filtered()?;
         Ok(self.sent)
     }
@@ -298,7 +324,6 @@ impl RobotLink for ShieldedLink {
             }
             self.inner.tick()?;
         }
-        self.guard.end_tick();
         Ok(self.inner.state())
     }
 
@@ -309,6 +334,10 @@ impl RobotLink for ShieldedLink {
         self.nominal = JointVector::zeros();
         self.sent = JointVector::zeros();
         self.inner.stop()
+    }
+
+    fn intervention(&self) -> Option<Intervention> {
+        Some(self.guard.intervention())
     }
 
     fn report(&self) -> Option<(&'static str, serde_json::Value)> {

@@ -107,6 +107,8 @@ pub struct Shielded {
     pub constraints: usize,
     /// The smallest h over the pairs the joints can change (m); +∞ with none.
     pub min_h: f64,
+    /// The cover spheres whose barrier rows bind the command (one bit per sphere index).
+    pub constraining: u64,
     /// The tool is held back: the nominal command would move it (faster than
     /// [`STALL_TOOL_SPEED`]) and the filtered one moves it at under [`STALL_SHARE`] of that
     /// speed — where no motion towards the reference is safe.
@@ -142,6 +144,8 @@ pub struct Shield {
     /// The barrier rows of the last call, ∇h_i u ≥ −α(h_i − margin) (kept to reuse their
     /// memory), and the QP's rows.
     rows: Vec<Row<DOF>>,
+    /// The cover sphere of each barrier row.
+    row_spheres: Vec<usize>,
     qp_rows: QpRows,
 }
 
@@ -155,6 +159,7 @@ impl Shield {
             params,
             pose,
             rows: Vec::new(),
+            row_spheres: Vec::new(),
             qp_rows: QpRows::default(),
         }
     }
@@ -170,8 +175,9 @@ impl Shield {
         self.arm.pose_into(q, &mut self.pose);
         let p = self.params;
         self.rows.clear();
+        self.row_spheres.clear();
         let mut min_h = f64::INFINITY;
-        for sphere in self.cover.spheres() {
+        for (index, sphere) in self.cover.spheres().iter().enumerate() {
             let c = self.pose.link(sphere.link) * sphere.center;
             let table = self.scene.table.iter().map(|t| (c.z - t.height, Vector3::z()));
             let boxes = self.scene.boxes.iter().map(|b| b.distance_and_direction(&c));
@@ -190,10 +196,20 @@ impl Shield {
                 let approached = gradient.dot(u_nom).min(gradient.dot(u_prev)) < APPROACH_WATCH * bound;
                 if h < p.activation_m || approached {
                     self.rows.push((gradient, bound));
+                    self.row_spheres.push(index);
                 }
             }
         }
         min_h
+    }
+
+    /// The spheres whose barrier rows `u` meets with equality (or breaks, when relaxed).
+    fn binding(&self, u: &JointVector) -> u64 {
+        self.rows
+            .iter()
+            .zip(&self.row_spheres)
+            .filter(|((gradient, bound), _)| gradient.dot(u) - bound <= 1e-9 * (1.0 + bound.abs()))
+            .fold(0, |mask, (_, &sphere)| mask | (1u64 << sphere.min(63)))
     }
 
     /// The smallest h at `q` over the pairs the joints can change (m): the clearance of the
@@ -226,6 +242,7 @@ impl Shield {
                 verdict: Verdict::Free,
                 constraints: 0,
                 min_h,
+                constraining: 0,
                 held_back: false,
             };
         }
@@ -259,6 +276,7 @@ impl Shield {
                 verdict: Verdict::Checked,
                 constraints,
                 min_h,
+                constraining: 0,
                 held_back: false,
             };
         }
@@ -281,6 +299,7 @@ impl Shield {
                 },
                 constraints,
                 min_h,
+                constraining: self.binding(&u),
                 held_back: held_back(&u),
             };
         }
@@ -289,6 +308,7 @@ impl Shield {
             verdict: Verdict::Stopped,
             constraints,
             min_h,
+            constraining: 0,
             held_back: held_back(&JointVector::zeros()),
         }
     }

@@ -64,6 +64,22 @@ async fn the_pages_protocol_types_match_what_the_server_sends() {
     .await;
     assert_eq!(code, 201);
     same("SessionEvent", &next(&mut socket, "session").await);
+    let (code, _) = send_json(
+        addr,
+        "POST",
+        "/api/sessions",
+        &json!({ "lanes": ["direct"], "shield": [true], "source": { "kind": "trace", "id": "set1:0" } }),
+    )
+    .await;
+    assert_eq!(code, 201);
+    let intervention = loop {
+        let tick = next(&mut socket, "tick").await;
+        let lane = &tick["lanes"][0];
+        if !lane["intervention"].is_null() {
+            break lane["intervention"].clone();
+        }
+    };
+    same("Intervention", &intervention);
     send(&mut socket, json!({ "type": "estop" })).await;
     same("EstopAck", &next(&mut socket, "estop").await);
 

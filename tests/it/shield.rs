@@ -275,7 +275,7 @@ fn over_rtde_the_shield_filters_every_state_packet_and_keeps_the_arm_out_of_the_
         script_port: robot.script.port(),
     });
     let trace = short_through_box();
-    let mut link = shared_control::shield::link::open(&spec, &s.arm_setup(), Some(s.shield())).expect("connects");
+    let mut link = shared_control::shield::link::open(&spec, &s.arm_setup(), Some(s.shield()), None).expect("connects");
     let log = episode::run(&s, &trace, &mut s.plant().direct(), link.as_mut(), &mut |_| {}).expect("runs");
     assert_eq!(log.summary.collisions, 0, "closest {:?} m", log.summary.min_distance_m);
     let shield = &log.summary.controller_report["shield"];
@@ -424,6 +424,66 @@ async fn live_lanes_run_under_the_shield_and_trace_lanes_do_not() {
             break;
         }
     }
+
+    // Per lane: `direct` twice on the same trace, the first shielded. Its frames say what the
+    // shield did and which spheres it held back; the raw lane's say nothing.
+    let spec = serde_json::json!({
+        "lanes": ["direct", "direct"],
+        "shield": [true, false],
+        "source": { "kind": "trace", "id": "set1:0" },
+        "speed": 4.0,
+    });
+    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
+    assert_eq!(status, 201, "{session}");
+    let mut acted = None;
+    for _ in 0..400 {
+        let tick = next(&mut socket, "tick").await;
+        if tick["session"]["id"] != session["id"] {
+            continue;
+        }
+        let (shielded, raw) = (&tick["lanes"][0], &tick["lanes"][1]);
+        assert_eq!(
+            (shielded["shielded"].as_bool(), raw["shielded"].as_bool()),
+            (Some(true), Some(false))
+        );
+        assert!(
+            raw["intervention"].is_null() && raw["shield_spheres"] == serde_json::json!([]),
+            "{raw}"
+        );
+        assert_eq!(shielded["collision"], false, "{shielded}");
+        let modified = shielded["intervention"]["modified"]
+            .as_u64()
+            .expect("the shield's figures");
+        let spheres = shielded["shield_spheres"].as_array().expect("spheres").clone();
+        if modified > 0 && !spheres.is_empty() {
+            acted = Some((shielded.clone(), spheres));
+            break;
+        }
+    }
+    let (lane, spheres) = acted.expect("the shield held the arm back within the trace");
+    assert!(
+        lane["intervention"]["correction_max"].as_f64().expect("a number") > 0.0,
+        "{lane}"
+    );
+    for sphere in &spheres {
+        let v: Vec<f64> = sphere
+            .as_array()
+            .expect("[x, y, z, r]")
+            .iter()
+            .filter_map(|v| v.as_f64())
+            .collect();
+        assert_eq!(v.len(), 4, "{sphere}");
+        assert!(v[3] > 0.0 && v.iter().all(|x| x.is_finite()), "{sphere}");
+    }
+
+    // One flag per lane, and none from a client for a real arm (checked in the sessions API).
+    let wrong = serde_json::json!({ "lanes": ["drl", "mpc"], "shield": [true], "source": { "kind": "live" } });
+    let (status, error) = send_json(addr, "POST", "/api/sessions", &wrong).await;
+    assert_eq!(status, 400, "{error}");
+    assert!(
+        error.to_string().contains("`shield` names 1 lanes, the session has 2"),
+        "{error}"
+    );
 }
 
 /// The free-space tracking error counts exactly the steps whose reference is at least 10 cm

@@ -292,14 +292,27 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         lanes: vec![ControllerKind::Drl, ControllerKind::Mpc],
         source: SourceSpec::Trace { id: "set1:0".into() },
         speed: 1.0,
+        shield: None,
     };
     let refused = console.start_session(two).expect_err("one arm, one lane");
     assert!(refused.to_string().contains("exactly one lane"), "{refused}");
+    // The shield on a real arm is not a client's to switch.
+    let unshielded = SessionSpec {
+        lanes: vec![ControllerKind::Direct],
+        source: SourceSpec::Live,
+        speed: 1.0,
+        shield: Some(vec![false]),
+    };
+    let refused = console
+        .start_session(unshielded)
+        .expect_err("the console sets the shield");
+    assert!(refused.to_string().contains("not by a session"), "{refused}");
     let q0 = robot.q();
     let one = SessionSpec {
         lanes: vec![ControllerKind::Mpc],
         source: SourceSpec::Trace { id: "set1:0".into() },
         speed: 1.0,
+        shield: None,
     };
     let status = console.start_session(one).expect("session");
     let mut frames = console.subscribe();
@@ -317,6 +330,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
     }
     assert_eq!(last["lanes"][0]["error"], serde_json::Value::Null, "{last}");
     assert!(last["lanes"][0]["steps"].as_u64().expect("steps") > 30, "{last}");
+    assert_eq!(last["lanes"][0]["shielded"], true, "every lane on a real arm: {last}");
     assert!((robot.q() - q0).amax() > 0.01, "the arm behind RTDE moved");
     // The controller goes away: the lane stops and says why.
     robot.shutdown();

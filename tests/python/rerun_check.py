@@ -1,7 +1,8 @@
 """Reads our Rerun recordings with Rerun's own Python SDK (PyPI `rerun-sdk`, the crate's version).
 
 Run by .ci/run. Three recordings are checked:
-1. `run --record`: one lane, a whole episode; its step count comes from `run --json`.
+1. `run --shield on --record`: one lane, a whole episode; its step count comes from `run --json`;
+   the shield's figures are plotted at every step.
 2. A console session (`serve`, two lanes on a built-in trace at 4× speed, created over REST):
    the file is listed by GET /api/recordings, downloads byte for byte, and holds both lanes.
 3. A session cut short by SIGKILL of the server: the file is still readable up to its last
@@ -33,6 +34,8 @@ import rerun.experimental as rrx  # noqa: E402
 
 LINKS = ["shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link"]
 PLOTS = ["tracking_error", "J_n", "J_hat_n", "d_O", "r_T", "r_U", "r_O", "compute_us"]
+# Logged only on shielded lanes (every lane has their static style row).
+SHIELD_PLOTS = ["shield_correction", "shield_min_h"]
 # Recording::step flushes every FLUSH_EVERY steps (server/record/mod.rs).
 FLUSH_EVERY = 20
 
@@ -107,7 +110,7 @@ def main(binary):
     episode = work / "episode.rrd"
     summary = json.loads(
         subprocess.run(
-            [binary, "run", "--controller", "mpc", "--synth", "set1", "--duration", "12", "--record", str(episode), "--json"],
+            [binary, "run", "--controller", "mpc", "--synth", "set1", "--duration", "12", "--shield", "on", "--record", str(episode), "--json"],
             check=True, capture_output=True, text=True,
         ).stdout
     )
@@ -116,6 +119,9 @@ def main(binary):
     check_scene(rows, episode)
     check_lane(rows, "mpc", summary["steps"], episode)
     assert rows["/world/reference"] == summary["steps"] + 1, rows["/world/reference"]
+    for plot in SHIELD_PLOTS:
+        entity = f"/plots/{plot}/mpc"
+        assert rows.get(entity) == summary["steps"] + 1, f"{episode}: {entity} has {rows.get(entity)} rows"
     check_blueprint(episode)
     print(f"run --record: {summary['steps']} steps, {len(rows)} entities, {episode.stat().st_size} bytes")
 

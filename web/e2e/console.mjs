@@ -5,6 +5,8 @@
 // - in a DRL-vs-MPC session on a built-in trace, every lane's drawn tool0 is at the tick's p_e
 //   (within 1 mm), the drawn reference at p_d, and the table and boxes as in the scene; both arms
 //   move and the plots update;
+// - the shield is switched per lane: `direct` shielded beside `direct` raw, the spheres the
+//   shield acts on are drawn where the server says they are, and only the first lane says +shield;
 // - the recording is listed with its download link and viewer commands;
 // - a malformed trace's error is shown inline and in the message log;
 // - a scene change is drawn by every page (a second tab too) and said;
@@ -104,6 +106,8 @@ try {
   // DRL and MPC side by side on set1 #0.
   await page.selectOption("#lane-0", "drl");
   await page.selectOption("#lane-1", "mpc");
+  await page.uncheck("#lane-0-shield");
+  await page.uncheck("#lane-1-shield");
   await page.check("#source-trace");
   await page.selectOption("#trace", "set1:0");
   await page.click("#start");
@@ -116,7 +120,7 @@ try {
     { timeout: 10000 },
   );
   const before = await page.evaluate(() => window.consoleState.snapshot());
-  assert.ok(before.frame.lanes.every((l) => !l.shielded), "a trace session plays the controllers as they are");
+  assert.ok(before.frame.lanes.every((l) => !l.shielded), "with the shield unticked the lanes play the controllers as they are");
   await page.waitForTimeout(2500);
   const after = await page.evaluate(() => window.consoleState.snapshot());
   assert.equal(after.frame.lanes.length, 2);
@@ -165,6 +169,39 @@ try {
   assert.equal(await item.locator("code.on-server").textContent(), `rerun ${join(recordings, recording)}`);
   assert.equal(await item.locator("code.downloaded").textContent(), `rerun ${recording}`);
   assert.match(await page.textContent("#session-line"), new RegExp(`recording ${recording}`));
+
+  // The shield per lane: `direct`, which ignores the box, shielded beside `direct` raw. The
+  // spheres the shield holds back are drawn where the server says they are, on lane 1 only.
+  await page.selectOption("#lane-0", "direct");
+  await page.selectOption("#lane-1", "direct");
+  await page.check("#lane-0-shield");
+  await page.selectOption("#trace", "set1:0");
+  await page.click("#start");
+  const acting = await page.waitForFunction(
+    () => {
+      const s = window.consoleState?.snapshot();
+      const l = s?.frame?.lanes;
+      return l?.length === 2 && l[0].controller === "direct" && l[0].shield_spheres.length > 0 ? s : null;
+    },
+    null,
+    { timeout: 20000 },
+  );
+  const shieldState = await acting.jsonValue();
+  const [shieldedLane, rawLane] = shieldState.frame.lanes;
+  assert.ok(shieldedLane.shielded && !rawLane.shielded, "the first lane shielded, the second raw");
+  assert.ok(shieldedLane.intervention.modified > 0 && rawLane.intervention === null, "only the shielded lane has an intervention");
+  assert.equal(shieldState.drawn.constraining[0].length, shieldedLane.shield_spheres.length, `every constraining sphere drawn: ${JSON.stringify(shieldedLane.intervention)} ${JSON.stringify(shieldedLane.shield_spheres)} ${JSON.stringify(shieldState.drawn.constraining)}`);
+  shieldedLane.shield_spheres.forEach((sphere, i) =>
+    close(shieldState.drawn.constraining[0][i], sphere.slice(0, 3), `constraining sphere ${i}`),
+  );
+  assert.equal(shieldState.drawn.constraining[1].length, 0, "no sphere drawn constraining the raw lane");
+  const shieldSummary = await page.textContent("#summary");
+  assert.match(shieldSummary, /1: direct \+shield/);
+  assert.doesNotMatch(shieldSummary, /2: direct \+shield/);
+  // Back to DRL and MPC, both shielded (the page's default).
+  await page.selectOption("#lane-0", "drl");
+  await page.selectOption("#lane-1", "mpc");
+  await page.check("#lane-1-shield");
 
   // A malformed trace: the error appears inline, with the line.
   await page.setInputFiles("#upload", {
@@ -224,7 +261,7 @@ try {
   await page.waitForFunction(() => window.consoleState.snapshot().session?.source.kind === "live" && window.consoleState.snapshot().frame?.session.source.kind === "live", null, { timeout: 5000 });
   await page.waitForTimeout(500);
   const idle = await page.evaluate(() => window.consoleState.snapshot());
-  // `serve` shields live lanes by default, and the summary says so.
+  // The lanes run under the shield, and the summary says so.
   assert.ok(idle.frame.lanes.every((l) => l.shielded), "live lanes run under the shield");
   assert.match(await page.textContent("#summary"), /1: drl \+shield/);
   await page.evaluate(() => document.activeElement?.blur());
@@ -343,7 +380,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

@@ -71,6 +71,8 @@ class Console {
   private readonly seek = element("input", { id: "seek", type: "range", min: "0", max: "40", step: "0.05", value: "0" });
   private readonly speed = element("select", { id: "speed", "aria-label": "speed" });
   private readonly laneInputs: HTMLSelectElement[] = [];
+  /// Per lane: the safety shield under it (on simulated arms; a real arm's is the console's).
+  private readonly shieldInputs: HTMLInputElement[] = [];
   private readonly recordings = element("ul", { id: "recordings" });
   private readonly recordingHint = element("p", { id: "recording-hint", class: "hint" });
   private readonly deadmanSwitch = element("input", { type: "checkbox", id: "deadman" });
@@ -202,8 +204,15 @@ class Console {
       }
       const swatch = element("span", { class: "swatch" });
       swatch.style.background = LANE_COLOURS[i];
-      lanes.append(element("label", {}, swatch, `Lane ${i + 1} `, select));
+      const shield = element("input", {
+        type: "checkbox",
+        id: `lane-${i}-shield`,
+        title: "the safety shield under this lane: no command takes the arm into the scene",
+      });
+      shield.checked = true;
+      lanes.append(element("label", {}, swatch, `Lane ${i + 1} `, select, element("label", { class: "inline" }, shield, " shield")));
       this.laneInputs.push(select);
+      this.shieldInputs.push(shield);
     });
 
     const source = element("fieldset", {}, element("legend", {}, "Reference"));
@@ -362,7 +371,10 @@ class Console {
   }
 
   private async startSession(live: boolean) {
-    const lanes = this.laneInputs.map((s) => s.value).filter((v) => v !== "");
+    const chosen = this.laneInputs.map((s, i) => ({ name: s.value, shield: this.shieldInputs[i].checked }));
+    const picked = chosen.filter((l) => l.name !== "");
+    const lanes = picked.map((l) => l.name);
+    const shield = picked.map((l) => l.shield);
     if (lanes.length === 0) {
       this.messages.show("Cannot start: choose at least one controller for a lane", "warning");
       return;
@@ -372,7 +384,7 @@ class Console {
       const status = await fetch("/api/sessions", {
         method: "POST",
         headers: this.headers({ "content-type": "application/json" }),
-        body: JSON.stringify({ lanes, source, speed: Number(this.speed.value) }),
+        body: JSON.stringify({ lanes, shield, source, speed: Number(this.speed.value) }),
       }).then((r) => json<SessionStatus>(r));
       this.adopt(status);
     } catch (e) {
@@ -447,6 +459,12 @@ class Console {
     if (!this.formFilled) {
       this.fillForm(status);
       this.formFilled = true;
+    }
+    // The session's first frames may come before the reply that created it: it is adopted
+    // once, not drawn afresh (arms, trails, plots) when the reply arrives.
+    if (this.session?.id === status.id && this.lanes.length === status.lanes.length) {
+      this.session = status;
+      return;
     }
     this.session = status;
     this.lanes = status.lanes;
@@ -554,7 +572,10 @@ class Console {
     // Every page draws the streamed reference; the operator's own move shows until it streams.
     const moving = this.target !== null && performance.now() - this.lastMove < RESYNC_MS;
     if (!moving) this.view.setTarget(frame.p_d, playing);
-    frame.lanes.forEach((l, i) => this.view.setArm(i, l.q, l.d_o, l.collision, playing));
+    frame.lanes.forEach((l, i) => {
+      this.view.setArm(i, l.q, l.d_o, l.collision, playing);
+      this.view.setConstraining(i, l.intervention?.constraining ?? 0);
+    });
     if (playing) this.plots.push(frame);
     this.summary.update(frame);
     const s = frame.session;

@@ -1,6 +1,7 @@
 // Live plots (uPlot): the last 20 s of every lane, on the session's reference time (the trace
 // time, which pause, seek and speed change; a jump back starts the window afresh). Shared
-// charts carry one series per lane (tracking error, J_n, Ĵ_n, d_O, compute time on a log axis);
+// charts carry one series per lane (tracking error, J_n, Ĵ_n, d_O, compute time on a log axis,
+// the safety shield's correction on shielded lanes);
 // each lane also has its own charts of the reward terms and the joint speeds. The cursor is
 // shared between charts, dragging zooms (double-click resets), and each chart exports as CSV
 // or PNG. Redrawn at most once per animation frame.
@@ -80,6 +81,7 @@ export class Plots {
       ["Cumulative Ĵ_n (40)", (f, l) => f.lanes[l].J_hat_n],
       ["Obstacle distance d_O (m)", (f, l) => f.lanes[l].d_o],
       ["Controller compute time (µs, log)", (f, l) => Math.max(f.lanes[l].compute_us, 0.1), true],
+      ["Shield intervention: largest ‖u − u_nom‖ per tick (rad/s)", (f, l) => f.lanes[l].intervention?.correction_max ?? null],
     ];
     for (const [title, value, log] of shared) {
       this.add(title, laneSeries, (f) => lanes.map((_, l) => (f.lanes[l] ? value(f, l) : null)), log ?? false);

@@ -38,7 +38,26 @@ export interface LaneFrame {
   overruns: number;
   /** The safety shield filters this lane's commands. */
   shielded: boolean;
+  /** What the shield did this tick; null on raw lanes and held ticks. */
+  intervention: Intervention | null;
+  /** The cover spheres whose barriers bound this tick's command: [x, y, z, radius] (m). */
+  shield_spheres: number[][];
   error: string | null;
+}
+
+/** The safety shield's work during one tick of a lane. */
+export interface Intervention {
+  /** Commands checked (2 ms sub-steps or state packets), and those it changed. */
+  checks: number;
+  modified: number;
+  /** The largest change ‖u − u_nom‖ (rad/s). */
+  correction_max: number;
+  /** The smallest clearance of its sphere model (m). */
+  min_h_m: number | null;
+  /** No motion towards the reference was safe at some point of the tick. */
+  held_back: boolean;
+  /** The cover spheres that bound the command, one bit per sphere index. */
+  constraining: number;
 }
 
 export type Source = { kind: "live" } | { kind: "trace"; id: string };

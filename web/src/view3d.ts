@@ -29,6 +29,10 @@ const JOINTS = [
 const TRAIL_POINTS = 200;
 /// Below this distance to an obstacle an arm glows (m).
 const NEAR_M = 0.05;
+/// The sphere cover, when shown; and a sphere whose barrier the shield is acting on.
+const COVER_MATERIAL = new THREE.MeshBasicMaterial({ color: "#444444", wireframe: true, transparent: true, opacity: 0.35 });
+const CONSTRAINING_MATERIAL = new THREE.MeshBasicMaterial({ color: "#ff6d00", transparent: true, opacity: 0.55 });
+
 /// Size of the table drawn under the scene's table plane (m).
 const TABLE_SIZE: Vec3 = [1.8, 1.4, 0.04];
 const TABLE_CENTRE_XY = [0.3, 0.1];
@@ -39,7 +43,10 @@ interface Arm {
   holder: THREE.Group;
   robot: URDFRobot;
   materials: THREE.MeshStandardMaterial[];
-  spheres: THREE.Object3D[];
+  /** The cover's spheres, by their index in the model's cover. */
+  spheres: THREE.Mesh[];
+  /** Bits of the spheres the shield is holding back this tick. */
+  constraining: number;
   trail: Trail;
   tool: THREE.Object3D | null;
 }
@@ -79,6 +86,8 @@ class Trail {
 /// What the view draws, in the world frame: for tests and the readout.
 export interface Drawn {
   tools: (Vec3 | null)[];
+  /** Per lane, the centres of the spheres drawn as constraining the shield's command. */
+  constraining: Vec3[][];
   reference: Vec3;
   table: number | null;
   boxes: { name: string; center: Vec3; size: Vec3 }[];
@@ -316,17 +325,12 @@ export class View3d {
         mesh.material = material;
         materials.push(material);
       });
-      const spheres: THREE.Object3D[] = [];
+      const spheres: THREE.Mesh[] = [];
       for (const s of this.model?.cover.spheres ?? []) {
-        const link = robot.links[s.link];
-        if (!link) continue;
-        const ball = new THREE.Mesh(
-          new THREE.SphereGeometry(s.radius, 20, 12),
-          new THREE.MeshBasicMaterial({ color: "#444444", wireframe: true, transparent: true, opacity: 0.35 }),
-        );
+        const ball = new THREE.Mesh(new THREE.SphereGeometry(s.radius, 20, 12), COVER_MATERIAL);
         ball.position.set(s.center[0], s.center[1], s.center[2]);
         ball.visible = this.showCover;
-        link.add(ball);
+        robot.links[s.link]?.add(ball);
         spheres.push(ball);
       }
       // The model hangs from its root; the world frame is its `world_link`.
@@ -339,7 +343,7 @@ export class View3d {
       if (tool) tool.add(new THREE.AxesHelper(0.08));
       const trail = new Trail(colour);
       this.world.add(holder, trail.line);
-      this.arms.push({ holder, robot, materials, spheres, trail, tool });
+      this.arms.push({ holder, robot, materials, spheres, constraining: 0, trail, tool });
     }
   }
 
@@ -360,6 +364,19 @@ export class View3d {
       this.world.updateMatrixWorld(true);
       arm.trail.push(this.world.worldToLocal(arm.tool.getWorldPosition(new THREE.Vector3())));
     }
+  }
+
+  /// The spheres (bits by cover index) whose barriers bind the lane's command this tick, drawn
+  /// solid in the shield's colour; the rest of the cover as the toggle says.
+  setConstraining(lane: number, mask: number) {
+    const arm = this.arms[lane];
+    if (!arm || arm.constraining === mask) return;
+    arm.constraining = mask;
+    arm.spheres.forEach((ball, i) => {
+      const on = i < 53 && Math.floor(mask / 2 ** i) % 2 === 1;
+      ball.material = on ? CONSTRAINING_MATERIAL : COVER_MATERIAL;
+      ball.visible = on || this.showCover;
+    });
   }
 
   /// The reference p_d (world frame), unless the operator is dragging it.
@@ -390,6 +407,9 @@ export class View3d {
     const table = this.sceneData.table ? this.obstacles.children[0] : null;
     return {
       tools: this.arms.map((a) => (a.tool ? local(a.tool) : null)),
+      constraining: this.arms.map((a) =>
+        a.spheres.filter((b) => b.visible && b.material === CONSTRAINING_MATERIAL).map(local),
+      ),
       reference: triple(this.marker.position),
       table: table ? table.position.z + TABLE_SIZE[2] / 2 : null,
       boxes: this.boxMeshes.map((m, i) => {
@@ -410,6 +430,6 @@ export class View3d {
 
   showSphereCover(on: boolean) {
     this.showCover = on;
-    for (const arm of this.arms) for (const s of arm.spheres) s.visible = on;
+    for (const arm of this.arms) for (const s of arm.spheres) s.visible = on || s.material === CONSTRAINING_MATERIAL;
   }
 }

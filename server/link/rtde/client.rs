@@ -20,7 +20,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use super::codec::{self, Direction, Package, Recipe, Value};
-use crate::link::{ArmState, CommandLimiter, LinkError, RobotLink};
+use crate::link::{ArmState, CommandLimiter, Halt, Intervention, LinkError, RobotLink};
 use crate::robot::{JointLimits, JointVector};
 use crate::sync::lock;
 
@@ -86,6 +86,9 @@ pub trait CommandFilter: Send {
 
     /// The filter's figures for the episode summary, under its key.
     fn report(&self) -> Option<(&'static str, serde_json::Value)>;
+
+    /// What it did since the current period began.
+    fn intervention(&self) -> Option<Intervention>;
 }
 
 /// A filtered command that differs from the last line by less than this (rad/s, any joint) is
@@ -115,6 +118,9 @@ pub struct PacketFigures {
 struct Commanding {
     script: TcpStream,
     filter: Option<Box<dyn CommandFilter>>,
+    /// Once set (an E-STOP, the session retired), the filter sends nothing more: the lane
+    /// stops the arm at its next tick, and no line may go out in between.
+    halt: Option<Halt>,
     nominal: JointVector,
     sent: JointVector,
     /// When the tick's line lapses; `None` once stopped (the filter sends nothing then).
@@ -158,6 +164,10 @@ impl Commanding {
     /// While the tick's line runs, the filter's command against the state at `q`, sent when it
     /// changed, to run until the tick's line would have lapsed.
     fn refilter(&mut self, q: &JointVector, now: Instant) -> Result<(), LinkError> {
+        if self.halt.as_ref().is_some_and(Halt::is_set) {
+            self.lapses = None;
+            return Ok(());
+        }
         let (Some(lapses), Some(filter)) = (self.lapses, self.filter.as_mut()) else {
             return Ok(());
         };
@@ -219,15 +229,17 @@ impl RtdeLink {
     /// Connects to the controller at `address`, negotiates protocol 2 and starts the state
     /// stream. Commands are sent every `period` s.
     pub fn connect(address: &RobotAddress, limits: JointLimits, period: f64) -> Result<Self, LinkError> {
-        Self::connect_filtered(address, limits, period, None)
+        Self::connect_filtered(address, limits, period, None, None)
     }
 
-    /// [`RtdeLink::connect`], with `filter` re-checking the command at every state packet.
+    /// [`RtdeLink::connect`], with `filter` re-checking the command at every state packet
+    /// until `halt` (if any) is set.
     pub fn connect_filtered(
         address: &RobotAddress,
         limits: JointLimits,
         period: f64,
         filter: Option<Box<dyn CommandFilter>>,
+        halt: Option<Halt>,
     ) -> Result<Self, LinkError> {
         let host = address.host.as_str();
         let resolve = |port: u16| -> Result<SocketAddr, LinkError> {
@@ -295,6 +307,7 @@ impl RtdeLink {
         let commanding = Arc::new(Mutex::new(Commanding {
             script,
             filter,
+            halt,
             nominal: JointVector::zeros(),
             sent: JointVector::zeros(),
             lapses: None,
@@ -490,6 +503,10 @@ impl RobotLink for RtdeLink {
         c.script
             .write_all(format!("stopj({a:.3})\n").as_bytes())
             .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))
+    }
+
+    fn intervention(&self) -> Option<Intervention> {
+        lock(&self.commanding).filter.as_ref()?.intervention()
     }
 
     /// The filter's figures, with how the state stream kept up under `packets`.
