@@ -17,7 +17,7 @@ use crate::link::ArmSetup;
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
-use crate::shield::{Shield, ShieldParams};
+use crate::shield::{Shield, ShieldCover, ShieldParams};
 use crate::sim::ServoParams;
 
 /// The default files, as shipped under `urdf/`.
@@ -157,6 +157,9 @@ pub struct SetupFiles {
 pub struct Setup {
     pub arm: Arc<Arm>,
     pub cover: Arc<SphereCover>,
+    /// The spheres the safety shield checks (`[shield] cover`): the finer shipped cover, or
+    /// `cover` itself.
+    pub shield_cover: Arc<SphereCover>,
     pub scene: Arc<Scene>,
     pub clearance: Arc<Clearance>,
     pub params: Params,
@@ -215,15 +218,35 @@ impl Setup {
                 });
             }
         }
-        Ok(Self::new(arm, cover, scene, params))
+        let shield_cover =
+            match params.shield.cover {
+                ShieldCover::Setup => None,
+                ShieldCover::Fine => Some(SphereCover::from_toml(embedded::COVER_FINE, &arm).map_err(|source| {
+                    ConfigError::Cover {
+                        origin: "fine (embedded), the shield's: set `[shield] cover = \"setup\"` to use --cover's"
+                            .to_owned(),
+                        source,
+                    }
+                })?),
+            };
+        let setup = Self::new(arm, cover, scene, params);
+        Ok(match shield_cover {
+            Some(cover) => Self {
+                shield_cover: Arc::new(cover),
+                ..setup
+            },
+            None => setup,
+        })
     }
 
-    /// Assembles a setup from its parts.
+    /// Assembles a setup from its parts; the shield checks `cover` too.
     pub fn new(arm: Arm, cover: SphereCover, scene: Scene, params: Params) -> Self {
         let clearance = Clearance::new(&arm, &scene);
+        let cover = Arc::new(cover);
         Self {
             arm: Arc::new(arm),
-            cover: Arc::new(cover),
+            shield_cover: cover.clone(),
+            cover,
             scene: Arc::new(scene),
             clearance: Arc::new(clearance),
             params,
@@ -279,7 +302,7 @@ impl Setup {
     pub fn shield(&self) -> Shield {
         Shield::new(
             self.arm.clone(),
-            self.cover.clone(),
+            self.shield_cover.clone(),
             self.scene.clone(),
             self.params.shield,
         )

@@ -210,7 +210,7 @@ fn constraining_spheres(setup: &Setup, q: &JointVector, mask: u64) -> Vec<[f64; 
     }
     let pose = setup.arm.pose(q);
     setup
-        .cover
+        .shield_cover
         .world_spheres(&pose)
         .enumerate()
         .filter(|(i, _)| *i < 64 && mask & (1 << i) != 0)

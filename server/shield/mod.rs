@@ -38,10 +38,25 @@ use crate::scene::Scene;
 
 use qp::Row;
 
-/// The shield's parameters (`[shield]` in `urdf/params.toml` once it is wired in).
+/// Which spheres stand for the arm in the shield's barriers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ShieldCover {
+    /// The finer shipped cover (`urdf/ur5-spheres-fine.toml`, 23 spheres): tighter around the
+    /// arm than the paper's 7, so the arm is held back less, for well under 1 µs more per call.
+    #[default]
+    Fine,
+    /// The loop's own cover (`--cover`): for a robot the shipped covers do not fit.
+    Setup,
+}
+
+/// The shield's parameters (`[shield]` in `urdf/params.toml`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ShieldParams {
+    /// The spheres it checks.
+    #[serde(default)]
+    pub cover: ShieldCover,
     /// Pairs closer than this (m) are constrained; farther ones cannot matter within a call.
     pub activation_m: f64,
     /// Clearance (m) the barrier keeps: h ≥ margin in steady state. Covers the servo's lag.
@@ -59,6 +74,7 @@ pub struct ShieldParams {
 impl Default for ShieldParams {
     fn default() -> Self {
         Self {
+            cover: ShieldCover::Fine,
             activation_m: 0.15,
             margin_m: 0.02,
             alpha: 4.0,

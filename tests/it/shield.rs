@@ -707,3 +707,28 @@ fn the_policy_runs_the_figure_eight_past_an_obstacle_it_never_saw_without_touchi
     assert_eq!(figures.stopped_substeps, 0, "{figures:?}");
     assert!(figures.min_h_m.is_some_and(|h| h > 0.0), "{figures:?}");
 }
+
+/// The shield checks the finer shipped cover by default, while the loop (the MPC, the drawn
+/// cover) keeps the paper's; `[shield] cover = "setup"` makes it check the loop's.
+#[test]
+fn the_shield_checks_the_fine_cover_unless_told_to_use_the_loops() {
+    use shared_control::config::{SetupFiles, embedded};
+    let s = setup();
+    assert_eq!((s.cover.spheres().len(), s.shield_cover.spheres().len()), (7, 23));
+    let dir = tempfile::tempdir().expect("tempdir");
+    let params = dir.path().join("params.toml");
+    std::fs::write(
+        &params,
+        embedded::PARAMS.replace("cover = \"fine\"", "cover = \"setup\""),
+    )
+    .expect("written");
+    let own = Setup::load(&SetupFiles {
+        params: Some(params),
+        ..SetupFiles::default()
+    })
+    .expect("loads");
+    assert_eq!(own.shield_cover.spheres().len(), 7);
+    // The fine cover's spheres are smaller: it stands closer to the arm.
+    let largest = |s: &Setup| s.shield_cover.spheres().iter().map(|c| c.radius).fold(0.0, f64::max);
+    assert!(largest(&s) < largest(&own), "{} vs {}", largest(&s), largest(&own));
+}

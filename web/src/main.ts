@@ -574,7 +574,7 @@ class Console {
     if (!moving) this.view.setTarget(frame.p_d, playing);
     frame.lanes.forEach((l, i) => {
       this.view.setArm(i, l.q, l.d_o, l.collision, playing);
-      this.view.setConstraining(i, l.intervention?.constraining ?? 0);
+      this.view.setConstraining(i, l.shield_spheres);
     });
     if (playing) this.plots.push(frame);
     this.summary.update(frame);

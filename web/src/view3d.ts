@@ -43,10 +43,9 @@ interface Arm {
   holder: THREE.Group;
   robot: URDFRobot;
   materials: THREE.MeshStandardMaterial[];
-  /** The cover's spheres, by their index in the model's cover. */
-  spheres: THREE.Mesh[];
-  /** Bits of the spheres the shield is holding back this tick. */
-  constraining: number;
+  spheres: THREE.Object3D[];
+  /** The spheres the shield is acting on this tick, as streamed (world frame). */
+  constraining: THREE.Group;
   trail: Trail;
   tool: THREE.Object3D | null;
 }
@@ -307,7 +306,7 @@ export class View3d {
 
   /// One arm per lane, coloured by lane.
   setLanes(count: number) {
-    for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line);
+    for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line, arm.constraining);
     this.arms.length = 0;
     const loader = new URDFLoader();
     for (let lane = 0; lane < count; lane++) {
@@ -325,14 +324,17 @@ export class View3d {
         mesh.material = material;
         materials.push(material);
       });
-      const spheres: THREE.Mesh[] = [];
+      const spheres: THREE.Object3D[] = [];
       for (const s of this.model?.cover.spheres ?? []) {
+        const link = robot.links[s.link];
+        if (!link) continue;
         const ball = new THREE.Mesh(new THREE.SphereGeometry(s.radius, 20, 12), COVER_MATERIAL);
         ball.position.set(s.center[0], s.center[1], s.center[2]);
         ball.visible = this.showCover;
-        robot.links[s.link]?.add(ball);
+        link.add(ball);
         spheres.push(ball);
       }
+      const constraining = new THREE.Group();
       // The model hangs from its root; the world frame is its `world_link`.
       const holder = new THREE.Group();
       robot.updateMatrixWorld(true);
@@ -342,8 +344,8 @@ export class View3d {
       const tool = this.model ? (robot.links[this.model.tool_link] ?? null) : null;
       if (tool) tool.add(new THREE.AxesHelper(0.08));
       const trail = new Trail(colour);
-      this.world.add(holder, trail.line);
-      this.arms.push({ holder, robot, materials, spheres, constraining: 0, trail, tool });
+      this.world.add(holder, trail.line, constraining);
+      this.arms.push({ holder, robot, materials, spheres, constraining, trail, tool });
     }
   }
 
@@ -352,6 +354,7 @@ export class View3d {
     if (!arm) return;
     arm.holder.visible = visible;
     arm.trail.line.visible = visible;
+    arm.constraining.visible = visible;
   }
 
   setArm(lane: number, q: number[], distance: number | null, collision: boolean, trail: boolean) {
@@ -366,17 +369,22 @@ export class View3d {
     }
   }
 
-  /// The spheres (bits by cover index) whose barriers bind the lane's command this tick, drawn
-  /// solid in the shield's colour; the rest of the cover as the toggle says.
-  setConstraining(lane: number, mask: number) {
+  /// The spheres whose barriers bind the lane's command this tick ([x, y, z, r], world frame,
+  /// of the shield's own cover), drawn solid in the shield's colour.
+  setConstraining(lane: number, spheres: number[][]) {
     const arm = this.arms[lane];
-    if (!arm || arm.constraining === mask) return;
-    arm.constraining = mask;
-    arm.spheres.forEach((ball, i) => {
-      const on = i < 53 && Math.floor(mask / 2 ** i) % 2 === 1;
-      ball.material = on ? CONSTRAINING_MATERIAL : COVER_MATERIAL;
-      ball.visible = on || this.showCover;
+    if (!arm) return;
+    const group = arm.constraining;
+    while (group.children.length > spheres.length) group.remove(group.children[group.children.length - 1]);
+    while (group.children.length < spheres.length) {
+      group.add(new THREE.Mesh(new THREE.SphereGeometry(1, 20, 12), CONSTRAINING_MATERIAL));
+    }
+    spheres.forEach(([x, y, z, r], i) => {
+      const ball = group.children[i];
+      ball.position.set(x, y, z);
+      ball.scale.setScalar(r);
     });
+    group.visible = arm.holder.visible;
   }
 
   /// The reference p_d (world frame), unless the operator is dragging it.
@@ -407,9 +415,7 @@ export class View3d {
     const table = this.sceneData.table ? this.obstacles.children[0] : null;
     return {
       tools: this.arms.map((a) => (a.tool ? local(a.tool) : null)),
-      constraining: this.arms.map((a) =>
-        a.spheres.filter((b) => b.visible && b.material === CONSTRAINING_MATERIAL).map(local),
-      ),
+      constraining: this.arms.map((a) => (a.constraining.visible ? a.constraining.children.map(local) : [])),
       reference: triple(this.marker.position),
       table: table ? table.position.z + TABLE_SIZE[2] / 2 : null,
       boxes: this.boxMeshes.map((m, i) => {
@@ -430,6 +436,6 @@ export class View3d {
 
   showSphereCover(on: boolean) {
     this.showCover = on;
-    for (const arm of this.arms) for (const s of arm.spheres) s.visible = on || s.material === CONSTRAINING_MATERIAL;
+    for (const arm of this.arms) for (const s of arm.spheres) s.visible = on;
   }
 }
