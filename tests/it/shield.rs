@@ -228,23 +228,6 @@ fn run_with_the_shield_on_touches_nothing_and_reports_it() {
     assert!(figures["compute_p99_us"].as_f64().expect("a time") > 0.0, "{figures}");
 }
 
-/// A sim-robot of the e-Series (500 Hz state packets) on free ports.
-fn sim_robot() -> shared_control::link::rtde::sim_robot::SimRobot {
-    use shared_control::link::rtde::sim_robot::{SimRobot, SimRobotOptions};
-    let any: std::net::SocketAddr = "127.0.0.1:0".parse().expect("address");
-    SimRobot::start(
-        &setup().arm_setup(),
-        &SimRobotOptions {
-            rtde: any,
-            dashboard: any,
-            script: any,
-            version: "5.11.1".parse().expect("version"),
-            reply_delay: std::time::Duration::ZERO,
-        },
-    )
-    .expect("binds")
-}
-
 /// The trace through the box from 1 s before its move: 9 s in real time.
 fn short_through_box() -> shared_control::reference::Trace {
     use shared_control::reference::{Trace, TraceSample};
@@ -268,7 +251,7 @@ fn over_rtde_the_shield_filters_every_state_packet_and_keeps_the_arm_out_of_the_
     use shared_control::link::rtde::RobotAddress;
 
     let s = setup();
-    let robot = sim_robot();
+    let robot = crate::sim_robot::start();
     let spec = LinkSpec::Rtde(RobotAddress {
         host: "127.0.0.1".into(),
         rtde_port: robot.rtde.port(),
@@ -309,7 +292,7 @@ fn over_rtde_the_shield_filters_every_state_packet_and_keeps_the_arm_out_of_the_
 /// `run --robot` puts the shield under the arm unless told `--shield off`.
 #[test]
 fn run_on_a_robot_is_shielded_by_default() {
-    let robot = sim_robot();
+    let robot = crate::sim_robot::start();
     let dir = tempfile::tempdir().expect("tempdir");
     let trace = dir.path().join("short.csv");
     std::fs::write(&trace, short_through_box().to_csv()).expect("written");

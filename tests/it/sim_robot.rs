@@ -12,7 +12,8 @@ use shared_control::link::rtde::{Direction, Package, Recipe, Value, decode};
 
 use crate::common::setup;
 
-fn start() -> SimRobot {
+/// A sim-robot of the e-Series (500 Hz state packets) on free ports.
+pub fn start() -> SimRobot {
     let any: SocketAddr = "127.0.0.1:0".parse().expect("address");
     SimRobot::start(
         &setup().arm_setup(),
