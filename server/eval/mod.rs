@@ -136,15 +136,16 @@ impl Scenes {
             return Ok(None);
         };
         let table_height = setup.scene.table.map_or(0.0, |t| t.height);
-        let home = setup.arm.pose(&setup.arm_setup().home);
         let home_q = setup.arm_setup().home;
-        let scene = crate::scene::random::random_scene(seed, t.ordinal as u64, table_height, |scene| {
-            let candidate = setup.with_scene(scene.clone());
-            crate::scene::Clearance::new(&setup.arm, scene).min_distance(&home) >= RANDOM_SCENE_HOME_CLEARANCE_M
-                && candidate.shield().min_clearance(&home_q) > setup.params.shield.margin_m
+        let home = setup.arm.pose(&home_q);
+        crate::scene::random::random_scene(seed, t.ordinal as u64, table_height, |scene| {
+            let candidate = setup.with_scene(scene);
+            let clear = candidate.clearance.min_distance(&home) >= RANDOM_SCENE_HOME_CLEARANCE_M
+                && candidate.shield().min_clearance(&home_q) > setup.params.shield.margin_m;
+            clear.then_some(candidate)
         })
-        .ok_or(EvalError::NoRandomScene { ordinal: t.ordinal })?;
-        Ok(Some(setup.with_scene(scene)))
+        .map(Some)
+        .ok_or(EvalError::NoRandomScene { ordinal: t.ordinal })
     }
 }
 

@@ -69,13 +69,13 @@ fn clear_of_base(scene: &Scene) -> bool {
 
 /// The `index`-th random scene of `seed`, on a table at `table_height`: the first candidate
 /// clear of the base that `accept` takes (the caller's test, e.g. that the arm at home keeps
-/// clear of it). `None` if none of [`ATTEMPTS`] candidates is accepted.
-pub fn random_scene(seed: u64, index: u64, table_height: f64, accept: impl Fn(&Scene) -> bool) -> Option<Scene> {
+/// clear of it), as `accept` returns it. `None` if none of [`ATTEMPTS`] candidates is accepted.
+pub fn random_scene<T>(seed: u64, index: u64, table_height: f64, accept: impl Fn(Scene) -> Option<T>) -> Option<T> {
     (0..ATTEMPTS).find_map(|attempt| {
         let stream = index.wrapping_mul(ATTEMPTS).wrapping_add(attempt);
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         rng.set_stream(stream);
         let scene = candidate(&mut rng, table_height);
-        (clear_of_base(&scene) && accept(&scene)).then_some(scene)
+        if clear_of_base(&scene) { accept(scene) } else { None }
     })
 }

@@ -107,8 +107,9 @@ pub enum Verdict {
     Checked,
     /// The QP ran; the command is its solution (possibly equal to u_nom).
     Filtered,
-    /// The barrier could not be met within the acceleration limits (the arm came too fast):
-    /// the command brakes as hard as the joints can, the barrier softened by the least slack.
+    /// A barrier could not be met within the acceleration limits (the arm came too fast at an
+    /// obstacle or a joint limit): the command brakes as hard as the joints can, an obstacle
+    /// barrier softened by the least slack, a joint's bounds closed on its hardest braking.
     Relaxed,
     /// No safe command was found: stop.
     Stopped,

@@ -32,6 +32,8 @@ const NEAR_M = 0.05;
 /// The sphere cover, when shown; and a sphere whose barrier the shield is acting on.
 const COVER_MATERIAL = new THREE.MeshBasicMaterial({ color: "#444444", wireframe: true, transparent: true, opacity: 0.35 });
 const CONSTRAINING_MATERIAL = new THREE.MeshBasicMaterial({ color: "#ff6d00", transparent: true, opacity: 0.55 });
+/// One geometry for every constraining sphere, scaled to its radius (none to dispose).
+const UNIT_SPHERE = new THREE.SphereGeometry(1, 20, 12);
 
 /// Size of the table drawn under the scene's table plane (m).
 const TABLE_SIZE: Vec3 = [1.8, 1.4, 0.04];
@@ -377,7 +379,7 @@ export class View3d {
     const group = arm.constraining;
     while (group.children.length > spheres.length) group.remove(group.children[group.children.length - 1]);
     while (group.children.length < spheres.length) {
-      group.add(new THREE.Mesh(new THREE.SphereGeometry(1, 20, 12), CONSTRAINING_MATERIAL));
+      group.add(new THREE.Mesh(UNIT_SPHERE, CONSTRAINING_MATERIAL));
     }
     spheres.forEach(([x, y, z, r], i) => {
       const ball = group.children[i];

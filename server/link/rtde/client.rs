@@ -190,7 +190,6 @@ pub struct RtdeLink {
     latest: Arc<Mutex<Latest>>,
     running: Arc<AtomicBool>,
     limiter: CommandLimiter,
-    limits: JointLimits,
     period: Duration,
     next_tick: Instant,
     started: Instant,
@@ -334,8 +333,7 @@ impl RtdeLink {
             commanding,
             latest,
             running,
-            limiter: CommandLimiter::new(limits.clone(), period_s),
-            limits,
+            limiter: CommandLimiter::new(limits, period_s),
             period,
             next_tick: Instant::now(),
             started: Instant::now(),
@@ -382,11 +380,6 @@ impl RtdeLink {
             return Err(LinkError::Fault(format!("robot mode {} (not running)", l.robot_mode)));
         }
         l.state.ok_or_else(|| LinkError::Disconnected("no state yet".into()))
-    }
-
-    /// How the state stream kept up (with a filter).
-    pub fn packet_figures(&self) -> PacketFigures {
-        lock(&self.commanding).packets.clone()
     }
 }
 
@@ -495,8 +488,8 @@ impl RobotLink for RtdeLink {
 
     fn stop(&mut self) -> Result<(), LinkError> {
         self.limiter.reset();
-        let a = self.limits.acceleration.max();
         let mut c = lock(&self.commanding);
+        let a = c.acceleration;
         c.lapses = None;
         c.nominal = JointVector::zeros();
         c.sent = JointVector::zeros();
