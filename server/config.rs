@@ -12,7 +12,7 @@ use serde::Deserialize;
 
 use crate::checks::{OutOfRange, count, within};
 use crate::control::naf::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyError};
-use crate::control::{Controllers, DirectParams, MpcParams, Plant, RewardParams};
+use crate::control::{Controllers, DirectParams, MpcParams, Plant, Policies, RewardParams};
 use crate::link::ArmSetup;
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
@@ -38,6 +38,12 @@ pub mod embedded {
     pub const POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy/policy.safetensors");
     /// The shipped policy's learning curve (`learning_curve.csv` of its training run).
     pub const LEARNING_CURVE: &str = include_str!("../urdf/naf-policy/learning_curve.csv");
+    /// The shipped scene-aware policy (`drl-scene`, issue 20): trained on random and moving
+    /// scenes with the `scene` features.
+    pub const SCENE_POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy-scene/policy.json");
+    pub const SCENE_POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy-scene/policy.safetensors");
+    /// Its learning curve.
+    pub const SCENE_LEARNING_CURVE: &str = include_str!("../urdf/naf-policy-scene/learning_curve.csv");
 }
 
 /// Why a configuration could not be loaded.
@@ -308,10 +314,29 @@ impl Setup {
         )
     }
 
-    /// Every controller for this setup, the DRL one with the policy in `policy_dir` (the
-    /// shipped policy when `None`).
-    pub fn controllers(&self, policy_dir: Option<&Path>) -> Result<Controllers, PolicyError> {
-        Ok(Controllers::new(self.plant(), load_policy(policy_dir)?))
+    /// Every controller for this setup, the DRL ones with the policies in `policy_dirs` (the
+    /// shipped ones where `None`).
+    pub fn controllers(&self, policy_dirs: &PolicyDirs) -> Result<Controllers, PolicyError> {
+        Ok(Controllers::new(self.plant(), policy_dirs.load()?))
+    }
+}
+
+/// Where the DRL controllers' policies come from: a directory each, or the shipped ones.
+#[derive(Debug, Clone, Default)]
+pub struct PolicyDirs {
+    /// `drl`'s (`--policy`).
+    pub paper: Option<PathBuf>,
+    /// `drl-scene`'s (`--scene-policy`).
+    pub scene: Option<PathBuf>,
+}
+
+impl PolicyDirs {
+    /// Both policies.
+    pub fn load(&self) -> Result<Policies, PolicyError> {
+        Ok(Policies {
+            paper: load_policy(self.paper.as_deref())?,
+            scene: load_scene_policy(self.scene.as_deref())?,
+        })
     }
 }
 
@@ -324,6 +349,25 @@ pub fn load_policy(dir: Option<&Path>) -> Result<Policy, PolicyError> {
             "urdf/naf-policy (embedded)",
         );
     };
+    let policy = read_policy(dir)?;
+    policy.check_arm_features(&dir.display().to_string())?;
+    Ok(policy)
+}
+
+/// The shipped scene-aware policy, or the one in `dir`.
+pub fn load_scene_policy(dir: Option<&Path>) -> Result<Policy, PolicyError> {
+    match dir {
+        None => Policy::from_bytes(
+            embedded::SCENE_POLICY_CONFIG,
+            embedded::SCENE_POLICY_WEIGHTS,
+            "urdf/naf-policy-scene (embedded)",
+        ),
+        Some(dir) => load_policy(Some(dir)),
+    }
+}
+
+/// The policy files in `dir`, as they are.
+fn read_policy(dir: &Path) -> Result<Policy, PolicyError> {
     let file = |name: &str| {
         let path = dir.join(name);
         std::fs::read(&path).map_err(|source| PolicyError::Io {

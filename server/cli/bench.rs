@@ -11,7 +11,7 @@ use std::io::Write;
 use anyhow::{Result, bail};
 use clap::{Args, Subcommand};
 use serde::Serialize;
-use shared_control::config::{Setup, load_policy};
+use shared_control::config::{PolicyDirs, Setup, load_policy};
 use shared_control::episode::{EpisodeLog, TimingStats};
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
@@ -77,7 +77,7 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
     let log = simulate(
         &setup,
         ControllerKind::Direct,
-        None,
+        &PolicyDirs::default(),
         &synth::generate(TraceSet::Set1, 7, 0, 40.0),
     )?;
     let mut controller = NafController::new(load_policy(args.policy.as_deref())?);
@@ -230,7 +230,7 @@ struct MpcBench {
 fn sweep(setup: &Setup, set: &str, traces: &[Trace]) -> Result<SweepFigures> {
     let logs: Vec<EpisodeLog> = traces
         .iter()
-        .map(|t| simulate(setup, ControllerKind::Mpc, None, t))
+        .map(|t| simulate(setup, ControllerKind::Mpc, &PolicyDirs::default(), t))
         .collect::<Result<_>>()?;
     let counter = |log: &EpisodeLog, key: &str| log.summary.controller_report["mpc"][key].as_u64().unwrap_or(0);
     Ok(SweepFigures {
@@ -261,12 +261,17 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
     let trace = synth::generate(TraceSet::Set1, args.seed, 0, 40.0);
 
     eprintln!("benchmark episode {} (real-time iteration)…", trace.name());
-    let rti = EpisodeFigures::of(&simulate(&setup, ControllerKind::Mpc, None, &trace)?);
+    let rti = EpisodeFigures::of(&simulate(&setup, ControllerKind::Mpc, &PolicyDirs::default(), &trace)?);
     eprintln!("same episode, SQP to convergence…");
     let mut converged_setup = setup.clone();
     converged_setup.params.mpc.sqp_iterations = args.converged_iterations;
     converged_setup.params.mpc.sqp_tolerance = 1e-6;
-    let converged = EpisodeFigures::of(&simulate(&converged_setup, ControllerKind::Mpc, None, &trace)?);
+    let converged = EpisodeFigures::of(&simulate(
+        &converged_setup,
+        ControllerKind::Mpc,
+        &PolicyDirs::default(),
+        &trace,
+    )?);
 
     let mut sweeps = Vec::new();
     if args.traces > 0 {

@@ -154,7 +154,7 @@ async fn time_estops(
 
 pub fn run(args: &EstopBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let controllers = setup.controllers(None)?;
+    let controllers = setup.controllers(&Default::default())?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()

@@ -149,7 +149,7 @@ async fn viewer(url: String, started: Instant, until: Instant) -> Result<Seen> {
 pub fn run(args: &ServeBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
     let period = setup.period();
-    let controllers = setup.controllers(None)?;
+    let controllers = setup.controllers(&Default::default())?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()

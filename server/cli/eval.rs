@@ -16,7 +16,7 @@ use shared_control::eval::{self, Contender, Plan, Scenes, Shard, TraceSource};
 use shared_control::record::RecordFile;
 use shared_control::reference::synth::TraceSet;
 
-use super::setup::{SetupArgs, Switch, check_duration};
+use super::setup::{PolicyArgs, SetupArgs, Switch, check_duration};
 
 #[derive(Args, Debug)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -54,9 +54,8 @@ pub struct EvalRunArgs {
     /// Evaluate the CSV/JSON trace files in this directory instead of generated sets.
     #[arg(long, value_name = "DIR", conflicts_with_all = ["sets", "trajectories", "duration", "seed"])]
     pub traces: Option<PathBuf>,
-    /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
-    #[arg(long, value_name = "DIR")]
-    pub policy: Option<PathBuf>,
+    #[command(flatten)]
+    pub policies: PolicyArgs,
     /// Run only the i-th (from 0) of n disjoint slices of the traces, e.g. 0/4; combine the
     /// outputs with `eval merge`.
     #[arg(long, value_name = "i/n")]
@@ -74,8 +73,9 @@ pub struct EvalRunArgs {
     #[arg(long, value_enum, default_value_t = Switch::Off)]
     pub shield: Switch,
     /// `random`: each trace in a scene of its own, 1–3 boxes of random size and place on the
-    /// table (some thin posts), drawn from `--seed`; `setup`: the scene of `--scene` (or the
-    /// paper's) for all.
+    /// table (some thin posts), drawn from `--seed`; `moving`: the same, the first box crossing
+    /// the region back and forth at 0.1–0.3 m/s; `setup`: the scene of `--scene` (or the paper's)
+    /// for all.
     #[arg(long, value_enum, default_value_t = SceneChoice::Setup)]
     pub scenes: SceneChoice,
     /// Print the aggregate as one JSON object on stdout.
@@ -89,6 +89,8 @@ pub struct EvalRunArgs {
 pub enum SceneChoice {
     Setup,
     Random,
+    /// Random scenes whose first box crosses the region at 0.1–0.3 m/s.
+    Moving,
 }
 
 #[derive(Args, Debug)]
@@ -125,20 +127,23 @@ fn setup_description(args: &EvalRunArgs) -> Result<serde_json::Value> {
         Some(name @ ("paper" | "fine")) => name.to_owned(),
         Some(path) => file(&Some(PathBuf::from(path)))?,
     };
-    let policy = match &args.policy {
-        None => "embedded".to_owned(),
-        Some(dir) => format!(
-            "{} (sha256 {})",
-            dir.display(),
-            digest(&[dir.join("policy.json"), dir.join("policy.safetensors")])?
-        ),
+    let policy = |dir: &Option<PathBuf>| -> Result<String> {
+        Ok(match dir {
+            None => "embedded".to_owned(),
+            Some(dir) => format!(
+                "{} (sha256 {})",
+                dir.display(),
+                digest(&[dir.join("policy.json"), dir.join("policy.safetensors")])?
+            ),
+        })
     };
     Ok(serde_json::json!({
         "scene": file(&args.setup.scene)?,
         "params": file(&args.setup.params)?,
         "urdf": file(&args.setup.urdf)?,
         "cover": cover,
-        "policy": policy,
+        "policy": policy(&args.policies.policy)?,
+        "scene_policy": policy(&args.policies.scene_policy)?,
     }))
 }
 
@@ -209,12 +214,13 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
         scenes: match args.scenes {
             SceneChoice::Setup => Scenes::Setup,
             SceneChoice::Random => Scenes::Random { seed: args.seed },
+            SceneChoice::Moving => Scenes::Moving { seed: args.seed },
         },
     };
     let setup = args.setup.load()?;
-    let controllers = setup.controllers(args.policy.as_deref())?;
+    let controllers = setup.controllers(&args.policies.dirs())?;
     let curve = if plan.controllers.iter().any(|c| c.controller == ControllerKind::Drl) {
-        learning_curve(args.policy.as_deref())?
+        learning_curve(args.policies.policy.as_deref())?
     } else {
         None
     };

@@ -8,14 +8,14 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use shared_control::config::Setup;
+use shared_control::config::{PolicyDirs, Setup};
 use shared_control::control::ControllerKind;
 use shared_control::episode::{self, EpisodeLog, FREE_SPACE_M, StepRecord, Summary};
 use shared_control::link::{LinkSpec, RobotLink, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
 use shared_control::shield;
 
-use super::setup::{RobotArgs, SetupArgs, Switch, TraceArgs};
+use super::setup::{PolicyArgs, RobotArgs, SetupArgs, Switch, TraceArgs};
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
@@ -26,9 +26,8 @@ pub struct RunArgs {
     pub trace: TraceArgs,
     #[command(flatten)]
     pub setup: SetupArgs,
-    /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
-    #[arg(long, value_name = "DIR")]
-    pub policy: Option<std::path::PathBuf>,
+    #[command(flatten)]
+    pub policies: PolicyArgs,
     /// MPC: QPs per tick (1 = real-time iteration, more = SQP towards convergence).
     #[arg(long, value_name = "K", value_parser = clap::value_parser!(u32).range(1..=100))]
     pub mpc_iterations: Option<u32>,
@@ -79,7 +78,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
             record_error = Some(e);
         }
     };
-    let controllers = setup.controllers(args.policy.as_deref())?;
+    let controllers = setup.controllers(&args.policies.dirs())?;
     // On the simulator the result must not depend on the machine's load; on a real arm every
     // command must be in time for its tick.
     let spec = LinkSpec::from_robot(args.robot.address()?);
@@ -126,10 +125,10 @@ pub fn run(args: &RunArgs) -> Result<()> {
 pub fn simulate(
     setup: &Setup,
     kind: ControllerKind,
-    policy: Option<&Path>,
+    policies: &PolicyDirs,
     trace: &shared_control::reference::Trace,
 ) -> Result<EpisodeLog> {
-    let mut controller = setup.controllers(policy)?.build(kind);
+    let mut controller = setup.controllers(policies)?.build(kind);
     Ok(episode::run(
         setup,
         trace,

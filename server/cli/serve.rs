@@ -12,16 +12,15 @@ use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::embedded;
 use shared_control::record::store::RecordingStore;
 
-use super::setup::{RobotArgs, SetupArgs, Switch};
+use super::setup::{PolicyArgs, RobotArgs, SetupArgs, Switch};
 
 #[derive(Args, Debug)]
 pub struct ServeArgs {
     /// Address to listen on.
     #[arg(long, default_value = "127.0.0.1:8080")]
     pub addr: SocketAddr,
-    /// DRL: directory holding policy.json and policy.safetensors (default: the shipped policy).
-    #[arg(long, value_name = "DIR")]
-    pub policy: Option<PathBuf>,
+    #[command(flatten)]
+    pub policies: PolicyArgs,
     /// The safety shield under every lane of a live session (every 2 ms sub-step of a
     /// simulated arm) and under every lane on a real arm (`--robot`: every state packet).
     /// Trace sessions on simulated arms play the controllers as they are.
@@ -54,7 +53,7 @@ pub struct ServeArgs {
 
 pub fn run(args: &ServeArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let controllers = setup.controllers(args.policy.as_deref())?;
+    let controllers = setup.controllers(&args.policies.dirs())?;
     let urdf = match &args.setup.urdf {
         Some(path) => std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?,
         None => embedded::URDF.to_owned(),

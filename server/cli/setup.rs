@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use shared_control::config::{Setup, SetupFiles};
+use shared_control::config::{PolicyDirs, Setup, SetupFiles};
 use shared_control::link::rtde::RobotAddress;
 use shared_control::reference::synth::{self, TraceSet};
 use shared_control::reference::{MAX_TRACE_DURATION_S, Trace};
@@ -25,6 +25,28 @@ pub struct SetupArgs {
     /// Sphere cover: `paper` (7 spheres), `fine` (23), or a cover file.
     #[arg(long, value_name = "NAME|FILE")]
     pub cover: Option<String>,
+}
+
+/// Where the DRL controllers' policies come from.
+#[derive(Args, Debug, Clone, Default)]
+pub struct PolicyArgs {
+    /// `drl`: directory holding policy.json and policy.safetensors (default: the shipped
+    /// policy, trained on the paper's scene).
+    #[arg(long, value_name = "DIR")]
+    pub policy: Option<PathBuf>,
+    /// `drl-scene`: the same for the scene-aware policy (default: the shipped one, trained on
+    /// random and moving scenes).
+    #[arg(long, value_name = "DIR")]
+    pub scene_policy: Option<PathBuf>,
+}
+
+impl PolicyArgs {
+    pub fn dirs(&self) -> PolicyDirs {
+        PolicyDirs {
+            paper: self.policy.clone(),
+            scene: self.scene_policy.clone(),
+        }
+    }
 }
 
 impl SetupArgs {

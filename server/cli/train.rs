@@ -14,7 +14,7 @@ use shared_control::control::naf::trainer::STATE_PART;
 use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
-use shared_control::train::arm::ArmEnvironment;
+use shared_control::train::arm::{ArmEnvironment, TrainingScenes};
 use shared_control::train::files;
 
 use super::setup::SetupArgs;
@@ -31,6 +31,11 @@ pub struct TrainArgs {
     /// over-approximating ellipsoid (`ellipsoid`, the paper's blue curve).
     #[arg(long, value_enum, default_value_t = ObstacleArg::Exact)]
     pub obstacle_model: ObstacleArg,
+    /// `setup`: every episode in the setup's scene, the paper's features (the `drl` policy);
+    /// `varied`: a scene drawn per episode (the setup's, random boxes and posts, a box crossing),
+    /// the scene features (the `drl-scene` policy).
+    #[arg(long, value_enum, default_value_t = ScenesArg::Setup)]
+    pub scenes: ScenesArg,
     /// Directory for the policy and the learning curve (created if needed). A checkpoint is kept
     /// in DIR/checkpoint every 50 episodes (running the same command again resumes from it), and
     /// the policy as it was then in DIR/snapshots/episode-NNNN.
@@ -38,6 +43,12 @@ pub struct TrainArgs {
     pub out: PathBuf,
     #[command(flatten)]
     pub setup: SetupArgs,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ScenesArg {
+    Setup,
+    Varied,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -57,7 +68,11 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         params.episodes = episodes;
     }
     fs::create_dir_all(&args.out).with_context(|| format!("cannot create {}", args.out.display()))?;
-    let mut env = ArmEnvironment::new(setup.clone(), args.seed);
+    let scenes = match args.scenes {
+        ScenesArg::Setup => TrainingScenes::Setup,
+        ScenesArg::Varied => TrainingScenes::Varied,
+    };
+    let mut env = ArmEnvironment::with_scenes(setup.clone(), args.seed, scenes);
     let mut trainer = Trainer::new(&env, params, args.seed);
     tracing::info!(samples = env.training_samples(), "training set generated");
     // A checkpoint in the output directory means: continue that run.
@@ -156,6 +171,7 @@ fn save_policy(
         "command": command.join(" "),
         "seed": args.seed,
         "obstacle_model": format!("{:?}", args.obstacle_model).to_lowercase(),
+        "scenes": format!("{:?}", args.scenes).to_lowercase(),
         "episodes": curve.len(),
         "averaged_episodes": averaged,
         "naf": params,

@@ -58,10 +58,14 @@ pub enum Timing {
 
 /// The controllers, by the names the command line, the reports and the console use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "kebab-case")]
 pub enum ControllerKind {
-    /// The deep-RL policy (NAF), eqs. (31)–(35).
+    /// The deep-RL policy (NAF), eqs. (31)–(35), trained on the paper's scene: it sees the
+    /// first box's centre only.
     Drl,
+    /// The same learner trained on random scenes, some moving (issue 20): it sees the three
+    /// boxes nearest the tool, their sizes and velocities.
+    DrlScene,
     /// Model predictive control, eqs. (36)–(38).
     Mpc,
     /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
@@ -70,11 +74,17 @@ pub enum ControllerKind {
 
 impl ControllerKind {
     /// Every kind, in the order reports and the console list them.
-    pub const ALL: [ControllerKind; 3] = [ControllerKind::Drl, ControllerKind::Mpc, ControllerKind::Direct];
+    pub const ALL: [ControllerKind; 4] = [
+        ControllerKind::Drl,
+        ControllerKind::DrlScene,
+        ControllerKind::Mpc,
+        ControllerKind::Direct,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
             ControllerKind::Drl => "drl",
+            ControllerKind::DrlScene => "drl-scene",
             ControllerKind::Mpc => "mpc",
             ControllerKind::Direct => "direct",
         }
@@ -83,17 +93,21 @@ impl ControllerKind {
     /// One line for the console's controller picker (`GET /api/controllers`).
     pub fn description(self) -> &'static str {
         match self {
-            ControllerKind::Drl => "deep RL (NAF) policy, eqs. (31)–(35)",
+            ControllerKind::Drl => "deep RL (NAF) policy, eqs. (31)–(35), trained on the paper's scene",
+            ControllerKind::DrlScene => {
+                "deep RL (NAF) policy trained on random and moving scenes: sees every nearby box"
+            }
             ControllerKind::Mpc => "model predictive control, eqs. (36)–(38)",
             ControllerKind::Direct => "tracking that ignores obstacles (no shared control)",
         }
     }
 
-    /// A controller of this kind in its initial state. `policy` is the learnt μ the DRL
-    /// controller deploys; in real time the MPC's QP gets its wall-clock budget.
-    pub fn build(self, plant: &Plant, policy: &Policy, timing: Timing) -> Box<dyn Controller> {
+    /// A controller of this kind in its initial state. `policies` are the learnt μ the DRL
+    /// controllers deploy; in real time the MPC's QP gets its wall-clock budget.
+    pub fn build(self, plant: &Plant, policies: &Policies, timing: Timing) -> Box<dyn Controller> {
         match (self, timing) {
-            (ControllerKind::Drl, _) => Box::new(NafController::new(policy.clone())),
+            (ControllerKind::Drl, _) => Box::new(NafController::new(policies.paper.clone())),
+            (ControllerKind::DrlScene, _) => Box::new(NafController::new(policies.scene.clone()).named("drl-scene")),
             (ControllerKind::Mpc, Timing::Offline) => Box::new(plant.mpc()),
             (ControllerKind::Mpc, Timing::RealTime) => Box::new(plant.mpc().with_time_budget()),
             (ControllerKind::Direct, _) => Box::new(plant.direct()),
@@ -113,8 +127,17 @@ impl FromStr for ControllerKind {
         ControllerKind::ALL
             .into_iter()
             .find(|kind| kind.name() == s)
-            .ok_or_else(|| format!("unknown controller `{s}` (expected drl, mpc or direct)"))
+            .ok_or_else(|| format!("unknown controller `{s}` (expected drl, drl-scene, mpc or direct)"))
     }
+}
+
+/// The learnt policies the DRL controllers deploy.
+#[derive(Debug, Clone)]
+pub struct Policies {
+    /// `drl`'s: trained on the paper's scene (the shipped one, or `--policy`).
+    pub paper: Policy,
+    /// `drl-scene`'s: trained on random and moving scenes (the shipped one, or `--scene-policy`).
+    pub scene: Policy,
 }
 
 /// Builds a controller for a plant: how [`Controllers::replace`] plugs in another controller.
@@ -125,16 +148,16 @@ pub type ControllerFactory = Arc<dyn Fn(&Plant) -> Box<dyn Controller> + Send + 
 #[derive(Clone)]
 pub struct Controllers {
     plant: Plant,
-    policy: Policy,
+    policies: Policies,
     replaced: Vec<(ControllerKind, ControllerFactory)>,
 }
 
 impl Controllers {
-    /// Controllers for `plant`, the DRL one deploying `policy`.
-    pub fn new(plant: Plant, policy: Policy) -> Self {
+    /// Controllers for `plant`, the DRL ones deploying `policies`.
+    pub fn new(plant: Plant, policies: Policies) -> Self {
         Self {
             plant,
-            policy,
+            policies,
             replaced: Vec::new(),
         }
     }
@@ -150,7 +173,7 @@ impl Controllers {
     pub fn with_plant(&self, plant: Plant) -> Self {
         Self {
             plant,
-            policy: self.policy.clone(),
+            policies: self.policies.clone(),
             replaced: self.replaced.clone(),
         }
     }
@@ -171,7 +194,7 @@ impl Controllers {
     fn build_for(&self, kind: ControllerKind, timing: Timing) -> Box<dyn Controller> {
         match self.replaced.iter().find(|(k, _)| *k == kind) {
             Some((_, factory)) => factory(&self.plant),
-            None => kind.build(&self.plant, &self.policy, timing),
+            None => kind.build(&self.plant, &self.policies, timing),
         }
     }
 }

@@ -6,10 +6,14 @@
 //! send it through the link (which clamps it to the limits), let one period pass, then score the
 //! transition with r(x_{k+1}, u_k) (26)–(29). Record k+1 therefore holds the state reached, the
 //! command that led there, and that step's reward terms, so every row is self-consistent.
+//!
+//! O is the scene at the tick's time: a box that moves (along its path, at its velocity, or
+//! dragged by the operator) is where it is at t_k when the controller observes it, and where it
+//! is at t_{k+1} when d_O and the reward (29) are measured.
 
 use std::time::Instant;
 
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
 use serde::Serialize;
 
 use crate::config::Setup;
@@ -18,6 +22,7 @@ use crate::link::{ArmState, Intervention, LinkError, RobotLink};
 use crate::reference::Trace;
 use crate::robot::ArmPose;
 use crate::robot::JointVector;
+use crate::scene::Scene;
 
 mod tally;
 pub use tally::{AxisRmse, FREE_SPACE_M, FreeSpaceError, RunningFigures, Summary, Tally, TimingStats};
@@ -149,9 +154,21 @@ pub struct Episode<'a> {
     state: ArmState,
     pose: ArmPose,
     steps: usize,
+    /// Periods passed, stepped or held: the scene's clock (a box moves on while the arm is held).
+    periods: usize,
     deadline: Option<f64>,
     overruns: usize,
+    /// The scene as a description for every time (the setup's, with the operator's moves).
+    scene: Scene,
+    /// The scene at the current tick's time ([`Scene::at`]).
+    now: Scene,
+    /// The velocity of a box the operator is dragging, and until when it holds (s).
+    dragged: Vec<Option<(Vector3<f64>, f64)>>,
 }
+
+/// How long (s) a dragged box's last velocity is believed: a drag that stops sending is a box
+/// that stopped.
+pub const DRAG_VELOCITY_HOLD_S: f64 = 0.25;
 
 impl<'a> Episode<'a> {
     /// Starts from the link's current state, with the controller reset.
@@ -159,6 +176,7 @@ impl<'a> Episode<'a> {
         let state = link.state();
         let pose = setup.arm.pose(&state.q);
         controller.reset();
+        let scene = (*setup.scene).clone();
         Self {
             setup,
             controller,
@@ -166,8 +184,12 @@ impl<'a> Episode<'a> {
             state,
             pose,
             steps: 0,
+            periods: 0,
             deadline: None,
             overruns: 0,
+            now: scene.at(0.0),
+            dragged: vec![None; scene.boxes.len()],
+            scene,
         }
     }
 
@@ -195,6 +217,44 @@ impl<'a> Episode<'a> {
         Point3::from(self.pose.link(self.setup.arm.tool_link()).translation.vector)
     }
 
+    /// The scene as it is now: every box where it is at the current tick's time.
+    pub fn scene_now(&self) -> &Scene {
+        &self.now
+    }
+
+    /// The operator moves box `index` to `center` (checked by the caller), moving at `velocity`
+    /// (its drag's; believed for [`DRAG_VELOCITY_HOLD_S`]). From now on it stands there: its
+    /// path or velocity of the scene file is over.
+    pub fn place_box(&mut self, index: usize, center: Point3<f64>, velocity: Vector3<f64>) {
+        let Some(b) = self.scene.boxes.get_mut(index) else {
+            return;
+        };
+        b.center = center;
+        b.velocity = Vector3::zeros();
+        b.path = None;
+        let t = self.time();
+        self.dragged[index] = Some((velocity, t + DRAG_VELOCITY_HOLD_S));
+        self.place_scene(t);
+    }
+
+    /// The scene's time now (s since the start, held periods included).
+    fn time(&self) -> f64 {
+        self.periods as f64 * self.setup.period()
+    }
+
+    /// Puts `now` at time `t`: the description's boxes there, a dragged box with its drag's
+    /// velocity while that holds.
+    fn place_scene(&mut self, t: f64) {
+        self.scene.place_at(t, &mut self.now);
+        for (b, drag) in self.now.boxes.iter_mut().zip(&mut self.dragged) {
+            match *drag {
+                Some((velocity, until)) if t < until => b.velocity = velocity,
+                Some(_) => *drag = None,
+                None => {}
+            }
+        }
+    }
+
     /// The arm's configuration now (for drawing it, e.g. every link's frame).
     pub fn pose(&self) -> &ArmPose {
         &self.pose
@@ -211,13 +271,15 @@ impl<'a> Episode<'a> {
     ) -> Result<StepRecord, EpisodeError> {
         let period = self.setup.period();
         let k = self.steps;
+        self.place_scene(self.time());
+        self.link.observe_scene(&self.now);
         let observation = Observation {
             t: k as f64 * period,
             q: self.state.q,
             qd: self.state.qd,
             p_e: self.tool_position(),
             p_d,
-            scene: &self.setup.scene,
+            scene: &self.now,
         };
         let started = Instant::now();
         // A controller that panics is a fault like a lost link: the arm is stopped at once and
@@ -270,8 +332,10 @@ impl<'a> Episode<'a> {
         self.setup.arm.pose_into(&self.state.q, &mut self.pose);
         let p_e = self.tool_position();
         let p_d_next = reached_reference();
-        let d_o = self.setup.clearance.min_distance(&self.pose);
         self.steps += 1;
+        self.periods += 1;
+        self.place_scene(self.time());
+        let d_o = self.setup.clearance.min_distance_in(&self.pose, &self.now);
         Ok(StepRecord {
             t: (k + 1) as f64 * period,
             q: self.state.q,
@@ -281,7 +345,7 @@ impl<'a> Episode<'a> {
             reward: self.setup.params.reward.reward(&p_e, &p_d_next, &sent, d_o),
             d_o,
             collision: d_o <= 0.0,
-            reference_clearance_m: self.setup.scene.distance_to_point(&p_d_next),
+            reference_clearance_m: self.now.distance_to_point(&p_d_next),
             intervention: self.link.intervention(),
             compute_us,
         })
@@ -298,6 +362,8 @@ impl<'a> Episode<'a> {
             .map_err(|source| EpisodeError::Link { step: k, source })?;
         self.state = next;
         self.setup.arm.pose_into(&self.state.q, &mut self.pose);
+        self.periods += 1;
+        self.place_scene(self.time());
         Ok(next)
     }
 

@@ -32,6 +32,7 @@ use crate::episode::{self, Summary};
 use crate::record::{RecordFile, Recording, RecordingTarget};
 use crate::reference::synth::{self, TraceSet};
 use crate::reference::{Trace, TraceError};
+use crate::scene::random::RandomKind;
 use crate::shield::link::{SUBSTEPS, ShieldedLink};
 use series::Series;
 use stats::LatencyHistogram;
@@ -124,6 +125,9 @@ pub enum Scenes {
     /// [`RANDOM_SCENE_HOME_CLEARANCE_M`] from each, and its sphere cover (the shield's model)
     /// outside the shield's margin.
     Random { seed: u64 },
+    /// As `Random`, the first box of each crossing the region back and forth at 0.1–0.3 m/s
+    /// (the arm at home clear of it all the way).
+    Moving { seed: u64 },
 }
 
 /// How far (m) the arm at home must be from a random scene's boxes: every episode starts free.
@@ -132,21 +136,41 @@ pub const RANDOM_SCENE_HOME_CLEARANCE_M: f64 = 0.05;
 impl Scenes {
     /// The setup trace `t` runs on: `setup` itself, or the same in `t`'s random scene.
     pub fn setup_for(&self, setup: &Setup, t: &TraceId) -> Result<Option<Setup>, EvalError> {
-        let Scenes::Random { seed } = *self else {
-            return Ok(None);
+        let (seed, kind) = match *self {
+            Scenes::Setup => return Ok(None),
+            Scenes::Random { seed } => (seed, RandomKind::Fixed),
+            Scenes::Moving { seed } => (seed, RandomKind::Moving),
         };
         let table_height = setup.scene.table.map_or(0.0, |t| t.height);
-        let home_q = setup.arm_setup().home;
-        let home = setup.arm.pose(&home_q);
-        crate::scene::random::random_scene(seed, t.ordinal as u64, table_height, |scene| {
+        crate::scene::random::random_scene(seed, t.ordinal as u64, table_height, kind, |scene| {
             let candidate = setup.with_scene(scene);
-            let clear = candidate.clearance.min_distance(&home) >= RANDOM_SCENE_HOME_CLEARANCE_M
-                && candidate.shield().min_clearance(&home_q) > setup.params.shield.margin_m;
-            clear.then_some(candidate)
+            starts_clear(&candidate).then_some(candidate)
         })
         .map(Some)
         .ok_or(EvalError::NoRandomScene { ordinal: t.ordinal })
     }
+}
+
+/// Whether the arm at home is [`RANDOM_SCENE_HOME_CLEARANCE_M`] from every box of `setup`'s
+/// scene, and its shield's cover outside the shield's margin, wherever the boxes go (checked
+/// every 50 ms over a moving box's whole cycle).
+pub fn starts_clear(setup: &Setup) -> bool {
+    let home_q = setup.arm_setup().home;
+    let home = setup.arm.pose(&home_q);
+    let mut shield = setup.shield();
+    let cycle = setup
+        .scene
+        .boxes
+        .iter()
+        .filter_map(|b| b.path.as_ref()?.waypoints.last().map(|w| 2.0 * w.t))
+        .fold(0.0, f64::max);
+    let samples = (cycle / 0.05).ceil() as usize;
+    (0..=samples).all(|k| {
+        let now = setup.scene.at(k as f64 * 0.05);
+        shield.set_scene(&now);
+        setup.clearance.min_distance_in(&home, &now) >= RANDOM_SCENE_HOME_CLEARANCE_M
+            && shield.min_clearance(&home_q) > setup.params.shield.margin_m
+    })
 }
 
 /// One trace of a plan.

@@ -82,12 +82,24 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
             );
         }
     }
-    if let Scenes::Random { seed } = r.plan.scenes {
-        let _ = writeln!(
-            md,
-            "**Random scenes** (seed {seed}): each trace runs in a scene of its own, one to three boxes of random size and place on the table, a third of them thin posts, the arm at home at least {:.0} cm from each. No controller was made for them; the DRL policy observes only the first box.",
+    let random = |seed: u64, moving: &str| {
+        format!(
+            "**Random scenes{moving}** (seed {seed}): each trace runs in a scene of its own, one to three boxes of random size and place on the table, a third of them thin posts, the arm at home at least {:.0} cm from each. The paper's DRL policy (`drl`) observes only the first box; the scene-aware one (`drl-scene`) the three nearest the tool.",
             RANDOM_SCENE_HOME_CLEARANCE_M * 100.0
-        );
+        )
+    };
+    match r.plan.scenes {
+        Scenes::Setup => {}
+        Scenes::Random { seed } => {
+            let _ = writeln!(md, "{}", random(seed, ""));
+        }
+        Scenes::Moving { seed } => {
+            let _ = writeln!(
+                md,
+                "{} The first box of each crosses the region back and forth at 0.1–0.3 m/s (the arm at home clear of it all the way); the MPC predicts it at constant velocity (38d).",
+                random(seed, " with a moving box")
+            );
+        }
     }
     let shard = r
         .shard

@@ -126,4 +126,8 @@ impl RobotLink for HaltedLink {
     fn intervention(&self) -> Option<super::Intervention> {
         self.inner.intervention()
     }
+
+    fn observe_scene(&mut self, now: &crate::scene::Scene) {
+        self.inner.observe_scene(now);
+    }
 }

@@ -14,6 +14,7 @@ pub use sim::SimLink;
 use std::sync::Arc;
 
 use crate::robot::{Arm, JointVector};
+use crate::scene::Scene;
 use crate::sim::ServoParams;
 use rtde::{RobotAddress, RtdeLink};
 
@@ -127,4 +128,8 @@ pub trait RobotLink: Send {
     fn intervention(&self) -> Option<Intervention> {
         None
     }
+
+    /// The obstacles where they are as this period begins (each box with its velocity then),
+    /// for a filter in the link that keeps the arm clear of them; a plain link ignores them.
+    fn observe_scene(&mut self, _now: &Scene) {}
 }

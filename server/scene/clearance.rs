@@ -204,6 +204,24 @@ impl Clearance {
     /// nothing to collide with. Shapes whose height no joint can change (the base, the shoulder
     /// housing) are not checked against the table they stand on.
     pub fn nearest(&self, pose: &ArmPose) -> Option<Nearest> {
+        self.nearest_among(pose, |i| self.boxes[i].0)
+    }
+
+    /// [`Clearance::nearest`] with each box where `now` has it (the scene this clearance was made
+    /// for, at one instant: the same boxes, moved; see [`Scene::at`]).
+    pub fn nearest_in(&self, pose: &ArmPose, now: &Scene) -> Option<Nearest> {
+        debug_assert_eq!(
+            now.boxes.len(),
+            self.boxes.len(),
+            "a clearance measures the scene it was made for"
+        );
+        self.nearest_among(pose, |i| match now.boxes.get(i) {
+            Some(b) => Pose::from_translation(Vec3::new(b.center.x, b.center.y, b.center.z)),
+            None => self.boxes[i].0,
+        })
+    }
+
+    fn nearest_among(&self, pose: &ArmPose, box_pose: impl Fn(usize) -> Pose) -> Option<Nearest> {
         let mut best: Option<Nearest> = None;
         let mut consider = |distance: f64, link: LinkId, obstacle: Obstacle| {
             if best.is_none_or(|b| distance < b.distance) {
@@ -224,8 +242,8 @@ impl Clearance {
                     consider(d.distance, s.link, Obstacle::Table);
                 }
             }
-            for (i, (box_pose, shape)) in self.boxes.iter().enumerate() {
-                if let Ok(d) = query::distance(&world, s.shape.as_ref(), box_pose, shape.as_ref()) {
+            for (i, (_, shape)) in self.boxes.iter().enumerate() {
+                if let Ok(d) = query::distance(&world, s.shape.as_ref(), &box_pose(i), shape.as_ref()) {
                     consider(d.distance, s.link, Obstacle::Box(i));
                 }
             }
@@ -236,5 +254,10 @@ impl Clearance {
     /// d_O: the minimum distance between the arm and every obstacle (m), +∞ with no obstacles.
     pub fn min_distance(&self, pose: &ArmPose) -> f64 {
         self.nearest(pose).map_or(f64::INFINITY, |n| n.distance)
+    }
+
+    /// d_O with each box where `now` has it ([`Clearance::nearest_in`]).
+    pub fn min_distance_in(&self, pose: &ArmPose, now: &Scene) -> f64 {
+        self.nearest_in(pose, now).map_or(f64::INFINITY, |n| n.distance)
     }
 }

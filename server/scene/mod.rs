@@ -1,9 +1,11 @@
 //! What is around the arm: the table top (a horizontal plane the base stands on) and any number
 //! of axis-aligned boxes, in the world frame. Two views of it: the exact one, for the distance
 //! d_O of the reward (29) and for counting collisions ([`Clearance`]), and the conservative one
-//! the MPC constrains against (an ellipsoid over each box, [`BoxObstacle::ellipsoid`]).
+//! the MPC constrains against (an ellipsoid over each box, [`BoxObstacle::ellipsoid`]). Boxes may
+//! move ([`motion`]): every driver asks the scene where they are at each tick ([`Scene::at`]).
 
 mod clearance;
+pub mod motion;
 pub mod random;
 
 use std::path::Path;
@@ -12,6 +14,7 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 pub use clearance::{Clearance, Nearest, Obstacle, ObstacleModel};
+pub use motion::{BoxPath, MAX_BOX_SPEED_M_S, PathEnd, Waypoint};
 
 /// Why a scene file could not be read.
 #[derive(Debug, thiserror::Error)]
@@ -60,14 +63,26 @@ pub struct Table {
     pub height: f64,
 }
 
-/// An axis-aligned box obstacle.
+/// An axis-aligned box obstacle, standing still or moving.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct BoxObstacle {
     pub name: String,
+    /// Where its centre is at t = 0.
     pub center: Point3<f64>,
     /// Edge lengths along x, y, z.
     pub size: Vector3<f64>,
+    /// A constant velocity (m/s) from `center` at t = 0 (zero: it stands still). In a scene at
+    /// one instant ([`Scene::at`]), the velocity the box has then.
+    #[serde(default = "Vector3::zeros", skip_serializing_if = "is_zero")]
+    pub velocity: Vector3<f64>,
+    /// A scripted path from `center` instead (`velocity` must then be zero).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path: Option<BoxPath>,
+}
+
+fn is_zero(v: &Vector3<f64>) -> bool {
+    *v == Vector3::zeros()
 }
 
 /// An axis-aligned ellipsoid {p : Σ ((p_i − c_i)/a_i)² ≤ 1}.
@@ -78,6 +93,17 @@ pub struct Ellipsoid {
 }
 
 impl BoxObstacle {
+    /// A box that stands still.
+    pub fn fixed(name: impl Into<String>, center: Point3<f64>, size: Vector3<f64>) -> Self {
+        Self {
+            name: name.into(),
+            center,
+            size,
+            velocity: Vector3::zeros(),
+            path: None,
+        }
+    }
+
     /// Half the edge lengths.
     pub fn half_extents(&self) -> Vector3<f64> {
         self.size / 2.0
@@ -206,6 +232,19 @@ impl Scene {
                     BOX_SIZE_M.start(),
                     BOX_SIZE_M.end()
                 )));
+            }
+            let speed = b.velocity.norm();
+            if !(speed.is_finite() && speed <= MAX_BOX_SPEED_M_S) {
+                return Err(invalid(format!(
+                    "velocity {:?} must be finite and at most {MAX_BOX_SPEED_M_S} m/s",
+                    b.velocity.as_slice()
+                )));
+            }
+            if let Some(path) = &b.path {
+                if speed > 0.0 {
+                    return Err(invalid("a box moves along a path or at a velocity, not both".into()));
+                }
+                path.check(&b.center, MAX_BOX_OFFSET_M).map_err(invalid)?;
             }
         }
         Ok(())

@@ -11,6 +11,7 @@ use super::{Shield, Verdict};
 use crate::link::rtde::{CommandFilter, RtdeLink};
 use crate::link::{ArmSetup, ArmState, Halt, Intervention, LinkError, LinkSpec, RobotLink, SimLink};
 use crate::robot::JointVector;
+use crate::scene::Scene;
 
 /// Sub-steps per control period of the simulated arm: 25 × 2 ms at the paper's 50 ms, a
 /// 500 Hz arm (UR e-Series).
@@ -148,6 +149,7 @@ impl Guard {
     pub fn filter(&mut self, q: &JointVector, nominal: &JointVector, last: &JointVector, dt: f64) -> JointVector {
         let started = std::time::Instant::now();
         let out = self.shield.filter(q, nominal, last, dt);
+        self.shield.age_scene(dt);
         let us = started.elapsed().as_secs_f64() * 1e6;
         let (f, tick) = (&mut self.figures, &mut self.tick);
         f.times.record(us);
@@ -172,6 +174,12 @@ impl Guard {
             tick.constraining |= out.constraining;
         }
         out.u
+    }
+
+    /// The obstacles as the period begins: each later check sees the boxes moved on at their
+    /// velocity by the time since.
+    pub fn observe_scene(&mut self, now: &Scene) {
+        self.shield.set_scene(now);
     }
 
     /// A control period begins: the last one counts as modified if any of its commands was.
@@ -223,6 +231,10 @@ impl CommandFilter for Guard {
 
     fn intervention(&self) -> Option<Intervention> {
         Some(self.tick)
+    }
+
+    fn observe_scene(&mut self, now: &Scene) {
+        Guard::observe_scene(self, now);
     }
 
     fn report(&self) -> Option<(&'static str, serde_json::Value)> {
@@ -338,6 +350,10 @@ impl RobotLink for ShieldedLink {
 
     fn intervention(&self) -> Option<Intervention> {
         Some(self.guard.intervention())
+    }
+
+    fn observe_scene(&mut self, now: &Scene) {
+        self.guard.observe_scene(now);
     }
 
     fn report(&self) -> Option<(&'static str, serde_json::Value)> {

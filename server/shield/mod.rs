@@ -13,7 +13,10 @@
 //!
 //! h_i is the exact distance from sphere i (its centre c, radius r) to the table plane or an
 //! axis-aligned box, minus r; ∇h_i = n_iᵀ J_c with n_i the unit direction from the obstacle's
-//! nearest point to c and J_c the centre's point Jacobian. β makes a correction that changes the
+//! nearest point to c and J_c the centre's point Jacobian. A box that moves at velocity v changes
+//! h by itself, ∂h/∂t = −n_i · v, so its row asks for that much more: ∇h_i · u ≥ −α (h_i − margin)
+//! + n_i · v (the arm gives way to a box coming at it); between the scene's updates (once a
+//! control period) each box is where its velocity takes it. β makes a correction that changes the
 //! tool's velocity cost more than one in the null space, so the tool stays on the operator's path
 //! as long as the arm can keep it there, and the arm slides along an obstacle instead of stopping.
 //!
@@ -155,7 +158,10 @@ const MIN_GRADIENT: f64 = 1e-6;
 pub struct Shield {
     arm: Arc<Arm>,
     cover: Arc<SphereCover>,
-    scene: Arc<Scene>,
+    /// The obstacles as last observed, and the time since (s): each box is checked where its
+    /// velocity has taken it.
+    scene: Scene,
+    scene_age_s: f64,
     params: ShieldParams,
     pose: ArmPose,
     /// The barrier rows of the last call, ∇h_i u ≥ −α(h_i − margin) (kept to reuse their
@@ -172,13 +178,25 @@ impl Shield {
         Self {
             arm,
             cover,
-            scene,
+            scene: scene.at(0.0),
+            scene_age_s: 0.0,
             params,
             pose,
             rows: Vec::new(),
             row_spheres: Vec::new(),
             qp_rows: QpRows::default(),
         }
+    }
+
+    /// The obstacles where they are now, each box with its velocity now ([`Scene::at`]).
+    pub fn set_scene(&mut self, now: &Scene) {
+        self.scene.clone_from(now);
+        self.scene_age_s = 0.0;
+    }
+
+    /// `dt` seconds have passed since the last check: the boxes have moved on.
+    pub fn age_scene(&mut self, dt: f64) {
+        self.scene_age_s += dt;
     }
 
     /// Fills `self.rows` with the barrier rows at `q`: (∇h, −α(h − margin)) for every pair that
@@ -196,10 +214,15 @@ impl Shield {
         let mut min_h = f64::INFINITY;
         for (index, sphere) in self.cover.spheres().iter().enumerate() {
             let c = self.pose.link(sphere.link) * sphere.center;
-            let table = self.scene.table.iter().map(|t| (c.z - t.height, Vector3::z()));
-            let boxes = self.scene.boxes.iter().map(|b| b.distance_and_direction(&c));
+            let age = self.scene_age_s;
+            let table = self.scene.table.iter().map(|t| (c.z - t.height, Vector3::z(), 0.0));
+            let boxes = self.scene.boxes.iter().map(|b| {
+                // The distance to the box moved by v·age is the distance from c moved back.
+                let (dist, n) = b.distance_and_direction(&(c - b.velocity * age));
+                (dist, n, n.dot(&b.velocity))
+            });
             let jacobian = self.arm.point_jacobian(&self.pose, sphere.link, &c);
-            for (dist, n) in table.chain(boxes) {
+            for (dist, n, closing_speed) in table.chain(boxes) {
                 let h = dist - sphere.radius;
                 let gradient = (n.transpose() * jacobian).transpose();
                 // A pair no joint can change (a sphere on the base, the shoulder above the
@@ -209,7 +232,7 @@ impl Shield {
                     continue;
                 }
                 min_h = min_h.min(h);
-                let bound = -p.alpha * (h - p.margin_m);
+                let bound = -p.alpha * (h - p.margin_m) + closing_speed;
                 let approached = gradient.dot(u_nom).min(gradient.dot(u_prev)) < APPROACH_WATCH * bound;
                 if h < p.activation_m || approached {
                     self.rows.push((gradient, bound));

@@ -1,16 +1,18 @@
 //! The arm as a NAF [`Environment`]: every training episode is one run of the episode loop
 //! ([`crate::episode::run`]) on the simulated UR5 from its home configuration, scored with the
 //! one reward, along an 18 s reference: 5 s idling at the start of a random segment of the
-//! `train` set, then 13 s of that segment (the paper's training episodes).
+//! `train` set, then 13 s of that segment (the paper's training episodes). In the paper's scene
+//! ([`TrainingScenes::Setup`]), or in a scene drawn per episode ([`TrainingScenes::Varied`]:
+//! the setup's, random boxes and posts, random ones with a box crossing), which is what the
+//! scene-aware policy learns from (issue 20).
 
 use crate::link::SimLink;
-use nalgebra::Point3;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
 use crate::config::Setup;
-use crate::control::naf::features::{self, FEATURES};
+use crate::control::naf::features::FeatureLayout;
 use crate::control::naf::replay::Transition;
 use crate::control::naf::trainer::{Environment, EpisodeResult};
 use crate::control::{Controller, Observation};
@@ -18,30 +20,85 @@ use crate::episode;
 use crate::reference::synth::{self, IDLE_S, TraceSet};
 use crate::reference::{Trace, TraceSample};
 use crate::robot::JointVector;
+use crate::scene::random::RandomKind;
 
 /// Length of each generated training trace (s): 112 of them hold ≈ 447 500 samples at 100 Hz,
 /// the size of the paper's training set.
 const TRAIN_TRACE_S: f64 = 40.0;
 pub const TRAIN_TRACES: u32 = 112;
 
+/// Which scenes training episodes run in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TrainingScenes {
+    /// The setup's scene every episode (the paper's training), the paper's features.
+    Setup,
+    /// A scene per episode: the setup's in a [`SETUP_SHARE`], otherwise a random one
+    /// ([`crate::scene::random`]), in [`MOVING_SHARE`] of those with its first box crossing;
+    /// the `scene` features.
+    Varied,
+}
+
+/// Of the varied episodes: the share in the setup's scene, and of the others the share with a
+/// moving box.
+pub const SETUP_SHARE: f64 = 0.2;
+pub const MOVING_SHARE: f64 = 0.4;
+
+/// Salt of the training scenes' random streams: never the scenes `eval` draws from its seed.
+const SCENE_SALT: u64 = 0x7472_6169_6e73_6365;
+
 /// The simulated arm and the training references.
 pub struct ArmEnvironment {
     setup: Setup,
+    scenes: TrainingScenes,
+    seed: u64,
     traces: Vec<Trace>,
     rng: ChaCha8Rng,
 }
 
 impl ArmEnvironment {
-    /// Generates the `train` set from `seed`.
+    /// Generates the `train` set from `seed`; episodes in the setup's scene.
     pub fn new(setup: Setup, seed: u64) -> Self {
+        Self::with_scenes(setup, seed, TrainingScenes::Setup)
+    }
+
+    /// Generates the `train` set from `seed`; episodes in `scenes`.
+    pub fn with_scenes(setup: Setup, seed: u64, scenes: TrainingScenes) -> Self {
         let traces = (0..TRAIN_TRACES)
             .map(|i| synth::generate(TraceSet::Train, seed, i, TRAIN_TRACE_S))
             .collect();
         Self {
             setup,
+            scenes,
+            seed,
             traces,
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x6172_6d65_6e76),
         }
+    }
+
+    fn layout(&self) -> FeatureLayout {
+        match self.scenes {
+            TrainingScenes::Setup => FeatureLayout::Paper,
+            TrainingScenes::Varied => FeatureLayout::Scene,
+        }
+    }
+
+    /// The setup episode `index` runs in.
+    fn episode_setup(&mut self, index: usize) -> Setup {
+        if self.scenes == TrainingScenes::Setup || self.rng.random_bool(SETUP_SHARE) {
+            return self.setup.clone();
+        }
+        let kind = if self.rng.random_bool(MOVING_SHARE) {
+            RandomKind::Moving
+        } else {
+            RandomKind::Fixed
+        };
+        let table_height = self.setup.scene.table.map_or(0.0, |t| t.height);
+        crate::scene::random::random_scene(self.seed ^ SCENE_SALT, index as u64, table_height, kind, |scene| {
+            let candidate = self.setup.with_scene(scene);
+            crate::eval::starts_clear(&candidate).then_some(candidate)
+        })
+        .unwrap_or_else(|| self.setup.clone())
     }
 
     /// Samples in the training set.
@@ -75,7 +132,8 @@ impl ArmEnvironment {
 /// observation the loop showed it: the x_t of the transitions learnt from.
 struct Exploring<'a> {
     act: &'a mut (dyn FnMut(&[f32]) -> Vec<f32> + Send),
-    seen: Vec<[f32; FEATURES]>,
+    layout: FeatureLayout,
+    seen: Vec<Vec<f32>>,
 }
 
 impl Controller for Exploring<'_> {
@@ -84,9 +142,10 @@ impl Controller for Exploring<'_> {
     }
     fn reset(&mut self) {}
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
-        let x = features::of_observation(obs);
-        self.seen.push(x);
+        let mut x = Vec::with_capacity(self.layout.len());
+        self.layout.of_observation(obs, &mut x);
         let u = (self.act)(&x);
+        self.seen.push(x);
         JointVector::from_iterator(u.iter().map(|v| f64::from(*v)))
     }
 }
@@ -100,7 +159,11 @@ struct EnvironmentState {
 
 impl Environment for ArmEnvironment {
     fn observation_dim(&self) -> usize {
-        FEATURES
+        self.layout().len()
+    }
+
+    fn feature_layout(&self) -> FeatureLayout {
+        self.layout()
     }
 
     fn action_limit(&self) -> Vec<f32> {
@@ -108,7 +171,7 @@ impl Environment for ArmEnvironment {
     }
 
     fn normalisation(&self) -> (Vec<f32>, Vec<f32>) {
-        features::normalisation(&self.setup.params.episode.home)
+        self.layout().normalisation(&self.setup.params.episode.home)
     }
 
     fn checkpoint(&self) -> serde_json::Value {
@@ -134,8 +197,8 @@ impl Environment for ArmEnvironment {
     /// learning reward of the step (eqs. (26)–(29) with the clearance margin).
     fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult {
         let reference = self.reference(index);
-        let setup = self.setup.clone();
-        let obstacle = setup.scene.boxes.first().map_or(Point3::origin(), |b| b.center);
+        let setup = self.episode_setup(index);
+        let layout = self.layout();
         let steps = setup.params.episode.training_steps;
         let mut taken: Vec<(Vec<f32>, f32)> = Vec::with_capacity(steps);
         let mut last_reached = None;
@@ -143,10 +206,11 @@ impl Environment for ArmEnvironment {
         let mut record = |row: &episode::StepRecord| {
             let learnt = reward.with_clearance_margin(&row.reward, row.d_o, margin);
             taken.push((row.qd.iter().map(|v| *v as f32).collect(), learnt as f32));
-            last_reached = Some(features::features(&row.q, &row.p_e, &row.p_d, &obstacle));
+            last_reached = Some((row.q, row.p_e, row.p_d, row.t));
         };
         let mut controller = Exploring {
             act,
+            layout,
             seen: Vec::with_capacity(steps + 1),
         };
         let played = episode::run(
@@ -157,7 +221,13 @@ impl Environment for ArmEnvironment {
             &mut record,
         );
         let mut seen = controller.seen;
-        seen.extend(last_reached);
+        // The last x_{k+1}, in the scene as it is at that time (offline, the scene's clock is the
+        // steps').
+        seen.extend(last_reached.map(|(q, p_e, p_d, t)| {
+            let mut x = Vec::with_capacity(layout.len());
+            layout.write(&q, &p_e, &p_d, &setup.scene.at(t), &mut x);
+            x
+        }));
         let transitions = taken
             .into_iter()
             .zip(seen.windows(2))

@@ -19,7 +19,7 @@ use crate::common::setup;
 /// runtime ends.
 pub(crate) async fn start_server() -> SocketAddr {
     start_console(
-        setup().controllers(None).expect("shipped policy"),
+        setup().controllers(&Default::default()).expect("shipped policy"),
         ConsoleOptions::default(),
     )
     .await

@@ -75,7 +75,11 @@ async fn token_server() -> SocketAddr {
         access: Access::Token(TOKEN.into()),
         ..ConsoleOptions::default()
     };
-    start_console(setup().controllers(None).expect("shipped policy"), options).await
+    start_console(
+        setup().controllers(&Default::default()).expect("shipped policy"),
+        options,
+    )
+    .await
 }
 
 /// The next authority message.

@@ -245,7 +245,11 @@ async fn robot_console(address: RobotAddress) -> SocketAddr {
         robot: Some(address),
         ..ConsoleOptions::default()
     };
-    start_console(setup().controllers(None).expect("shipped policy"), options).await
+    start_console(
+        setup().controllers(&Default::default()).expect("shipped policy"),
+        options,
+    )
+    .await
 }
 
 fn trace_session(controller: &str) -> Value {
@@ -506,7 +510,11 @@ async fn under_the_shield_the_estop_holds_every_live_lane_from_the_next_tick() {
         shield_live: true,
         ..ConsoleOptions::default()
     };
-    let addr = start_console(setup().controllers(None).expect("shipped policy"), options).await;
+    let addr = start_console(
+        setup().controllers(&Default::default()).expect("shipped policy"),
+        options,
+    )
+    .await;
     let mut socket = websocket(addr).await;
     let live = json!({ "lanes": ["direct", "mpc"], "source": { "kind": "live" } });
     let (code, session) = send_json(addr, "POST", "/api/sessions", &live).await;

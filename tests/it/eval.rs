@@ -241,7 +241,7 @@ fn run_plan(plan: &Plan, shard: Option<Shard>, setup: &Setup, controllers: &Cont
 #[test]
 fn merged_shards_equal_one_unsharded_run() {
     let setup = setup();
-    let controllers = setup.controllers(None).expect("shipped policy");
+    let controllers = setup.controllers(&Default::default()).expect("shipped policy");
     let plan = plan(
         vec![ControllerKind::Drl, ControllerKind::Mpc, ControllerKind::Direct],
         vec![TraceSet::Set1, TraceSet::Set3],
@@ -417,7 +417,7 @@ fn eval_command_takes_user_traces_and_shards_merge_on_the_command_line() {
 #[test]
 fn an_evaluation_without_controllers_or_traces_is_refused() {
     let setup = setup();
-    let controllers = setup.controllers(None).expect("shipped policy");
+    let controllers = setup.controllers(&Default::default()).expect("shipped policy");
     let none = plan(vec![], vec![TraceSet::Set1], 1, 10.0);
     assert!(eval::evaluate(&none, None, &setup, &controllers, None, &|| {}).is_err());
     let empty = plan(vec![ControllerKind::Direct], vec![], 1, 10.0);

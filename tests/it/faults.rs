@@ -60,7 +60,7 @@ impl Controller for Faulty {
 /// A console whose `direct` is the faulty controller, running `direct` beside `mpc` on a trace.
 async fn faulty_console(fault: Fault) -> std::net::SocketAddr {
     let s = setup();
-    let mut controllers = s.controllers(None).expect("shipped policy");
+    let mut controllers = s.controllers(&Default::default()).expect("shipped policy");
     controllers.replace(
         ControllerKind::Direct,
         Arc::new(move |_| {

@@ -164,7 +164,11 @@ async fn small_listener() -> std::net::SocketAddr {
         },
         ..ConsoleOptions::default()
     };
-    crate::api::start_console(crate::common::setup().controllers(None).expect("policy"), options).await
+    crate::api::start_console(
+        crate::common::setup().controllers(&Default::default()).expect("policy"),
+        options,
+    )
+    .await
 }
 
 /// Whether the server closed `stream` (a read returns end of file) within `within`.

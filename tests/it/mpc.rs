@@ -205,6 +205,7 @@ fn the_grown_ellipsoid_keeps_spheres_off_the_box() {
     let constraint = SphereConstraint {
         sphere: 0,
         keepout: Keepout::Ellipsoid(b.ellipsoid()),
+        obstacle: Some(0),
     };
     let mut rng = rng(32);
     use rand::Rng;

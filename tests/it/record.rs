@@ -123,7 +123,11 @@ async fn recording_server(dir: &Path) -> SocketAddr {
         recordings: Some(RecordingStore::open(dir).expect("store")),
         ..ConsoleOptions::default()
     };
-    start_console(setup().controllers(None).expect("shipped policy"), options).await
+    start_console(
+        setup().controllers(&Default::default()).expect("shipped policy"),
+        options,
+    )
+    .await
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -352,7 +356,7 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
 fn a_removed_recordings_directory_is_shown_as_a_failed_recording() {
     let dir = tempfile::tempdir().expect("temp dir");
     let store = RecordingStore::open(&dir.path().join("gone")).expect("store");
-    let controllers = setup().controllers(None).expect("shipped policy");
+    let controllers = setup().controllers(&Default::default()).expect("shipped policy");
     let console = shared_control::api::Console::start_with(
         setup(),
         controllers,

@@ -19,11 +19,7 @@ fn default_scene_is_the_papers() {
 
 #[test]
 fn ellipsoid_passes_through_the_box_corners() {
-    let b = BoxObstacle {
-        name: "b".into(),
-        center: Point3::new(0.45, 0.15, 0.15),
-        size: Vector3::new(0.2, 0.3, 0.3),
-    };
+    let b = BoxObstacle::fixed("b", Point3::new(0.45, 0.15, 0.15), Vector3::new(0.2, 0.3, 0.3));
     let e = b.ellipsoid();
     assert!((e.semi_axes - Vector3::new(0.1, 0.15, 0.15) * 3f64.sqrt()).norm() < 1e-15);
     let h = b.half_extents();
@@ -213,11 +209,9 @@ fn every_box_counts() {
     let p = s.arm.tool_position(&q);
     // A small second box right at the flange.
     let mut scene = (*s.scene).clone();
-    scene.boxes.push(BoxObstacle {
-        name: "at the tool".into(),
-        center: p,
-        size: Vector3::new(0.02, 0.02, 0.02),
-    });
+    scene
+        .boxes
+        .push(BoxObstacle::fixed("at the tool", p, Vector3::new(0.02, 0.02, 0.02)));
     let clearance = Clearance::new(&s.arm, &scene);
     let hit = clearance.nearest(&s.arm.pose(&q)).expect("obstacles");
     assert_eq!((hit.distance, hit.obstacle), (0.0, Obstacle::Box(1)));

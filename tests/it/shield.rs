@@ -80,11 +80,11 @@ fn box_beside_the_tool(s: &Setup, gap: f64) -> (Setup, Point3<f64>) {
         .max_by(|a, b| a.0.z.total_cmp(&b.0.z))
         .expect("a sphere");
     let size = 0.1;
-    let b = BoxObstacle {
-        name: "beside".into(),
-        center: Point3::new(centre.x, centre.y, centre.z + radius + gap + size / 2.0),
-        size: nalgebra::Vector3::new(size, size, size),
-    };
+    let b = BoxObstacle::fixed(
+        "beside",
+        Point3::new(centre.x, centre.y, centre.z + radius + gap + size / 2.0),
+        nalgebra::Vector3::new(size, size, size),
+    );
     let scene = Scene {
         table: None,
         boxes: vec![b],
@@ -333,7 +333,7 @@ fn a_shielded_contender_runs_beside_the_raw_one_and_keeps_clear() {
     use shared_control::reference::synth::TraceSet;
 
     let s = setup();
-    let controllers = s.controllers(None).expect("shipped policy");
+    let controllers = s.controllers(&Default::default()).expect("shipped policy");
     let (raw, shielded) = (
         Contender::raw(ControllerKind::Direct),
         Contender::shielded(ControllerKind::Direct),
@@ -392,7 +392,11 @@ async fn live_lanes_run_under_the_shield_and_trace_lanes_do_not() {
         shield_live: true,
         ..ConsoleOptions::default()
     };
-    let addr = start_console(setup().controllers(None).expect("shipped policy"), options).await;
+    let addr = start_console(
+        setup().controllers(&Default::default()).expect("shipped policy"),
+        options,
+    )
+    .await;
     let mut socket = websocket(addr).await;
     let tick = next(&mut socket, "tick").await;
     assert_eq!(tick["session"]["source"]["kind"], "live");
@@ -607,7 +611,7 @@ fn in_random_scenes_the_shield_keeps_direct_clear() {
     }
     assert!(posts > 0 && counts.len() == 3, "posts and 1, 2 and 3 boxes all occur");
 
-    let controllers = s.controllers(None).expect("shipped policy");
+    let controllers = s.controllers(&Default::default()).expect("shipped policy");
     let plan = Plan {
         controllers: vec![
             Contender::raw(ControllerKind::Direct),
@@ -642,11 +646,11 @@ fn two_obstacle_figure_eight(s: &Setup) -> (Setup, shared_control::reference::Tr
     use std::f64::consts::TAU;
 
     let mut scene = (*s.scene).clone();
-    scene.boxes.push(BoxObstacle {
-        name: "post".into(),
-        center: Point3::new(0.35, -0.15, 0.25),
-        size: nalgebra::Vector3::new(0.08, 0.08, 0.50),
-    });
+    scene.boxes.push(BoxObstacle::fixed(
+        "post",
+        Point3::new(0.35, -0.15, 0.25),
+        nalgebra::Vector3::new(0.08, 0.08, 0.50),
+    ));
     let centre = Point3::new(0.40, 0.05, 0.30);
     let samples = (0..=3500)
         .map(|k| {
@@ -667,7 +671,7 @@ fn two_obstacle_figure_eight(s: &Setup) -> (Setup, shared_control::reference::Tr
 #[test]
 fn the_policy_runs_the_figure_eight_past_an_obstacle_it_never_saw_without_touching_it() {
     let (s, trace) = two_obstacle_figure_eight(&setup());
-    let controllers = s.controllers(None).expect("shipped policy");
+    let controllers = s.controllers(&Default::default()).expect("shipped policy");
     let mut drl = controllers.build(shared_control::control::ControllerKind::Drl);
     let raw = episode::run(
         &s,

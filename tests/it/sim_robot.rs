@@ -276,7 +276,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         rtde_port: robot.rtde.port(),
         script_port: robot.script.port(),
     };
-    let controllers = s.controllers(None).expect("policy");
+    let controllers = s.controllers(&Default::default()).expect("policy");
     let console = Console::start_with(
         s.clone(),
         controllers,

@@ -1,7 +1,9 @@
 //! The conservative obstacle model of the MPC, eq. (38d): every sphere of the cover stays
 //! outside each box's over-approximating ellipsoid grown by the sphere's radius, and entirely
 //! above the table (RA-L 2019, Sec. II.C). Each constraint is a function g(c) ≥ 0 of a sphere
-//! centre c; the QP uses its linearisation in q through the centre's point Jacobian.
+//! centre c; the QP uses its linearisation in q through the centre's point Jacobian. A box that
+//! moves is constrained where it is predicted to be at each step, O_{t+k|t} = O_t + k τs v_t (the
+//! constant-velocity prediction, as for the reference): [`SphereConstraint::predicted`].
 
 use nalgebra::{Point3, Vector3};
 
@@ -23,9 +25,34 @@ pub struct SphereConstraint {
     /// Index into the cover's spheres.
     pub sphere: usize,
     pub keepout: Keepout,
+    /// The box (index into the scene's boxes) an ellipsoid is around; `None` for the table.
+    pub obstacle: Option<usize>,
 }
 
 impl SphereConstraint {
+    /// Moves the keep-out to where `now` has its box (the scene at this tick, [`Scene::at`]).
+    pub fn observe(&mut self, now: &Scene) {
+        if let (Some(i), Keepout::Ellipsoid(_)) = (self.obstacle, self.keepout)
+            && let Some(b) = now.boxes.get(i)
+        {
+            self.keepout = Keepout::Ellipsoid(b.ellipsoid());
+        }
+    }
+
+    /// The constraint `ahead` seconds later, its box moved on at its velocity in `now` (O_{t+k|t}).
+    pub fn predicted(&self, now: &Scene, ahead: f64) -> Self {
+        match (self.obstacle.and_then(|i| now.boxes.get(i)), self.keepout) {
+            (Some(b), Keepout::Ellipsoid(e)) => Self {
+                keepout: Keepout::Ellipsoid(Ellipsoid {
+                    center: e.center + b.velocity * ahead,
+                    ..e
+                }),
+                ..*self
+            },
+            _ => *self,
+        }
+    }
+
     /// g and ∂g/∂c for a sphere of radius `r` at centre `c`.
     ///
     /// Ellipsoid: g = ‖D(c − c_e)‖ − 1 with D = diag(1/(a_i + r)): the same feasible set as the
@@ -63,10 +90,11 @@ pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene) -> Vec<Sph
     let pose = arm.pose(&JointVector::zeros());
     let mut out = Vec::new();
     for (sphere, s) in cover.spheres().iter().enumerate() {
-        for b in &scene.boxes {
+        for (i, b) in scene.boxes.iter().enumerate() {
             out.push(SphereConstraint {
                 sphere,
                 keepout: Keepout::Ellipsoid(b.ellipsoid()),
+                obstacle: Some(i),
             });
         }
         let center = pose.link(s.link) * s.center;
@@ -87,6 +115,7 @@ pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene) -> Vec<Sph
             out.push(SphereConstraint {
                 sphere,
                 keepout: Keepout::Table(table.height),
+                obstacle: None,
             });
         }
     }

@@ -224,8 +224,8 @@ impl Mpc {
     }
 
     /// Linearises the prediction along the speeds `u_bar` from `q_meas`, towards the predicted
-    /// references.
-    fn linearise(&mut self, q_meas: &JointVector, u_bar: &[JointVector]) {
+    /// references, away from the obstacles where `now` predicts them.
+    fn linearise(&mut self, q_meas: &JointVector, u_bar: &[JointVector], now: &Scene) {
         let tool = self.arm.tool_link();
         let mut q = *q_meas;
         for (k, stage) in self.stages.iter_mut().enumerate() {
@@ -238,7 +238,9 @@ impl Mpc {
             stage.jacobian = self.arm.point_jacobian(&self.pose, tool, &p);
             stage.target = self.targets[k];
             stage.margins.clear();
+            let ahead = (k + 1) as f64 * self.period;
             for constraint in &self.constraints {
+                let constraint = constraint.predicted(now, ahead);
                 let sphere = &self.cover.spheres()[constraint.sphere];
                 let center = self.pose.link(sphere.link) * sphere.center;
                 let radius = sphere.radius + self.params.safety_margin_m;
@@ -254,7 +256,7 @@ impl Mpc {
     }
 
     /// One tick of SQP: a plan, or `None` when the QP failed.
-    fn solve(&mut self, q_meas: &JointVector, u_prev: &JointVector) -> Option<(Vec<JointVector>, bool)> {
+    fn solve(&mut self, q_meas: &JointVector, u_prev: &JointVector, now: &Scene) -> Option<(Vec<JointVector>, bool)> {
         let n = self.params.horizon;
         // Warm start: the previous plan shifted by one step, its last speed held.
         let mut u_bar = std::mem::take(&mut self.warm_start);
@@ -264,7 +266,7 @@ impl Mpc {
         u_bar.resize(n, hold);
         let mut relaxed = false;
         for _ in 0..self.params.sqp_iterations.max(1) {
-            self.linearise(q_meas, &u_bar);
+            self.linearise(q_meas, &u_bar, now);
             self.counters.qps += 1;
             let solution = match self.qp.solve(q_meas, u_prev, &self.stages) {
                 Ok(solution) => solution,
@@ -313,8 +315,11 @@ impl Controller for Mpc {
             *target = self.predictor.predict(&velocity, k + 1);
         }
         let u_prev = self.u_prev.unwrap_or(obs.qd);
+        for constraint in &mut self.constraints {
+            constraint.observe(obs.scene);
+        }
 
-        let command = match self.solve(&obs.q, &u_prev) {
+        let command = match self.solve(&obs.q, &u_prev, obs.scene) {
             Some((plan, relaxed)) => {
                 self.counters.relaxed += usize::from(relaxed);
                 self.plan = plan.into();

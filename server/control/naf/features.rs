@@ -1,48 +1,141 @@
-//! What the policy sees of the state x = {q, p_e, p_d, O} (eq. 24): the joints, the tool and
-//! reference positions, their difference (redundant, but it spares the network learning a
-//! subtraction), and the obstacle, as the box centre (the paper kept feeding the box centre
-//! although its box did not move). 18 numbers, normalised with fixed statistics stored with the
-//! policy.
+//! What the policy sees of the state x = {q, p_e, p_d, O} (eq. 24), in one of two layouts a
+//! policy file names ([`FeatureLayout`]):
+//!
+//! - `paper` (18 numbers): the joints, the tool and reference positions, their difference
+//!   (redundant, but it spares the network learning a subtraction), and the obstacle as the
+//!   first box's centre (the paper kept feeding the box centre although its box did not move).
+//!   A policy trained on the paper's scene; it cannot see a second box.
+//! - `scene` (15 + 3 × 13 numbers): the same 15 of the arm and the reference, then
+//!   [`BOX_SLOTS`] fixed slots for the boxes nearest the tool, each with a presence flag, the
+//!   box's centre, half-extents and velocity, and the offset from its nearest point to the tool.
+//!   Empty slots hold the normalisation's means (they normalise to zeros, flag 0). What the
+//!   scene-aware policy (issue 20) is trained on: random scenes, some moving.
+//!
+//! Normalised with fixed statistics stored with the policy ([`normalisation`]).
 
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
+use serde::{Deserialize, Serialize};
 
 use crate::control::Observation;
 use crate::robot::JointVector;
+use crate::scene::Scene;
 
-/// Length of the feature vector.
+/// Which features a policy was trained on (`features` in `policy.json`; `paper` when absent, as
+/// in every policy made before the scene-aware layout existed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FeatureLayout {
+    #[default]
+    Paper,
+    Scene,
+}
+
+/// Numbers of the arm and the reference: q, p_e, p_d, p_d − p_e.
+const ARM_FEATURES: usize = 15;
+/// Box slots of the `scene` layout.
+pub const BOX_SLOTS: usize = 3;
+/// Numbers per slot: presence, centre, half-extents, velocity, tool offset from the box.
+const SLOT_FEATURES: usize = 13;
+
+/// Length of the paper's feature vector.
 pub const FEATURES: usize = 18;
 
-/// The raw features of an observation; `obstacle` is the box centre (the origin with no box).
-pub fn features(q: &JointVector, p_e: &Point3<f64>, p_d: &Point3<f64>, obstacle: &Point3<f64>) -> [f32; FEATURES] {
-    let mut out = [0.0f32; FEATURES];
-    let error = p_d - p_e;
-    let values = q
-        .iter()
-        .chain(p_e.iter())
-        .chain(p_d.iter())
-        .chain(error.iter())
-        .chain(obstacle.iter());
-    for (slot, v) in out.iter_mut().zip(values) {
-        *slot = *v as f32;
-    }
-    out
-}
+/// The middle of the workspace in front of the robot (m) and the spread positions are scaled by.
+const WORKSPACE: [f32; 3] = [0.45, 0.15, 0.25];
+const POSITION_SCALE: f32 = 0.3;
+/// Scales of the tracking error (m), of box half-extents (m), of box speeds (m/s) and of the
+/// tool's offset from a box (m).
+const ERROR_SCALE: f32 = 0.1;
+const HALF_EXTENT_SCALE: f32 = 0.1;
+const SPEED_SCALE: f32 = 0.2;
+const OFFSET_SCALE: f32 = 0.3;
 
-/// The features of a controller observation.
-pub fn of_observation(obs: &Observation<'_>) -> [f32; FEATURES] {
-    let obstacle = obs.scene.boxes.first().map_or(Point3::origin(), |b| b.center);
-    features(&obs.q, &obs.p_e, &obs.p_d, &obstacle)
-}
-
-/// Fixed normalisation: joints around `home` with 1 rad scale, positions around the middle
-/// of the workspace in front of the robot with 0.3 m scale, the tracking error with 0.1 m.
-pub fn normalisation(home: &JointVector) -> (Vec<f32>, Vec<f32>) {
-    let workspace = [0.45f32, 0.15, 0.25];
-    let mut mean: Vec<f32> = home.iter().map(|v| *v as f32).collect();
-    let mut scale = vec![1.0f32; 6];
-    for (centre, spread) in [(workspace, 0.3f32), (workspace, 0.3), ([0.0; 3], 0.1), (workspace, 0.3)] {
-        mean.extend(centre);
-        scale.extend([spread; 3]);
+impl FeatureLayout {
+    /// Length of the feature vector.
+    pub const fn len(self) -> usize {
+        match self {
+            Self::Paper => FEATURES,
+            Self::Scene => ARM_FEATURES + BOX_SLOTS * SLOT_FEATURES,
+        }
     }
-    (mean, scale)
+
+    /// The raw features of the arm at `q` with its tool at `p_e`, the reference `p_d` and the
+    /// scene `now` (at this instant), into `out` (cleared first; no allocation once it has grown).
+    pub fn write(self, q: &JointVector, p_e: &Point3<f64>, p_d: &Point3<f64>, now: &Scene, out: &mut Vec<f32>) {
+        out.clear();
+        let error = p_d - p_e;
+        let arm = q.iter().chain(p_e.iter()).chain(p_d.iter()).chain(error.iter());
+        out.extend(arm.map(|v| *v as f32));
+        match self {
+            Self::Paper => {
+                let obstacle = now.boxes.first().map_or(Point3::origin(), |b| b.center);
+                out.extend(obstacle.iter().map(|v| *v as f32));
+            }
+            Self::Scene => {
+                // The boxes nearest the tool, nearest first.
+                let mut nearest: [(f64, usize); crate::scene::MAX_BOXES] =
+                    [(f64::INFINITY, usize::MAX); crate::scene::MAX_BOXES];
+                for (slot, (i, b)) in nearest.iter_mut().zip(now.boxes.iter().enumerate()) {
+                    *slot = (b.distance_and_direction(p_e).0, i);
+                }
+                nearest.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+                for &(_, i) in nearest.iter().take(BOX_SLOTS) {
+                    match now.boxes.get(i) {
+                        Some(b) => {
+                            let (distance, direction) = b.distance_and_direction(p_e);
+                            let offset: Vector3<f64> = direction * distance;
+                            out.push(1.0);
+                            let half = b.half_extents();
+                            let values = b
+                                .center
+                                .iter()
+                                .chain(half.iter())
+                                .chain(b.velocity.iter())
+                                .chain(offset.iter());
+                            out.extend(values.map(|v| *v as f32));
+                        }
+                        None => {
+                            out.push(0.0);
+                            out.extend(WORKSPACE);
+                            out.extend([0.0; 9]);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// The raw features of a controller observation.
+    pub fn of_observation(self, obs: &Observation<'_>, out: &mut Vec<f32>) {
+        self.write(&obs.q, &obs.p_e, &obs.p_d, obs.scene, out);
+    }
+
+    /// Fixed normalisation (mean, scale): joints around `home` with 1 rad scale, positions
+    /// around the middle of the workspace with 0.3 m, the tracking error with 0.1 m; a slot's
+    /// flag as it is, half-extents with 0.1 m, speeds with 0.2 m/s, offsets with 0.3 m.
+    pub fn normalisation(self, home: &JointVector) -> (Vec<f32>, Vec<f32>) {
+        let mut mean: Vec<f32> = home.iter().map(|v| *v as f32).collect();
+        let mut scale = vec![1.0f32; 6];
+        let mut add = |centre: &[f32], spread: f32| {
+            mean.extend(centre);
+            scale.extend(std::iter::repeat_n(spread, centre.len()));
+        };
+        add(&WORKSPACE, POSITION_SCALE);
+        add(&WORKSPACE, POSITION_SCALE);
+        add(&[0.0; 3], ERROR_SCALE);
+        match self {
+            Self::Paper => add(&WORKSPACE, POSITION_SCALE),
+            Self::Scene => {
+                for _ in 0..BOX_SLOTS {
+                    // The presence flag, as it is.
+                    add(&[0.0], 1.0);
+                    add(&WORKSPACE, POSITION_SCALE);
+                    add(&[0.0; 3], HALF_EXTENT_SCALE);
+                    add(&[0.0; 3], SPEED_SCALE);
+                    add(&[0.0; 3], OFFSET_SCALE);
+                }
+            }
+        }
+        (mean, scale)
+    }
 }

@@ -21,7 +21,9 @@ use crate::robot::JointVector;
 
 /// The deployed NAF policy as a controller: u = μ(x) (eq. 35).
 pub struct NafController {
+    name: &'static str,
     policy: Policy,
+    features: Vec<f32>,
     action: Vec<f32>,
 }
 
@@ -33,19 +35,32 @@ impl NafController {
         // 0.3 ms cold against 0.8 µs warm).
         let inputs = policy.config().feature_mean.clone();
         policy.act(&inputs, &mut action);
-        Self { policy, action }
+        Self {
+            name: "drl",
+            features: inputs,
+            policy,
+            action,
+        }
+    }
+}
+
+impl NafController {
+    /// The same controller under another name (`drl-scene` for the scene-aware policy).
+    pub fn named(self, name: &'static str) -> Self {
+        Self { name, ..self }
     }
 }
 
 impl Controller for NafController {
     fn name(&self) -> &str {
-        "drl"
+        self.name
     }
 
     fn reset(&mut self) {}
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
-        self.policy.act(&features::of_observation(obs), &mut self.action);
+        self.policy.config().features.of_observation(obs, &mut self.features);
+        self.policy.act(&self.features, &mut self.action);
         JointVector::from_iterator(self.action.iter().map(|v| f64::from(*v)))
     }
 }

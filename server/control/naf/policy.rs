@@ -5,6 +5,7 @@
 //! (architecture, normalisation, action limits, provenance).
 
 use super::checkpoint::{Arrays, decode_arrays, encode_arrays};
+use super::features::FeatureLayout;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -45,6 +46,10 @@ pub struct PolicyBytes {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PolicyConfig {
+    /// What an arm's policy sees of the state (`paper` when absent: every policy made before
+    /// the scene-aware layout; [`Policy::check_arm_features`] checks it fits).
+    #[serde(default)]
+    pub features: FeatureLayout,
     /// Input, hidden and output widths of the μ network, e.g. [18, 128, 128, 6].
     pub layers: Vec<usize>,
     /// Feature normalisation: x_n = (x − mean) / scale.
@@ -82,6 +87,22 @@ impl Policy {
 
     pub fn config(&self) -> &PolicyConfig {
         &self.config
+    }
+
+    /// That the network takes the features its configuration names, as a policy for the arm
+    /// must (another environment's policy, e.g. Pendulum's, does not).
+    pub fn check_arm_features(&self, origin: &str) -> Result<(), PolicyError> {
+        let (layout, inputs) = (self.config.features, self.config.layers[0]);
+        if inputs == layout.len() {
+            return Ok(());
+        }
+        Err(PolicyError::Config {
+            path: format!("{origin}/{POLICY_CONFIG_FILE}"),
+            message: format!(
+                "the {layout:?} features are {} numbers; the network takes {inputs}",
+                layout.len()
+            ),
+        })
     }
 
     /// The weights, layer by layer.

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::average::PolicyAverage;
 use super::checkpoint::CheckpointError;
+use super::features::FeatureLayout;
 use super::network::{NafLearner, UpdateParams};
 use super::noise::OrnsteinUhlenbeck;
 use super::policy::{Policy, PolicyBytes, PolicyConfig};
@@ -142,6 +143,11 @@ pub trait Environment {
     fn action_limit(&self) -> Vec<f32>;
     /// Fixed normalisation of the features: (mean, scale).
     fn normalisation(&self) -> (Vec<f32>, Vec<f32>);
+
+    /// The arm's features the observations are (the paper's for any other environment).
+    fn feature_layout(&self) -> FeatureLayout {
+        FeatureLayout::Paper
+    }
     /// Plays episode `index`, asking `act` for the action from the raw features each step.
     /// Transitions hold raw features and the action actually applied.
     fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult;
@@ -207,6 +213,7 @@ impl Trainer {
             noise: OrnsteinUhlenbeck::new(limit.len(), params.ou_theta, params.ou_sigma),
             rng: ChaCha8Rng::seed_from_u64(seed),
             config: PolicyConfig {
+                features: env.feature_layout(),
                 layers: [&[dim][..], &hidden, &[limit.len()]].concat(),
                 feature_mean: mean,
                 feature_scale: scale,

@@ -22,6 +22,7 @@ use std::time::{Duration, Instant};
 use super::codec::{self, Direction, Package, Recipe, Value};
 use crate::link::{ArmState, CommandLimiter, Halt, Intervention, LinkError, RobotLink};
 use crate::robot::{JointLimits, JointVector};
+use crate::scene::Scene;
 use crate::sync::lock;
 
 /// The fields read from the controller.
@@ -89,6 +90,9 @@ pub trait CommandFilter: Send {
 
     /// What it did since the current period began.
     fn intervention(&self) -> Option<Intervention>;
+
+    /// The obstacles where they are as the period begins (see [`RobotLink::observe_scene`]).
+    fn observe_scene(&mut self, _now: &Scene) {}
 }
 
 /// A filtered command that differs from the last line by less than this (rad/s, any joint) is
@@ -500,6 +504,12 @@ impl RobotLink for RtdeLink {
 
     fn intervention(&self) -> Option<Intervention> {
         lock(&self.commanding).filter.as_ref()?.intervention()
+    }
+
+    fn observe_scene(&mut self, now: &Scene) {
+        if let Some(filter) = lock(&self.commanding).filter.as_mut() {
+            filter.observe_scene(now);
+        }
     }
 
     /// The filter's figures, with how the state stream kept up under `packets`.
