@@ -162,6 +162,10 @@ pub struct Episode<'a> {
     scene: Scene,
     /// The scene at the current tick's time ([`Scene::at`]).
     now: Scene,
+    /// The same, each box moving at its mean velocity over the coming period (its chord to
+    /// where it will be at the next tick): what a filter in the link moves the boxes by between
+    /// ticks, exact at both ends of the period even where a path turns within it.
+    over_period: Scene,
     /// The velocity of a box the operator is dragging, and until when it holds (s).
     dragged: Vec<Option<(Vector3<f64>, f64)>>,
 }
@@ -188,6 +192,7 @@ impl<'a> Episode<'a> {
             deadline: None,
             overruns: 0,
             now: scene.at(0.0),
+            over_period: scene.at(0.0),
             dragged: vec![None; scene.boxes.len()],
             scene,
         }
@@ -246,11 +251,11 @@ impl<'a> Episode<'a> {
     /// velocity while that holds.
     fn place_scene(&mut self, t: f64) {
         self.scene.place_at(t, &mut self.now);
-        for (b, drag) in self.now.boxes.iter_mut().zip(&mut self.dragged) {
-            match *drag {
-                Some((velocity, until)) if t < until => b.velocity = velocity,
-                Some(_) => *drag = None,
-                None => {}
+        for (b, drag) in self.now.boxes.iter_mut().zip(&self.dragged) {
+            if let Some((velocity, until)) = *drag
+                && t < until
+            {
+                b.velocity = velocity;
             }
         }
     }
@@ -271,8 +276,26 @@ impl<'a> Episode<'a> {
     ) -> Result<StepRecord, EpisodeError> {
         let period = self.setup.period();
         let k = self.steps;
-        self.place_scene(self.time());
-        self.link.observe_scene(&self.now);
+        let t = self.time();
+        self.place_scene(t + period);
+        self.over_period.clone_from(&self.now);
+        self.place_scene(t);
+        for ((chord, now), described) in self
+            .over_period
+            .boxes
+            .iter_mut()
+            .zip(&self.now.boxes)
+            .zip(&self.scene.boxes)
+        {
+            // A dragged box has no description ahead: its drag's velocity is the best guess.
+            chord.velocity = if described.moves() {
+                (chord.center - now.center) / period
+            } else {
+                now.velocity
+            };
+            chord.center = now.center;
+        }
+        self.link.observe_scene(&self.over_period);
         let observation = Observation {
             t: k as f64 * period,
             q: self.state.q,

@@ -14,8 +14,8 @@
 //! h_i is the exact distance from sphere i (its centre c, radius r) to the table plane or an
 //! axis-aligned box, minus r; ∇h_i = n_iᵀ J_c with n_i the unit direction from the obstacle's
 //! nearest point to c and J_c the centre's point Jacobian. A box that moves at velocity v changes
-//! h by itself, ∂h/∂t = −n_i · v, so its row asks for that much more: ∇h_i · u ≥ −α (h_i − margin)
-//! + n_i · v (the arm gives way to a box coming at it); between the scene's updates (once a
+//! h by itself, ∂h/∂t = −n_i · v, so its row asks for that much more, ∇h_i · u ≥ −α (h_i − margin)
+//! plus n_i · v (the arm gives way to a box coming at it); between the scene's updates (once a
 //! control period) each box is where its velocity takes it. β makes a correction that changes the
 //! tool's velocity cost more than one in the null space, so the tool stays on the operator's path
 //! as long as the arm can keep it there, and the arm slides along an obstacle instead of stopping.
@@ -151,6 +151,11 @@ const SLACK_QUADRATIC: f64 = 1.0;
 /// the row is in the QP well before it binds.
 const APPROACH_WATCH: f64 = 0.5;
 
+/// How far ahead (s) a moving box's approach is met: the barrier keeps the way it covers in this
+/// time as extra clearance, so that the arm begins to move aside before the box is at the margin
+/// (its joints need time to reach the box's speed).
+const MOVING_LEAD_S: f64 = 0.3;
+
 /// Below this ‖∇h‖ (m/rad) a pair cannot be changed by the joints at this configuration.
 const MIN_GRADIENT: f64 = 1e-6;
 
@@ -232,8 +237,15 @@ impl Shield {
                     continue;
                 }
                 min_h = min_h.min(h);
-                let bound = -p.alpha * (h - p.margin_m) + closing_speed;
-                let approached = gradient.dot(u_nom).min(gradient.dot(u_prev)) < APPROACH_WATCH * bound;
+                // A box coming at the sphere is kept farther off, by the way it covers in
+                // [`MOVING_LEAD_S`]: the arm starts to give way while it still can.
+                let margin = p.margin_m + closing_speed.max(0.0) * MOVING_LEAD_S;
+                let allowed = -p.alpha * (h - margin);
+                let bound = allowed + closing_speed;
+                // Watched once h falls (the arm's motion and the box's together) faster than the
+                // share of the rate the barrier allows.
+                let approached =
+                    gradient.dot(u_nom).min(gradient.dot(u_prev)) - closing_speed < APPROACH_WATCH * allowed;
                 if h < p.activation_m || approached {
                     self.rows.push((gradient, bound));
                     self.row_spheres.push(index);

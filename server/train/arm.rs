@@ -142,7 +142,7 @@ impl Controller for Exploring<'_> {
     }
     fn reset(&mut self) {}
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
-        let mut x = Vec::with_capacity(self.layout.len());
+        let mut x = Vec::with_capacity(self.layout.width());
         self.layout.of_observation(obs, &mut x);
         let u = (self.act)(&x);
         self.seen.push(x);
@@ -159,7 +159,7 @@ struct EnvironmentState {
 
 impl Environment for ArmEnvironment {
     fn observation_dim(&self) -> usize {
-        self.layout().len()
+        self.layout().width()
     }
 
     fn feature_layout(&self) -> FeatureLayout {
@@ -224,7 +224,7 @@ impl Environment for ArmEnvironment {
         // The last x_{k+1}, in the scene as it is at that time (offline, the scene's clock is the
         // steps').
         seen.extend(last_reached.map(|(q, p_e, p_d, t)| {
-            let mut x = Vec::with_capacity(layout.len());
+            let mut x = Vec::with_capacity(layout.width());
             layout.write(&q, &p_e, &p_d, &setup.scene.at(t), &mut x);
             x
         }));

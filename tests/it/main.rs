@@ -14,6 +14,7 @@ mod kinematics;
 mod layers;
 mod limits;
 mod live;
+mod moving;
 mod mpc;
 mod naf;
 mod pendulum;

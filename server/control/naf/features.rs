@@ -52,7 +52,7 @@ const OFFSET_SCALE: f32 = 0.3;
 
 impl FeatureLayout {
     /// Length of the feature vector.
-    pub const fn len(self) -> usize {
+    pub const fn width(self) -> usize {
         match self {
             Self::Paper => FEATURES,
             Self::Scene => ARM_FEATURES + BOX_SLOTS * SLOT_FEATURES,

@@ -93,14 +93,14 @@ impl Policy {
     /// must (another environment's policy, e.g. Pendulum's, does not).
     pub fn check_arm_features(&self, origin: &str) -> Result<(), PolicyError> {
         let (layout, inputs) = (self.config.features, self.config.layers[0]);
-        if inputs == layout.len() {
+        if inputs == layout.width() {
             return Ok(());
         }
         Err(PolicyError::Config {
             path: format!("{origin}/{POLICY_CONFIG_FILE}"),
             message: format!(
                 "the {layout:?} features are {} numbers; the network takes {inputs}",
-                layout.len()
+                layout.width()
             ),
         })
     }
