@@ -29,6 +29,16 @@ pub enum ClientMessage {
     },
     /// Give control up.
     Release,
+    /// Drag a box of the scene while a session runs: `{"type": "move_box", "name": …, "center":
+    /// [x, y, z]}`. Every lane sees it there from its next tick, moving at the drag's velocity;
+    /// the session goes on. `done` (the drag let go) also keeps it there for the next session.
+    #[serde(rename = "move_box")]
+    MoveBox {
+        name: String,
+        center: [f64; 3],
+        #[serde(default)]
+        done: bool,
+    },
 }
 
 impl ClientMessage {

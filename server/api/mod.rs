@@ -155,6 +155,7 @@ impl Console {
             operator: Arc::new(Mutex::new(Operator {
                 target: setup.arm.tool_position(&home),
                 last_heartbeat: None,
+                placed: Default::default(),
             })),
             setup: RwLock::new(setup),
             controllers: RwLock::new(controllers),
@@ -204,6 +205,9 @@ impl Console {
                     .ok_or_else(|| ApiError::UnknownTrace(id.clone()))?,
             ),
         };
+        // A session starts in the scene as the console holds it (drags that were let go are in
+        // it): none of the last session's drags is replayed.
+        lock(&self.operator).placed = Default::default();
         if let SourceSpec::Live = spec.source {
             // A new live session starts where the operator's target was left, at home.
             let setup = read(&self.setup);
@@ -307,6 +311,42 @@ impl Console {
         };
         let _ = self.frames.send(event.to_text());
         Ok(scene)
+    }
+
+    /// The operator drags box `name` to `center` in the running session (every lane sees it
+    /// there from its next tick); `done`, the drag let go, also keeps it there in the console's
+    /// scene for the next session, without restarting this one.
+    pub fn move_box(&self, name: &str, center: nalgebra::Point3<f64>, done: bool, now: Instant) -> Result<(), String> {
+        if !center
+            .iter()
+            .all(|c| c.is_finite() && c.abs() <= crate::scene::MAX_BOX_OFFSET_M)
+        {
+            return Err(format!(
+                "box `{name}`: centre {:?} must be finite and within {} m of the base along each axis; ignored",
+                center.coords.as_slice(),
+                crate::scene::MAX_BOX_OFFSET_M
+            ));
+        }
+        let setup = read(&self.setup).clone();
+        let index = setup
+            .scene
+            .boxes
+            .iter()
+            .position(|b| b.name == name)
+            .ok_or_else(|| format!("the scene has no box `{name}`; ignored"))?;
+        lock(&self.operator).placed.place(index, center, now);
+        if done {
+            let mut scene = (*setup.scene).clone();
+            let b = &mut scene.boxes[index];
+            b.center = center;
+            b.velocity = nalgebra::Vector3::zeros();
+            b.path = None;
+            let setup = setup.with_scene(scene);
+            let controllers = read(&self.controllers).with_plant(setup.plant());
+            *write(&self.controllers) = controllers;
+            *write(&self.setup) = setup;
+        }
+        Ok(())
     }
 
     /// A number for the next websocket client's name (`client N`).

@@ -272,6 +272,14 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
                 console.authority().release(&lease);
             }
         }
+        ClientMessage::MoveBox { name, center, done } => {
+            // Drags share the targets' rate limit: both are streams of a pointer's motion.
+            if !client.spend(now) && !done {
+                return Ok(None);
+            }
+            operate(console, client, now)?;
+            console.move_box(&name, Point3::from(center), done, now)?;
+        }
         ClientMessage::Session { command, t, speed } => {
             operate(console, client, now)?;
             console

@@ -44,6 +44,9 @@ pub struct LaneFrame {
     /// The cover spheres whose barriers bound this tick's command, as drawn: world-frame
     /// centre and radius (m). Empty when the shield let the command pass.
     pub shield_spheres: Vec<[f64; 4]>,
+    /// Where each box of the scene is at this tick (m), in the scene's order: boxes move along
+    /// their paths and where the operator drags them.
+    pub box_centers: Vec<Point3<f64>>,
     /// Set when the lane's link failed; the lane then stops.
     pub error: Option<String>,
 }
@@ -88,6 +91,7 @@ pub(super) fn spawn_lane(
         overruns: 0,
         shielded,
         shield_spheres: Vec::new(),
+        box_centers: setup.scene.boxes.iter().map(|b| b.center).collect(),
         error: None,
     }));
     let controller = context.controllers.build_real_time(kind);
@@ -145,7 +149,21 @@ fn run_lane(
     let table_height = setup.scene.table.map(|t| t.height);
     let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(period);
     let mut tally = Tally::running();
+    let mut placed_seen = 0;
     while let Ok(order) = inbox.recv() {
+        // Boxes the operator dragged since the last tick.
+        let placed = {
+            let operator = lock(&operator);
+            (operator.placed.generation != placed_seen).then(|| operator.placed.clone())
+        };
+        if let Some(placed) = placed {
+            for (index, p) in placed.boxes.iter().enumerate() {
+                if let Some(p) = p.filter(|p| p.generation > placed_seen) {
+                    episode.place_box(index, p.center, p.velocity);
+                }
+            }
+            placed_seen = placed.generation;
+        }
         // A halted session only stops; an order that waited two periods (the lane was connecting,
         // or stalled) is out of date and is not executed late.
         if order.hold || halt.is_set() || order.issued.elapsed() > stale_after {
@@ -161,6 +179,8 @@ fn run_lane(
                         ..held
                     };
                     f.held = true;
+                    f.box_centers.clear();
+                    f.box_centers.extend(episode.scene_now().boxes.iter().map(|b| b.center));
                 }
                 Err(e) => {
                     lock(&frame).error = Some(e.to_string());
@@ -191,6 +211,8 @@ fn run_lane(
                 f.figures = tally.figures();
                 f.overruns = episode.overruns();
                 f.held = false;
+                f.box_centers.clear();
+                f.box_centers.extend(episode.scene_now().boxes.iter().map(|b| b.center));
             }
             Err(e) => {
                 lock(&frame).error = Some(e.to_string());

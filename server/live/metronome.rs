@@ -76,8 +76,10 @@ impl Metronome {
                 break;
             }
             let now = Instant::now();
-            let operator = *lock(&self.operator);
-            let operator_active = operator.active(now);
+            let (operator_target, operator_active) = {
+                let operator = lock(&self.operator);
+                (operator.target, operator.active(now))
+            };
             // This tick's reference, and whether the arms are held.
             let (order, status) = {
                 let mut p = lock(&self.playback);
@@ -89,7 +91,7 @@ impl Metronome {
                     None => {
                         // Whoever sent it, the target is moved into the workspace and reached at
                         // no more than the speed limit.
-                        let target = self.targets.clamp_to_workspace(&operator.target, self.table_height);
+                        let target = self.targets.clamp_to_workspace(&operator_target, self.table_height);
                         let from = self.reference.map_or(target, |(_, last)| last);
                         let p_d = step_towards(&from, &target, max_step);
                         self.reference = Some((p.ref_t, p_d));

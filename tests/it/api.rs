@@ -378,3 +378,64 @@ async fn the_scene_can_be_replaced_and_a_bad_one_is_refused() {
         "a refused scene changes nothing"
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
+    let addr = start_server().await;
+    let mut socket = websocket(addr).await;
+    let spec = json!({ "lanes": ["mpc", "direct"], "source": { "kind": "trace", "id": "set1:0" } });
+    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
+    assert_eq!(status, 201, "{session}");
+    let id = session["id"].clone();
+    let mut tick = next(&mut socket, "tick").await;
+    while tick["session"]["id"] != id {
+        tick = next(&mut socket, "tick").await;
+    }
+    let home = json!([0.45, 0.15, 0.15]);
+    assert_eq!(tick["lanes"][0]["box_centers"][0], home);
+    // Dragged in two moves, then let go: every lane has it there, the session goes on.
+    for (center, done) in [([0.45, 0.05, 0.15], false), ([0.45, -0.05, 0.15], true)] {
+        send(
+            &mut socket,
+            json!({ "type": "move_box", "name": "box", "center": center, "done": done }),
+        )
+        .await;
+    }
+    let wanted = json!([0.45, -0.05, 0.15]);
+    let dragged = Instant::now();
+    while tick["lanes"][1]["box_centers"][0] != wanted {
+        assert!(
+            dragged.elapsed() < Duration::from_secs(1),
+            "the drag never arrived: {tick}"
+        );
+        tick = next(&mut socket, "tick").await;
+    }
+    assert_eq!(tick["lanes"][0]["box_centers"][0], wanted);
+    assert_eq!(tick["session"]["id"], id, "the same session");
+    let (_, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
+    assert_eq!(
+        scene["box"][0]["center"], wanted,
+        "let go: the next session's scene too"
+    );
+    // Bad drags are refused with what and why; the box stays.
+    for (bad, says) in [
+        (
+            json!({ "type": "move_box", "name": "nothing", "center": [0.4, 0.0, 0.1] }),
+            "no box `nothing`",
+        ),
+        (
+            json!({ "type": "move_box", "name": "box", "center": [40.0, 0.0, 0.1] }),
+            "within 3 m",
+        ),
+        (
+            json!({ "type": "move_box", "name": "box", "center": "here" }),
+            "cannot understand",
+        ),
+    ] {
+        send(&mut socket, bad).await;
+        let error = next(&mut socket, "error").await;
+        assert!(error["message"].as_str().is_some_and(|m| m.contains(says)), "{error}");
+    }
+    let tick = next(&mut socket, "tick").await;
+    assert_eq!(tick["lanes"][0]["box_centers"][0], wanted);
+}

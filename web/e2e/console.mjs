@@ -253,6 +253,24 @@ try {
   await page.waitForFunction(() => window.consoleState.snapshot().plotted > 5, null, { timeout: 5000 });
   const restarted = await page.evaluate(() => window.consoleState.snapshot());
   restarted.frame.lanes.forEach((l, lane) => close(restarted.drawn.tools[lane], l.p_e, `lane ${lane} tool0 after the scene change`));
+  // A box that moves is drawn where the stream has it at each tick, not where the scene file
+  // put it.
+  const crossing = structuredClone(served);
+  crossing.box[1].velocity = [0, 0.1, 0];
+  const putMoving = await page.evaluate(async (body) => {
+    const headers = window.consoleState.headers({ "content-type": "application/json" });
+    return (await fetch("/api/scene", { method: "PUT", headers, body: JSON.stringify(body) })).status;
+  }, crossing);
+  assert.equal(putMoving, 200);
+  const start = crossing.box[1].center[1];
+  await page.waitForFunction(
+    (y) => (window.consoleState.snapshot().frame?.lanes[0]?.box_centers[1]?.[1] ?? y) > y + 0.02,
+    start,
+    { timeout: 5000 },
+  );
+  const movingState = await page.evaluate(() => window.consoleState.snapshot());
+  movingState.frame.lanes[0].box_centers.forEach((c, i) => close(movingState.drawn.boxes[i].center, c, `moving scene: box ${i}`));
+  assert.ok(movingState.drawn.boxes[1].center[1] > start + 0.02, "the moving box is drawn moved");
   await second.close();
 
   // Live teleop: one key press moves the reference one small step from where it was.
@@ -380,7 +398,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

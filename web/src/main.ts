@@ -114,7 +114,14 @@ class Console {
     this.view.setScene(scene);
     this.sceneEditor.show(scene);
     this.view.onTargetDragged = (p) => this.moveTo(p);
-    this.view.onSceneEdited = (s) => void this.applyScene(s);
+    // A dragged box moves in the running session at once (`move_box`); with none running, the
+    // edited scene is applied when the box is let go.
+    this.view.onSceneEdited = (s) => {
+      if (!this.sessionRunning()) void this.applyScene(s);
+    };
+    this.view.onBoxDragged = (name, center, done) => {
+      if (this.sessionRunning()) this.send({ type: "move_box", name, center, done });
+    };
     this.sceneEditor.onApply = (s) => void this.applyScene(s);
     this.sceneEditor.onDragging = (on) => this.view.setEditing(on);
     this.summary.onVisibility = (visible) => visible.forEach((v, i) => this.view.setLaneVisible(i, v));
@@ -166,6 +173,12 @@ class Console {
   /// Whether this page may move the target: it holds control, or may take it (no token, nobody else).
   private mayDrive(): boolean {
     return this.lease !== null || (!this.tokenRequired && !this.operatorElsewhere);
+  }
+
+  /// A session is running (its arms follow): box drags go to it live.
+  private sessionRunning(): boolean {
+    const state = this.session?.state;
+    return state !== undefined && state !== "finished" && state !== "stopped" && !this.session?.estop;
   }
 
   private live(): boolean {
@@ -576,6 +589,8 @@ class Console {
       this.view.setArm(i, l.q, l.d_o, l.collision, playing);
       this.view.setConstraining(i, l.shield_spheres);
     });
+    // Every lane runs in the same scene at the same tick: the first lane's boxes are the scene's.
+    if (frame.lanes[0]) this.view.setBoxCenters(frame.lanes[0].box_centers);
     if (playing) this.plots.push(frame);
     this.summary.update(frame);
     const s = frame.session;

@@ -42,6 +42,9 @@ export interface LaneFrame {
   intervention: Intervention | null;
   /** The cover spheres whose barriers bound this tick's command: [x, y, z, radius] (m). */
   shield_spheres: number[][];
+  /** Where each box of the scene is this tick (m), in the scene's order: boxes move along their
+   *  paths and where the operator drags them. */
+  box_centers: Vec3[];
   error: string | null;
 }
 
@@ -140,7 +143,18 @@ export interface UploadError {
 
 export interface Scene {
   table: { height: number } | null;
-  box: { name: string; center: Vec3; size: Vec3 }[];
+  box: SceneBox[];
+}
+
+/** A box of the scene: its centre at t = 0, and how it moves (neither: it stands still). */
+export interface SceneBox {
+  name: string;
+  center: Vec3;
+  size: Vec3;
+  /** Constant velocity (m/s) from `center`. */
+  velocity?: Vec3;
+  /** A scripted path from `center`: centres at times (s), then hold or back-and-forth. */
+  path?: { waypoints: { t: number; center: Vec3 }[]; then: "hold" | "back-and-forth" };
 }
 
 export interface Model {

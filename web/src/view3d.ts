@@ -124,6 +124,8 @@ export class View3d {
   onTargetDragged: (p: Vec3) => void = () => {};
   /// Called with the edited scene when a dragged box is let go.
   onSceneEdited: (scene: Scene) => void = () => {};
+  /// Called while a box is dragged, with its centre; `done` when it is let go.
+  onBoxDragged: (name: string, center: Vec3, done: boolean) => void = () => {};
 
   constructor(private readonly container: HTMLElement) {
     this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -159,6 +161,7 @@ export class View3d {
     this.boxGizmo = this.transformControls((dragging) => {
       if (!dragging) this.boxEdited();
     });
+    this.boxGizmo.addEventListener("objectChange", () => this.boxMoved(false));
     this.renderer.domElement.addEventListener("pointerdown", (e) => this.pick(e));
 
     new ResizeObserver(() => this.resize()).observe(container);
@@ -296,7 +299,34 @@ export class View3d {
     if (hit) this.boxGizmo.attach(hit.object);
   }
 
+  /// The box on the gizmo: its name and drawn centre (mm-rounded).
+  private draggedBox(): { index: number; name: string; center: Vec3 } | null {
+    const mesh = this.boxGizmo.object as THREE.Mesh | undefined;
+    if (!mesh || mesh.userData.box === undefined) return null;
+    const index = mesh.userData.box as number;
+    const name = this.sceneData.box[index]?.name;
+    if (name === undefined) return null;
+    const center = [mesh.position.x, mesh.position.y, mesh.position.z].map((v) => Math.round(v * 1000) / 1000) as Vec3;
+    return { index, name, center };
+  }
+
+  private boxMoved(done: boolean) {
+    const dragged = this.draggedBox();
+    if (dragged) this.onBoxDragged(dragged.name, dragged.center, done);
+  }
+
+  /// Moves the drawn boxes to where the stream has them this tick (all but the one the
+  /// operator is dragging, which stays under the pointer).
+  setBoxCenters(centers: Vec3[]) {
+    centers.forEach((c, i) => {
+      const mesh = this.boxMeshes[i];
+      if (!mesh || (this.boxGizmo.dragging && this.boxGizmo.object === mesh)) return;
+      mesh.position.set(c[0], c[1], c[2]);
+    });
+  }
+
   private boxEdited() {
+    this.boxMoved(true);
     const mesh = this.boxGizmo.object as THREE.Mesh | undefined;
     if (!mesh || mesh.userData.box === undefined) return;
     const scene = structuredClone(this.sceneData);
