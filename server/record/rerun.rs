@@ -106,8 +106,30 @@ pub struct RerunRecording {
     pose: ArmPose,
     /// Per link: some joint moves it (its pose is logged every step).
     moving: Vec<bool>,
+    /// The scene, when a box of it moves along a path or at a velocity: each step logs the
+    /// moving boxes where they are at its time (`None`: every box stands still, logged once).
+    moving_scene: Option<crate::scene::Scene>,
     /// A write or flush failed (a full disk, say).
     failed: std::cell::Cell<bool>,
+}
+
+/// A box's entity path, its solid body and its MPC ellipsoid (wireframe), where it is now.
+fn box_entities(b: &crate::scene::BoxObstacle) -> (String, Boxes3D, Ellipsoids3D) {
+    let h = b.half_extents();
+    let e = b.ellipsoid();
+    (
+        format!("world/obstacles/{}", b.name),
+        Boxes3D::from_centers_and_half_sizes([point(&b.center)], [[h.x as f32, h.y as f32, h.z as f32]])
+            .with_colors([color([120, 120, 120], 255)])
+            .with_fill_mode(FillMode::Solid)
+            .with_labels([b.name.as_str()]),
+        Ellipsoids3D::from_centers_and_half_sizes(
+            [point(&e.center)],
+            [[e.semi_axes.x as f32, e.semi_axes.y as f32, e.semi_axes.z as f32]],
+        )
+        .with_colors([color([200, 200, 200], 90)])
+        .with_fill_mode(FillMode::MajorWireframe),
+    )
 }
 
 impl Drop for RerunRecording {
@@ -271,6 +293,7 @@ impl RerunRecording {
             .collect();
         let recording = Self {
             failed: std::cell::Cell::new(false),
+            moving_scene: setup.scene.moves().then(|| (*setup.scene).clone()),
             moving,
             pose: arm.pose(&home),
             stream,
@@ -301,28 +324,13 @@ impl RerunRecording {
             )
             .map_err(&err)?;
         }
-        for b in &setup.scene.boxes {
-            let h = b.half_extents();
-            let entity = format!("world/obstacles/{}", b.name);
-            s.log_static(
-                entity.as_str(),
-                &Boxes3D::from_centers_and_half_sizes([point(&b.center)], [[h.x as f32, h.y as f32, h.z as f32]])
-                    .with_colors([color([120, 120, 120], 255)])
-                    .with_fill_mode(FillMode::Solid)
-                    .with_labels([b.name.as_str()]),
-            )
-            .map_err(&err)?;
-            let e = b.ellipsoid();
-            s.log_static(
-                format!("{entity}/ellipsoid").as_str(),
-                &Ellipsoids3D::from_centers_and_half_sizes(
-                    [point(&e.center)],
-                    [[e.semi_axes.x as f32, e.semi_axes.y as f32, e.semi_axes.z as f32]],
-                )
-                .with_colors([color([200, 200, 200], 90)])
-                .with_fill_mode(FillMode::MajorWireframe),
-            )
-            .map_err(&err)?;
+        // A box that moves is logged at every step instead ([`RerunRecording::step`]): static
+        // data would hide its motion.
+        for b in setup.scene.boxes.iter().filter(|b| !b.moves()) {
+            let (entity, body, ellipsoid) = box_entities(b);
+            s.log_static(entity.as_str(), &body).map_err(&err)?;
+            s.log_static(format!("{entity}/ellipsoid").as_str(), &ellipsoid)
+                .map_err(&err)?;
         }
         let reference = color([255, 150, 40], 255);
         s.log_static(
@@ -443,6 +451,16 @@ impl RerunRecording {
         let err = write_error(&self.path);
         s.set_duration_secs(TIMELINE, t);
         if with_reference {
+            if let Some(scene) = &self.moving_scene {
+                for b in scene.boxes.iter().filter(|b| b.moves()) {
+                    let (center, _) = b.placement_at(t);
+                    let placed = crate::scene::BoxObstacle { center, ..b.clone() };
+                    let (entity, body, ellipsoid) = box_entities(&placed);
+                    s.log(entity.as_str(), &body).map_err(&err)?;
+                    s.log(format!("{entity}/ellipsoid").as_str(), &ellipsoid)
+                        .map_err(&err)?;
+                }
+            }
             s.log("world/reference", &Points3D::new([point(&p_d)])).map_err(&err)?;
             self.trail.push_back((t, p_d));
             while self.trail.front().is_some_and(|(t0, _)| t - t0 > TRAIL_SECONDS) {
