@@ -70,6 +70,7 @@ struct DrlBench {
 fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
     use shared_control::control::naf::{NafController, Trainer};
     use shared_control::control::{Controller, Observation};
+    use shared_control::train::TwoCores;
     use shared_control::train::arm::ArmEnvironment;
 
     let setup = args.setup.load()?;
@@ -111,7 +112,7 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
 
     eprintln!("timing training…");
     let mut env = ArmEnvironment::new(setup.clone(), 1);
-    let mut trainer = Trainer::new(&env, setup.params.naf, 1);
+    let mut trainer = Trainer::new(&env, setup.params.naf, 1).with_split(std::sync::Arc::new(TwoCores));
     let warmup = setup
         .params
         .naf

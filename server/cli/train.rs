@@ -15,7 +15,7 @@ use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
 use shared_control::train::arm::{ArmEnvironment, TrainingScenes};
-use shared_control::train::files;
+use shared_control::train::{TwoCores, files};
 
 use super::setup::SetupArgs;
 
@@ -73,7 +73,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         ScenesArg::Varied => TrainingScenes::Varied,
     };
     let mut env = ArmEnvironment::with_scenes(setup.clone(), args.seed, scenes);
-    let mut trainer = Trainer::new(&env, params, args.seed);
+    let mut trainer = Trainer::new(&env, params, args.seed).with_split(std::sync::Arc::new(TwoCores));
     tracing::info!(samples = env.training_samples(), "training set generated");
     // A checkpoint in the output directory means: continue that run.
     let checkpoint = args.out.join("checkpoint");

@@ -5,3 +5,19 @@
 
 pub mod arm;
 pub mod files;
+
+use crate::control::naf::network::{HalfGradient, Split};
+
+/// The two halves of each NAF minibatch on two cores (rayon's pool): how training uses both.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct TwoCores;
+
+impl Split for TwoCores {
+    fn both(
+        &self,
+        first: &(dyn Fn() -> HalfGradient + Sync),
+        second: &(dyn Fn() -> HalfGradient + Sync),
+    ) -> (HalfGradient, HalfGradient) {
+        rayon::join(first, second)
+    }
+}

@@ -1,5 +1,5 @@
-//! NAF: the parametrisation (argmax_u Q = μ, Q(x, μ) = V), the deployed forward pass against
-//! burn's, policy files and their errors, the Pendulum known-answer check of the trainer, and
+//! NAF: the parametrisation (argmax_u Q = μ, Q(x, μ) = V), the hand-written gradient against
+//! finite differences, the deployed forward pass against the learner's, policy files and their errors, the Pendulum known-answer check of the trainer, and
 //! the shipped policy in the loop.
 
 use crate::pendulum::Pendulum;
@@ -34,7 +34,7 @@ fn random_features(rng: &mut rand_chacha::ChaCha8Rng) -> Vec<f32> {
 }
 
 #[test]
-fn deployed_forward_pass_matches_burn() {
+fn deployed_forward_pass_matches_the_learners() {
     let s = setup();
     let trainer = trained_a_little(&s);
     let mut policy = trainer.online_policy();
@@ -53,13 +53,62 @@ fn deployed_forward_pass_matches_burn() {
         for i in 0..6 {
             assert!(
                 (action[i] - mu[i]).abs() < 1e-5,
-                "joint {i}: {} vs burn {}",
+                "joint {i}: {} vs the learner's {}",
                 action[i],
                 mu[i]
             );
             assert!(action[i].abs() <= config.action_limit[i]);
         }
     }
+}
+
+#[test]
+fn the_update_follows_the_gradient_of_the_loss() {
+    // The hand-written backward pass against central differences of the loss (32), on a
+    // minibatch of an arm episode's transitions, for a spread of V's, μ's and L's parameters.
+    let s = setup();
+    let trainer = trained_a_little(&s);
+    let learner = trainer.learner();
+    let mut rng = rng(41);
+    let rows = 16;
+    let batch = shared_control::control::naf::replay::Batch {
+        size: rows,
+        observations: (0..rows * FEATURES).map(|_| rng.random_range(-1.5f32..1.5)).collect(),
+        // Actions near the policy's and rewards near the values: a loss of order 1, whose f32
+        // differences resolve the derivatives.
+        actions: (0..rows * 6).map(|_| rng.random_range(-0.3f32..0.3)).collect(),
+        rewards: (0..rows).map(|_| rng.random_range(-0.2f32..0.0)).collect(),
+        next_observations: (0..rows * FEATURES).map(|_| rng.random_range(-1.5f32..1.5)).collect(),
+    };
+    let (loss, gradient) = learner.loss_and_flat_gradient(&batch);
+    assert!(loss < 10.0, "a loss of {loss} is too large to difference in f32");
+    let theta = learner.flat_parameters();
+    assert_eq!(theta.len(), gradient.len());
+    let mut probe = learner.clone();
+    let mut checked = 0;
+    for index in (0..theta.len()).step_by(theta.len() / 300) {
+        let h = 2e-3 * theta[index].abs().max(0.05);
+        let mut at = |delta: f32| {
+            let mut moved = theta.clone();
+            moved[index] += delta;
+            probe.set_flat_parameters(&moved);
+            f64::from(probe.loss_and_flat_gradient(&batch).0)
+        };
+        let numeric = (at(h) - at(-h)) / (2.0 * f64::from(h));
+
+        let analytic = f64::from(gradient[index]);
+        // 5 %, and a floor for the f32 rounding of the loss and for ReLU kinks a step crosses.
+        let tolerance = 0.05 * numeric.abs().max(analytic.abs()) + 3e-3;
+        assert!(
+            (numeric - analytic).abs() <= tolerance,
+            "parameter {index}: numeric {numeric}, analytic {analytic}"
+        );
+        checked += usize::from(analytic.abs() > 3e-2);
+    }
+    assert!(
+        checked > 50,
+        "only {checked} parameters had a gradient large enough to check"
+    );
 }
 
 #[test]
@@ -291,9 +340,9 @@ fn training_resumes_exactly_from_a_checkpoint() {
         "{err}"
     );
     // A checkpoint directory missing a part names the file.
-    std::fs::remove_file(dir.path().join("optimizer.bpk")).expect("removed");
+    std::fs::remove_file(dir.path().join("optimizer.safetensors")).expect("removed");
     let err = files::read_checkpoint(dir.path()).expect_err("incomplete");
-    assert!(err.to_string().contains("optimizer.bpk"), "{err}");
+    assert!(err.to_string().contains("optimizer.safetensors"), "{err}");
 }
 
 #[test]

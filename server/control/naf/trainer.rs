@@ -226,6 +226,15 @@ impl Trainer {
         }
     }
 
+    /// The same trainer with its updates' halves computed as `split` does (on two cores in
+    /// `train`; one after the other by default). The numbers are the same either way.
+    pub fn with_split(self, split: std::sync::Arc<dyn super::network::Split>) -> Self {
+        Self {
+            learner: self.learner.with_split(split),
+            ..self
+        }
+    }
+
     /// Episodes trained so far.
     pub fn episodes_done(&self) -> usize {
         self.next_episode
