@@ -2,7 +2,8 @@
 
 Run by .ci/run. Three recordings are checked:
 1. `run --shield on --record`: one lane, a whole episode; its step count comes from `run --json`;
-   the shield's figures are plotted at every step.
+   the shield's figures are plotted at every step. Then one in a scene with a moving box: the
+   box is logged at every step, a standing one once.
 2. A console session (`serve`, two lanes on a built-in trace at 4× speed, created over REST):
    the file is listed by GET /api/recordings, downloads byte for byte, and holds both lanes.
 3. A session cut short by SIGKILL of the server: the file is still readable up to its last
@@ -118,6 +119,28 @@ def main(binary):
     rows = rows_by_entity(episode)
     check_scene(rows, episode)
     check_lane(rows, "mpc", summary["steps"], episode)
+
+    # 1b. A box that moves is logged where it is at every step (a static row would hide its
+    # motion); one that stands still once.
+    scene = work / "moving.toml"
+    scene.write_text(
+        "[table]\nheight = 0.0\n"
+        "[[box]]\nname = \"box\"\ncenter = [0.45, 0.15, 0.15]\nsize = [0.2, 0.3, 0.3]\n"
+        "[[box]]\nname = \"cart\"\ncenter = [0.45, -0.40, 0.10]\nsize = [0.1, 0.1, 0.2]\nvelocity = [0.0, 0.05, 0.0]\n"
+    )
+    moving = work / "moving.rrd"
+    moving_summary = json.loads(
+        subprocess.run(
+            [binary, "run", "--controller", "mpc", "--synth", "set1", "--duration", "6", "--scene", str(scene), "--record", str(moving), "--json"],
+            check=True, capture_output=True, text=True,
+        ).stdout
+    )
+    verify(moving, env)
+    moving_rows = rows_by_entity(moving)
+    cart, steps = moving_rows.get("/world/obstacles/cart"), moving_summary["steps"]
+    assert cart == steps, f"{moving}: the cart has {cart} rows for {steps} steps"
+    standing = moving_rows.get("/world/obstacles/box")
+    assert standing == 1, f"{moving}: the standing box has {standing} rows"
     assert rows["/world/reference"] == summary["steps"] + 1, rows["/world/reference"]
     for plot in SHIELD_PLOTS:
         entity = f"/plots/{plot}/mpc"
