@@ -112,6 +112,18 @@ pub(crate) async fn send(socket: &mut Socket, value: Value) {
     socket.send(Message::text(value.to_string())).await.expect("send");
 }
 
+/// Starts the session `spec` describes: its id and its first tick frame.
+async fn start_session(addr: SocketAddr, socket: &mut Socket, spec: &Value) -> (Value, Value) {
+    let (status, session) = send_json(addr, "POST", "/api/sessions", spec).await;
+    assert_eq!(status, 201, "{session}");
+    let id = session["id"].clone();
+    let mut tick = next(socket, "tick").await;
+    while tick["session"]["id"] != id {
+        tick = next(socket, "tick").await;
+    }
+    (id, tick)
+}
+
 fn lane_q(tick: &Value, lane: usize) -> Vec<f64> {
     tick["lanes"][lane]["q"]
         .as_array()
@@ -297,13 +309,7 @@ async fn a_live_session_stops_the_arm_when_heartbeats_stop() {
     let addr = start_server().await;
     let mut socket = websocket(addr).await;
     let spec = json!({ "lanes": ["mpc"], "source": { "kind": "live" } });
-    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
-    assert_eq!(status, 201, "{session}");
-    let id = session["id"].clone();
-    let mut tick = next(&mut socket, "tick").await;
-    while tick["session"]["id"] != id {
-        tick = next(&mut socket, "tick").await;
-    }
+    let (_, mut tick) = start_session(addr, &mut socket, &spec).await;
     let start = lane_q(&tick, 0);
     // Drive: a target away from home, with heartbeats, for a second.
     let driving = Instant::now();
@@ -384,13 +390,7 @@ async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
     let addr = start_server().await;
     let mut socket = websocket(addr).await;
     let spec = json!({ "lanes": ["mpc", "direct"], "source": { "kind": "trace", "id": "set1:0" } });
-    let (status, session) = send_json(addr, "POST", "/api/sessions", &spec).await;
-    assert_eq!(status, 201, "{session}");
-    let id = session["id"].clone();
-    let mut tick = next(&mut socket, "tick").await;
-    while tick["session"]["id"] != id {
-        tick = next(&mut socket, "tick").await;
-    }
+    let (id, mut tick) = start_session(addr, &mut socket, &spec).await;
     let home = json!([0.45, 0.15, 0.15]);
     assert_eq!(tick["lanes"][0]["box_centers"][0], home);
     // Dragged in two moves, then let go: every lane has it there, the session goes on.
