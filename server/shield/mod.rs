@@ -174,6 +174,8 @@ pub struct Shield {
     rows: Vec<Row<DOF>>,
     /// The cover sphere of each barrier row.
     row_spheres: Vec<usize>,
+    /// Whether each barrier row is against a box coming at its sphere (see [`solve`]).
+    row_closing: Vec<bool>,
     qp_rows: QpRows,
 }
 
@@ -189,6 +191,7 @@ impl Shield {
             pose,
             rows: Vec::new(),
             row_spheres: Vec::new(),
+            row_closing: Vec::new(),
             qp_rows: QpRows::default(),
         }
     }
@@ -216,6 +219,7 @@ impl Shield {
         let p = self.params;
         self.rows.clear();
         self.row_spheres.clear();
+        self.row_closing.clear();
         let mut min_h = f64::INFINITY;
         for (index, sphere) in self.cover.spheres().iter().enumerate() {
             let c = self.pose.link(sphere.link) * sphere.center;
@@ -249,6 +253,7 @@ impl Shield {
                 if h < p.activation_m || approached {
                     self.rows.push((gradient, bound));
                     self.row_spheres.push(index);
+                    self.row_closing.push(closing_speed > 0.0);
                 }
             }
         }
@@ -341,7 +346,7 @@ impl Shield {
             nominal_tool_speed > STALL_TOOL_SPEED && (jacobian * u).norm() < STALL_SHARE * nominal_tool_speed
         };
         let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
-        if let Some((u, relaxed)) = solve(&weight, u_nom, rows, &bounded, &mut self.qp_rows) {
+        if let Some((u, relaxed)) = solve(&weight, u_nom, rows, &self.row_closing, &bounded, &mut self.qp_rows) {
             return Shielded {
                 u,
                 verdict: if relaxed || braking_hard {
@@ -370,10 +375,15 @@ impl Shield {
 /// ∇h u ≥ −α(h − margin) and the bounds lo ≤ u ≤ hi; with `slack`, one σ ≥ 0 shared by the
 /// barrier rows (∇h u + σ ≥ …), priced far above any correction. `None` when it has no
 /// solution (infeasible, or contradictory bounds).
+///
+/// When the barrier cannot be met, the slack first softens only the rows of boxes coming at their
+/// spheres: a box pushing the arm must not buy it a way into the table or another box. Only if
+/// that too has no solution are all barrier rows softened.
 fn solve(
     weight: &Matrix6<f64>,
     u_nom: &JointVector,
     barriers: &[Row<DOF>],
+    closing: &[bool],
     bounds: &[(f64, f64); DOF],
     buffers: &mut QpRows,
 ) -> Option<(JointVector, bool)> {
@@ -392,21 +402,34 @@ fn solve(
     if let Ok(u) = qp::solve(weight, &c, rows) {
         return Some((u, false));
     }
-    let rows = &mut buffers.relaxed;
-    rows.clear();
-    rows.extend(barriers.iter().map(|(g, b)| (g.push(1.0), *b)));
-    for (j, (lo, hi)) in bounds.iter().enumerate() {
-        let e = SVector::<f64, RELAXED>::ith(j, 1.0);
-        rows.push((e, *lo));
-        rows.push((-e, -hi));
-    }
-    rows.push((SVector::<f64, RELAXED>::ith(DOF, 1.0), 0.0));
     let mut w = SMatrix::<f64, RELAXED, RELAXED>::zeros();
     w.fixed_view_mut::<DOF, DOF>(0, 0).copy_from(weight);
     w[(DOF, DOF)] = SLACK_QUADRATIC;
     let c = c.push(SLACK_PRICE);
-    let x = qp::solve(&w, &c, rows).ok()?;
-    Some((x.fixed_rows::<DOF>(0).into_owned(), true))
+    let any_closing = closing.iter().any(|c| *c);
+    for soften_all in [!any_closing, true] {
+        let rows = &mut buffers.relaxed;
+        rows.clear();
+        rows.extend(
+            barriers
+                .iter()
+                .zip(closing)
+                .map(|((g, b), closing)| (g.push(if soften_all || *closing { 1.0 } else { 0.0 }), *b)),
+        );
+        for (j, (lo, hi)) in bounds.iter().enumerate() {
+            let e = SVector::<f64, RELAXED>::ith(j, 1.0);
+            rows.push((e, *lo));
+            rows.push((-e, -hi));
+        }
+        rows.push((SVector::<f64, RELAXED>::ith(DOF, 1.0), 0.0));
+        if let Ok(x) = qp::solve(&w, &c, rows) {
+            return Some((x.fixed_rows::<DOF>(0).into_owned(), true));
+        }
+        if soften_all {
+            break;
+        }
+    }
+    None
 }
 
 /// Variables of the relaxed QP: the joint speeds and the barrier's slack.
