@@ -403,14 +403,14 @@ async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
     }
     let wanted = json!([0.45, -0.05, 0.15]);
     let dragged = Instant::now();
-    while tick["lanes"][1]["box_centers"][0] != wanted {
+    // Each lane takes the drag at its own next tick: within a second, both have it.
+    while (0..2).any(|lane| tick["lanes"][lane]["box_centers"][0] != wanted) {
         assert!(
             dragged.elapsed() < Duration::from_secs(1),
             "the drag never arrived: {tick}"
         );
         tick = next(&mut socket, "tick").await;
     }
-    assert_eq!(tick["lanes"][0]["box_centers"][0], wanted);
     assert_eq!(tick["session"]["id"], id, "the same session");
     let (_, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
     assert_eq!(
