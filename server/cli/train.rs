@@ -36,6 +36,9 @@ pub struct TrainArgs {
     /// the scene features (the `drl-scene` policy).
     #[arg(long, value_enum, default_value_t = ScenesArg::Setup)]
     pub scenes: ScenesArg,
+    /// Learning reward less this for every step in contact (default: `[naf] contact_penalty`).
+    #[arg(long, value_name = "P")]
+    pub contact_penalty: Option<f64>,
     /// Directory for the policy and the learning curve (created if needed). A checkpoint is kept
     /// in DIR/checkpoint every 50 episodes (running the same command again resumes from it), and
     /// the policy as it was then in DIR/snapshots/episode-NNNN.
@@ -62,7 +65,12 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         ObstacleArg::Exact => ObstacleModel::Exact,
         ObstacleArg::Ellipsoid => ObstacleModel::Ellipsoid,
     };
-    let setup = args.setup.load()?.with_obstacle_model(model);
+    let mut setup = args.setup.load()?.with_obstacle_model(model);
+    if let Some(penalty) = args.contact_penalty {
+        // The environment scores the learning reward with it: the setup carries it.
+        setup.params.naf.contact_penalty = penalty;
+        setup.params.naf.validate()?;
+    }
     let mut params = setup.params.naf;
     if let Some(episodes) = args.episodes {
         params.episodes = episodes;

@@ -194,7 +194,8 @@ impl Environment for ArmEnvironment {
     /// One episode of the loop; transition k is (x_k, u_k, r_k, x_{k+1}) with x_k the features of
     /// the observation the policy acted on at tick k (the last x_{k+1}, which no tick observes,
     /// from the state the last step reached), u_k the command the arm was sent and r_k the
-    /// learning reward of the step (eqs. (26)–(29) with the clearance margin).
+    /// learning reward of the step (eqs. (26)–(29) with the clearance margin, less the contact
+    /// penalty in contact).
     fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult {
         let reference = self.reference(index);
         let setup = self.episode_setup(index);
@@ -203,8 +204,10 @@ impl Environment for ArmEnvironment {
         let mut taken: Vec<(Vec<f32>, f32)> = Vec::with_capacity(steps);
         let mut last_reached = None;
         let (reward, margin) = (setup.params.reward, setup.params.naf.clearance_margin_m);
+        let contact_penalty = setup.params.naf.contact_penalty;
         let mut record = |row: &episode::StepRecord| {
-            let learnt = reward.with_clearance_margin(&row.reward, row.d_o, margin);
+            let learnt = reward.with_clearance_margin(&row.reward, row.d_o, margin)
+                - if row.collision { contact_penalty } else { 0.0 };
             taken.push((row.qd.iter().map(|v| *v as f32).collect(), learnt as f32));
             last_reached = Some((row.q, row.p_e, row.p_d, row.t));
         };

@@ -92,6 +92,11 @@ pub struct NafParams {
     /// learning curve are scored with the true d_O. 0 learns from (26)–(29) as they are.
     #[serde(default)]
     pub clearance_margin_m: f64,
+    /// Subtracted from the learning reward of every step in contact (d_O ≤ 0): r_O (29) is at
+    /// most 1, reached at contact, so without it a contact costs the learner little more than a
+    /// near miss. J_n and every evaluation use (26)–(29) as they are. 0: the paper's reward.
+    #[serde(default)]
+    pub contact_penalty: f64,
     /// The shipped policy is the average of μ over this many last episodes of training
     /// (see [`super::average`]); 0 or 1 ships μ as the last update left it.
     #[serde(default)]
@@ -117,6 +122,7 @@ impl NafParams {
         within("naf.ou_sigma", f64::from(self.ou_sigma), 0.0..=100.0)?;
         positive("naf.reward_scale", f64::from(self.reward_scale), 1e6)?;
         within("naf.clearance_margin_m", self.clearance_margin_m, 0.0..=0.5)?;
+        within("naf.contact_penalty", self.contact_penalty, 0.0..=1e6)?;
         count(
             "naf.average_last_episodes",
             self.average_last_episodes,
