@@ -247,6 +247,12 @@ impl<'a> Episode<'a> {
         self.periods as f64 * self.setup.period()
     }
 
+    /// Whether any box moves (along its path, at its velocity, or dragged in this episode): a
+    /// scene that stands still is placed once, and the link keeps the one it was made with.
+    fn scene_moves(&self) -> bool {
+        self.scene.moves() || self.dragged.iter().any(Option::is_some)
+    }
+
     /// Puts `now` at time `t`: the description's boxes there, a dragged box with its drag's
     /// velocity while that holds.
     fn place_scene(&mut self, t: f64) {
@@ -276,26 +282,28 @@ impl<'a> Episode<'a> {
     ) -> Result<StepRecord, EpisodeError> {
         let period = self.setup.period();
         let k = self.steps;
-        let t = self.time();
-        self.place_scene(t + period);
-        self.over_period.clone_from(&self.now);
-        self.place_scene(t);
-        for ((chord, now), described) in self
-            .over_period
-            .boxes
-            .iter_mut()
-            .zip(&self.now.boxes)
-            .zip(&self.scene.boxes)
-        {
-            // A dragged box has no description ahead: its drag's velocity is the best guess.
-            chord.velocity = if described.moves() {
-                (chord.center - now.center) / period
-            } else {
-                now.velocity
-            };
-            chord.center = now.center;
+        if self.scene_moves() {
+            let t = self.time();
+            self.place_scene(t + period);
+            self.over_period.clone_from(&self.now);
+            self.place_scene(t);
+            for ((chord, now), described) in self
+                .over_period
+                .boxes
+                .iter_mut()
+                .zip(&self.now.boxes)
+                .zip(&self.scene.boxes)
+            {
+                // A dragged box has no description ahead: its drag's velocity is the best guess.
+                chord.velocity = if described.moves() {
+                    (chord.center - now.center) / period
+                } else {
+                    now.velocity
+                };
+                chord.center = now.center;
+            }
+            self.link.observe_scene(&self.over_period);
         }
-        self.link.observe_scene(&self.over_period);
         let observation = Observation {
             t: k as f64 * period,
             q: self.state.q,
@@ -357,7 +365,9 @@ impl<'a> Episode<'a> {
         let p_d_next = reached_reference();
         self.steps += 1;
         self.periods += 1;
-        self.place_scene(self.time());
+        if self.scene_moves() {
+            self.place_scene(self.time());
+        }
         let d_o = self.setup.clearance.min_distance_in(&self.pose, &self.now);
         Ok(StepRecord {
             t: (k + 1) as f64 * period,
@@ -386,7 +396,9 @@ impl<'a> Episode<'a> {
         self.state = next;
         self.setup.arm.pose_into(&self.state.q, &mut self.pose);
         self.periods += 1;
-        self.place_scene(self.time());
+        if self.scene_moves() {
+            self.place_scene(self.time());
+        }
         Ok(next)
     }
 
