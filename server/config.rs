@@ -101,6 +101,12 @@ pub struct Params {
     /// The safety shield's barrier (`[shield]`; its defaults when the section is absent).
     #[serde(default)]
     pub shield: ShieldParams,
+    /// When the `hybrid` hands over (`[hybrid]`; its defaults when absent).
+    #[serde(default)]
+    pub hybrid: crate::control::HybridParams,
+    /// How a policy's out-of-distribution monitor is calibrated (`[ood]`; defaults when absent).
+    #[serde(default)]
+    pub ood: crate::control::naf::monitor::CalibrationParams,
 }
 
 impl Params {
@@ -126,7 +132,9 @@ impl Params {
         self.mpc.validate(period)?;
         self.naf.validate()?;
         self.targets.validate()?;
-        self.shield.validate()
+        self.shield.validate()?;
+        self.hybrid.validate()?;
+        self.ood.validate()
     }
 }
 
@@ -290,6 +298,7 @@ impl Setup {
             reward: self.params.reward,
             mpc: self.params.mpc,
             direct: self.params.direct,
+            hybrid: self.params.hybrid,
             period: self.period(),
         }
     }
@@ -331,12 +340,29 @@ pub struct PolicyDirs {
 }
 
 impl PolicyDirs {
-    /// Both policies.
+    /// Both policies. One without an out-of-distribution monitor (made before issue 21) loads,
+    /// and says what that means.
     pub fn load(&self) -> Result<Policies, PolicyError> {
-        Ok(Policies {
+        let policies = Policies {
             paper: load_policy(self.paper.as_deref())?,
             scene: load_scene_policy(self.scene.as_deref())?,
-        })
+        };
+        let named = [
+            (&policies.paper, &self.paper, "--policy"),
+            (&policies.scene, &self.scene, "--scene-policy"),
+        ];
+        for (policy, dir, flag) in named {
+            if policy.monitor().is_none() {
+                let dir = dir
+                    .as_ref()
+                    .map_or_else(|| "the shipped policy".to_owned(), |d| d.display().to_string());
+                tracing::warn!(
+                    "{flag} {dir} has no out-of-distribution monitor (made before issue 21): it shows no score, and \
+                     `hybrid` over it runs the MPC throughout; `shared-control calibrate --policy DIR` adds one"
+                );
+            }
+        }
+        Ok(policies)
     }
 }
 

@@ -26,6 +26,8 @@ enum Command {
     Traces(cli::traces::TracesCommand),
     /// Train the NAF policy in simulation.
     Train(cli::train::TrainArgs),
+    /// Give a policy its out-of-distribution monitor (what `hybrid` hands over by).
+    Calibrate(cli::calibrate::CalibrateArgs),
     /// Compare controllers on many test traces: tables like the paper's Tables 2 and 3, figures.
     Eval(cli::eval::EvalArgs),
     /// A simulated UR controller (RTDE, dashboard, script port) that real UR clients accept.
@@ -50,6 +52,7 @@ fn main() -> ExitCode {
         Command::Traces(command) => cli::traces::run(&command),
         Command::Bench(command) => cli::bench::run(&command),
         Command::Train(args) => cli::train::run(&args),
+        Command::Calibrate(args) => cli::calibrate::run(&args),
         Command::Eval(args) => cli::eval::run(&args),
         Command::SimRobot(args) => cli::sim_robot::run(&args),
     };

@@ -32,6 +32,8 @@ pub enum BenchCommand {
     Estop(super::bench_estop::EstopBenchArgs),
     /// The safety shield: time per call at 500 Hz, collisions of `direct` with and without it.
     Shield(super::bench_shield::ShieldBenchArgs),
+    /// The policy's out-of-distribution monitor: AUROC against set 1, ROC, time per call.
+    Ood(super::bench_ood::OodBenchArgs),
 }
 
 #[derive(Args, Debug)]
@@ -254,6 +256,7 @@ pub fn run(command: &BenchCommand) -> Result<()> {
         BenchCommand::Serve(args) => super::bench_serve::run(args),
         BenchCommand::Estop(args) => super::bench_estop::run(args),
         BenchCommand::Shield(args) => super::bench_shield::run(args),
+        BenchCommand::Ood(args) => super::bench_ood::run(args),
     }
 }
 

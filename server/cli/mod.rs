@@ -3,8 +3,10 @@
 
 pub mod bench;
 pub mod bench_estop;
+pub mod bench_ood;
 pub mod bench_serve;
 pub mod bench_shield;
+pub mod calibrate;
 pub mod eval;
 pub mod run;
 pub mod serve;

@@ -15,7 +15,7 @@ use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
 use shared_control::scene::ObstacleModel;
 use shared_control::train::arm::{ArmEnvironment, TrainingScenes};
-use shared_control::train::{TwoCores, files};
+use shared_control::train::{TwoCores, calibrate, files};
 
 use super::setup::SetupArgs;
 
@@ -148,7 +148,10 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     bar.finish();
     let wall_s = earlier_s + started.elapsed().as_secs_f64();
     let averaged = trainer.averaged_episodes();
-    let mean_last_50 = save_policy(&trainer.policy(), averaged, args, &params, &curve, wall_s, &args.out)?;
+    // The shipped policy carries its out-of-distribution monitor (what `hybrid` hands over by).
+    let policy = calibrate::calibrate(&setup, trainer.policy(), args.seed)
+        .context("cannot calibrate the policy's out-of-distribution monitor")?;
+    let mean_last_50 = save_policy(&policy, averaged, args, &params, &curve, wall_s, &args.out)?;
     figures::learning_curve(&args.out.join("learning_curve.svg"), &curve)?;
     eprintln!(
         "trained {} episodes in {:.0} s; mean J_n of the last 50: {:.0}; policy (μ averaged over the last {averaged} episodes) in {}",
@@ -174,8 +177,7 @@ fn save_policy(
     let last = &curve[curve.len().saturating_sub(50)..];
     let mean_last_50 = last.iter().map(|p| p.j_n).sum::<f64>() / last.len().max(1) as f64;
     let command: Vec<String> = std::env::args().collect();
-    let mut config = policy.config().clone();
-    config.provenance = serde_json::json!({
+    let provenance = serde_json::json!({
         "command": command.join(" "),
         "seed": args.seed,
         "obstacle_model": format!("{:?}", args.obstacle_model).to_lowercase(),
@@ -187,7 +189,7 @@ fn save_policy(
         "mean_J_n_last_50": mean_last_50,
         "version": env!("CARGO_PKG_VERSION"),
     });
-    files::write_policy(dir, &Policy::new(config, policy.layers().to_vec()))?;
+    files::write_policy(dir, &policy.clone().with_provenance(provenance))?;
     Ok(mean_last_50)
 }
 

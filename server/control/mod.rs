@@ -3,17 +3,20 @@
 //! registry of controllers by name ([`registry`]). Nothing here does I/O.
 
 pub mod direct;
+pub mod hybrid;
 pub mod mpc;
 pub mod naf;
 pub mod registry;
 pub mod reward;
 
 use nalgebra::Point3;
+use serde::Serialize;
 
 use crate::robot::JointVector;
 use crate::scene::Scene;
 
 pub use direct::{DirectIk, DirectParams};
+pub use hybrid::{Hybrid, HybridParams};
 pub use mpc::{Mpc, MpcParams};
 pub use registry::{ControllerFactory, ControllerKind, Controllers, Plant, Policies, Timing};
 pub use reward::{RewardParams, RewardTerms};
@@ -54,5 +57,36 @@ pub trait Controller: Send {
     /// (the MPC's solver counters under `"mpc"`).
     fn report(&self) -> Option<(&'static str, serde_json::Value)> {
         None
+    }
+
+    /// What a learned controller knows of the tick it just computed: how far its state was from
+    /// its training data, and who commanded (see [`Watch`]). `None` for the others.
+    fn watch(&self) -> Option<Watch> {
+        None
+    }
+}
+
+/// Who computed a tick's command: the learned policy, or the MPC it handed over to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InCharge {
+    Policy,
+    Mpc,
+}
+
+/// A learned controller's tick, for the console, the recordings and the summaries (issue 21).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Watch {
+    /// The policy's out-of-distribution score s(x) at this tick (`None`: its policy has no
+    /// monitor), and the monitor's threshold: above it the state is out of distribution.
+    pub ood_score: Option<f64>,
+    pub threshold: Option<f64>,
+    pub in_charge: InCharge,
+}
+
+impl Watch {
+    /// The score is above the threshold.
+    pub fn out_of_distribution(&self) -> bool {
+        matches!((self.ood_score, self.threshold), (Some(s), Some(t)) if s > t)
     }
 }

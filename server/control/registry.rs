@@ -10,7 +10,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::naf::{NafController, Policy};
-use super::{Controller, DirectIk, DirectParams, Mpc, MpcParams, RewardParams};
+use super::{Controller, DirectIk, DirectParams, Hybrid, HybridParams, Mpc, MpcParams, RewardParams};
 use crate::robot::{Arm, SphereCover};
 use crate::scene::Scene;
 
@@ -25,6 +25,7 @@ pub struct Plant {
     pub reward: RewardParams,
     pub mpc: MpcParams,
     pub direct: DirectParams,
+    pub hybrid: HybridParams,
     /// τs (s).
     pub period: f64,
 }
@@ -70,15 +71,19 @@ pub enum ControllerKind {
     Mpc,
     /// Damped-least-squares tracking that ignores obstacles (the no-shared-control baseline).
     Direct,
+    /// `drl` where its monitor finds the state like its training data, the MPC where not
+    /// (issue 21).
+    Hybrid,
 }
 
 impl ControllerKind {
     /// Every kind, in the order reports and the console list them.
-    pub const ALL: [ControllerKind; 4] = [
+    pub const ALL: [ControllerKind; 5] = [
         ControllerKind::Drl,
         ControllerKind::DrlScene,
         ControllerKind::Mpc,
         ControllerKind::Direct,
+        ControllerKind::Hybrid,
     ];
 
     pub fn name(self) -> &'static str {
@@ -87,6 +92,7 @@ impl ControllerKind {
             ControllerKind::DrlScene => "drl-scene",
             ControllerKind::Mpc => "mpc",
             ControllerKind::Direct => "direct",
+            ControllerKind::Hybrid => "hybrid",
         }
     }
 
@@ -99,6 +105,9 @@ impl ControllerKind {
             }
             ControllerKind::Mpc => "model predictive control, eqs. (36)–(38)",
             ControllerKind::Direct => "tracking that ignores obstacles (no shared control)",
+            ControllerKind::Hybrid => {
+                "the deep RL policy, handing over to the MPC where its state is out of distribution"
+            }
         }
     }
 
@@ -111,6 +120,19 @@ impl ControllerKind {
             (ControllerKind::Mpc, Timing::Offline) => Box::new(plant.mpc()),
             (ControllerKind::Mpc, Timing::RealTime) => Box::new(plant.mpc().with_time_budget()),
             (ControllerKind::Direct, _) => Box::new(plant.direct()),
+            (ControllerKind::Hybrid, timing) => {
+                let mpc = match timing {
+                    Timing::Offline => plant.mpc(),
+                    Timing::RealTime => plant.mpc().with_time_budget(),
+                };
+                Box::new(Hybrid::new(
+                    policies.paper.clone(),
+                    mpc,
+                    plant.hybrid,
+                    plant.arm.limits().acceleration,
+                    plant.period,
+                ))
+            }
         }
     }
 }
@@ -127,7 +149,7 @@ impl FromStr for ControllerKind {
         ControllerKind::ALL
             .into_iter()
             .find(|kind| kind.name() == s)
-            .ok_or_else(|| format!("unknown controller `{s}` (expected drl, drl-scene, mpc or direct)"))
+            .ok_or_else(|| format!("unknown controller `{s}` (expected drl, drl-scene, mpc, direct or hybrid)"))
     }
 }
 

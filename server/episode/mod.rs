@@ -17,7 +17,7 @@ use nalgebra::{Point3, Vector3};
 use serde::Serialize;
 
 use crate::config::Setup;
-use crate::control::{Controller, Observation, RewardTerms};
+use crate::control::{Controller, Observation, RewardTerms, Watch};
 use crate::link::{ArmState, Intervention, LinkError, RobotLink};
 use crate::reference::Trace;
 use crate::robot::ArmPose;
@@ -51,6 +51,8 @@ pub struct StepRecord {
     pub reference_clearance_m: f64,
     /// What the safety shield did during the step; `None` without one.
     pub intervention: Option<Intervention>,
+    /// A learned controller's out-of-distribution score and who commanded; `None` for others.
+    pub watch: Option<Watch>,
     /// Time the controller took to compute `qd` (µs).
     pub compute_us: f64,
 }
@@ -71,6 +73,8 @@ pub struct Reached {
     pub collision: bool,
     /// What the safety shield did during the step; `None` without one.
     pub intervention: Option<Intervention>,
+    /// A learned controller's out-of-distribution score and who commanded; `None` for others.
+    pub watch: Option<Watch>,
     /// Time the controller took (µs).
     pub compute_us: f64,
 }
@@ -88,6 +92,7 @@ impl Reached {
             d_o: None,
             collision: false,
             intervention: None,
+            watch: None,
             compute_us: 0.0,
         }
     }
@@ -104,6 +109,7 @@ impl From<&StepRecord> for Reached {
             d_o: step.d_o.is_finite().then_some(step.d_o),
             collision: step.collision,
             intervention: step.intervention,
+            watch: step.watch,
             compute_us: step.compute_us,
         }
     }
@@ -380,6 +386,7 @@ impl<'a> Episode<'a> {
             collision: d_o <= 0.0,
             reference_clearance_m: self.now.distance_to_point(&p_d_next),
             intervention: self.link.intervention(),
+            watch: self.controller.watch(),
             compute_us,
         })
     }

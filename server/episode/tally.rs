@@ -6,6 +6,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::StepRecord;
+use crate::control::InCharge;
 use crate::control::reward::Returns;
 
 /// A [`Tally`]'s running figures, as a console lane shows them every tick.
@@ -20,6 +21,8 @@ pub struct RunningFigures {
     pub collision_steps: usize,
     /// Contacts: runs of steps with d_O ≤ 0, counted once each.
     pub contact_events: usize,
+    /// Steps a `hybrid` handed over to the MPC (0 for every other controller).
+    pub handed_over_steps: usize,
     /// Smallest d_O so far (m); `None` with no obstacles.
     pub min_distance_m: Option<f64>,
     /// RMS of ‖p_e − p_d‖ over the steps so far (m).
@@ -130,6 +133,7 @@ pub struct Tally {
     /// Contacts begun: steps in contact whose step before was not.
     contact_events: usize,
     in_contact: bool,
+    handed_over: usize,
     min_distance: f64,
     compute_max_us: f64,
     compute_sum_us: f64,
@@ -154,6 +158,7 @@ impl Tally {
             collisions: 0,
             contact_events: 0,
             in_contact: false,
+            handed_over: 0,
             min_distance: f64::INFINITY,
             compute_max_us: 0.0,
             compute_sum_us: 0.0,
@@ -176,6 +181,7 @@ impl Tally {
         self.collisions += usize::from(step.collision);
         self.contact_events += usize::from(step.collision && !self.in_contact);
         self.in_contact = step.collision;
+        self.handed_over += usize::from(step.watch.is_some_and(|w| w.in_charge == InCharge::Mpc));
         self.compute_sum_us += step.compute_us;
         self.min_distance = self.min_distance.min(step.d_o);
         self.compute_max_us = self.compute_max_us.max(step.compute_us);
@@ -224,6 +230,7 @@ impl Tally {
             steps: self.steps,
             collision_steps: self.collisions,
             contact_events: self.contact_events,
+            handed_over_steps: self.handed_over,
             min_distance_m: self.min_distance_m(),
             tracking_rmse_m: self.tracking_rmse().norm,
             compute_mean_us: self.compute_sum_us / self.steps.max(1) as f64,

@@ -292,3 +292,60 @@ fn draw_curve<DB: DrawingBackend>(
     chart.draw_series(LineSeries::new(average.iter().copied(), RED.stroke_width(2)))?;
     Ok(())
 }
+
+/// ROC curves of the out-of-distribution monitor (`bench ood`): one per kind of positive state,
+/// its AUROC in the legend, the point at the monitor's `threshold` marked on each.
+pub fn roc(path: &Path, curves: &[(String, f64, &[super::roc::RocPoint])], threshold: f64) -> Result<(), FigureError> {
+    let fail = draw_error(path);
+    let root = SVGBackend::new(path, (640, 600)).into_drawing_area();
+    draw_roc(&root, curves, threshold).map_err(|e| fail(&e))?;
+    root.present().map_err(|e| fail(&e))
+}
+
+fn draw_roc<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    curves: &[(String, f64, &[super::roc::RocPoint])],
+    threshold: f64,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(root)
+        .caption("Out-of-distribution score against set 1 states", ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0f64..1.0, 0f64..1.0)?;
+    chart
+        .configure_mesh()
+        .light_line_style(WHITE)
+        .bold_line_style(RGBColor(225, 225, 225))
+        .x_desc("false positive rate (set 1 states flagged)")
+        .y_desc("true positive rate")
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    chart.draw_series(LineSeries::new([(0.0, 0.0), (1.0, 1.0)], BLACK.mix(0.3)))?;
+    for (k, (name, auroc, curve)) in curves.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        chart
+            .draw_series(LineSeries::new(
+                curve.iter().map(|p| (p.false_positive_rate, p.true_positive_rate)),
+                colour.stroke_width(2),
+            ))?
+            .label(format!("{name} (AUROC {auroc:.3})"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
+        let marked = curve.iter().min_by(|a, b| {
+            (a.threshold - threshold)
+                .abs()
+                .total_cmp(&(b.threshold - threshold).abs())
+        });
+        chart.draw_series(
+            marked.map(|p| Circle::new((p.false_positive_rate, p.true_positive_rate), 5, colour.filled())),
+        )?;
+    }
+    chart
+        .configure_series_labels()
+        .label_font(("sans-serif", 14))
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK.mix(0.3))
+        .position(SeriesLabelPosition::LowerRight)
+        .draw()
+}

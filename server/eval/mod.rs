@@ -12,6 +12,7 @@ pub mod contender;
 pub mod figures;
 pub mod report;
 pub mod results;
+pub mod roc;
 pub mod series;
 pub mod stats;
 

@@ -176,6 +176,7 @@ fn run_lane(
                         d_o: f.reached.d_o,
                         collision: f.reached.collision,
                         compute_us: f.reached.compute_us,
+                        watch: f.reached.watch,
                         ..held
                     };
                     f.held = true;

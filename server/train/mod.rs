@@ -1,9 +1,11 @@
 //! The training driver: the simulated arm as the NAF learner's environment ([`arm`]), each
 //! training episode one run of the same episode loop ([`crate::episode::run`]) with the same
 //! reward that evaluation and the console use; and the run's files ([`files`]: checkpoints and
-//! the policy it ships). `shared-control train` drives it.
+//! the policy it ships), and the calibration of a policy's out-of-distribution monitor
+//! ([`calibrate`]). `shared-control train` and `shared-control calibrate` drive them.
 
 pub mod arm;
+pub mod calibrate;
 pub mod files;
 
 use crate::control::naf::network::{HalfGradient, Split};

@@ -10,6 +10,7 @@ mod estop;
 mod eval;
 mod faults;
 mod hostile;
+mod hybrid;
 mod kinematics;
 mod layers;
 mod limits;

@@ -80,6 +80,22 @@ async fn the_pages_protocol_types_match_what_the_server_sends() {
         }
     };
     same("Intervention", &intervention);
+    let (code, _) = send_json(
+        addr,
+        "POST",
+        "/api/sessions",
+        &json!({ "lanes": ["hybrid"], "source": { "kind": "trace", "id": "set1:0" } }),
+    )
+    .await;
+    assert_eq!(code, 201);
+    let watch = loop {
+        let tick = next(&mut socket, "tick").await;
+        let lane = &tick["lanes"][0];
+        if !lane["watch"].is_null() {
+            break lane["watch"].clone();
+        }
+    };
+    same("Watch", &watch);
     send(&mut socket, json!({ "type": "estop" })).await;
     same("EstopAck", &next(&mut socket, "estop").await);
 

@@ -1,7 +1,8 @@
 // Live plots (uPlot): the last 20 s of every lane, on the session's reference time (the trace
 // time, which pause, seek and speed change; a jump back starts the window afresh). Shared
 // charts carry one series per lane (tracking error, J_n, Ĵ_n, d_O, compute time on a log axis,
-// the safety shield's correction on shielded lanes);
+// the safety shield's correction on shielded lanes, the out-of-distribution score of learned
+// lanes);
 // each lane also has its own charts of the reward terms and the joint speeds. The cursor is
 // shared between charts, dragging zooms (double-click resets), and each chart exports as CSV
 // or PNG. Redrawn at most once per animation frame.
@@ -23,6 +24,14 @@ export function axisLabel(v: number): string {
 }
 
 const WINDOW = 400; // ticks: 20 s at 50 ms
+/// Controllers that carry a policy's out-of-distribution score.
+const LEARNED = ["drl", "drl-scene", "hybrid"];
+
+/// A lane's score in units of its threshold; null where it has none.
+function oodRatio(f: TickFrame, lane: number): number | null {
+  const w = f.lanes[lane]?.watch;
+  return w && w.ood_score !== null && w.threshold ? w.ood_score / w.threshold : null;
+}
 const TERM_COLOURS = ["#e76f51", "#2a9d8f", "#264653"];
 const JOINT_COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf"];
 
@@ -83,6 +92,11 @@ export class Plots {
       ["Controller compute time (µs, log)", (f, l) => Math.max(f.lanes[l].compute_us, 0.1), true],
       ["Shield intervention: largest ‖u − u_nom‖ per tick (rad/s)", (f, l) => f.lanes[l].intervention?.correction_max ?? null],
     ];
+    // Learned lanes: how far the state is from the policy's training data, in units of the
+    // monitor's threshold (above 1: out of distribution; a hybrid hands over to the MPC there).
+    if (lanes.some((name) => LEARNED.includes(name))) {
+      shared.push(["Out-of-distribution score ÷ threshold (> 1: out of distribution)", (f, l) => oodRatio(f, l)]);
+    }
     for (const [title, value, log] of shared) {
       this.add(title, laneSeries, (f) => lanes.map((_, l) => (f.lanes[l] ? value(f, l) : null)), log ?? false);
     }

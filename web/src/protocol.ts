@@ -28,6 +28,8 @@ export interface LaneFrame {
   collision_steps: number;
   /** Contacts: runs of steps with d_O ≤ 0, counted once each. */
   contact_events: number;
+  /** Ticks a hybrid lane handed over to the MPC (0 on every other lane). */
+  handed_over_steps: number;
   min_distance_m: number | null;
   tracking_rmse_m: number;
   compute_mean_us: number;
@@ -45,7 +47,19 @@ export interface LaneFrame {
   /** Where each box of the scene is this tick (m), in the scene's order: boxes move along their
    *  paths and where the operator drags them. */
   box_centers: Vec3[];
+  /** A learned lane's out-of-distribution score and who commanded this tick; null on others. */
+  watch: Watch | null;
   error: string | null;
+}
+
+/** What a learned controller (drl, drl-scene, hybrid) knows of its tick. */
+export interface Watch {
+  /** The policy's out-of-distribution score, and the threshold above which the state is out of
+   *  its training distribution; null for a policy without a monitor. */
+  ood_score: number | null;
+  threshold: number | null;
+  /** Who computed the command: the policy, or the MPC a hybrid handed over to. */
+  in_charge: "policy" | "mpc";
 }
 
 /** The safety shield's work during one tick of a lane. */

@@ -15,6 +15,34 @@ function position(p: Vec3): string {
   return p.map((v) => v.toFixed(3)).join(", ");
 }
 
+/// A learned lane's badges: out of distribution (the policy's score above its monitor's
+/// threshold), and for a hybrid who commands and the share of ticks the MPC had.
+function watchBadges(l: LaneFrame, i: number): HTMLElement[] {
+  const w = l.watch;
+  if (!w) return [];
+  const badges: HTMLElement[] = [];
+  if (w.ood_score !== null && w.threshold !== null && w.ood_score > w.threshold) {
+    badges.push(
+      element(
+        "span",
+        { class: "badge ood", "data-ood": String(i), title: `score ${w.ood_score.toFixed(2)} > ${w.threshold.toFixed(2)}` },
+        "out of distribution",
+      ),
+    );
+  }
+  if (l.controller === "hybrid") {
+    const share = l.steps > 0 ? (100 * l.handed_over_steps) / l.steps : 0;
+    badges.push(
+      element(
+        "span",
+        { class: `badge in-charge ${w.in_charge}`, "data-in-charge": String(i), title: `${share.toFixed(0)} % of ticks by the MPC` },
+        w.in_charge === "mpc" ? "MPC in charge" : "policy in charge",
+      ),
+    );
+  }
+  return badges;
+}
+
 export class Summary {
   readonly panel: HTMLElement;
   private readonly body = element("tbody", { id: "summary" });
@@ -73,7 +101,12 @@ export class Summary {
         return element(
           "tr",
           { "data-lane": String(i), "data-q": l.q.map((v) => v.toFixed(4)).join(",") },
-          element("td", { style: `color:${LANE_COLOURS[i % LANE_COLOURS.length]}` }, `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`),
+          element(
+            "td",
+            { style: `color:${LANE_COLOURS[i % LANE_COLOURS.length]}` },
+            `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`,
+            ...watchBadges(l, i),
+          ),
           element("td", {}, show, solo),
           element("td", {}, l.J_n.toFixed(0)),
           element("td", {}, l.J_hat_n.toFixed(0)),
@@ -100,6 +133,7 @@ export class Summary {
       steps: l.steps,
       contact_events: l.contact_events,
       collision_steps: l.collision_steps,
+      handed_over_steps: l.handed_over_steps,
       min_distance_m: l.min_distance_m,
       tracking_rmse_m: l.tracking_rmse_m,
       compute_mean_us: l.compute_mean_us,

@@ -217,6 +217,18 @@ impl Mpc {
         }
     }
 
+    /// A tick this MPC does not command (the `hybrid`'s policy is in charge): it goes on
+    /// predicting the reference from `p_d`, and takes `applied`, the command the arm was sent, as
+    /// its last. When it takes over, its first command is then within one acceleration step of
+    /// the policy's last, and its first SQP starts from that command held over the horizon:
+    /// where the policy was going.
+    pub fn shadow(&mut self, p_d: Point3<f64>, applied: &JointVector) {
+        self.predictor.observe(p_d);
+        self.u_prev = Some(*applied);
+        self.plan.clear();
+        self.plan.extend(std::iter::repeat_n(*applied, self.params.horizon));
+    }
+
     /// The current plan (u_k, k = 0..N−1) as planned at the last tick, first element already
     /// applied.
     pub fn plan(&self) -> impl Iterator<Item = &JointVector> {

@@ -105,6 +105,19 @@ impl FeatureLayout {
         }
     }
 
+    /// The groups of features of different things, by name and indices: what the
+    /// out-of-distribution monitor fits a mixture to each of ([`super::monitor::OodMonitor`]),
+    /// `all` of them together first.
+    pub fn groups(self) -> [(&'static str, std::ops::Range<usize>); 5] {
+        [
+            ("all", 0..self.width()),
+            ("arm", 0..9),
+            ("reference", 9..12),
+            ("error", 12..ARM_FEATURES),
+            ("obstacles", ARM_FEATURES..self.width()),
+        ]
+    }
+
     /// The raw features of a controller observation.
     pub fn of_observation(self, obs: &Observation<'_>, out: &mut Vec<f32>) {
         self.write(&obs.q, &obs.p_e, &obs.p_d, obs.scene, out);

@@ -6,6 +6,7 @@
 pub mod average;
 pub mod checkpoint;
 pub mod features;
+pub mod monitor;
 pub mod network;
 pub mod noise;
 pub mod policy;
@@ -16,7 +17,7 @@ pub use checkpoint::CheckpointError;
 pub use policy::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyBytes, PolicyConfig, PolicyError};
 pub use trainer::{NafParams, Trainer, TrainerCheckpoint, TrainerState};
 
-use super::{Controller, Observation};
+use super::{Controller, InCharge, Observation, Watch};
 use crate::robot::JointVector;
 
 /// The deployed NAF policy as a controller: u = μ(x) (eq. 35).
@@ -25,6 +26,8 @@ pub struct NafController {
     policy: Policy,
     features: Vec<f32>,
     action: Vec<f32>,
+    /// The out-of-distribution score of the last tick.
+    score: Option<f64>,
 }
 
 impl NafController {
@@ -40,6 +43,7 @@ impl NafController {
             features: inputs,
             policy,
             action,
+            score: None,
         }
     }
 }
@@ -61,6 +65,15 @@ impl Controller for NafController {
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
         self.policy.config().features.of_observation(obs, &mut self.features);
         self.policy.act(&self.features, &mut self.action);
+        self.score = self.policy.ood_score().map(f64::from);
         JointVector::from_iterator(self.action.iter().map(|v| f64::from(*v)))
+    }
+
+    fn watch(&self) -> Option<Watch> {
+        Some(Watch {
+            ood_score: self.score,
+            threshold: self.policy.monitor().map(|m| m.threshold()),
+            in_charge: InCharge::Policy,
+        })
     }
 }

@@ -477,14 +477,17 @@ impl NafLearner {
         let adam = &mut self.adam;
         adam.steps += 1;
         let t = adam.steps as i32;
-        let (correct1, correct2) = (1.0 - BETA1.powi(t), 1.0 - BETA2.powi(t));
-        let lr = self.params.learning_rate as f32;
+        // PyTorch's Adam: θ −= (lr / c1) · m / (√v / √c2 + ε), c_i = 1 − β_iᵗ. Written over
+        // zipped slices so that the loop has no bounds checks and vectorises (it was a third of
+        // an update as indexed loops).
+        let step = self.params.learning_rate as f32 / (1.0 - BETA1.powi(t));
+        let root_correct2 = (1.0 - BETA2.powi(t)).sqrt();
         let moments = adam.m.tensors_mut().zip(adam.v.tensors_mut());
         for ((theta, g), (m, v)) in self.nets.tensors_mut().zip(grads.tensors()).zip(moments) {
-            for i in 0..theta.len() {
-                m[i] = BETA1 * m[i] + (1.0 - BETA1) * g[i];
-                v[i] = BETA2 * v[i] + (1.0 - BETA2) * g[i] * g[i];
-                theta[i] -= lr * (m[i] / correct1) / ((v[i] / correct2).sqrt() + EPSILON);
+            for (((theta, g), m), v) in theta.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
+                *m = BETA1 * *m + (1.0 - BETA1) * g;
+                *v = BETA2 * *v + (1.0 - BETA2) * g * g;
+                *theta -= step * *m / (v.sqrt() / root_correct2 + EPSILON);
             }
         }
         self.target_v.follow(&self.nets.v, self.params.tau);

@@ -2,10 +2,14 @@
 //! training framework: an MLP forward pass over the trained weights in f32 with nalgebra, into
 //! buffers allocated once, so that a control tick costs a microsecond or two and never
 //! allocates. Stored as `policy.safetensors` (the weights, by layer) next to `policy.json`
-//! (architecture, normalisation, action limits, provenance).
+//! (architecture, normalisation, action limits, provenance), with the policy's
+//! out-of-distribution monitor where it has one ([`super::monitor`]).
 
 use super::checkpoint::{Arrays, decode_arrays, encode_arrays};
 use super::features::FeatureLayout;
+use super::monitor::{
+    Component, MAX_COMPONENTS, MEANS, Mixture, MonitorConfig, OFFSETS, OodMonitor, WHITENING, tensor_name,
+};
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -60,6 +64,10 @@ pub struct PolicyConfig {
     /// How the policy was made: command line, seed, episodes, final figures.
     #[serde(default)]
     pub provenance: serde_json::Value,
+    /// The out-of-distribution monitor's figures (its tensors are in the weights file). Absent
+    /// in policies made before issue 21: `shared-control calibrate` adds one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ood: Option<MonitorConfig>,
 }
 
 /// An MLP with tanh-bounded output: hidden layers use ReLU.
@@ -69,20 +77,60 @@ pub struct Policy {
     /// (weight [out × in], bias [out]) per layer.
     layers: Vec<(DMatrix<f32>, DVector<f32>)>,
     buffers: Vec<DVector<f32>>,
+    /// The normalised features of the last [`Policy::act`].
     input: DVector<f32>,
+    monitor: Option<OodMonitor>,
 }
 
 impl Policy {
-    /// A policy from its configuration and weights (`layers[i]`: weight out × in, bias).
-    pub fn new(config: PolicyConfig, layers: Vec<(DMatrix<f32>, DVector<f32>)>) -> Self {
+    /// A policy from its configuration and weights (`layers[i]`: weight out × in, bias), without
+    /// a monitor (whatever `config.ood` said: [`Policy::with_monitor`] adds one).
+    pub fn new(mut config: PolicyConfig, layers: Vec<(DMatrix<f32>, DVector<f32>)>) -> Self {
         let buffers = layers.iter().map(|(w, _)| DVector::zeros(w.nrows())).collect();
         let input = DVector::zeros(config.layers.first().copied().unwrap_or(0));
+        config.ood = None;
         Self {
             config,
             layers,
             buffers,
             input,
+            monitor: None,
         }
+    }
+
+    /// The same policy scored by `monitor` (of the policy's input width), or by none.
+    pub fn with_monitor(mut self, monitor: Option<OodMonitor>) -> Self {
+        self.config.ood = monitor.as_ref().map(|m| m.config().clone());
+        self.monitor = monitor;
+        self
+    }
+
+    /// The same policy with another provenance (how it was made), its monitor kept.
+    pub fn with_provenance(mut self, provenance: serde_json::Value) -> Self {
+        self.config.provenance = provenance;
+        self
+    }
+
+    pub fn monitor(&self) -> Option<&OodMonitor> {
+        self.monitor.as_ref()
+    }
+
+    /// The out-of-distribution score s(x) (see [`super::monitor`]) of the features of the last
+    /// [`Policy::act`]; `None` for a policy without a monitor.
+    pub fn ood_score(&mut self) -> Option<f32> {
+        let input = &self.input;
+        self.monitor.as_mut().map(|m| m.score(input))
+    }
+
+    /// `features` normalised as [`Policy::act`] feeds them to the network, into `out`.
+    pub fn normalise(&self, features: &[f32], out: &mut Vec<f32>) {
+        out.clear();
+        out.extend(
+            features
+                .iter()
+                .zip(self.config.feature_mean.iter().zip(&self.config.feature_scale))
+                .map(|(x, (m, s))| (x - m) / s),
+        );
     }
 
     pub fn config(&self) -> &PolicyConfig {
@@ -152,6 +200,28 @@ impl Policy {
             arrays.push((format!("mu.{k}.weight"), vec![w.nrows(), w.ncols()], data));
             arrays.push((format!("mu.{k}.bias"), vec![b.len()], b.as_slice()));
         }
+        // The monitor's mixtures, group by group: means, whitening matrices (row-major), offsets.
+        let mut monitor_arrays: Vec<(String, Vec<usize>, Vec<f32>)> = Vec::new();
+        if let Some(monitor) = &self.monitor {
+            for (group, mixture) in monitor.config().groups.iter().zip(monitor.mixtures()) {
+                let (k, width) = (mixture.components().len(), mixture.width());
+                let components = mixture.components();
+                let means = components.iter().flat_map(|c| c.mean.iter().copied()).collect();
+                let whitening = components
+                    .iter()
+                    .flat_map(|c| c.whitening.transpose().iter().copied().collect::<Vec<_>>())
+                    .collect();
+                let offsets = components.iter().map(|c| c.offset).collect();
+                monitor_arrays.push((tensor_name(&group.name, MEANS), vec![k, width], means));
+                monitor_arrays.push((tensor_name(&group.name, WHITENING), vec![k, width, width], whitening));
+                monitor_arrays.push((tensor_name(&group.name, OFFSETS), vec![k], offsets));
+            }
+        }
+        arrays.extend(
+            monitor_arrays
+                .iter()
+                .map(|(n, shape, v)| (n.clone(), shape.clone(), v.as_slice())),
+        );
         let weights = encode_arrays(&arrays, None).map_err(|message| PolicyError::Weights {
             path: POLICY_WEIGHTS_FILE.to_owned(),
             message,
@@ -210,7 +280,50 @@ impl Policy {
             let bias = take_tensor(&mut tensors, &path, &format!("mu.{k}.bias"), &[n_out])?;
             layers.push((DMatrix::from_row_slice(n_out, n_in, &weight), DVector::from_vec(bias)));
         }
-        Ok(Self::new(config, layers))
+        let monitor = match config.ood.clone() {
+            None => None,
+            Some(ood) => {
+                if !(ood.threshold.is_finite() && ood.threshold > 0.0) {
+                    return Err(bad_config(format!(
+                        "ood.threshold must be a positive number, not {}",
+                        ood.threshold
+                    )));
+                }
+                let mut mixtures = Vec::new();
+                for group in &ood.groups {
+                    let (k, width) = (group.components, group.end.saturating_sub(group.start));
+                    if !(1..=MAX_COMPONENTS).contains(&k) || group.end > inputs || width == 0 {
+                        return Err(bad_config(format!(
+                            "ood group `{}` needs 1 to {MAX_COMPONENTS} components over features within 0..{inputs}",
+                            group.name
+                        )));
+                    }
+                    if !(group.threshold.is_finite() && group.threshold > 0.0) {
+                        return Err(bad_config(format!(
+                            "ood group `{}` has no positive threshold",
+                            group.name
+                        )));
+                    }
+                    let mut take = |part: &str, shape: &[usize]| {
+                        take_tensor(&mut tensors, &path, &tensor_name(&group.name, part), shape)
+                    };
+                    let means = take(MEANS, &[k, width])?;
+                    let whitening = take(WHITENING, &[k, width, width])?;
+                    let offsets = take(OFFSETS, &[k])?;
+                    let square = width * width;
+                    let components = (0..k)
+                        .map(|c| Component {
+                            mean: DVector::from_column_slice(&means[c * width..(c + 1) * width]),
+                            whitening: DMatrix::from_row_slice(width, width, &whitening[c * square..(c + 1) * square]),
+                            offset: offsets[c],
+                        })
+                        .collect();
+                    mixtures.push(Mixture::new(components));
+                }
+                Some(OodMonitor::new(ood, mixtures))
+            }
+        };
+        Ok(Self::new(config, layers).with_monitor(monitor))
     }
 }
 

@@ -225,6 +225,7 @@ impl Trainer {
                 feature_scale: scale,
                 action_limit: limit,
                 provenance: serde_json::Value::Null,
+                ood: None,
             },
             params,
             next_episode: 0,
