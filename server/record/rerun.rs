@@ -24,6 +24,7 @@ use re_sdk_types::datatypes::Quaternion;
 
 use super::{APPLICATION, LaneSample, RecordError, RecordingTarget, TRAIL_SECONDS};
 use crate::config::Setup;
+use crate::control::InCharge;
 use crate::robot::{Arm, ArmPose, Primitive};
 
 /// The timeline every step is logged on (s since the episode started).
@@ -39,7 +40,7 @@ const FLUSH_TIMEOUT: Duration = Duration::from_secs(5);
 const LANE_COLORS: [[u8; 3]; 4] = [[214, 39, 40], [31, 119, 180], [44, 160, 44], [148, 103, 189]];
 
 /// The plotted quantities: entity under `plots/`, and the view's title.
-const PLOTS: [(&str, &str); 10] = [
+const PLOTS: [(&str, &str); 12] = [
     ("tracking_error", "tracking error ‖p_e − p_d‖ (m)"),
     ("J_n", "J_n (39)"),
     ("J_hat_n", "Ĵ_n (40)"),
@@ -52,6 +53,10 @@ const PLOTS: [(&str, &str); 10] = [
     // and the smallest clearance of its sphere model.
     ("shield_correction", "shield: largest ‖u − u_nom‖ per tick (rad/s)"),
     ("shield_min_h", "shield: smallest clearance h (m)"),
+    // Learned lanes': the policy's out-of-distribution score in units of its threshold, and who
+    // commanded (1: the MPC a hybrid handed over to, 0: the policy).
+    ("ood_score", "out-of-distribution score ÷ threshold (> 1: out of distribution)"),
+    ("mpc_in_charge", "MPC in charge (1) or the policy (0)"),
 ];
 
 /// One `.rrd` file that several recordings may write into (the file sink is shared; the file
@@ -493,6 +498,14 @@ impl RerunRecording {
                 Some(sample.reached.compute_us),
                 sample.reached.intervention.map(|i| i.correction_max),
                 sample.reached.intervention.and_then(|i| i.min_h_m),
+                sample
+                    .reached
+                    .watch
+                    .and_then(|w| Some(w.ood_score? / w.threshold?)),
+                sample
+                    .reached
+                    .watch
+                    .map(|w| f64::from(u8::from(w.in_charge == InCharge::Mpc))),
             ];
             for (entity, value) in lane.plots.iter().zip(values) {
                 if let Some(v) = value {

@@ -198,7 +198,8 @@ def main(binary):
     # About 60 ticks ran; all but the last unflushed ones must be there.
     assert steps >= 2 * FLUSH_EVERY, f"{killed}: only {steps} steps readable after SIGKILL"
     # The SDK batches rows per entity on its own clock, so entities may end a few steps apart.
-    for plot in PLOTS:
+    # A learned lane also logs its out-of-distribution score and who commanded (issue 21).
+    for plot in PLOTS + ["ood_score", "mpc_in_charge"]:
         assert rows.get(f"/plots/{plot}/drl", 0) >= 2 * FLUSH_EVERY, (plot, rows.get(f"/plots/{plot}/drl"))
     # Cut short, the file has no index footer (`rerun rrd verify` insists on one); the viewer
     # opens it as it is, and `rerun rrd optimize` writes a complete copy.

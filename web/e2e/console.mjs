@@ -7,6 +7,8 @@
 //   move and the plots update;
 // - the shield is switched per lane: `direct` shielded beside `direct` raw, the spheres the
 //   shield acts on are drawn where the server says they are, and only the first lane says +shield;
+// - a hybrid on a set 3 trace hands over to the MPC, and the page shows it in charge and the state
+//   out of distribution;
 // - the recording is listed with its download link and viewer commands;
 // - a malformed trace's error is shown inline and in the message log;
 // - a scene change is drawn by every page (a second tab too) and said;
@@ -198,6 +200,32 @@ try {
   const shieldSummary = await page.textContent("#summary");
   assert.match(shieldSummary, /1: direct \+shield/);
   assert.doesNotMatch(shieldSummary, /2: direct \+shield/);
+  // A hybrid on a trace above the training range: its monitor finds the state out of
+  // distribution, the MPC takes over, and the summary says both on screen.
+  await page.selectOption("#lane-0", "hybrid");
+  await page.selectOption("#lane-1", "drl");
+  await page.selectOption("#trace", "set3:0");
+  await page.click("#start");
+  const handed = await page.waitForFunction(
+    () => {
+      const s = window.consoleState?.snapshot();
+      const l = s?.frame?.lanes;
+      return l?.length === 2 && l[0].controller === "hybrid" && l[0].watch?.in_charge === "mpc" && l[1].watch ? s : null;
+    },
+    null,
+    { timeout: 20000 },
+  );
+  const handedState = await handed.jsonValue();
+  const [hybridLane, drlLane] = handedState.frame.lanes;
+  assert.ok(hybridLane.watch.ood_score > hybridLane.watch.threshold, `the hybrid's state is out of distribution: ${JSON.stringify(hybridLane.watch)}`);
+  assert.equal(drlLane.watch.in_charge, "policy", "a drl lane is always its policy's");
+  await page.waitForFunction(() => document.querySelector('[data-in-charge="0"]')?.textContent === "MPC in charge", null, { timeout: 5000 });
+  assert.ok(await page.isVisible('[data-in-charge="0"]'), "the hybrid's badge is on screen");
+  assert.ok(await page.isVisible('[data-ood="1"]') || (await page.isVisible('[data-ood="0"]')), "an out-of-distribution badge is on screen");
+  assert.ok(
+    (await page.locator(".plot .u-title").allTextContents()).some((t) => t.startsWith("Out-of-distribution score")),
+    "the score is plotted",
+  );
   // Back to DRL and MPC, both shielded (the page's default).
   await page.selectOption("#lane-0", "drl");
   await page.selectOption("#lane-1", "mpc");
@@ -398,7 +426,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(1)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();
