@@ -348,17 +348,22 @@ impl PolicyDirs {
             scene: load_scene_policy(self.scene.as_deref())?,
         };
         let named = [
-            (&policies.paper, &self.paper, "--policy"),
-            (&policies.scene, &self.scene, "--scene-policy"),
+            (
+                &policies.paper,
+                &self.paper,
+                "--policy",
+                ", and `hybrid` over it runs the MPC throughout",
+            ),
+            (&policies.scene, &self.scene, "--scene-policy", ""),
         ];
-        for (policy, dir, flag) in named {
+        for (policy, dir, flag, hybrid) in named {
             if policy.monitor().is_none() {
                 let dir = dir
                     .as_ref()
                     .map_or_else(|| "the shipped policy".to_owned(), |d| d.display().to_string());
                 tracing::warn!(
-                    "{flag} {dir} has no out-of-distribution monitor (made before issue 21): it shows no score, and \
-                     `hybrid` over it runs the MPC throughout; `shared-control calibrate --policy DIR` adds one"
+                    "{flag} {dir} has no out-of-distribution monitor (made before issue 21): it shows no score{hybrid}; \
+                     `shared-control calibrate --policy DIR` adds one"
                 );
             }
         }

@@ -57,6 +57,9 @@ pub struct GroupStats {
     /// What the shield did, for a shielded contender.
     #[serde(default)]
     pub shield: Option<ShieldGroup>,
+    /// Where a `hybrid` handed over to the MPC.
+    #[serde(default)]
+    pub hand_over: Option<HandOverGroup>,
     pub compute: ComputeFigures,
 }
 
@@ -81,6 +84,39 @@ impl FreeSpaceFigures {
             median_m: TimingStats::percentile(&medians, 0.5),
             worst_episode_median_m: *medians.last()?,
             max_m: episodes.iter().map(|e| e.max_m).fold(0.0, f64::max),
+        })
+    }
+}
+
+/// A `hybrid`'s hand-overs over a group's episodes (its summaries' `"hybrid"`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct HandOverGroup {
+    /// Ticks the MPC commanded, of all ticks.
+    pub handed_over_share: f64,
+    /// Episodes in which the MPC commanded at all, and hand-overs either way.
+    pub episodes_handed_over: usize,
+    pub switches: usize,
+}
+
+impl HandOverGroup {
+    /// `None` when no episode carries hybrid figures.
+    fn of(summaries: &[&Summary]) -> Option<Self> {
+        let counts: Vec<(usize, usize, usize)> = summaries
+            .iter()
+            .filter_map(|s| {
+                let h = s.controller_report.get("hybrid")?;
+                let count = |key: &str| h.get(key).and_then(serde_json::Value::as_u64).map(|v| v as usize);
+                Some((count("ticks")?, count("mpc_ticks")?, count("switches")?))
+            })
+            .collect();
+        if counts.is_empty() {
+            return None;
+        }
+        let ticks: usize = counts.iter().map(|c| c.0).sum();
+        Some(Self {
+            handed_over_share: counts.iter().map(|c| c.1).sum::<usize>() as f64 / ticks.max(1) as f64,
+            episodes_handed_over: counts.iter().filter(|c| c.1 > 0).count(),
+            switches: counts.iter().map(|c| c.2).sum(),
         })
     }
 }
@@ -185,6 +221,7 @@ pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, Laten
                         .collect::<Vec<_>>(),
                 ),
                 shield: ShieldGroup::of(&done),
+                hand_over: HandOverGroup::of(&done),
                 compute: latency
                     .get(&latency_key(controller, &set))
                     .cloned()

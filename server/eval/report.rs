@@ -264,6 +264,32 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
         );
     }
 
+    let handed: Vec<_> = r.groups.iter().filter_map(|g| Some((g, g.hand_over?))).collect();
+    if !handed.is_empty() {
+        let _ = writeln!(md, "## The hybrid's hand-overs\n");
+        let _ = writeln!(
+            md,
+            "| set | controller | ticks by the MPC | episodes with a hand-over | hand-overs (either way) |"
+        );
+        let _ = writeln!(md, "|---|---|---:|---:|---:|");
+        for (g, h) in handed {
+            let _ = writeln!(
+                md,
+                "| {} | {} | {:.1} % | {} / {} | {} |",
+                g.set,
+                g.controller,
+                h.handed_over_share * 100.0,
+                h.episodes_handed_over,
+                g.episodes,
+                h.switches
+            );
+        }
+        let _ = writeln!(
+            md,
+            "\nThe hybrid runs `drl` while its out-of-distribution monitor finds the state like the policy's training data and hands over to the MPC at the first tick it does not (`[hybrid]` in `urdf/params.toml`); each episode's figures are under `hybrid` in `results.json`.\n"
+        );
+    }
+
     let _ = writeln!(md, "## Compute time per tick\n");
     let _ = writeln!(md, "| controller | ticks | mean (µs) | p99 (µs) | worst (µs) |");
     let _ = writeln!(md, "|---|---:|---:|---:|---:|");

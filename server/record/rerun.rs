@@ -55,7 +55,10 @@ const PLOTS: [(&str, &str); 12] = [
     ("shield_min_h", "shield: smallest clearance h (m)"),
     // Learned lanes': the policy's out-of-distribution score in units of its threshold, and who
     // commanded (1: the MPC a hybrid handed over to, 0: the policy).
-    ("ood_score", "out-of-distribution score ÷ threshold (> 1: out of distribution)"),
+    (
+        "ood_score",
+        "out-of-distribution score ÷ threshold (> 1: out of distribution)",
+    ),
     ("mpc_in_charge", "MPC in charge (1) or the policy (0)"),
 ];
 
@@ -498,10 +501,7 @@ impl RerunRecording {
                 Some(sample.reached.compute_us),
                 sample.reached.intervention.map(|i| i.correction_max),
                 sample.reached.intervention.and_then(|i| i.min_h_m),
-                sample
-                    .reached
-                    .watch
-                    .and_then(|w| Some(w.ood_score? / w.threshold?)),
+                sample.reached.watch.and_then(|w| Some(w.ood_score? / w.threshold?)),
                 sample
                     .reached
                     .watch

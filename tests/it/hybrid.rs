@@ -203,3 +203,48 @@ fn calibrate_gives_an_older_policy_a_monitor_and_leaves_its_weights() {
     assert_eq!(names, ["all", "arm", "reference", "error", "obstacles"]);
     assert_eq!(calibrated.layers(), older.layers());
 }
+
+#[test]
+fn eval_reports_where_the_hybrid_handed_over() {
+    let dir = tempfile::tempdir().expect("temporary directory");
+    let path = dir.path().to_str().expect("utf-8 path");
+    let out = shared_control(&[
+        "eval",
+        "--controllers",
+        "hybrid,drl",
+        "--sets",
+        "set1,set3",
+        "--trajectories",
+        "2",
+        "--duration",
+        "15",
+        "--out",
+        path,
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let aggregate: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    let group = |set: &str, controller: &str| {
+        aggregate["groups"]
+            .as_array()
+            .expect("groups")
+            .iter()
+            .find(|g| g["set"] == set && g["controller"] == controller)
+            .cloned()
+            .expect("the group is there")
+    };
+    let share = |set: &str| {
+        group(set, "hybrid")["hand_over"]["handed_over_share"]
+            .as_f64()
+            .expect("a share")
+    };
+    assert!(share("set3") > 0.5, "set 3: {}", share("set3"));
+    assert!(share("set1") < 0.3, "set 1: {}", share("set1"));
+    assert!(group("set1", "drl")["hand_over"].is_null(), "drl never hands over");
+    let report = std::fs::read_to_string(dir.path().join("report.md")).expect("report written");
+    let table = report
+        .split("## The hybrid's hand-overs")
+        .nth(1)
+        .expect("the report has the hand-over table");
+    assert!(table.contains("| set3 | hybrid |"), "{table}");
+}
