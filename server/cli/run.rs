@@ -19,7 +19,7 @@ use super::setup::{PolicyArgs, RobotArgs, SetupArgs, Switch, TraceArgs};
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
-    /// Which controller drives the arm: drl, mpc or direct.
+    /// Which controller drives the arm: drl, drl-scene, mpc, direct or hybrid.
     #[arg(long, default_value_t = ControllerKind::Direct)]
     pub controller: ControllerKind,
     #[command(flatten)]
