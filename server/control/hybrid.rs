@@ -21,7 +21,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::naf::Policy;
+use super::naf::{NafController, Policy};
 use super::{Controller, InCharge, Mpc, Observation, Watch};
 use crate::checks::{OutOfRange, within};
 use crate::robot::JointVector;
@@ -68,9 +68,8 @@ pub struct HybridStats {
 
 /// The hybrid controller.
 pub struct Hybrid {
-    policy: Policy,
-    features: Vec<f32>,
-    action: Vec<f32>,
+    /// The policy as the `drl` controller runs it: μ(x) and its score every tick.
+    policy: NafController,
     mpc: Mpc,
     params: HybridParams,
     /// The joints' acceleration limits times τs: the largest change of command in one tick.
@@ -90,13 +89,9 @@ impl Hybrid {
     /// The hybrid of `policy` (with its monitor) and `mpc`, ticked every `period` seconds, the
     /// command changing by at most `acceleration` · period per tick at a hand-back.
     pub fn new(policy: Policy, mpc: Mpc, params: HybridParams, acceleration: JointVector, period: f64) -> Self {
-        let features = policy.config().feature_mean.clone();
-        let action = vec![0.0; policy.config().action_limit.len()];
         let threshold = policy.monitor().map(|m| m.threshold());
         Self {
-            policy,
-            features,
-            action,
+            policy: NafController::new(policy),
             mpc,
             params,
             step: acceleration * period,
@@ -170,9 +165,8 @@ impl Controller for Hybrid {
             self.last = obs.qd;
         }
         self.stats.ticks += 1;
-        self.policy.config().features.of_observation(obs, &mut self.features);
-        self.policy.act(&self.features, &mut self.action);
-        let score = self.policy.ood_score().map(f64::from);
+        let wanted = self.policy.act(obs);
+        let score = self.policy.watch().and_then(|w| w.ood_score);
         if let Some(s) = score {
             self.stats.max_score = Some(self.stats.max_score.map_or(s, |m: f64| m.max(s)));
         }
@@ -190,7 +184,6 @@ impl Controller for Hybrid {
                 self.mpc.act(obs)
             }
             InCharge::Policy => {
-                let wanted = JointVector::from_iterator(self.action.iter().map(|v| f64::from(*v)));
                 let reachable = wanted.zip_zip_map(&self.last, &self.step, |u, last, s| u.clamp(last - s, last + s));
                 if self.blending && reachable == wanted {
                     self.blending = false;

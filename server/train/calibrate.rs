@@ -27,7 +27,6 @@ pub fn calibrate(setup: &Setup, policy: Policy, seed: u64) -> Result<Policy, Mon
     let mut actor = policy.clone();
     let mut action = vec![0.0; policy.config().action_limit.len()];
     let (mut fit, mut held_out) = (Vec::new(), Vec::new());
-    let mut normalised = Vec::new();
     for episode in 0..params.episodes {
         let played = env.episode(episode, &mut |features| {
             actor.act(features, &mut action);
@@ -35,8 +34,7 @@ pub fn calibrate(setup: &Setup, policy: Policy, seed: u64) -> Result<Policy, Mon
         });
         let states = if episode % 2 == 0 { &mut fit } else { &mut held_out };
         for transition in &played.transitions {
-            policy.normalise(&transition.observation, &mut normalised);
-            states.push(normalised.clone());
+            states.push(policy.config().normalised(&transition.observation).collect());
         }
     }
     let calibration = serde_json::json!({

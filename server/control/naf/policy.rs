@@ -70,6 +70,16 @@ pub struct PolicyConfig {
     pub ood: Option<MonitorConfig>,
 }
 
+impl PolicyConfig {
+    /// Raw features normalised, x_n = (x − mean) / scale: what the network (and the monitor)
+    /// takes, in training and in deployment alike.
+    pub fn normalised<'a>(&'a self, raw: &'a [f32]) -> impl Iterator<Item = f32> + 'a {
+        raw.iter()
+            .zip(self.feature_mean.iter().zip(&self.feature_scale))
+            .map(|(x, (m, s))| (x - m) / s)
+    }
+}
+
 /// An MLP with tanh-bounded output: hidden layers use ReLU.
 #[derive(Debug, Clone)]
 pub struct Policy {
@@ -122,17 +132,6 @@ impl Policy {
         self.monitor.as_mut().map(|m| m.score(input))
     }
 
-    /// `features` normalised as [`Policy::act`] feeds them to the network, into `out`.
-    pub fn normalise(&self, features: &[f32], out: &mut Vec<f32>) {
-        out.clear();
-        out.extend(
-            features
-                .iter()
-                .zip(self.config.feature_mean.iter().zip(&self.config.feature_scale))
-                .map(|(x, (m, s))| (x - m) / s),
-        );
-    }
-
     pub fn config(&self) -> &PolicyConfig {
         &self.config
     }
@@ -160,12 +159,8 @@ impl Policy {
 
     /// μ(x) for raw (unnormalised) features; writes the action into `action`.
     pub fn act(&mut self, features: &[f32], action: &mut [f32]) {
-        for (i, (x, (m, s))) in features
-            .iter()
-            .zip(self.config.feature_mean.iter().zip(&self.config.feature_scale))
-            .enumerate()
-        {
-            self.input[i] = (x - m) / s;
+        for (input, x) in self.input.iter_mut().zip(self.config.normalised(features)) {
+            *input = x;
         }
         let last = self.layers.len() - 1;
         for (k, (w, b)) in self.layers.iter().enumerate() {

@@ -338,12 +338,7 @@ impl Trainer {
     }
 
     fn normalise(&self, raw: &[f32], out: &mut Vec<f32>) {
-        out.extend(
-            raw.iter()
-                .zip(&self.config.feature_mean)
-                .zip(&self.config.feature_scale)
-                .map(|((x, m), s)| (x - m) / s),
-        );
+        out.extend(self.config.normalised(raw));
     }
 
     /// Plays one exploring episode and learns from it.
