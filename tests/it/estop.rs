@@ -452,7 +452,8 @@ async fn on_the_simulator_the_estop_holds_every_lane_from_the_next_tick() {
         addr,
         "POST",
         "/api/sessions",
-        &json!({ "lanes": ["direct", "mpc"], "source": { "kind": "trace", "id": "set1:0" }, "speed": 2 }),
+        // The hybrid too: whoever of its two controllers is in charge, the E-STOP is the lane's.
+        &json!({ "lanes": ["direct", "mpc", "hybrid"], "source": { "kind": "trace", "id": "set1:0" }, "speed": 2 }),
     )
     .await;
     assert_eq!(code, 201);
