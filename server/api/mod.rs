@@ -308,6 +308,7 @@ impl Console {
         let event = ServerMessage::Scene {
             scene: &scene,
             restarted: restarted.as_ref(),
+            placed: None,
         };
         let _ = self.frames.send(event.to_text());
         Ok(scene)
@@ -344,6 +345,13 @@ impl Console {
             let setup = setup.with_scene(scene);
             let controllers = read(&self.controllers).with_plant(setup.plant());
             *write(&self.controllers) = controllers;
+            // Every page's scene editor shows where the box now is.
+            let event = ServerMessage::Scene {
+                scene: &setup.scene,
+                restarted: None,
+                placed: Some(name),
+            };
+            let _ = self.frames.send(event.to_text());
             *write(&self.setup) = setup;
         }
         Ok(())

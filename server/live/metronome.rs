@@ -159,8 +159,11 @@ impl Metronome {
             if self.recorder.is_some() {
                 let (reference, samples) = self.stepped(order.p_d, &lanes);
                 let t = k as f64 * self.period;
+                // Every lane has the operator's drags from its next tick: the first lane's boxes
+                // are the session's.
+                let boxes = lanes.first().map(|f| f.box_centers.clone()).unwrap_or_default();
                 if let Some(recorder) = &mut self.recorder {
-                    recorder.tick(k, t, reference, samples);
+                    recorder.tick(k, t, reference, boxes, samples);
                 }
             }
             let frame = ServerMessage::Tick(TickFrame {

@@ -21,12 +21,16 @@ pub enum ServerMessage<'a> {
         event: SessionEvent,
         session: &'a SessionStatus,
     },
-    /// The scene was replaced (`PUT /api/scene`): every page redraws it. `restarted` is the
-    /// session that restarted in it from home; `null` when the running one was stopped (it
-    /// stays stopped, and the scene is the next session's).
+    /// The scene was replaced (`PUT /api/scene`), or a box dragged in the running session was
+    /// let go (`move_box` with `done`): every page redraws it and its editor shows it.
+    /// `restarted` is the session that restarted in it from home; `null` when none did (the
+    /// running one was stopped and stays so, or it goes on after a drag).
     Scene {
         scene: &'a Scene,
         restarted: Option<&'a SessionStatus>,
+        /// The box let go after a drag: the running session goes on with it there, and the next
+        /// session's scene has it there. `null` for a replaced scene.
+        placed: Option<&'a str>,
     },
     /// The acknowledgement of an E-STOP, to its sender.
     Estop(&'a EstopAck),

@@ -162,12 +162,20 @@ impl Recording {
         &self.path
     }
 
-    /// Records step `k` at `t` (s): the reference and, for each lane (in [`Recording::create`]'s
-    /// order; `None` for a lane that did not step), what it did.
-    pub fn step(&mut self, k: u64, t: f64, p_d: Point3<f64>, lanes: &[Option<LaneSample>]) -> Result<(), RecordError> {
+    /// Records step `k` at `t` (s) of a live session: the reference, the boxes where they are
+    /// (dragged by the operator, or along their paths) and, for each lane (in
+    /// [`Recording::create`]'s order; `None` for a lane that did not step), what it did.
+    pub fn step(
+        &mut self,
+        k: u64,
+        t: f64,
+        p_d: Point3<f64>,
+        boxes: &[Point3<f64>],
+        lanes: &[Option<LaneSample>],
+    ) -> Result<(), RecordError> {
         #[cfg(feature = "record")]
         {
-            self.inner.step(t, p_d, true, lanes)?;
+            self.inner.step(t, p_d, true, boxes, lanes)?;
             if (k + 1).is_multiple_of(FLUSH_EVERY) {
                 self.flush()?;
             }
@@ -175,7 +183,7 @@ impl Recording {
         }
         #[cfg(not(feature = "record"))]
         {
-            let _ = (k, t, p_d, lanes);
+            let _ = (k, t, p_d, boxes, lanes);
             Ok(())
         }
     }
@@ -197,7 +205,7 @@ impl Recording {
         {
             let mut samples = vec![None; lanes];
             samples[lane] = Some(LaneSample::of_step(step, &self.tallies[lane].returns));
-            self.inner.step(step.t, step.p_d, lane == 0, &samples)?;
+            self.inner.step(step.t, step.p_d, lane == 0, &[], &samples)?;
             if self.logged[lane].is_multiple_of(FLUSH_EVERY) {
                 self.flush()?;
             }
@@ -221,7 +229,7 @@ impl Recording {
             for step in steps {
                 tally.add(step);
                 samples[lane] = Some(LaneSample::of_step(step, &tally.returns));
-                self.inner.step(step.t, step.p_d, lane == 0, &samples)?;
+                self.inner.step(step.t, step.p_d, lane == 0, &[], &samples)?;
             }
         }
         #[cfg(not(feature = "record"))]

@@ -117,9 +117,23 @@ pub struct RerunRecording {
     /// The scene, when a box of it moves along a path or at a velocity: each step logs the
     /// moving boxes where they are at its time (`None`: every box stands still, logged once).
     moving_scene: Option<crate::scene::Scene>,
+    /// The scene's boxes, each where the recording last logged it, and whether it has been
+    /// logged yet: a box is logged again only where it has moved (along its path, or dragged in
+    /// a live session).
+    boxes: Vec<(crate::scene::BoxObstacle, bool)>,
     /// A write or flush failed (a full disk, say).
     failed: std::cell::Cell<bool>,
 }
+
+/// Logs a box (its body and its MPC ellipsoid) where it is, at the stream's current time.
+fn log_box(s: &RecordingStream, b: &crate::scene::BoxObstacle) -> Result<(), re_sdk::RecordingStreamError> {
+    let (entity, body, ellipsoid) = box_entities(b);
+    s.log(entity.as_str(), &body)?;
+    s.log(format!("{entity}/ellipsoid").as_str(), &ellipsoid)
+}
+
+/// A box that has moved less than this (m) since it was logged is not logged again.
+const BOX_MOVED_M: f64 = 1e-4;
 
 /// A box's entity path, its solid body and its MPC ellipsoid (wireframe), where it is now.
 fn box_entities(b: &crate::scene::BoxObstacle) -> (String, Boxes3D, Ellipsoids3D) {
@@ -302,6 +316,7 @@ impl RerunRecording {
         let recording = Self {
             failed: std::cell::Cell::new(false),
             moving_scene: setup.scene.moves().then(|| (*setup.scene).clone()),
+            boxes: setup.scene.boxes.iter().map(|b| (b.clone(), !b.moves())).collect(),
             moving,
             pose: arm.pose(&home),
             stream,
@@ -332,13 +347,12 @@ impl RerunRecording {
             )
             .map_err(&err)?;
         }
-        // A box that moves is logged at every step instead ([`RerunRecording::step`]): static
-        // data would hide its motion.
+        // Boxes are temporal data, not static: static data would hide any motion, scripted or
+        // dragged by the operator. One that moves along a path is logged at every step
+        // ([`RerunRecording::step`]); one that stands still once, at the start.
+        s.set_duration_secs(TIMELINE, 0.0);
         for b in setup.scene.boxes.iter().filter(|b| !b.moves()) {
-            let (entity, body, ellipsoid) = box_entities(b);
-            s.log_static(entity.as_str(), &body).map_err(&err)?;
-            s.log_static(format!("{entity}/ellipsoid").as_str(), &ellipsoid)
-                .map_err(&err)?;
+            log_box(s, b).map_err(&err)?;
         }
         let reference = color([255, 150, 40], 255);
         s.log_static(
@@ -353,6 +367,20 @@ impl RerunRecording {
                 .with_radii([0.003]),
         )
         .map_err(&err)
+    }
+
+    /// Logs box `index` at `center` (at the stream's current time) unless it is logged there
+    /// already; an index the scene does not have is ignored.
+    fn place_box(&mut self, index: usize, center: Point3<f64>) -> Result<(), RecordError> {
+        let Some((b, logged)) = self.boxes.get_mut(index) else {
+            return Ok(());
+        };
+        if *logged && (b.center - center).norm() < BOX_MOVED_M {
+            return Ok(());
+        }
+        b.center = center;
+        *logged = true;
+        log_box(&self.stream, b).map_err(write_error(&self.path))
     }
 
     /// A lane's arm geometry and cover (fixed to its link frames) and its series' styles.
@@ -448,27 +476,38 @@ impl RerunRecording {
 
     /// Logs step at `t`; the reference itself only with `with_reference` (an episode recorded
     /// lane after lane logs it once).
+    ///
+    /// `boxes` are the scene's boxes where a live session has them at `t` (empty: where the
+    /// scene file puts them); each is logged where it has moved since it was last logged.
     pub fn step(
         &mut self,
         t: f64,
         p_d: Point3<f64>,
         with_reference: bool,
+        boxes: &[Point3<f64>],
         lanes: &[Option<LaneSample>],
     ) -> Result<(), RecordError> {
+        self.stream.set_duration_secs(TIMELINE, t);
+        if with_reference {
+            let scripted: Vec<(usize, Point3<f64>)> = self
+                .moving_scene
+                .iter()
+                .flat_map(|scene| {
+                    scene
+                        .boxes
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, b)| b.moves())
+                        .map(|(index, b)| (index, b.placement_at(t).0))
+                })
+                .collect();
+            for (index, center) in scripted.into_iter().chain(boxes.iter().copied().enumerate()) {
+                self.place_box(index, center)?;
+            }
+        }
         let s = &self.stream;
         let err = write_error(&self.path);
-        s.set_duration_secs(TIMELINE, t);
         if with_reference {
-            if let Some(scene) = &self.moving_scene {
-                for b in scene.boxes.iter().filter(|b| b.moves()) {
-                    let (center, _) = b.placement_at(t);
-                    let placed = crate::scene::BoxObstacle { center, ..b.clone() };
-                    let (entity, body, ellipsoid) = box_entities(&placed);
-                    s.log(entity.as_str(), &body).map_err(&err)?;
-                    s.log(format!("{entity}/ellipsoid").as_str(), &ellipsoid)
-                        .map_err(&err)?;
-                }
-            }
             s.log("world/reference", &Points3D::new([point(&p_d)])).map_err(&err)?;
             self.trail.push_back((t, p_d));
             while self.trail.front().is_some_and(|(t0, _)| t - t0 > TRAIL_SECONDS) {

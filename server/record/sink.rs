@@ -22,6 +22,8 @@ struct RecordedTick {
     k: u64,
     t: f64,
     p_d: Point3<f64>,
+    /// The boxes where the session has them.
+    boxes: Vec<Point3<f64>>,
     lanes: Vec<Option<LaneSample>>,
 }
 
@@ -73,7 +75,7 @@ impl SessionRecorder {
             let mut stepped = false;
             while let Ok(tick) = inbox.recv() {
                 stepped |= tick.lanes.iter().any(Option::is_some);
-                if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.lanes) {
+                if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.boxes, &tick.lanes) {
                     return fail(format!("recording stopped at tick {}: {e}", tick.k));
                 }
             }
@@ -105,10 +107,17 @@ impl SessionRecorder {
             .unwrap_or_default()
     }
 
-    /// Hands tick `k` (at session time `t`) to the recorder: the reference `p_d` and, per lane,
-    /// its sample if it stepped since the last tick.
-    pub fn tick(&mut self, k: u64, t: f64, p_d: Point3<f64>, lanes: Vec<Option<LaneSample>>) {
-        let tick = RecordedTick { k, t, p_d, lanes };
+    /// Hands tick `k` (at session time `t`) to the recorder: the reference `p_d`, the boxes
+    /// where they are (dragged or moving along their paths) and, per lane, its sample if it
+    /// stepped since the last tick.
+    pub fn tick(&mut self, k: u64, t: f64, p_d: Point3<f64>, boxes: Vec<Point3<f64>>, lanes: Vec<Option<LaneSample>>) {
+        let tick = RecordedTick {
+            k,
+            t,
+            p_d,
+            boxes,
+            lanes,
+        };
         if let Some(ticks) = &self.ticks
             && let Err(TrySendError::Full(_)) = ticks.try_send(tick)
         {

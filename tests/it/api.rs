@@ -403,6 +403,11 @@ async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
     }
     let wanted = json!([0.45, -0.05, 0.15]);
     let dragged = Instant::now();
+    // Let go, the box is placed: every page is told, so that its scene editor shows it there.
+    let placed = next(&mut socket, "scene").await;
+    assert_eq!(placed["placed"], "box", "{placed}");
+    assert_eq!(placed["scene"]["box"][0]["center"], wanted, "{placed}");
+    assert!(placed["restarted"].is_null(), "the session goes on: {placed}");
     // Each lane takes the drag at its own next tick: within a second, both have it.
     while (0..2).any(|lane| tick["lanes"][lane]["box_centers"][0] != wanted) {
         assert!(

@@ -5,7 +5,8 @@ Run by .ci/run. Three recordings are checked:
    the shield's figures are plotted at every step. Then one in a scene with a moving box: the
    box is logged at every step, a standing one once.
 2. A console session (`serve`, two lanes on a built-in trace at 4× speed, created over REST):
-   the file is listed by GET /api/recordings, downloads byte for byte, and holds both lanes.
+   the file is listed by GET /api/recordings, downloads byte for byte, and holds both lanes,
+   and the box the operator dragged over the websocket where it was, then where it was put.
 3. A session cut short by SIGKILL of the server: the file is still readable up to its last
    flush (at least the steps flushed before the kill), and `rerun rrd optimize` completes it.
 For each: `rerun rrd verify` accepts the file, and `rerun.experimental.RrdReader` finds the
@@ -32,6 +33,7 @@ for _xdg in ["XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME", "XDG_STATE_HO
     os.environ[_xdg] = str(WORK / _xdg.lower())
 
 import rerun.experimental as rrx  # noqa: E402
+import websocket  # noqa: E402  (PyPI websocket-client: the console's operator)
 
 LINKS = ["shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link"]
 PLOTS = ["tracking_error", "J_n", "J_hat_n", "d_O", "r_T", "r_U", "r_O", "compute_us"]
@@ -72,6 +74,20 @@ def check_lane(rows, lane, steps, path):
 def check_scene(rows, path):
     for entity in ["/world", "/world/table", "/world/obstacles/box", "/world/obstacles/box/ellipsoid", "/world/reference", "/world/reference/trail"]:
         assert entity in rows, f"{path}: no {entity} in {sorted(rows)[:20]}…"
+
+
+def box_centers(path, entity):
+    """(sim_time in s, centre) of every row of a box entity, in time order."""
+    rows = []
+    for chunk in rrx.RrdReader(path).stream():
+        if str(chunk.entity_path) != entity:
+            continue
+        batch = chunk.to_record_batch()
+        times = batch.column("sim_time").to_pylist()
+        centers = batch.column("Boxes3D:centers").to_pylist()
+        for t, c in zip(times, centers):
+            rows.append((t.total_seconds(), [round(v, 4) for v in c[0]]))
+    return sorted(rows)
 
 
 def check_blueprint(path):
@@ -159,8 +175,14 @@ def main(binary):
         status = json.loads(request(f"{base}/api/sessions", {"lanes": ["drl", "mpc"], "source": {"kind": "trace", "id": "set1:0"}, "speed": speed}))
         name = status["recording"]
         assert name and name.endswith(".rrd"), status
+        # The operator drags the box during the session (issue 20): the recording shows it moved.
+        time.sleep(1.0)
+        dragged = [0.45, -0.05, 0.15]
+        operator = websocket.create_connection(f"ws://127.0.0.1:{port}/ws", timeout=10)
+        operator.send(json.dumps({"type": "move_box", "name": "box", "center": dragged, "done": True}))
         while json.loads(request(f"{base}/api/sessions"))["state"] != "finished":
             time.sleep(0.2)
+        operator.close()
         # A new session finishes the previous one's file.
         request(f"{base}/api/sessions", {"lanes": ["drl"], "source": {"kind": "live"}, "speed": 1})
         listed = json.loads(request(f"{base}/api/recordings"))
@@ -180,6 +202,9 @@ def main(binary):
         assert abs(steps - expected) <= 1, (steps, expected)
         check_lane(rows, "drl", steps, path)
         check_lane(rows, "mpc", rows["/world/lanes/mpc/links/shoulder_link"], path)
+        placed = box_centers(path, "/world/obstacles/box")
+        assert len(placed) == 2, f"{path}: the dragged box was logged {placed}, expected at the start and once dragged"
+        assert placed[0] == (0.0, [0.45, 0.15, 0.15]) and placed[1][1] == dragged and 0.0 < placed[1][0] < duration / speed, placed
         assert abs(rows["/world/lanes/mpc/links/shoulder_link"] - expected) <= 1
         check_blueprint(path)
         print(f"console session: {steps} steps per lane (expected {expected}), {path.stat().st_size} bytes")

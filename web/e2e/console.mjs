@@ -299,6 +299,23 @@ try {
   const movingState = await page.evaluate(() => window.consoleState.snapshot());
   movingState.frame.lanes[0].box_centers.forEach((c, i) => close(movingState.drawn.boxes[i].center, c, `moving scene: box ${i}`));
   assert.ok(movingState.drawn.boxes[1].center[1] > start + 0.02, "the moving box is drawn moved");
+  // A box dragged during the session and let go: every page's scene editor shows where it is
+  // now, and says the session goes on (issue 20).
+  const placedAt = [crossing.box[0].center[0], crossing.box[0].center[1] - 0.05, crossing.box[0].center[2]];
+  await page.evaluate(
+    ([name, center]) => window.consoleState.send({ type: "move_box", name, center, done: true }),
+    [crossing.box[0].name, placedAt],
+  );
+  for (const p of [page, second]) {
+    await p.waitForFunction(
+      (y) => Math.abs(Number(document.querySelector('#scene-boxes [aria-label="box 1 centre y"]')?.value) - y) < 1e-9,
+      placedAt[1],
+      { timeout: 2000 },
+    );
+    await p.waitForFunction(() => /Box “[^”]+” placed at .*: the session goes on/.test(document.querySelector("#messages")?.textContent ?? ""), null, {
+      timeout: 2000,
+    });
+  }
   await second.close();
 
   // Live teleop: one key press moves the reference one small step from where it was.
@@ -426,7 +443,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; a dragged box's place shown in both editors; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

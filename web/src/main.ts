@@ -450,6 +450,12 @@ class Console {
       this.model = model;
       this.view.setModel(this.urdf, model);
     }
+    if (event.placed) {
+      const placed = event.scene.box.find((b) => b.name === event.placed);
+      const at = placed ? ` at (${placed.center.map((c) => c.toFixed(2)).join(", ")}) m` : "";
+      this.messages.show(`Box “${event.placed}” placed${at}: the session goes on, and the next one starts with it there`, "info");
+      return;
+    }
     const what = event.restarted
       ? `session ${event.restarted.id} restarted in it from home`
       : "the stopped session stays stopped; the next session runs in it";

@@ -133,7 +133,10 @@ export interface EstopAck {
 export interface SceneEvent {
   type: "scene";
   scene: Scene;
+  /// The session restarted in the new scene; null when none did.
   restarted: SessionStatus | null;
+  /// The box let go after a drag in the running session (which goes on); null for a new scene.
+  placed: string | null;
 }
 
 export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage | EstopAck | SceneEvent;
