@@ -14,9 +14,11 @@
 //! h_i is the exact distance from sphere i (its centre c, radius r) to the table plane or an
 //! axis-aligned box, minus r; ∇h_i = n_iᵀ J_c with n_i the unit direction from the obstacle's
 //! nearest point to c and J_c the centre's point Jacobian. A box that moves at velocity v changes
-//! h by itself, ∂h/∂t = −n_i · v, so its row asks for that much more, ∇h_i · u ≥ −α (h_i − margin)
-//! plus n_i · v (the arm gives way to a box coming at it); between the scene's updates (once a
-//! control period) each box is where its velocity takes it. β makes a correction that changes the
+//! h by itself, by −n_i · v now, but by as much as −‖v‖ once it turns (a box at the end of its
+//! path, a hand); so its row asks for the worst, ∇h_i · u ≥ −α (h_i − margin_i) + ‖v‖, with
+//! margin_i grown by the way the box covers in a lead time (the arm gives way to a box that could
+//! come at it, and never trails one closely); between the scene's updates (once a control period)
+//! each box is where its velocity takes it. β makes a correction that changes the
 //! tool's velocity cost more than one in the null space, so the tool stays on the operator's path
 //! as long as the arm can keep it there, and the arm slides along an obstacle instead of stopping.
 //!
@@ -224,14 +226,19 @@ impl Shield {
         for (index, sphere) in self.cover.spheres().iter().enumerate() {
             let c = self.pose.link(sphere.link) * sphere.center;
             let age = self.scene_age_s;
-            let table = self.scene.table.iter().map(|t| (c.z - t.height, Vector3::z(), 0.0));
+            let table = self
+                .scene
+                .table
+                .iter()
+                .map(|t| (c.z - t.height, Vector3::z(), 0.0, 0.0));
+            // (distance, direction, speed towards the sphere now, speed): the box moved by v·age
+            // is as far as c moved back.
             let boxes = self.scene.boxes.iter().map(|b| {
-                // The distance to the box moved by v·age is the distance from c moved back.
                 let (dist, n) = b.distance_and_direction(&(c - b.velocity * age));
-                (dist, n, n.dot(&b.velocity))
+                (dist, n, n.dot(&b.velocity), b.velocity.norm())
             });
             let jacobian = self.arm.point_jacobian(&self.pose, sphere.link, &c);
-            for (dist, n, closing_speed) in table.chain(boxes) {
+            for (dist, n, closing_speed, box_speed) in table.chain(boxes) {
                 let h = dist - sphere.radius;
                 let gradient = (n.transpose() * jacobian).transpose();
                 // A pair no joint can change (a sphere on the base, the shoulder above the
@@ -241,15 +248,18 @@ impl Shield {
                     continue;
                 }
                 min_h = min_h.min(h);
-                // A box coming at the sphere is kept farther off, by the way it covers in
-                // [`MOVING_LEAD_S`]: the arm starts to give way while it still can.
-                let margin = p.margin_m + closing_speed.max(0.0) * MOVING_LEAD_S;
+                // A moving box may come at the sphere at its full speed whichever way it moves
+                // now: one at the end of its path turns back, a hand changes direction. So its
+                // row takes no credit for a box moving away (the arm that trailed a receding box
+                // was caught when it turned), asks for ∂h/∂t ≥ −‖v‖ beyond the arm's own rate,
+                // and keeps the way the box covers in [`MOVING_LEAD_S`] as extra clearance: the
+                // arm starts to give way while it still can.
+                let margin = p.margin_m + box_speed * MOVING_LEAD_S;
                 let allowed = -p.alpha * (h - margin);
-                let bound = allowed + closing_speed;
-                // Watched once h falls (the arm's motion and the box's together) faster than the
-                // share of the rate the barrier allows.
-                let approached =
-                    gradient.dot(u_nom).min(gradient.dot(u_prev)) - closing_speed < APPROACH_WATCH * allowed;
+                let bound = allowed + box_speed;
+                // Watched once h may fall (the arm's motion and the box's together) faster than
+                // the share of the rate the barrier allows.
+                let approached = gradient.dot(u_nom).min(gradient.dot(u_prev)) - box_speed < APPROACH_WATCH * allowed;
                 if h < p.activation_m || approached {
                     self.rows.push((gradient, bound));
                     self.row_spheres.push(index);

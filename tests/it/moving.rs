@@ -272,3 +272,40 @@ fn the_mpc_with_prediction_and_the_shielded_baseline_keep_clear_of_crossing_boxe
     }
     assert!(crossings > 0, "the boxes came near enough for the shield to act");
 }
+
+#[test]
+fn a_box_that_turns_back_does_not_catch_the_shielded_baseline() {
+    // The two moving scenes of `eval --scenes moving` (seed 2026) where `direct` under the shield
+    // trailed a box that then turned back at the end of its path, or was squeezed by one, and was
+    // hit (before the shield met every moving box at its full speed): 29 and 32 steps in contact.
+    let base = setup();
+    for ordinal in [21, 28] {
+        let t = TraceId {
+            ordinal,
+            set: "set1".into(),
+            index: ordinal,
+        };
+        let s = Scenes::Moving { seed: 2026 }
+            .setup_for(&base, &t)
+            .expect("a scene")
+            .expect("a random one");
+        let trace = synth::generate(TraceSet::Set1, 2026, ordinal as u32, 40.0);
+        let mut direct = s
+            .controllers(&Default::default())
+            .expect("policies")
+            .build(ControllerKind::Direct);
+        let mut link = ShieldedLink::simulated(&s.arm_setup(), s.shield(), SUBSTEPS);
+        let log = episode::run(&s, &trace, direct.as_mut(), &mut link, &mut |_| {}).expect("runs");
+        assert_eq!(log.summary.collisions, 0, "direct+shield in moving scene {ordinal}");
+        let figures = link.figures();
+        assert!(
+            figures.modified_ticks > 0,
+            "the box came near enough for the shield to act"
+        );
+        assert!(
+            figures.min_h_m.is_some_and(|h| h > 0.0),
+            "the shield kept its own spheres clear: {:?}",
+            figures.min_h_m
+        );
+    }
+}
