@@ -1,5 +1,6 @@
-//! The console's files: `static/` (the page and the built app bundle) embedded in the binary at
-//! build time, so the one binary is the whole application, and the robot description.
+//! The console's files: `static/` (the page, the built app bundle, and the vendored MediaPipe
+//! Hands files) embedded in the binary at build time, so the one binary is the whole
+//! application, and the robot description.
 
 use std::sync::Arc;
 
@@ -22,6 +23,8 @@ fn content_type(path: &str) -> &'static str {
         Some("map") | Some("json") => "application/json",
         Some("svg") => "image/svg+xml",
         Some("png") => "image/png",
+        // Streaming compilation (`WebAssembly.instantiateStreaming`) insists on this type.
+        Some("wasm") => "application/wasm",
         _ => "application/octet-stream",
     }
 }
@@ -39,6 +42,12 @@ pub async fn index() -> Response {
 
 pub async fn app(Path(path): Path<String>) -> Response {
     file(&format!("app/{path}"))
+}
+
+/// Third-party files the page loads on demand (`static/vendor/`): MediaPipe Hands' script, wasm
+/// and models for the webcam hand tracking, served by the binary itself.
+pub async fn vendor(Path(path): Path<String>) -> Response {
+    file(&format!("vendor/{path}"))
 }
 
 pub async fn urdf(State(console): State<Arc<Console>>) -> Response {

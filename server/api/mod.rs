@@ -400,6 +400,7 @@ pub fn router(console: Arc<Console>) -> Router {
     Router::new()
         .route("/", get(assets::index))
         .route("/app/{*path}", get(assets::app))
+        .route("/vendor/{*path}", get(assets::vendor))
         .route("/urdf/ur5.urdf", get(assets::urdf))
         .route("/api/controllers", get(rest::controllers))
         .route("/api/model", get(rest::model))

@@ -2,14 +2,17 @@
 // 3D view, the plots and the per-lane summary. Every page draws the streamed reference p_d;
 // the operator (one client at a time) also gets its gizmo. Teleoperation moves the target from
 // where the server's reference is, by small steps: drag the gizmo, use the arrow keys (in the
-// camera's directions) and PageUp/PageDown (z), type a target, or a gamepad. With the dead-man
+// camera's directions) and PageUp/PageDown (z), type a target, a gamepad, or the operator's own
+// hand in front of the webcam (`hand/`: it moves the target while it grips). With the dead-man
 // on (the default), the arms follow only while it is held (the "Hold to move" button, the
-// space bar, a key or the gizmo being moved): heartbeats go out every 100 ms only then, and the
+// space bar, a key, the gizmo being moved, or the hand gripping): heartbeats go out every 100 ms
+// only then, and the
 // server holds the arms 0.5 s after the last one. With a token required, open the page as
 // /#token=… or press "Take control"; /#name=… names this page to the others.
 
 import "./console.css";
 import { button, element, json } from "./dom";
+import { HandPanel } from "./hand/panel";
 import { Messages } from "./messages";
 import { Plots } from "./plots";
 import type {
@@ -57,6 +60,17 @@ class Console {
   private lastMove = 0;
   private deadmanButton = false;
   private deadmanKey = false;
+  private readonly hand = new HandPanel({
+    reference: () => this.moveBase(),
+    axes: () => this.view.screenAxes(),
+    moveTo: (p) => {
+      if (!this.live() || !this.mayDrive()) return false;
+      this.moveTo(p);
+      return true;
+    },
+    upload: (file) => this.upload(file),
+    say: (text, level) => this.messages.show(text, level),
+  });
   private lastKey = 0;
   private readonly messages = new Messages();
   private readonly summary = new Summary();
@@ -312,7 +326,7 @@ class Console {
       this.recordingHint,
       this.recordings,
     );
-    return element("aside", {}, lanes, source, startButton, playback, teleop, this.sceneEditor.panel, view, recordings);
+    return element("aside", {}, lanes, source, startButton, playback, teleop, this.hand.panel, this.sceneEditor.panel, view, recordings);
   }
 
   /// The server's session recordings: a download link, and the command that opens the
@@ -577,7 +591,11 @@ class Console {
   private deadmanHeld(): boolean {
     if (!this.deadmanSwitch.checked) return true;
     return (
-      this.deadmanButton || this.deadmanKey || performance.now() - this.lastKey < KEY_HOLD_MS || this.view.dragging()
+      this.deadmanButton ||
+      this.deadmanKey ||
+      performance.now() - this.lastKey < KEY_HOLD_MS ||
+      this.view.dragging() ||
+      this.hand.gripping
     );
   }
 
@@ -640,6 +658,8 @@ class Console {
       if (!delta) return;
       e.preventDefault();
       this.lastKey = performance.now();
+      // While the hand grips, keys move where it points (PageUp/PageDown: its depth).
+      if (this.hand.gripping && this.hand.teleop.nudge(delta)) return;
       this.moveBy(delta);
     });
     window.addEventListener("keyup", (e) => {
@@ -674,7 +694,13 @@ class Console {
 
   /// For tests and the curious: the latest frame, how many ticks were plotted, and what is drawn.
   snapshot() {
-    return { frame: this.lastFrame, plotted: this.plots.points, session: this.session, drawn: this.view.drawn() };
+    return {
+      frame: this.lastFrame,
+      plotted: this.plots.points,
+      session: this.session,
+      drawn: this.view.drawn(),
+      hand: this.hand.last,
+    };
   }
 }
 
