@@ -46,7 +46,16 @@ export class HandPanel {
   private path: { t: number; p: Vec3 }[] = [];
   private pathStart = 0;
   /// For tests and the curious: the last frame's figures.
-  last: { found: boolean; engaged: boolean; target: Vec3 | null; modelMs: number; frameToTargetMs: number | null } | null = null;
+  last: {
+    found: boolean;
+    engaged: boolean;
+    /// The filtered palm's raw image position (0..1), when found.
+    palm: [number, number] | null;
+    target: Vec3 | null;
+    modelMs: number;
+    frameToTargetMs: number | null;
+    frames: number;
+  } | null = null;
 
   constructor(private readonly host: HandHost) {
     const video = element("video", { id: "hand-video", playsinline: "", muted: "" }) as HTMLVideoElement;
@@ -124,7 +133,15 @@ export class HandPanel {
     if (out.target && this.host.moveTo(out.target)) sentAfter = performance.now() - f.frameMs;
     this.modelTimes = [...this.modelTimes.slice(1 - LATENCY_WINDOW), f.modelMs];
     if (sentAfter !== null) this.frameToTarget = [...this.frameToTarget.slice(1 - LATENCY_WINDOW), sentAfter];
-    this.last = { found: out.found, engaged: out.engaged, target: out.target, modelMs: f.modelMs, frameToTargetMs: sentAfter };
+    this.last = {
+      found: out.found,
+      engaged: out.engaged,
+      palm: out.palm ? [out.palm.x, out.palm.y] : null,
+      target: out.target,
+      modelMs: f.modelMs,
+      frameToTargetMs: sentAfter,
+      frames: (this.last?.frames ?? 0) + 1,
+    };
     this.state.textContent = !out.found
       ? "no hand in view: the target is frozen"
       : out.engaged
