@@ -162,3 +162,21 @@ test("a session of frames: grip anchors at the reference, moves it, opening or l
   const nudged = frame(moved(fist.landmarks, -0.3, 0.2), fist.aspect);
   assert.ok(nudged.target && Math.abs(nudged.target[2] - (last[2] + 0.01)) < 1e-3, `${nudged.target}`);
 });
+
+test("a headset hand (WebXR joints, metres) drives the reference one to one through the same clutch", () => {
+  const teleop = new HandTeleop();
+  const reference: Vec3 = [0.45, 0.0, 0.3];
+  const open = { curl: 2.2, pinch: 1.2 };
+  const pinched = { curl: 2.2, pinch: 0.1 };
+  const frame = (position: Vec3 | null, grip: typeof open | null) => teleop.frameXr({ position, grip }, () => reference, () => AXES);
+  assert.equal(frame([0.1, 1.2, -0.3], open).target, null, "an open hand moves nothing");
+  const anchored = frame([0.1, 1.2, -0.3], pinched);
+  assert.ok(anchored.engaged && anchored.target);
+  close(anchored.target, reference, 1e-12, "a pinch anchors at the reference");
+  // 5 cm to the operator's right, 2 cm up, 10 cm towards them.
+  const moved = frame([0.15, 1.22, -0.2], pinched);
+  assert.ok(moved.target);
+  close(moved.target, [0.45 - 0.1, 0.0 - 0.05, 0.32], 1e-12, "one to one, along the view");
+  assert.equal(frame([0.2, 1.2, -0.2], open).target, null, "let go: frozen");
+  assert.equal(frame(null, null).found, false, "no hand tracked");
+});

@@ -42,3 +42,16 @@ export function mapPalm(anchor: Anchor, palm: Palm, s: MappingSettings): Vec3 {
   const p = anchor.reference;
   return [p[0] + r[0] * right - forward[0] * towards, p[1] + r[1] * right - forward[1] * towards, p[2] + up];
 }
+
+/// Where a hand tracked in metres (x right, y up, z towards the operator, as WebXR gives its
+/// joints) puts the reference, from where it was when the clutch engaged: one to one, along the
+/// view's directions as for the webcam.
+export function mapMetric(
+  anchor: { position: Vec3; reference: Vec3; axes: ScreenAxes },
+  position: Vec3,
+): Vec3 {
+  const [right, up, towards] = position.map((v, i) => v - anchor.position[i]);
+  const { forward, right: r } = anchor.axes;
+  const p = anchor.reference;
+  return [p[0] + r[0] * right - forward[0] * towards, p[1] + r[1] * right - forward[1] * towards, p[2] + up];
+}

@@ -6,8 +6,9 @@
 import { button, element } from "../dom";
 import type { Vec3 } from "../protocol";
 import type { ScreenAxes } from "./mapping";
-import { HandTeleop } from "./teleop";
+import { type HandOutput, HandTeleop } from "./teleop";
 import { type TrackedFrame, HandTracker } from "./tracker";
+import { XrHands, xrAvailable } from "./xr";
 
 /// Frames the latency figures are the median of.
 const LATENCY_WINDOW = 30;
@@ -40,6 +41,9 @@ export class HandPanel {
   private readonly mirror = element("input", { type: "checkbox", id: "hand-mirror" });
   private readonly scale = element("input", { type: "number", id: "hand-scale", step: "0.05", min: "0.05", max: "3" });
   private readonly startButton: HTMLButtonElement;
+  private readonly xr = new XrHands();
+  private xrActive = false;
+  private readonly xrButton: HTMLButtonElement;
   private modelTimes: number[] = [];
   private frameToTarget: number[] = [];
   /// The reference the hand gave, sampled for the saved trace: (t in s, position).
@@ -76,6 +80,20 @@ export class HandPanel {
       else this.scale.value = String(this.teleop.settings.scaleM);
     });
     this.startButton = button("Start camera", "hand-start", () => void this.toggle());
+    this.xrButton = button("Headset hands (WebXR)", "hand-xr", () => void this.toggleXr());
+    this.xrButton.disabled = true;
+    this.xrButton.title = "needs a browser with an immersive WebXR session and hand tracking";
+    void xrAvailable().then((yes) => (this.xrButton.disabled = !yes));
+    this.xr.onFrame = (f) => {
+      const out = this.teleop.frameXr(f, () => this.host.reference(), () => this.host.axes());
+      if (out.target) this.host.moveTo(out.target);
+      this.show(out, null, null);
+    };
+    this.xr.onEnd = () => {
+      this.xrActive = false;
+      this.teleop.release();
+      this.xrButton.textContent = "Headset hands (WebXR)";
+    };
     this.panel = element(
       "fieldset",
       { id: "hand" },
@@ -86,6 +104,7 @@ export class HandPanel {
         "Grip — a closed fist or a pinch — to move the target with your hand; open it, or leave the picture, to freeze it. Each grip starts from where the reference is.",
       ),
       element("div", { class: "row" }, this.startButton, this.model),
+      this.xrButton,
       element("label", {}, this.cpu, " CPU inference (no GPU needed)"),
       element("label", {}, this.mirror, " mirror (selfie view)"),
       element("label", {}, " metres per image width ", this.scale),
@@ -99,7 +118,22 @@ export class HandPanel {
 
   /// The hand grips while the camera runs: it holds the dead-man.
   get gripping(): boolean {
-    return this.tracker.active && this.teleop.engaged;
+    return (this.tracker.active || this.xrActive) && this.teleop.engaged;
+  }
+
+  private async toggleXr() {
+    if (this.xrActive) {
+      this.xr.stop();
+      return;
+    }
+    try {
+      if (this.tracker.active) await this.toggle();
+      await this.xr.start();
+      this.xrActive = true;
+      this.xrButton.textContent = "End headset session";
+    } catch (e) {
+      this.host.say(`Headset hands could not start: ${(e as Error).message}`);
+    }
   }
 
   private async toggle() {
@@ -131,14 +165,19 @@ export class HandPanel {
     );
     let sentAfter: number | null = null;
     if (out.target && this.host.moveTo(out.target)) sentAfter = performance.now() - f.frameMs;
-    this.modelTimes = [...this.modelTimes.slice(1 - LATENCY_WINDOW), f.modelMs];
+    this.show(out, f.modelMs, sentAfter);
+  }
+
+  /// The clutch state, the figures, and the path, after a frame of either tracker.
+  private show(out: HandOutput, modelMs: number | null, sentAfter: number | null) {
+    if (modelMs !== null) this.modelTimes = [...this.modelTimes.slice(1 - LATENCY_WINDOW), modelMs];
     if (sentAfter !== null) this.frameToTarget = [...this.frameToTarget.slice(1 - LATENCY_WINDOW), sentAfter];
     this.last = {
       found: out.found,
       engaged: out.engaged,
       palm: out.palm ? [out.palm.x, out.palm.y] : null,
       target: out.target,
-      modelMs: f.modelMs,
+      modelMs: modelMs ?? 0,
       frameToTargetMs: sentAfter,
       frames: (this.last?.frames ?? 0) + 1,
     };
@@ -148,10 +187,14 @@ export class HandPanel {
         ? "gripping: the target follows your hand"
         : "hand open: the target is frozen (grip to move it)";
     this.state.dataset.clutch = out.engaged ? "engaged" : out.found ? "open" : "lost";
+    const model = median(this.modelTimes);
     const target = median(this.frameToTarget);
-    this.latency.textContent =
-      `model ${median(this.modelTimes).toFixed(0)} ms/frame` +
-      (Number.isFinite(target) ? ` · camera frame → target sent ${target.toFixed(0)} ms (median of ${this.frameToTarget.length})` : "");
+    this.latency.textContent = [
+      Number.isFinite(model) ? `model ${model.toFixed(0)} ms/frame` : "",
+      Number.isFinite(target) ? `camera frame → target sent ${target.toFixed(0)} ms (median of ${this.frameToTarget.length})` : "",
+    ]
+      .filter((t) => t)
+      .join(" · ");
     const p = this.host.reference();
     const reference = out.target ?? p;
     if (reference) this.record((performance.now() - this.pathStart) / 1000, reference);

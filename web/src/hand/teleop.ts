@@ -6,7 +6,7 @@
 
 import type { Vec3 } from "../protocol";
 import { Clutch, type Grip, type Palm } from "./gesture";
-import { type Anchor, DEFAULT_MAPPING, type MappingSettings, mapPalm, type ScreenAxes } from "./mapping";
+import { type Anchor, DEFAULT_MAPPING, type MappingSettings, mapMetric, mapPalm, type ScreenAxes } from "./mapping";
 import { OneEuroFilter } from "./one_euro";
 
 export interface HandFrame {
@@ -31,6 +31,8 @@ export class HandTeleop {
   private readonly filter = new OneEuroFilter();
   private readonly clutch = new Clutch();
   private anchor: Anchor | null = null;
+  /// A headset hand's anchor (`frameXr`).
+  private xrAnchor: { position: Vec3; reference: Vec3; axes: ScreenAxes } | null = null;
 
   /// One frame. `reference` is where the reference is now and `axes` the view's directions:
   /// asked for only when the clutch engages, to anchor the hand there.
@@ -58,11 +60,35 @@ export class HandTeleop {
     return { found: true, engaged: true, target: mapPalm(this.anchor, palm, this.settings), palm };
   }
 
+  /// One frame of a headset's hand (WebXR joints, metres): the same clutch and anchoring, the
+  /// hand's motion one to one. No filter: the headset's joints are already smooth.
+  frameXr(
+    f: { position: Vec3 | null; grip: Grip | null },
+    reference: () => Vec3 | null,
+    axes: () => ScreenAxes,
+  ): HandOutput {
+    if (!f.position || !f.grip) {
+      this.release();
+      return { found: false, engaged: false, target: null, palm: null };
+    }
+    if (!this.clutch.update(f.grip)) {
+      this.xrAnchor = null;
+      return { found: true, engaged: false, target: null, palm: null };
+    }
+    if (!this.xrAnchor) {
+      const at = reference();
+      if (!at) return { found: true, engaged: true, target: null, palm: null };
+      this.xrAnchor = { position: [...f.position], reference: [...at], axes: axes() };
+    }
+    return { found: true, engaged: true, target: mapMetric(this.xrAnchor, f.position), palm: null };
+  }
+
   /// Moves where the engaged hand's anchor points by `delta` (m): PageUp/PageDown while gripping.
   /// Returns whether there was an anchor to move.
   nudge(delta: Vec3): boolean {
-    if (!this.anchor) return false;
-    this.anchor.reference = this.anchor.reference.map((v, i) => v + delta[i]) as Vec3;
+    const anchor = this.anchor ?? this.xrAnchor;
+    if (!anchor) return false;
+    anchor.reference = anchor.reference.map((v, i) => v + delta[i]) as Vec3;
     return true;
   }
 
@@ -70,6 +96,7 @@ export class HandTeleop {
   release() {
     this.clutch.update(null);
     this.anchor = null;
+    this.xrAnchor = null;
   }
 
   get engaged(): boolean {
