@@ -5,12 +5,14 @@
 // - a gripping hand (the thumbs-up photo: a closed fist) gliding left and right across the
 //   camera is found in the frames, the clutch shows "gripping", and the streamed reference p_d
 //   follows it: to the operator's right on screen as the hand goes to their right (the preview
-//   is mirrored), over more than 5 cm;
+//   is mirrored), over more than 5 cm; when the hand opens (an open-palm photo follows in the
+//   clip), the reference freezes where the grip left it, and the page says so;
 // - an open palm (the real 2 s clip) is found, the clutch shows "open", and the reference does
 //   not move while it is in view;
 // - nothing of MediaPipe is fetched from anywhere but the console (every request is to it).
 // With `--bench N`, it reports instead the model's time per frame and the time from a camera
-// frame to the target sent, median and worst over N frames, for the lite and the full model.
+// frame to the target sent, median, p90 and worst over N frames, for the lite and the full model
+// (on the gliding fist; HAND_BENCH_CLIP=FILE feeds another clip).
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/hand.mjs [--bench N]
 
@@ -21,7 +23,7 @@ import { createServer } from "node:net";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
-import { glidingClip } from "./fake_camera.mjs";
+import { clip } from "./fake_camera.mjs";
 
 const binary = process.env.SHARED_CONTROL_BIN ?? "../target/release/shared-control";
 const fixtures = new URL("./fixtures/hands/", import.meta.url).pathname;
@@ -95,13 +97,21 @@ try {
   }
   const plain = await launch(null);
   browsers.push(plain);
+  // 4 s of a fist gliding across and back, then 2 s of an open palm standing (the clip loops).
   const sweep = join(mkdtempSync(join(tmpdir(), "hand-clip-")), "fist-sweep.y4m");
-  await glidingClip(plain, join(fixtures, "thumb_up.jpg"), sweep, { frames: 100 });
+  await clip(
+    plain,
+    [
+      { image: join(fixtures, "thumb_up.jpg"), frames: 100, glide: true },
+      { image: join(fixtures, "open_palm_down.jpg"), frames: 50, glide: false },
+    ],
+    sweep,
+  );
 
   if (benchFrames > 0) {
     const figures = {};
     for (const model of ["lite", "full"]) {
-      const browser = await launch(sweep);
+      const browser = await launch(process.env.HAND_BENCH_CLIP || sweep);
       browsers.push(browser);
       const { page } = await handPage(browser, url, model);
       const samples = await page.evaluate(async (n) => {
@@ -111,7 +121,7 @@ try {
           const h = window.consoleState.snapshot().hand;
           if (h && h.frames > seen) {
             seen = h.frames;
-            out.push({ model: h.modelMs, sent: h.frameToTargetMs });
+            out.push({ model: h.modelMs, sent: h.frameToTargetMs, decided: h.frameToDecisionMs });
           }
           await new Promise((r) => setTimeout(r, 5));
         }
@@ -119,9 +129,14 @@ try {
       }, benchFrames);
       const stat = (v) => {
         const s = v.filter((x) => x !== null).sort((a, b) => a - b);
+        if (s.length === 0) return null;
         return { median: +s[s.length >> 1].toFixed(1), p90: +s[Math.floor(0.9 * (s.length - 1))].toFixed(1), worst: +s[s.length - 1].toFixed(1), frames: s.length };
       };
-      figures[model] = { model_ms: stat(samples.map((s) => s.model)), frame_to_target_sent_ms: stat(samples.map((s) => s.sent)) };
+      figures[model] = {
+        model_ms: stat(samples.map((s) => s.model)),
+        frame_to_decision_ms: stat(samples.map((s) => s.decided)),
+        frame_to_target_sent_ms: stat(samples.map((s) => s.sent)),
+      };
       await browser.close();
     }
     console.log(JSON.stringify(figures, null, 1));
@@ -130,11 +145,27 @@ try {
     const fist = await launch(sweep);
     browsers.push(fist);
     const driving = await handPage(fist, url);
-    const seen = await watch(driving.page, 8000);
+    const seen = await watch(driving.page, 13000);
     const found = seen.filter((s) => s.hand?.found);
     assert.ok(found.length > 0.8 * seen.length, `the hand was found in ${found.length} of ${seen.length} samples`);
     const gripping = seen.filter((s) => s.hand?.engaged);
-    assert.ok(gripping.length > 0.8 * seen.length, `gripping in ${gripping.length} of ${seen.length}`);
+    assert.ok(gripping.length > 0.4 * seen.length, `gripping in ${gripping.length} of ${seen.length}`);
+    // Opened (or lost) after gripping: the reference stays where the grip left it until the next
+    // grip.
+    let released = 0;
+    for (let i = 1; i < seen.length; i++) {
+      if (!(seen[i - 1].hand?.engaged && !seen[i].hand?.engaged)) continue;
+      let j = i;
+      while (j + 1 < seen.length && !seen[j + 1].hand?.engaged) j++;
+      // From the next sample on (the last target may have been on its way), p_d holds still.
+      const open = seen.slice(i + 1, j + 1);
+      for (const s of open) {
+        assert.ok(Math.hypot(...s.p_d.map((v, k) => v - open[0].p_d[k])) < 1e-9, `released, the reference moved: ${s.p_d} vs ${open[0].p_d}`);
+      }
+      released += open.length >= 2 ? 1 : 0;
+    }
+    assert.ok(released > 0, "the hand was opened after gripping, and the reference froze");
+    assert.ok(seen.some((s) => s.clutch === "open" && /hand open: the target is frozen/.test(s.state)), "the frozen state is on screen");
     assert.ok(seen.some((s) => s.clutch === "engaged" && /gripping: the target follows your hand/.test(s.state)), "the clutch state is on screen");
     // Screen right (the view's default camera): the hand to the operator's right is the raw
     // image's left (x falls), and it must move p_d along the view's right.
@@ -142,10 +173,12 @@ try {
     const along = (p) => p[0] * axes.right[0] + p[1] * axes.right[1];
     let agree = 0;
     let disagree = 0;
-    const targeted = gripping.filter((s) => s.hand.target);
-    for (let i = 1; i < targeted.length; i++) {
-      const dx = targeted[i].hand.palm[0] - targeted[i - 1].hand.palm[0];
-      const dr = along(targeted[i].hand.target) - along(targeted[i - 1].hand.target);
+    // Consecutive samples of one grip (a new grip anchors anew).
+    for (let i = 1; i < seen.length; i++) {
+      const [a, b] = [seen[i - 1].hand, seen[i].hand];
+      if (!a?.target || !b?.target) continue;
+      const dx = b.palm[0] - a.palm[0];
+      const dr = along(b.target) - along(a.target);
       if (Math.abs(dx) < 0.005) continue;
       if (Math.sign(dr) === -Math.sign(dx)) agree++;
       else disagree++;
@@ -183,7 +216,7 @@ try {
     const first = inView[0].p_d;
     for (const s of inView) assert.ok(Math.hypot(...s.p_d.map((v, i) => v - first[i])) < 1e-9, `the reference moved under an open hand: ${s.p_d} vs ${first}`);
     console.log(
-      `hand e2e ok: a gripping hand found in ${found.length}/${seen.length} samples moved p_d ${(span * 100).toFixed(1)} cm with it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target 300 ms on, median); an open palm found in ${inView.length}/${still.length} left it still; nothing fetched from outside the console`,
+      `hand e2e ok: a gripping hand found in ${found.length}/${seen.length} samples moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target 300 ms on, median); an open palm found in ${inView.length}/${still.length} left it still; nothing fetched from outside the console`,
     );
   }
 } finally {

@@ -103,6 +103,8 @@ export class View3d {
   readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
   private readonly camera: THREE.PerspectiveCamera;
+  /// Something changed since the last frame was drawn.
+  private dirty = true;
   private readonly world = new THREE.Group();
   private readonly obstacles = new THREE.Group();
   private readonly ellipsoids = new THREE.Group();
@@ -166,7 +168,13 @@ export class View3d {
 
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
+    // Drawn when something changed (a tick, the camera, a gizmo, a resize), not at the display's
+    // rate: software WebGL on a machine without a GPU would otherwise take the CPU the hand
+    // tracker needs.
+    this.orbit.addEventListener("change", () => (this.dirty = true));
     this.renderer.setAnimationLoop(() => {
+      if (!this.dirty) return;
+      this.dirty = false;
       if (this.follow) this.followTool();
       this.renderer.render(this.scene, this.camera);
     });
@@ -177,6 +185,8 @@ export class View3d {
     controls.setSize(0.7);
     // In the world frame's axes, so that red, green and blue are x, y and z as in RViz.
     controls.setSpace("local");
+    // Hovering over a handle highlights it: redraw.
+    controls.addEventListener("change", () => (this.dirty = true));
     controls.addEventListener("dragging-changed", (e) => {
       const dragging = (e as unknown as { value: boolean }).value;
       this.orbit.enabled = !dragging;
@@ -187,6 +197,7 @@ export class View3d {
   }
 
   private resize() {
+    this.dirty = true;
     const { clientWidth: w, clientHeight: h } = this.container;
     if (w === 0 || h === 0) return;
     this.renderer.setSize(w, h);
@@ -200,6 +211,7 @@ export class View3d {
   }
 
   setCamera(preset: CameraPreset) {
+    this.dirty = true;
     const target: Vec3 = [0.35, 0.1, 0.15];
     const from: Record<CameraPreset, Vec3> = {
       iso: [1.7, -1.3, 1.2],
@@ -214,6 +226,7 @@ export class View3d {
 
   /// Keeps the camera's target on lane 0's tool.
   setFollow(on: boolean) {
+    this.dirty = true;
     this.follow = on;
   }
 
@@ -240,6 +253,7 @@ export class View3d {
   }
 
   setModel(urdf: string, model: Model) {
+    this.dirty = true;
     this.urdfText = urdf;
     this.model = model;
     this.ellipsoids.clear();
@@ -255,6 +269,7 @@ export class View3d {
   }
 
   setScene(scene: Scene) {
+    this.dirty = true;
     this.sceneData = structuredClone(scene);
     this.boxGizmo.detach();
     this.obstacles.clear();
@@ -282,11 +297,13 @@ export class View3d {
 
   /// Boxes can be picked and dragged (then the edited scene goes to `onSceneEdited`).
   setEditing(on: boolean) {
+    this.dirty = true;
     this.editing = on;
     if (!on) this.boxGizmo.detach();
   }
 
   private pick(event: PointerEvent) {
+    this.dirty = true;
     if (!this.editing || this.boxGizmo.dragging) return;
     const rect = this.renderer.domElement.getBoundingClientRect();
     const pointer = new THREE.Vector2(
@@ -318,6 +335,7 @@ export class View3d {
   /// Moves the drawn boxes to where the stream has them this tick (all but the one the
   /// operator is dragging, which stays under the pointer).
   setBoxCenters(centers: Vec3[]) {
+    this.dirty = true;
     centers.forEach((c, i) => {
       const mesh = this.boxMeshes[i];
       if (!mesh || (this.boxGizmo.dragging && this.boxGizmo.object === mesh)) return;
@@ -338,6 +356,7 @@ export class View3d {
 
   /// One arm per lane, coloured by lane.
   setLanes(count: number) {
+    this.dirty = true;
     for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line, arm.constraining);
     this.arms.length = 0;
     const loader = new URDFLoader();
@@ -382,6 +401,7 @@ export class View3d {
   }
 
   setLaneVisible(lane: number, visible: boolean) {
+    this.dirty = true;
     const arm = this.arms[lane];
     if (!arm) return;
     arm.holder.visible = visible;
@@ -390,6 +410,7 @@ export class View3d {
   }
 
   setArm(lane: number, q: number[], distance: number | null, collision: boolean, trail: boolean) {
+    this.dirty = true;
     const arm = this.arms[lane];
     if (!arm) return;
     JOINTS.forEach((name, i) => arm.robot.setJointValue(name, q[i]));
@@ -404,6 +425,7 @@ export class View3d {
   /// The spheres whose barriers bind the lane's command this tick ([x, y, z, r], world frame,
   /// of the shield's own cover), drawn solid in the shield's colour.
   setConstraining(lane: number, spheres: number[][]) {
+    this.dirty = true;
     const arm = this.arms[lane];
     if (!arm) return;
     const group = arm.constraining;
@@ -421,17 +443,20 @@ export class View3d {
 
   /// The reference p_d (world frame), unless the operator is dragging it.
   setTarget(p: Vec3, recordTrail: boolean) {
+    this.dirty = true;
     if (!this.gizmo.dragging) this.marker.position.set(p[0], p[1], p[2]);
     if (recordTrail) this.referenceTrail.push(new THREE.Vector3(p[0], p[1], p[2]));
   }
 
   clearTrails() {
+    this.dirty = true;
     this.referenceTrail.clear();
     for (const arm of this.arms) arm.trail.clear();
   }
 
   /// The reference's gizmo for the operator of a live session (or not).
   setTeleop(on: boolean) {
+    this.dirty = true;
     if (on) this.gizmo.attach(this.marker);
     else this.gizmo.detach();
   }
@@ -463,10 +488,12 @@ export class View3d {
   }
 
   showEllipsoids(on: boolean) {
+    this.dirty = true;
     this.ellipsoids.visible = on;
   }
 
   showSphereCover(on: boolean) {
+    this.dirty = true;
     this.showCover = on;
     for (const arm of this.arms) for (const s of arm.spheres) s.visible = on;
   }

@@ -58,6 +58,8 @@ export class HandPanel {
     target: Vec3 | null;
     modelMs: number;
     frameToTargetMs: number | null;
+    /// From the camera frame to the hand's decision on it (a target sent, or frozen), ms.
+    frameToDecisionMs: number | null;
     frames: number;
   } | null = null;
 
@@ -87,7 +89,7 @@ export class HandPanel {
     this.xr.onFrame = (f) => {
       const out = this.teleop.frameXr(f, () => this.host.reference(), () => this.host.axes());
       if (out.target) this.host.moveTo(out.target);
-      this.show(out, null, null);
+      this.show(out, null, null, null);
     };
     this.xr.onEnd = () => {
       this.xrActive = false;
@@ -165,11 +167,11 @@ export class HandPanel {
     );
     let sentAfter: number | null = null;
     if (out.target && this.host.moveTo(out.target)) sentAfter = performance.now() - f.frameMs;
-    this.show(out, f.modelMs, sentAfter);
+    this.show(out, f.modelMs, sentAfter, performance.now() - f.frameMs);
   }
 
   /// The clutch state, the figures, and the path, after a frame of either tracker.
-  private show(out: HandOutput, modelMs: number | null, sentAfter: number | null) {
+  private show(out: HandOutput, modelMs: number | null, sentAfter: number | null, decidedAfter: number | null) {
     if (modelMs !== null) this.modelTimes = [...this.modelTimes.slice(1 - LATENCY_WINDOW), modelMs];
     if (sentAfter !== null) this.frameToTarget = [...this.frameToTarget.slice(1 - LATENCY_WINDOW), sentAfter];
     this.last = {
@@ -179,6 +181,7 @@ export class HandPanel {
       target: out.target,
       modelMs: modelMs ?? 0,
       frameToTargetMs: sentAfter,
+      frameToDecisionMs: decidedAfter,
       frames: (this.last?.frames ?? 0) + 1,
     };
     this.state.textContent = !out.found
