@@ -228,21 +228,27 @@ fn the_scene_features_hold_the_nearest_boxes_first_and_empty_slots_normalise_to_
     assert!(normalised[15 + 13..].iter().all(|v| v.abs() < 1e-6), "{normalised:?}");
 }
 
+/// The setup of set1 trace `ordinal` in `eval --scenes moving --seed 2026`: its own random scene,
+/// the first box crossing.
+fn crossing_scene(base: &shared_control::config::Setup, ordinal: usize) -> shared_control::config::Setup {
+    let t = TraceId {
+        ordinal,
+        set: "set1".into(),
+        index: ordinal,
+    };
+    Scenes::Moving { seed: 2026 }
+        .setup_for(base, &t)
+        .expect("a scene")
+        .expect("a random one")
+}
+
 #[test]
 fn the_mpc_with_prediction_and_the_shielded_baseline_keep_clear_of_crossing_boxes() {
     let base = setup();
     let controllers = base.controllers(&Default::default()).expect("policies");
     let mut crossings = 0;
     for ordinal in 0..4 {
-        let t = TraceId {
-            ordinal,
-            set: "set1".into(),
-            index: ordinal,
-        };
-        let s = Scenes::Moving { seed: 2026 }
-            .setup_for(&base, &t)
-            .expect("a scene")
-            .expect("a random one");
+        let s = crossing_scene(&base, ordinal);
         assert!(s.scene.boxes[0].moves());
         let trace = synth::generate(TraceSet::Set1, 2026, ordinal as u32, 20.0);
         let mut mpc = s
@@ -280,15 +286,7 @@ fn a_box_that_turns_back_does_not_catch_the_shielded_baseline() {
     // hit (before the shield met every moving box at its full speed): 29 and 32 steps in contact.
     let base = setup();
     for ordinal in [21, 28] {
-        let t = TraceId {
-            ordinal,
-            set: "set1".into(),
-            index: ordinal,
-        };
-        let s = Scenes::Moving { seed: 2026 }
-            .setup_for(&base, &t)
-            .expect("a scene")
-            .expect("a random one");
+        let s = crossing_scene(&base, ordinal);
         let trace = synth::generate(TraceSet::Set1, 2026, ordinal as u32, 40.0);
         let mut direct = s
             .controllers(&Default::default())

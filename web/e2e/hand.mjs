@@ -19,27 +19,16 @@
 import { spawn } from "node:child_process";
 import { strict as assert } from "node:assert";
 import { mkdtempSync } from "node:fs";
-import { createServer } from "node:net";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
+import { freePort, waitForServer } from "./serve.mjs";
 import { clip } from "./fake_camera.mjs";
 
 const binary = process.env.SHARED_CONTROL_BIN ?? "../target/release/shared-control";
 const fixtures = new URL("./fixtures/hands/", import.meta.url).pathname;
 const benchIndex = process.argv.indexOf("--bench");
 const benchFrames = benchIndex > 0 ? Number(process.argv[benchIndex + 1] ?? 60) : 0;
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.listen(0, "127.0.0.1", () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-    s.on("error", reject);
-  });
-}
 
 const FLAGS = ["--headless", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync"];
 const launch = (camera) =>
@@ -91,10 +80,7 @@ const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`, "--recordi
 });
 const browsers = [];
 try {
-  for (let i = 0; i < 100; i++) {
-    if (await fetch(`${url}/api/controllers`).then((r) => r.ok, () => false)) break;
-    await new Promise((r) => setTimeout(r, 100));
-  }
+  await waitForServer(url, server);
   const plain = await launch(null);
   browsers.push(plain);
   // 4 s of a fist gliding across and back, then 2 s of an open palm standing (the clip loops).
