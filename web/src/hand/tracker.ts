@@ -121,8 +121,10 @@ export class HandTracker {
           frameMs,
           modelMs,
         };
-        this.draw(landmarks);
+        // The target first, the preview after: drawing the camera image is not on the way
+        // from the hand to the arm.
         this.onFrame(frame);
+        this.draw(landmarks);
       }
     };
     void loop();
