@@ -478,7 +478,7 @@ impl RerunRecording {
     /// lane after lane logs it once).
     ///
     /// `boxes` are the scene's boxes where a live session has them at `t` (empty: where the
-    /// scene file puts them); each is logged where it has moved since it was last logged.
+    /// scene file puts them at `t`); each is logged where it has moved since it was last logged.
     pub fn step(
         &mut self,
         t: f64,
@@ -489,20 +489,25 @@ impl RerunRecording {
     ) -> Result<(), RecordError> {
         self.stream.set_duration_secs(TIMELINE, t);
         if with_reference {
-            let scripted: Vec<(usize, Point3<f64>)> = self
-                .moving_scene
-                .iter()
-                .flat_map(|scene| {
-                    scene
-                        .boxes
-                        .iter()
-                        .enumerate()
-                        .filter(|(_, b)| b.moves())
-                        .map(|(index, b)| (index, b.placement_at(t).0))
-                })
-                .collect();
-            for (index, center) in scripted.into_iter().chain(boxes.iter().copied().enumerate()) {
-                self.place_box(index, center)?;
+            if boxes.is_empty() {
+                // Offline: where the scene file's paths put the moving boxes at `t`.
+                for index in 0..self.boxes.len() {
+                    let scripted = self
+                        .moving_scene
+                        .as_ref()
+                        .and_then(|scene| scene.boxes.get(index))
+                        .filter(|b| b.moves())
+                        .map(|b| b.placement_at(t).0);
+                    if let Some(center) = scripted {
+                        self.place_box(index, center)?;
+                    }
+                }
+            } else {
+                // Live: where the session has them (its own scene clock, and the operator's
+                // drags), which the scene file alone cannot tell.
+                for (index, center) in boxes.iter().enumerate() {
+                    self.place_box(index, *center)?;
+                }
             }
         }
         let s = &self.stream;
