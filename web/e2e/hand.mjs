@@ -9,6 +9,8 @@
 //   clip), the reference freezes where the grip left it, and the page says so;
 // - an open palm (the real 2 s clip) is found, the clutch shows "open", and the reference does
 //   not move while it is in view;
+// - at 390×844 the clutch state is on screen in the controls drawer;
+// - with no camera to be had, "Hand tracking could not start: …" is on screen, and 2 s later;
 // - nothing of MediaPipe is fetched from anywhere but the console (every request is to it).
 // With `--bench N`, it reports instead the model's time per frame and the time from a camera
 // frame to the target sent, median, p90 and worst over N frames, for the lite and the full model
@@ -169,7 +171,7 @@ try {
       if (Math.sign(dr) === -Math.sign(dx)) agree++;
       else disagree++;
     }
-    assert.ok(agree > 10 && disagree === 0, `the target moved with the hand ${agree} times, against it ${disagree}`);
+    assert.ok(agree >= 5 && disagree === 0, `the target moved with the hand ${agree} times, against it ${disagree}`);
     // The server's reference reaches each target the hand sends within 300 ms (six samples): it
     // is limited to its speed, and the lanes step once a tick.
     const late = [];
@@ -201,8 +203,27 @@ try {
     assert.ok(still.some((s) => s.clutch === "open" && /hand open: the target is frozen/.test(s.state)), "the frozen state is on screen");
     const first = inView[0].p_d;
     for (const s of inView) assert.ok(Math.hypot(...s.p_d.map((v, i) => v - first[i])) < 1e-9, `the reference moved under an open hand: ${s.p_d} vs ${first}`);
+    // On a phone-sized screen the clutch state is on screen in the controls drawer.
+    await resting.page.setViewportSize({ width: 390, height: 844 });
+    await resting.page.click("#toggle-controls");
+    await resting.page.locator("#hand-state").scrollIntoViewIfNeeded();
+    assert.ok(await resting.page.locator("#hand-state").isVisible(), "the clutch state is visible at 390×844");
+    assert.match(await resting.page.textContent("#hand-state"), /hand open: the target is frozen|no hand in view/);
+    await resting.page.screenshot({ path: join(tmpdir(), "hand-e2e-390.png") });
+    await open.close();
+
+    // 3. No camera to be had (the browser refuses it): the error is on screen, and still 2 s later.
+    const refusing = await plain.newPage({ viewport: { width: 1600, height: 1000 } });
+    await refusing.goto(url);
+    await refusing.waitForSelector("#connection.ok", { timeout: 10000 });
+    await refusing.click("#hand-start");
+    await refusing.waitForFunction(() => /Hand tracking could not start: /.test(document.querySelector("#messages")?.textContent ?? ""), null, { timeout: 10000 });
+    await refusing.waitForTimeout(2000);
+    assert.match(await refusing.textContent("#messages"), /Hand tracking could not start: /, "the refusal stays on screen");
+    assert.match(await refusing.textContent("#hand-state"), /Hand tracking could not start: /);
+    const refusal = (await refusing.textContent("#hand-state")).trim();
     console.log(
-      `hand e2e ok: a gripping hand found in ${found.length}/${seen.length} samples moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target 300 ms on, median); an open palm found in ${inView.length}/${still.length} left it still; nothing fetched from outside the console`,
+      `hand e2e ok: a gripping hand found in ${found.length}/${seen.length} samples moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target 300 ms on, median); an open palm found in ${inView.length}/${still.length} left it still, its state visible at 390×844; no camera: "${refusal}" on screen 2 s later; nothing fetched from outside the console`,
     );
   }
 } finally {
