@@ -99,6 +99,19 @@ function triple(v: THREE.Vector3): Vec3 {
   return [v.x, v.y, v.z];
 }
 
+/// Whether WebGL runs on a GPU, not a software rasteriser. The browser's own test (a context that
+/// is to fail on a "major performance caveat") passes SwiftShader where it is enabled, as in
+/// headless Chromium; the driver's name tells.
+function webglIsAccelerated(): boolean {
+  const probe = document.createElement("canvas");
+  const gl = probe.getContext("webgl2", { failIfMajorPerformanceCaveat: true }) ?? probe.getContext("webgl", { failIfMajorPerformanceCaveat: true });
+  if (!gl) return false;
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension("WEBGL_lose_context")?.loseContext();
+  return !/swiftshader|llvmpipe|softpipe|software|basic render/i.test(renderer);
+}
+
 export class View3d {
   readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
@@ -130,7 +143,10 @@ export class View3d {
   onBoxDragged: (name: string, center: Vec3, done: boolean) => void = () => {};
 
   constructor(private readonly container: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // Multisampling only on a GPU: software WebGL (SwiftShader, llvmpipe: a machine without a GPU,
+    // a headless browser) pays for it on the CPU — measured here, it alone added 17 ms to each
+    // frame of the webcam hand tracker, which shares that CPU (issue 22).
+    this.renderer = new THREE.WebGLRenderer({ antialias: webglIsAccelerated(), preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio);
     container.appendChild(this.renderer.domElement);
     this.scene.background = new THREE.Color("#f4f5f7");
