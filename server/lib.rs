@@ -14,7 +14,8 @@
 //! ```text
 //! 5  cli/                      the binary's commands (argument parsing, output)
 //! 4  api/  eval/  train/  live/ routes and websocket; test sets → tables; NAF training and its
-//!                               files; the real-time console session (playback, metronome, lanes)
+//!    ros2/                      files; the real-time console session (playback, metronome, lanes);
+//!                               the console on a ROS 2 graph
 //! 3  record/  episode  config  recordings; the closed loop and its tally; the files under
 //!                               urdf/ loaded into a Setup (the parameters of every layer below)
 //! 2  control/  link/           controllers and their registry (no I/O, no threads); arms
@@ -37,6 +38,8 @@ pub mod live;
 pub mod record;
 pub mod reference;
 pub mod robot;
+#[cfg(feature = "ros2")]
+pub mod ros2;
 pub mod scene;
 pub mod shield;
 pub mod sim;

@@ -25,14 +25,16 @@ use axum::routing::{get, post};
 use axum::{Router, middleware};
 use listener::{Connections, ListenerLimits};
 use site::SiteCheck;
-use tokio::sync::broadcast;
+use tokio::sync::{broadcast, watch};
 
 use crate::config::Setup;
 use crate::control::{ControllerKind, Controllers};
 use crate::link::rtde::RobotAddress;
 use crate::link::{EstopEpoch, EstopLatch};
 use crate::live::wire::{EstopAck, ServerMessage, SessionEvent};
-use crate::live::{Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec};
+use crate::live::{
+    LiveTick, Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, TickWatch,
+};
 use crate::record::store::RecordingStore;
 use crate::reference::MAX_TRACE_BYTES;
 use crate::scene::Scene;
@@ -55,6 +57,7 @@ pub struct Console {
     session: Mutex<Option<Session>>,
     operator: Arc<Mutex<Operator>>,
     frames: broadcast::Sender<Arc<str>>,
+    ticks: TickWatch,
     started: Instant,
     next_session: AtomicU64,
     next_client: AtomicU64,
@@ -154,7 +157,7 @@ impl Console {
         let console = Arc::new(Self {
             operator: Arc::new(Mutex::new(Operator {
                 target: setup.arm.tool_position(&home),
-                last_heartbeat: None,
+                alive_until: None,
                 placed: Default::default(),
             })),
             setup: RwLock::new(setup),
@@ -162,6 +165,7 @@ impl Console {
             traces: RwLock::new(TraceStore::default()),
             session: Mutex::new(None),
             frames,
+            ticks: watch::channel(None).0,
             started: Instant::now(),
             next_session: AtomicU64::new(1),
             next_client: AtomicU64::new(1),
@@ -219,6 +223,7 @@ impl Console {
             shield_live: self.shield_live,
             operator: self.operator.clone(),
             frames: self.frames.clone(),
+            ticks: self.ticks.clone(),
             started: self.started,
             robot: self.robot.clone(),
             recordings: self.recordings.clone(),
@@ -380,6 +385,26 @@ impl Console {
     /// When the server started: tick frames carry their time (`t`) in seconds since then.
     pub fn started(&self) -> Instant {
         self.started
+    }
+
+    /// Makes `target` the live operator's (checked first: finite, within reach), with a heartbeat
+    /// that lasts `heartbeat` (the operator is lost when it lapses). The caller holds the lease.
+    pub fn set_live_target(
+        &self,
+        target: nalgebra::Point3<f64>,
+        heartbeat: std::time::Duration,
+        now: Instant,
+    ) -> Result<(), String> {
+        let target = crate::reference::checked_target(target)?;
+        let mut operator = lock(&self.operator);
+        operator.target = target;
+        operator.heartbeat(now, heartbeat);
+        Ok(())
+    }
+
+    /// The running session's latest tick, as data.
+    pub fn watch_ticks(&self) -> watch::Receiver<Option<Arc<LiveTick>>> {
+        self.ticks.subscribe()
     }
 
     /// New frames from now on.

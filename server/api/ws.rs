@@ -21,9 +21,8 @@ use super::Console;
 use super::authority::{Access, AuthorityError};
 use super::listener::ConnectionSlot;
 use super::messages::ClientMessage;
-use crate::live::SessionCommand;
 use crate::live::wire::{Role, ServerMessage};
-use crate::reference::MAX_REACH_M;
+use crate::live::{HEARTBEAT_TIMEOUT, SessionCommand};
 use crate::sync::lock;
 
 /// Largest client message accepted (bytes).
@@ -228,23 +227,11 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
                 ));
             }
             operate(console, client, now)?;
-            let target = Point3::from(p);
-            if !target.iter().all(|v| v.is_finite()) {
-                return Err(format!("target {p:?} is not finite; ignored"));
-            }
-            if target.coords.norm() > MAX_REACH_M {
-                return Err(format!(
-                    "target {p:?} is {:.2} m from the base, farther than {MAX_REACH_M} m; ignored",
-                    target.coords.norm()
-                ));
-            }
-            let mut operator = lock(&console.operator);
-            operator.target = target;
-            operator.last_heartbeat = Some(now);
+            console.set_live_target(Point3::from(p), HEARTBEAT_TIMEOUT, now)?;
         }
         ClientMessage::Heartbeat => {
             operate(console, client, now)?;
-            lock(&console.operator).last_heartbeat = Some(now);
+            lock(&console.operator).heartbeat(now, HEARTBEAT_TIMEOUT);
         }
         // Anyone watching may stop the arms; the acknowledgement goes to the sender at once.
         ClientMessage::Estop => {

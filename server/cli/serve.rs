@@ -12,7 +12,7 @@ use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::embedded;
 use shared_control::record::store::RecordingStore;
 
-use super::setup::{PolicyArgs, RobotArgs, SetupArgs, Switch};
+use super::setup::{PolicyArgs, RobotArgs, Ros2Args, SetupArgs, Switch};
 
 #[derive(Args, Debug)]
 pub struct ServeArgs {
@@ -33,6 +33,8 @@ pub struct ServeArgs {
     /// (`meshcat-server` prints it; usually tcp://127.0.0.1:6000). A missing server is a warning.
     #[arg(long, value_name = "URL")]
     pub meshcat: Option<String>,
+    #[command(flatten)]
+    pub ros2: Ros2Args,
     /// The operator token: only a client presenting it may drive. Required (generated and
     /// printed when not given) with `--robot` or on an address other than loopback.
     #[arg(long, env = "SHARED_CONTROL_TOKEN", value_name = "TOKEN", hide_env_values = true)]
@@ -101,6 +103,25 @@ pub fn run(args: &ServeArgs) -> Result<()> {
         }
         if let Some(url) = &args.meshcat {
             eprintln!("mirroring to meshcat at {url} (a missing server is a warning, retried every 5 s)");
+        }
+        #[cfg(feature = "ros2")]
+        let _bridge = match args.ros2.options()? {
+            Some(options) => {
+                let bridge = shared_control::ros2::bridge::ConsoleBridge::start(console.clone(), &options)?;
+                eprintln!(
+                    "on ROS 2 domain {} as {}/{}: targets on {}",
+                    options.domain_id,
+                    options.namespace.trim_end_matches('/'),
+                    shared_control::ros2::NODE_NAME,
+                    options.topic("shared_control/target")?
+                );
+                Some(bridge)
+            }
+            None => None,
+        };
+        #[cfg(not(feature = "ros2"))]
+        if args.ros2.ros2 {
+            anyhow::bail!("--ros2 needs a build with the cargo feature `ros2`");
         }
         if let Some(store) = console.recordings() {
             eprintln!(

@@ -128,6 +128,37 @@ impl RobotArgs {
     }
 }
 
+/// The ROS 2 node (`--ros2`), its domain and namespace.
+#[derive(Args, Debug, Clone)]
+pub struct Ros2Args {
+    /// Join a ROS 2 graph as the node `shared_control`: publish /joint_states, the tool pose,
+    /// a status and the scene, and take live targets from /shared_control/target (see
+    /// `server/ros2`). No ROS install is needed.
+    #[arg(long)]
+    pub ros2: bool,
+    /// The ROS 2 domain (DDS domain id) to join.
+    #[arg(long, env = "ROS_DOMAIN_ID", default_value_t = 0, requires = "ros2")]
+    pub ros_domain_id: u16,
+    /// The node's namespace: every topic is under it (e.g. /cell1/joint_states).
+    #[arg(long, default_value = "/", requires = "ros2")]
+    pub ros_namespace: String,
+}
+
+#[cfg(feature = "ros2")]
+impl Ros2Args {
+    /// The node's options when `--ros2` is given.
+    pub fn options(&self) -> Result<Option<shared_control::ros2::Ros2Options>> {
+        if !self.ros2 {
+            return Ok(None);
+        }
+        let options = shared_control::ros2::Ros2Options {
+            domain_id: self.ros_domain_id,
+            namespace: self.ros_namespace.clone(),
+        };
+        Ok(Some(options.checked()?))
+    }
+}
+
 /// On or off (`--shield on|off`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Switch {

@@ -34,6 +34,7 @@ pub(super) struct Metronome {
     pub(super) trace: Option<Arc<Trace>>,
     pub(super) operator: Arc<Mutex<Operator>>,
     pub(super) frames: broadcast::Sender<Arc<str>>,
+    pub(super) ticks: super::TickWatch,
     pub(super) started: Instant,
     pub(super) period: f64,
     pub(super) status: StatusSeed,
@@ -176,6 +177,17 @@ impl Metronome {
             });
             // No receiver is fine: nobody is watching.
             let _ = self.frames.send(frame.to_text());
+            if !self.ticks.is_closed() {
+                self.ticks.send_replace(Some(Arc::new(super::LiveTick {
+                    session: status.id,
+                    state: status.state,
+                    k,
+                    p_d: order.p_d,
+                    operator_active,
+                    estop: status.estop,
+                    lanes,
+                })));
+            }
             if status.state == SessionState::Finished && !finished_announced {
                 finished_announced = true;
                 let event = ServerMessage::Session {

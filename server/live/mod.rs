@@ -26,7 +26,7 @@ use std::time::{Duration, Instant};
 
 use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
-use tokio::sync::broadcast;
+use tokio::sync::{broadcast, watch};
 
 use crate::config::Setup;
 use crate::control::{ControllerKind, Controllers};
@@ -83,7 +83,9 @@ fn one() -> f64 {
 #[derive(Debug, Clone)]
 pub struct Operator {
     pub target: Point3<f64>,
-    pub last_heartbeat: Option<Instant>,
+    /// The operator counts as present until then: the last heartbeat plus its source's timeout
+    /// ([`HEARTBEAT_TIMEOUT`] for the console's clients, 0.1 s for a ROS 2 topic).
+    pub alive_until: Option<Instant>,
     /// Boxes the operator has dragged in the running session (issue 20).
     pub placed: BoxPlacements,
 }
@@ -139,8 +141,12 @@ impl BoxPlacements {
 
 impl Operator {
     pub fn active(&self, now: Instant) -> bool {
-        self.last_heartbeat
-            .is_some_and(|t| now.saturating_duration_since(t) < HEARTBEAT_TIMEOUT)
+        self.alive_until.is_some_and(|until| now < until)
+    }
+
+    /// A heartbeat at `now` from a source whose silence for `timeout` means the operator is lost.
+    pub fn heartbeat(&mut self, now: Instant, timeout: Duration) {
+        self.alive_until = Some(now + timeout);
     }
 }
 
@@ -164,6 +170,25 @@ pub struct SessionStatus {
     pub recording_error: Option<String>,
 }
 
+/// One tick of the running session as data (the websocket's tick frame is its JSON): for
+/// in-process consumers that want the latest state, not every frame, such as the ROS 2 bridge.
+#[derive(Debug, Clone)]
+pub struct LiveTick {
+    pub session: u64,
+    pub state: SessionState,
+    /// Tick number within the session.
+    pub k: u64,
+    /// The tick's reference p_d (m).
+    pub p_d: Point3<f64>,
+    /// Live sessions: whether the operator's heartbeat is current.
+    pub operator_active: bool,
+    pub estop: bool,
+    pub lanes: Vec<LaneFrame>,
+}
+
+/// The latest tick of whichever session runs; `None` before the first.
+pub type TickWatch = watch::Sender<Option<Arc<LiveTick>>>;
+
 /// Everything a session needs from the console.
 pub struct SessionContext {
     /// The arm, scene and parameters the session runs on.
@@ -176,6 +201,7 @@ pub struct SessionContext {
     pub robot: Option<RobotAddress>,
     pub operator: Arc<Mutex<Operator>>,
     pub frames: broadcast::Sender<Arc<str>>,
+    pub ticks: TickWatch,
     /// When the server started (frames carry time since then).
     pub started: Instant,
     /// Where the session's Rerun recording goes; `None`: not recorded.
@@ -324,6 +350,7 @@ impl Session {
             let trace = trace.clone();
             let operator = context.operator.clone();
             let frames = context.frames.clone();
+            let ticks = context.ticks.clone();
             let started = context.started;
             let period = context.setup.period();
             let targets = context.setup.params.targets;
@@ -342,6 +369,7 @@ impl Session {
                         trace,
                         operator,
                         frames,
+                        ticks,
                         started,
                         period,
                         status,

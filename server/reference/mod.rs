@@ -16,6 +16,24 @@ pub use parse::{MAX_TRACE_BYTES, TraceFormat};
 /// beyond 1.5 m is a unit or frame mistake, not an ambitious operator.
 pub const MAX_REACH_M: f64 = 1.5;
 
+/// Checks a live target from a client (the console's websocket, a ROS 2 topic): finite, and
+/// within [`MAX_REACH_M`] of the base. The error says which and is meant for the sender.
+pub fn checked_target(p: Point3<f64>) -> Result<Point3<f64>, String> {
+    if !p.iter().all(|v| v.is_finite()) {
+        return Err(format!("target ({}, {}, {}) is not finite; ignored", p.x, p.y, p.z));
+    }
+    if p.coords.norm() > MAX_REACH_M {
+        return Err(format!(
+            "target ({:.3}, {:.3}, {:.3}) is {:.2} m from the base, farther than {MAX_REACH_M} m; ignored",
+            p.x,
+            p.y,
+            p.z,
+            p.coords.norm()
+        ));
+    }
+    Ok(p)
+}
+
 /// Longest trace accepted (s): an hour of teleoperation. Bounds everything made from a trace
 /// (resampled to the control period, at least 2 ms, it is at most 1.8 million points).
 pub const MAX_TRACE_DURATION_S: f64 = 3600.0;

@@ -7,9 +7,11 @@ use std::path::{Path, PathBuf};
 
 /// Each top-level module of `server/`, and its layer (DESIGN.md, "Layers", as `server/lib.rs`
 /// draws it).
-const LAYERS: [(&str, u8); 19] = [
+const LAYERS: [(&str, u8); 20] = [
     ("cli", 5),
     ("api", 4),
+    // The console's bridge to a ROS 2 graph: beside the websocket, over the same Console.
+    ("ros2", 4),
     ("eval", 4),
     ("train", 4),
     ("live", 4),

@@ -25,6 +25,8 @@ mod protocol;
 #[cfg(feature = "record")]
 mod record;
 mod reward;
+#[cfg(feature = "ros2")]
+mod ros2;
 mod rtde;
 mod scene;
 mod shield;

@@ -1,0 +1,493 @@
+//! `serve --ros2`: the console's running session on a ROS 2 graph (see the table in
+//! [`super`]). One thread polls the target subscription and the session's latest tick every
+//! millisecond: a target reaches the operator within a millisecond of its arrival, and the
+//! joint states go out at the session's tick rate (20 Hz with the paper's τs).
+//!
+//! A target is taken as the console's own operator's: the bridge holds the operator lease while
+//! its publisher streams (so a browser cannot drive at the same time, and it cannot take control
+//! from a browser that holds it), every target is checked ([`checked_target`]) and then bounded
+//! by the session's slew limit and workspace clamp, and the operator counts as lost
+//! [`TARGET_TIMEOUT`] after the last message: the arms hold, as a released dead-man holds them.
+//! A sample that does not decode, a frame the bridge does not know, or a refused target is
+//! logged (once a second per kind) and dropped; nothing a publisher sends stops the bridge.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use nalgebra::{Point3, UnitQuaternion};
+use ros2_client::qos::{Durability, Reliability, WhenFull};
+use ros2_client::{Context, MessageTypeName, Node, Publisher, QosProfile, Subscription};
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use tokio::sync::watch;
+
+use super::msgs::{
+    ColorRgba, DiagnosticArray, DiagnosticStatus, Header, JointState, KeyValue, Marker, MarkerArray, Pose, PoseStamped,
+    Vector3,
+};
+use super::{Ros2Error, Ros2Options, TARGET_TIMEOUT};
+use crate::api::Console;
+use crate::live::{LiveTick, SessionState};
+use crate::scene::Scene;
+
+/// How often the bridge looks for targets and ticks.
+const POLL: Duration = Duration::from_millis(1);
+/// The scene markers go out this often.
+const SCENE_PERIOD: Duration = Duration::from_millis(100);
+/// A complaint of one kind is logged at most this often.
+const COMPLAINT_PERIOD: Duration = Duration::from_secs(1);
+/// Samples taken from the target topic per poll at most (the latest wins anyway).
+const MAX_TARGETS_PER_POLL: usize = 64;
+
+/// The frame the arm's poses are in: the UR controller's Base (the DH base frame).
+pub const BASE_FRAME: &str = "base";
+
+/// QoS of the bridge's publishers: reliable (matches reliable and best-effort subscribers),
+/// keep last 1, and never waiting for a slow subscriber.
+fn published(durability: Durability) -> QosProfile {
+    QosProfile::publisher_default()
+        .reliability(Reliability::Reliable {
+            when_full: WhenFull::Fail,
+        })
+        .durability(durability)
+}
+
+/// A publisher on `relative` (under the namespace) of `package/type`.
+pub(crate) fn publisher<M: Serialize>(
+    node: &mut Node,
+    options: &Ros2Options,
+    relative: &str,
+    (package, type_name): (&str, &str),
+    qos: QosProfile,
+) -> Result<Publisher<M>, Ros2Error> {
+    let name = options.topic(relative)?;
+    let failed = |e: &dyn std::fmt::Display| Ros2Error::Topic {
+        topic: name.to_string(),
+        message: e.to_string(),
+    };
+    let topic = node
+        .create_topic(&name, MessageTypeName::new(package, type_name), &qos)
+        .map_err(|e| failed(&e))?;
+    node.create_publisher(&topic, Some(qos)).map_err(|e| failed(&e))
+}
+
+/// A subscription to `relative` (under the namespace) of `package/type`.
+pub(crate) fn subscription<M: DeserializeOwned + 'static>(
+    node: &mut Node,
+    options: &Ros2Options,
+    relative: &str,
+    (package, type_name): (&str, &str),
+    qos: QosProfile,
+) -> Result<Subscription<M>, Ros2Error> {
+    let name = options.topic(relative)?;
+    let failed = |e: &dyn std::fmt::Display| Ros2Error::Topic {
+        topic: name.to_string(),
+        message: e.to_string(),
+    };
+    let topic = node
+        .create_topic(&name, MessageTypeName::new(package, type_name), &qos)
+        .map_err(|e| failed(&e))?;
+    node.create_subscription(&topic, Some(qos)).map_err(|e| failed(&e))
+}
+
+/// Logs each kind of complaint at most once per [`COMPLAINT_PERIOD`], with how many were
+/// dropped since.
+#[derive(Default)]
+pub(crate) struct Complaints {
+    last: HashMap<&'static str, (Instant, u64)>,
+}
+
+impl Complaints {
+    pub(crate) fn warn(&mut self, kind: &'static str, now: Instant, message: impl FnOnce() -> String) {
+        let entry = self.last.entry(kind).or_insert((now - COMPLAINT_PERIOD, 0));
+        if now.saturating_duration_since(entry.0) >= COMPLAINT_PERIOD {
+            let dropped = std::mem::take(&mut entry.1);
+            entry.0 = now;
+            if dropped > 0 {
+                tracing::warn!("ROS 2: {} ({dropped} more like it in the last second)", message());
+            } else {
+                tracing::warn!("ROS 2: {}", message());
+            }
+        } else {
+            entry.1 += 1;
+        }
+    }
+}
+
+/// A target's position in the arm's Base frame, from the frame it names: `base` (or none) as is,
+/// `base_link` (REP-103, x forward) turned by π about z, as ur_description relates them.
+pub fn target_in_base(target: &PoseStamped) -> Result<Point3<f64>, String> {
+    let p: Point3<f64> = target.pose.position.into();
+    match target.header.frame_id.trim_start_matches('/') {
+        "" | BASE_FRAME => Ok(p),
+        "base_link" => Ok(Point3::new(-p.x, -p.y, p.z)),
+        other => Err(format!(
+            "a target in frame `{other}`: only `{BASE_FRAME}` and `base_link` are understood (no TF here); ignored"
+        )),
+    }
+}
+
+/// The running bridge; dropping it stops it.
+pub struct ConsoleBridge {
+    stop: Arc<AtomicBool>,
+    thread: Option<JoinHandle<()>>,
+}
+
+struct Topics {
+    joint_states: Publisher<JointState>,
+    tool_pose: Publisher<PoseStamped>,
+    status: Publisher<DiagnosticArray>,
+    scene: Publisher<MarkerArray>,
+    target: Subscription<PoseStamped>,
+}
+
+struct Bridge {
+    console: Arc<Console>,
+    topics: Topics,
+    ticks: watch::Receiver<Option<Arc<LiveTick>>>,
+    /// The operator lease the bridge holds while its publisher streams.
+    lease: Option<String>,
+    holder: String,
+    complaints: Complaints,
+    scene_sent: Option<Instant>,
+    /// Kept for the node's lifetime (dropping it leaves the domain).
+    _node: Node,
+    _context: Context,
+}
+
+impl ConsoleBridge {
+    /// Joins the domain, creates the node and its topics, and starts the bridge thread.
+    pub fn start(console: Arc<Console>, options: &Ros2Options) -> Result<Self, Ros2Error> {
+        let (context, mut node) = options.node()?;
+        let volatile = published(Durability::Volatile);
+        let topics = Topics {
+            joint_states: publisher(
+                &mut node,
+                options,
+                "joint_states",
+                ("sensor_msgs", "JointState"),
+                volatile.clone(),
+            )?,
+            tool_pose: publisher(
+                &mut node,
+                options,
+                "shared_control/tool_pose",
+                ("geometry_msgs", "PoseStamped"),
+                volatile.clone(),
+            )?,
+            status: publisher(
+                &mut node,
+                options,
+                "shared_control/status",
+                ("diagnostic_msgs", "DiagnosticArray"),
+                volatile,
+            )?,
+            scene: publisher(
+                &mut node,
+                options,
+                "shared_control/scene",
+                ("visualization_msgs", "MarkerArray"),
+                published(Durability::TransientLocal),
+            )?,
+            target: subscription(
+                &mut node,
+                options,
+                "shared_control/target",
+                ("geometry_msgs", "PoseStamped"),
+                QosProfile::subscription_default(),
+            )?,
+        };
+        let holder = format!("ROS 2 {}", options.topic("shared_control/target")?);
+        let stop = Arc::new(AtomicBool::new(false));
+        let bridge = Bridge {
+            ticks: console.watch_ticks(),
+            console,
+            topics,
+            lease: None,
+            holder,
+            complaints: Complaints::default(),
+            scene_sent: None,
+            _node: node,
+            _context: context,
+        };
+        let running = stop.clone();
+        let thread = std::thread::Builder::new()
+            .name("ros2-bridge".to_owned())
+            .spawn(move || bridge.run(&running))
+            .map_err(|e| Ros2Error::Thread(e.to_string()))?;
+        Ok(Self {
+            stop,
+            thread: Some(thread),
+        })
+    }
+}
+
+impl Drop for ConsoleBridge {
+    fn drop(&mut self) {
+        self.stop.store(true, Ordering::SeqCst);
+        if let Some(thread) = self.thread.take()
+            && thread.join().is_err()
+        {
+            tracing::error!("the ROS 2 bridge thread panicked");
+        }
+    }
+}
+
+impl Bridge {
+    fn run(mut self, stop: &AtomicBool) {
+        while !stop.load(Ordering::SeqCst) {
+            let now = Instant::now();
+            self.take_targets(now);
+            if self.ticks.has_changed().unwrap_or(false) {
+                let tick = self.ticks.borrow_and_update().clone();
+                if let Some(tick) = tick {
+                    self.publish(&tick, now);
+                }
+            }
+            std::thread::sleep(POLL);
+        }
+        if let Some(lease) = self.lease.take() {
+            self.console.authority().release(&lease);
+        }
+    }
+
+    fn take_targets(&mut self, now: Instant) {
+        let mut latest = None;
+        for _ in 0..MAX_TARGETS_PER_POLL {
+            match self.topics.target.take() {
+                Ok(Some((target, _))) => latest = Some(target),
+                Ok(None) => break,
+                Err(e) => self.complaints.warn("malformed", now, || {
+                    format!("a target sample that does not decode ({e}); dropped")
+                }),
+            }
+        }
+        if let Some(target) = latest {
+            self.drive(&target, now);
+        }
+    }
+
+    /// Makes `target` the operator's, as a console client's live target is.
+    fn drive(&mut self, target: &PoseStamped, now: Instant) {
+        let p = match target_in_base(target) {
+            Ok(p) => p,
+            Err(message) => return self.complaints.warn("frame", now, || message),
+        };
+        let authority = self.console.authority();
+        if let Some(lease) = &self.lease
+            && authority.renew(lease, now).is_err()
+        {
+            self.lease = None;
+        }
+        if self.lease.is_none() {
+            match authority.claim(authority.access().token(), &self.holder, now) {
+                Ok(lease) => {
+                    tracing::info!("ROS 2: {} now drives the live session", self.holder);
+                    self.lease = Some(lease);
+                }
+                Err(e) => {
+                    return self
+                        .complaints
+                        .warn("authority", now, || format!("target refused: {e}"));
+                }
+            }
+        }
+        if let Err(message) = self.console.set_live_target(p, TARGET_TIMEOUT, now) {
+            self.complaints.warn("target", now, || message);
+        }
+    }
+
+    fn publish(&mut self, tick: &LiveTick, now: Instant) {
+        let setup = self.console.setup();
+        let Some(lane) = tick.lanes.first() else {
+            return;
+        };
+        let arm = &setup.arm;
+        let header = Header::now(BASE_FRAME);
+        let joint_states = JointState {
+            // As ur_robot_driver's joint_state_broadcaster: no frame, the joints by name.
+            header: Header {
+                frame_id: String::new(),
+                ..header.clone()
+            },
+            name: arm.joint_names().to_vec(),
+            position: lane.reached.q.iter().copied().collect(),
+            velocity: lane.reached.qd.iter().copied().collect(),
+            effort: Vec::new(),
+        };
+        let tool = arm.tool_pose(&lane.reached.q);
+        let tool_pose = PoseStamped {
+            header: header.clone(),
+            pose: Pose {
+                position: Point3::from(tool.translation.vector).into(),
+                orientation: tool.rotation.into(),
+            },
+        };
+        // A full send window (a stalled subscriber) drops this tick's sample; the next replaces it.
+        let _ = self.topics.joint_states.publish(joint_states);
+        let _ = self.topics.tool_pose.publish(tool_pose);
+        let _ = self.topics.status.publish(status(tick, &header));
+        // The reference marker moves with every tick: the scene goes out at 10 Hz.
+        if self
+            .scene_sent
+            .is_none_or(|at| now.saturating_duration_since(at) >= SCENE_PERIOD)
+        {
+            let _ = self
+                .topics
+                .scene
+                .publish(scene_markers(&setup.scene, &lane.box_centers, tick.p_d, &header));
+            self.scene_sent = Some(now);
+        }
+    }
+}
+
+/// One `DiagnosticStatus` per lane: the controller (and who is in charge of a hybrid), whether
+/// the shield is on and acting, the distance to the nearest obstacle, the tracking error, and
+/// whether the arm is held; the level is ERROR on a lane error, a contact or the E-STOP, WARN
+/// while held.
+fn status(tick: &LiveTick, header: &Header) -> DiagnosticArray {
+    let lanes = tick.lanes.iter().map(|lane| {
+        let reached = &lane.reached;
+        let tracking_m = (reached.p_e - reached.p_d).norm();
+        let in_charge = reached.watch.map_or_else(
+            || lane.controller.to_string(),
+            |w| match w.in_charge {
+                crate::control::InCharge::Policy => lane.controller.to_string(),
+                crate::control::InCharge::Mpc => "mpc".to_owned(),
+            },
+        );
+        let shield_active = reached.intervention.is_some_and(|i| i.modified > 0);
+        let (level, message) = if let Some(error) = &lane.error {
+            (DiagnosticStatus::ERROR, error.clone())
+        } else if tick.estop {
+            (DiagnosticStatus::ERROR, "E-STOP: the arm holds".to_owned())
+        } else if reached.collision {
+            (DiagnosticStatus::ERROR, "in contact with an obstacle".to_owned())
+        } else if lane.held {
+            let why = match tick.state {
+                SessionState::Playing if !tick.operator_active => "no operator (no target for 0.1 s, or no heartbeat)",
+                SessionState::Playing => "held",
+                SessionState::Paused => "paused",
+                SessionState::Finished => "finished",
+                SessionState::Stopped => "stopped",
+            };
+            (DiagnosticStatus::WARN, format!("held: {why}"))
+        } else {
+            (DiagnosticStatus::OK, "tracking".to_owned())
+        };
+        let value = |key: &str, value: String| KeyValue {
+            key: key.to_owned(),
+            value,
+        };
+        DiagnosticStatus {
+            level,
+            name: format!("shared_control: lane {} ({})", lane.lane + 1, lane.controller),
+            message,
+            hardware_id: format!("session {}", tick.session),
+            values: vec![
+                value("controller", lane.controller.to_string()),
+                value("in_charge", in_charge),
+                value("shield", if lane.shielded { "on" } else { "off" }.to_owned()),
+                value("shield_active", shield_active.to_string()),
+                value(
+                    "obstacle_distance_m",
+                    reached.d_o.map_or_else(|| "none".to_owned(), |d| format!("{d:.4}")),
+                ),
+                value("tracking_error_m", format!("{tracking_m:.4}")),
+                value("held", lane.held.to_string()),
+                value("operator_active", tick.operator_active.to_string()),
+                value("tick", tick.k.to_string()),
+            ],
+        }
+    });
+    DiagnosticArray {
+        header: header.clone(),
+        status: lanes.collect(),
+    }
+}
+
+/// The scene for RViz: the table top, each box where it is, and the reference p_d, in `base`.
+/// A DELETEALL first, so that boxes removed from the scene disappear.
+fn scene_markers(scene: &Scene, box_centers: &[Point3<f64>], p_d: Point3<f64>, header: &Header) -> MarkerArray {
+    let marker = |ns: &str, id: i32, kind: i32, center: Point3<f64>, size: Vector3, color: ColorRgba| Marker {
+        header: header.clone(),
+        ns: ns.to_owned(),
+        id,
+        kind,
+        action: Marker::ADD,
+        pose: Pose {
+            position: center.into(),
+            orientation: UnitQuaternion::identity().into(),
+        },
+        scale: size,
+        color,
+        ..Marker::default()
+    };
+    let mut markers = vec![Marker {
+        header: header.clone(),
+        action: Marker::DELETE_ALL,
+        ..Marker::default()
+    }];
+    if let Some(table) = scene.table {
+        // A 2 m square slab 2 cm thick whose top is the table's plane, centred under the base.
+        markers.push(marker(
+            "table",
+            0,
+            Marker::CUBE,
+            Point3::new(0.0, 0.0, table.height - 0.01),
+            Vector3 {
+                x: 2.0,
+                y: 2.0,
+                z: 0.02,
+            },
+            ColorRgba {
+                r: 0.82,
+                g: 0.71,
+                b: 0.55,
+                a: 1.0,
+            },
+        ));
+    }
+    for (id, (obstacle, center)) in scene.boxes.iter().zip(box_centers).enumerate() {
+        let mut m = marker(
+            "boxes",
+            i32::try_from(id).unwrap_or(i32::MAX),
+            Marker::CUBE,
+            *center,
+            Vector3 {
+                x: obstacle.size.x,
+                y: obstacle.size.y,
+                z: obstacle.size.z,
+            },
+            ColorRgba {
+                r: 0.55,
+                g: 0.6,
+                b: 0.68,
+                a: 0.9,
+            },
+        );
+        m.text = obstacle.name.clone();
+        markers.push(m);
+    }
+    markers.push(marker(
+        "reference",
+        0,
+        Marker::SPHERE,
+        p_d,
+        Vector3 {
+            x: 0.03,
+            y: 0.03,
+            z: 0.03,
+        },
+        ColorRgba {
+            r: 1.0,
+            g: 0.6,
+            b: 0.0,
+            a: 1.0,
+        },
+    ));
+    MarkerArray { markers }
+}

@@ -1,0 +1,388 @@
+"""The ROS 2 bridge (`serve --ros2`) against an independent DDS peer: Eclipse Cyclone DDS (PyPI
+`cyclonedds`, which bundles libddsc and needs no ROS), with the ROS 2 message types written
+below as IDL structs under their ROS 2 DDS names (`geometry_msgs::msg::dds_::PoseStamped_` on
+`rt/shared_control/target`, …). Run by .ci/run, on loopback, in a domain of its own.
+
+1. The bridge's /joint_states arrive (the UR joint names, at home), with its tool pose, status
+   and scene markers.
+2. A target published as a PoseStamped in `base` drives a live MPC session (made over REST, as a
+   user would): the session's reference (the scene's `reference` marker) reaches it, and the
+   tool pose and the joint states follow it to within 2 cm.
+3. The publisher falls silent: within 0.2 s the status reports the arm held, and the joint
+   speeds are zero.
+4. A malformed sample (a PoseStamped's type name over a payload that is not one) and a target
+   in an unknown frame do not stop the bridge: a good target afterwards is followed again, and
+   a target in `base_link` is turned by π about z as ur_description has it.
+It prints the latency from a target's publication to the first joint state that moved towards
+it (median and p99 over the moves), which includes waiting for the session's next 50 ms tick.
+
+    python tests/python/ros2_check.py path/to/shared-control
+"""
+
+import json
+import math
+import os
+import socket
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.request
+from dataclasses import dataclass, field
+
+from cyclonedds.core import Policy, Qos
+from cyclonedds.domain import DomainParticipant
+from cyclonedds.idl import IdlStruct
+from cyclonedds.idl.types import float32, float64, int32, sequence, uint8, uint32
+from cyclonedds.pub import DataWriter
+from cyclonedds.sub import DataReader
+from cyclonedds.topic import Topic
+
+
+@dataclass
+class Time(IdlStruct, typename="builtin_interfaces::msg::dds_::Time_"):
+    sec: int32 = 0
+    nanosec: uint32 = 0
+
+
+@dataclass
+class Duration(IdlStruct, typename="builtin_interfaces::msg::dds_::Duration_"):
+    sec: int32 = 0
+    nanosec: uint32 = 0
+
+
+@dataclass
+class Header(IdlStruct, typename="std_msgs::msg::dds_::Header_"):
+    stamp: Time = field(default_factory=Time)
+    frame_id: str = ""
+
+
+@dataclass
+class Point(IdlStruct, typename="geometry_msgs::msg::dds_::Point_"):
+    x: float64 = 0.0
+    y: float64 = 0.0
+    z: float64 = 0.0
+
+
+@dataclass
+class Vector3(IdlStruct, typename="geometry_msgs::msg::dds_::Vector3_"):
+    x: float64 = 0.0
+    y: float64 = 0.0
+    z: float64 = 0.0
+
+
+@dataclass
+class Quaternion(IdlStruct, typename="geometry_msgs::msg::dds_::Quaternion_"):
+    x: float64 = 0.0
+    y: float64 = 0.0
+    z: float64 = 0.0
+    w: float64 = 1.0
+
+
+@dataclass
+class Pose(IdlStruct, typename="geometry_msgs::msg::dds_::Pose_"):
+    position: Point = field(default_factory=Point)
+    orientation: Quaternion = field(default_factory=Quaternion)
+
+
+@dataclass
+class PoseStamped(IdlStruct, typename="geometry_msgs::msg::dds_::PoseStamped_"):
+    header: Header = field(default_factory=Header)
+    pose: Pose = field(default_factory=Pose)
+
+
+@dataclass
+class NotAPose(IdlStruct, typename="geometry_msgs::msg::dds_::PoseStamped_"):
+    """Claims PoseStamped's type name over a payload too short to be one."""
+
+    junk: uint8 = 7
+
+
+@dataclass
+class JointState(IdlStruct, typename="sensor_msgs::msg::dds_::JointState_"):
+    header: Header = field(default_factory=Header)
+    name: sequence[str] = field(default_factory=list)
+    position: sequence[float64] = field(default_factory=list)
+    velocity: sequence[float64] = field(default_factory=list)
+    effort: sequence[float64] = field(default_factory=list)
+
+
+@dataclass
+class KeyValue(IdlStruct, typename="diagnostic_msgs::msg::dds_::KeyValue_"):
+    key: str = ""
+    value: str = ""
+
+
+@dataclass
+class DiagnosticStatus(IdlStruct, typename="diagnostic_msgs::msg::dds_::DiagnosticStatus_"):
+    level: uint8 = 0
+    name: str = ""
+    message: str = ""
+    hardware_id: str = ""
+    values: sequence[KeyValue] = field(default_factory=list)
+
+
+@dataclass
+class DiagnosticArray(IdlStruct, typename="diagnostic_msgs::msg::dds_::DiagnosticArray_"):
+    header: Header = field(default_factory=Header)
+    status: sequence[DiagnosticStatus] = field(default_factory=list)
+
+
+@dataclass
+class ColorRGBA(IdlStruct, typename="std_msgs::msg::dds_::ColorRGBA_"):
+    r: float32 = 0.0
+    g: float32 = 0.0
+    b: float32 = 0.0
+    a: float32 = 0.0
+
+
+@dataclass
+class CompressedImage(IdlStruct, typename="sensor_msgs::msg::dds_::CompressedImage_"):
+    header: Header = field(default_factory=Header)
+    format: str = ""
+    data: sequence[uint8] = field(default_factory=list)
+
+
+@dataclass
+class UVCoordinate(IdlStruct, typename="visualization_msgs::msg::dds_::UVCoordinate_"):
+    u: float32 = 0.0
+    v: float32 = 0.0
+
+
+@dataclass
+class MeshFile(IdlStruct, typename="visualization_msgs::msg::dds_::MeshFile_"):
+    filename: str = ""
+    data: sequence[uint8] = field(default_factory=list)
+
+
+@dataclass
+class Marker(IdlStruct, typename="visualization_msgs::msg::dds_::Marker_"):
+    header: Header = field(default_factory=Header)
+    ns: str = ""
+    id: int32 = 0
+    type: int32 = 0
+    action: int32 = 0
+    pose: Pose = field(default_factory=Pose)
+    scale: Vector3 = field(default_factory=Vector3)
+    color: ColorRGBA = field(default_factory=ColorRGBA)
+    lifetime: Duration = field(default_factory=Duration)
+    frame_locked: bool = False
+    points: sequence[Point] = field(default_factory=list)
+    colors: sequence[ColorRGBA] = field(default_factory=list)
+    texture_resource: str = ""
+    texture: CompressedImage = field(default_factory=CompressedImage)
+    uv_coordinates: sequence[UVCoordinate] = field(default_factory=list)
+    text: str = ""
+    mesh_resource: str = ""
+    mesh_file: MeshFile = field(default_factory=MeshFile)
+    mesh_use_embedded_materials: bool = False
+
+
+@dataclass
+class MarkerArray(IdlStruct, typename="visualization_msgs::msg::dds_::MarkerArray_"):
+    markers: sequence[Marker] = field(default_factory=list)
+
+
+UR_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+BEST_EFFORT = Qos(Policy.Reliability.BestEffort, Policy.History.KeepLast(1))
+RELIABLE = Qos(Policy.Reliability.Reliable(0), Policy.History.KeepLast(1))
+LATCHED = Qos(Policy.Reliability.Reliable(0), Policy.Durability.TransientLocal, Policy.History.KeepLast(1))
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Latest:
+    """The newest sample of a topic and when it arrived, read on a thread of its own."""
+
+    def __init__(self, participant, name, kind, qos):
+        self.reader = DataReader(participant, Topic(participant, name, kind), qos=qos)
+        self.sample = None
+        self.at = 0.0
+        self.count = 0
+        self.history = []  # (arrival, sample), for the latency figures
+        self.lock = threading.Lock()
+        self.stop = False
+        self.thread = threading.Thread(target=self.loop, daemon=True)
+        self.thread.start()
+
+    def loop(self):
+        while not self.stop:
+            for sample in self.reader.take(N=100):
+                now = time.monotonic()
+                with self.lock:
+                    self.sample, self.at = sample, now
+                    self.count += 1
+                    self.history.append((now, sample))
+                    del self.history[:-2000]
+            time.sleep(0.001)
+
+    def get(self):
+        with self.lock:
+            return self.sample, self.at, self.count
+
+    def wait(self, what, timeout):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            sample, _, _ = self.get()
+            if sample is not None and what(sample):
+                return sample
+            time.sleep(0.005)
+        raise AssertionError(f"timed out after {timeout} s waiting for {what.__doc__ or 'a sample'}; last: {self.get()[0]}")
+
+
+def position(pose_stamped):
+    p = pose_stamped.pose.position
+    return (p.x, p.y, p.z)
+
+
+def distance(a, b):
+    return math.dist(a, b)
+
+
+def status_values(status):
+    return {kv.key: kv.value for kv in status.status[0].values}
+
+
+def main(binary):
+    domain = 100 + os.getpid() % 100
+    port = free_port()
+    work = tempfile.mkdtemp(prefix="ros2-check-")
+    server = subprocess.Popen(
+        [binary, "serve", "--addr", f"127.0.0.1:{port}", "--recordings", work, "--ros2", "--ros-domain-id", str(domain)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    readers = []
+    try:
+        participant = DomainParticipant(domain)
+        joints = Latest(participant, "rt/joint_states", JointState, BEST_EFFORT)
+        tool = Latest(participant, "rt/shared_control/tool_pose", PoseStamped, BEST_EFFORT)
+        status = Latest(participant, "rt/shared_control/status", DiagnosticArray, RELIABLE)
+        scene = Latest(participant, "rt/shared_control/scene", MarkerArray, LATCHED)
+        readers = [joints, tool, status, scene]
+        target_topic = Topic(participant, "rt/shared_control/target", PoseStamped)
+        targets = DataWriter(participant, target_topic, qos=RELIABLE)
+
+        # A live session with one MPC lane, as a user would make it.
+        request = urllib.request.Request(
+            f"http://127.0.0.1:{port}/api/sessions",
+            data=json.dumps({"lanes": ["mpc"], "source": {"kind": "live"}}).encode(),
+            method="POST",
+            headers={"content-type": "application/json"},
+        )
+        deadline = time.monotonic() + 20
+        while True:
+            try:
+                with urllib.request.urlopen(request, timeout=10) as r:
+                    assert json.loads(r.read())["lanes"] == ["mpc"]
+                break
+            except OSError:
+                if time.monotonic() > deadline:
+                    raise
+                time.sleep(0.1)
+        status.wait(lambda s: s.status and "mpc" in s.status[0].name, 5)
+
+        # 1. What the bridge publishes before anyone drives.
+        first = joints.wait(lambda s: len(s.position) == 6, 20)
+        assert list(first.name) == UR_JOINTS, first.name
+        start = position(tool.wait(lambda s: s.header.frame_id == "base", 5))
+        held = status.wait(lambda s: s.status and status_values(s)["held"] == "true", 5)
+        assert held.status[0].level == 1 and "no operator" in held.status[0].message, held.status[0]
+        markers = scene.wait(lambda s: len(s.markers) >= 3, 5)
+        kinds = sorted(m.ns for m in markers.markers if m.action == 0)
+        assert kinds == ["boxes", "reference", "table"], kinds
+        print(f"ros2 check: joint states from the bridge, tool at {tuple(round(v, 3) for v in start)} m, held; scene {kinds}")
+
+        def publish(p, frame="base"):
+            targets.write(PoseStamped(header=Header(frame_id=frame), pose=Pose(position=Point(*p))))
+
+        def drive(goal, seconds, frame="base"):
+            """Streams `goal` at 50 Hz for `seconds`; returns the publication times."""
+            sent = []
+            end = time.monotonic() + seconds
+            while time.monotonic() < end:
+                publish(goal, frame)
+                sent.append(time.monotonic())
+                time.sleep(0.02)
+            return sent
+
+        # 2. A target drives the session.
+        goal = (start[0] + 0.08, start[1] - 0.06, start[2] - 0.05)
+        before = list(joints.get()[0].position)
+        move_started = time.monotonic()
+        drive(goal, 5.0)
+        reference = next(m for m in scene.get()[0].markers if m.ns == "reference")
+        assert distance(position(reference), goal) < 1e-3, f"the session's reference is at {position(reference)}, the target {goal}"
+        reached = position(tool.get()[0])
+        assert distance(reached, goal) < 0.02, f"tool at {reached}, target {goal}: {distance(reached, goal) * 1000:.1f} mm apart"
+        after = list(joints.get()[0].position)
+        assert max(abs(a - b) for a, b in zip(after, before)) > 0.02, (before, after)
+        assert status_values(status.get()[0])["held"] == "false"
+        # The first joint state after the move began that differs from the one at rest.
+        moved = next(t for t, s in joints.history if t > move_started and max(abs(a - b) for a, b in zip(s.position, before)) > 1e-6)
+        latencies = [(moved - move_started) * 1000]
+        print(f"ros2 check: a PoseStamped target drove the arm: tool within {distance(reached, goal) * 1000:.1f} mm of it")
+
+        # 3. Silence: the arm holds within 0.2 s.
+        silent_at = time.monotonic()
+        time.sleep(0.2)
+        s = status.get()[0]
+        assert status_values(s)["held"] == "true", f"0.2 s after the last target the lane is not held: {s.status[0]}"
+        speeds = joints.get()[0].velocity
+        assert all(abs(v) < 1e-9 for v in speeds), f"held, yet commanded {list(speeds)}"
+        held_at = next(t for t, st in status.history if t > silent_at and status_values(st)["held"] == "true")
+        print(f"ros2 check: silent publisher: held after {(held_at - silent_at) * 1000:.0f} ms, joint speeds 0")
+
+        # 4. Malformed and foreign samples do not stop the bridge.
+        junk = DataWriter(participant, Topic(participant, "rt/shared_control/target", NotAPose), qos=RELIABLE)
+        for _ in range(5):
+            junk.write(NotAPose())
+        drive((0.3, 0.3, 0.3), 0.3, frame="camera_link")
+        time.sleep(0.2)
+        assert server.poll() is None, "the server died on a malformed sample"
+        assert status_values(status.get()[0])["held"] == "true", "a target in an unknown frame drove the arm"
+        for goal in [(start[0] - 0.05, start[1] + 0.06, start[2] + 0.04), start]:
+            before = list(joints.get()[0].position)
+            move_started = time.monotonic()
+            drive(goal, 5.0)
+            reached = position(tool.get()[0])
+            assert distance(reached, goal) < 0.02, f"after junk: tool at {reached}, target {goal}"
+            moved = next(t for t, s in joints.history if t > move_started and max(abs(a - b) for a, b in zip(s.position, before)) > 1e-6)
+            latencies.append((moved - move_started) * 1000)
+        mirrored = (-start[0], -start[1], start[2] - 0.03)
+        drive(mirrored, 2.5, frame="base_link")
+        reached = position(tool.get()[0])
+        assert distance(reached, (start[0], start[1], start[2] - 0.03)) < 0.02, f"base_link target: tool at {reached}"
+        print("ros2 check: malformed samples and an unknown frame dropped, the bridge drives again; base_link understood")
+        latencies.sort()
+        print(
+            f"ros2 check: target → first moved joint state: median {statistics.median(latencies):.1f} ms, "
+            f"worst {latencies[-1]:.1f} ms over {len(latencies)} moves (a 50 ms tick included)"
+        )
+        assert server.poll() is None
+    finally:
+        for reader in readers:
+            reader.stop = True
+        server.terminate()
+        try:
+            _, err = server.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            server.kill()
+            _, err = server.communicate()
+        if server.returncode not in (0, -15):
+            print(err, file=sys.stderr)
+    # The bad samples reached the bridge and were refused there, each kind said once.
+    assert "a target sample that does not decode" in err, err
+    assert "a target in frame `camera_link`" in err, err
+    print("ros2 check ok")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
