@@ -20,6 +20,7 @@ use std::time::{Duration, Instant};
 use nalgebra::{Point3, UnitQuaternion};
 use ros2_client::qos::{Durability, Reliability, WhenFull};
 use ros2_client::{Context, MessageTypeName, Node, Publisher, QosProfile, Subscription};
+use rustdds::Topic;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 use tokio::sync::watch;
@@ -55,23 +56,39 @@ fn published(durability: Durability) -> QosProfile {
         .durability(durability)
 }
 
+/// The topic `relative` (under the namespace) of `package/type`, with its full name.
+fn topic(
+    node: &mut Node,
+    options: &Ros2Options,
+    relative: &str,
+    (package, type_name): (&str, &str),
+    qos: &QosProfile,
+) -> Result<(Topic, String), Ros2Error> {
+    let name = options.topic(relative)?;
+    let topic = node
+        .create_topic(&name, MessageTypeName::new(package, type_name), qos)
+        .map_err(|e| topic_error(&name.to_string(), e))?;
+    Ok((topic, name.to_string()))
+}
+
+fn topic_error(topic: &str, e: impl std::fmt::Display) -> Ros2Error {
+    Ros2Error::Topic {
+        topic: topic.to_owned(),
+        message: e.to_string(),
+    }
+}
+
 /// A publisher on `relative` (under the namespace) of `package/type`.
 pub(crate) fn publisher<M: Serialize>(
     node: &mut Node,
     options: &Ros2Options,
     relative: &str,
-    (package, type_name): (&str, &str),
+    message_type: (&str, &str),
     qos: QosProfile,
 ) -> Result<Publisher<M>, Ros2Error> {
-    let name = options.topic(relative)?;
-    let failed = |e: &dyn std::fmt::Display| Ros2Error::Topic {
-        topic: name.to_string(),
-        message: e.to_string(),
-    };
-    let topic = node
-        .create_topic(&name, MessageTypeName::new(package, type_name), &qos)
-        .map_err(|e| failed(&e))?;
-    node.create_publisher(&topic, Some(qos)).map_err(|e| failed(&e))
+    let (topic, name) = topic(node, options, relative, message_type, &qos)?;
+    node.create_publisher(&topic, Some(qos))
+        .map_err(|e| topic_error(&name, e))
 }
 
 /// A subscription to `relative` (under the namespace) of `package/type`.
@@ -79,41 +96,37 @@ pub(crate) fn subscription<M: DeserializeOwned + 'static>(
     node: &mut Node,
     options: &Ros2Options,
     relative: &str,
-    (package, type_name): (&str, &str),
+    message_type: (&str, &str),
     qos: QosProfile,
 ) -> Result<Subscription<M>, Ros2Error> {
-    let name = options.topic(relative)?;
-    let failed = |e: &dyn std::fmt::Display| Ros2Error::Topic {
-        topic: name.to_string(),
-        message: e.to_string(),
-    };
-    let topic = node
-        .create_topic(&name, MessageTypeName::new(package, type_name), &qos)
-        .map_err(|e| failed(&e))?;
-    node.create_subscription(&topic, Some(qos)).map_err(|e| failed(&e))
+    let (topic, name) = topic(node, options, relative, message_type, &qos)?;
+    node.create_subscription(&topic, Some(qos))
+        .map_err(|e| topic_error(&name, e))
 }
 
 /// Logs each kind of complaint at most once per [`COMPLAINT_PERIOD`], with how many were
 /// dropped since.
 #[derive(Default)]
 pub(crate) struct Complaints {
+    /// Per kind: when it was last logged, and how many were dropped since.
     last: HashMap<&'static str, (Instant, u64)>,
 }
 
 impl Complaints {
     pub(crate) fn warn(&mut self, kind: &'static str, now: Instant, message: impl FnOnce() -> String) {
-        let entry = self.last.entry(kind).or_insert((now - COMPLAINT_PERIOD, 0));
-        if now.saturating_duration_since(entry.0) >= COMPLAINT_PERIOD {
-            let dropped = std::mem::take(&mut entry.1);
-            entry.0 = now;
-            if dropped > 0 {
-                tracing::warn!("ROS 2: {} ({dropped} more like it in the last second)", message());
-            } else {
-                tracing::warn!("ROS 2: {}", message());
+        let dropped = match self.last.get_mut(kind) {
+            Some((at, dropped)) if now.saturating_duration_since(*at) < COMPLAINT_PERIOD => {
+                *dropped += 1;
+                return;
             }
-        } else {
-            entry.1 += 1;
+            Some((_, dropped)) => *dropped,
+            None => 0,
+        };
+        match dropped {
+            0 => tracing::warn!("ROS 2: {}", message()),
+            n => tracing::warn!("ROS 2: {} ({n} more like it in the last second)", message()),
         }
+        self.last.insert(kind, (now, 0));
     }
 }
 
