@@ -13,12 +13,12 @@
 //!
 //! ```text
 //! 5  cli/                      the binary's commands (argument parsing, output)
-//! 4  api/  eval/  train/  live/ routes and websocket; test sets → tables; NAF training and its
-//!    ros2/                      files; the real-time console session (playback, metronome, lanes);
-//!                               the console on a ROS 2 graph
+//! 4  api/  eval/  train/  live/ routes, websocket and the ROS 2 bridge; test sets → tables; NAF
+//!                               training and its files; the real-time console session
 //! 3  record/  episode  config  recordings; the closed loop and its tally; the files under
 //!                               urdf/ loaded into a Setup (the parameters of every layer below)
-//! 2  control/  link/           controllers and their registry (no I/O, no threads); arms
+//! 2  control/  link/  ros2/    controllers and their registry (no I/O, no threads); arms; ROS 2
+//!                               nodes, topics and messages
 //! 1  reference/  scene/  sim/  hand traces; obstacles and distances; the servo model
 //! 0  robot/  checks  sync      URDF chain, FK, limits, covers; range checks; lock helpers
 //! ```

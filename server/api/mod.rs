@@ -12,6 +12,8 @@ pub mod bodies;
 pub mod listener;
 pub mod messages;
 mod rest;
+#[cfg(feature = "ros2")]
+pub mod ros2;
 pub mod site;
 pub mod traces;
 mod ws;
@@ -29,8 +31,7 @@ use tokio::sync::{broadcast, watch};
 
 use crate::config::Setup;
 use crate::control::{ControllerKind, Controllers};
-use crate::link::rtde::RobotAddress;
-use crate::link::{EstopEpoch, EstopLatch};
+use crate::link::{EstopEpoch, EstopLatch, LinkSpec};
 use crate::live::wire::{EstopAck, ServerMessage, SessionEvent};
 use crate::live::{
     LiveTick, Operator, Session, SessionContext, SessionError, SessionSpec, SessionStatus, SourceSpec, TickWatch,
@@ -62,7 +63,7 @@ pub struct Console {
     next_session: AtomicU64,
     next_client: AtomicU64,
     urdf: String,
-    robot: Option<RobotAddress>,
+    robot: LinkSpec,
     recordings: Option<RecordingStore>,
     meshcat: Option<String>,
     authority: Authority,
@@ -80,8 +81,9 @@ pub struct Console {
 /// open access, and the shield on (as `serve` starts).
 #[derive(Debug, Clone)]
 pub struct ConsoleOptions {
-    /// A real arm (or `sim-robot`) for the single lane of every session; `None`: simulated arms.
-    pub robot: Option<RobotAddress>,
+    /// A real arm (or `sim-robot`, or one on a ROS 2 graph) for the single lane of every
+    /// session; `LinkSpec::Sim`: simulated arms.
+    pub robot: LinkSpec,
     /// Where every session's Rerun recording goes; `None`: sessions are not recorded.
     pub recordings: Option<RecordingStore>,
     /// A meshcat server (`tcp://host:port`) to mirror the arms and the scene to; see
@@ -101,7 +103,7 @@ pub struct ConsoleOptions {
 impl Default for ConsoleOptions {
     fn default() -> Self {
         Self {
-            robot: None,
+            robot: LinkSpec::Sim,
             recordings: None,
             meshcat: None,
             access: Access::default(),
@@ -400,6 +402,11 @@ impl Console {
         operator.target = target;
         operator.heartbeat(now, heartbeat);
         Ok(())
+    }
+
+    /// The arm every session drives (`LinkSpec::Sim`: simulated arms).
+    pub fn robot(&self) -> &LinkSpec {
+        &self.robot
     }
 
     /// The running session's latest tick, as data.

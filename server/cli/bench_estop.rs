@@ -19,6 +19,7 @@ use shared_control::config::{Setup, embedded};
 use shared_control::control::ControllerKind;
 use shared_control::control::Controllers;
 use shared_control::episode::TimingStats;
+use shared_control::link::LinkSpec;
 use shared_control::link::rtde::RobotAddress;
 use shared_control::live::{SessionSpec, SourceSpec};
 use tokio_tungstenite::tungstenite::Message;
@@ -108,7 +109,7 @@ async fn time_estops(
     rounds: u32,
 ) -> Result<Vec<f64>> {
     let options = ConsoleOptions {
-        robot: Some(robot.address.clone()),
+        robot: LinkSpec::Rtde(robot.address.clone()),
         ..ConsoleOptions::default()
     };
     let console: Arc<Console> = Console::start_with(setup, controllers, embedded::URDF.to_owned(), options)?;

@@ -81,7 +81,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let controllers = setup.controllers(&args.policies.dirs())?;
     // On the simulator the result must not depend on the machine's load; on a real arm every
     // command must be in time for its tick.
-    let spec = LinkSpec::from_robot(args.robot.address()?);
+    let spec = args.robot.link()?;
     let shielded = args
         .shield
         .unwrap_or(if spec.is_real_time() { Switch::On } else { Switch::Off })
@@ -89,8 +89,8 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let mut link: Box<dyn RobotLink> =
         shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield()), None).with_context(|| {
             match &spec {
-                LinkSpec::Rtde(address) => format!("cannot drive the arm at ur://{}", address.host),
                 LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
+                real => format!("cannot drive the arm{}", real.whereabouts()),
             }
         })?;
     let log = if spec.is_real_time() {

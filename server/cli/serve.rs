@@ -79,7 +79,7 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             None
         };
         let options = ConsoleOptions {
-            robot: args.robot.address()?,
+            robot: args.robot.link()?,
             recordings,
             meshcat: args.meshcat.clone(),
             access: access(args)?,
@@ -105,9 +105,9 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             eprintln!("mirroring to meshcat at {url} (a missing server is a warning, retried every 5 s)");
         }
         #[cfg(feature = "ros2")]
-        let _bridge = match args.ros2.options()? {
+        let _bridge = match args.ros2.ros2.then(|| args.robot.graph.options()).transpose()? {
             Some(options) => {
-                let bridge = shared_control::ros2::bridge::ConsoleBridge::start(console.clone(), &options)?;
+                let bridge = shared_control::api::ros2::ConsoleBridge::start(console.clone(), &options)?;
                 eprintln!(
                     "on ROS 2 domain {} as {}/{}: targets on {}",
                     options.domain_id,

@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use shared_control::config::{PolicyDirs, Setup, SetupFiles};
+use shared_control::link::LinkSpec;
 use shared_control::link::rtde::RobotAddress;
 use shared_control::reference::synth::{self, TraceSet};
 use shared_control::reference::{MAX_TRACE_DURATION_S, Trace};
@@ -107,56 +108,69 @@ impl TraceArgs {
 /// A real arm to drive instead of the simulator.
 #[derive(Args, Debug, Clone)]
 pub struct RobotArgs {
-    /// Drive a real UR arm (or `sim-robot`) instead of the in-process simulator: `ur://HOST`.
-    #[arg(long, value_name = "ur://HOST")]
+    /// Drive a real arm instead of the in-process simulator: `ur://HOST` (a UR controller, or
+    /// `sim-robot`, over RTDE), or `ros2` (an arm on the ROS 2 graph of `--ros-domain-id` and
+    /// `--ros-namespace`, as `ur_robot_driver` offers it: its /joint_states read, joint speeds
+    /// sent to /forward_velocity_controller/commands).
+    #[arg(long, value_name = "ur://HOST|ros2")]
     pub robot: Option<String>,
-    /// RTDE port of the robot (`--robot`).
+    /// RTDE port of the robot (`--robot ur://…`).
     #[arg(long, default_value_t = 30004, requires = "robot")]
     pub rtde_port: u16,
-    /// Script port of the robot (`--robot`).
+    /// Script port of the robot (`--robot ur://…`).
     #[arg(long, default_value_t = 30003, requires = "robot")]
     pub script_port: u16,
+    #[command(flatten)]
+    pub graph: Ros2GraphArgs,
 }
 
 impl RobotArgs {
-    /// The robot's address, when one was given.
-    pub fn address(&self) -> Result<Option<RobotAddress>> {
-        self.robot
-            .as_deref()
-            .map(|url| RobotAddress::parse(url, self.rtde_port, self.script_port).map_err(anyhow::Error::msg))
-            .transpose()
+    /// The arm to drive: the simulator unless `--robot` names one.
+    pub fn link(&self) -> Result<LinkSpec> {
+        match self.robot.as_deref() {
+            None => Ok(LinkSpec::Sim),
+            #[cfg(feature = "ros2")]
+            Some("ros2") => Ok(LinkSpec::Ros2(self.graph.options()?)),
+            #[cfg(not(feature = "ros2"))]
+            Some("ros2") => bail!("--robot ros2 needs a build with the cargo feature `ros2`"),
+            Some(url) => Ok(LinkSpec::Rtde(
+                RobotAddress::parse(url, self.rtde_port, self.script_port).map_err(anyhow::Error::msg)?,
+            )),
+        }
     }
 }
 
-/// The ROS 2 node (`--ros2`), its domain and namespace.
+/// The ROS 2 graph shared-control joins (with `--ros2` or `--robot ros2`).
 #[derive(Args, Debug, Clone)]
-pub struct Ros2Args {
-    /// Join a ROS 2 graph as the node `shared_control`: publish /joint_states, the tool pose,
-    /// a status and the scene, and take live targets from /shared_control/target (see
-    /// `server/ros2`). No ROS install is needed.
-    #[arg(long)]
-    pub ros2: bool,
+pub struct Ros2GraphArgs {
     /// The ROS 2 domain (DDS domain id) to join.
-    #[arg(long, env = "ROS_DOMAIN_ID", default_value_t = 0, requires = "ros2")]
+    #[arg(long, env = "ROS_DOMAIN_ID", default_value_t = 0)]
     pub ros_domain_id: u16,
     /// The node's namespace: every topic is under it (e.g. /cell1/joint_states).
-    #[arg(long, default_value = "/", requires = "ros2")]
+    #[arg(long, default_value = "/")]
     pub ros_namespace: String,
 }
 
 #[cfg(feature = "ros2")]
-impl Ros2Args {
-    /// The node's options when `--ros2` is given.
-    pub fn options(&self) -> Result<Option<shared_control::ros2::Ros2Options>> {
-        if !self.ros2 {
-            return Ok(None);
-        }
+impl Ros2GraphArgs {
+    /// The node's domain and namespace, checked.
+    pub fn options(&self) -> Result<shared_control::ros2::Ros2Options> {
         let options = shared_control::ros2::Ros2Options {
             domain_id: self.ros_domain_id,
             namespace: self.ros_namespace.clone(),
         };
-        Ok(Some(options.checked()?))
+        Ok(options.checked()?)
     }
+}
+
+/// The console on a ROS 2 graph (`--ros2`).
+#[derive(Args, Debug, Clone)]
+pub struct Ros2Args {
+    /// Join a ROS 2 graph (`--ros-domain-id`, `--ros-namespace`) as the node `shared_control`:
+    /// publish /joint_states, the tool pose, a status and the scene, and take live targets from
+    /// /shared_control/target (see `server/api/ros2.rs`). No ROS install is needed.
+    #[arg(long)]
+    pub ros2: bool,
 }
 
 /// On or off (`--shield on|off`).

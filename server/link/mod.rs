@@ -4,6 +4,8 @@
 
 mod estop;
 mod limiter;
+#[cfg(feature = "ros2")]
+pub mod ros2;
 pub mod rtde;
 mod sim;
 
@@ -30,24 +32,33 @@ pub struct ArmSetup {
     pub home: JointVector,
 }
 
-/// Which arm a driver commands: the simulated UR5 in this process, or a UR controller (a real
-/// arm, URSim, `sim-robot`) over RTDE. Decided and opened in this one place for every driver.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Which arm a driver commands: the simulated UR5 in this process, a UR controller (a real
+/// arm, URSim, `sim-robot`) over RTDE, or an arm on a ROS 2 graph (`ur_robot_driver` with its
+/// forward velocity controller). Decided and opened in this one place for every driver.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
 pub enum LinkSpec {
+    #[default]
     Sim,
     Rtde(RobotAddress),
+    #[cfg(feature = "ros2")]
+    Ros2(crate::ros2::Ros2Options),
 }
 
 impl LinkSpec {
-    /// A real arm when an address is given, the simulator otherwise.
-    pub fn from_robot(robot: Option<RobotAddress>) -> Self {
-        robot.map_or(Self::Sim, Self::Rtde)
-    }
-
     /// A real arm runs in real time: its commands must be in time for their tick (the
     /// simulator waits for the controller, so offline results never depend on the machine).
     pub fn is_real_time(&self) -> bool {
-        matches!(self, Self::Rtde(_))
+        !matches!(self, Self::Sim)
+    }
+
+    /// Where the arm is, for messages: empty for the simulator.
+    pub fn whereabouts(&self) -> String {
+        match self {
+            Self::Sim => String::new(),
+            Self::Rtde(address) => format!(" at ur://{}", address.host),
+            #[cfg(feature = "ros2")]
+            Self::Ros2(options) => format!(" on ROS 2 domain {} under {}", options.domain_id, options.namespace),
+        }
     }
 
     /// Opens the link to the arm of `setup`: the simulated arm at rest at home, or a connection
@@ -59,6 +70,15 @@ impl LinkSpec {
                 address,
                 setup.arm.limits().clone(),
                 setup.period,
+            )?)),
+            #[cfg(feature = "ros2")]
+            Self::Ros2(options) => Ok(Box::new(ros2::Ros2Link::connect(
+                options,
+                setup.arm.joint_names(),
+                setup.arm.limits().clone(),
+                setup.period,
+                None,
+                None,
             )?)),
         }
     }

@@ -15,7 +15,7 @@ use super::{Operator, SessionContext};
 use crate::config::Setup;
 use crate::control::ControllerKind;
 use crate::episode::{Episode, Reached, RunningFigures, Tally};
-use crate::link::{Halt, HaltedLink, LinkSpec, RobotLink};
+use crate::link::{Halt, HaltedLink, RobotLink};
 use crate::reference::guard::step_towards;
 use crate::robot::JointVector;
 use crate::shield;
@@ -103,7 +103,7 @@ pub(super) fn spawn_lane(
     let thread = std::thread::Builder::new()
         .name(format!("lane-{index}-{kind}"))
         .spawn(move || {
-            let spec = LinkSpec::from_robot(robot);
+            let spec = robot;
             // One lane at a time talks to a real arm: wait until the last session's has let go.
             let _seat = spec.is_real_time().then(|| lock(&seat));
             if halt.is_set() {
@@ -115,11 +115,7 @@ pub(super) fn spawn_lane(
                     run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
                 }
                 Err(e) => {
-                    let at = match &spec {
-                        LinkSpec::Rtde(address) => format!(" at {}", address.host),
-                        LinkSpec::Sim => String::new(),
-                    };
-                    lock(&published).error = Some(format!("cannot connect to the arm{at}: {e}"));
+                    lock(&published).error = Some(format!("cannot connect to the arm{}: {e}", spec.whereabouts()));
                 }
             }
         })?;

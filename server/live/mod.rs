@@ -30,8 +30,7 @@ use tokio::sync::{broadcast, watch};
 
 use crate::config::Setup;
 use crate::control::{ControllerKind, Controllers};
-use crate::link::rtde::RobotAddress;
-use crate::link::{EstopEpoch, Halt};
+use crate::link::{EstopEpoch, Halt, LinkSpec};
 use crate::record::sink::SessionRecorder;
 use crate::record::store::RecordingStore;
 use crate::reference::Trace;
@@ -197,8 +196,9 @@ pub struct SessionContext {
     pub controllers: Controllers,
     /// Lanes run under the safety shield: live sessions' lanes, and every lane on a real arm.
     pub shield_live: bool,
-    /// A real arm (or `sim-robot`) for the session's single lane; `None`: simulated arms.
-    pub robot: Option<RobotAddress>,
+    /// A real arm (or `sim-robot`, or one on a ROS 2 graph) for the session's single lane;
+    /// `LinkSpec::Sim`: simulated arms.
+    pub robot: LinkSpec,
     pub operator: Arc<Mutex<Operator>>,
     pub frames: broadcast::Sender<Arc<str>>,
     pub ticks: TickWatch,
@@ -264,7 +264,7 @@ impl Session {
     /// console's on a real arm (every lane, unless `serve --shield off`).
     fn shielded_lanes(spec: &SessionSpec, context: &SessionContext) -> Result<Vec<bool>, SessionError> {
         let lanes = spec.lanes.len();
-        if context.robot.is_some() {
+        if context.robot.is_real_time() {
             return match &spec.shield {
                 Some(given) if given.iter().any(|&on| on != context.shield_live) => Err(SessionError::ShieldOnRealArm),
                 _ => Ok(vec![context.shield_live; lanes]),
@@ -293,7 +293,7 @@ impl Session {
         if spec.lanes.is_empty() || spec.lanes.len() > MAX_LANES {
             return Err(SessionError::LaneCount(spec.lanes.len()));
         }
-        if context.robot.is_some() && spec.lanes.len() != 1 {
+        if context.robot.is_real_time() && spec.lanes.len() != 1 {
             return Err(SessionError::OneLaneOnRealArm(spec.lanes.len()));
         }
         let shielded = Self::shielded_lanes(&spec, context)?;

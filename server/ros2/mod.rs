@@ -1,43 +1,32 @@
-//! ROS 2 interoperability in pure Rust: a ROS 2 node (the `ros2-client` crate over RustDDS; no
-//! ROS install, no C middleware) that makes shared-control a citizen of a ROS 2 graph.
+//! ROS 2 in pure Rust: the `ros2-client` crate over RustDDS (no ROS install, no C middleware).
+//! This module holds what every ROS 2 part of shared-control shares: the node's domain and
+//! namespace ([`Ros2Options`]), its message types ([`msgs`]), topic helpers with our QoS, and
+//! rate-limited complaints about what peers send. Its users:
 //!
-//! - [`bridge`]: `serve --ros2`. The console's running session on the graph: `/joint_states` and
-//!   the tool pose of its first lane, a status, the scene as markers for RViz, and a live
-//!   reference from `/shared_control/target` that drives the session as the console's own
-//!   operator does (the same lease, slew limit and workspace clamp), held when its publisher
-//!   falls silent for [`TARGET_TIMEOUT`], as MoveIt Servo's command timeout does.
-//! - [`msgs`]: the message types, as serde structs.
+//! - [`crate::api::ros2`]: `serve --ros2`, the console's running session on the graph;
+//! - [`crate::link::ros2`]: `--robot ros2`, an arm driven through `ros2_control`'s forward
+//!   velocity controller (as `ur_robot_driver` offers it) and read from its `/joint_states`.
 //!
-//! Topics and QoS (names under the node's namespace, `/` by default):
-//!
-//! | topic | type | direction | QoS |
-//! |---|---|---|---|
-//! | `joint_states` | `sensor_msgs/JointState` | out | reliable, volatile, keep last 1 |
-//! | `shared_control/tool_pose` | `geometry_msgs/PoseStamped` | out | reliable, volatile, keep last 1 |
-//! | `shared_control/target` | `geometry_msgs/PoseStamped` | in | best effort, keep last 1 |
-//! | `shared_control/status` | `diagnostic_msgs/DiagnosticArray` | out | reliable, volatile, keep last 1 |
-//! | `shared_control/scene` | `visualization_msgs/MarkerArray` | out | reliable, transient local, keep last 1 |
-//!
-//! A reliable publisher matches reliable and best-effort subscribers alike (RViz,
-//! `robot_state_publisher`, `ros2 topic echo` with either); a best-effort subscription accepts
-//! every publisher (a teleop node with sensor-data QoS as well as `ros2 topic pub`). The scene is
-//! transient local so that an RViz started later still gets it. Publishers never wait: a full
-//! send window drops the sample (the next tick's replaces it).
-//!
-//! DDS has no access control here (ROS 2 security is not enabled): anyone on the domain may
-//! publish targets. The lease still keeps the console's operator and the ROS publisher from
-//! driving at once, and every target is checked and slew-limited as the console's are.
+//! Publishers are reliable: that matches reliable and best-effort subscribers alike (RViz,
+//! `robot_state_publisher`, `ros2 topic echo` with either). Subscriptions are best effort: that
+//! accepts every publisher (a driver's sensor-data `/joint_states`, a teleop node, `ros2 topic
+//! pub`). Publishers never wait: a full send window drops the sample, the next replaces it.
 
-pub mod bridge;
 pub mod msgs;
 
-use std::time::Duration;
+use std::collections::HashMap;
+use std::time::{Duration, Instant};
 
-use ros2_client::{Context, ContextOptions, Name, Node, NodeName, NodeOptions};
+use ros2_client::qos::{Durability, Reliability, WhenFull};
+use ros2_client::{
+    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher, QosProfile, Subscription,
+};
+use rustdds::Topic;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
 
-/// A ROS target publisher silent for this long is lost: the arms hold (MoveIt Servo's
-/// `incoming_command_timeout` is 0.1 s as well).
-pub const TARGET_TIMEOUT: Duration = Duration::from_millis(100);
+/// A complaint of one kind is logged at most this often.
+const COMPLAINT_PERIOD: Duration = Duration::from_secs(1);
 
 /// Where on the ROS 2 graph the node lives.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -142,3 +131,87 @@ impl Ros2Options {
 
 /// The node's name on the graph.
 pub const NODE_NAME: &str = "shared_control";
+
+/// QoS of our publishers: reliable (matches reliable and best-effort subscribers),
+/// keep last 1, and never waiting for a slow subscriber.
+pub fn published(durability: Durability) -> QosProfile {
+    QosProfile::publisher_default()
+        .reliability(Reliability::Reliable {
+            when_full: WhenFull::Fail,
+        })
+        .durability(durability)
+}
+
+/// The topic `relative` (under the namespace) of `package/type`, with its full name.
+fn topic(
+    node: &mut Node,
+    options: &Ros2Options,
+    relative: &str,
+    (package, type_name): (&str, &str),
+    qos: &QosProfile,
+) -> Result<(Topic, String), Ros2Error> {
+    let name = options.topic(relative)?;
+    let topic = node
+        .create_topic(&name, MessageTypeName::new(package, type_name), qos)
+        .map_err(|e| topic_error(&name.to_string(), e))?;
+    Ok((topic, name.to_string()))
+}
+
+fn topic_error(topic: &str, e: impl std::fmt::Display) -> Ros2Error {
+    Ros2Error::Topic {
+        topic: topic.to_owned(),
+        message: e.to_string(),
+    }
+}
+
+/// A publisher on `relative` (under the namespace) of `package/type`.
+pub fn publisher<M: Serialize>(
+    node: &mut Node,
+    options: &Ros2Options,
+    relative: &str,
+    message_type: (&str, &str),
+    qos: QosProfile,
+) -> Result<Publisher<M>, Ros2Error> {
+    let (topic, name) = topic(node, options, relative, message_type, &qos)?;
+    node.create_publisher(&topic, Some(qos))
+        .map_err(|e| topic_error(&name, e))
+}
+
+/// A subscription to `relative` (under the namespace) of `package/type`.
+pub fn subscription<M: DeserializeOwned + 'static>(
+    node: &mut Node,
+    options: &Ros2Options,
+    relative: &str,
+    message_type: (&str, &str),
+    qos: QosProfile,
+) -> Result<Subscription<M>, Ros2Error> {
+    let (topic, name) = topic(node, options, relative, message_type, &qos)?;
+    node.create_subscription(&topic, Some(qos))
+        .map_err(|e| topic_error(&name, e))
+}
+
+/// Logs each kind of complaint at most once per [`COMPLAINT_PERIOD`], with how many were
+/// dropped since.
+#[derive(Default)]
+pub struct Complaints {
+    /// Per kind: when it was last logged, and how many were dropped since.
+    last: HashMap<&'static str, (Instant, u64)>,
+}
+
+impl Complaints {
+    pub fn warn(&mut self, kind: &'static str, now: Instant, message: impl FnOnce() -> String) {
+        let dropped = match self.last.get_mut(kind) {
+            Some((at, dropped)) if now.saturating_duration_since(*at) < COMPLAINT_PERIOD => {
+                *dropped += 1;
+                return;
+            }
+            Some((_, dropped)) => *dropped,
+            None => 0,
+        };
+        match dropped {
+            0 => tracing::warn!("ROS 2: {}", message()),
+            n => tracing::warn!("ROS 2: {} ({n} more like it in the last second)", message()),
+        }
+        self.last.insert(kind, (now, 0));
+    }
+}

@@ -264,6 +264,15 @@ pub fn open(
             Some(Box::new(Guard::new(shield))),
             halt.cloned(),
         )?)),
+        #[cfg(feature = "ros2")]
+        (LinkSpec::Ros2(options), Some(shield)) => Ok(Box::new(crate::link::ros2::Ros2Link::connect(
+            options,
+            setup.arm.joint_names(),
+            setup.arm.limits().clone(),
+            setup.period,
+            Some(Box::new(Guard::new(shield))),
+            halt.cloned(),
+        )?)),
     }
 }
 

@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
 use shared_control::api::ConsoleOptions;
+use shared_control::link::LinkSpec;
 use shared_control::link::rtde::{Direction, Package, Recipe, RobotAddress, RtdeLink, Value as RtdeValue, decode};
 use shared_control::robot::JointVector;
 
@@ -242,7 +243,7 @@ fn slow_rtde(mut stream: TcpStream, delay: Duration) {
 
 async fn robot_console(address: RobotAddress) -> SocketAddr {
     let options = ConsoleOptions {
-        robot: Some(address),
+        robot: LinkSpec::Rtde(address),
         ..ConsoleOptions::default()
     };
     start_console(

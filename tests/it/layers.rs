@@ -10,8 +10,6 @@ use std::path::{Path, PathBuf};
 const LAYERS: [(&str, u8); 20] = [
     ("cli", 5),
     ("api", 4),
-    // The console's bridge to a ROS 2 graph: beside the websocket, over the same Console.
-    ("ros2", 4),
     ("eval", 4),
     ("train", 4),
     ("live", 4),
@@ -20,6 +18,9 @@ const LAYERS: [(&str, u8); 20] = [
     ("control", 2),
     ("shield", 2),
     ("link", 2),
+    // ROS 2 nodes, topics and messages: under the DDS link (link/ros2.rs) and the console's
+    // bridge (api/ros2.rs).
+    ("ros2", 2),
     ("reference", 1),
     ("scene", 1),
     ("sim", 1),

@@ -1,8 +1,8 @@
 //! The ROS 2 bridge's names and frames (the graph itself is tested against Cyclone DDS in
 //! tests/python/ros2_check.py).
 
+use shared_control::api::ros2::target_in_base;
 use shared_control::ros2::Ros2Options;
-use shared_control::ros2::bridge::target_in_base;
 use shared_control::ros2::msgs::{Header, Point, Pose, PoseStamped};
 
 fn options(namespace: &str) -> Ros2Options {

@@ -2,7 +2,7 @@
 //! NOT_FOUND for unknown fields, input recipes numbered from 1), output streaming at the
 //! requested rate, speedj on the script port, the dashboard, and a malformed stream.
 
-use shared_control::link::SimLink;
+use shared_control::link::{LinkSpec, SimLink};
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::time::{Duration, Instant};
@@ -282,7 +282,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         controllers,
         embedded::URDF.to_owned(),
         ConsoleOptions {
-            robot: Some(address),
+            robot: LinkSpec::Rtde(address),
             recordings: None,
             meshcat: None,
             ..ConsoleOptions::default()

@@ -10,11 +10,18 @@ below as IDL structs under their ROS 2 DDS names (`geometry_msgs::msg::dds_::Pos
    tool pose and the joint states follow it to within 2 cm.
 3. The publisher falls silent: within 0.2 s the status reports the arm held, and the joint
    speeds are zero.
-4. A malformed sample (a PoseStamped's type name over a payload that is not one) and a target
+4. Malformed samples (PoseStamped's type name over a payload that is not one) and a target
    in an unknown frame do not stop the bridge: a good target afterwards is followed again, and
    a target in `base_link` is turned by π about z as ur_description has it.
+5. `--robot ros2` against an arm this script keeps: it publishes /joint_states at 500 Hz and
+   integrates the joint speeds it receives on /forward_velocity_controller/commands, as
+   `ur_robot_driver` with its forward velocity controller does. `run --controller mpc` on a
+   20 s set1 trace drives it without a collision and with J_n within 5 % of the in-process run;
+   then `serve --ros2 --robot ros2` takes a PoseStamped target to a joint-speed command through
+   DDS, and the arm holds when the target stops.
 It prints the latency from a target's publication to the first joint state that moved towards
-it (median and p99 over the moves), which includes waiting for the session's next 50 ms tick.
+it (median and worst over the moves), which includes waiting for the session's next 50 ms tick,
+and, on the ROS arm, from a target to the first command it caused (median and p99).
 
     python tests/python/ros2_check.py path/to/shared-control
 """
@@ -29,6 +36,7 @@ import sys
 import tempfile
 import threading
 import time
+import tomllib
 import urllib.request
 from dataclasses import dataclass, field
 
@@ -185,6 +193,25 @@ class MarkerArray(IdlStruct, typename="visualization_msgs::msg::dds_::MarkerArra
     markers: sequence[Marker] = field(default_factory=list)
 
 
+@dataclass
+class MultiArrayDimension(IdlStruct, typename="std_msgs::msg::dds_::MultiArrayDimension_"):
+    label: str = ""
+    size: uint32 = 0
+    stride: uint32 = 0
+
+
+@dataclass
+class MultiArrayLayout(IdlStruct, typename="std_msgs::msg::dds_::MultiArrayLayout_"):
+    dim: sequence[MultiArrayDimension] = field(default_factory=list)
+    data_offset: uint32 = 0
+
+
+@dataclass
+class Float64MultiArray(IdlStruct, typename="std_msgs::msg::dds_::Float64MultiArray_"):
+    layout: MultiArrayLayout = field(default_factory=MultiArrayLayout)
+    data: sequence[float64] = field(default_factory=list)
+
+
 UR_JOINTS = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
 BEST_EFFORT = Qos(Policy.Reliability.BestEffort, Policy.History.KeepLast(1))
 RELIABLE = Qos(Policy.Reliability.Reliable(0), Policy.History.KeepLast(1))
@@ -214,6 +241,8 @@ class Latest:
     def loop(self):
         while not self.stop:
             for sample in self.reader.take(N=100):
+                if not isinstance(sample, IdlStruct):
+                    continue  # an InvalidSample: the writer left
                 now = time.monotonic()
                 with self.lock:
                     self.sample, self.at = sample, now
@@ -247,6 +276,118 @@ def distance(a, b):
 
 def status_values(status):
     return {kv.key: kv.value for kv in status.status[0].values}
+
+
+class SimArm:
+    """A UR5 on a ROS 2 graph as ur_robot_driver presents one with its forward velocity
+    controller: /joint_states at 500 Hz (best effort, as sensor data), and the last command on
+    /forward_velocity_controller/commands held and integrated until the next."""
+
+    RATE_HZ = 500
+
+    def __init__(self, participant, home):
+        self.q = list(home)
+        self.qd = [0.0] * 6
+        self.states = DataWriter(participant, Topic(participant, "rt/joint_states", JointState), qos=BEST_EFFORT)
+        commands = Topic(participant, "rt/forward_velocity_controller/commands", Float64MultiArray)
+        self.commands = DataReader(participant, commands, qos=Qos(Policy.Reliability.Reliable(0), Policy.History.KeepLast(8)))
+        self.received = []  # (arrival, speeds)
+        self.stop = False
+        self.thread = threading.Thread(target=self.loop, daemon=True)
+        self.thread.start()
+
+    def loop(self):
+        dt = 1.0 / self.RATE_HZ
+        next_at = time.monotonic()
+        while not self.stop:
+            for command in self.commands.take(N=100):
+                # A writer that leaves sends an InvalidSample (its instance disposed): no data.
+                if isinstance(command, Float64MultiArray) and len(command.data) == 6:
+                    self.qd = list(command.data)
+                    self.received.append((time.monotonic(), list(command.data)))
+            self.q = [q + v * dt for q, v in zip(self.q, self.qd)]
+            self.states.write(JointState(name=UR_JOINTS, position=self.q, velocity=self.qd))
+            next_at += dt
+            time.sleep(max(0.0, next_at - time.monotonic()))
+
+
+def run_json(binary, *args, timeout=180):
+    result = subprocess.run([binary, "run", *args, "--json"], capture_output=True, text=True, timeout=timeout)
+    assert result.returncode == 0, f"run {' '.join(args)}: {result.stderr}"
+    return json.loads(result.stdout)
+
+
+def robot_check(binary, home):
+    """5. `--robot ros2` on the arm this script keeps."""
+    domain = 100 + (os.getpid() + 50) % 100
+    participant = DomainParticipant(domain)
+    arm = SimArm(participant, home)
+    try:
+        episode = ["--controller", "mpc", "--synth", "set1", "--duration", "20", "--shield", "off"]
+        local = run_json(binary, *episode)
+        remote = run_json(binary, *episode, "--robot", "ros2", "--ros-domain-id", str(domain))
+        assert remote["steps"] == local["steps"], (remote["steps"], local["steps"])
+        assert remote["collisions"] == 0, f"{remote['collisions']} collisions on the ROS arm"
+        gap = abs(remote["J_n"] - local["J_n"]) / abs(local["J_n"])
+        assert gap < 0.05, f"J_n {remote['J_n']:.1f} on the ROS arm, {local['J_n']:.1f} in process: {gap:.1%} apart"
+        assert max(abs(v) for v in arm.qd) < 1e-9, f"the arm was left moving: {arm.qd}"
+        print(
+            f"ros2 check: run --robot ros2 (MPC, 20 s set1): {remote['steps']} steps, 0 collisions, "
+            f"J_n {remote['J_n']:.1f} vs {local['J_n']:.1f} in process ({gap:.2%}); left at rest"
+        )
+
+        # The console on the same graph drives this arm: a target → a command, through DDS.
+        arm.q = list(home)
+        port = free_port()
+        work = tempfile.mkdtemp(prefix="ros2-robot-check-")
+        token = "ros2-check-token"
+        tool = Latest(participant, "rt/shared_control/tool_pose", PoseStamped, BEST_EFFORT)
+        status = Latest(participant, "rt/shared_control/status", DiagnosticArray, RELIABLE)
+        server = subprocess.Popen(
+            [binary, "serve", "--addr", f"127.0.0.1:{port}", "--recordings", work, "--token", token,
+             "--ros2", "--robot", "ros2", "--ros-domain-id", str(domain)],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        try:
+            targets = DataWriter(participant, Topic(participant, "rt/shared_control/target", PoseStamped), qos=RELIABLE)
+            start = position(tool.wait(lambda s: s.header.frame_id == "base", 30))
+            latencies = []
+            for k in range(8):
+                goal = (start[0] + 0.04 * (1 if k % 2 == 0 else -1), start[1], start[2])
+                # Held (no target for 0.3 s): the commands are zero again.
+                time.sleep(0.3)
+                assert max(abs(v) for v in arm.qd) < 1e-9, f"held, yet the arm moves: {arm.qd}"
+                sent = time.monotonic()
+                deadline = sent + 2.0
+                seen = len(arm.received)
+                first = None
+                while time.monotonic() < deadline:
+                    targets.write(PoseStamped(header=Header(frame_id="base"), pose=Pose(position=Point(*goal))))
+                    moving = [t for t, u in arm.received[seen:] if max(abs(v) for v in u) > 1e-6]
+                    if moving and first is None:
+                        first = moving[0]
+                    time.sleep(0.02)
+                assert first is not None, f"target {k}: no command followed it"
+                latencies.append((first - sent) * 1000)
+            latencies.sort()
+            values = status_values(status.get()[0])
+            assert values["controller"] == "drl", values
+            p99 = latencies[min(len(latencies) - 1, int(0.99 * len(latencies)))]
+            print(
+                f"ros2 check: serve --ros2 --robot ros2: target → first command through DDS median "
+                f"{statistics.median(latencies):.1f} ms, p99 {p99:.1f} ms, worst {latencies[-1]:.1f} ms "
+                f"over {len(latencies)} targets (a 50 ms tick and the controller included)"
+            )
+            assert server.poll() is None
+        finally:
+            tool.stop = status.stop = True
+            server.terminate()
+            server.communicate(timeout=10)
+    finally:
+        arm.stop = True
+        arm.thread.join(timeout=2)
 
 
 def main(binary):
@@ -342,8 +483,10 @@ def main(binary):
 
         # 4. Malformed and foreign samples do not stop the bridge.
         junk = DataWriter(participant, Topic(participant, "rt/shared_control/target", NotAPose), qos=RELIABLE)
-        for _ in range(5):
+        # Written over 0.5 s: samples written before the writer is matched are not delivered.
+        for _ in range(25):
             junk.write(NotAPose())
+            time.sleep(0.02)
         drive((0.3, 0.3, 0.3), 0.3, frame="camera_link")
         time.sleep(0.2)
         assert server.poll() is None, "the server died on a malformed sample"
@@ -381,6 +524,9 @@ def main(binary):
     # The bad samples reached the bridge and were refused there, each kind said once.
     assert "a target sample that does not decode" in err, err
     assert "a target in frame `camera_link`" in err, err
+    with open(os.path.join(os.path.dirname(__file__), "..", "..", "urdf", "params.toml"), "rb") as f:
+        home = tomllib.load(f)["episode"]["home"]
+    robot_check(binary, home)
     print("ros2 check ok")
 
 

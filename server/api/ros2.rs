@@ -1,5 +1,18 @@
-//! `serve --ros2`: the console's running session on a ROS 2 graph (see the table in
-//! [`super`]). One thread polls the target subscription and the session's latest tick every
+//! `serve --ros2`: the console's running session on a ROS 2 graph, as the node `shared_control`
+//! (names under its namespace, `/` by default):
+//!
+//! | topic | type | direction | QoS |
+//! |---|---|---|---|
+//! | `joint_states` | `sensor_msgs/JointState` (first lane; not with `--robot ros2`, whose driver publishes it) | out | reliable, volatile, keep last 1 |
+//! | `shared_control/tool_pose` | `geometry_msgs/PoseStamped` | out | reliable, volatile, keep last 1 |
+//! | `shared_control/target` | `geometry_msgs/PoseStamped` | in | best effort, keep last 1 |
+//! | `shared_control/status` | `diagnostic_msgs/DiagnosticArray` | out | reliable, volatile, keep last 1 |
+//! | `shared_control/scene` | `visualization_msgs/MarkerArray` | out | reliable, transient local, keep last 1 |
+//!
+//! The scene is transient local so that an RViz started later still gets it. DDS has no access
+//! control here (ROS 2 security is not enabled): anyone on the domain may publish targets.
+//!
+//! One thread polls the target subscription and the session's latest tick every
 //! millisecond: a target reaches the operator within a millisecond of its arrival, and the
 //! joint states go out at the session's tick rate (20 Hz with the paper's τs).
 //!
@@ -11,124 +24,38 @@
 //! A sample that does not decode, a frame the bridge does not know, or a refused target is
 //! logged (once a second per kind) and dropped; nothing a publisher sends stops the bridge.
 
-use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use nalgebra::{Point3, UnitQuaternion};
-use ros2_client::qos::{Durability, Reliability, WhenFull};
-use ros2_client::{Context, MessageTypeName, Node, Publisher, QosProfile, Subscription};
-use rustdds::Topic;
-use serde::Serialize;
-use serde::de::DeserializeOwned;
+use ros2_client::qos::Durability;
+use ros2_client::{Context, Node, Publisher, QosProfile, Subscription};
 use tokio::sync::watch;
 
-use super::msgs::{
+use super::Console;
+use crate::live::{LiveTick, SessionState};
+use crate::ros2::msgs::{
     ColorRgba, DiagnosticArray, DiagnosticStatus, Header, JointState, KeyValue, Marker, MarkerArray, Pose, PoseStamped,
     Vector3,
 };
-use super::{Ros2Error, Ros2Options, TARGET_TIMEOUT};
-use crate::api::Console;
-use crate::live::{LiveTick, SessionState};
+use crate::ros2::{Complaints, Ros2Error, Ros2Options, published, publisher, subscription};
 use crate::scene::Scene;
 
 /// How often the bridge looks for targets and ticks.
 const POLL: Duration = Duration::from_millis(1);
 /// The scene markers go out this often.
 const SCENE_PERIOD: Duration = Duration::from_millis(100);
-/// A complaint of one kind is logged at most this often.
-const COMPLAINT_PERIOD: Duration = Duration::from_secs(1);
 /// Samples taken from the target topic per poll at most (the latest wins anyway).
 const MAX_TARGETS_PER_POLL: usize = 64;
 
+/// A ROS target publisher silent for this long is lost: the arms hold (MoveIt Servo's
+/// `incoming_command_timeout` is 0.1 s as well).
+pub const TARGET_TIMEOUT: Duration = Duration::from_millis(100);
+
 /// The frame the arm's poses are in: the UR controller's Base (the DH base frame).
 pub const BASE_FRAME: &str = "base";
-
-/// QoS of the bridge's publishers: reliable (matches reliable and best-effort subscribers),
-/// keep last 1, and never waiting for a slow subscriber.
-fn published(durability: Durability) -> QosProfile {
-    QosProfile::publisher_default()
-        .reliability(Reliability::Reliable {
-            when_full: WhenFull::Fail,
-        })
-        .durability(durability)
-}
-
-/// The topic `relative` (under the namespace) of `package/type`, with its full name.
-fn topic(
-    node: &mut Node,
-    options: &Ros2Options,
-    relative: &str,
-    (package, type_name): (&str, &str),
-    qos: &QosProfile,
-) -> Result<(Topic, String), Ros2Error> {
-    let name = options.topic(relative)?;
-    let topic = node
-        .create_topic(&name, MessageTypeName::new(package, type_name), qos)
-        .map_err(|e| topic_error(&name.to_string(), e))?;
-    Ok((topic, name.to_string()))
-}
-
-fn topic_error(topic: &str, e: impl std::fmt::Display) -> Ros2Error {
-    Ros2Error::Topic {
-        topic: topic.to_owned(),
-        message: e.to_string(),
-    }
-}
-
-/// A publisher on `relative` (under the namespace) of `package/type`.
-pub(crate) fn publisher<M: Serialize>(
-    node: &mut Node,
-    options: &Ros2Options,
-    relative: &str,
-    message_type: (&str, &str),
-    qos: QosProfile,
-) -> Result<Publisher<M>, Ros2Error> {
-    let (topic, name) = topic(node, options, relative, message_type, &qos)?;
-    node.create_publisher(&topic, Some(qos))
-        .map_err(|e| topic_error(&name, e))
-}
-
-/// A subscription to `relative` (under the namespace) of `package/type`.
-pub(crate) fn subscription<M: DeserializeOwned + 'static>(
-    node: &mut Node,
-    options: &Ros2Options,
-    relative: &str,
-    message_type: (&str, &str),
-    qos: QosProfile,
-) -> Result<Subscription<M>, Ros2Error> {
-    let (topic, name) = topic(node, options, relative, message_type, &qos)?;
-    node.create_subscription(&topic, Some(qos))
-        .map_err(|e| topic_error(&name, e))
-}
-
-/// Logs each kind of complaint at most once per [`COMPLAINT_PERIOD`], with how many were
-/// dropped since.
-#[derive(Default)]
-pub(crate) struct Complaints {
-    /// Per kind: when it was last logged, and how many were dropped since.
-    last: HashMap<&'static str, (Instant, u64)>,
-}
-
-impl Complaints {
-    pub(crate) fn warn(&mut self, kind: &'static str, now: Instant, message: impl FnOnce() -> String) {
-        let dropped = match self.last.get_mut(kind) {
-            Some((at, dropped)) if now.saturating_duration_since(*at) < COMPLAINT_PERIOD => {
-                *dropped += 1;
-                return;
-            }
-            Some((_, dropped)) => *dropped,
-            None => 0,
-        };
-        match dropped {
-            0 => tracing::warn!("ROS 2: {}", message()),
-            n => tracing::warn!("ROS 2: {} ({n} more like it in the last second)", message()),
-        }
-        self.last.insert(kind, (now, 0));
-    }
-}
 
 /// A target's position in the arm's Base frame, from the frame it names: `base` (or none) as is,
 /// `base_link` (REP-103, x forward) turned by π about z, as ur_description relates them.
@@ -150,7 +77,9 @@ pub struct ConsoleBridge {
 }
 
 struct Topics {
-    joint_states: Publisher<JointState>,
+    /// `None` when the console drives an arm on the graph (`--robot ros2`): its driver
+    /// publishes `/joint_states` itself.
+    joint_states: Option<Publisher<JointState>>,
     tool_pose: Publisher<PoseStamped>,
     status: Publisher<DiagnosticArray>,
     scene: Publisher<MarkerArray>,
@@ -177,13 +106,16 @@ impl ConsoleBridge {
         let (context, mut node) = options.node()?;
         let volatile = published(Durability::Volatile);
         let topics = Topics {
-            joint_states: publisher(
-                &mut node,
-                options,
-                "joint_states",
-                ("sensor_msgs", "JointState"),
-                volatile.clone(),
-            )?,
+            joint_states: match console.robot() {
+                crate::link::LinkSpec::Ros2(_) => None,
+                _ => Some(publisher(
+                    &mut node,
+                    options,
+                    "joint_states",
+                    ("sensor_msgs", "JointState"),
+                    volatile.clone(),
+                )?),
+            },
             tool_pose: publisher(
                 &mut node,
                 options,
@@ -340,7 +272,9 @@ impl Bridge {
             },
         };
         // A full send window (a stalled subscriber) drops this tick's sample; the next replaces it.
-        let _ = self.topics.joint_states.publish(joint_states);
+        if let Some(publisher) = &self.topics.joint_states {
+            let _ = publisher.publish(joint_states);
+        }
         let _ = self.topics.tool_pose.publish(tool_pose);
         let _ = self.topics.status.publish(status(tick, &header));
         // The reference marker moves with every tick: the scene goes out at 10 Hz.
