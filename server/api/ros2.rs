@@ -41,6 +41,7 @@ use crate::ros2::msgs::{
     Vector3,
 };
 use crate::ros2::{Complaints, Ros2Error, Ros2Options, published, publisher, subscription};
+use crate::robot::{Arm, JointVector};
 use crate::scene::Scene;
 
 /// How often the bridge looks for targets and ticks.
@@ -76,13 +77,92 @@ pub struct ConsoleBridge {
     thread: Option<JoinHandle<()>>,
 }
 
-struct Topics {
-    /// `None` when the console drives an arm on the graph (`--robot ros2`): its driver
-    /// publishes `/joint_states` itself.
+/// What the graph is told of one arm: its joint states, its tool pose, and the scene around it
+/// with the reference. The console's bridge tells it of the session's first lane; `run --ros2`
+/// of its episode.
+pub struct ArmTopics {
+    /// `None` when the arm is on the graph already (`--robot ros2`): its driver publishes
+    /// `/joint_states` itself.
     joint_states: Option<Publisher<JointState>>,
     tool_pose: Publisher<PoseStamped>,
-    status: Publisher<DiagnosticArray>,
     scene: Publisher<MarkerArray>,
+    scene_sent: Option<Instant>,
+}
+
+/// One instant of an arm in its scene.
+pub struct ArmInstant<'a> {
+    pub q: &'a JointVector,
+    /// The joint-speed command of the step (rad/s).
+    pub qd: &'a JointVector,
+    pub p_d: Point3<f64>,
+    /// Where each box of the scene is now, in its order.
+    pub box_centers: &'a [Point3<f64>],
+}
+
+impl ArmTopics {
+    /// The arm's publishers on `node`; `/joint_states` only when `joint_states` (the arm is ours).
+    pub fn create(node: &mut Node, options: &Ros2Options, joint_states: bool) -> Result<Self, Ros2Error> {
+        let volatile = published(Durability::Volatile);
+        Ok(Self {
+            joint_states: joint_states
+                .then(|| publisher(node, options, "joint_states", ("sensor_msgs", "JointState"), volatile.clone()))
+                .transpose()?,
+            tool_pose: publisher(
+                node,
+                options,
+                "shared_control/tool_pose",
+                ("geometry_msgs", "PoseStamped"),
+                volatile,
+            )?,
+            scene: publisher(
+                node,
+                options,
+                "shared_control/scene",
+                ("visualization_msgs", "MarkerArray"),
+                published(Durability::TransientLocal),
+            )?,
+            scene_sent: None,
+        })
+    }
+
+    /// Publishes the arm at `now`: joint states and tool pose every call, the scene at 10 Hz
+    /// (its reference marker moves with every step).
+    pub fn publish(&mut self, arm: &Arm, scene: &Scene, at: &ArmInstant, header: &Header, now: Instant) {
+        // A full send window (a stalled subscriber) drops this sample; the next replaces it.
+        if let Some(publisher) = &self.joint_states {
+            let _ = publisher.publish(JointState {
+                // As ur_robot_driver's joint_state_broadcaster: no frame, the joints by name.
+                header: Header {
+                    frame_id: String::new(),
+                    ..header.clone()
+                },
+                name: arm.joint_names().to_vec(),
+                position: at.q.iter().copied().collect(),
+                velocity: at.qd.iter().copied().collect(),
+                effort: Vec::new(),
+            });
+        }
+        let tool = arm.tool_pose(at.q);
+        let _ = self.tool_pose.publish(PoseStamped {
+            header: header.clone(),
+            pose: Pose {
+                position: Point3::from(tool.translation.vector).into(),
+                orientation: tool.rotation.into(),
+            },
+        });
+        if self
+            .scene_sent
+            .is_none_or(|sent| now.saturating_duration_since(sent) >= SCENE_PERIOD)
+        {
+            let _ = self.scene.publish(scene_markers(scene, at.box_centers, at.p_d, header));
+            self.scene_sent = Some(now);
+        }
+    }
+}
+
+struct Topics {
+    arm: ArmTopics,
+    status: Publisher<DiagnosticArray>,
     target: Subscription<PoseStamped>,
 }
 
@@ -94,7 +174,6 @@ struct Bridge {
     lease: Option<String>,
     holder: String,
     complaints: Complaints,
-    scene_sent: Option<Instant>,
     /// Kept for the node's lifetime (dropping it leaves the domain).
     _node: Node,
     _context: Context,
@@ -104,38 +183,16 @@ impl ConsoleBridge {
     /// Joins the domain, creates the node and its topics, and starts the bridge thread.
     pub fn start(console: Arc<Console>, options: &Ros2Options) -> Result<Self, Ros2Error> {
         let (context, mut node) = options.node()?;
-        let volatile = published(Durability::Volatile);
+        // With the arm on the graph (`--robot ros2`) its driver publishes `/joint_states`.
+        let ours = !matches!(console.robot(), crate::link::LinkSpec::Ros2(_));
         let topics = Topics {
-            joint_states: match console.robot() {
-                crate::link::LinkSpec::Ros2(_) => None,
-                _ => Some(publisher(
-                    &mut node,
-                    options,
-                    "joint_states",
-                    ("sensor_msgs", "JointState"),
-                    volatile.clone(),
-                )?),
-            },
-            tool_pose: publisher(
-                &mut node,
-                options,
-                "shared_control/tool_pose",
-                ("geometry_msgs", "PoseStamped"),
-                volatile.clone(),
-            )?,
+            arm: ArmTopics::create(&mut node, options, ours)?,
             status: publisher(
                 &mut node,
                 options,
                 "shared_control/status",
                 ("diagnostic_msgs", "DiagnosticArray"),
-                volatile,
-            )?,
-            scene: publisher(
-                &mut node,
-                options,
-                "shared_control/scene",
-                ("visualization_msgs", "MarkerArray"),
-                published(Durability::TransientLocal),
+                published(Durability::Volatile),
             )?,
             target: subscription(
                 &mut node,
@@ -154,7 +211,6 @@ impl ConsoleBridge {
             lease: None,
             holder,
             complaints: Complaints::default(),
-            scene_sent: None,
             _node: node,
             _context: context,
         };
@@ -250,44 +306,15 @@ impl Bridge {
         let Some(lane) = tick.lanes.first() else {
             return;
         };
-        let arm = &setup.arm;
         let header = Header::now(BASE_FRAME);
-        let joint_states = JointState {
-            // As ur_robot_driver's joint_state_broadcaster: no frame, the joints by name.
-            header: Header {
-                frame_id: String::new(),
-                ..header.clone()
-            },
-            name: arm.joint_names().to_vec(),
-            position: lane.reached.q.iter().copied().collect(),
-            velocity: lane.reached.qd.iter().copied().collect(),
-            effort: Vec::new(),
+        let at = ArmInstant {
+            q: &lane.reached.q,
+            qd: &lane.reached.qd,
+            p_d: tick.p_d,
+            box_centers: &lane.box_centers,
         };
-        let tool = arm.tool_pose(&lane.reached.q);
-        let tool_pose = PoseStamped {
-            header: header.clone(),
-            pose: Pose {
-                position: Point3::from(tool.translation.vector).into(),
-                orientation: tool.rotation.into(),
-            },
-        };
-        // A full send window (a stalled subscriber) drops this tick's sample; the next replaces it.
-        if let Some(publisher) = &self.topics.joint_states {
-            let _ = publisher.publish(joint_states);
-        }
-        let _ = self.topics.tool_pose.publish(tool_pose);
+        self.topics.arm.publish(&setup.arm, &setup.scene, &at, &header, now);
         let _ = self.topics.status.publish(status(tick, &header));
-        // The reference marker moves with every tick: the scene goes out at 10 Hz.
-        if self
-            .scene_sent
-            .is_none_or(|at| now.saturating_duration_since(at) >= SCENE_PERIOD)
-        {
-            let _ = self
-                .topics
-                .scene
-                .publish(scene_markers(&setup.scene, &lane.box_centers, tick.p_d, &header));
-            self.scene_sent = Some(now);
-        }
     }
 }
 

@@ -15,7 +15,7 @@ use shared_control::link::{LinkSpec, RobotLink, SimLink};
 use shared_control::record::{Recording, RecordingTarget};
 use shared_control::shield;
 
-use super::setup::{PolicyArgs, RobotArgs, SetupArgs, Switch, TraceArgs};
+use super::setup::{PolicyArgs, RobotArgs, Ros2Args, SetupArgs, Switch, TraceArgs};
 
 #[derive(Args, Debug)]
 pub struct RunArgs {
@@ -34,6 +34,10 @@ pub struct RunArgs {
     /// With `--robot`, the episode runs on that arm in real time, from wherever it stands.
     #[command(flatten)]
     pub robot: RobotArgs,
+    /// Also publish the episode on a ROS 2 graph as it runs: /joint_states (unless the arm is
+    /// on the graph already), the tool pose and the scene, as `serve --ros2` does.
+    #[command(flatten)]
+    pub ros2: Ros2Args,
     /// Write summary.json and steps.csv into this directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<std::path::PathBuf>,
@@ -68,9 +72,36 @@ pub fn run(args: &RunArgs) -> Result<()> {
         ),
         None => None,
     };
+    #[cfg(feature = "ros2")]
+    let mut graph = match args.ros2.ros2.then(|| args.robot.graph.options()).transpose()? {
+        Some(options) => {
+            let (context, mut node) = options.node()?;
+            let on_graph = args.robot.robot.as_deref() == Some("ros2");
+            let topics = shared_control::api::ros2::ArmTopics::create(&mut node, &options, !on_graph)?;
+            Some((topics, node, context))
+        }
+        None => None,
+    };
+    #[cfg(not(feature = "ros2"))]
+    if args.ros2.ros2 {
+        anyhow::bail!("--ros2 needs a build with the cargo feature `ros2`");
+    }
     // A recording that fails mid-episode does not stop the arm; the error is reported at the end.
     let mut record_error = None;
     let mut on_step = |step: &StepRecord| {
+        #[cfg(feature = "ros2")]
+        if let Some((topics, _, _)) = graph.as_mut() {
+            let now = setup.scene.at(step.t);
+            let box_centers: Vec<_> = now.boxes.iter().map(|b| b.center).collect();
+            let at = shared_control::api::ros2::ArmInstant {
+                q: &step.q,
+                qd: &step.qd,
+                p_d: step.p_d,
+                box_centers: &box_centers,
+            };
+            let header = shared_control::ros2::msgs::Header::now(shared_control::api::ros2::BASE_FRAME);
+            topics.publish(&setup.arm, &setup.scene, &at, &header, std::time::Instant::now());
+        }
         if let Some(r) = recording.as_mut()
             && record_error.is_none()
             && let Err(e) = r.lane_step(0, step)

@@ -16,7 +16,8 @@ below as IDL structs under their ROS 2 DDS names (`geometry_msgs::msg::dds_::Pos
 5. `--robot ros2` against an arm this script keeps: it publishes /joint_states at 500 Hz and
    integrates the joint speeds it receives on /forward_velocity_controller/commands, as
    `ur_robot_driver` with its forward velocity controller does. `run --controller mpc` on a
-   20 s set1 trace drives it without a collision and with J_n within 5 % of the in-process run;
+   20 s set1 trace drives it without a collision and with J_n within 5 % of the in-process run
+   (and, with `--ros2`, publishes its tool pose at every step);
    then `serve --ros2 --robot ros2` takes a PoseStamped target to a joint-speed command through
    DDS, and the arm holds when the target stops.
 It prints the latency from a target's publication to the first joint state that moved towards
@@ -325,7 +326,12 @@ def robot_check(binary, home):
     try:
         episode = ["--controller", "mpc", "--synth", "set1", "--duration", "20", "--shield", "off"]
         local = run_json(binary, *episode)
-        remote = run_json(binary, *episode, "--robot", "ros2", "--ros-domain-id", str(domain))
+        # `--ros2` as well: the episode's tool pose on the graph as it runs.
+        run_tool = Latest(participant, "rt/shared_control/tool_pose", PoseStamped, BEST_EFFORT)
+        remote = run_json(binary, *episode, "--robot", "ros2", "--ros2", "--ros-domain-id", str(domain))
+        run_tool.stop = True
+        published = run_tool.get()[2]
+        assert published >= 0.9 * remote["steps"], f"run --ros2 published {published} tool poses in {remote['steps']} steps"
         assert remote["steps"] == local["steps"], (remote["steps"], local["steps"])
         assert remote["collisions"] == 0, f"{remote['collisions']} collisions on the ROS arm"
         gap = abs(remote["J_n"] - local["J_n"]) / abs(local["J_n"])
@@ -333,7 +339,8 @@ def robot_check(binary, home):
         assert max(abs(v) for v in arm.qd) < 1e-9, f"the arm was left moving: {arm.qd}"
         print(
             f"ros2 check: run --robot ros2 (MPC, 20 s set1): {remote['steps']} steps, 0 collisions, "
-            f"J_n {remote['J_n']:.1f} vs {local['J_n']:.1f} in process ({gap:.2%}); left at rest"
+            f"J_n {remote['J_n']:.1f} vs {local['J_n']:.1f} in process ({gap:.2%}); left at rest; "
+            f"{published} tool poses published by run --ros2"
         )
 
         # The console on the same graph drives this arm: a target → a command, through DDS.
