@@ -36,12 +36,12 @@ use tokio::sync::watch;
 
 use super::Console;
 use crate::live::{LiveTick, SessionState};
+use crate::robot::{Arm, JointVector};
 use crate::ros2::msgs::{
     ColorRgba, DiagnosticArray, DiagnosticStatus, Header, JointState, KeyValue, Marker, MarkerArray, Pose, PoseStamped,
     Vector3,
 };
 use crate::ros2::{Complaints, Ros2Error, Ros2Options, published, publisher, subscription};
-use crate::robot::{Arm, JointVector};
 use crate::scene::Scene;
 
 /// How often the bridge looks for targets and ticks.
@@ -105,7 +105,15 @@ impl ArmTopics {
         let volatile = published(Durability::Volatile);
         Ok(Self {
             joint_states: joint_states
-                .then(|| publisher(node, options, "joint_states", ("sensor_msgs", "JointState"), volatile.clone()))
+                .then(|| {
+                    publisher(
+                        node,
+                        options,
+                        "joint_states",
+                        ("sensor_msgs", "JointState"),
+                        volatile.clone(),
+                    )
+                })
                 .transpose()?,
             tool_pose: publisher(
                 node,
