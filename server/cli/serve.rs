@@ -129,12 +129,33 @@ pub fn run(args: &ServeArgs) -> Result<()> {
                 store.dir().display()
             );
         }
-        api::serve(console, listener, async {
-            let _ = tokio::signal::ctrl_c().await;
-        })
-        .await
-        .context("server failed")
+        api::serve(console, listener, shutdown_requested())
+            .await
+            .context("server failed")
     })
+}
+
+/// Resolves on ctrl-c (SIGINT) or SIGTERM (what `kill` and `docker stop` send): either way the
+/// console shuts down in order, stopping the arms and finishing every recording with its footer.
+async fn shutdown_requested() {
+    let interrupt = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+        Ok(mut terminate) => {
+            tokio::select! {
+                () = interrupt => {}
+                _ = terminate.recv() => eprintln!("SIGTERM: shutting down (stopping the arms, finishing the recordings)"),
+            }
+        }
+        Err(e) => {
+            eprintln!("cannot listen for SIGTERM ({e}); only ctrl-c shuts the console down in order");
+            interrupt.await;
+        }
+    }
+    #[cfg(not(unix))]
+    interrupt.await;
 }
 
 /// Who may drive: the given token; a generated one for a real arm or a non-loopback address

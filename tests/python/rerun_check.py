@@ -9,6 +9,8 @@ Run by .ci/run. Three recordings are checked:
    and the box the operator dragged over the websocket where it was, then where it was put.
 3. A session cut short by SIGKILL of the server: the file is still readable up to its last
    flush (at least the steps flushed before the kill), and `rerun rrd optimize` completes it.
+4. A session ended by SIGTERM (a plain `kill`, `docker stop`): the server exits in order and
+   the file is complete as it is: `rerun rrd verify` and `RrdReader.store()` accept it.
 For each: `rerun rrd verify` accepts the file, and `rerun.experimental.RrdReader` finds the
 expected entities, one row per step on the `sim_time` timeline, and our blueprint.
 
@@ -233,6 +235,26 @@ def main(binary):
     verify(repaired, env)
     assert rows_by_entity(repaired)["/world/lanes/drl/links/shoulder_link"] == steps
     print(f"after SIGKILL: {steps} steps readable, {killed.stat().st_size} bytes")
+
+    # 4. SIGTERM mid-session: the server shuts down in order and the file is complete.
+    port = free_port()
+    base = f"http://127.0.0.1:{port}"
+    server = subprocess.Popen([binary, "serve", "--addr", f"127.0.0.1:{port}", "--recordings", str(recordings)], env=env)
+    try:
+        wait_for_server(base)
+        status = json.loads(request(f"{base}/api/sessions", {"lanes": ["mpc"], "source": {"kind": "trace", "id": "set1:2"}, "speed": 1}))
+        terminated = recordings / status["recording"]
+        time.sleep(2.0)
+        server.send_signal(signal.SIGTERM)
+        assert server.wait(timeout=20) == 0, f"serve exited with {server.returncode} on SIGTERM"
+    finally:
+        if server.poll() is None:
+            server.kill()
+    verify(terminated, env)
+    store = rrx.RrdReader(terminated).store()
+    steps = rows_by_entity(terminated).get("/world/lanes/mpc/links/shoulder_link", 0)
+    assert steps >= 20, f"{terminated}: {steps} steps after 2 s"
+    print(f"after SIGTERM: exit 0, {steps} steps, the file verifies and loads as a store ({type(store).__name__})")
 
 
 if __name__ == "__main__":
