@@ -10,7 +10,8 @@ Run by .ci/run. Three recordings are checked:
 3. A session cut short by SIGKILL of the server: the file is still readable up to its last
    flush (at least the steps flushed before the kill), and `rerun rrd optimize` completes it.
 4. A session ended by SIGTERM (a plain `kill`, `docker stop`): the server exits in order and
-   the file is complete as it is: `rerun rrd verify` and `RrdReader.store()` accept it.
+   the file is complete as it is: `rerun rrd verify` and `RrdReader.store()` accept it; the
+   idle default session the server started with leaves no file.
 For each: `rerun rrd verify` accepts the file, and `rerun.experimental.RrdReader` finds the
 expected entities, one row per step on the `sim_time` timeline, and our blueprint.
 
@@ -236,7 +237,9 @@ def main(binary):
     assert rows_by_entity(repaired)["/world/lanes/drl/links/shoulder_link"] == steps
     print(f"after SIGKILL: {steps} steps readable, {killed.stat().st_size} bytes")
 
-    # 4. SIGTERM mid-session: the server shuts down in order and the file is complete.
+    # 4. SIGTERM mid-session: the server shuts down in order and the file is complete; the
+    # default session it started with, which nobody drove, leaves no file.
+    before = set(recordings.iterdir())
     port = free_port()
     base = f"http://127.0.0.1:{port}"
     server = subprocess.Popen([binary, "serve", "--addr", f"127.0.0.1:{port}", "--recordings", str(recordings)], env=env)
@@ -250,6 +253,8 @@ def main(binary):
     finally:
         if server.poll() is None:
             server.kill()
+    left = sorted(p.name for p in set(recordings.iterdir()) - before)
+    assert left == [terminated.name], f"the SIGTERMed server left {left}, expected only {terminated.name}"
     verify(terminated, env)
     store = rrx.RrdReader(terminated).store()
     steps = rows_by_entity(terminated).get("/world/lanes/mpc/links/shoulder_link", 0)
