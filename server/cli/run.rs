@@ -64,7 +64,11 @@ pub fn run(args: &RunArgs) -> Result<()> {
         Some(path) => Some(
             Recording::create(
                 path,
-                &RecordingTarget::new(format!("{}/{}", args.controller, trace.name())),
+                &RecordingTarget::new(format!("{}/{}", args.controller, trace.name()))
+                    .named(format!("{} on {}", args.controller, trace.name()))
+                    .with("controllers", args.controller)
+                    .with("reference", format!("trace {}", trace.name()))
+                    .of_setup(&setup),
                 &setup,
                 &[args.controller.to_string()],
             )

@@ -324,6 +324,10 @@ impl Session {
                     path,
                     id,
                     &spec.lanes,
+                    &match &spec.source {
+                        SourceSpec::Live => "live teleop".to_owned(),
+                        SourceSpec::Trace { id } => format!("trace {id}"),
+                    },
                     &context.setup,
                     recording_error.clone(),
                 )),

@@ -77,16 +77,68 @@ impl LaneSample {
 /// blueprint applies to all of them.
 pub const APPLICATION: &str = "shared-control";
 
-/// What a recording is called in the viewer.
+/// What a recording is called in the viewer, and what it is of: its name is what the viewer
+/// lists, its properties (controllers, trace, scene, …) are under `/__properties/run` and the
+/// summary (each lane's J_n, Ĵ_n and contacts) under `/__properties/summary` once it ends.
 #[derive(Debug, Clone)]
 pub struct RecordingTarget {
-    /// The recording's id and name, e.g. `session-3` or `set1:0`.
+    /// The recording's id, e.g. `session-3` or `mpc/set1-seed1-000`.
     pub id: String,
+    /// What the viewer lists, e.g. `MPC on set1-seed1-000`; the id unless set.
+    pub name: String,
+    /// (key, value) pairs describing the run.
+    pub properties: Vec<(String, String)>,
 }
 
 impl RecordingTarget {
     pub fn new(id: impl Into<String>) -> Self {
-        Self { id: id.into() }
+        let id = id.into();
+        Self {
+            name: id.clone(),
+            id,
+            properties: Vec::new(),
+        }
+    }
+
+    pub fn named(mut self, name: impl Into<String>) -> Self {
+        self.name = name.into();
+        self
+    }
+
+    pub fn with(mut self, key: &str, value: impl ToString) -> Self {
+        self.properties.push((key.to_owned(), value.to_string()));
+        self
+    }
+
+    /// The properties every recording of `setup` has: the scene and the control period.
+    pub fn of_setup(self, setup: &Setup) -> Self {
+        let boxes: Vec<String> = setup
+            .scene
+            .boxes
+            .iter()
+            .map(|b| {
+                format!(
+                    "{} at ({:.3}, {:.3}, {:.3}) m, {:.3}×{:.3}×{:.3} m",
+                    b.name, b.center.x, b.center.y, b.center.z, b.size.x, b.size.y, b.size.z
+                )
+            })
+            .collect();
+        self.with(
+            "boxes",
+            if boxes.is_empty() {
+                "none".to_owned()
+            } else {
+                boxes.join("; ")
+            },
+        )
+        .with(
+            "table_height_m",
+            setup
+                .scene
+                .table
+                .map_or_else(|| "none".to_owned(), |t| format!("{:.3}", t.height)),
+        )
+        .with("period_s", setup.period())
     }
 }
 
@@ -98,6 +150,9 @@ pub struct Recording {
     /// Per lane, for [`Recording::lane_step`]: the episode's tally so far and the steps logged.
     tallies: Vec<Tally>,
     logged: Vec<u64>,
+    /// Per lane (named as at creation), for the summary property: steps, returns, contact steps.
+    lanes: Vec<String>,
+    ends: Vec<(u64, Returns, u64)>,
 }
 
 /// An `.rrd` file that one or more recordings write into (`eval` writes one per trace). The
@@ -155,6 +210,8 @@ impl Recording {
             path: file.path().to_owned(),
             tallies: vec![Tally::running(); lanes.len()],
             logged: vec![0; lanes.len()],
+            lanes: lanes.to_vec(),
+            ends: vec![(0, Returns::default(), 0); lanes.len()],
         })
     }
 
@@ -173,6 +230,7 @@ impl Recording {
         boxes: &[Point3<f64>],
         lanes: &[Option<LaneSample>],
     ) -> Result<(), RecordError> {
+        self.tally_samples(lanes);
         #[cfg(feature = "record")]
         {
             self.inner.step(t, p_d, true, boxes, lanes)?;
@@ -205,6 +263,7 @@ impl Recording {
         {
             let mut samples = vec![None; lanes];
             samples[lane] = Some(LaneSample::of_step(step, &self.tallies[lane].returns));
+            self.tally_samples(&samples);
             self.inner.step(step.t, step.p_d, lane == 0, &[], &samples)?;
             if self.logged[lane].is_multiple_of(FLUSH_EVERY) {
                 self.flush()?;
@@ -229,6 +288,7 @@ impl Recording {
             for step in steps {
                 tally.add(step);
                 samples[lane] = Some(LaneSample::of_step(step, &tally.returns));
+                self.tally_samples(&samples);
                 self.inner.step(step.t, step.p_d, lane == 0, &[], &samples)?;
             }
         }
@@ -249,8 +309,31 @@ impl Recording {
         }
     }
 
-    /// Flushes and closes the recording (the file is closed when the last recording sharing it ends).
+    /// Flushes and closes the recording (the file is closed when the last recording sharing it
+    /// ends), with the summary property: per lane its steps, J_n (39), Ĵ_n (40) and contact steps.
     pub fn finish(self) -> Result<(), RecordError> {
+        #[cfg(feature = "record")]
+        {
+            let mut summary = Vec::new();
+            for (lane, (steps, returns, contacts)) in self.lanes.iter().zip(&self.ends) {
+                summary.push((format!("{lane}.steps"), steps.to_string()));
+                summary.push((format!("{lane}.J_n"), format!("{:.3}", returns.j_n)));
+                summary.push((format!("{lane}.J_hat_n"), format!("{:.3}", returns.j_hat_n)));
+                summary.push((format!("{lane}.collision_steps"), contacts.to_string()));
+            }
+            self.inner.property("summary", &summary)?;
+        }
         self.flush()
+    }
+
+    /// Keeps each stepped lane's latest returns and counts its steps and contact steps.
+    fn tally_samples(&mut self, samples: &[Option<LaneSample>]) {
+        for (end, sample) in self.ends.iter_mut().zip(samples) {
+            if let Some(sample) = sample {
+                end.0 += 1;
+                end.1 = sample.returns;
+                end.2 += u64::from(sample.reached.collision);
+            }
+        }
     }
 }

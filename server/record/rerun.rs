@@ -15,11 +15,12 @@ use re_sdk::log::ChunkBatcherConfig;
 use re_sdk::log::LogMsg;
 use re_sdk::sink::{FileSink, LogSink, SinkFlushError};
 use re_sdk::{RecordingStream, RecordingStreamBuilder};
+use re_sdk_types::AnyValues;
 use re_sdk_types::archetypes::{
     Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, LineStrips3D, Points3D, Scalars, SeriesLines, Transform3D,
     ViewCoordinates,
 };
-use re_sdk_types::components::{Color, FillMode};
+use re_sdk_types::components::{Color, FillMode, Text};
 use re_sdk_types::datatypes::Quaternion;
 
 use super::{APPLICATION, LaneSample, RecordError, RecordingTarget, TRAIL_SECONDS};
@@ -280,6 +281,13 @@ impl RerunRecording {
                 message: e.to_string(),
             })?;
         stream.set_sink(Box::new(SharedSink(file.sink.clone())));
+        let described = stream
+            .send_recording_name(target.name.clone())
+            .and_then(|()| stream.send_property("run", &text_values(&target.properties)));
+        described.map_err(|e| RecordError::Write {
+            path: path.clone(),
+            message: format!("recording name and properties: {e}"),
+        })?;
         if !file.blueprint_sent.swap(true, Ordering::SeqCst) {
             let messages = blueprint_messages().map_err(|message| RecordError::Write {
                 path: path.clone(),
@@ -563,6 +571,16 @@ impl RerunRecording {
         Ok(())
     }
 
+    /// Sends the property `name` (under `/__properties/`), its fields as text.
+    pub fn property(&self, name: &str, fields: &[(String, String)]) -> Result<(), RecordError> {
+        self.stream
+            .send_property(name, &text_values(fields))
+            .map_err(|e| RecordError::Write {
+                path: self.path.clone(),
+                message: format!("property {name}: {e}"),
+            })
+    }
+
     pub fn flush(&self) -> Result<(), RecordError> {
         self.stream.flush_with_timeout(FLUSH_TIMEOUT).map_err(|e| {
             self.failed.set(true);
@@ -572,4 +590,15 @@ impl RerunRecording {
             }
         })
     }
+}
+
+/// Fields as a property the viewer shows: each a text component.
+fn text_values(fields: &[(String, String)]) -> AnyValues {
+    fields
+        .iter()
+        // A field needs a name (only an empty key fails).
+        .filter_map(|(key, value)| Some((re_sdk::ComponentIdentifier::try_new(key).ok()?, value)))
+        .fold(AnyValues::default(), |values, (key, value)| {
+            values.with_component::<Text>(key, [value.clone()])
+        })
 }

@@ -42,6 +42,7 @@ impl SessionRecorder {
         path: std::path::PathBuf,
         id: u64,
         lanes: &[ControllerKind],
+        source: &str,
         setup: &crate::config::Setup,
         error: Arc<Mutex<Option<String>>>,
     ) -> Self {
@@ -60,6 +61,7 @@ impl SessionRecorder {
             })
             .collect();
         let setup = setup.clone();
+        let source = source.to_owned();
         let file = path.clone();
         let failed = error.clone();
         let fail = move |message: String| {
@@ -67,7 +69,11 @@ impl SessionRecorder {
             *lock(&failed) = Some(message);
         };
         let thread = std::thread::Builder::new().name(format!("record-{id}")).spawn(move || {
-            let target = RecordingTarget::new(format!("session-{id}"));
+            let target = RecordingTarget::new(format!("session-{id}"))
+                .named(format!("session {id}: {} on {source}", names.join(", ")))
+                .with("controllers", names.join(", "))
+                .with("reference", &source)
+                .of_setup(&setup);
             let mut recording = match Recording::create(&file, &target, &setup, &names) {
                 Ok(r) => r,
                 Err(e) => return fail(format!("not recorded: {e}")),

@@ -13,7 +13,9 @@ Run by .ci/run. Three recordings are checked:
    the file is complete as it is: `rerun rrd verify` and `RrdReader.store()` accept it; the
    idle default session the server started with leaves no file.
 For each: `rerun rrd verify` accepts the file, and `rerun.experimental.RrdReader` finds the
-expected entities, one row per step on the `sim_time` timeline, and our blueprint.
+expected entities, one row per step on the `sim_time` timeline, and our blueprint; the first
+two also carry the recording's name and its properties (controllers, reference, scene) and, once
+finished, each lane's summary (steps, J_n, Ĵ_n, contact steps) under `/__properties`.
 
     python tests/python/rerun_check.py path/to/shared-control
 """
@@ -53,6 +55,25 @@ def rows_by_entity(path):
         entity = str(chunk.entity_path)
         rows[entity] = rows.get(entity, 0) + chunk.num_rows
     return rows
+
+
+def properties(path):
+    """The recording's name and properties, as {entity: {field: text}}, from its static
+    `/__properties` rows (the last value of each field)."""
+    found = {}
+    for chunk in rrx.RrdReader(path).stream():
+        entity = str(chunk.entity_path)
+        if not entity.startswith("/__properties"):
+            continue
+        batch = chunk.to_record_batch()
+        fields = found.setdefault(entity, {})
+        for name, column in zip(batch.schema.names, batch.columns):
+            for value in column.to_pylist():
+                while isinstance(value, list) and value:
+                    value = value[0]
+                if value is not None and value != []:
+                    fields[name.split(":")[-1]] = value
+    return found
 
 
 def verify(path, env):
@@ -165,7 +186,14 @@ def main(binary):
         entity = f"/plots/{plot}/mpc"
         assert rows.get(entity) == summary["steps"] + 1, f"{episode}: {entity} has {rows.get(entity)} rows"
     check_blueprint(episode)
-    print(f"run --record: {summary['steps']} steps, {len(rows)} entities, {episode.stat().st_size} bytes")
+    # Named and described, with the run's own figures as its summary.
+    described = properties(episode)
+    run = described.get("/__properties/run", {})
+    assert run.get("controllers") == "mpc" and run.get("reference", "").startswith("trace "), f"{episode}: {run}"
+    recorded = described.get("/__properties/summary", {})
+    assert int(recorded["mpc.steps"]) == summary["steps"], (recorded, summary["steps"])
+    assert abs(float(recorded["mpc.J_n"]) - summary["J_n"]) < 1e-3 * max(1.0, abs(summary["J_n"])), (recorded, summary["J_n"])
+    print(f"run --record: {summary['steps']} steps, {len(rows)} entities, {episode.stat().st_size} bytes; its summary property holds the run's J_n")
 
     # 2. A console session with two lanes, recorded while it runs.
     recordings = work / "recordings"
@@ -210,7 +238,18 @@ def main(binary):
         assert placed[0] == (0.0, [0.45, 0.15, 0.15]) and placed[1][1] == dragged and 0.0 < placed[1][0] < duration / speed, placed
         assert abs(rows["/world/lanes/mpc/links/shoulder_link"] - expected) <= 1
         check_blueprint(path)
-        print(f"console session: {steps} steps per lane (expected {expected}), {path.stat().st_size} bytes")
+        # Its name and properties (issue 24): what it is of, and how each lane did.
+        described = properties(path)
+        names = [v for k, v in described.get("/__properties", {}).items() if k.endswith("name")]
+        assert any("drl, mpc on trace set1:0" in n for n in names), f"{path}: recording name {described.get('/__properties')}"
+        run = described.get("/__properties/run", {})
+        assert run.get("controllers") == "drl, mpc" and run.get("reference") == "trace set1:0", f"{path}: {run}"
+        assert "box at (0.450, 0.150, 0.150) m" in run.get("boxes", ""), f"{path}: {run}"
+        lane_summary = described.get("/__properties/summary", {})
+        for lane in ["drl", "mpc"]:
+            assert int(lane_summary.get(f"{lane}.steps", 0)) == rows[f"/world/lanes/{lane}/links/shoulder_link"], (lane, lane_summary)
+            assert float(lane_summary[f"{lane}.J_n"]) < 0 and lane_summary[f"{lane}.collision_steps"] == "0", (lane, lane_summary)
+        print(f"console session: {steps} steps per lane (expected {expected}), {path.stat().st_size} bytes, named {names[0]!r}, {len(run)} properties and a summary")
 
         # 3. SIGKILL mid-session: what was flushed stays readable.
         status = json.loads(request(f"{base}/api/sessions", {"lanes": ["drl"], "source": {"kind": "trace", "id": "set1:1"}, "speed": 1}))
