@@ -9,7 +9,8 @@ use std::time::Duration;
 
 use nalgebra::{Isometry3, Point3};
 use re_sdk::blueprint::{
-    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, TimeSeriesView,
+    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, TextLogView, TimeSeriesView,
+    Vertical,
 };
 use re_sdk::log::ChunkBatcherConfig;
 use re_sdk::log::LogMsg;
@@ -17,10 +18,10 @@ use re_sdk::sink::{FileSink, LogSink, SinkFlushError};
 use re_sdk::{RecordingStream, RecordingStreamBuilder};
 use re_sdk_types::AnyValues;
 use re_sdk_types::archetypes::{
-    Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, LineStrips3D, Points3D, Scalars, SeriesLines, Transform3D,
+    Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, LineStrips3D, Points3D, Scalars, SeriesLines, TextLog, Transform3D,
     ViewCoordinates,
 };
-use re_sdk_types::components::{Color, FillMode, Text};
+use re_sdk_types::components::{Color, FillMode, Text, TextLogLevel};
 use re_sdk_types::datatypes::Quaternion;
 
 use super::{APPLICATION, LaneSample, RecordError, RecordingTarget, TRAIL_SECONDS};
@@ -168,11 +169,19 @@ impl Drop for RerunRecording {
 
 /// The entity paths of one lane, built once.
 struct LaneEntities {
+    name: String,
     links: Vec<String>,
     tool: String,
     plots: Vec<String>,
     joint_speeds: Vec<String>,
+    /// The lane is touching an obstacle, or the shield holds its tool back, as of its last
+    /// step: the events log says when either begins and ends.
+    in_contact: bool,
+    held_back: bool,
 }
+
+/// The text log on the timeline: contacts and the shield holding the tool back, per lane.
+const EVENTS: &str = "events";
 
 fn write_error(path: &Path) -> impl Fn(re_sdk::RecordingStreamError) -> RecordError + '_ {
     move |e| RecordError::Write {
@@ -226,7 +235,12 @@ fn blueprint() -> Blueprint {
         .collect();
     Blueprint::new(
         Horizontal::new([
-            Spatial3DView::new("arms and obstacles").with_origin("world").into(),
+            Vertical::new([
+                Spatial3DView::new("arms and obstacles").with_origin("world").into(),
+                TextLogView::new("events").with_origin(EVENTS).into(),
+            ])
+            .with_row_shares([5.0, 1.0])
+            .into(),
             Grid::new(plots).into(),
         ])
         .with_column_shares([3.0, 2.0]),
@@ -301,6 +315,9 @@ impl RerunRecording {
         let lane_entities = lanes
             .iter()
             .map(|lane| LaneEntities {
+                name: lane.clone(),
+                in_contact: false,
+                held_back: false,
                 links: arm
                     .link_names()
                     .iter()
@@ -532,8 +549,35 @@ impl RerunRecording {
             )
             .map_err(&err)?;
         }
-        for (lane, sample) in self.lanes.iter().zip(lanes) {
+        for (lane, sample) in self.lanes.iter_mut().zip(lanes) {
             let Some(sample) = sample else { continue };
+            let reached = &sample.reached;
+            if reached.collision != lane.in_contact {
+                lane.in_contact = reached.collision;
+                let event = if reached.collision {
+                    let depth = reached
+                        .d_o
+                        .map_or_else(String::new, |d| format!(" (d_O = {:.1} mm)", d * 1000.0));
+                    TextLog::new(format!("{}: contact begins{depth}", lane.name)).with_level(TextLogLevel::WARN)
+                } else {
+                    TextLog::new(format!("{}: contact ends", lane.name)).with_level(TextLogLevel::INFO)
+                };
+                s.log(EVENTS, &event).map_err(&err)?;
+            }
+            let held_back = reached.intervention.is_some_and(|i| i.held_back);
+            if held_back != lane.held_back {
+                lane.held_back = held_back;
+                let text = if held_back {
+                    "the shield holds the tool back (no safe motion towards the reference)"
+                } else {
+                    "the shield lets the tool go on"
+                };
+                s.log(
+                    EVENTS,
+                    &TextLog::new(format!("{}: {text}", lane.name)).with_level(TextLogLevel::INFO),
+                )
+                .map_err(&err)?;
+            }
             self.arm.pose_into(&sample.reached.q, &mut self.pose);
             for ((entity, pose), moving) in lane.links.iter().zip(self.pose.links()).zip(&self.moving) {
                 if *moving {

@@ -12,6 +12,8 @@ Run by .ci/run. Three recordings are checked:
 4. A session ended by SIGTERM (a plain `kill`, `docker stop`): the server exits in order and
    the file is complete as it is: `rerun rrd verify` and `RrdReader.store()` accept it; the
    idle default session the server started with leaves no file.
+Also a `direct` run (it ignores the box): its contacts' beginnings and ends are events on the
+timeline (`/events`, a text log), as many as the runs of steps with d_O ≤ 0 in its d_O series.
 For each: `rerun rrd verify` accepts the file, and `rerun.experimental.RrdReader` finds the
 expected entities, one row per step on the `sim_time` timeline, and our blueprint; the first
 two also carry the recording's name and its properties (controllers, reference, scene) and, once
@@ -74,6 +76,26 @@ def properties(path):
                 if value is not None and value != []:
                     fields[name.split(":")[-1]] = value
     return found
+
+
+def column_rows(path, entity, suffix):
+    """(sim_time, value) of every row of `entity`'s column whose name ends with `suffix`, in
+    time order; list values are unwrapped to their first element."""
+    rows = []
+    for chunk in rrx.RrdReader(path).stream():
+        if str(chunk.entity_path) != entity:
+            continue
+        batch = chunk.to_record_batch()
+        names = batch.schema.names
+        times = next((batch.column(i).to_pylist() for i, n in enumerate(names) if n == "sim_time"), None)
+        values = next((batch.column(i).to_pylist() for i, n in enumerate(names) if n.endswith(suffix)), None)
+        if values is None:
+            continue  # a static style row (SeriesLines), say
+        for k, value in enumerate(values):
+            while isinstance(value, list) and value:
+                value = value[0]
+            rows.append((times[k] if times else k, value))
+    return [v for _, v in sorted(rows, key=lambda r: r[0])]
 
 
 def verify(path, env):
@@ -194,6 +216,27 @@ def main(binary):
     assert int(recorded["mpc.steps"]) == summary["steps"], (recorded, summary["steps"])
     assert abs(float(recorded["mpc.J_n"]) - summary["J_n"]) < 1e-3 * max(1.0, abs(summary["J_n"])), (recorded, summary["J_n"])
     print(f"run --record: {summary['steps']} steps, {len(rows)} entities, {episode.stat().st_size} bytes; its summary property holds the run's J_n")
+
+    # Events: a `direct` run (it ignores the box) logs each contact's beginning and end on the
+    # timeline, as many as the runs of steps with d_O ≤ 0 in its own d_O series.
+    contact = work / "direct.rrd"
+    direct = json.loads(
+        subprocess.run(
+            [binary, "run", "--controller", "direct", "--synth", "set1", "--duration", "20", "--record", str(contact), "--json"],
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+    )
+    texts = column_rows(contact, "/events", "text")
+    begins = [t for t in texts if t.startswith("direct: contact begins")]
+    ends = [t for t in texts if t == "direct: contact ends"]
+    d_o = column_rows(contact, "/plots/d_O/direct", "scalars")
+    onsets = sum(1 for before, now in zip([1.0] + d_o, d_o) if before > 0 >= now)
+    assert direct["collisions"] > 0 and onsets > 0, (direct["collisions"], onsets)
+    assert len(begins) == onsets and len(ends) in (onsets, onsets - 1), (len(begins), len(ends), onsets, texts[:4])
+    print(f"events: {len(begins)} contacts of a direct run begin and {len(ends)} end on the timeline")
 
     # 2. A console session with two lanes, recorded while it runs.
     recordings = work / "recordings"
