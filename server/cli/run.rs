@@ -90,13 +90,16 @@ pub fn run(args: &RunArgs) -> Result<()> {
     if args.ros2.ros2 {
         anyhow::bail!("--ros2 needs a build with the cargo feature `ros2`");
     }
+    #[cfg(feature = "ros2")]
+    let mut box_centers = Vec::with_capacity(setup.scene.boxes.len());
     // A recording that fails mid-episode does not stop the arm; the error is reported at the end.
     let mut record_error = None;
     let mut on_step = |step: &StepRecord| {
         #[cfg(feature = "ros2")]
         if let Some((topics, _, _)) = graph.as_mut() {
-            let now = setup.scene.at(step.t);
-            let box_centers: Vec<_> = now.boxes.iter().map(|b| b.center).collect();
+            // Where each box is at the step, into one buffer: no scene is cloned on the loop's path.
+            box_centers.clear();
+            box_centers.extend(setup.scene.boxes.iter().map(|b| b.placement_at(step.t).0));
             let at = shared_control::api::ros2::ArmInstant {
                 q: &step.q,
                 qd: &step.qd,
