@@ -12,7 +12,7 @@ use shared_control::config::{PolicyDirs, Setup};
 use shared_control::control::ControllerKind;
 use shared_control::episode::{self, EpisodeLog, FREE_SPACE_M, StepRecord, Summary};
 use shared_control::link::{LinkSpec, RobotLink, SimLink};
-use shared_control::record::{Recording, RecordingTarget};
+use shared_control::record::{RecordedLane, Recording, RecordingTarget};
 use shared_control::shield;
 
 use super::setup::{PolicyArgs, RobotArgs, Ros2Args, SetupArgs, Switch, TraceArgs};
@@ -70,7 +70,7 @@ pub fn run(args: &RunArgs) -> Result<()> {
                     .with("reference", format!("trace {}", trace.name()))
                     .of_setup(&setup),
                 &setup,
-                &[args.controller.to_string()],
+                &RecordedLane::of(&[(args.controller.to_string(), args.controller)]),
             )
             .with_context(|| format!("--record {}", path.display()))?,
         ),

@@ -18,7 +18,7 @@ use crate::scene::Scene;
 pub use direct::{DirectIk, DirectParams};
 pub use hybrid::{Hybrid, HybridParams};
 pub use mpc::{Mpc, MpcParams};
-pub use registry::{ControllerFactory, ControllerKind, Controllers, Plant, Policies, Timing};
+pub use registry::{ControllerFactory, ControllerKind, Controllers, Plant, Policies, Rgb, Timing, lane_colours};
 pub use reward::{RewardParams, RewardTerms};
 
 /// The state x_t a controller sees at one tick (eq. 24).

@@ -96,6 +96,38 @@ impl ControllerKind {
         }
     }
 
+    /// How figures, tables and the viewers' legends name it: the paper's "DRL" and "MPC".
+    pub fn label(self) -> &'static str {
+        match self {
+            ControllerKind::Drl => "DRL",
+            ControllerKind::DrlScene => "DRL (scenes)",
+            ControllerKind::Mpc => "MPC",
+            ControllerKind::Direct => "direct",
+            ControllerKind::Hybrid => "hybrid",
+        }
+    }
+
+    /// Its colour (sRGB), the same in the console, the recordings, the meshcat mirror and the
+    /// figures, whatever lane it runs in: MPC is green everywhere. Red stays for contacts and
+    /// orange for the reference.
+    pub fn colour(self) -> Rgb {
+        match self {
+            ControllerKind::Drl => Rgb([31, 119, 180]),
+            ControllerKind::DrlScene => Rgb([148, 103, 189]),
+            ControllerKind::Mpc => Rgb([44, 160, 44]),
+            ControllerKind::Direct => Rgb([140, 86, 75]),
+            ControllerKind::Hybrid => Rgb([227, 119, 194]),
+        }
+    }
+
+    /// The colour of its `occurrence`-th lane in a session that runs it more than once (0: the
+    /// first): lighter and darker shades of [`ControllerKind::colour`], so that two MPC lanes
+    /// are both green and still told apart.
+    pub fn lane_colour(self, occurrence: usize) -> Rgb {
+        const SHADES: [f64; 4] = [0.0, 0.45, -0.35, 0.7];
+        self.colour().shaded(SHADES[occurrence % SHADES.len()])
+    }
+
     /// One line for the console's controller picker (`GET /api/controllers`).
     pub fn description(self) -> &'static str {
         match self {
@@ -134,6 +166,44 @@ impl ControllerKind {
                 ))
             }
         }
+    }
+}
+
+/// The colour of each lane of a session or a recording that runs `lanes` in this order: its
+/// controller's, shaded where the controller ran in an earlier lane too.
+pub fn lane_colours(lanes: &[ControllerKind]) -> Vec<Rgb> {
+    lanes
+        .iter()
+        .enumerate()
+        .map(|(i, kind)| kind.lane_colour(lanes[..i].iter().filter(|k| *k == kind).count()))
+        .collect()
+}
+
+/// An sRGB colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rgb(pub [u8; 3]);
+
+impl Rgb {
+    /// Mixed towards white (`amount` > 0) or black (< 0) by |`amount`| ∈ [0, 1].
+    pub fn shaded(self, amount: f64) -> Self {
+        let target = if amount >= 0.0 { 255.0 } else { 0.0 };
+        let t = amount.abs().min(1.0);
+        Self(
+            self.0
+                .map(|c| (f64::from(c) + (target - f64::from(c)) * t).round() as u8),
+        )
+    }
+
+    /// As CSS writes it: `#2ca02c`.
+    pub fn hex(self) -> String {
+        let [r, g, b] = self.0;
+        format!("#{r:02x}{g:02x}{b:02x}")
+    }
+}
+
+impl Serialize for Rgb {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(&self.hex())
     }
 }
 

@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 use crate::config::Setup;
 use crate::control::Controllers;
 use crate::episode::{self, Summary};
-use crate::record::{RecordFile, Recording, RecordingTarget};
+use crate::record::{RecordFile, RecordedLane, Recording, RecordingTarget};
 use crate::reference::synth::{self, TraceSet};
 use crate::reference::{Trace, TraceError};
 use crate::scene::random::RandomKind;
@@ -346,10 +346,22 @@ pub fn evaluate(
             let trace = reference(t);
             let (setup, controllers) = scenes.get(&t.ordinal).map_or((setup, controllers), |(s, c)| (s, c));
             let mut out = Evaluation::default();
-            let lanes: Vec<String> = plan.controllers.iter().map(ToString::to_string).collect();
+            let lanes = RecordedLane::of(
+                &plan
+                    .controllers
+                    .iter()
+                    .map(|c| (c.to_string(), c.controller))
+                    .collect::<Vec<_>>(),
+            );
             let name = format!("{}:{}", t.set, t.index);
+            let contenders: Vec<String> = plan.controllers.iter().map(ToString::to_string).collect();
+            let target = RecordingTarget::new(name.as_str())
+                .named(format!("{} on {}", contenders.join(", "), trace.name()))
+                .with("controllers", contenders.join(", "))
+                .with("reference", format!("trace {}", trace.name()))
+                .of_setup(setup);
             let mut recording = record.and_then(|file| {
-                Recording::in_file(file, &RecordingTarget::new(name.as_str()), setup, &lanes)
+                Recording::in_file(file, &target, setup, &lanes)
                     .map_err(|e| out.record_errors.push(format!("{name}: {e}")))
                     .ok()
             });

@@ -17,7 +17,8 @@ use super::wire::{ServerMessage, SessionEvent, TickFrame};
 use super::{Operator, StatusSeed};
 use crate::link::Halt;
 use crate::record::LaneSample;
-use crate::record::sink::SessionRecorder;
+use crate::record::events::{LaneMoment, SessionMoment};
+use crate::record::sink::{SessionRecorder, SessionTick};
 use crate::reference::Trace;
 use crate::reference::guard::{TargetParams, step_towards};
 use crate::sync::lock;
@@ -163,8 +164,30 @@ impl Metronome {
                 // Every lane has the operator's drags from its next tick: the first lane's boxes
                 // are the session's.
                 let boxes = lanes.first().map(|f| f.box_centers.clone()).unwrap_or_default();
+                let moment = SessionMoment {
+                    state: status.state.name(),
+                    estop: status.estop,
+                    operator_active: self.trace.is_none().then_some(operator_active),
+                    lanes: lanes
+                        .iter()
+                        .map(|f| LaneMoment {
+                            held: f.held,
+                            missed_ticks: f.missed_ticks,
+                            overruns: f.overruns,
+                            error: f.error.clone(),
+                        })
+                        .collect(),
+                    unrecorded_ticks: 0,
+                };
                 if let Some(recorder) = &mut self.recorder {
-                    recorder.tick(k, t, reference, boxes, samples);
+                    recorder.tick(SessionTick {
+                        k,
+                        t,
+                        p_d: reference,
+                        boxes,
+                        lanes: samples,
+                        moment,
+                    });
                 }
             }
             let frame = ServerMessage::Tick(TickFrame {

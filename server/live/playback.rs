@@ -16,6 +16,18 @@ pub enum SessionState {
     Stopped,
 }
 
+impl SessionState {
+    /// As the wire and the recordings' events say it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Playing => "playing",
+            Self::Paused => "paused",
+            Self::Finished => "finished",
+            Self::Stopped => "stopped",
+        }
+    }
+}
+
 /// Playback state, shared between the metronome and the API.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Playback {

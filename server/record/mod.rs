@@ -7,20 +7,30 @@
 //! | path | what |
 //! |---|---|
 //! | `world` | view coordinates (z up) |
-//! | `world/table`, `world/obstacles/{box}` | the scene (static); `…/{box}/ellipsoid` the MPC's over-approximation |
+//! | `world/table`, `world/obstacles/{box}` | the scene; `…/{box}/ellipsoid` the MPC's over-approximation (a box is logged again where it moves) |
 //! | `world/reference`, `world/reference/trail` | p_d, and its last [`TRAIL_SECONDS`] |
-//! | `world/lanes/{lane}/links/{link}` | each link's pose (per step) with its primitive shapes (static) |
-//! | `world/lanes/{lane}/links/{link}/spheres` | the sphere cover the MPC constrains |
+//! | `world/lanes/{lane}/links/{link}` | each link's pose (per step) with its primitive shapes, in the lane's colour, red in contact |
 //! | `world/lanes/{lane}/tool` | p_e |
-//! | `plots/{quantity}/{lane}` | tracking error, r_T, r_U, r_O (27)–(29), J_n (39), Ĵ_n (40), d_O, compute time |
+//! | `world/cover/{lane}` | the sphere cover the MPC and the shield constrain (one subtree: one toggle hides every lane's) |
+//! | `events` | a text log: the recording's start and end, contacts, the shield holding the tool back; in sessions also playing, paused, E-STOP, operator lost, lanes held, missed ticks and errors |
+//! | `plots/tracking/{x,y,z}/p_d`, `…/{lane}` | p_d and each lane's p_e per axis (the paper's Figs. 7, 9, 11) |
+//! | `plots/{quantity}/{lane}` | tracking error, d_O, J_n (39), Ĵ_n (40), compute time, the shield's correction and clearance, the OOD score, who is in charge |
+//! | `plots/reward/{lane}/{r_T,r_U,r_O}` | the reward terms (27)–(29) |
 //! | `plots/joint_speeds/{lane}/{joint}` | the joint-speed commands |
 //!
-//! A blueprint opens the 3D view beside the plots. ([`meshcat`] mirrors the console live to a
+//! Lanes are coloured by controller ([`crate::control::ControllerKind::colour`]), as in the
+//! console and the figures.
+//!
+//! A blueprint (`blueprint.rs`) opens one 3D view per lane side by side, and the overlay, beside
+//! the plots in tabs. ([`meshcat`] mirrors the console live to a
 //! meshcat server instead; feature `meshcat`.) The file is streamed while the session runs
 //! and flushed every [`FLUSH_EVERY`] steps, so a killed server leaves a file readable up to its
 //! last flush. Recording is the cargo feature `record` (on by default): without it,
 //! [`Recording::create`] says so and nothing else changes.
 
+#[cfg(feature = "record")]
+mod blueprint;
+pub mod events;
 #[cfg(feature = "meshcat")]
 pub mod meshcat;
 #[cfg(feature = "record")]
@@ -34,7 +44,11 @@ use nalgebra::Point3;
 
 use crate::config::Setup;
 use crate::control::reward::Returns;
+use crate::control::{ControllerKind, Rgb, lane_colours};
 use crate::episode::{Reached, StepRecord, Tally};
+#[cfg(feature = "record")]
+use events::{Event, Level};
+use events::{SessionEvents, SessionMoment};
 
 /// How much of the reference's past the trail shows (s).
 pub const TRAIL_SECONDS: f64 = 2.0;
@@ -70,6 +84,49 @@ impl LaneSample {
             reached: Reached::from(step),
             returns: *returns,
         }
+    }
+}
+
+/// A lane as a recording shows it: its entity name and its colour.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordedLane {
+    /// Its entity name (`mpc`, `drl+shield`, `mpc_2`).
+    pub name: String,
+    pub colour: Rgb,
+}
+
+impl RecordedLane {
+    /// Lanes of these controllers, in this order, with these names: each in its controller's
+    /// colour, shaded where the controller ran in an earlier lane too.
+    pub fn of(lanes: &[(String, ControllerKind)]) -> Vec<Self> {
+        let kinds: Vec<ControllerKind> = lanes.iter().map(|(_, k)| *k).collect();
+        lanes
+            .iter()
+            .zip(lane_colours(&kinds))
+            .map(|((name, _), colour)| Self {
+                name: name.clone(),
+                colour,
+            })
+            .collect()
+    }
+
+    /// Lanes of these controllers named after them, numbered where one appears again
+    /// (`mpc`, `mpc_2`): a console session's.
+    pub fn numbered(kinds: &[ControllerKind]) -> Vec<Self> {
+        let named: Vec<(String, ControllerKind)> = kinds
+            .iter()
+            .enumerate()
+            .map(|(i, kind)| {
+                let before = kinds[..i].iter().filter(|k| *k == kind).count();
+                let name = if before == 0 {
+                    kind.to_string()
+                } else {
+                    format!("{kind}_{}", before + 1)
+                };
+                (name, *kind)
+            })
+            .collect();
+        Self::of(&named)
     }
 }
 
@@ -153,6 +210,8 @@ pub struct Recording {
     /// Per lane (named as at creation), for the summary property: steps, returns, contact steps.
     lanes: Vec<String>,
     ends: Vec<(u64, Returns, u64)>,
+    /// A live session's events so far ([`Recording::note`]).
+    session: SessionEvents,
 }
 
 /// An `.rrd` file that one or more recordings write into (`eval` writes one per trace). The
@@ -188,7 +247,12 @@ impl RecordFile {
 
 impl Recording {
     /// Creates `path` for one recording: the blueprint, the scene and each lane's arm geometry.
-    pub fn create(path: &Path, target: &RecordingTarget, setup: &Setup, lanes: &[String]) -> Result<Self, RecordError> {
+    pub fn create(
+        path: &Path,
+        target: &RecordingTarget,
+        setup: &Setup,
+        lanes: &[RecordedLane],
+    ) -> Result<Self, RecordError> {
         Self::in_file(&RecordFile::create(path)?, target, setup, lanes)
     }
 
@@ -197,7 +261,7 @@ impl Recording {
         file: &RecordFile,
         target: &RecordingTarget,
         setup: &Setup,
-        lanes: &[String],
+        lanes: &[RecordedLane],
     ) -> Result<Self, RecordError> {
         if lanes.is_empty() {
             return Err(RecordError::NoLane);
@@ -210,13 +274,27 @@ impl Recording {
             path: file.path().to_owned(),
             tallies: vec![Tally::running(); lanes.len()],
             logged: vec![0; lanes.len()],
-            lanes: lanes.to_vec(),
+            lanes: lanes.iter().map(|l| l.name.clone()).collect(),
             ends: vec![(0, Returns::default(), 0); lanes.len()],
+            session: SessionEvents::default(),
         })
     }
 
     pub fn path(&self) -> &Path {
         &self.path
+    }
+
+    /// Notes a live session's state at `t` (s): what changed since the last tick goes into the
+    /// events log ([`events`]).
+    pub fn note(&mut self, t: f64, moment: &SessionMoment) -> Result<(), RecordError> {
+        let events = self.session.changes(t, moment, &self.lanes);
+        #[cfg(feature = "record")]
+        for event in &events {
+            self.inner.event(t, event)?;
+        }
+        #[cfg(not(feature = "record"))]
+        let _ = events;
+        Ok(())
     }
 
     /// Records step `k` at `t` (s) of a live session: the reference, the boxes where they are
@@ -315,13 +393,20 @@ impl Recording {
         #[cfg(feature = "record")]
         {
             let mut summary = Vec::new();
+            let mut ends = Vec::new();
             for (lane, (steps, returns, contacts)) in self.lanes.iter().zip(&self.ends) {
                 summary.push((format!("{lane}.steps"), steps.to_string()));
                 summary.push((format!("{lane}.J_n"), format!("{:.3}", returns.j_n)));
                 summary.push((format!("{lane}.J_hat_n"), format!("{:.3}", returns.j_hat_n)));
                 summary.push((format!("{lane}.collision_steps"), contacts.to_string()));
+                ends.push(format!(
+                    "{lane} {steps} steps, J_n {:.0}, Ĵ_n {:.0}, {contacts} contact steps",
+                    returns.j_n, returns.j_hat_n
+                ));
             }
             self.inner.property("summary", &summary)?;
+            let text = format!("the recording ends: {}", ends.join("; "));
+            self.inner.event(self.inner.last_t(), &Event::new(Level::Info, text))?;
         }
         self.flush()
     }

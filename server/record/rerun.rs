@@ -1,17 +1,14 @@
-//! The Rerun side of [`super::Recording`]: entity paths, archetypes and the blueprint (see the
-//! table in `record/mod.rs`). Kept apart so that only this file knows the Rerun SDK.
+//! The Rerun side of [`super::Recording`]: entity paths and archetypes (see the table in
+//! `record/mod.rs`); the viewer's layout is `blueprint.rs`'s. Only these two files know the
+//! Rerun SDK.
 
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
 use nalgebra::{Isometry3, Point3};
-use re_sdk::blueprint::{
-    Blueprint, BlueprintActivation, ContainerLike, Grid, Horizontal, Spatial3DView, TextLogView, TimeSeriesView,
-    Vertical,
-};
 use re_sdk::log::ChunkBatcherConfig;
 use re_sdk::log::LogMsg;
 use re_sdk::sink::{FileSink, LogSink, SinkFlushError};
@@ -24,10 +21,12 @@ use re_sdk_types::archetypes::{
 use re_sdk_types::components::{Color, FillMode, Text, TextLogLevel};
 use re_sdk_types::datatypes::Quaternion;
 
-use super::{APPLICATION, LaneSample, RecordError, RecordingTarget, TRAIL_SECONDS};
+use super::blueprint::{self, AXES, COMPUTE_AND_SHIELD, ERRORS_AND_RETURNS, paths};
+use super::events::{Event, Level};
+use super::{APPLICATION, LaneSample, RecordError, RecordedLane, RecordingTarget, TRAIL_SECONDS};
 use crate::config::Setup;
-use crate::control::InCharge;
-use crate::robot::{Arm, ArmPose, Primitive};
+use crate::control::{InCharge, Rgb};
+use crate::robot::{Arm, ArmPose, Primitive, SphereCover};
 
 /// The timeline every step is logged on (s since the episode started).
 pub const TIMELINE: &str = "sim_time";
@@ -38,30 +37,22 @@ const BATCH_TICK: Duration = Duration::from_secs(5);
 /// How long a flush may take before the recording reports an error.
 const FLUSH_TIMEOUT: Duration = Duration::from_secs(5);
 
-/// Lane colours, in lane order: the console's (`web/src/view3d.ts`).
-const LANE_COLORS: [[u8; 3]; 4] = [[214, 39, 40], [31, 119, 180], [44, 160, 44], [148, 103, 189]];
+/// The colour an arm turns while it touches an obstacle (the console's contact glow).
+const CONTACT: [u8; 3] = [255, 0, 0];
 
-/// The plotted quantities: entity under `plots/`, and the view's title.
-const PLOTS: [(&str, &str); 12] = [
-    ("tracking_error", "tracking error ‖p_e − p_d‖ (m)"),
-    ("J_n", "J_n (39)"),
-    ("J_hat_n", "Ĵ_n (40)"),
-    ("d_O", "d_O, distance to obstacles (m)"),
-    ("r_T", "r_T (27)"),
-    ("r_U", "r_U (28)"),
-    ("r_O", "r_O (29)"),
-    ("compute_us", "compute time (µs)"),
-    // The safety shield's, on shielded lanes: its largest change to the command in each tick,
-    // and the smallest clearance of its sphere model.
-    ("shield_correction", "shield: largest ‖u − u_nom‖ per tick (rad/s)"),
-    ("shield_min_h", "shield: smallest clearance h (m)"),
-    // Learned lanes': the policy's out-of-distribution score in units of its threshold, and who
-    // commanded (1: the MPC a hybrid handed over to, 0: the policy).
-    (
-        "ood_score",
-        "out-of-distribution score ÷ threshold (> 1: out of distribution)",
-    ),
-    ("mpc_in_charge", "MPC in charge (1) or the policy (0)"),
+/// The reference's colour (the console's).
+const REFERENCE: [u8; 3] = [255, 150, 40];
+
+/// Series colours of the reward terms r_T, r_U, r_O, and of the six joints (the same in every
+/// lane's view).
+const REWARD_TERMS: [(&str, [u8; 3]); 3] = [("r_T", [255, 127, 14]), ("r_U", [23, 190, 207]), ("r_O", [64, 64, 64])];
+const JOINT_COLOURS: [[u8; 3]; 6] = [
+    [214, 39, 40],
+    [31, 119, 180],
+    [44, 160, 44],
+    [148, 103, 189],
+    [255, 127, 14],
+    [23, 190, 207],
 ];
 
 /// One `.rrd` file that several recordings may write into (the file sink is shared; the file
@@ -123,6 +114,11 @@ pub struct RerunRecording {
     /// logged yet: a box is logged again only where it has moved (along its path, or dragged in
     /// a live session).
     boxes: Vec<(crate::scene::BoxObstacle, bool)>,
+    /// The sphere cover drawn for each lane, and its world centres at the last pose.
+    cover: Arc<SphereCover>,
+    centres: Vec<[f32; 3]>,
+    /// The time of the last step logged (s).
+    last_t: f64,
     /// A write or flush failed (a full disk, say).
     failed: std::cell::Cell<bool>,
 }
@@ -167,12 +163,22 @@ impl Drop for RerunRecording {
     }
 }
 
-/// The entity paths of one lane, built once.
+/// The entity paths of one lane, built once, and what the events log last said of it.
 struct LaneEntities {
     name: String,
+    colour: Rgb,
     links: Vec<String>,
+    /// Each link primitive's entity, and its kind: the arm turns [`CONTACT`]'s colour in
+    /// contact.
+    visuals: Vec<(String, VisualKind)>,
+    cover: String,
     tool: String,
+    /// `plots/{quantity}/{lane}` of [`ERRORS_AND_RETURNS`], then of [`COMPUTE_AND_SHIELD`].
     plots: Vec<String>,
+    /// p_e per axis, beside p_d.
+    tracking: [String; 3],
+    /// r_T, r_U, r_O.
+    reward: [String; 3],
     joint_speeds: Vec<String>,
     /// The lane is touching an obstacle, or the shield holds its tool back, as of its last
     /// step: the events log says when either begins and ends.
@@ -180,8 +186,89 @@ struct LaneEntities {
     held_back: bool,
 }
 
-/// The text log on the timeline: contacts and the shield holding the tool back, per lane.
-const EVENTS: &str = "events";
+/// Which archetype draws a link primitive (its colour is that archetype's component).
+#[derive(Debug, Clone, Copy)]
+enum VisualKind {
+    Box,
+    Cylinder,
+    Capsule,
+    Sphere,
+}
+
+impl VisualKind {
+    fn of(primitive: &Primitive) -> Self {
+        match primitive {
+            Primitive::Box { .. } => Self::Box,
+            Primitive::Cylinder { .. } => Self::Cylinder,
+            Primitive::Capsule { .. } => Self::Capsule,
+            Primitive::Sphere { .. } => Self::Sphere,
+        }
+    }
+
+    /// Logs `colour` as the primitive's colour from the stream's current time on.
+    fn log_colour(self, s: &RecordingStream, entity: &str, colour: Color) -> Result<(), re_sdk::RecordingStreamError> {
+        match self {
+            Self::Box => s.log(entity, &Boxes3D::update_fields().with_colors([colour])),
+            Self::Cylinder => s.log(entity, &Cylinders3D::update_fields().with_colors([colour])),
+            Self::Capsule => s.log(entity, &Capsules3D::update_fields().with_colors([colour])),
+            Self::Sphere => s.log(entity, &Ellipsoids3D::update_fields().with_colors([colour])),
+        }
+    }
+}
+
+impl LaneEntities {
+    fn new(lane: &RecordedLane, arm: &Arm) -> Self {
+        let name = lane.name.as_str();
+        let links: Vec<String> = arm
+            .link_names()
+            .iter()
+            .map(|link| format!("{}/links/{link}", paths::lane(name)))
+            .collect();
+        let visuals = arm
+            .visual_shapes()
+            .iter()
+            .enumerate()
+            .map(|(i, visual)| {
+                let shape = &visual.shape;
+                (
+                    format!("{}/visual_{i}", links[shape.link.index()]),
+                    VisualKind::of(&shape.primitive),
+                )
+            })
+            .collect();
+        Self {
+            name: name.to_owned(),
+            colour: lane.colour,
+            visuals,
+            links,
+            cover: paths::cover(name),
+            tool: format!("{}/tool", paths::lane(name)),
+            plots: ERRORS_AND_RETURNS
+                .iter()
+                .chain(&COMPUTE_AND_SHIELD)
+                .map(|(quantity, _)| format!("{}/{name}", paths::quantity(quantity)))
+                .collect(),
+            tracking: AXES.map(|axis| format!("{}/{name}", paths::tracking(axis))),
+            reward: REWARD_TERMS.map(|(term, _)| format!("{}/{term}", paths::reward(name))),
+            joint_speeds: arm
+                .joint_names()
+                .iter()
+                .map(|j| format!("{}/{j}", paths::joint_speeds(name)))
+                .collect(),
+            in_contact: false,
+            held_back: false,
+        }
+    }
+
+    /// The arm's body colour: the lane's, or [`CONTACT`]'s while it touches an obstacle.
+    fn body_colour(&self, in_contact: bool) -> Color {
+        if in_contact {
+            color(CONTACT, 200)
+        } else {
+            color(self.colour.0, 150)
+        }
+    }
+}
 
 fn write_error(path: &Path) -> impl Fn(re_sdk::RecordingStreamError) -> RecordError + '_ {
     move |e| RecordError::Write {
@@ -218,66 +305,12 @@ fn point(p: &Point3<f64>) -> [f32; 3] {
     [p.x as f32, p.y as f32, p.z as f32]
 }
 
-/// The layout the viewer opens on: the 3D scene on the left, the plots in a grid on the right.
-fn blueprint() -> Blueprint {
-    let plots: Vec<ContainerLike> = PLOTS
-        .iter()
-        .map(|(entity, title)| {
-            TimeSeriesView::new(*title)
-                .with_origin(format!("plots/{entity}"))
-                .into()
-        })
-        .chain(std::iter::once(
-            TimeSeriesView::new("joint-speed commands (rad/s)")
-                .with_origin("plots/joint_speeds")
-                .into(),
-        ))
-        .collect();
-    Blueprint::new(
-        Horizontal::new([
-            Vertical::new([
-                Spatial3DView::new("arms and obstacles").with_origin("world").into(),
-                TextLogView::new("events").with_origin(EVENTS).into(),
-            ])
-            .with_row_shares([5.0, 1.0])
-            .into(),
-            Grid::new(plots).into(),
-        ])
-        .with_column_shares([3.0, 2.0]),
-    )
-    .with_auto_views(false)
-}
-
-/// The viewer layout ([`blueprint`]) as log messages, made once per process and copied into
-/// every file. re_sdk 0.36 makes them through a memory-sink stream whose storage holds the
-/// stream itself, so that stream and its two threads never end: made for every recording, that
-/// leaked two threads per console session; made once, it is four for the life of the process.
-fn blueprint_messages() -> Result<&'static [LogMsg], String> {
-    static MESSAGES: OnceLock<Result<Vec<LogMsg>, String>> = OnceLock::new();
-    let made = MESSAGES.get_or_init(|| {
-        let (carrier, storage) = RecordingStreamBuilder::new(APPLICATION)
-            .memory()
-            .map_err(|e| e.to_string())?;
-        blueprint()
-            .send(&carrier, BlueprintActivation::default())
-            .map_err(|e| e.to_string())?;
-        // The carrier's own store announcement stays behind; the blueprint's messages go on.
-        let carrier_id = carrier.store_info().map(|info| info.store_id);
-        Ok(storage
-            .take()
-            .into_iter()
-            .filter(|m| Some(m.store_id()) != carrier_id.as_ref())
-            .collect())
-    });
-    made.as_deref().map_err(Clone::clone)
-}
-
 impl RerunRecording {
     pub fn start(
         file: &SharedFile,
         target: &RecordingTarget,
         setup: &Setup,
-        lanes: &[String],
+        lanes: &[RecordedLane],
     ) -> Result<Self, RecordError> {
         let path = file.path().to_owned();
         let stream = RecordingStreamBuilder::new(APPLICATION)
@@ -303,35 +336,16 @@ impl RerunRecording {
             message: format!("recording name and properties: {e}"),
         })?;
         if !file.blueprint_sent.swap(true, Ordering::SeqCst) {
-            let messages = blueprint_messages().map_err(|message| RecordError::Write {
+            let names: Vec<String> = lanes.iter().map(|l| l.name.clone()).collect();
+            let messages = blueprint::messages(&names).map_err(|message| RecordError::Write {
                 path: path.clone(),
-                message,
+                message: format!("blueprint: {message}"),
             })?;
-            for message in messages {
+            for message in messages.iter() {
                 stream.record_msg(message.clone());
             }
         }
         let arm = setup.arm.clone();
-        let lane_entities = lanes
-            .iter()
-            .map(|lane| LaneEntities {
-                name: lane.clone(),
-                in_contact: false,
-                held_back: false,
-                links: arm
-                    .link_names()
-                    .iter()
-                    .map(|link| format!("world/lanes/{lane}/links/{link}"))
-                    .collect(),
-                tool: format!("world/lanes/{lane}/tool"),
-                plots: PLOTS.iter().map(|(p, _)| format!("plots/{p}/{lane}")).collect(),
-                joint_speeds: arm
-                    .joint_names()
-                    .iter()
-                    .map(|j| format!("plots/joint_speeds/{lane}/{j}"))
-                    .collect(),
-            })
-            .collect();
         let home = setup.params.episode.home;
         let moving = arm
             .link_names()
@@ -346,21 +360,37 @@ impl RerunRecording {
             pose: arm.pose(&home),
             stream,
             path,
-            lanes: lane_entities,
+            lanes: lanes.iter().map(|lane| LaneEntities::new(lane, &arm)).collect(),
             trail: VecDeque::new(),
+            cover: setup.cover.clone(),
+            centres: Vec::new(),
+            last_t: 0.0,
             arm,
         };
         recording.log_scene(setup)?;
-        for (index, name) in lanes.iter().enumerate() {
-            recording.log_lane_statics(setup, index, name)?;
+        for index in 0..lanes.len() {
+            recording.log_lane_statics(index)?;
         }
+        for axis in AXES {
+            recording
+                .stream
+                .log_static(
+                    format!("{}/p_d", paths::tracking(axis)).as_str(),
+                    &SeriesLines::new()
+                        .with_names(["p_d (reference)"])
+                        .with_colors([color(REFERENCE, 255)])
+                        .with_widths([2.0]),
+                )
+                .map_err(write_error(&recording.path))?;
+        }
+        recording.event(0.0, &Event::new(Level::Info, format!("{} begins", target.name)))?;
         Ok(recording)
     }
 
     fn log_scene(&self, setup: &Setup) -> Result<(), RecordError> {
         let s = &self.stream;
         let err = write_error(&self.path);
-        s.log_static("world", &ViewCoordinates::RIGHT_HAND_Z_UP())
+        s.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())
             .map_err(&err)?;
         if let Some(table) = setup.scene.table {
             // The table is a half-space; draw a 1.6 m square slab of it around the arm's reach.
@@ -379,16 +409,17 @@ impl RerunRecording {
         for b in setup.scene.boxes.iter().filter(|b| !b.moves()) {
             log_box(s, b).map_err(&err)?;
         }
-        let reference = color([255, 150, 40], 255);
         s.log_static(
             "world/reference",
-            &Points3D::update_fields().with_colors([reference]).with_radii([0.015]),
+            &Points3D::update_fields()
+                .with_colors([color(REFERENCE, 255)])
+                .with_radii([0.015]),
         )
         .map_err(&err)?;
         s.log_static(
             "world/reference/trail",
             &LineStrips3D::update_fields()
-                .with_colors([color([255, 150, 40], 160)])
+                .with_colors([color(REFERENCE, 160)])
                 .with_radii([0.003]),
         )
         .map_err(&err)
@@ -408,73 +439,56 @@ impl RerunRecording {
         log_box(&self.stream, b).map_err(write_error(&self.path))
     }
 
-    /// A lane's arm geometry and cover (fixed to its link frames) and its series' styles.
-    fn log_lane_statics(&self, setup: &Setup, index: usize, name: &str) -> Result<(), RecordError> {
+    /// A lane's arm geometry (fixed to its link frames), its cover's radii and its series'
+    /// styles, static; the arm's colour at t = 0, temporal, as contacts change it.
+    fn log_lane_statics(&self, index: usize) -> Result<(), RecordError> {
         let s = &self.stream;
         let err = write_error(&self.path);
-        let rgb = LANE_COLORS[index % LANE_COLORS.len()];
-        let body = color(rgb, 150);
         let lane = &self.lanes[index];
+        let rgb = lane.colour.0;
         // Links no joint moves are posed once.
         for (link, (entity, pose)) in lane.links.iter().zip(self.pose.links()).enumerate() {
             if !self.moving[link] {
                 s.log_static(entity.as_str(), &transform(pose)).map_err(&err)?;
             }
         }
-        for (i, visual) in self.arm.visual_shapes().iter().enumerate() {
+        for (visual, (entity, kind)) in self.arm.visual_shapes().iter().zip(&lane.visuals) {
             let shape = &visual.shape;
-            let entity = format!("{}/visual_{i}", lane.links[shape.link.index()]);
             s.log_static(entity.as_str(), &transform(&shape.origin)).map_err(&err)?;
             match shape.primitive {
                 Primitive::Box { half_extents: h } => s.log_static(
                     entity.as_str(),
-                    &Boxes3D::from_half_sizes([[h.x as f32, h.y as f32, h.z as f32]])
-                        .with_colors([body])
-                        .with_fill_mode(FillMode::Solid),
+                    &Boxes3D::from_half_sizes([[h.x as f32, h.y as f32, h.z as f32]]).with_fill_mode(FillMode::Solid),
                 ),
                 Primitive::Cylinder { radius, half_length } => s.log_static(
                     entity.as_str(),
                     &Cylinders3D::from_lengths_and_radii([2.0 * half_length as f32], [radius as f32])
-                        .with_colors([body])
                         .with_fill_mode(FillMode::Solid),
                 ),
                 // Rerun's capsule runs from its origin along +z; URDF's is centred.
                 Primitive::Capsule { radius, half_length } => s.log_static(
                     entity.as_str(),
                     &Capsules3D::from_lengths_and_radii([2.0 * half_length as f32], [radius as f32])
-                        .with_translations([[0.0, 0.0, -half_length as f32]])
-                        .with_colors([body]),
+                        .with_translations([[0.0, 0.0, -half_length as f32]]),
                 ),
                 Primitive::Sphere { radius } => s.log_static(
                     entity.as_str(),
-                    &Ellipsoids3D::from_radii([radius as f32])
-                        .with_colors([body])
-                        .with_fill_mode(FillMode::Solid),
+                    &Ellipsoids3D::from_radii([radius as f32]).with_fill_mode(FillMode::Solid),
                 ),
             }
             .map_err(&err)?;
+            // Temporal, so that a contact can change it (static data would shadow that).
+            kind.log_colour(s, entity, lane.body_colour(false)).map_err(&err)?;
         }
-        for (link, entity) in lane.links.iter().enumerate() {
-            let spheres: Vec<_> = setup
-                .cover
-                .spheres()
-                .iter()
-                .filter(|c| c.link.index() == link)
-                .collect();
-            if spheres.is_empty() {
-                continue;
-            }
-            s.log_static(
-                format!("{entity}/spheres").as_str(),
-                &Ellipsoids3D::from_centers_and_radii(
-                    spheres.iter().map(|c| point(&c.center)),
-                    spheres.iter().map(|c| c.radius as f32),
-                )
+        let radii: Vec<f32> = self.cover.spheres().iter().map(|c| c.radius as f32).collect();
+        s.log_static(
+            lane.cover.as_str(),
+            &Ellipsoids3D::update_fields()
+                .with_half_sizes(radii.iter().map(|r| [*r; 3]))
                 .with_colors([color(rgb, 60)])
                 .with_fill_mode(FillMode::MajorWireframe),
-            )
-            .map_err(&err)?;
-        }
+        )
+        .map_err(&err)?;
         s.log_static(
             lane.tool.as_str(),
             &Points3D::update_fields()
@@ -482,21 +496,56 @@ impl RerunRecording {
                 .with_radii([0.01]),
         )
         .map_err(&err)?;
+        let lane_series = SeriesLines::new()
+            .with_names([lane.name.as_str()])
+            .with_colors([color(rgb, 255)]);
         for entity in &lane.plots {
+            s.log_static(entity.as_str(), &lane_series).map_err(&err)?;
+        }
+        for entity in &lane.tracking {
             s.log_static(
                 entity.as_str(),
-                &SeriesLines::new().with_names([name]).with_colors([color(rgb, 255)]),
+                &SeriesLines::new()
+                    .with_names([format!("{} p_e", lane.name)])
+                    .with_colors([color(rgb, 255)]),
             )
             .map_err(&err)?;
         }
-        for (entity, joint) in lane.joint_speeds.iter().zip(self.arm.joint_names()) {
+        for (entity, (term, rgb)) in lane.reward.iter().zip(REWARD_TERMS) {
             s.log_static(
                 entity.as_str(),
-                &SeriesLines::new().with_names([format!("{name} {joint}")]),
+                &SeriesLines::new().with_names([term]).with_colors([color(rgb, 255)]),
+            )
+            .map_err(&err)?;
+        }
+        for (i, (entity, joint)) in lane.joint_speeds.iter().zip(self.arm.joint_names()).enumerate() {
+            s.log_static(
+                entity.as_str(),
+                &SeriesLines::new()
+                    .with_names([format!("q̇{} {}", i + 1, joint.trim_end_matches("_joint"))])
+                    .with_colors([color(JOINT_COLOURS[i % JOINT_COLOURS.len()], 255)]),
             )
             .map_err(&err)?;
         }
         Ok(())
+    }
+
+    /// Logs `event` in the events log at `t` (s).
+    pub fn event(&self, t: f64, event: &Event) -> Result<(), RecordError> {
+        let level = match event.level {
+            Level::Info => TextLogLevel::INFO,
+            Level::Warn => TextLogLevel::WARN,
+            Level::Error => TextLogLevel::ERROR,
+        };
+        self.stream.set_duration_secs(TIMELINE, t);
+        self.stream
+            .log(paths::EVENTS, &TextLog::new(event.text.as_str()).with_level(level))
+            .map_err(write_error(&self.path))
+    }
+
+    /// The time of the last step logged (s).
+    pub fn last_t(&self) -> f64 {
+        self.last_t
     }
 
     /// Logs step at `t`; the reference itself only with `with_reference` (an episode recorded
@@ -513,6 +562,7 @@ impl RerunRecording {
         lanes: &[Option<LaneSample>],
     ) -> Result<(), RecordError> {
         self.stream.set_duration_secs(TIMELINE, t);
+        self.last_t = self.last_t.max(t);
         if with_reference {
             if boxes.is_empty() {
                 // Offline: where the scene file's paths put the moving boxes at `t`.
@@ -548,6 +598,13 @@ impl RerunRecording {
                 &LineStrips3D::new([self.trail.iter().map(|(_, p)| point(p)).collect::<Vec<_>>()]),
             )
             .map_err(&err)?;
+            for (axis, value) in AXES.iter().zip(p_d.iter()) {
+                s.log(
+                    format!("{}/p_d", paths::tracking(axis)).as_str(),
+                    &Scalars::single(*value),
+                )
+                .map_err(&err)?;
+            }
         }
         for (lane, sample) in self.lanes.iter_mut().zip(lanes) {
             let Some(sample) = sample else { continue };
@@ -562,7 +619,11 @@ impl RerunRecording {
                 } else {
                     TextLog::new(format!("{}: contact ends", lane.name)).with_level(TextLogLevel::INFO)
                 };
-                s.log(EVENTS, &event).map_err(&err)?;
+                s.log(paths::EVENTS, &event).map_err(&err)?;
+                let colour = lane.body_colour(reached.collision);
+                for (entity, kind) in &lane.visuals {
+                    kind.log_colour(s, entity, colour).map_err(&err)?;
+                }
             }
             let held_back = reached.intervention.is_some_and(|i| i.held_back);
             if held_back != lane.held_back {
@@ -573,42 +634,52 @@ impl RerunRecording {
                     "the shield lets the tool go on"
                 };
                 s.log(
-                    EVENTS,
+                    paths::EVENTS,
                     &TextLog::new(format!("{}: {text}", lane.name)).with_level(TextLogLevel::INFO),
                 )
                 .map_err(&err)?;
             }
-            self.arm.pose_into(&sample.reached.q, &mut self.pose);
+            self.arm.pose_into(&reached.q, &mut self.pose);
             for ((entity, pose), moving) in lane.links.iter().zip(self.pose.links()).zip(&self.moving) {
                 if *moving {
                     s.log(entity.as_str(), &pose_update(pose)).map_err(&err)?;
                 }
             }
-            s.log(lane.tool.as_str(), &Points3D::new([point(&sample.reached.p_e)]))
+            self.centres.clear();
+            self.centres
+                .extend(self.cover.world_spheres(&self.pose).map(|(c, _)| point(&c)));
+            s.log(
+                lane.cover.as_str(),
+                &Ellipsoids3D::update_fields().with_centers(self.centres.iter().copied()),
+            )
+            .map_err(&err)?;
+            s.log(lane.tool.as_str(), &Points3D::new([point(&reached.p_e)]))
                 .map_err(&err)?;
+            // In the order of `LaneEntities::plots`.
             let values = [
-                Some((sample.reached.p_e - p_d).norm()),
+                Some((reached.p_e - p_d).norm()),
+                reached.d_o,
                 Some(sample.returns.j_n),
                 Some(sample.returns.j_hat_n),
-                sample.reached.d_o,
-                Some(sample.reached.reward.r_t),
-                Some(sample.reached.reward.r_u),
-                Some(sample.reached.reward.r_o),
-                Some(sample.reached.compute_us),
-                sample.reached.intervention.map(|i| i.correction_max),
-                sample.reached.intervention.and_then(|i| i.min_h_m),
-                sample.reached.watch.and_then(|w| Some(w.ood_score? / w.threshold?)),
-                sample
-                    .reached
-                    .watch
-                    .map(|w| f64::from(u8::from(w.in_charge == InCharge::Mpc))),
+                Some(reached.compute_us),
+                reached.intervention.map(|i| i.correction_max),
+                reached.intervention.and_then(|i| i.min_h_m),
+                reached.watch.and_then(|w| Some(w.ood_score? / w.threshold?)),
+                reached.watch.map(|w| f64::from(u8::from(w.in_charge == InCharge::Mpc))),
             ];
             for (entity, value) in lane.plots.iter().zip(values) {
                 if let Some(v) = value {
                     s.log(entity.as_str(), &Scalars::single(v)).map_err(&err)?;
                 }
             }
-            for (entity, v) in lane.joint_speeds.iter().zip(sample.reached.qd.iter()) {
+            for (entity, v) in lane.tracking.iter().zip(reached.p_e.iter()) {
+                s.log(entity.as_str(), &Scalars::single(*v)).map_err(&err)?;
+            }
+            let terms = [reached.reward.r_t, reached.reward.r_u, reached.reward.r_o];
+            for (entity, v) in lane.reward.iter().zip(terms) {
+                s.log(entity.as_str(), &Scalars::single(v)).map_err(&err)?;
+            }
+            for (entity, v) in lane.joint_speeds.iter().zip(reached.qd.iter()) {
                 s.log(entity.as_str(), &Scalars::single(*v)).map_err(&err)?;
             }
         }

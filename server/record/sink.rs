@@ -10,26 +10,33 @@ use std::thread::JoinHandle;
 
 use nalgebra::Point3;
 
-use super::{LaneSample, Recording, RecordingTarget};
+use super::events::SessionMoment;
+use super::{LaneSample, RecordedLane, Recording, RecordingTarget};
 use crate::control::ControllerKind;
 use crate::sync::lock;
 
 /// Ticks waiting for the recorder thread before new ones are dropped (5 s at 50 ms).
 const RECORDER_BACKLOG: usize = 100;
 
-/// One tick, as the recorder thread gets it.
-struct RecordedTick {
-    k: u64,
-    t: f64,
-    p_d: Point3<f64>,
-    /// The boxes where the session has them.
-    boxes: Vec<Point3<f64>>,
-    lanes: Vec<Option<LaneSample>>,
+/// One tick of a session, as the recorder gets it.
+#[derive(Debug, Clone)]
+pub struct SessionTick {
+    pub k: u64,
+    /// Session time (s).
+    pub t: f64,
+    /// The reference the lanes that stepped are scored against.
+    pub p_d: Point3<f64>,
+    /// The boxes where the session has them (dragged, or moving along their paths).
+    pub boxes: Vec<Point3<f64>>,
+    /// Per lane, its sample if it stepped since the last tick.
+    pub lanes: Vec<Option<LaneSample>>,
+    /// The session's and the lanes' state, for the events log.
+    pub moment: SessionMoment,
 }
 
 /// A session's recording, written on its own thread.
 pub struct SessionRecorder {
-    ticks: Option<SyncSender<RecordedTick>>,
+    ticks: Option<SyncSender<SessionTick>>,
     thread: Option<JoinHandle<()>>,
     path: std::path::PathBuf,
     dropped: u64,
@@ -46,20 +53,10 @@ impl SessionRecorder {
         setup: &crate::config::Setup,
         error: Arc<Mutex<Option<String>>>,
     ) -> Self {
-        let (ticks, inbox) = mpsc::sync_channel::<RecordedTick>(RECORDER_BACKLOG);
+        let (ticks, inbox) = mpsc::sync_channel::<SessionTick>(RECORDER_BACKLOG);
         // Lane entity names: the controller, numbered when it appears more than once.
-        let names: Vec<String> = lanes
-            .iter()
-            .enumerate()
-            .map(|(i, kind)| {
-                let before = lanes[..i].iter().filter(|k| *k == kind).count();
-                if before == 0 {
-                    kind.to_string()
-                } else {
-                    format!("{kind}_{}", before + 1)
-                }
-            })
-            .collect();
+        let lanes = RecordedLane::numbered(lanes);
+        let names: Vec<String> = lanes.iter().map(|l| l.name.clone()).collect();
         let setup = setup.clone();
         let source = source.to_owned();
         let file = path.clone();
@@ -74,14 +71,17 @@ impl SessionRecorder {
                 .with("controllers", names.join(", "))
                 .with("reference", &source)
                 .of_setup(&setup);
-            let mut recording = match Recording::create(&file, &target, &setup, &names) {
+            let mut recording = match Recording::create(&file, &target, &setup, &lanes) {
                 Ok(r) => r,
                 Err(e) => return fail(format!("not recorded: {e}")),
             };
             let mut stepped = false;
             while let Ok(tick) = inbox.recv() {
                 stepped |= tick.lanes.iter().any(Option::is_some);
-                if let Err(e) = recording.step(tick.k, tick.t, tick.p_d, &tick.boxes, &tick.lanes) {
+                let written = recording
+                    .note(tick.t, &tick.moment)
+                    .and_then(|()| recording.step(tick.k, tick.t, tick.p_d, &tick.boxes, &tick.lanes));
+                if let Err(e) = written {
                     return fail(format!("recording stopped at tick {}: {e}", tick.k));
                 }
             }
@@ -113,17 +113,10 @@ impl SessionRecorder {
             .unwrap_or_default()
     }
 
-    /// Hands tick `k` (at session time `t`) to the recorder: the reference `p_d`, the boxes
-    /// where they are (dragged or moving along their paths) and, per lane, its sample if it
-    /// stepped since the last tick.
-    pub fn tick(&mut self, k: u64, t: f64, p_d: Point3<f64>, boxes: Vec<Point3<f64>>, lanes: Vec<Option<LaneSample>>) {
-        let tick = RecordedTick {
-            k,
-            t,
-            p_d,
-            boxes,
-            lanes,
-        };
+    /// Hands a tick to the recorder, with the count of ticks dropped so far (the recorder
+    /// fell behind) for its events log.
+    pub fn tick(&mut self, mut tick: SessionTick) {
+        tick.moment.unrecorded_ticks = self.dropped;
         if let Some(ticks) = &self.ticks
             && let Err(TrySendError::Full(_)) = ticks.try_send(tick)
         {

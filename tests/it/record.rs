@@ -11,8 +11,10 @@ use std::time::{Duration, Instant};
 
 use serde_json::json;
 use shared_control::api::ConsoleOptions;
+use shared_control::control::{ControllerKind, lane_colours};
+use shared_control::record::events::{LaneMoment, Level, SessionEvents, SessionMoment};
 use shared_control::record::store::{RecordingStore, StoreError, utc_stamp};
-use shared_control::record::{Recording, RecordingTarget};
+use shared_control::record::{RecordedLane, Recording, RecordingTarget};
 use shared_control::reference::synth::{self, TraceSet};
 
 use crate::api::{http, send_json, start_console};
@@ -76,9 +78,14 @@ fn a_recording_needs_a_lane_and_a_writable_place() {
     let dir = tempfile::tempdir().expect("temp dir");
     let target = RecordingTarget::new("test");
     assert!(Recording::create(&dir.path().join("x.rrd"), &target, &s, &[]).is_err());
-    let e = Recording::create(&dir.path().join("missing/x.rrd"), &target, &s, &["drl".into()])
-        .err()
-        .expect("no such directory");
+    let e = Recording::create(
+        &dir.path().join("missing/x.rrd"),
+        &target,
+        &s,
+        &RecordedLane::numbered(&[ControllerKind::Drl]),
+    )
+    .err()
+    .expect("no such directory");
     assert!(e.to_string().contains("missing/x.rrd"), "{e}");
 }
 
@@ -87,8 +94,13 @@ fn an_episode_recording_grows_with_every_flush() {
     let s = setup();
     let dir = tempfile::tempdir().expect("temp dir");
     let path = dir.path().join("episode.rrd");
-    let mut recording =
-        Recording::create(&path, &RecordingTarget::new("direct/set1"), &s, &["direct".into()]).expect("recording");
+    let mut recording = Recording::create(
+        &path,
+        &RecordingTarget::new("direct/set1"),
+        &s,
+        &RecordedLane::numbered(&[ControllerKind::Direct]),
+    )
+    .expect("recording");
     let trace = synth::generate(TraceSet::Set1, 1, 0, 10.0);
     let log = shared_control::episode::run(
         &s,
@@ -113,7 +125,13 @@ fn an_episode_recording_grows_with_every_flush() {
 
     // A lane the recording does not have is an error, not a panic.
     let other = dir.path().join("other.rrd");
-    let mut recording = Recording::create(&other, &RecordingTarget::new("x"), &s, &["drl".into()]).expect("recording");
+    let mut recording = Recording::create(
+        &other,
+        &RecordingTarget::new("x"),
+        &s,
+        &RecordedLane::numbered(&[ControllerKind::Drl]),
+    )
+    .expect("recording");
     let e = recording.episode(1, &log.steps).expect_err("lane 1 does not exist");
     assert!(e.to_string().contains("lane 1"), "{e}");
 }
@@ -228,9 +246,14 @@ fn a_full_disk_is_a_clear_recording_error_not_a_hang() {
     }
     // /dev/full opens and refuses every write with ENOSPC, as a full disk does.
     let started = Instant::now();
-    let e = Recording::create(full, &RecordingTarget::new("full"), &s, &["direct".into()])
-        .err()
-        .expect("a full disk is an error");
+    let e = Recording::create(
+        full,
+        &RecordingTarget::new("full"),
+        &s,
+        &RecordedLane::numbered(&[ControllerKind::Direct]),
+    )
+    .err()
+    .expect("a full disk is an error");
     let text = e.to_string();
     assert!(text.contains("/dev/full") && text.contains("No space left"), "{text}");
     assert!(
@@ -456,5 +479,114 @@ fn two_hundred_sessions_leave_no_threads_behind() {
     assert!(
         after <= one + 4,
         "{one} threads with one session, {after} after 200 more"
+    );
+}
+
+#[test]
+fn lanes_are_coloured_by_controller_and_told_apart_when_one_runs_twice() {
+    use ControllerKind::{Drl, Mpc};
+    let colours = lane_colours(&[Mpc, Drl, Mpc]);
+    // MPC is green in whichever lane it runs, DRL blue.
+    assert_eq!(colours[0], Mpc.colour());
+    assert_eq!(colours[1], Drl.colour());
+    assert_eq!(lane_colours(&[Drl, Mpc])[1], Mpc.colour());
+    assert_eq!(Mpc.colour().hex(), "#2ca02c");
+    // A second MPC lane is a lighter green: still green, not the first lane's.
+    let [r, g, b] = colours[2].0;
+    assert_ne!(colours[2], colours[0]);
+    assert!(g > r && g > b, "{:?}", colours[2]);
+    let every: Vec<_> = ControllerKind::ALL.iter().map(|k| k.colour()).collect();
+    for (i, c) in every.iter().enumerate() {
+        assert!(!every[..i].contains(c), "two controllers share {c:?}");
+    }
+    let named = RecordedLane::numbered(&[Mpc, Drl, Mpc]);
+    let names: Vec<&str> = named.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(names, ["mpc", "drl", "mpc_2"]);
+    assert_eq!(named[2].colour, colours[2]);
+}
+
+fn moment(state: &'static str, estop: bool, operator: Option<bool>, lanes: &[LaneMoment]) -> SessionMoment {
+    SessionMoment {
+        state,
+        estop,
+        operator_active: operator,
+        lanes: lanes.to_vec(),
+        unrecorded_ticks: 0,
+    }
+}
+
+fn lane(held: bool, missed_ticks: u64, error: Option<&str>) -> LaneMoment {
+    LaneMoment {
+        held,
+        missed_ticks,
+        overruns: 0,
+        error: error.map(str::to_owned),
+    }
+}
+
+#[test]
+fn a_sessions_events_are_its_changes() {
+    let names = ["mpc".to_owned()];
+    let mut events = SessionEvents::default();
+    let texts = |events: Vec<shared_control::record::events::Event>| -> Vec<String> {
+        events.into_iter().map(|e| e.text).collect()
+    };
+    // The first tick of a playing live session, its lane not moving yet: nothing to say.
+    let start = moment("playing", false, Some(true), &[lane(true, 0, None)]);
+    assert!(events.changes(0.0, &start, &names).is_empty());
+    assert!(events.changes(0.05, &start, &names).is_empty(), "nothing changed");
+    let moving = moment("playing", false, Some(true), &[lane(false, 0, None)]);
+    assert_eq!(texts(events.changes(0.1, &moving, &names)), ["mpc: moving"]);
+    // The operator lost: the lane is held.
+    let lost = moment("playing", false, Some(false), &[lane(true, 0, None)]);
+    assert_eq!(
+        texts(events.changes(0.6, &lost, &names)),
+        ["operator lost (no heartbeat): the arms hold", "mpc: held at rest"]
+    );
+    // Missed ticks are counted and reported at most once a second.
+    let missing = moment("playing", false, Some(true), &[lane(false, 2, None)]);
+    assert_eq!(
+        texts(events.changes(0.7, &missing, &names)),
+        [
+            "operator back",
+            "mpc: moving",
+            "mpc: missed 2 tick(s) while busy with an earlier one (2 in all)"
+        ]
+    );
+    let more = moment("playing", false, Some(true), &[lane(false, 5, None)]);
+    assert!(events.changes(1.2, &more, &names).is_empty(), "within the second");
+    let reported = events.changes(1.8, &more, &names);
+    assert_eq!(
+        texts(reported.clone()),
+        ["mpc: missed 3 tick(s) while busy with an earlier one (5 in all)"]
+    );
+    assert_eq!(reported[0].level, Level::Warn);
+    // An E-STOP stops the session; a failed link is an error.
+    let stopped = moment(
+        "stopped",
+        true,
+        Some(true),
+        &[lane(true, 5, Some("the arm dropped the connection"))],
+    );
+    let last = events.changes(2.0, &stopped, &names);
+    assert_eq!(
+        texts(last.clone()),
+        [
+            "E-STOP: every arm is stopped and held",
+            "the session is stopped",
+            "mpc: held at rest",
+            "mpc: the arm dropped the connection"
+        ]
+    );
+    assert_eq!(last[0].level, Level::Error);
+    assert_eq!(last[3].level, Level::Error);
+    // A trace session has no operator to lose; its end is said.
+    let mut trace = SessionEvents::default();
+    let playing = moment("playing", false, None, &[lane(false, 0, None)]);
+    assert!(trace.changes(0.0, &playing, &names).is_empty());
+    let finished = moment("finished", false, None, &[lane(true, 0, None)]);
+    assert_eq!(
+        texts(trace.changes(9.0, &finished, &names)),
+        ["the session's reference has ended: the arms hold", "mpc: held at rest"]
     );
 }

@@ -12,10 +12,15 @@ Run by .ci/run. Three recordings are checked:
 4. A session ended by SIGTERM (a plain `kill`, `docker stop`): the server exits in order and
    the file is complete as it is: `rerun rrd verify` and `RrdReader.store()` accept it; the
    idle default session the server started with leaves no file.
+5. The two-lane session's file in Rerun's own native viewer, headless (`--screenshot-to`): each
+   lane's 3D view shows its own arm only, in its controller's colour.
 Also a `direct` run (it ignores the box): its contacts' beginnings and ends are events on the
-timeline (`/events`, a text log), as many as the runs of steps with d_O ≤ 0 in its d_O series.
+timeline (`/events`, a text log), as many as the runs of steps with d_O ≤ 0 in its d_O series,
+and its arm turns red at each. The session's events (begins, paused, held, plays, the reference
+ended, the recording ends; E-STOP and stopped in 4.) are checked in order.
 For each: `rerun rrd verify` accepts the file, and `rerun.experimental.RrdReader` finds the
-expected entities, one row per step on the `sim_time` timeline, and our blueprint; the first
+expected entities, one row per step on the `sim_time` timeline, and our blueprint (a 3D view per
+lane and the overlay, each from the fixed eye; the plot tabs; the side panels collapsed); the first
 two also carry the recording's name and its properties (controllers, reference, scene) and, once
 finished, each lane's summary (steps, J_n, Ĵ_n, contact steps) under `/__properties`.
 
@@ -43,7 +48,14 @@ import rerun.experimental as rrx  # noqa: E402
 import websocket  # noqa: E402  (PyPI websocket-client: the console's operator)
 
 LINKS = ["shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link"]
-PLOTS = ["tracking_error", "J_n", "J_hat_n", "d_O", "r_T", "r_U", "r_O", "compute_us"]
+PLOTS = ["tracking_error", "J_n", "J_hat_n", "d_O", "compute_us"]
+# Per lane: the reward terms (27)-(29), and p_e per axis beside p_d.
+REWARD_TERMS = ["r_T", "r_U", "r_O"]
+AXES = ["x", "y", "z"]
+# The plot tabs of the blueprint (server/record/blueprint.rs), in order.
+PLOT_TABS = ["tracking", "errors and returns", "reward terms", "joint speeds", "compute and shield"]
+# The colour an arm turns in contact (RGBA as one u32), server/record/rerun.rs.
+CONTACT_RGBA = 0xFF0000C8
 # Logged only on shielded lanes (every lane has their static style row).
 SHIELD_PLOTS = ["shield_correction", "shield_min_h"]
 # Recording::step flushes every FLUSH_EVERY steps (server/record/mod.rs).
@@ -108,9 +120,13 @@ def check_lane(rows, lane, steps, path):
     for link in LINKS:
         entity = f"/world/lanes/{lane}/links/{link}"
         assert rows.get(entity) == steps, f"{path}: {entity} has {rows.get(entity)} rows, expected {steps}"
-    assert any(e.startswith(f"/world/lanes/{lane}/links/") and e.endswith("/spheres") for e in rows), path
-    for plot in PLOTS:
-        entity = f"/plots/{plot}/{lane}"
+    # The sphere cover, one subtree for every lane: its static radii, then its centres per step.
+    cover = f"/world/cover/{lane}"
+    assert rows.get(cover) == steps + 1, f"{path}: {cover} has {rows.get(cover)} rows, expected {steps + 1}"
+    plotted = [f"/plots/{plot}/{lane}" for plot in PLOTS]
+    plotted += [f"/plots/reward/{lane}/{term}" for term in REWARD_TERMS]
+    plotted += [f"/plots/tracking/{axis}/{lane}" for axis in AXES]
+    for entity in plotted:
         # One static SeriesLines row, then one scalar per step.
         assert rows.get(entity) == steps + 1, f"{path}: {entity} has {rows.get(entity)} rows, expected {steps + 1}"
     joints = [e for e in rows if e.startswith(f"/plots/joint_speeds/{lane}/")]
@@ -136,9 +152,56 @@ def box_centers(path, entity):
     return sorted(rows)
 
 
-def check_blueprint(path):
+def one(value):
+    """A cell's value: single-element lists unwrapped."""
+    while isinstance(value, list) and len(value) == 1:
+        value = value[0]
+    return value
+
+
+def blueprint_rows(path):
+    """The blueprint store's rows, as {entity: {field: last value}}."""
     reader = rrx.RrdReader(path)
-    assert reader.blueprints(), f"{path}: no blueprint"
+    stores = reader.blueprints()
+    assert stores, f"{path}: no blueprint"
+    rows = {}
+    for chunk in reader.stream(store=stores[0]):
+        batch = chunk.to_record_batch()
+        fields = rows.setdefault(str(chunk.entity_path), {})
+        for name, column in zip(batch.schema.names, batch.columns):
+            values = column.to_pylist() if ":" in name else []
+            if values:
+                fields[name.split(":")[-1]] = one(values[-1])
+    return rows
+
+
+def check_blueprint(path, lanes):
+    """The layout the viewer opens on: one 3D view per lane (only that lane's arm and cover)
+    beside the overlay in tabs, each from the fixed eye; plots in tabs, per lane where they are
+    a lane's; the side panels collapsed."""
+    rows = blueprint_rows(path)
+    views = {e: r for e, r in rows.items() if "class_identifier" in r}
+    spatial = {r["display_name"]: e for e, r in views.items() if r["class_identifier"] == "3D"}
+    expected = set(lanes) | {"all lanes"} if len(lanes) > 1 else {"all lanes"}
+    assert set(spatial) == expected, f"{path}: 3D views {sorted(spatial)}, expected {sorted(expected)}"
+    for name, view in spatial.items():
+        eye = rows.get(f"{view}/EyeControls3D", {})
+        assert eye.get("position") and eye["position"][2] > 1.0 and eye.get("look_target"), f"{path}: view {name}'s eye {eye}"
+        query = rows[f"{view}/ViewContents"]["query"]
+        if name in lanes:
+            assert f"+ /world/lanes/{name}/**" in query and "- $origin/lanes/**" in query, (name, query)
+            assert f"+ /world/cover/{name}/**" in query and "- $origin/cover/**" in query, (name, query)
+    containers = {e: r for e, r in rows.items() if "container_kind" in r}
+    tabs = {r.get("display_name"): r for r in containers.values() if r["container_kind"] == 1}
+    assert "plots" in tabs and ("3D" in tabs) == (len(lanes) > 1), f"{path}: tab containers {sorted(map(str, tabs))}"
+    children = [containers.get(c, views.get(c, {})).get("display_name") for c in tabs["plots"]["contents"]]
+    assert children == PLOT_TABS, f"{path}: plot tabs {children}"
+    origins = {r["space_origin"] for r in views.values() if r["class_identifier"] == "TimeSeries"}
+    wanted = {f"/plots/tracking/{axis}" for axis in AXES}
+    wanted |= {f"/plots/reward/{lane}" for lane in lanes} | {f"/plots/joint_speeds/{lane}" for lane in lanes}
+    assert wanted <= origins, f"{path}: no plots of {sorted(wanted - origins)}"
+    for panel, column in [("/blueprint_panel", "state"), ("/selection_panel", "state"), ("/time_panel", "state")]:
+        assert rows.get(panel, {}).get(column) == 2, f"{path}: {panel} is {rows.get(panel)}, expected collapsed (2)"
 
 
 def free_port():
@@ -163,6 +226,38 @@ def wait_for_server(base):
         except OSError:
             time.sleep(0.1)
     raise AssertionError("the console did not start")
+
+
+def check_viewer(path, shot, env):
+    """Rerun's own native viewer opens the two-lane (drl, mpc) recording headless and takes a
+    screenshot: the left 3D view (drl's) shows a blue arm and no green one, the one beside it
+    (mpc's) a green arm and no blue one, as the controllers' colours are (DRL blue, MPC green)."""
+    from PIL import Image
+    import numpy as np
+
+    result = subprocess.run(
+        ["rerun", "--headless", "--screenshot-to", str(shot), "--window-size", "1600x1000", str(path)],
+        env=env, capture_output=True, text=True, timeout=300,
+    )
+    assert result.returncode == 0 and shot.exists(), f"the viewer took no screenshot: {result.stdout[-2000:]}{result.stderr[-2000:]}"
+    image = np.asarray(Image.open(shot).convert("RGB")).astype(int)
+    height, width, _ = image.shape
+    assert image.std() > 10, f"{shot}: blank ({image.std():.1f} grey levels of spread)"
+    # The 3D views fill the left 3/5 of the window, above the events log: drl's left, mpc's right.
+    views = image[int(0.08 * height):int(0.75 * height), : int(0.6 * width)]
+    r, g, b = views[..., 0], views[..., 1], views[..., 2]
+    blue = (b > r + 60) & (b > g + 20)
+    green = (g > r + 50) & (g > b + 50)
+    half = views.shape[1] // 2
+    share = lambda mask, cols: mask[:, cols].mean() * 100  # noqa: E731
+    left, right = slice(0, half), slice(half, None)
+    figures = {
+        "blue left": share(blue, left), "green left": share(green, left),
+        "blue right": share(blue, right), "green right": share(green, right),
+    }
+    assert figures["blue left"] > 1.0 and figures["green right"] > 1.0, f"{shot}: arms not drawn ({figures})"
+    assert figures["green left"] < 0.2 and figures["blue right"] < 0.2, f"{shot}: a lane's view shows the other lane ({figures})"
+    return width, height, figures
 
 
 def main(binary):
@@ -207,7 +302,7 @@ def main(binary):
     for plot in SHIELD_PLOTS:
         entity = f"/plots/{plot}/mpc"
         assert rows.get(entity) == summary["steps"] + 1, f"{episode}: {entity} has {rows.get(entity)} rows"
-    check_blueprint(episode)
+    check_blueprint(episode, ["mpc"])
     # Named and described, with the run's own figures as its summary.
     described = properties(episode)
     run = described.get("/__properties/run", {})
@@ -236,7 +331,15 @@ def main(binary):
     onsets = sum(1 for before, now in zip([1.0] + d_o, d_o) if before > 0 >= now)
     assert direct["collisions"] > 0 and onsets > 0, (direct["collisions"], onsets)
     assert len(begins) == onsets and len(ends) in (onsets, onsets - 1), (len(begins), len(ends), onsets, texts[:4])
-    print(f"events: {len(begins)} contacts of a direct run begin and {len(ends)} end on the timeline")
+    # The arm turns red at each contact and back at its end (every primitive of it).
+    upper_arm = [e for e in rows_by_entity(contact) if e.startswith("/world/lanes/direct/links/upper_arm_link/visual_")]
+    assert upper_arm, "no primitive of the upper arm"
+    colours = column_rows(contact, upper_arm[0], "colors")
+    lane_rgba = colours[0]
+    assert lane_rgba != CONTACT_RGBA and colours[1:] == [CONTACT_RGBA, lane_rgba] * len(ends) + [CONTACT_RGBA] * (len(begins) - len(ends)), (
+        upper_arm[0], [hex(c) for c in colours[:6]])
+    assert texts[0] == f"direct on {direct['trace']} begins" and texts[-1].startswith("the recording ends: direct "), (texts[0], texts[-1])
+    print(f"events: {len(begins)} contacts of a direct run begin and {len(ends)} end on the timeline; its arm turns red {len(begins)} times")
 
     # 2. A console session with two lanes, recorded while it runs.
     recordings = work / "recordings"
@@ -254,6 +357,11 @@ def main(binary):
         dragged = [0.45, -0.05, 0.15]
         operator = websocket.create_connection(f"ws://127.0.0.1:{port}/ws", timeout=10)
         operator.send(json.dumps({"type": "move_box", "name": "box", "center": dragged, "done": True}))
+        # Paused and played again by the operator (who holds control): both are events.
+        time.sleep(0.5)
+        operator.send(json.dumps({"type": "session", "command": "pause"}))
+        time.sleep(0.5)
+        operator.send(json.dumps({"type": "session", "command": "play"}))
         while json.loads(request(f"{base}/api/sessions"))["state"] != "finished":
             time.sleep(0.2)
         operator.close()
@@ -280,7 +388,7 @@ def main(binary):
         assert len(placed) == 2, f"{path}: the dragged box was logged {placed}, expected at the start and once dragged"
         assert placed[0] == (0.0, [0.45, 0.15, 0.15]) and placed[1][1] == dragged and 0.0 < placed[1][0] < duration / speed, placed
         assert abs(rows["/world/lanes/mpc/links/shoulder_link"] - expected) <= 1
-        check_blueprint(path)
+        check_blueprint(path, ["drl", "mpc"])
         # Its name and properties (issue 24): what it is of, and how each lane did.
         described = properties(path)
         names = [v for k, v in described.get("/__properties", {}).items() if k.endswith("name")]
@@ -292,7 +400,17 @@ def main(binary):
         for lane in ["drl", "mpc"]:
             assert int(lane_summary.get(f"{lane}.steps", 0)) == rows[f"/world/lanes/{lane}/links/shoulder_link"], (lane, lane_summary)
             assert float(lane_summary[f"{lane}.J_n"]) < 0 and lane_summary[f"{lane}.collision_steps"] == "0", (lane, lane_summary)
-        print(f"console session: {steps} steps per lane (expected {expected}), {path.stat().st_size} bytes, named {names[0]!r}, {len(run)} properties and a summary")
+        # The session's events, in order.
+        texts = column_rows(path, "/events", "text")
+        sequence = [
+            next((i for i, t in enumerate(texts) if t.startswith(p)), None)
+            for p in [f"session {status['id']}: drl, mpc on trace set1:0 begins", "the session is paused", "drl: held at rest", "the session plays",
+                      "the session's reference has ended", "the recording ends: drl "]
+        ]
+        assert None not in sequence and sequence == sorted(sequence), f"{path}: events {texts}"
+        print(f"console session: {steps} steps per lane (expected {expected}), {path.stat().st_size} bytes, named {names[0]!r}, {len(run)} properties and a summary, {len(texts)} events")
+
+        session_file = path
 
         # 3. SIGKILL mid-session: what was flushed stays readable.
         status = json.loads(request(f"{base}/api/sessions", {"lanes": ["drl"], "source": {"kind": "trace", "id": "set1:1"}, "speed": 1}))
@@ -330,6 +448,8 @@ def main(binary):
         status = json.loads(request(f"{base}/api/sessions", {"lanes": ["mpc"], "source": {"kind": "trace", "id": "set1:2"}, "speed": 1}))
         terminated = recordings / status["recording"]
         time.sleep(2.0)
+        request(f"{base}/api/estop", {})
+        time.sleep(0.5)
         server.send_signal(signal.SIGTERM)
         assert server.wait(timeout=20) == 0, f"serve exited with {server.returncode} on SIGTERM"
     finally:
@@ -341,7 +461,15 @@ def main(binary):
     store = rrx.RrdReader(terminated).store()
     steps = rows_by_entity(terminated).get("/world/lanes/mpc/links/shoulder_link", 0)
     assert steps >= 20, f"{terminated}: {steps} steps after 2 s"
-    print(f"after SIGTERM: exit 0, {steps} steps, the file verifies and loads as a store ({type(store).__name__})")
+    texts = column_rows(terminated, "/events", "text")
+    for wanted in ["E-STOP: every arm is stopped and held", "the session is stopped", "mpc: held at rest"]:
+        assert wanted in texts, f"{terminated}: no event {wanted!r} in {texts}"
+    assert texts[-1].startswith("the recording ends: mpc "), texts[-1]
+    # 5. The two-lane session's recording in Rerun's own viewer (kept as a CI artefact).
+    shot = Path(os.environ.get("RERUN_SCREENSHOT", str(work / "rerun-viewer.png")))
+    width, height, figures = check_viewer(session_file, shot, env)
+    print(f"viewer: {shot} ({width}×{height} px): " + ", ".join(f"{k} {v:.1f} %" for k, v in figures.items()))
+    print(f"after E-STOP and SIGTERM: exit 0, {steps} steps, the file verifies and loads as a store ({type(store).__name__}); events {texts[1:]}")
 
 
 if __name__ == "__main__":
