@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use super::traces::UploadError;
 use crate::config::Setup;
-use crate::control::ControllerKind;
+use crate::control::{ControllerKind, Rgb};
 use crate::live::HEARTBEAT_TIMEOUT;
 use crate::record::store::RecordingEntry;
 use crate::reference::Trace;
@@ -46,7 +46,11 @@ pub struct UploadErrorBody {
 #[derive(Debug, Serialize)]
 pub struct ControllerInfo {
     pub name: &'static str,
+    /// As figures and legends name it ("DRL", "MPC").
+    pub label: &'static str,
     pub description: &'static str,
+    /// Its colour (`#rrggbb`), the same in every view.
+    pub colour: Rgb,
 }
 
 impl ControllerInfo {
@@ -56,7 +60,9 @@ impl ControllerInfo {
             .iter()
             .map(|k| Self {
                 name: k.name(),
+                label: k.label(),
                 description: k.description(),
+                colour: k.colour(),
             })
             .collect()
     }

@@ -10,7 +10,8 @@ use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use shared_control::config::embedded;
 use shared_control::control::ControllerKind;
-use shared_control::eval::figures::{self, CurvePoint};
+use shared_control::control::naf::POLICY_CONFIG_FILE;
+use shared_control::eval::figures::{self, LabelledCurve};
 use shared_control::eval::results::{CURVE_FILE, Output, REPORT_FILE, Results};
 use shared_control::eval::{self, Contender, Plan, Scenes, Shard, TraceSource};
 use shared_control::record::RecordFile;
@@ -56,6 +57,12 @@ pub struct EvalRunArgs {
     pub traces: Option<PathBuf>,
     #[command(flatten)]
     pub policies: PolicyArgs,
+    /// Also draw this training's learning curve (the `learning_curve.csv` beside its
+    /// `policy.json`) in the learning-curve figure, beside the evaluated policy's: the paper's
+    /// Fig. 4 compares the training on the exact box with the one on its ellipsoid
+    /// (`train --obstacle-model ellipsoid`). Repeatable.
+    #[arg(long, value_name = "DIR")]
+    pub compare_curve: Vec<PathBuf>,
     /// Run only the i-th (from 0) of n disjoint slices of the traces, e.g. 0/4; combine the
     /// outputs with `eval merge`.
     #[arg(long, value_name = "i/n")]
@@ -158,23 +165,55 @@ fn digest(files: &[PathBuf]) -> Result<String> {
     Ok(hash.finalize().iter().map(|b| format!("{b:02x}")).collect())
 }
 
-/// The learning curve of the evaluated policy: the shipped one's, or `learning_curve.csv` beside
-/// a policy given with `--policy` (none if it has none).
-fn learning_curve(policy: Option<&Path>) -> Result<Option<Vec<CurvePoint>>> {
-    match policy {
-        None => Ok(Some(figures::parse_curve(
-            embedded::LEARNING_CURVE,
-            "urdf/naf-policy/learning_curve.csv (embedded)",
-        )?)),
-        Some(dir) => {
-            let path = dir.join(CURVE_FILE);
-            if !path.exists() {
-                return Ok(None);
-            }
-            let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
-            Ok(Some(figures::parse_curve(&text, &path.display().to_string())?))
-        }
+/// What a `policy.json` says its training's reward measured the obstacle distance to.
+fn obstacle_model(config: &[u8]) -> Option<String> {
+    let json: serde_json::Value = serde_json::from_slice(config).ok()?;
+    json["provenance"]["obstacle_model"].as_str().map(str::to_owned)
+}
+
+/// The learning curve of the policy in `dir` (none if it has no `learning_curve.csv`), named by
+/// its training's obstacle model.
+fn training_curve(dir: &Path) -> Result<Option<LabelledCurve>> {
+    let path = dir.join(CURVE_FILE);
+    if !path.exists() {
+        return Ok(None);
     }
+    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    let points = figures::parse_curve(&text, &path.display().to_string())?;
+    let config = std::fs::read(dir.join(POLICY_CONFIG_FILE)).unwrap_or_default();
+    Ok(Some(LabelledCurve::of_training(
+        obstacle_model(&config).as_deref(),
+        points,
+    )))
+}
+
+/// The learning curve of the evaluated policy (the shipped one's, or the one beside a policy
+/// given with `--policy`; none if it has none), then those of `compared` trainings.
+fn learning_curves(policy: Option<&Path>, compared: &[PathBuf]) -> Result<Vec<LabelledCurve>> {
+    let mut curves = Vec::new();
+    match policy {
+        None => curves.push(LabelledCurve::of_training(
+            obstacle_model(embedded::POLICY_CONFIG).as_deref(),
+            figures::parse_curve(
+                embedded::LEARNING_CURVE,
+                "urdf/naf-policy/learning_curve.csv (embedded)",
+            )?,
+        )),
+        Some(dir) => curves.extend(training_curve(dir)?),
+    }
+    for dir in compared {
+        let mut curve = training_curve(dir)?
+            .with_context(|| format!("--compare-curve {}: no {CURVE_FILE} there", dir.display()))?;
+        // Two trainings on the same obstacle model are told apart by their directories.
+        if curves.iter().any(|c| c.label == curve.label) {
+            let name = dir
+                .file_name()
+                .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into_owned());
+            curve.label = format!("{} ({name})", curve.label);
+        }
+        curves.push(curve);
+    }
+    Ok(curves)
 }
 
 fn run_eval(args: &EvalRunArgs) -> Result<()> {
@@ -219,10 +258,10 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
     };
     let setup = args.setup.load()?;
     let controllers = setup.controllers(&args.policies.dirs())?;
-    let curve = if plan.controllers.iter().any(|c| c.controller == ControllerKind::Drl) {
-        learning_curve(args.policies.policy.as_deref())?
+    let curves = if plan.controllers.iter().any(|c| c.controller == ControllerKind::Drl) {
+        learning_curves(args.policies.policy.as_deref(), &args.compare_curve)?
     } else {
-        None
+        Vec::new()
     };
 
     let traces = plan
@@ -253,7 +292,7 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
     let output = Output {
         results: Results::new(plan, args.shard, &evaluation, rayon::current_num_threads(), wall_s),
         series: evaluation.series,
-        learning_curve: curve,
+        learning_curves: curves,
     };
     finish(&output, out, args.json)?;
     if let Some(first) = record_errors.first() {

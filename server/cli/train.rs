@@ -152,7 +152,11 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     let policy = calibrate::calibrate(&setup, trainer.policy(), args.seed)
         .context("cannot calibrate the policy's out-of-distribution monitor")?;
     let mean_last_50 = save_policy(&policy, averaged, args, &params, &curve, wall_s, &args.out)?;
-    figures::learning_curve(&args.out.join("learning_curve.svg"), &curve)?;
+    let model = format!("{:?}", args.obstacle_model).to_lowercase();
+    figures::learning_curve(
+        &args.out.join("learning_curve.svg"),
+        &[figures::LabelledCurve::of_training(Some(&model), curve.clone())],
+    )?;
     eprintln!(
         "trained {} episodes in {:.0} s; mean J_n of the last 50: {:.0}; policy (μ averaged over the last {averaged} episodes) in {}",
         params.episodes,

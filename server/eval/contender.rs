@@ -21,6 +21,12 @@ pub struct Contender {
 }
 
 impl Contender {
+    /// As figures name it: "DRL", "MPC + shield".
+    pub fn label(&self) -> String {
+        let shield = if self.shielded { " + shield" } else { "" };
+        format!("{}{shield}", self.controller.label())
+    }
+
     /// The controller as the paper runs it.
     pub const fn raw(controller: ControllerKind) -> Self {
         Self {

@@ -1,7 +1,10 @@
-//! The report's figures, as SVG (plotters): tracking of x, y, z, reference against end effector,
-//! controllers side by side (like the paper's Figs. 7, 9, 11); the commanded joint speeds, one
-//! panel per controller (Figs. 6, 8, 10); and a policy's learning curve (Fig. 4), which
-//! `train` draws with the same function.
+//! The report's figures, as SVG (plotters), printable as they are at a paper's 7 in width
+//! ([`WIDTH`]; no text under 8 pt; legends above the panels, off the data; subscripts; each
+//! controller in its colour): tracking of x, y, z, every controller's end effector over the
+//! reference in one panel per axis (the paper's Fig. 7; also 9, 11); the commanded joint speeds,
+//! one panel per controller, each on its own range (Figs. 6, 8, 10); and the learning curves
+//! (Fig. 4), which `train` draws with the same function. [`super::export`] makes PDF and PNG
+//! copies.
 
 use std::path::Path;
 
@@ -9,7 +12,9 @@ use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
+use super::export;
 use super::series::Series;
+use crate::control::lane_colours;
 
 /// A figure that could not be drawn or read.
 #[derive(Debug, thiserror::Error)]
@@ -74,8 +79,19 @@ pub fn parse_curve(text: &str, origin: &str) -> Result<Vec<CurvePoint>, FigureEr
     Ok(points)
 }
 
-/// Colours of the controllers' lines, in plan order, and of the six joints.
-const PALETTE: [RGBColor; 6] = [
+/// Figure width (px of the SVG): printed 7 in wide, as a two-column paper's full width, at
+/// [`PX_PER_INCH`].
+pub const WIDTH: u32 = 720;
+pub const PX_PER_INCH: f32 = WIDTH as f32 / 7.0;
+/// Text sizes as plotters takes them; its SVG backend writes `font-size` 1/1.24 of them
+/// (px). At 7 in: [`TEXT_PX`] prints at 8.4 pt (ticks, axis names, legends), [`CAPTION_PX`] at
+/// 9.5 pt (panel captions), [`TITLE_PX`] at 11.3 pt.
+pub const TEXT_PX: u32 = 15;
+pub const CAPTION_PX: u32 = 17;
+pub const TITLE_PX: u32 = 20;
+
+/// Colours of the six joints (the recordings' and the console's).
+const JOINT_COLOURS: [RGBColor; 6] = [
     RGBColor(214, 39, 40),
     RGBColor(31, 119, 180),
     RGBColor(44, 160, 44),
@@ -83,6 +99,34 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
 ];
+
+/// Colours of learning curves and ROC curves, in order.
+const CURVE_COLOURS: [RGBColor; 4] = [
+    RGBColor(214, 39, 40),
+    RGBColor(31, 119, 180),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+];
+
+/// The joints' names in legends: q̇₁ (shoulder pan) … q̇₆ (wrist 3).
+const JOINT_NAMES: [&str; 6] = [
+    "q̇₁ shoulder pan",
+    "q̇₂ shoulder lift",
+    "q̇₃ elbow",
+    "q̇₄ wrist 1",
+    "q̇₅ wrist 2",
+    "q̇₆ wrist 3",
+];
+
+/// Each contender's line colour: its controller's, shaded for a controller's second contender
+/// (`mpc` and `mpc+shield`), as in the console and the recordings.
+fn contender_colours(series: &[&Series]) -> Vec<RGBColor> {
+    let kinds: Vec<_> = series.iter().map(|s| s.controller.controller).collect();
+    lane_colours(&kinds)
+        .into_iter()
+        .map(|c| RGBColor(c.0[0], c.0[1], c.0[2]))
+        .collect()
+}
 
 fn draw_error(path: &Path) -> impl Fn(&dyn std::fmt::Display) -> FigureError + '_ {
     move |e| FigureError::Draw {
@@ -110,21 +154,135 @@ fn duration(series: &[&Series]) -> f64 {
         .fold(1.0, f64::max)
 }
 
-/// Tracking of the first trace of `set`: rows x, y, z; one column per controller; p_d in black,
-/// p_e in the controller's colour. Every panel of a row shares its axis range.
+/// `colour` at 35 % on white, opaque (PDF viewers and printers handle it as drawn).
+fn light(colour: RGBColor) -> RGBColor {
+    let mix = |c: u8| (255.0 - (255.0 - f64::from(c)) * 0.35).round() as u8;
+    RGBColor(mix(colour.0), mix(colour.1), mix(colour.2))
+}
+
+/// How a legend entry's line is drawn.
+#[derive(Debug, Clone, Copy)]
+enum Stroke {
+    Solid(u32),
+    Dashed,
+}
+
+/// Text widths as the SVG backend estimates them run short of DejaVu Sans as set: widened by
+/// this, a legend row does not run off the figure.
+const TEXT_WIDTH_MARGIN: f64 = 1.2;
+
+/// Height of one row of a legend strip (px).
+const LEGEND_ROW_PX: u32 = 20;
+
+/// A legend's rows: each its entries' indices, with their widths (px).
+type LegendRows = Vec<Vec<(usize, i32)>>;
+
+/// Legend entries laid out in rows across `width` px: each row's entries, with their widths.
+fn legend_rows<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, RGBColor, Stroke)],
+    width: u32,
+) -> Result<LegendRows, DrawingAreaErrorKind<DB::ErrorType>> {
+    let font = ("sans-serif", TEXT_PX).into_font().color(&BLACK);
+    let mut rows: LegendRows = vec![Vec::new()];
+    let mut used = 0;
+    for (i, (label, _, _)) in entries.iter().enumerate() {
+        let (w, _) = area.estimate_text_size(label, &font)?;
+        let w = LEGEND_SAMPLE_PX + 6 + (f64::from(w) * TEXT_WIDTH_MARGIN) as i32;
+        let last = rows.len() - 1;
+        if !rows[last].is_empty() && used + LEGEND_GAP_PX + w > width as i32 - 8 {
+            rows.push(Vec::new());
+            used = 0;
+        }
+        let row = rows.len() - 1;
+        used += if rows[row].is_empty() { w } else { LEGEND_GAP_PX + w };
+        rows[row].push((i, w));
+    }
+    Ok(rows)
+}
+
+/// Length of a legend entry's line sample and the gap between entries (px).
+const LEGEND_SAMPLE_PX: i32 = 22;
+const LEGEND_GAP_PX: i32 = 18;
+
+/// The legend entries (a line sample, then its label) in centred rows across `area`, above
+/// the panels rather than over the data.
+fn legend_strip<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, RGBColor, Stroke)],
+    rows: &[Vec<(usize, i32)>],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (width, _) = area.dim_in_pixel();
+    let font = ("sans-serif", TEXT_PX).into_font().color(&BLACK);
+    for (r, row) in rows.iter().enumerate() {
+        let total: i32 = row.iter().map(|(_, w)| w).sum::<i32>() + LEGEND_GAP_PX * (row.len() as i32 - 1).max(0);
+        let mut x = ((width as i32 - total) / 2).max(4);
+        let y = (r as u32 * LEGEND_ROW_PX + LEGEND_ROW_PX / 2 + 3) as i32;
+        for &(i, w) in row {
+            let (label, colour, stroke) = &entries[i];
+            let sample = LEGEND_SAMPLE_PX;
+            match stroke {
+                Stroke::Solid(px) => area.draw(&PathElement::new(
+                    vec![(x, y), (x + sample, y)],
+                    colour.stroke_width(*px),
+                ))?,
+                Stroke::Dashed => {
+                    for dash in [0, 9, 18] {
+                        area.draw(&PathElement::new(
+                            vec![(x + dash, y), (x + (dash + 5).min(sample), y)],
+                            colour.stroke_width(1),
+                        ))?;
+                    }
+                }
+            }
+            area.draw(&Text::new(
+                label.clone(),
+                (x + sample + 6, y - TEXT_PX as i32 / 2),
+                font.clone(),
+            ))?;
+            x += w + LEGEND_GAP_PX;
+        }
+    }
+    Ok(())
+}
+
+/// Splits off a figure's title and its legend strip; returns the area left for the panels.
+fn head<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    entries: &[(String, RGBColor, Stroke)],
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let root = root.titled(title, ("sans-serif", TITLE_PX))?;
+    let rows = legend_rows(&root, entries, root.dim_in_pixel().0)?;
+    let (strip, panels) = root.split_vertically(rows.len() as u32 * LEGEND_ROW_PX + 6);
+    legend_strip(&strip, entries, &rows)?;
+    Ok(panels)
+}
+
+/// Tracking of the first trace of `set`, as the paper's Fig. 7: one panel per axis, the
+/// reference p_d (dashed) and every controller's p_e in its colour over it.
 pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), FigureError> {
     let fail = draw_error(path);
-    let columns = series.len().max(1);
-    let root = SVGBackend::new(path, (420 * columns as u32, 720)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| fail(&e))?;
-    let root = root
-        .titled(
-            &format!("End-effector position p_e against reference p_d, {set}"),
-            ("sans-serif", 20),
-        )
-        .map_err(|e| fail(&e))?;
-    let panels = root.split_evenly((3, columns));
+    let colours = contender_colours(series);
+    let mut entries = vec![("p_d (reference)".to_owned(), BLACK, Stroke::Dashed)];
+    entries.extend(
+        series
+            .iter()
+            .zip(&colours)
+            .map(|(s, c)| (format!("{} p_e", s.controller.label()), *c, Stroke::Solid(2))),
+    );
+    let root = SVGBackend::new(path, (WIDTH, 3 * 190 + 70)).into_drawing_area();
+    let panels = head(
+        &root,
+        &format!("End-effector position p_e against the reference p_d, {set}"),
+        &entries,
+    )
+    .map_err(|e| fail(&e))?;
+    let panels = panels.split_evenly((3, 1));
     let end = duration(series);
+    // The reference is the same for every controller: drawn once, from the first.
+    let reference = series.first();
     for (axis, name) in ["x", "y", "z"].iter().enumerate() {
         let (lo, hi) = range(
             series
@@ -132,110 +290,139 @@ pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), Figure
                 .flat_map(|s| s.samples.iter().flat_map(move |x| [x.p_d[axis], x.p_e[axis]])),
             0.1,
         );
-        for (column, s) in series.iter().enumerate() {
-            let area = &panels[axis * columns + column];
-            let title = format!("{} — {name}", s.controller);
-            let mut chart = time_panel(area, &title, end, (lo, hi), &format!("{name} (m)"), 2).map_err(|e| fail(&e))?;
-            let colour = PALETTE[column % PALETTE.len()];
-            chart
-                .draw_series(LineSeries::new(s.samples.iter().map(|x| (x.t, x.p_d[axis])), BLACK))
-                .map_err(|e| fail(&e))?
-                .label("p_d")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], BLACK));
+        let mut chart = time_panel(&panels[axis], None, end, (lo, hi), &format!("{name} (m)"), 2, axis == 2)
+            .map_err(|e| fail(&e))?;
+        for (s, colour) in series.iter().zip(&colours) {
             chart
                 .draw_series(LineSeries::new(
                     s.samples.iter().map(|x| (x.t, x.p_e[axis])),
                     colour.stroke_width(2),
                 ))
-                .map_err(|e| fail(&e))?
-                .label("p_e")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour.stroke_width(2)));
-            legend(&mut chart).map_err(|e| fail(&e))?;
+                .map_err(|e| fail(&e))?;
+        }
+        // On top: a controller that tracks it closely would hide it.
+        if let Some(s) = reference {
+            chart
+                .draw_series(DashedLineSeries::new(
+                    s.samples.iter().map(|x| (x.t, x.p_d[axis])),
+                    5,
+                    4,
+                    BLACK.stroke_width(1),
+                ))
+                .map_err(|e| fail(&e))?;
         }
     }
-    root.present().map_err(|e| fail(&e))
+    root.present().map_err(|e| fail(&e))?;
+    drop(root);
+    export::subscripts_in(path)
 }
 
 /// The commanded joint speeds q̇_d of the first trace of `set`, one panel per controller (rows),
-/// all on one axis range.
+/// each on its own range: `direct`'s fast start would flatten the others to a line.
 pub fn joint_speeds(path: &Path, set: &str, series: &[&Series]) -> Result<(), FigureError> {
     let fail = draw_error(path);
     let rows = series.len().max(1);
-    let root = SVGBackend::new(path, (900, 260 * rows as u32 + 40)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| fail(&e))?;
-    let root = root
-        .titled(&format!("Commanded joint speeds q̇_d, {set}"), ("sans-serif", 20))
-        .map_err(|e| fail(&e))?;
-    let panels = root.split_evenly((rows, 1));
+    let entries: Vec<_> = JOINT_NAMES
+        .iter()
+        .zip(JOINT_COLOURS)
+        .map(|(name, colour)| (name.to_string(), colour, Stroke::Solid(1)))
+        .collect();
+    let root = SVGBackend::new(path, (WIDTH, 170 * rows as u32 + 70)).into_drawing_area();
+    let panels = head(&root, &format!("Commanded joint speeds q̇_d, {set}"), &entries).map_err(|e| fail(&e))?;
+    let panels = panels.split_evenly((rows, 1));
     let end = duration(series);
-    let (lo, hi) = range(
-        series
-            .iter()
-            .flat_map(|s| s.samples.iter().flat_map(|x| x.qd.iter().copied())),
-        0.2,
-    );
-    for (s, area) in series.iter().zip(panels.iter()) {
+    for (row, (s, area)) in series.iter().zip(panels.iter()).enumerate() {
+        let (lo, hi) = range(s.samples.iter().flat_map(|x| x.qd.iter().copied()), 0.2);
+        let label = s.controller.label();
         let mut chart =
-            time_panel(area, &s.controller.to_string(), end, (lo, hi), "q̇_d (rad/s)", 1).map_err(|e| fail(&e))?;
-        for (joint, &colour) in PALETTE.iter().enumerate() {
+            time_panel(area, Some(&label), end, (lo, hi), "q̇_d (rad/s)", 1, row + 1 == rows).map_err(|e| fail(&e))?;
+        for (joint, &colour) in JOINT_COLOURS.iter().enumerate() {
             chart
                 .draw_series(LineSeries::new(s.samples.iter().map(|x| (x.t, x.qd[joint])), colour))
-                .map_err(|e| fail(&e))?
-                .label(format!("joint {}", joint + 1))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], colour));
+                .map_err(|e| fail(&e))?;
         }
-        legend(&mut chart).map_err(|e| fail(&e))?;
     }
-    root.present().map_err(|e| fail(&e))
+    root.present().map_err(|e| fail(&e))?;
+    drop(root);
+    export::subscripts_in(path)
 }
 
 /// A chart with two linear f64 axes.
 type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-/// One panel over time 0..`end` s: caption, light grid, axis names, `decimals` on the y labels.
+/// One panel over time 0..`end` s: its caption (if any), a light grid, the y axis named, the
+/// time axis named under the bottom panel only, `decimals` on the y labels.
 fn time_panel<'a, DB: DrawingBackend + 'a>(
     area: &'a DrawingArea<DB, Shift>,
-    caption: &str,
+    caption: Option<&str>,
     end: f64,
     (lo, hi): (f64, f64),
     y_desc: &str,
     decimals: usize,
+    bottom: bool,
 ) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, ("sans-serif", 15))
-        .margin(8)
-        .x_label_area_size(40)
-        .y_label_area_size(50)
+    let mut builder = ChartBuilder::on(area);
+    if let Some(caption) = caption {
+        builder.caption(caption, ("sans-serif", CAPTION_PX));
+    }
+    let mut chart = builder
+        .margin(6)
+        .margin_right(14)
+        .x_label_area_size(if bottom { 36 } else { 22 })
+        .y_label_area_size(58)
         .build_cartesian_2d(0.0..end, lo..hi)?;
-    chart
-        .configure_mesh()
-        .light_line_style(WHITE)
+    let x_label = |v: &f64| format!("{v:.0}");
+    // No "-0.00": a value that rounds to zero is written as zero.
+    let y_label = |v: &f64| {
+        let zero = 0.5 * 10f64.powi(-(decimals as i32));
+        format!("{:.decimals$}", if v.abs() < zero { 0.0 } else { *v })
+    };
+    let mut mesh = chart.configure_mesh();
+    mesh.light_line_style(WHITE)
         .bold_line_style(RGBColor(225, 225, 225))
-        .x_desc("t (s)")
+        .label_style(("sans-serif", TEXT_PX))
+        .axis_desc_style(("sans-serif", TEXT_PX))
         .y_desc(y_desc)
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.decimals$}"))
-        .draw()?;
+        .x_label_formatter(&x_label)
+        .y_label_formatter(&y_label);
+    if bottom {
+        mesh.x_desc("t (s)");
+    }
+    mesh.draw()?;
     Ok(chart)
 }
 
-fn legend<'a, DB: DrawingBackend + 'a>(chart: &mut Chart<'a, DB>) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK.mix(0.3))
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
+/// One training's learning curve, named for the legend (`exact box`, `ellipsoid`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct LabelledCurve {
+    pub label: String,
+    pub points: Vec<CurvePoint>,
 }
 
-/// The learning curve, like the paper's Fig. 4: J_n per episode and its 20-episode moving
-/// average; the axis follows the average (single early episodes can be far lower).
-pub fn learning_curve(path: &Path, curve: &[CurvePoint]) -> Result<(), FigureError> {
-    let fail = draw_error(path);
-    let window = 20;
-    let average: Vec<(f64, f64)> = (0..curve.len())
+impl LabelledCurve {
+    /// A training's curve, named by what its reward measured the obstacle distance to (the
+    /// `obstacle_model` of its `policy.json` provenance: `exact` or `ellipsoid`).
+    pub fn of_training(obstacle_model: Option<&str>, points: Vec<CurvePoint>) -> Self {
+        let label = match obstacle_model {
+            Some("exact") | None => "exact box",
+            Some("ellipsoid") => "ellipsoid",
+            Some(other) => other,
+        };
+        Self {
+            label: label.to_owned(),
+            points,
+        }
+    }
+}
+
+/// Episodes averaged in a learning curve's bold line.
+const CURVE_WINDOW: usize = 20;
+
+/// The 20-episode moving average of a curve's J_n, per episode.
+fn moving_average(curve: &[CurvePoint]) -> Vec<(f64, f64)> {
+    (0..curve.len())
         .map(|i| {
-            let finite: Vec<f64> = curve[i.saturating_sub(window - 1)..=i]
+            let finite: Vec<f64> = curve[i.saturating_sub(CURVE_WINDOW - 1)..=i]
                 .iter()
                 .map(|r| r.j_n)
                 .filter(|s| s.is_finite())
@@ -245,51 +432,96 @@ pub fn learning_curve(path: &Path, curve: &[CurvePoint]) -> Result<(), FigureErr
                 finite.iter().sum::<f64>() / finite.len().max(1) as f64,
             )
         })
-        .collect();
-    let lowest = average
-        .iter()
-        .map(|(_, v)| *v)
-        .filter(|v| v.is_finite())
-        .fold(-1.0f64, f64::min)
-        * 1.1;
-    let episodes = curve.last().map_or(1, |p| p.episode + 1) as f64;
-    let root = SVGBackend::new(path, (800, 450)).into_drawing_area();
-    draw_curve(&root, curve, &average, lowest, episodes).map_err(|e| fail(&e))?;
-    root.present().map_err(|e| fail(&e))
+        .collect()
 }
 
-fn draw_curve<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    curve: &[CurvePoint],
-    average: &[(f64, f64)],
+/// The learning curves, like the paper's Fig. 4 (the exact box's and the ellipsoid's training
+/// when both are given): J_n per episode (light) and its 20-episode moving average (bold), in
+/// ×10⁴ as the tables print J_n; the axis follows the averages (single early episodes can be far
+/// lower).
+pub fn learning_curve(path: &Path, curves: &[LabelledCurve]) -> Result<(), FigureError> {
+    let fail = draw_error(path);
+    let averages: Vec<Vec<(f64, f64)>> = curves.iter().map(|c| moving_average(&c.points)).collect();
+    let lowest = averages
+        .iter()
+        .flatten()
+        .map(|(_, v)| *v / 1e4)
+        .filter(|v| v.is_finite())
+        .fold(-1e-4f64, f64::min)
+        * 1.1;
+    let episodes = curves
+        .iter()
+        .filter_map(|c| c.points.last())
+        .map(|p| p.episode + 1)
+        .max()
+        .unwrap_or(1) as f64;
+    let mut entries = Vec::new();
+    for (k, c) in curves.iter().enumerate() {
+        let colour = CURVE_COLOURS[k % CURVE_COLOURS.len()];
+        let name = if curves.len() > 1 {
+            format!("{}: ", c.label)
+        } else {
+            String::new()
+        };
+        entries.push((format!("{name}J_n per episode"), light(colour), Stroke::Solid(1)));
+        entries.push((
+            format!("{name}{CURVE_WINDOW}-episode average"),
+            colour,
+            Stroke::Solid(2),
+        ));
+    }
+    let root = SVGBackend::new(path, (WIDTH, 420)).into_drawing_area();
+    let title = match curves {
+        [one] => format!("NAF learning curve ({})", one.label),
+        _ => "NAF learning curves".to_owned(),
+    };
+    let panel = head(&root, &title, &entries).map_err(|e| fail(&e))?;
+    draw_curves(&panel, curves, &averages, lowest, episodes).map_err(|e| fail(&e))?;
+    root.present().map_err(|e| fail(&e))?;
+    drop(root);
+    export::subscripts_in(path)
+}
+
+fn draw_curves<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    curves: &[LabelledCurve],
+    averages: &[Vec<(f64, f64)>],
     lowest: f64,
     episodes: f64,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    root.fill(&WHITE)?;
-    let mut chart = ChartBuilder::on(root)
-        .caption(
-            "NAF learning curve: J_n per episode, 20-episode average",
-            ("sans-serif", 20),
-        )
-        .margin(15)
-        .x_label_area_size(40)
-        .y_label_area_size(80)
+    let mut chart = ChartBuilder::on(area)
+        .margin(8)
+        .margin_right(16)
+        .x_label_area_size(36)
+        .y_label_area_size(58)
         .build_cartesian_2d(0f64..episodes, lowest..0.0)?;
     chart
         .configure_mesh()
         .light_line_style(WHITE)
         .bold_line_style(RGBColor(225, 225, 225))
+        .label_style(("sans-serif", TEXT_PX))
+        .axis_desc_style(("sans-serif", TEXT_PX))
         .x_desc("episode")
-        .y_desc("J_n")
+        .y_desc("J_n (×10⁴)")
         .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| format!("{v:.0}"))
+        .y_label_formatter(&|v| format!("{v:.1}"))
         .draw()?;
-    let points = curve
-        .iter()
-        .filter(|r| r.j_n.is_finite() && r.j_n >= lowest)
-        .map(|r| (r.episode as f64, r.j_n));
-    chart.draw_series(LineSeries::new(points, RGBColor(230, 150, 150)))?;
-    chart.draw_series(LineSeries::new(average.iter().copied(), RED.stroke_width(2)))?;
+    for (k, curve) in curves.iter().enumerate() {
+        let colour = CURVE_COLOURS[k % CURVE_COLOURS.len()];
+        let points = curve
+            .points
+            .iter()
+            .map(|r| (r.episode as f64, r.j_n / 1e4))
+            .filter(|(_, j)| j.is_finite() && *j >= lowest);
+        chart.draw_series(LineSeries::new(points, light(colour).stroke_width(1)))?;
+    }
+    for (k, average) in averages.iter().enumerate() {
+        let colour = CURVE_COLOURS[k % CURVE_COLOURS.len()];
+        chart.draw_series(LineSeries::new(
+            average.iter().map(|(e, j)| (*e, j / 1e4)),
+            colour.stroke_width(2),
+        ))?;
+    }
     Ok(())
 }
 
@@ -297,9 +529,11 @@ fn draw_curve<DB: DrawingBackend>(
 /// its AUROC in the legend, the point at the monitor's `threshold` marked on each.
 pub fn roc(path: &Path, curves: &[(String, f64, &[super::roc::RocPoint])], threshold: f64) -> Result<(), FigureError> {
     let fail = draw_error(path);
-    let root = SVGBackend::new(path, (640, 600)).into_drawing_area();
+    let root = SVGBackend::new(path, (WIDTH, 640)).into_drawing_area();
     draw_roc(&root, curves, threshold).map_err(|e| fail(&e))?;
-    root.present().map_err(|e| fail(&e))
+    root.present().map_err(|e| fail(&e))?;
+    drop(root);
+    export::subscripts_in(path)
 }
 
 fn draw_roc<DB: DrawingBackend>(
@@ -309,7 +543,10 @@ fn draw_roc<DB: DrawingBackend>(
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(root)
-        .caption("Out-of-distribution score against set 1 states", ("sans-serif", 20))
+        .caption(
+            "Out-of-distribution score against set 1 states",
+            ("sans-serif", TITLE_PX),
+        )
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(55)
@@ -320,11 +557,12 @@ fn draw_roc<DB: DrawingBackend>(
         .bold_line_style(RGBColor(225, 225, 225))
         .x_desc("false positive rate (set 1 states flagged)")
         .y_desc("true positive rate")
-        .label_style(("sans-serif", 14))
+        .label_style(("sans-serif", TEXT_PX))
+        .axis_desc_style(("sans-serif", TEXT_PX))
         .draw()?;
     chart.draw_series(LineSeries::new([(0.0, 0.0), (1.0, 1.0)], BLACK.mix(0.3)))?;
     for (k, (name, auroc, curve)) in curves.iter().enumerate() {
-        let colour = PALETTE[k % PALETTE.len()];
+        let colour = CURVE_COLOURS[k % CURVE_COLOURS.len()];
         chart
             .draw_series(LineSeries::new(
                 curve.iter().map(|p| (p.false_positive_rate, p.true_positive_rate)),
@@ -343,7 +581,7 @@ fn draw_roc<DB: DrawingBackend>(
     }
     chart
         .configure_series_labels()
-        .label_font(("sans-serif", 14))
+        .label_font(("sans-serif", TEXT_PX))
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK.mix(0.3))
         .position(SeriesLabelPosition::LowerRight)

@@ -9,6 +9,7 @@
 
 pub mod aggregate;
 pub mod contender;
+pub mod export;
 pub mod figures;
 pub mod report;
 pub mod results;

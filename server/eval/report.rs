@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use super::aggregate::{BASE_SET, GroupStats};
+use super::export::{self, ExportError};
 use super::figures;
 use super::results::{Output, OutputError};
 use super::series::Series;
@@ -13,8 +14,33 @@ use super::stats::MeanStd;
 use super::{Contender, RANDOM_SCENE_HOME_CLEARANCE_M, Scenes, TraceSource};
 use crate::episode::FREE_SPACE_M;
 
-/// Draws every figure the output has data for into `dir`; returns their file names.
-pub fn draw_figures(dir: &Path, output: &Output) -> Result<Vec<String>, OutputError> {
+/// The figures drawn into an output directory.
+#[derive(Debug, Clone)]
+pub struct DrawnFigures {
+    /// The SVGs' file names.
+    pub svgs: Vec<String>,
+    /// Every SVG also has its PDF and PNG beside it; or why not.
+    pub print_copies: Result<(), String>,
+}
+
+impl DrawnFigures {
+    /// Every file written: each SVG, and its PDF and PNG when they were made.
+    pub fn files(&self) -> Vec<String> {
+        let with = |svg: &String| -> Vec<String> {
+            let mut files = vec![svg.clone()];
+            if self.print_copies.is_ok() {
+                let stem = svg.trim_end_matches(".svg");
+                files.extend([format!("{stem}.pdf"), format!("{stem}.png")]);
+            }
+            files
+        };
+        self.svgs.iter().flat_map(with).collect()
+    }
+}
+
+/// Draws every figure the output has data for into `dir`, each as SVG and, where the machine
+/// has a font to set its text in, as PDF and PNG beside it ([`export`]).
+pub fn draw_figures(dir: &Path, output: &Output) -> Result<DrawnFigures, OutputError> {
     let mut files = Vec::new();
     for set in output.results.plan.source.sets() {
         let series: Vec<&Series> = output.series.iter().filter(|s| s.set == set).collect();
@@ -28,12 +54,27 @@ pub fn draw_figures(dir: &Path, output: &Output) -> Result<Vec<String>, OutputEr
         figures::joint_speeds(&dir.join(&name), &set, &series)?;
         files.push(name);
     }
-    if let Some(curve) = &output.learning_curve {
+    if !output.learning_curves.is_empty() {
         let name = "learning_curve.svg".to_owned();
-        figures::learning_curve(&dir.join(&name), curve)?;
+        figures::learning_curve(&dir.join(&name), &output.learning_curves)?;
         files.push(name);
     }
-    Ok(files)
+    let mut print_copies = Ok(());
+    for svg in &files {
+        match export::print_copies(&dir.join(svg)) {
+            Ok(_) => {}
+            Err(e @ ExportError::NoFonts) => {
+                tracing::warn!("{e}");
+                print_copies = Err(e.to_string());
+                break;
+            }
+            Err(e) => return Err(OutputError::Export(e)),
+        }
+    }
+    Ok(DrawnFigures {
+        svgs: files,
+        print_copies,
+    })
 }
 
 /// ×10⁴, as the paper's tables print J_n.
@@ -49,8 +90,9 @@ fn millimetres(value: Option<f64>) -> String {
     value.map_or("–".to_owned(), |v| format!("{:.1}", v * 1e3))
 }
 
-/// The report's text; `figure_files` are the figures [`draw_figures`] wrote.
-pub fn markdown(output: &Output, figure_files: &[String]) -> String {
+/// The report's text; `figures` are what [`draw_figures`] wrote.
+pub fn markdown(output: &Output, figures: &DrawnFigures) -> String {
+    let figure_files = &figures.svgs;
     let r = &output.results;
     let mut md = String::new();
     let controllers: Vec<String> = r.plan.controllers.iter().map(|c| c.to_string()).collect();
@@ -313,6 +355,17 @@ pub fn markdown(output: &Output, figure_files: &[String]) -> String {
             md,
             "The first trajectory of each set; the step-by-step data is in `series/`.\n"
         );
+        match &figures.print_copies {
+            Ok(()) => {
+                let _ = writeln!(
+                    md,
+                    "Each figure is also beside its SVG as a PDF (vector, 7 in wide, no text under 8 pt) and a PNG (2× the SVG's pixels).\n"
+                );
+            }
+            Err(why) => {
+                let _ = writeln!(md, "PDF and PNG copies: {why}.\n");
+            }
+        }
         for f in figure_files {
             let _ = writeln!(md, "![{f}]({f})\n");
         }

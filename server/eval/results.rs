@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::Contender;
 use super::aggregate::{self, Finding, GroupStats};
-use super::figures::{self, CurvePoint};
+use super::figures::{self, LabelledCurve};
 use super::series::Series;
 use super::stats::{ComputeFigures, LatencyHistogram};
 use super::{EpisodeRow, Evaluation, Plan, Shard};
@@ -54,6 +54,8 @@ pub enum OutputError {
     Figure(#[from] figures::FigureError),
     #[error(transparent)]
     Series(#[from] super::series::SeriesError),
+    #[error("figure copies: {0}")]
+    Export(super::export::ExportError),
     #[error("cannot merge: {0}")]
     Merge(String),
 }
@@ -101,8 +103,9 @@ pub struct Output {
     pub results: Results,
     /// The first trace of every set, per controller.
     pub series: Vec<Series>,
-    /// The evaluated policy's learning curve, when it has one.
-    pub learning_curve: Option<Vec<CurvePoint>>,
+    /// The evaluated policy's learning curve, when it has one, then any other training's
+    /// compared with it (the paper's Fig. 4: the exact box's and the ellipsoid's).
+    pub learning_curves: Vec<LabelledCurve>,
 }
 
 /// Files of an output directory.
@@ -110,6 +113,24 @@ pub const RESULTS_FILE: &str = "results.json";
 pub const REPORT_FILE: &str = "report.md";
 pub const SERIES_DIR: &str = "series";
 pub const CURVE_FILE: &str = "learning_curve.csv";
+/// The learning curves' labels and files, in order (the first is [`CURVE_FILE`]).
+pub const CURVES_INDEX: &str = "learning_curves.json";
+
+/// The file of the `k`-th learning curve (from 0).
+fn curve_file(k: usize) -> String {
+    if k == 0 {
+        CURVE_FILE.to_owned()
+    } else {
+        format!("learning_curve_{}.csv", k + 1)
+    }
+}
+
+/// One entry of [`CURVES_INDEX`].
+#[derive(Debug, Serialize, Deserialize)]
+struct CurveEntry {
+    label: String,
+    file: String,
+}
 
 fn write(path: &Path, contents: &[u8]) -> Result<(), OutputError> {
     fs::write(path, contents).map_err(|e| OutputError::Write {
@@ -147,19 +168,34 @@ impl Output {
             write(&path, s.to_csv().as_bytes())?;
             written.push(path);
         }
-        if let Some(curve) = &self.learning_curve {
-            let path = dir.join(CURVE_FILE);
+        let mut index = Vec::new();
+        for (k, curve) in self.learning_curves.iter().enumerate() {
+            let file = curve_file(k);
+            let path = dir.join(&file);
             let mut text = figures::CURVE_HEADER.to_owned() + "\n";
-            for p in curve {
+            for p in &curve.points {
                 text += &(p.csv_line() + "\n");
             }
             write(&path, text.as_bytes())?;
             written.push(path);
+            index.push(CurveEntry {
+                label: curve.label.clone(),
+                file,
+            });
         }
-        let figure_files = super::report::draw_figures(dir, self)?;
-        written.extend(figure_files.iter().map(|f| dir.join(f)));
+        if !index.is_empty() {
+            let path = dir.join(CURVES_INDEX);
+            let json = serde_json::to_vec_pretty(&index).map_err(|e| OutputError::Write {
+                path: path.clone(),
+                message: e.to_string(),
+            })?;
+            write(&path, &json)?;
+            written.push(path);
+        }
+        let figures = super::report::draw_figures(dir, self)?;
+        written.extend(figures.files().iter().map(|f| dir.join(f)));
         let report_path = dir.join(REPORT_FILE);
-        write(&report_path, super::report::markdown(self, &figure_files).as_bytes())?;
+        write(&report_path, super::report::markdown(self, &figures).as_bytes())?;
         written.push(report_path);
         Ok(written)
     }
@@ -185,19 +221,40 @@ impl Output {
                 }
             }
         }
-        let curve_path = dir.join(CURVE_FILE);
-        let learning_curve = if curve_path.exists() {
-            Some(figures::parse_curve(
-                &read(&curve_path)?,
-                &curve_path.display().to_string(),
-            )?)
+        // The curves' index; an output written before it existed has one unlabelled curve.
+        let index_path = dir.join(CURVES_INDEX);
+        let index: Vec<CurveEntry> = if index_path.exists() {
+            serde_json::from_str(&read(&index_path)?).map_err(|e| OutputError::Read {
+                path: index_path.clone(),
+                message: e.to_string(),
+            })?
+        } else if dir.join(CURVE_FILE).exists() {
+            vec![CurveEntry {
+                label: "training".to_owned(),
+                file: CURVE_FILE.to_owned(),
+            }]
         } else {
-            None
+            Vec::new()
         };
+        let mut learning_curves = Vec::new();
+        for entry in index {
+            // Only a plain file name beside the index: no path out of the directory.
+            if Path::new(&entry.file).file_name() != Some(std::ffi::OsStr::new(&entry.file)) {
+                return Err(OutputError::Read {
+                    path: index_path,
+                    message: format!("`{}` is not a file name in the directory", entry.file),
+                });
+            }
+            let path = dir.join(&entry.file);
+            learning_curves.push(LabelledCurve {
+                label: entry.label,
+                points: figures::parse_curve(&read(&path)?, &path.display().to_string())?,
+            });
+        }
         Ok(Self {
             results,
             series,
-            learning_curve,
+            learning_curves,
         })
     }
 
@@ -240,7 +297,11 @@ impl Output {
         }
         let threads = parts.iter().map(|p| p.results.threads).max().unwrap_or(1);
         let wall_s = parts.iter().map(|p| p.results.wall_s).sum();
-        let learning_curve = parts.iter().find_map(|p| p.learning_curve.clone());
+        let learning_curves = parts
+            .iter()
+            .map(|p| p.learning_curves.clone())
+            .find(|c| !c.is_empty())
+            .unwrap_or_default();
         let mut all = Evaluation::default();
         for part in parts {
             all.absorb(Evaluation {
@@ -254,7 +315,7 @@ impl Output {
         Ok(Self {
             results: Results::new(plan, None, &all, threads, wall_s),
             series: all.series,
-            learning_curve,
+            learning_curves,
         })
     }
 }

@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use tokio::sync::{broadcast, watch};
 
 use crate::config::Setup;
-use crate::control::{ControllerKind, Controllers};
+use crate::control::{ControllerKind, Controllers, Rgb, lane_colours};
 use crate::link::{EstopEpoch, Halt, LinkSpec};
 use crate::record::sink::SessionRecorder;
 use crate::record::store::RecordingStore;
@@ -156,6 +156,8 @@ pub struct SessionStatus {
     pub state: SessionState,
     pub source: SourceSpec,
     pub lanes: Vec<ControllerKind>,
+    /// Each lane's colour (`#rrggbb`): its controller's, shaded for a controller's second lane.
+    pub lane_colours: Vec<Rgb>,
     pub speed: f64,
     /// Reference time within the trace (s); for live sessions, time since the session started.
     pub ref_t: f64,
@@ -538,6 +540,7 @@ impl StatusSeed {
             id: self.id,
             state: if estop { SessionState::Stopped } else { p.state },
             source: self.source.clone(),
+            lane_colours: lane_colours(&self.lanes),
             lanes: self.lanes.clone(),
             speed: p.speed,
             ref_t: p.ref_t,

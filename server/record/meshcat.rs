@@ -23,6 +23,7 @@ use tokio::sync::broadcast;
 use zeromq::{ReqSocket, Socket, SocketRecv, SocketSend, ZmqMessage};
 
 use crate::config::Setup;
+use crate::control::{ControllerKind, lane_colours};
 use crate::robot::{JointVector, Primitive};
 
 /// How long a connect or one command may take.
@@ -33,9 +34,6 @@ pub const RETRY: Duration = Duration::from_secs(5);
 
 /// Where our scene lives in meshcat's tree.
 pub const ROOT: &str = "/meshcat/shared-control";
-
-/// Lane colours (the console's, `web/src/view3d.ts`).
-const LANE_COLORS: [u32; 4] = [0xd62728, 0x1f77b4, 0x2ca02c, 0x9467bd];
 
 /// Why a meshcat command failed.
 #[derive(Debug, thiserror::Error)]
@@ -203,8 +201,10 @@ impl Meshcat {
             .await
     }
 
-    /// Draws the scene and `lanes` arms at home, replacing whatever was under [`ROOT`].
-    pub async fn draw_scene(&mut self, setup: &Setup, lanes: usize) -> Result<(), MeshcatError> {
+    /// Draws the scene and an arm at home for each lane, of these controllers and coloured by
+    /// them (as in the console), replacing whatever was under [`ROOT`].
+    pub async fn draw_scene(&mut self, setup: &Setup, controllers: &[ControllerKind]) -> Result<(), MeshcatError> {
+        let lanes = controllers.len();
         self.command("delete", ROOT, json!({})).await?;
         if let Some(table) = setup.scene.table {
             let slab = Isometry3::translation(0.3, 0.0, table.height - 0.01).to_homogeneous();
@@ -238,8 +238,9 @@ impl Meshcat {
             &Matrix4::new_scaling(0.015),
         );
         self.set_object(&format!("{ROOT}/reference"), dot).await?;
-        for lane in 0..lanes {
-            let color = LANE_COLORS[lane % LANE_COLORS.len()];
+        for (lane, colour) in lane_colours(controllers).into_iter().enumerate() {
+            let [r, g, b] = colour.0;
+            let color = u32::from_be_bytes([0, r, g, b]);
             for (i, visual) in setup.arm.visual_shapes().iter().enumerate() {
                 let shape = &visual.shape;
                 let (geometry, convention) = primitive(shape.primitive);
@@ -296,6 +297,7 @@ struct FrameSession {
 
 #[derive(Deserialize)]
 struct FrameLane {
+    controller: ControllerKind,
     q: JointVector,
 }
 
@@ -303,7 +305,7 @@ struct FrameLane {
 /// `setup` gives the console's current setup (the scene may be replaced while it runs).
 pub async fn mirror(url: String, setup: impl Fn() -> Setup + Send, mut frames: broadcast::Receiver<Arc<str>>) {
     let mut connection: Option<Meshcat> = None;
-    let mut drawn: Option<(u64, usize)> = None;
+    let mut drawn: Option<(u64, Vec<ControllerKind>)> = None;
     let mut next_attempt = tokio::time::Instant::now();
     let mut warned = false;
     loop {
@@ -342,10 +344,12 @@ pub async fn mirror(url: String, setup: impl Fn() -> Setup + Send, mut frames: b
         let Some(meshcat) = connection.as_mut() else { continue };
         let setup = setup();
         let lanes: Vec<JointVector> = frame.lanes.iter().map(|l| l.q).collect();
+        let controllers: Vec<ControllerKind> = frame.lanes.iter().map(|l| l.controller).collect();
         let mut result = Ok(());
-        if drawn != Some((session.id, lanes.len())) {
-            result = meshcat.draw_scene(&setup, lanes.len()).await;
-            drawn = Some((session.id, lanes.len()));
+        let scene = (session.id, controllers);
+        if drawn.as_ref() != Some(&scene) {
+            result = meshcat.draw_scene(&setup, &scene.1).await;
+            drawn = Some(scene);
         }
         if result.is_ok() {
             result = meshcat.draw_tick(&setup, &lanes, p_d).await;

@@ -232,7 +232,7 @@ fn run_plan(plan: &Plan, shard: Option<Shard>, setup: &Setup, controllers: &Cont
     let output = Output {
         results: Results::new(plan.clone(), shard, &evaluation, 1, 1.0),
         series: evaluation.series,
-        learning_curve: None,
+        learning_curves: Vec::new(),
     };
     output.write(dir).expect("output written");
     Output::read(dir).expect("output reads back")
@@ -294,6 +294,11 @@ fn eval_command_writes_every_table_and_figure() {
         "20",
         "--out",
         &out.display().to_string(),
+        "--compare-curve",
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("urdf/naf-policy-scene")
+            .display()
+            .to_string(),
         "--json",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -319,13 +324,39 @@ fn eval_command_writes_every_table_and_figure() {
             let svg = std::fs::read_to_string(out.join(&figure)).expect("figure written");
             assert!(svg.contains("<svg") && svg.contains("<polyline"), "{figure} has lines");
             assert!(report.contains(&format!("]({figure})")), "report links {figure}");
+            printable(&out.join(&figure));
         }
+        let tracking = std::fs::read_to_string(out.join(format!("tracking_{set}.svg"))).expect("figure");
+        // Fig. 7's overlay: every controller in one panel per axis, named as the paper does.
+        for label in ["DRL p<tspan", "MPC p<tspan", "direct p<tspan"] {
+            assert!(tracking.contains(label), "tracking_{set}.svg lacks {label}");
+        }
+        assert!(
+            !tracking.contains(" — "),
+            "tracking_{set}.svg still titles panels per controller"
+        );
         for controller in ["drl", "mpc", "direct"] {
             assert!(out.join("series").join(format!("{set}_{controller}.csv")).exists());
             assert!(report.contains(&format!("| {set} | {controller} |")));
         }
     }
     assert!(out.join("learning_curve.svg").exists() && report.contains("](learning_curve.svg)"));
+    printable(&out.join("learning_curve.svg"));
+    assert!(report.contains("also beside its SVG as a PDF"), "{report}");
+    // Both trainings' curves, as Fig. 4 compares them, each with its legend entry.
+    let curve = std::fs::read_to_string(out.join("learning_curve.svg")).expect("curve");
+    for label in [
+        "exact box: J",
+        "exact box (naf-policy-scene): J",
+        "20-episode average",
+        "×10⁴",
+    ] {
+        assert!(curve.contains(label), "learning_curve.svg lacks {label}");
+    }
+    let read = Output::read(&out).expect("output read back");
+    let labels: Vec<&str> = read.learning_curves.iter().map(|c| c.label.as_str()).collect();
+    assert_eq!(labels, ["exact box", "exact box (naf-policy-scene)"]);
+    assert!(read.learning_curves.iter().all(|c| c.points.len() >= 100));
     let results: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).expect("results.json")).expect("JSON");
     let episodes = results["episodes"].as_array().expect("episodes");
@@ -533,4 +564,65 @@ fn training_writes_the_same_policy_alone_and_on_a_loaded_machine() {
         train("loaded")
     };
     assert!(alone == loaded, "the policy depends on the machine's load");
+}
+
+/// A figure that prints as it is at a paper's 7 in width: no text under 8 pt there, real
+/// subscripts, and its PDF (7 in wide) and PNG (twice its pixels) beside it.
+fn printable(svg_path: &Path) {
+    use shared_control::eval::figures::{PX_PER_INCH, WIDTH};
+    let svg = std::fs::read_to_string(svg_path).expect("svg");
+    let name = svg_path.display();
+    assert!(
+        svg.contains(&format!(r#"width="{WIDTH}""#)),
+        "{name} is not {WIDTH} px wide"
+    );
+    let sizes: Vec<f64> = svg
+        .split("font-size=\"")
+        .skip(1)
+        .filter_map(|rest| rest.split('"').next())
+        .filter(|size| !size.ends_with('%'))
+        .map(|size| size.trim_end_matches("px").parse().expect("a font size"))
+        .collect();
+    assert!(!sizes.is_empty(), "{name} has no text");
+    let smallest_pt = sizes.iter().copied().fold(f64::INFINITY, f64::min) * 72.0 / f64::from(PX_PER_INCH);
+    assert!(smallest_pt >= 8.0, "{name}: text of {smallest_pt:.1} pt at 7 in");
+    assert!(
+        svg.contains(r#"<tspan baseline-shift="sub""#)
+            && ["p_d", "p_e", "q̇_d", "J_n"].iter().all(|raw| !svg.contains(raw)),
+        "{name}: p_d without a subscript"
+    );
+    let pdf = std::fs::read(svg_path.with_extension("pdf")).expect("pdf beside the svg");
+    assert!(pdf.starts_with(b"%PDF-"), "{name}: not a PDF");
+    let text = String::from_utf8_lossy(&pdf);
+    let page_width: f64 = text
+        .split("/MediaBox [0 0 ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|w| w.parse().ok())
+        .expect("a MediaBox");
+    assert!(
+        (page_width - 504.0).abs() < 0.01,
+        "{name}: the PDF is {page_width} pt wide, not 7 in (504 pt)"
+    );
+    assert!(
+        text.contains("/FontFile2") || text.contains("/FontFile3"),
+        "{name}: the PDF embeds no font (its text would be lost)"
+    );
+    let png = std::fs::read(svg_path.with_extension("png")).expect("png beside the svg");
+    assert!(png.starts_with(b"\x89PNG"), "{name}: not a PNG");
+    let width = u32::from_be_bytes([png[16], png[17], png[18], png[19]]);
+    assert_eq!(width, 2 * WIDTH, "{name}: the PNG is {width} px wide");
+}
+
+#[test]
+fn figure_text_gets_real_subscripts_but_tags_do_not() {
+    use shared_control::eval::export::subscripts;
+    assert_eq!(
+        subscripts(r#"<text id="a_b">p_d and q̇_d, J_n</text>"#),
+        r#"<text id="a_b">p<tspan baseline-shift="sub" font-size="75%">d</tspan> and q̇<tspan baseline-shift="sub" font-size="75%">d</tspan>, J<tspan baseline-shift="sub" font-size="75%">n</tspan></text>"#
+    );
+    assert_eq!(
+        subscripts("<text>snake _case 3_4</text>"),
+        "<text>snake _case 3_4</text>"
+    );
 }

@@ -2,8 +2,9 @@
 
 Run by .ci/run. Checks that:
 1. the console mirrors the scene (table, box, its ellipsoid, the reference) and both lanes' arms
-   into meshcat's scene tree, as meshcat itself reports it (`get_scene`), and that the arms'
-   transforms change as the session plays;
+   into meshcat's scene tree, as meshcat itself reports it (`get_scene`), each arm in its
+   controller's colour (`GET /api/controllers`), and that the arms' transforms change as the
+   session plays;
 2. when the meshcat server dies, the console goes on ticking (a warning, no stall);
 3. a console started with no meshcat server listening serves normally.
 
@@ -104,6 +105,12 @@ def main(binary):
             visuals = [p for p in objects if p.startswith(f"{ROOT}/lanes/{lane}/links/")]
             assert len(visuals) >= 6, (lane, visuals)
         assert ("set_object", f"{ROOT}/lanes/2/links/wrist_3_link/visual_0") not in first
+        # Each arm in its controller's colour, as in the console and the recordings (DRL blue,
+        # MPC green), whatever lane it runs in.
+        controllers = {c["name"]: c["colour"] for c in request(f"{base}/api/controllers")}
+        for lane, controller in [(0, "drl"), (1, "mpc")]:
+            drawn = first[("set_object", f"{ROOT}/lanes/{lane}/links/upper_arm_link/visual_0")]["object"]["materials"][0]["color"]
+            assert f"#{drawn:06x}" == controllers[controller], (lane, controller, hex(drawn), controllers)
         wrist = ("set_transform", f"{ROOT}/lanes/0/links/wrist_3_link")
         assert wrist in first, sorted(p for k, p in first if k == "set_transform")[:10]
         assert len(first[wrist]["matrix"]) == 16

@@ -31,7 +31,7 @@ import type {
 } from "./protocol";
 import { SceneEditor } from "./scene_editor";
 import { Summary } from "./summary";
-import { type CameraPreset, LANE_COLOURS, View3d } from "./view3d";
+import { type CameraPreset, View3d } from "./view3d";
 
 const KEY_STEP_M = 0.01;
 const GAMEPAD_SPEED_M_S = 0.25;
@@ -229,8 +229,11 @@ class Console {
         if (c.name === initial) option.selected = true;
         select.append(option);
       }
+      // The swatch shows the colour the chosen controller is drawn in.
       const swatch = element("span", { class: "swatch" });
-      swatch.style.background = LANE_COLOURS[i];
+      const paint = () => (swatch.style.background = controllers.find((c) => c.name === select.value)?.colour ?? "transparent");
+      select.addEventListener("change", paint);
+      paint();
       const shield = element("input", {
         type: "checkbox",
         id: `lane-${i}-shield`,
@@ -478,7 +481,11 @@ class Console {
 
   /// The form shows the running session, as found on first load.
   private fillForm(status: SessionStatus) {
-    this.laneInputs.forEach((select, i) => (select.value = status.lanes[i] ?? ""));
+    this.laneInputs.forEach((select, i) => {
+      select.value = status.lanes[i] ?? "";
+      // Repaints its swatch.
+      select.dispatchEvent(new Event("change"));
+    });
     if (status.source.kind === "live") this.liveRadio.checked = true;
     else {
       this.traceRadio.checked = true;
@@ -502,10 +509,10 @@ class Console {
     this.session = status;
     this.lanes = status.lanes;
     this.target = null;
-    this.view.setLanes(status.lanes.length);
+    this.view.setLanes(status.lane_colours);
     this.view.clearTrails();
-    this.summary.reset(status.lanes.length);
-    this.plots.reset(status.lanes);
+    this.summary.reset(status.lane_colours);
+    this.plots.reset(status.lanes, status.lane_colours);
     this.seek.max = String(status.duration_s ?? 40);
     this.updateTeleop();
     void this.refreshRecordings();

@@ -11,7 +11,6 @@ import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
 import { button, download, element } from "./dom";
 import type { TickFrame } from "./protocol";
-import { LANE_COLOURS } from "./view3d";
 
 /// Axis labels that keep their sign and stay short: 1.2k, −35k, 0.004.
 export function axisLabel(v: number): string {
@@ -70,7 +69,7 @@ export class Plots {
   }
 
   /// New charts for these lanes' controllers.
-  reset(lanes: string[]) {
+  reset(lanes: string[], colours: string[]) {
     this.lastT = -Infinity;
     for (const c of this.charts) c.plot.destroy();
     this.charts = [];
@@ -78,7 +77,7 @@ export class Plots {
     this.points = 0;
     const laneSeries = lanes.map((name, i) => ({
       label: `${i + 1}: ${name}`,
-      stroke: LANE_COLOURS[i % LANE_COLOURS.length],
+      stroke: colours[i],
       width: 1.5,
     }));
     const shared: [string, (f: TickFrame, lane: number) => number | null, boolean?][] = [

@@ -84,6 +84,8 @@ export interface SessionStatus {
   state: "playing" | "paused" | "finished" | "stopped";
   source: Source;
   lanes: string[];
+  /** Each lane's colour (`#rrggbb`): its controller's, shaded for a controller's second lane. */
+  lane_colours: string[];
   speed: number;
   ref_t: number;
   duration_s: number | null;
@@ -187,7 +189,11 @@ export interface Model {
 
 export interface Controller {
   name: string;
+  /** As figures name it ("DRL", "MPC"). */
+  label: string;
   description: string;
+  /** The colour it is drawn in everywhere (`#rrggbb`). */
+  colour: string;
 }
 
 export interface RecordingInfo {

@@ -3,7 +3,6 @@
 
 import { button, download, element } from "./dom";
 import type { LaneFrame, TickFrame, Vec3 } from "./protocol";
-import { LANE_COLOURS } from "./view3d";
 
 const HEADERS = ["lane", "show", "J_n", "Ĵ_n", "contacts", "min d_O", "RMSE", "compute mean / max"];
 
@@ -48,6 +47,7 @@ export class Summary {
   private readonly body = element("tbody", { id: "summary" });
   private readonly readout = element("div", { id: "readout" });
   private visible: boolean[] = [];
+  private colours: string[] = [];
   private last: TickFrame | null = null;
   /// Called when a lane is shown or hidden.
   onVisibility: (visible: boolean[]) => void = () => {};
@@ -76,8 +76,10 @@ export class Summary {
     );
   }
 
-  reset(lanes: number) {
-    this.visible = Array.from({ length: lanes }, () => true);
+  /// A new session whose lanes have these colours.
+  reset(colours: string[]) {
+    this.colours = colours;
+    this.visible = colours.map(() => true);
     this.last = null;
     this.body.replaceChildren();
   }
@@ -103,7 +105,7 @@ export class Summary {
           { "data-lane": String(i), "data-q": l.q.map((v) => v.toFixed(4)).join(",") },
           element(
             "td",
-            { style: `color:${LANE_COLOURS[i % LANE_COLOURS.length]}` },
+            { style: `color:${this.colours[i] ?? "inherit"}` },
             `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`,
             ...watchBadges(l, i),
           ),

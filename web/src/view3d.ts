@@ -14,8 +14,8 @@ import { TransformControls } from "three/examples/jsm/controls/TransformControls
 import URDFLoader, { URDFRobot } from "urdf-loader";
 import type { Model, Scene, Vec3 } from "./protocol";
 
-/// Lane colours: none of them red or orange, the contact and near-contact glows.
-export const LANE_COLOURS = ["#1f77b4", "#2ca02c", "#9467bd", "#8c564b"];
+/// Lanes are drawn in their controllers' colours, which the server gives (`lane_colours` of a
+/// session's status): none of them red or orange, the contact and near-contact glows.
 const CONTACT_GLOW = "#ff0000";
 const NEAR_GLOW = "#ff8c00";
 const JOINTS = [
@@ -370,14 +370,15 @@ export class View3d {
     this.onSceneEdited(scene);
   }
 
-  /// One arm per lane, coloured by lane.
-  setLanes(count: number) {
+  /// One arm per lane, each in its lane's colour (its controller's).
+  setLanes(colours: string[]) {
+    const count = colours.length;
     this.dirty = true;
     for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line, arm.constraining);
     this.arms.length = 0;
     const loader = new URDFLoader();
     for (let lane = 0; lane < count; lane++) {
-      const colour = LANE_COLOURS[lane % LANE_COLOURS.length];
+      const colour = colours[lane];
       const robot = loader.parse(this.urdfText);
       const materials: THREE.MeshStandardMaterial[] = [];
       robot.traverse((o) => {
