@@ -75,6 +75,17 @@ try {
     const off = Math.max(...lane.q.map((v, i) => Math.abs(v - model.home[i])));
     assert.ok(off < 1e-6, `an arm moved ${off} rad when the page opened`);
   }
+  // Every arm is drawn in its controller's colour, the one the recordings, the meshcat mirror
+  // and the figures use; the lane's swatch in the form shows it too.
+  const controllers = await (await fetch(`${url}/api/controllers`)).json();
+  const colourOf = Object.fromEntries(controllers.map((c) => [c.name, c.colour]));
+  assert.deepEqual(opened.drawn.colours, opened.session.lane_colours, "arms drawn in the lanes' colours");
+  opened.session.lanes.forEach((lane, i) => {
+    if (opened.session.lanes.indexOf(lane) === i) assert.equal(opened.session.lane_colours[i], colourOf[lane], `lane ${i + 1} (${lane})`);
+  });
+  const swatch = await page.evaluate(() => getComputedStyle(document.querySelector("#lane-0").parentElement.querySelector(".swatch")).backgroundColor);
+  const [r, g, b] = [1, 3, 5].map((k) => parseInt(colourOf.drl.slice(k, k + 2), 16));
+  assert.equal(swatch, `rgb(${r}, ${g}, ${b})`, "lane 1's swatch shows DRL's colour");
   // The form shows the running session.
   assert.ok(await page.isChecked("#source-live"), "the form shows the running live session");
   assert.equal(await page.inputValue("#lane-0"), "drl");

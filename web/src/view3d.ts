@@ -93,6 +93,8 @@ export interface Drawn {
   table: number | null;
   boxes: { name: string; center: Vec3; size: Vec3 }[];
   visible: boolean[];
+  /** Per lane, the colour its arm is drawn in (`#rrggbb`). */
+  colours: string[];
 }
 
 function triple(v: THREE.Vector3): Vec3 {
@@ -501,6 +503,7 @@ export class View3d {
         };
       }),
       visible: this.arms.map((a) => a.holder.visible),
+      colours: this.arms.map((a) => `#${a.materials[0]?.color.getHexString() ?? ""}`),
     };
   }
 
