@@ -109,7 +109,8 @@ def main(binary):
         # MPC green), whatever lane it runs in.
         controllers = {c["name"]: c["colour"] for c in request(f"{base}/api/controllers")}
         for lane, controller in [(0, "drl"), (1, "mpc")]:
-            drawn = first[("set_object", f"{ROOT}/lanes/{lane}/links/upper_arm_link/visual_0")]["object"]["materials"][0]["color"]
+            upper_arm = next(v for (kind, path), v in first.items() if kind == "set_object" and path.startswith(f"{ROOT}/lanes/{lane}/links/upper_arm_link/visual_"))
+            drawn = upper_arm["object"]["materials"][0]["color"]
             assert f"#{drawn:06x}" == controllers[controller], (lane, controller, hex(drawn), controllers)
         wrist = ("set_transform", f"{ROOT}/lanes/0/links/wrist_3_link")
         assert wrist in first, sorted(p for k, p in first if k == "set_transform")[:10]
