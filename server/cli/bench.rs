@@ -83,7 +83,7 @@ fn bench_drl(args: &DrlBenchArgs) -> Result<()> {
         &PolicyDirs::default(),
         &synth::generate(TraceSet::Set1, 7, 0, 40.0),
     )?;
-    let mut controller = NafController::new(load_policy(args.policy.as_deref())?);
+    let mut controller = NafController::new(load_policy(args.policy.as_deref())?, setup.arm.clone());
     let observations: Vec<Observation<'_>> = log
         .steps
         .iter()

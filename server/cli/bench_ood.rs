@@ -176,7 +176,7 @@ pub fn run(args: &OodBenchArgs) -> Result<()> {
             policy
                 .config()
                 .features
-                .write(&step.q, &step.p_e, &step.p_d, &setup.scene, &mut features);
+                .write(&setup.arm, &step.q, &step.p_e, &step.p_d, &setup.scene, &mut features);
             states.push(features.clone());
         },
     )?;

@@ -10,6 +10,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
+use shared_control::control::naf::features::FeatureLayout;
 use shared_control::control::naf::trainer::STATE_PART;
 use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
@@ -36,6 +37,12 @@ pub struct TrainArgs {
     /// the scene features (the `drl-scene` policy).
     #[arg(long, value_enum, default_value_t = ScenesArg::Setup)]
     pub scenes: ScenesArg,
+    /// What the policy sees (default: `paper` with `--scenes setup`, `scene` with `varied`):
+    /// `links` adds, for seven points along the arm (the joints from the shoulder lift on, the
+    /// middles of the upper arm and the forearm), the distance to the nearest box and the
+    /// direction away from it.
+    #[arg(long, value_enum)]
+    pub features: Option<FeaturesArg>,
     /// Learning reward less this for every step in contact (default: `[naf] contact_penalty`).
     #[arg(long, value_name = "P")]
     pub contact_penalty: Option<f64>,
@@ -52,6 +59,13 @@ pub struct TrainArgs {
 pub enum ScenesArg {
     Setup,
     Varied,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FeaturesArg {
+    Paper,
+    Scene,
+    Links,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -81,6 +95,13 @@ pub fn run(args: &TrainArgs) -> Result<()> {
         ScenesArg::Varied => TrainingScenes::Varied,
     };
     let mut env = ArmEnvironment::with_scenes(setup.clone(), args.seed, scenes);
+    if let Some(features) = args.features {
+        env = env.with_features(match features {
+            FeaturesArg::Paper => FeatureLayout::Paper,
+            FeaturesArg::Scene => FeatureLayout::Scene,
+            FeaturesArg::Links => FeatureLayout::Links,
+        });
+    }
     let mut trainer = Trainer::new(&env, params, args.seed).with_split(std::sync::Arc::new(TwoCores));
     tracing::info!(samples = env.training_samples(), "training set generated");
     // A checkpoint in the output directory means: continue that run.

@@ -21,7 +21,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::naf::{NafController, Policy};
+use super::naf::NafController;
 use super::{Controller, InCharge, Mpc, Observation, Watch};
 use crate::checks::{OutOfRange, within};
 use crate::robot::JointVector;
@@ -88,10 +88,10 @@ pub struct Hybrid {
 impl Hybrid {
     /// The hybrid of `policy` (with its monitor) and `mpc`, ticked every `period` seconds, the
     /// command changing by at most `acceleration` · period per tick at a hand-back.
-    pub fn new(policy: Policy, mpc: Mpc, params: HybridParams, acceleration: JointVector, period: f64) -> Self {
-        let threshold = policy.monitor().map(|m| m.threshold());
+    pub fn new(policy: NafController, mpc: Mpc, params: HybridParams, acceleration: JointVector, period: f64) -> Self {
+        let threshold = policy.policy().monitor().map(|m| m.threshold());
         Self {
-            policy: NafController::new(policy),
+            policy,
             mpc,
             params,
             step: acceleration * period,

@@ -147,8 +147,10 @@ impl ControllerKind {
     /// controllers deploy; in real time the MPC's QP gets its wall-clock budget.
     pub fn build(self, plant: &Plant, policies: &Policies, timing: Timing) -> Box<dyn Controller> {
         match (self, timing) {
-            (ControllerKind::Drl, _) => Box::new(NafController::new(policies.paper.clone())),
-            (ControllerKind::DrlScene, _) => Box::new(NafController::new(policies.scene.clone()).named("drl-scene")),
+            (ControllerKind::Drl, _) => Box::new(NafController::new(policies.paper.clone(), plant.arm.clone())),
+            (ControllerKind::DrlScene, _) => {
+                Box::new(NafController::new(policies.scene.clone(), plant.arm.clone()).named("drl-scene"))
+            }
             (ControllerKind::Mpc, Timing::Offline) => Box::new(plant.mpc()),
             (ControllerKind::Mpc, Timing::RealTime) => Box::new(plant.mpc().with_time_budget()),
             (ControllerKind::Direct, _) => Box::new(plant.direct()),
@@ -158,7 +160,7 @@ impl ControllerKind {
                     Timing::RealTime => plant.mpc().with_time_budget(),
                 };
                 Box::new(Hybrid::new(
-                    policies.paper.clone(),
+                    NafController::new(policies.paper.clone(), plant.arm.clone()),
                     mpc,
                     plant.hybrid,
                     plant.arm.limits().acceleration,

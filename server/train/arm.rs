@@ -51,6 +51,9 @@ const SCENE_SALT: u64 = 0x7472_6169_6e73_6365;
 pub struct ArmEnvironment {
     setup: Setup,
     scenes: TrainingScenes,
+    /// What the policy sees: by default the paper's features in the setup's scene, the `scene`
+    /// features in varied scenes.
+    layout: FeatureLayout,
     seed: u64,
     traces: Vec<Trace>,
     rng: ChaCha8Rng,
@@ -70,17 +73,23 @@ impl ArmEnvironment {
         Self {
             setup,
             scenes,
+            layout: match scenes {
+                TrainingScenes::Setup => FeatureLayout::Paper,
+                TrainingScenes::Varied => FeatureLayout::Scene,
+            },
             seed,
             traces,
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x6172_6d65_6e76),
         }
     }
 
+    /// The same environment, its policy seeing `layout`.
+    pub fn with_features(self, layout: FeatureLayout) -> Self {
+        Self { layout, ..self }
+    }
+
     fn layout(&self) -> FeatureLayout {
-        match self.scenes {
-            TrainingScenes::Setup => FeatureLayout::Paper,
-            TrainingScenes::Varied => FeatureLayout::Scene,
-        }
+        self.layout
     }
 
     /// The setup episode `index` runs in.
@@ -132,6 +141,7 @@ impl ArmEnvironment {
 /// observation the loop showed it: the x_t of the transitions learnt from.
 struct Exploring<'a> {
     act: &'a mut (dyn FnMut(&[f32]) -> Vec<f32> + Send),
+    arm: &'a crate::robot::Arm,
     layout: FeatureLayout,
     seen: Vec<Vec<f32>>,
 }
@@ -143,7 +153,7 @@ impl Controller for Exploring<'_> {
     fn reset(&mut self) {}
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
         let mut x = Vec::with_capacity(self.layout.width());
-        self.layout.of_observation(obs, &mut x);
+        self.layout.of_observation(self.arm, obs, &mut x);
         let u = (self.act)(&x);
         self.seen.push(x);
         JointVector::from_iterator(u.iter().map(|v| f64::from(*v)))
@@ -211,8 +221,10 @@ impl Environment for ArmEnvironment {
             taken.push((row.qd.iter().map(|v| *v as f32).collect(), learnt as f32));
             last_reached = Some((row.q, row.p_e, row.p_d, row.t));
         };
+        let arm = setup.arm.clone();
         let mut controller = Exploring {
             act,
+            arm: &arm,
             layout,
             seen: Vec::with_capacity(steps + 1),
         };
@@ -228,7 +240,7 @@ impl Environment for ArmEnvironment {
         // steps').
         seen.extend(last_reached.map(|(q, p_e, p_d, t)| {
             let mut x = Vec::with_capacity(layout.width());
-            layout.write(&q, &p_e, &p_d, &setup.scene.at(t), &mut x);
+            layout.write(&setup.arm, &q, &p_e, &p_d, &setup.scene.at(t), &mut x);
             x
         }));
         let transitions = taken

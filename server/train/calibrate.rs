@@ -19,11 +19,12 @@ const CALIBRATION_SALT: u64 = 0x6f6f_645f_6361_6c69;
 /// `policy` with a monitor calibrated on `setup.params.ood.episodes` episodes from `seed`.
 pub fn calibrate(setup: &Setup, policy: Policy, seed: u64) -> Result<Policy, MonitorError> {
     let params = setup.params.ood;
-    let scenes = match policy.config().features {
+    let layout = policy.config().features;
+    let scenes = match layout {
         FeatureLayout::Paper => TrainingScenes::Setup,
-        FeatureLayout::Scene => TrainingScenes::Varied,
+        FeatureLayout::Scene | FeatureLayout::Links => TrainingScenes::Varied,
     };
-    let mut env = ArmEnvironment::with_scenes(setup.clone(), seed ^ CALIBRATION_SALT, scenes);
+    let mut env = ArmEnvironment::with_scenes(setup.clone(), seed ^ CALIBRATION_SALT, scenes).with_features(layout);
     let mut actor = policy.clone();
     let mut action = vec![0.0; policy.config().action_limit.len()];
     let (mut fit, mut held_out) = (Vec::new(), Vec::new());

@@ -29,7 +29,7 @@ fn play(s: &Setup, controller: &mut dyn Controller, set: TraceSet) -> EpisodeLog
 fn hybrid_of(s: &Setup, policy: Policy) -> Hybrid {
     let plant = s.plant();
     Hybrid::new(
-        policy,
+        NafController::new(policy, plant.arm.clone()),
         plant.mpc(),
         plant.hybrid,
         plant.arm.limits().acceleration,
@@ -144,7 +144,7 @@ fn a_policy_without_a_monitor_shows_no_score_and_the_hybrid_over_it_runs_the_mpc
     assert!(shipped.monitor().is_some(), "the shipped policy carries its monitor");
     let bare = Policy::new(shipped.config().clone(), shipped.layers().to_vec());
     assert!(bare.monitor().is_none() && bare.config().ood.is_none());
-    let mut drl = NafController::new(bare.clone());
+    let mut drl = NafController::new(bare.clone(), s.arm.clone());
     let log = play(&s, &mut drl, TraceSet::Set1);
     assert!(
         log.steps

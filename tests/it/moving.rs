@@ -4,7 +4,7 @@
 //! the arm's path.
 
 use nalgebra::{Point3, Vector3};
-use shared_control::control::naf::features::{BOX_SLOTS, FeatureLayout};
+use shared_control::control::naf::features::{ARM_POINTS, BOX_SLOTS, FeatureLayout};
 use shared_control::control::{Controller, ControllerKind, Observation};
 use shared_control::episode::{self, Episode};
 use shared_control::eval::{Scenes, TraceId};
@@ -200,7 +200,7 @@ fn the_scene_features_hold_the_nearest_boxes_first_and_empty_slots_normalise_to_
         Vector3::repeat(0.1),
     ));
     let mut x = Vec::new();
-    layout.write(&s.params.episode.home, &p_e, &p_e, &scene, &mut x);
+    layout.write(&s.arm, &s.params.episode.home, &p_e, &p_e, &scene, &mut x);
     assert_eq!(x.len(), layout.width());
     let slot = |k: usize| &x[15 + 13 * k..15 + 13 * (k + 1)];
     // Nearest first: the box 10 cm under the tool, with its offset to the tool.
@@ -223,7 +223,7 @@ fn the_scene_features_hold_the_nearest_boxes_first_and_empty_slots_normalise_to_
         table: scene.table,
         boxes: vec![scene.boxes[2].clone()],
     };
-    layout.write(&s.params.episode.home, &p_e, &p_e, &one, &mut x);
+    layout.write(&s.arm, &s.params.episode.home, &p_e, &p_e, &one, &mut x);
     let normalised: Vec<f32> = x.iter().zip(&mean).zip(&scale).map(|((v, m), s)| (v - m) / s).collect();
     assert!(normalised[15 + 13..].iter().all(|v| v.abs() < 1e-6), "{normalised:?}");
 }
@@ -306,4 +306,59 @@ fn a_box_that_turns_back_does_not_catch_the_shielded_baseline() {
             figures.min_h_m
         );
     }
+}
+
+#[test]
+fn the_links_features_hold_how_near_each_part_of_the_arm_is_to_a_box() {
+    let s = setup();
+    let layout = FeatureLayout::Links;
+    let (mean, scale) = layout.normalisation(&s.params.episode.home);
+    assert_eq!((mean.len(), scale.len()), (layout.width(), layout.width()));
+    assert_eq!(layout.width(), FeatureLayout::Scene.width() + 4 * ARM_POINTS);
+    let q = s.params.episode.home;
+    let p_e = s.arm.tool_position(&q);
+    let points_of = |x: &[f32]| -> Vec<(f32, [f32; 3])> {
+        x[FeatureLayout::Scene.width()..]
+            .chunks(4)
+            .map(|c| (c[0], [c[1], c[2], c[3]]))
+            .collect()
+    };
+    // No box: every point as far as the range, no direction.
+    let empty = Scene {
+        table: s.scene.table,
+        boxes: Vec::new(),
+    };
+    let mut x = Vec::new();
+    layout.write(&s.arm, &q, &p_e, &p_e, &empty, &mut x);
+    assert_eq!(x.len(), layout.width());
+    assert!(
+        points_of(&x)
+            .iter()
+            .all(|(d, n)| (*d - 0.3).abs() < 1e-6 && *n == [0.0; 3])
+    );
+    // A 4 cm cube whose lower face is 5 cm above the elbow: the elbow's point sees it 5 cm
+    // away, the direction pointing from the box to the elbow; the scene features are the
+    // `scene` layout's.
+    let pose = s.arm.pose(&q);
+    let elbow = s.arm.joint_axis(&pose, 2).0;
+    let near = Scene {
+        table: s.scene.table,
+        boxes: vec![BoxObstacle::fixed(
+            "near",
+            elbow + Vector3::new(0.0, 0.0, 0.07),
+            Vector3::repeat(0.04),
+        )],
+    };
+    layout.write(&s.arm, &q, &p_e, &p_e, &near, &mut x);
+    let mut scene_only = Vec::new();
+    FeatureLayout::Scene.write(&s.arm, &q, &p_e, &p_e, &near, &mut scene_only);
+    assert_eq!(&x[..scene_only.len()], &scene_only[..]);
+    let points = points_of(&x);
+    let (d, n) = points[1];
+    assert!((d - 0.05).abs() < 1e-4, "the elbow is {d} m from the box");
+    assert!((n[2] + 1.0).abs() < 1e-4, "away from the box is down: {n:?}");
+    assert!(
+        points.iter().all(|(other, _)| *other >= d - 1e-6),
+        "the elbow is the nearest point: {points:?}"
+    );
 }

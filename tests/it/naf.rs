@@ -217,7 +217,7 @@ fn the_shipped_policy_loads_and_drives_within_limits() {
             .as_str()
             .is_some_and(|c| c.contains("train"))
     );
-    let mut controller = shared_control::control::naf::NafController::new(policy);
+    let mut controller = shared_control::control::naf::NafController::new(policy, s.arm.clone());
     let log = shared_control::episode::run(
         &s,
         &crate::common::through_box_trace(),
@@ -241,7 +241,8 @@ fn the_shipped_policy_never_touches_what_direct_hits_on_twenty_set1_traces_and_b
     let (mut drl, mut direct, mut collisions, mut direct_collisions) = (0.0, 0.0, 0, 0);
     for i in 0..20 {
         let trace = synth::generate(TraceSet::Set1, 2026, i, 40.0);
-        let mut naf = shared_control::control::naf::NafController::new(load_policy(None).expect("loads"));
+        let mut naf =
+            shared_control::control::naf::NafController::new(load_policy(None).expect("loads"), s.arm.clone());
         let log =
             shared_control::episode::run(&s, &trace, &mut naf, &mut SimLink::at_home(&s.arm_setup()), &mut |_| {})
                 .expect("runs");

@@ -10,6 +10,10 @@
 //!   box's centre, half-extents and velocity, and the offset from its nearest point to the tool.
 //!   Empty slots hold the normalisation's means (they normalise to zeros, flag 0). What the
 //!   scene-aware policy (issue 20) is trained on: random scenes, some moving.
+//! - `links` (`scene`'s 54 + 7 × 4 numbers): also, for [`ARM_POINTS`] points along the arm (the
+//!   joints from the shoulder lift to the last wrist, and the middles of the upper arm and the
+//!   forearm), the distance to the nearest box and the direction away from it: most contacts of a
+//!   policy that sees only the tool's offsets are the elbow's and the wrists'.
 //!
 //! Normalised with fixed statistics stored with the policy ([`normalisation`]).
 
@@ -17,7 +21,7 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::control::Observation;
-use crate::robot::JointVector;
+use crate::robot::{Arm, JointVector};
 use crate::scene::Scene;
 
 /// Which features a policy was trained on (`features` in `policy.json`; `paper` when absent, as
@@ -28,6 +32,7 @@ pub enum FeatureLayout {
     #[default]
     Paper,
     Scene,
+    Links,
 }
 
 /// Numbers of the arm and the reference: q, p_e, p_d, p_d − p_e.
@@ -39,6 +44,13 @@ const SLOT_FEATURES: usize = 13;
 
 /// Length of the paper's feature vector.
 pub const FEATURES: usize = 18;
+
+/// Points along the arm whose clearance the `links` layout holds, and numbers per point
+/// (distance, direction).
+pub const ARM_POINTS: usize = 7;
+const POINT_FEATURES: usize = 4;
+/// Distances are clipped to this (m): a box farther than it is as good as none.
+const POINT_RANGE_M: f64 = 0.3;
 
 /// The middle of the workspace in front of the robot (m) and the spread positions are scaled by.
 const WORKSPACE: [f32; 3] = [0.45, 0.15, 0.25];
@@ -56,22 +68,32 @@ impl FeatureLayout {
         match self {
             Self::Paper => FEATURES,
             Self::Scene => ARM_FEATURES + BOX_SLOTS * SLOT_FEATURES,
+            Self::Links => ARM_FEATURES + BOX_SLOTS * SLOT_FEATURES + ARM_POINTS * POINT_FEATURES,
         }
     }
 
-    /// The raw features of the arm at `q` with its tool at `p_e`, the reference `p_d` and the
-    /// scene `now` (at this instant), into `out` (cleared first; no allocation once it has grown).
-    pub fn write(self, q: &JointVector, p_e: &Point3<f64>, p_d: &Point3<f64>, now: &Scene, out: &mut Vec<f32>) {
+    /// The raw features of `arm` at `q` with its tool at `p_e`, the reference `p_d` and the
+    /// scene `now` (at this instant), into `out` (cleared first; no allocation once it has grown,
+    /// but for the `links` layout's pose).
+    pub fn write(
+        self,
+        arm: &Arm,
+        q: &JointVector,
+        p_e: &Point3<f64>,
+        p_d: &Point3<f64>,
+        now: &Scene,
+        out: &mut Vec<f32>,
+    ) {
         out.clear();
         let error = p_d - p_e;
-        let arm = q.iter().chain(p_e.iter()).chain(p_d.iter()).chain(error.iter());
-        out.extend(arm.map(|v| *v as f32));
+        let state = q.iter().chain(p_e.iter()).chain(p_d.iter()).chain(error.iter());
+        out.extend(state.map(|v| *v as f32));
         match self {
             Self::Paper => {
                 let obstacle = now.boxes.first().map_or(Point3::origin(), |b| b.center);
                 out.extend(obstacle.iter().map(|v| *v as f32));
             }
-            Self::Scene => {
+            Self::Scene | Self::Links => {
                 // The boxes nearest the tool, nearest first.
                 let mut nearest: [(f64, usize); crate::scene::MAX_BOXES] =
                     [(f64::INFINITY, usize::MAX); crate::scene::MAX_BOXES];
@@ -101,6 +123,21 @@ impl FeatureLayout {
                         }
                     }
                 }
+                if self == Self::Links {
+                    for point in arm_points(arm, q) {
+                        let nearest = now
+                            .boxes
+                            .iter()
+                            .map(|b| b.distance_and_direction(&point))
+                            .min_by(|a, b| a.0.total_cmp(&b.0));
+                        let (distance, away) = match nearest {
+                            Some((d, n)) if d < POINT_RANGE_M => (d, n),
+                            _ => (POINT_RANGE_M, Vector3::zeros()),
+                        };
+                        out.push(distance as f32);
+                        out.extend(away.iter().map(|v| *v as f32));
+                    }
+                }
             }
         }
     }
@@ -118,9 +155,9 @@ impl FeatureLayout {
         ]
     }
 
-    /// The raw features of a controller observation.
-    pub fn of_observation(self, obs: &Observation<'_>, out: &mut Vec<f32>) {
-        self.write(&obs.q, &obs.p_e, &obs.p_d, obs.scene, out);
+    /// The raw features of a controller observation of `arm`.
+    pub fn of_observation(self, arm: &Arm, obs: &Observation<'_>, out: &mut Vec<f32>) {
+        self.write(arm, &obs.q, &obs.p_e, &obs.p_d, obs.scene, out);
     }
 
     /// Fixed normalisation (mean, scale): joints around `home` with 1 rad scale, positions
@@ -138,7 +175,7 @@ impl FeatureLayout {
         add(&[0.0; 3], ERROR_SCALE);
         match self {
             Self::Paper => add(&WORKSPACE, POSITION_SCALE),
-            Self::Scene => {
+            Self::Scene | Self::Links => {
                 for _ in 0..BOX_SLOTS {
                     // The presence flag, as it is.
                     add(&[0.0], 1.0);
@@ -147,8 +184,33 @@ impl FeatureLayout {
                     add(&[0.0; 3], SPEED_SCALE);
                     add(&[0.0; 3], OFFSET_SCALE);
                 }
+                if self == Self::Links {
+                    for _ in 0..ARM_POINTS {
+                        // Distances around the middle of their range, directions as they are.
+                        add(&[(POINT_RANGE_M / 2.0) as f32], (POINT_RANGE_M / 2.0) as f32);
+                        add(&[0.0; 3], 1.0);
+                    }
+                }
             }
         }
         (mean, scale)
     }
+}
+
+/// The [`ARM_POINTS`] points of `arm` at `q` whose clearance the `links` layout holds: the
+/// joints from the shoulder lift to the last wrist, then the middles of the upper arm (shoulder
+/// lift to elbow) and the forearm (elbow to the first wrist).
+fn arm_points(arm: &Arm, q: &JointVector) -> [Point3<f64>; ARM_POINTS] {
+    let pose = arm.pose(q);
+    let joint = |dof: usize| arm.joint_axis(&pose, dof).0;
+    let [lift, elbow, wrist_1, wrist_2, wrist_3] = [1, 2, 3, 4, 5].map(joint);
+    [
+        lift,
+        elbow,
+        wrist_1,
+        wrist_2,
+        wrist_3,
+        nalgebra::center(&lift, &elbow),
+        nalgebra::center(&elbow, &wrist_1),
+    ]
 }

@@ -18,12 +18,16 @@ pub use policy::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyBytes, P
 pub use trainer::{NafParams, Trainer, TrainerCheckpoint, TrainerState};
 
 use super::{Controller, InCharge, Observation, Watch};
-use crate::robot::JointVector;
+use std::sync::Arc;
+
+use crate::robot::{Arm, JointVector};
 
 /// The deployed NAF policy as a controller: u = μ(x) (eq. 35).
 pub struct NafController {
     name: &'static str,
     policy: Policy,
+    /// The arm the policy's features are of.
+    arm: Arc<Arm>,
     features: Vec<f32>,
     action: Vec<f32>,
     /// The out-of-distribution score of the last tick.
@@ -31,7 +35,8 @@ pub struct NafController {
 }
 
 impl NafController {
-    pub fn new(mut policy: Policy) -> Self {
+    /// The policy driving `arm`.
+    pub fn new(mut policy: Policy, arm: Arc<Arm>) -> Self {
         let outputs = policy.config().action_limit.len();
         let mut action = vec![0.0; outputs];
         // One pass now, so that the first control tick does not pay for cold buffers (measured:
@@ -42,6 +47,7 @@ impl NafController {
             name: "drl",
             features: inputs,
             policy,
+            arm,
             action,
             score: None,
         }
@@ -49,6 +55,11 @@ impl NafController {
 }
 
 impl NafController {
+    /// The policy it deploys.
+    pub fn policy(&self) -> &Policy {
+        &self.policy
+    }
+
     /// The same controller under another name (`drl-scene` for the scene-aware policy).
     pub fn named(self, name: &'static str) -> Self {
         Self { name, ..self }
@@ -63,7 +74,8 @@ impl Controller for NafController {
     fn reset(&mut self) {}
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
-        self.policy.config().features.of_observation(obs, &mut self.features);
+        let layout = self.policy.config().features;
+        layout.of_observation(&self.arm, obs, &mut self.features);
         self.policy.act(&self.features, &mut self.action);
         self.score = self.policy.ood_score().map(f64::from);
         JointVector::from_iterator(self.action.iter().map(|v| f64::from(*v)))
