@@ -15,6 +15,7 @@ mod kinematics;
 mod layers;
 mod limits;
 mod live;
+mod meshes;
 mod monitor;
 mod moving;
 mod mpc;
