@@ -8,10 +8,13 @@
   with a zero TCP offset. Standard DH: d1 0.089159, a2 -0.425, a3 -0.39225, d4 0.10915,
   d5 0.09465, d6 0.0823.
 
-  Geometry is primitive (no meshes) and drawn by hand around the real arm: one cylinder per joint
+  Collision geometry is primitive and drawn by hand around the real arm: one cylinder per joint
   housing, about its joint axis (radii 0.060 shoulder/elbow, 0.045 wrists), and one per tube
-  (upper arm r 0.054, forearm r 0.040), the radii UR's description lists as measured. Visual and
-  collision geometry are the same shapes, so what is drawn is what is checked.
+  (upper arm r 0.054, forearm r 0.040), the radii UR's description lists as measured. Every
+  distance the control loop computes uses these primitives (and the sphere covers). The visual
+  geometry is the UR5's own meshes, meshes/ur5/*.glb: ros-industrial's ur_description (BSD), by
+  way of PyPI's example-robot-data 6.0.0; see meshes/ur5/PROVENANCE.md. Their origins are
+  meshes/ur5/visuals.toml's (tools/ur5_meshes.py computes them from both descriptions).
 
   Limits: +-2pi on every joint but the elbow (+-pi, as the ROS description restricts it), 3.14 rad/s,
   and 12 rad/s^2 joint acceleration (URDF 1.2 attribute; UR publishes no acceleration limit, 12 is
@@ -38,41 +41,39 @@
   </link>
   <link name="base_link_inertia">
     <inertial><origin xyz="0 0 0" rpy="0 0 0"/><mass value="4"/><inertia ixx="0.004433333333333333" ixy="0" ixz="0" iyy="0.004433333333333333" iyz="0" izz="0.0072"/></inertial>
-    <visual><origin xyz="0 0 0.043" rpy="0 0 0"/><geometry><cylinder radius="0.075" length="0.086"/></geometry><material name="ur_dark"/></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 -3.141592653589793"/><geometry><mesh filename="meshes/ur5/base.glb"/></geometry></visual>
     <collision><origin xyz="0 0 0.043" rpy="0 0 0"/><geometry><cylinder radius="0.075" length="0.086"/></geometry></collision>
   </link>
   <link name="shoulder_link">
     <inertial><origin xyz="0 -0.00193 -0.02561" rpy="0 0 0"/><mass value="3.7"/><inertia ixx="0.014972358333333331" ixy="0" ixz="0" iyy="0.014972358333333331" iyz="0" izz="0.01040625"/></inertial>
-    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.12"/></geometry><material name="ur_joint"/></visual>
+    <visual><origin xyz="0 0 0" rpy="0 0 -3.141592653589793"/><geometry><mesh filename="meshes/ur5/shoulder.glb"/></geometry></visual>
     <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.12"/></geometry></collision>
   </link>
   <link name="upper_arm_link">
     <inertial><origin xyz="-0.2125 0 0.11336" rpy="0 1.5707963267948966 0"/><mass value="8.393"/><inertia ixx="0.13388583541666665" ixy="0" ixz="0" iyy="0.13388583541666665" iyz="0" izz="0.0151074"/></inertial>
-    <visual><origin xyz="0 0 0.1275" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.135"/></geometry><material name="ur_joint"/></visual>
+    <visual><origin xyz="0 0 0.13585" rpy="1.5707963267948966 0 -1.5707963267948966"/><geometry><mesh filename="meshes/ur5/upperarm.glb"/></geometry></visual>
     <collision><origin xyz="0 0 0.1275" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.135"/></geometry></collision>
-    <visual><origin xyz="-0.2125 0 0.13585" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.054" length="0.425"/></geometry><material name="ur_tube"/></visual>
     <collision><origin xyz="-0.2125 0 0.13585" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.054" length="0.425"/></geometry></collision>
   </link>
   <link name="forearm_link">
     <inertial><origin xyz="-0.24225 0 0.0265" rpy="0 1.5707963267948966 0"/><mass value="2.33"/><inertia ixx="0.031216803515624995" ixy="0" ixz="0" iyy="0.031216803515624995" iyz="0" izz="0.004095"/></inertial>
-    <visual><origin xyz="0 0 0.0775" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.225"/></geometry><material name="ur_joint"/></visual>
+    <visual><origin xyz="0 0 0.01615" rpy="1.5707963267948966 0 -1.5707963267948966"/><geometry><mesh filename="meshes/ur5/forearm.glb"/></geometry></visual>
     <collision><origin xyz="0 0 0.0775" rpy="0 0 0"/><geometry><cylinder radius="0.06" length="0.225"/></geometry></collision>
-    <visual><origin xyz="-0.196125 0 0.01615" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.04" length="0.39225"/></geometry><material name="ur_tube"/></visual>
     <collision><origin xyz="-0.196125 0 0.01615" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.04" length="0.39225"/></geometry></collision>
   </link>
   <link name="wrist_1_link">
     <inertial><origin xyz="0 -0.01634 -0.0018" rpy="0 0 0"/><mass value="1.219"/><inertia ixx="0.002013889583333333" ixy="0" ixz="0" iyy="0.002013889583333333" iyz="0" izz="0.0021942"/></inertial>
-    <visual><origin xyz="0 0 -0.045" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.18"/></geometry><material name="ur_joint"/></visual>
+    <visual><origin xyz="0 0 -0.093" rpy="1.5707963267948966 0 0"/><geometry><mesh filename="meshes/ur5/wrist1.glb"/></geometry></visual>
     <collision><origin xyz="0 0 -0.045" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.18"/></geometry></collision>
   </link>
   <link name="wrist_2_link">
     <inertial><origin xyz="0 0.01634 -0.0018" rpy="0 0 0"/><mass value="1.219"/><inertia ixx="0.0018310395833333333" ixy="0" ixz="0" iyy="0.0018310395833333333" iyz="0" izz="0.0021942"/></inertial>
-    <visual><origin xyz="0 0 -0.0475" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.185"/></geometry><material name="ur_joint"/></visual>
+    <visual><origin xyz="0 0 -0.09465" rpy="0 0 0"/><geometry><mesh filename="meshes/ur5/wrist2.glb"/></geometry></visual>
     <collision><origin xyz="0 0 -0.0475" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.185"/></geometry></collision>
   </link>
   <link name="wrist_3_link">
     <inertial><origin xyz="0 0 -0.001159" rpy="0 0 0"/><mass value="0.1879"/><inertia ixx="8.062475833333332e-05" ixy="0" ixz="0" iyy="8.062475833333332e-05" iyz="0" izz="0.0001321171875"/></inertial>
-    <visual><origin xyz="0 0 -0.06365" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.1273"/></geometry><material name="ur_joint"/></visual>
+    <visual><origin xyz="0 0 -0.0823" rpy="1.5707963267948966 0 0"/><geometry><mesh filename="meshes/ur5/wrist3.glb"/></geometry></visual>
     <collision><origin xyz="0 0 -0.06365" rpy="0 0 0"/><geometry><cylinder radius="0.045" length="0.1273"/></geometry></collision>
   </link>
   <link name="flange">

@@ -1,6 +1,6 @@
 //! The console's files: `static/` (the page, the built app bundle, and the vendored MediaPipe
 //! Hands files) embedded in the binary at build time, so the one binary is the whole
-//! application, and the robot description.
+//! application, and the robot description with its meshes.
 
 use std::sync::Arc;
 
@@ -48,6 +48,27 @@ pub async fn app(Path(path): Path<String>) -> Response {
 /// and models for the webcam hand tracking, served by the binary itself.
 pub async fn vendor(Path(path): Path<String>) -> Response {
     file(&format!("vendor/{path}"))
+}
+
+/// The UR5's visual meshes (`urdf/meshes/`), embedded too: the shipped URDF's visuals name them
+/// (`meshes/ur5/*.glb`), and the page resolves those against `/urdf/`.
+#[derive(RustEmbed)]
+#[folder = "urdf/meshes/"]
+struct Meshes;
+
+pub async fn mesh(Path(path): Path<String>) -> Response {
+    match Meshes::get(&path).filter(|_| path.ends_with(".glb")) {
+        Some(f) => (
+            [
+                (header::CONTENT_TYPE, "model/gltf-binary"),
+                // They change only with the binary.
+                (header::CACHE_CONTROL, "public, max-age=86400"),
+            ],
+            f.data.into_owned(),
+        )
+            .into_response(),
+        None => (StatusCode::NOT_FOUND, format!("no mesh {path}")).into_response(),
+    }
 }
 
 pub async fn urdf(State(console): State<Arc<Console>>) -> Response {

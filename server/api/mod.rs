@@ -434,6 +434,7 @@ pub fn router(console: Arc<Console>) -> Router {
         .route("/app/{*path}", get(assets::app))
         .route("/vendor/{*path}", get(assets::vendor))
         .route("/urdf/ur5.urdf", get(assets::urdf))
+        .route("/urdf/meshes/{*path}", get(assets::mesh))
         .route("/api/controllers", get(rest::controllers))
         .route("/api/model", get(rest::model))
         .route("/api/scene", get(rest::get_scene).put(rest::put_scene))

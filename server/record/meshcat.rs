@@ -241,8 +241,8 @@ impl Meshcat {
         for (lane, colour) in lane_colours(controllers).into_iter().enumerate() {
             let [r, g, b] = colour.0;
             let color = u32::from_be_bytes([0, r, g, b]);
-            for (i, visual) in setup.arm.visual_shapes().iter().enumerate() {
-                let shape = &visual.shape;
+            // The primitives the distance queries check (the URDF's visuals are meshes).
+            for (i, shape) in setup.arm.collision_shapes().iter().enumerate() {
                 let (geometry, convention) = primitive(shape.primitive);
                 let link = setup.arm.link_name(shape.link);
                 let o = object(

@@ -224,12 +224,13 @@ impl LaneEntities {
             .iter()
             .map(|link| format!("{}/links/{link}", paths::lane(name)))
             .collect();
+        // The arm is drawn as its primitives (what the distance queries check): the URDF's
+        // visual geometry is meshes.
         let visuals = arm
-            .visual_shapes()
+            .collision_shapes()
             .iter()
             .enumerate()
-            .map(|(i, visual)| {
-                let shape = &visual.shape;
+            .map(|(i, shape)| {
                 (
                     format!("{}/visual_{i}", links[shape.link.index()]),
                     VisualKind::of(&shape.primitive),
@@ -452,8 +453,7 @@ impl RerunRecording {
                 s.log_static(entity.as_str(), &transform(pose)).map_err(&err)?;
             }
         }
-        for (visual, (entity, kind)) in self.arm.visual_shapes().iter().zip(&lane.visuals) {
-            let shape = &visual.shape;
+        for (shape, (entity, kind)) in self.arm.collision_shapes().iter().zip(&lane.visuals) {
             s.log_static(entity.as_str(), &transform(&shape.origin)).map_err(&err)?;
             match shape.primitive {
                 Primitive::Box { half_extents: h } => s.log_static(

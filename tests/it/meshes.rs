@@ -197,3 +197,45 @@ fn the_meshes_are_the_ones_their_provenance_names_and_cover_their_links() {
         );
     }
 }
+
+#[test]
+fn the_urdf_draws_every_link_with_its_mesh_at_its_origin() {
+    let urdf = urdf_rs::read_from_string(shared_control::config::embedded::URDF).expect("the shipped URDF");
+    let visuals: Visuals =
+        toml::from_str(&std::fs::read_to_string(dir().join("visuals.toml")).expect("visuals.toml")).expect("TOML");
+    for visual in &visuals.mesh {
+        let link = urdf.links.iter().find(|l| l.name == visual.link).expect("the link");
+        assert_eq!(link.visual.len(), 1, "{}: one visual, its mesh", visual.link);
+        let v = &link.visual[0];
+        match &v.geometry {
+            urdf_rs::Geometry::Mesh { filename, .. } => {
+                assert_eq!(filename, &format!("meshes/ur5/{}", visual.file), "{}", visual.link)
+            }
+            other => panic!("{}: a {other:?}, not its mesh", visual.link),
+        }
+        for (urdf_value, toml_value) in v
+            .origin
+            .xyz
+            .iter()
+            .chain(v.origin.rpy.iter())
+            .zip(visual.xyz.iter().chain(&visual.rpy))
+        {
+            assert!(
+                (urdf_value - toml_value).abs() < 1e-9,
+                "{}: origin {:?} against {:?}",
+                visual.link,
+                v.origin,
+                (visual.xyz, visual.rpy)
+            );
+        }
+        // The collision geometry stays primitive: what every distance is computed on.
+        assert!(!link.collision.is_empty(), "{}", visual.link);
+        assert!(
+            link.collision
+                .iter()
+                .all(|c| !matches!(c.geometry, urdf_rs::Geometry::Mesh { .. })),
+            "{}",
+            visual.link
+        );
+    }
+}

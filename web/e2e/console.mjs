@@ -60,6 +60,11 @@ try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
   const pageErrors = [];
   page.on("pageerror", (e) => pageErrors.push(e.message));
+  // The UR5's meshes: every request for one must be answered (no 404, no fallback).
+  const meshResponses = [];
+  page.on("response", (r) => {
+    if (r.url().includes("/urdf/meshes/")) meshResponses.push([r.url(), r.status(), r.headers()["content-type"]]);
+  });
   await page.goto(url);
   await page.waitForSelector("#connection.ok", { timeout: 10000 });
   const model = await (await fetch(`${url}/api/model`)).json();
@@ -75,6 +80,17 @@ try {
     const off = Math.max(...lane.q.map((v, i) => Math.abs(v - model.home[i])));
     assert.ok(off < 1e-6, `an arm moved ${off} rad when the page opened`);
   }
+  // Every arm is drawn with the UR5's seven meshes, each fetched once and served by the binary.
+  await page.waitForFunction(() => window.consoleState.snapshot().drawn.meshes.every((n) => n === 7), null, { timeout: 15000 });
+  const meshed = await page.evaluate(() => ({ drawn: window.consoleState.snapshot().drawn, errors: window.consoleState.meshErrors() }));
+  assert.deepEqual(meshed.errors, [], "no mesh failed to load");
+  assert.equal(meshed.drawn.primitives, false, "the arms are drawn as meshes, not primitives");
+  assert.equal(meshResponses.length, 7, `each mesh fetched once: ${JSON.stringify(meshResponses)}`);
+  for (const [u, status, type] of meshResponses) assert.ok(status === 200 && type === "model/gltf-binary", `${u}: ${status} ${type}`);
+  // The primitives (the collision geometry) are a toggle away.
+  await page.check("#show-primitives");
+  assert.equal(await page.evaluate(() => window.consoleState.snapshot().drawn.primitives), true);
+  await page.uncheck("#show-primitives");
   // Every arm is drawn in its controller's colour, the one the recordings, the meshcat mirror
   // and the figures use; the lane's swatch in the form shows it too.
   const controllers = await (await fetch(`${url}/api/controllers`)).json();

@@ -321,6 +321,7 @@ class Console {
     };
     toggle("MPC ellipsoid", "show-ellipsoid", (v) => this.view.showEllipsoids(v));
     toggle("sphere cover", "show-spheres", (v) => this.view.showSphereCover(v));
+    toggle("primitives (collision geometry)", "show-primitives", (v) => this.view.showPrimitiveGeometry(v));
 
     const recordings = element(
       "section",
@@ -697,6 +698,11 @@ class Console {
       if (this.live() && this.mayDrive() && this.deadmanHeld() && visible) this.send({ type: "heartbeat" });
       else if (this.lease !== null && visible) this.send({ type: "claim" });
     }, HEARTBEAT_MS);
+  }
+
+  /// Meshes that could not be loaded, with why.
+  meshErrors() {
+    return [...this.view.meshErrors];
   }
 
   /// For tests and the curious: the latest frame, how many ticks were plotted, and what is drawn.

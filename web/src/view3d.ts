@@ -11,6 +11,7 @@
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import { TransformControls } from "three/examples/jsm/controls/TransformControls.js";
+import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import URDFLoader, { URDFRobot } from "urdf-loader";
 import type { Model, Scene, Vec3 } from "./protocol";
 
@@ -45,6 +46,8 @@ interface Arm {
   holder: THREE.Group;
   robot: URDFRobot;
   materials: THREE.MeshStandardMaterial[];
+  /** Its meshes that have loaded, of the URDF's visuals. */
+  meshes: number;
   spheres: THREE.Object3D[];
   /** The spheres the shield is acting on this tick, as streamed (world frame). */
   constraining: THREE.Group;
@@ -95,6 +98,10 @@ export interface Drawn {
   visible: boolean[];
   /** Per lane, the colour its arm is drawn in (`#rrggbb`). */
   colours: string[];
+  /** Per lane, how many of its meshes have loaded. */
+  meshes: number[];
+  /** The arms are drawn as their primitives, not their meshes. */
+  primitives: boolean;
 }
 
 function triple(v: THREE.Vector3): Vec3 {
@@ -125,6 +132,11 @@ export class View3d {
   private readonly ellipsoids = new THREE.Group();
   private readonly grid: THREE.GridHelper;
   private readonly arms: Arm[] = [];
+  /** Draw the URDF's primitives (its collision geometry, what the distance queries check)
+   * instead of its meshes. */
+  private showPrimitives = false;
+  /** Meshes that could not be loaded, with why (the arm is then drawn as its primitives). */
+  readonly meshErrors: string[] = [];
   private readonly marker: THREE.Mesh;
   private readonly referenceTrail = new Trail("#ff9f1c");
   private readonly gizmo: TransformControls;
@@ -379,20 +391,42 @@ export class View3d {
     for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line, arm.constraining);
     this.arms.length = 0;
     const loader = new URDFLoader();
+    loader.parseCollision = true;
+    // The shipped URDF's meshes are `meshes/ur5/*.glb`, served under /urdf/.
+    loader.workingPath = "/urdf/";
     for (let lane = 0; lane < count; lane++) {
       const colour = colours[lane];
+      // One material per arm, its lane's colour, on its meshes and its primitives alike.
+      const material = new THREE.MeshStandardMaterial({
+        color: colour,
+        transparent: count > 1,
+        opacity: count > 1 ? 0.75 : 1,
+      });
+      const materials = [material];
+      let arm: Arm | null = null;
+      loader.loadMeshCb = (path, _manager, _material, done) => {
+        loadMesh(path).then(
+          (loaded) => {
+            const copy = loaded.clone(true);
+            copy.traverse((o) => {
+              if ((o as THREE.Mesh).isMesh) (o as THREE.Mesh).material = material;
+            });
+            done(copy);
+            if (arm) arm.meshes += 1;
+            this.dirty = true;
+          },
+          (e: unknown) => {
+            this.meshErrors.push(`${path}: ${(e as Error)?.message ?? e}`);
+            // The arm stays whole, as its primitives.
+            this.showPrimitives = true;
+            this.applyPrimitives();
+          },
+        );
+      };
       const robot = loader.parse(this.urdfText);
-      const materials: THREE.MeshStandardMaterial[] = [];
       robot.traverse((o) => {
         const mesh = o as THREE.Mesh;
-        if (!mesh.isMesh) return;
-        const material = new THREE.MeshStandardMaterial({
-          color: colour,
-          transparent: count > 1,
-          opacity: count > 1 ? 0.75 : 1,
-        });
-        mesh.material = material;
-        materials.push(material);
+        if (mesh.isMesh) mesh.material = material;
       });
       const spheres: THREE.Object3D[] = [];
       for (const s of this.model?.cover.spheres ?? []) {
@@ -415,7 +449,23 @@ export class View3d {
       if (tool) tool.add(new THREE.AxesHelper(0.08));
       const trail = new Trail(colour);
       this.world.add(holder, trail.line, constraining);
-      this.arms.push({ holder, robot, materials, spheres, constraining, trail, tool });
+      arm = { holder, robot, materials, meshes: 0, spheres, constraining, trail, tool };
+      this.arms.push(arm);
+    }
+    this.applyPrimitives();
+  }
+
+  /// Shows every arm as its meshes, or as its primitives (the collision geometry).
+  showPrimitiveGeometry(on: boolean) {
+    this.showPrimitives = on;
+    this.applyPrimitives();
+  }
+
+  private applyPrimitives() {
+    this.dirty = true;
+    for (const arm of this.arms) {
+      for (const c of Object.values(arm.robot.colliders)) c.visible = this.showPrimitives;
+      for (const v of Object.values(arm.robot.visual)) v.visible = !this.showPrimitives;
     }
   }
 
@@ -503,6 +553,8 @@ export class View3d {
         };
       }),
       visible: this.arms.map((a) => a.holder.visible),
+      meshes: this.arms.map((a) => a.meshes),
+      primitives: this.showPrimitives,
       colours: this.arms.map((a) => `#${a.materials[0]?.color.getHexString() ?? ""}`),
     };
   }
@@ -517,4 +569,16 @@ export class View3d {
     this.showCover = on;
     for (const arm of this.arms) for (const s of arm.spheres) s.visible = on;
   }
+}
+
+/// Each mesh file is fetched and parsed once per page; every arm draws a copy.
+const meshCache = new Map<string, Promise<THREE.Object3D>>();
+
+function loadMesh(url: string): Promise<THREE.Object3D> {
+  let loading = meshCache.get(url);
+  if (!loading) {
+    loading = new GLTFLoader().loadAsync(url).then((gltf) => gltf.scene);
+    meshCache.set(url, loading);
+  }
+  return loading;
 }
