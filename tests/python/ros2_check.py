@@ -19,7 +19,8 @@ below as IDL structs under their ROS 2 DDS names (`geometry_msgs::msg::dds_::Pos
    20 s set1 trace drives it without a collision and with J_n within 5 % of the in-process run
    (and, with `--ros2`, publishes its tool pose at every step);
    then `serve --ros2 --robot ros2` takes a PoseStamped target to a joint-speed command through
-   DDS, and the arm holds when the target stops.
+   DDS, and the arm holds when the target stops. An E-STOP while targets keep coming brings the
+   commands to zero within 0.5 s, none larger than before it on the way, and they stay zero.
 It prints the latency from a target's publication to the first joint state that moved towards
 it (median and worst over the moves), which includes waiting for the session's next 50 ms tick,
 and, on the ROS arm, from a target to the first command it caused (median and p99).
@@ -379,6 +380,37 @@ def robot_check(binary, home):
                 assert first is not None, f"target {k}: no command followed it"
                 latencies.append((first - sent) * 1000)
             latencies.sort()
+
+            # E-STOP while the operator keeps sending targets: the arm's commands fall to zero
+            # (the link ramps them down within its acceleration limits), none larger than before
+            # on the way, and stay zero: the targets after it move nothing.
+            goal = (start[0] + 0.08, start[1], start[2])
+            moving_until = time.monotonic() + 0.8
+            while time.monotonic() < moving_until:
+                targets.write(PoseStamped(header=Header(frame_id="base"), pose=Pose(position=Point(*goal))))
+                time.sleep(0.02)
+            before = [max(abs(v) for v in u) for _, u in arm.received[-10:]]
+            assert max(before) > 1e-3, f"the arm was not moving before the E-STOP: {before}"
+            seen = len(arm.received)
+            pressed = time.monotonic()
+            request = urllib.request.Request(
+                f"http://127.0.0.1:{port}/api/estop", data=b"{}", method="POST", headers={"content-type": "application/json"}
+            )
+            urllib.request.urlopen(request, timeout=5).read()
+            while time.monotonic() < pressed + 2.0:
+                targets.write(PoseStamped(header=Header(frame_id="base"), pose=Pose(position=Point(*goal))))
+                time.sleep(0.02)
+            after = arm.received[seen:]
+            zero_at = next((t for t, u in after if max(abs(v) for v in u) < 1e-9), None)
+            assert zero_at is not None and zero_at - pressed < 0.5, f"no zero command within 0.5 s of the E-STOP: {after[:5]}"
+            assert all(max(abs(v) for v in u) < 1e-9 for t, u in after if t >= zero_at), "a command moved the arm after the E-STOP"
+            peak = max((max(abs(v) for v in u) for _, u in after), default=0.0)
+            assert peak <= 1.05 * max(before), f"a lunge on the way to the stop: {peak:.3f} rad/s against {max(before):.3f}"
+            assert max(abs(v) for v in arm.qd) < 1e-9, f"the arm is left moving: {arm.qd}"
+            print(
+                f"ros2 check: E-STOP on the ROS arm: commands zero {1000 * (zero_at - pressed):.0f} ms after the request "
+                f"(from {max(before):.3f} rad/s), {len(after)} commands after it, none moving after the zero"
+            )
             values = status_values(status.get()[0])
             assert values["controller"] == "drl", values
             p99 = latencies[min(len(latencies) - 1, int(0.99 * len(latencies)))]
