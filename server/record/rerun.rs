@@ -119,6 +119,8 @@ pub struct RerunRecording {
     centres: Vec<[f32; 3]>,
     /// The time of the last step logged (s).
     last_t: f64,
+    /// p_d's entity in each axis's tracking plot.
+    reference_tracking: [String; 3],
     /// A write or flush failed (a full disk, say).
     failed: std::cell::Cell<bool>,
 }
@@ -366,17 +368,18 @@ impl RerunRecording {
             cover: setup.cover.clone(),
             centres: Vec::new(),
             last_t: 0.0,
+            reference_tracking: AXES.map(|axis| format!("{}/p_d", paths::tracking(axis))),
             arm,
         };
         recording.log_scene(setup)?;
         for index in 0..lanes.len() {
             recording.log_lane_statics(index)?;
         }
-        for axis in AXES {
+        for entity in &recording.reference_tracking {
             recording
                 .stream
                 .log_static(
-                    format!("{}/p_d", paths::tracking(axis)).as_str(),
+                    entity.as_str(),
                     &SeriesLines::new()
                         .with_names(["p_d (reference)"])
                         .with_colors([color(REFERENCE, 255)])
@@ -598,12 +601,8 @@ impl RerunRecording {
                 &LineStrips3D::new([self.trail.iter().map(|(_, p)| point(p)).collect::<Vec<_>>()]),
             )
             .map_err(&err)?;
-            for (axis, value) in AXES.iter().zip(p_d.iter()) {
-                s.log(
-                    format!("{}/p_d", paths::tracking(axis)).as_str(),
-                    &Scalars::single(*value),
-                )
-                .map_err(&err)?;
+            for (entity, value) in self.reference_tracking.iter().zip(p_d.iter()) {
+                s.log(entity.as_str(), &Scalars::single(*value)).map_err(&err)?;
             }
         }
         for (lane, sample) in self.lanes.iter_mut().zip(lanes) {

@@ -91,8 +91,9 @@ struct Joint {
     motion: Motion,
 }
 
-/// Every link frame of the arm at one configuration, in the world frame.
-#[derive(Debug, Clone, PartialEq)]
+/// Every link frame of the arm at one configuration, in the world frame. The default is empty:
+/// a buffer for [`Arm::pose_into`] to fill.
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct ArmPose {
     links: Vec<Isometry3<f64>>,
 }

@@ -21,7 +21,7 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::control::Observation;
-use crate::robot::{Arm, JointVector};
+use crate::robot::{Arm, ArmPose, JointVector};
 use crate::scene::Scene;
 
 /// Which features a policy was trained on (`features` in `policy.json`; `paper` when absent, as
@@ -73,8 +73,7 @@ impl FeatureLayout {
     }
 
     /// The raw features of `arm` at `q` with its tool at `p_e`, the reference `p_d` and the
-    /// scene `now` (at this instant), into `out` (cleared first; no allocation once it has grown,
-    /// but for the `links` layout's pose).
+    /// scene `now` (at this instant), into `out` (cleared first; no allocation once it has grown).
     pub fn write(
         self,
         arm: &Arm,
@@ -201,9 +200,15 @@ impl FeatureLayout {
 /// joints from the shoulder lift to the last wrist, then the middles of the upper arm (shoulder
 /// lift to elbow) and the forearm (elbow to the first wrist).
 fn arm_points(arm: &Arm, q: &JointVector) -> [Point3<f64>; ARM_POINTS] {
-    let pose = arm.pose(q);
-    let joint = |dof: usize| arm.joint_axis(&pose, dof).0;
-    let [lift, elbow, wrist_1, wrist_2, wrist_3] = [1, 2, 3, 4, 5].map(joint);
+    thread_local! {
+        /// The pose the points are read from, kept per thread: a learned lane computes them
+        /// every control tick, and its thread should not allocate one each time.
+        static POSE: std::cell::RefCell<ArmPose> = std::cell::RefCell::new(ArmPose::default());
+    }
+    let [lift, elbow, wrist_1, wrist_2, wrist_3] = POSE.with_borrow_mut(|pose| {
+        arm.pose_into(q, pose);
+        [1, 2, 3, 4, 5].map(|dof| arm.joint_axis(pose, dof).0)
+    });
     [
         lift,
         elbow,
