@@ -50,21 +50,17 @@ pub async fn vendor(Path(path): Path<String>) -> Response {
     file(&format!("vendor/{path}"))
 }
 
-/// The UR5's visual meshes (`urdf/meshes/`), embedded too: the shipped URDF's visuals name them
-/// (`meshes/ur5/*.glb`), and the page resolves those against `/urdf/`.
-#[derive(RustEmbed)]
-#[folder = "urdf/meshes/"]
-struct Meshes;
-
+/// The UR5's visual meshes (`urdf/meshes/`, embedded by [`crate::robot::mesh`]): the shipped
+/// URDF's visuals name them (`meshes/ur5/*.glb`), and the page resolves those against `/urdf/`.
 pub async fn mesh(Path(path): Path<String>) -> Response {
-    match Meshes::get(&path).filter(|_| path.ends_with(".glb")) {
+    match crate::robot::mesh::shipped_file(&path).filter(|_| path.ends_with(".glb")) {
         Some(f) => (
             [
                 (header::CONTENT_TYPE, "model/gltf-binary"),
                 // They change only with the binary.
                 (header::CACHE_CONTROL, "public, max-age=86400"),
             ],
-            f.data.into_owned(),
+            f.into_owned(),
         )
             .into_response(),
         None => (StatusCode::NOT_FOUND, format!("no mesh {path}")).into_response(),

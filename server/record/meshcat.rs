@@ -1,10 +1,12 @@
 //! Mirrors the console to a running meshcat server (PyPI `meshcat`: `meshcat-server`), for users
 //! of Drake or Pinocchio who watch their scenes there: the table, the boxes and their
-//! ellipsoids, each lane's arm, and the reference, under `/meshcat/shared-control`.
+//! ellipsoids, each lane's arm (the UR5's meshes, tinted in its controller's colour), and the
+//! reference, under `/meshcat/shared-control`.
 //!
 //! meshcat's protocol is ZeroMQ REQ/REP: each command is a three-part message
 //! `[type, path, msgpack {type, path, …}]` that the server answers with `ok`; objects are
-//! three.js JSON (geometry, material, object with a column-major matrix). It is spoken here with
+//! three.js JSON (geometry, material, object with a column-major matrix); a mesh's vertex
+//! buffers travel as msgpack extensions (typed arrays), as meshcat-python sends them. It is spoken here with
 //! the pure-Rust `zeromq` crate and `rmp-serde`, not the `meshcat` crate, which builds libzmq
 //! from source, pins old nalgebra and urdf-rs, and blocks forever when no server answers.
 //!
@@ -17,13 +19,14 @@ use std::time::Duration;
 
 use bytes::Bytes;
 use nalgebra::{Isometry3, Matrix4, Point3, UnitQuaternion, Vector3};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use tokio::sync::broadcast;
 use zeromq::{ReqSocket, Socket, SocketRecv, SocketSend, ZmqMessage};
 
 use crate::config::Setup;
 use crate::control::{ControllerKind, lane_colours};
+use crate::robot::mesh::{self, MeshPart};
 use crate::robot::{JointVector, Primitive};
 
 /// How long a connect or one command may take.
@@ -74,21 +77,150 @@ fn material(color: u32, opacity: f64, wireframe: bool) -> Value {
     })
 }
 
-/// A three.js object: `geometry` drawn with `material`, placed by `matrix` in its parent.
-fn object(id: &str, mut geometry: Value, mut material: Value, matrix: &Matrix4<f64>) -> Value {
-    let geometry_id = format!("{id}-geometry");
+/// A three.js object (JSON format 4.5): one geometry drawn with one material, placed by its
+/// column-major matrix in its parent.
+#[derive(Serialize)]
+struct ThreeObject<G> {
+    metadata: Value,
+    geometries: [G; 1],
+    materials: [Value; 1],
+    object: Value,
+}
+
+/// A three.js object: `geometry` (whose uuid is `{id}-geometry`) drawn with `material`, placed
+/// by `matrix` in its parent.
+fn three_object<G: Serialize>(id: &str, geometry: G, mut material: Value, matrix: &Matrix4<f64>) -> ThreeObject<G> {
     let material_id = format!("{id}-material");
-    geometry["uuid"] = json!(geometry_id);
     material["uuid"] = json!(material_id);
-    json!({
-        "metadata": { "version": 4.5, "type": "Object" },
-        "geometries": [geometry],
-        "materials": [material],
-        "object": {
-            "uuid": id, "type": "Mesh", "geometry": geometry_id, "material": material_id,
+    ThreeObject {
+        metadata: json!({ "version": 4.5, "type": "Object" }),
+        geometries: [geometry],
+        materials: [material],
+        object: json!({
+            "uuid": id, "type": "Mesh", "geometry": format!("{id}-geometry"), "material": material_id,
             "matrix": column_major(matrix),
-        },
-    })
+        }),
+    }
+}
+
+/// A three.js object of JSON `geometry` (a `BoxGeometry`, say).
+fn object(id: &str, mut geometry: Value, material: Value, matrix: &Matrix4<f64>) -> ThreeObject<Value> {
+    geometry["uuid"] = json!(format!("{id}-geometry"));
+    three_object(id, geometry, material, matrix)
+}
+
+/// A three.js object of a mesh part.
+fn mesh_object(id: &str, part: &MeshPart, material: Value, matrix: &Matrix4<f64>) -> ThreeObject<MeshGeometry> {
+    three_object(id, MeshGeometry::of(id, part), material, matrix)
+}
+
+/// A typed array as meshcat's msgpack carries it (as meshcat-python sends them): an extension
+/// holding the values' little-endian bytes, 22 for a `Uint32Array`, 23 for a `Float32Array`.
+/// It is a quarter to a half of the size of the values as msgpack numbers.
+struct TypedArray {
+    extension: i8,
+    bytes: Vec<u8>,
+}
+
+impl TypedArray {
+    fn f32(values: impl Iterator<Item = f32>) -> Self {
+        Self {
+            extension: 23,
+            bytes: values.flat_map(f32::to_le_bytes).collect(),
+        }
+    }
+
+    fn u32(values: impl Iterator<Item = u32>) -> Self {
+        Self {
+            extension: 22,
+            bytes: values.flat_map(u32::to_le_bytes).collect(),
+        }
+    }
+}
+
+/// Bytes serialised as msgpack `bin` (inside an extension), not as an array of numbers.
+struct RawBytes<'a>(&'a [u8]);
+
+impl Serialize for RawBytes<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_bytes(self.0)
+    }
+}
+
+impl Serialize for TypedArray {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_newtype_struct(
+            rmp_serde::MSGPACK_EXT_STRUCT_NAME,
+            &(self.extension, RawBytes(&self.bytes)),
+        )
+    }
+}
+
+#[derive(Serialize)]
+struct Attribute {
+    #[serde(rename = "itemSize")]
+    item_size: u8,
+    #[serde(rename = "type")]
+    kind: &'static str,
+    array: TypedArray,
+    normalized: bool,
+}
+
+#[derive(Serialize)]
+struct Attributes {
+    position: Attribute,
+    normal: Attribute,
+}
+
+#[derive(Serialize)]
+struct GeometryData {
+    attributes: Attributes,
+    index: Attribute,
+}
+
+/// A mesh part as three.js `BufferGeometry`: positions, normals and triangle indices.
+#[derive(Serialize)]
+struct MeshGeometry {
+    uuid: String,
+    #[serde(rename = "type")]
+    kind: &'static str,
+    data: GeometryData,
+}
+
+impl MeshGeometry {
+    fn of(id: &str, part: &MeshPart) -> Self {
+        let vectors = |v: &[[f32; 3]]| Attribute {
+            item_size: 3,
+            kind: "Float32Array",
+            array: TypedArray::f32(v.iter().flatten().copied()),
+            normalized: false,
+        };
+        Self {
+            uuid: format!("{id}-geometry"),
+            kind: "BufferGeometry",
+            data: GeometryData {
+                attributes: Attributes {
+                    position: vectors(&part.positions),
+                    normal: vectors(&part.normals),
+                },
+                index: Attribute {
+                    item_size: 1,
+                    kind: "Uint32Array",
+                    array: TypedArray::u32(part.triangles.iter().flatten().copied()),
+                    normalized: false,
+                },
+            },
+        }
+    }
+}
+
+/// The payload of a `set_object` command.
+#[derive(Serialize)]
+struct SetObject<'a, O> {
+    #[serde(rename = "type")]
+    kind: &'static str,
+    path: &'a str,
+    object: O,
 }
 
 fn box_geometry(size: Vector3<f64>) -> Value {
@@ -157,6 +289,11 @@ impl Meshcat {
         payload["type"] = json!(kind);
         payload["path"] = json!(path);
         let packed = rmp_serde::to_vec_named(&payload).map_err(|e| self.zmq(e))?;
+        self.send(kind, path, packed).await
+    }
+
+    /// Sends a command already packed as msgpack, and waits for its `ok`.
+    async fn send(&mut self, kind: &str, path: &str, packed: Vec<u8>) -> Result<(), MeshcatError> {
         let message = ZmqMessage::try_from(vec![
             Bytes::copy_from_slice(kind.as_bytes()),
             Bytes::copy_from_slice(path.as_bytes()),
@@ -192,8 +329,14 @@ impl Meshcat {
         }
     }
 
-    async fn set_object(&mut self, path: &str, object: Value) -> Result<(), MeshcatError> {
-        self.command("set_object", path, json!({ "object": object })).await
+    async fn set_object<G: Serialize>(&mut self, path: &str, object: ThreeObject<G>) -> Result<(), MeshcatError> {
+        let command = SetObject {
+            kind: "set_object",
+            path,
+            object,
+        };
+        let packed = rmp_serde::to_vec_named(&command).map_err(|e| self.zmq(e))?;
+        self.send("set_object", path, packed).await
     }
 
     async fn set_transform(&mut self, path: &str, pose: &Matrix4<f64>) -> Result<(), MeshcatError> {
@@ -238,10 +381,37 @@ impl Meshcat {
             &Matrix4::new_scaling(0.015),
         );
         self.set_object(&format!("{ROOT}/reference"), dot).await?;
+        // The UR5's meshes where the arm has them (else its collision primitives), decoded
+        // once per process.
+        let meshes = match mesh::shipped_visuals(setup.arm.visual_meshes()) {
+            Ok(meshes) if !meshes.is_empty() => Some(meshes),
+            Ok(_) => None,
+            Err(e) => {
+                tracing::warn!("{e}: the meshcat mirror draws the arm's collision primitives");
+                None
+            }
+        };
         for (lane, colour) in lane_colours(controllers).into_iter().enumerate() {
             let [r, g, b] = colour.0;
             let color = u32::from_be_bytes([0, r, g, b]);
-            // The primitives the distance queries check (the URDF's visuals are meshes).
+            let links = format!("{}/links", lane_path(lane));
+            if let Some(meshes) = &meshes {
+                for (visual, parts) in meshes {
+                    let link = setup.arm.link_name(visual.link);
+                    let placed = visual.origin.to_homogeneous() * Matrix4::new_nonuniform_scaling(&visual.scale);
+                    for (i, part) in parts.iter().enumerate() {
+                        let [r, g, b] = part.tinted(colour.0);
+                        let o = mesh_object(
+                            &format!("lane{lane}-{link}-mesh{i}"),
+                            part,
+                            material(u32::from_be_bytes([0, r, g, b]), 1.0, false),
+                            &placed,
+                        );
+                        self.set_object(&format!("{links}/{link}/mesh_{i}"), o).await?;
+                    }
+                }
+                continue;
+            }
             for (i, shape) in setup.arm.collision_shapes().iter().enumerate() {
                 let (geometry, convention) = primitive(shape.primitive);
                 let link = setup.arm.link_name(shape.link);
@@ -251,8 +421,7 @@ impl Meshcat {
                     material(color, 0.6, false),
                     &(shape.origin.to_homogeneous() * convention),
                 );
-                self.set_object(&format!("{}/links/{link}/visual_{i}", lane_path(lane)), o)
-                    .await?;
+                self.set_object(&format!("{links}/{link}/visual_{i}"), o).await?;
             }
         }
         let home = setup.params.episode.home;

@@ -9,7 +9,7 @@
 //! | `world` | view coordinates (z up) |
 //! | `world/table`, `world/obstacles/{box}` | the scene; `…/{box}/ellipsoid` the MPC's over-approximation (a box is logged again where it moves) |
 //! | `world/reference`, `world/reference/trail` | p_d, and its last [`TRAIL_SECONDS`] |
-//! | `world/lanes/{lane}/links/{link}` | each link's pose (per step) with its primitive shapes, in the lane's colour, red in contact |
+//! | `world/lanes/{lane}/links/{link}` | each link's pose (per step); its meshes (`mesh_{i}`, `Mesh3D`, static; `eval`'s files: its collision primitives, `visual_{i}`), in the lane's colour, red in contact |
 //! | `world/lanes/{lane}/tool` | p_e |
 //! | `world/cover/{lane}` | the sphere cover the MPC and the shield constrain (one subtree: one toggle hides every lane's) |
 //! | `events` | a text log: the recording's start and end, contacts, the shield holding the tool back; in sessions also playing, paused, E-STOP, operator lost, lanes held, missed ticks and errors |
@@ -246,31 +246,50 @@ impl RecordFile {
 }
 
 impl Recording {
-    /// Creates `path` for one recording: the blueprint, the scene and each lane's arm geometry.
+    /// Creates `path` for one recording: the blueprint, the scene and each lane's arm, drawn
+    /// with the URDF's meshes (the UR5's own: about 2 MB per lane, logged once).
     pub fn create(
         path: &Path,
         target: &RecordingTarget,
         setup: &Setup,
         lanes: &[RecordedLane],
     ) -> Result<Self, RecordError> {
-        Self::in_file(&RecordFile::create(path)?, target, setup, lanes)
+        Self::start(&RecordFile::create(path)?, target, setup, lanes, true)
     }
 
     /// Starts a recording in `file` (the blueprint is written with the file's first recording).
+    /// A file of many recordings (`eval --record`: one per trace) draws the arms with their
+    /// collision primitives, as the meshes would add 2 MB per lane to every one of them.
     pub fn in_file(
         file: &RecordFile,
         target: &RecordingTarget,
         setup: &Setup,
         lanes: &[RecordedLane],
     ) -> Result<Self, RecordError> {
+        Self::start(file, target, setup, lanes, false)
+    }
+
+    fn start(
+        file: &RecordFile,
+        target: &RecordingTarget,
+        setup: &Setup,
+        lanes: &[RecordedLane],
+        meshes: bool,
+    ) -> Result<Self, RecordError> {
         if lanes.is_empty() {
             return Err(RecordError::NoLane);
         }
         #[cfg(not(feature = "record"))]
-        let _ = (target, setup);
+        let _ = (target, setup, meshes);
+        #[cfg(feature = "record")]
+        let drawing = if meshes {
+            rerun::ArmDrawing::Meshes
+        } else {
+            rerun::ArmDrawing::Primitives
+        };
         Ok(Self {
             #[cfg(feature = "record")]
-            inner: rerun::RerunRecording::start(&file.shared, target, setup, lanes)?,
+            inner: rerun::RerunRecording::start(&file.shared, target, setup, lanes, drawing)?,
             path: file.path().to_owned(),
             tallies: vec![Tally::running(); lanes.len()],
             logged: vec![0; lanes.len()],

@@ -15,8 +15,8 @@ use re_sdk::sink::{FileSink, LogSink, SinkFlushError};
 use re_sdk::{RecordingStream, RecordingStreamBuilder};
 use re_sdk_types::AnyValues;
 use re_sdk_types::archetypes::{
-    Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, LineStrips3D, Points3D, Scalars, SeriesLines, TextLog, Transform3D,
-    ViewCoordinates,
+    Boxes3D, Capsules3D, Cylinders3D, Ellipsoids3D, LineStrips3D, Mesh3D, Points3D, Scalars, SeriesLines, TextLog,
+    Transform3D, ViewCoordinates,
 };
 use re_sdk_types::components::{Color, FillMode, Text, TextLogLevel};
 use re_sdk_types::datatypes::Quaternion;
@@ -26,6 +26,7 @@ use super::events::{Event, Level};
 use super::{APPLICATION, LaneSample, RecordError, RecordedLane, RecordingTarget, TRAIL_SECONDS};
 use crate::config::Setup;
 use crate::control::{InCharge, Rgb};
+use crate::robot::mesh::{self, MeshPart};
 use crate::robot::{Arm, ArmPose, Primitive, SphereCover};
 
 /// The timeline every step is logged on (s since the episode started).
@@ -104,6 +105,8 @@ pub struct RerunRecording {
     lanes: Vec<LaneEntities>,
     trail: VecDeque<(f64, Point3<f64>)>,
     arm: Arc<Arm>,
+    /// What each lane's arm is drawn with (the same parts in every lane).
+    body: Vec<BodyPart>,
     pose: ArmPose,
     /// Per link: some joint moves it (its pose is logged every step).
     moving: Vec<bool>,
@@ -170,9 +173,9 @@ struct LaneEntities {
     name: String,
     colour: Rgb,
     links: Vec<String>,
-    /// Each link primitive's entity, and its kind: the arm turns [`CONTACT`]'s colour in
+    /// One entity per part of [`RerunRecording::body`]: the arm turns [`CONTACT`]'s colour in
     /// contact.
-    visuals: Vec<(String, VisualKind)>,
+    body: Vec<String>,
     cover: String,
     tool: String,
     /// `plots/{quantity}/{lane}` of [`ERRORS_AND_RETURNS`], then of [`COMPUTE_AND_SHIELD`].
@@ -188,61 +191,166 @@ struct LaneEntities {
     held_back: bool,
 }
 
-/// Which archetype draws a link primitive (its colour is that archetype's component).
-#[derive(Debug, Clone, Copy)]
-enum VisualKind {
-    Box,
-    Cylinder,
-    Capsule,
-    Sphere,
+/// How the recording draws each lane's arm.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ArmDrawing {
+    /// The URDF's visual meshes (the UR5's own housings), where they are shipped; the
+    /// primitives otherwise.
+    Meshes,
+    /// The collision primitives the distance queries check: far smaller, for files that hold
+    /// many recordings (`eval --record`).
+    Primitives,
 }
 
-impl VisualKind {
-    fn of(primitive: &Primitive) -> Self {
-        match primitive {
-            Primitive::Box { .. } => Self::Box,
-            Primitive::Cylinder { .. } => Self::Cylinder,
-            Primitive::Capsule { .. } => Self::Capsule,
-            Primitive::Sphere { .. } => Self::Sphere,
+/// One drawn part of the arm, fixed to a link.
+struct BodyPart {
+    link: usize,
+    /// Entity name under the link (`mesh_0`, `visual_0`).
+    name: String,
+    /// Pose (and scale) in the link frame.
+    origin: Isometry3<f64>,
+    scale: nalgebra::Vector3<f64>,
+    shape: BodyShape,
+}
+
+enum BodyShape {
+    Primitive(Primitive),
+    /// A part of a mesh file, by its index in the decoded parts.
+    Mesh(Arc<[MeshPart]>, usize),
+}
+
+impl BodyPart {
+    /// The arm's parts as `drawing` asks: its meshes, or its collision primitives when it has
+    /// no meshes or one of them cannot be decoded (said once, with the reason).
+    fn of(arm: &Arm, drawing: ArmDrawing) -> Vec<Self> {
+        let primitives = || {
+            arm.collision_shapes()
+                .iter()
+                .enumerate()
+                .map(|(i, shape)| Self {
+                    link: shape.link.index(),
+                    name: format!("visual_{i}"),
+                    origin: shape.origin,
+                    scale: nalgebra::Vector3::repeat(1.0),
+                    shape: BodyShape::Primitive(shape.primitive),
+                })
+                .collect()
+        };
+        if drawing == ArmDrawing::Primitives || arm.visual_meshes().is_empty() {
+            return primitives();
+        }
+        let visuals = match mesh::shipped_visuals(arm.visual_meshes()) {
+            Ok(visuals) => visuals,
+            Err(e) => {
+                static SAID: std::sync::Once = std::sync::Once::new();
+                SAID.call_once(|| tracing::warn!("{e}: recordings draw the arm's collision primitives"));
+                return primitives();
+            }
+        };
+        let mut parts = Vec::new();
+        let mut per_link = vec![0usize; arm.link_names().len()];
+        for (visual, decoded) in visuals {
+            let link = visual.link.index();
+            for index in 0..decoded.len() {
+                parts.push(Self {
+                    link,
+                    name: format!("mesh_{}", per_link[link]),
+                    origin: visual.origin,
+                    scale: visual.scale,
+                    shape: BodyShape::Mesh(decoded.clone(), index),
+                });
+                per_link[link] += 1;
+            }
+        }
+        parts
+    }
+
+    /// Logs the part's colour from the stream's current time on: `rgb`, shaded by the mesh
+    /// part's material (its dark and light housings stay apart), or translucent for a
+    /// primitive.
+    fn log_colour(&self, s: &RecordingStream, entity: &str, rgb: [u8; 3]) -> Result<(), re_sdk::RecordingStreamError> {
+        let colour = color(rgb, 150);
+        match &self.shape {
+            BodyShape::Primitive(Primitive::Box { .. }) => {
+                s.log(entity, &Boxes3D::update_fields().with_colors([colour]))
+            }
+            BodyShape::Primitive(Primitive::Cylinder { .. }) => {
+                s.log(entity, &Cylinders3D::update_fields().with_colors([colour]))
+            }
+            BodyShape::Primitive(Primitive::Capsule { .. }) => {
+                s.log(entity, &Capsules3D::update_fields().with_colors([colour]))
+            }
+            BodyShape::Primitive(Primitive::Sphere { .. }) => {
+                s.log(entity, &Ellipsoids3D::update_fields().with_colors([colour]))
+            }
+            BodyShape::Mesh(parts, index) => {
+                let [r, g, b] = parts[*index].tinted(rgb);
+                s.log(
+                    entity,
+                    &Mesh3D::update_fields().with_albedo_factor(re_sdk_types::datatypes::Rgba32::from_rgb(r, g, b)),
+                )
+            }
         }
     }
 
-    /// Logs `colour` as the primitive's colour from the stream's current time on.
-    fn log_colour(self, s: &RecordingStream, entity: &str, colour: Color) -> Result<(), re_sdk::RecordingStreamError> {
-        match self {
-            Self::Box => s.log(entity, &Boxes3D::update_fields().with_colors([colour])),
-            Self::Cylinder => s.log(entity, &Cylinders3D::update_fields().with_colors([colour])),
-            Self::Capsule => s.log(entity, &Capsules3D::update_fields().with_colors([colour])),
-            Self::Sphere => s.log(entity, &Ellipsoids3D::update_fields().with_colors([colour])),
+    /// Logs the part's geometry and its pose in the link frame, static.
+    fn log_static(&self, s: &RecordingStream, entity: &str) -> Result<(), re_sdk::RecordingStreamError> {
+        let placed = transform(&self.origin);
+        let placed = if self.scale == nalgebra::Vector3::repeat(1.0) {
+            placed
+        } else {
+            placed.with_scale([self.scale.x as f32, self.scale.y as f32, self.scale.z as f32])
+        };
+        s.log_static(entity, &placed)?;
+        match &self.shape {
+            BodyShape::Primitive(Primitive::Box { half_extents: h }) => s.log_static(
+                entity,
+                &Boxes3D::from_half_sizes([[h.x as f32, h.y as f32, h.z as f32]]).with_fill_mode(FillMode::Solid),
+            ),
+            BodyShape::Primitive(Primitive::Cylinder { radius, half_length }) => s.log_static(
+                entity,
+                &Cylinders3D::from_lengths_and_radii([2.0 * *half_length as f32], [*radius as f32])
+                    .with_fill_mode(FillMode::Solid),
+            ),
+            // Rerun's capsule runs from its origin along +z; URDF's is centred.
+            BodyShape::Primitive(Primitive::Capsule { radius, half_length }) => s.log_static(
+                entity,
+                &Capsules3D::from_lengths_and_radii([2.0 * *half_length as f32], [*radius as f32])
+                    .with_translations([[0.0, 0.0, -*half_length as f32]]),
+            ),
+            BodyShape::Primitive(Primitive::Sphere { radius }) => s.log_static(
+                entity,
+                &Ellipsoids3D::from_radii([*radius as f32]).with_fill_mode(FillMode::Solid),
+            ),
+            BodyShape::Mesh(parts, index) => {
+                let part = &parts[*index];
+                s.log_static(
+                    entity,
+                    &Mesh3D::new(part.positions.iter().copied())
+                        .with_vertex_normals(part.normals.iter().copied())
+                        .with_triangle_indices(part.triangles.iter().copied()),
+                )
+            }
         }
     }
 }
 
 impl LaneEntities {
-    fn new(lane: &RecordedLane, arm: &Arm) -> Self {
+    fn new(lane: &RecordedLane, arm: &Arm, body: &[BodyPart]) -> Self {
         let name = lane.name.as_str();
         let links: Vec<String> = arm
             .link_names()
             .iter()
             .map(|link| format!("{}/links/{link}", paths::lane(name)))
             .collect();
-        // The arm is drawn as its primitives (what the distance queries check): the URDF's
-        // visual geometry is meshes.
-        let visuals = arm
-            .collision_shapes()
+        let body = body
             .iter()
-            .enumerate()
-            .map(|(i, shape)| {
-                (
-                    format!("{}/visual_{i}", links[shape.link.index()]),
-                    VisualKind::of(&shape.primitive),
-                )
-            })
+            .map(|part| format!("{}/{}", links[part.link], part.name))
             .collect();
         Self {
             name: name.to_owned(),
             colour: lane.colour,
-            visuals,
+            body,
             links,
             cover: paths::cover(name),
             tool: format!("{}/tool", paths::lane(name)),
@@ -264,12 +372,8 @@ impl LaneEntities {
     }
 
     /// The arm's body colour: the lane's, or [`CONTACT`]'s while it touches an obstacle.
-    fn body_colour(&self, in_contact: bool) -> Color {
-        if in_contact {
-            color(CONTACT, 200)
-        } else {
-            color(self.colour.0, 150)
-        }
+    fn body_colour(&self, in_contact: bool) -> [u8; 3] {
+        if in_contact { CONTACT } else { self.colour.0 }
     }
 }
 
@@ -314,6 +418,7 @@ impl RerunRecording {
         target: &RecordingTarget,
         setup: &Setup,
         lanes: &[RecordedLane],
+        drawing: ArmDrawing,
     ) -> Result<Self, RecordError> {
         let path = file.path().to_owned();
         let stream = RecordingStreamBuilder::new(APPLICATION)
@@ -355,6 +460,7 @@ impl RerunRecording {
             .iter()
             .map(|name| arm.link(name).is_some_and(|l| !arm.is_mounted(l)))
             .collect();
+        let body = BodyPart::of(&arm, drawing);
         let recording = Self {
             failed: std::cell::Cell::new(false),
             moving_scene: setup.scene.moves().then(|| (*setup.scene).clone()),
@@ -363,7 +469,8 @@ impl RerunRecording {
             pose: arm.pose(&home),
             stream,
             path,
-            lanes: lanes.iter().map(|lane| LaneEntities::new(lane, &arm)).collect(),
+            lanes: lanes.iter().map(|lane| LaneEntities::new(lane, &arm, &body)).collect(),
+            body,
             trail: VecDeque::new(),
             cover: setup.cover.clone(),
             centres: Vec::new(),
@@ -456,32 +563,10 @@ impl RerunRecording {
                 s.log_static(entity.as_str(), &transform(pose)).map_err(&err)?;
             }
         }
-        for (shape, (entity, kind)) in self.arm.collision_shapes().iter().zip(&lane.visuals) {
-            s.log_static(entity.as_str(), &transform(&shape.origin)).map_err(&err)?;
-            match shape.primitive {
-                Primitive::Box { half_extents: h } => s.log_static(
-                    entity.as_str(),
-                    &Boxes3D::from_half_sizes([[h.x as f32, h.y as f32, h.z as f32]]).with_fill_mode(FillMode::Solid),
-                ),
-                Primitive::Cylinder { radius, half_length } => s.log_static(
-                    entity.as_str(),
-                    &Cylinders3D::from_lengths_and_radii([2.0 * half_length as f32], [radius as f32])
-                        .with_fill_mode(FillMode::Solid),
-                ),
-                // Rerun's capsule runs from its origin along +z; URDF's is centred.
-                Primitive::Capsule { radius, half_length } => s.log_static(
-                    entity.as_str(),
-                    &Capsules3D::from_lengths_and_radii([2.0 * half_length as f32], [radius as f32])
-                        .with_translations([[0.0, 0.0, -half_length as f32]]),
-                ),
-                Primitive::Sphere { radius } => s.log_static(
-                    entity.as_str(),
-                    &Ellipsoids3D::from_radii([radius as f32]).with_fill_mode(FillMode::Solid),
-                ),
-            }
-            .map_err(&err)?;
+        for (part, entity) in self.body.iter().zip(&lane.body) {
+            part.log_static(s, entity).map_err(&err)?;
             // Temporal, so that a contact can change it (static data would shadow that).
-            kind.log_colour(s, entity, lane.body_colour(false)).map_err(&err)?;
+            part.log_colour(s, entity, lane.body_colour(false)).map_err(&err)?;
         }
         let radii: Vec<f32> = self.cover.spheres().iter().map(|c| c.radius as f32).collect();
         s.log_static(
@@ -620,8 +705,8 @@ impl RerunRecording {
                 };
                 s.log(paths::EVENTS, &event).map_err(&err)?;
                 let colour = lane.body_colour(reached.collision);
-                for (entity, kind) in &lane.visuals {
-                    kind.log_colour(s, entity, colour).map_err(&err)?;
+                for (part, entity) in self.body.iter().zip(&lane.body) {
+                    part.log_colour(s, entity, colour).map_err(&err)?;
                 }
             }
             let held_back = reached.intervention.is_some_and(|i| i.held_back);

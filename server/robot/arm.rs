@@ -11,6 +11,7 @@ use std::collections::HashMap;
 use nalgebra::{Isometry3, Matrix3x6, Point3, Translation3, Unit, UnitQuaternion, Vector3, Vector6};
 
 use super::geometry::{self, LinkShape, LinkVisual};
+use super::mesh::LinkMesh;
 
 /// Number of actuated joints the controllers are written for (every UR arm has six).
 pub const DOF: usize = 6;
@@ -129,6 +130,7 @@ pub struct Arm {
     limits: JointLimits,
     collision: Vec<LinkShape>,
     visual: Vec<LinkVisual>,
+    meshes: Vec<LinkMesh>,
 }
 
 impl Arm {
@@ -321,10 +323,12 @@ impl Arm {
             limits,
             collision: Vec::new(),
             visual: Vec::new(),
+            meshes: Vec::new(),
         };
         let root_pose = arm.pose(&JointVector::zeros());
         arm.world_from_root = root_pose.links[world].inverse();
-        (arm.collision, arm.visual) = geometry::link_shapes(robot, &index);
+        let geometry = geometry::link_geometry(robot, &index);
+        (arm.collision, arm.visual, arm.meshes) = (geometry.collision, geometry.visual, geometry.meshes);
         Ok(arm)
     }
 
@@ -409,6 +413,11 @@ impl Arm {
     /// Primitive visual shapes with their colours (meshes are left out).
     pub fn visual_shapes(&self) -> &[LinkVisual] {
         &self.visual
+    }
+
+    /// The visuals that are mesh files (the shipped UR5's are all meshes).
+    pub fn visual_meshes(&self) -> &[LinkMesh] {
+        &self.meshes
     }
 
     /// Forward kinematics of every link frame at `q`.

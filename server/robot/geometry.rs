@@ -1,12 +1,14 @@
-//! Primitive geometry of the arm's links, as the URDF gives it: what the exact distance query
-//! checks (collision) and what viewers draw (visual). Meshes are skipped: the shipped URDF has
-//! none, and a foreign URDF's meshes cannot be resolved without its package files.
+//! The geometry of the arm's links, as the URDF gives it: the primitives the exact distance
+//! query checks (collision), and what viewers draw (visual: primitives with their colours, and
+//! mesh files, which [`super::mesh`] decodes). Collision meshes are skipped: distances are
+//! between convex primitives.
 
 use std::collections::HashMap;
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 use super::arm::LinkId;
+use super::mesh::LinkMesh;
 
 /// A convex primitive in its own frame. Cylinders and capsules run along their local z axis,
 /// as in URDF.
@@ -64,8 +66,16 @@ pub(super) fn origin(pose: &urdf_rs::Pose) -> Isometry3<f64> {
     )
 }
 
-/// Collision and visual primitives of every link of `robot`; `index` maps link names to ids.
-pub(super) fn link_shapes(robot: &urdf_rs::Robot, index: &HashMap<&str, usize>) -> (Vec<LinkShape>, Vec<LinkVisual>) {
+/// What [`link_geometry`] finds on every link.
+pub(super) struct LinkGeometry {
+    pub collision: Vec<LinkShape>,
+    pub visual: Vec<LinkVisual>,
+    pub meshes: Vec<LinkMesh>,
+}
+
+/// Collision primitives, visual primitives and visual meshes of every link of `robot`; `index`
+/// maps link names to ids.
+pub(super) fn link_geometry(robot: &urdf_rs::Robot, index: &HashMap<&str, usize>) -> LinkGeometry {
     let named_colours: HashMap<&str, [f64; 4]> = robot
         .materials
         .iter()
@@ -73,6 +83,7 @@ pub(super) fn link_shapes(robot: &urdf_rs::Robot, index: &HashMap<&str, usize>) 
         .collect();
     let mut collision = Vec::new();
     let mut visual = Vec::new();
+    let mut meshes = Vec::new();
     let mut skipped = 0usize;
     for link in &robot.links {
         let id = LinkId(index[link.name.as_str()]);
@@ -87,6 +98,15 @@ pub(super) fn link_shapes(robot: &urdf_rs::Robot, index: &HashMap<&str, usize>) 
             }
         }
         for v in &link.visual {
+            if let urdf_rs::Geometry::Mesh { filename, scale } = &v.geometry {
+                meshes.push(LinkMesh {
+                    link: id,
+                    origin: origin(&v.origin),
+                    filename: filename.clone(),
+                    scale: scale.map_or_else(|| Vector3::repeat(1.0), |s| Vector3::from(*s)),
+                });
+                continue;
+            }
             let Some(primitive) = primitive(&v.geometry) else {
                 continue;
             };
@@ -113,5 +133,9 @@ pub(super) fn link_shapes(robot: &urdf_rs::Robot, index: &HashMap<&str, usize>) 
     if skipped > 0 {
         tracing::warn!(skipped, robot = %robot.name, "mesh collision geometry is not supported and was left out");
     }
-    (collision, visual)
+    LinkGeometry {
+        collision,
+        visual,
+        meshes,
+    }
 }

@@ -1,9 +1,10 @@
 //! The arm: a kinematic chain loaded from URDF (forward kinematics, Jacobian, limits), the
-//! primitive geometry of its links, and the sphere cover the MPC uses. Uses nothing else of
+//! primitive geometry of its links, its visual meshes, and the sphere cover the MPC uses. Uses nothing else of
 //! this crate.
 
 mod arm;
 mod geometry;
+pub mod mesh;
 mod spheres;
 
 pub use arm::{Arm, ArmError, ArmPose, DEFAULT_ACCELERATION_LIMIT, DOF, JointLimits, JointVector, LinkId};

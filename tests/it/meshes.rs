@@ -12,6 +12,7 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use serde::Deserialize;
 use sha2::{Digest, Sha256};
 use shared_control::robot::Primitive;
+use shared_control::robot::mesh;
 
 use crate::common::setup;
 
@@ -238,4 +239,75 @@ fn the_urdf_draws_every_link_with_its_mesh_at_its_origin() {
             visual.link
         );
     }
+}
+
+#[test]
+fn the_arm_decodes_every_mesh_it_draws_as_the_file_bounds_it() {
+    let s = setup();
+    let visuals = s.arm.visual_meshes();
+    assert_eq!(visuals.len(), 7, "the shipped UR5 has seven meshes");
+    let decoded = mesh::shipped_visuals(visuals).expect("every shipped mesh decodes");
+    for (visual, parts) in decoded {
+        let file = visual.filename.trim_start_matches("meshes/ur5/");
+        let bytes = std::fs::read(dir().join(file)).expect("the glb");
+        let expected = glb_bounds(&bytes, file);
+        let mut lo = Point3::from([f64::INFINITY; 3]);
+        let mut hi = Point3::from([f64::NEG_INFINITY; 3]);
+        for part in parts.iter() {
+            assert_eq!(part.normals.len(), part.positions.len(), "{file}");
+            assert!(!part.triangles.is_empty(), "{file}");
+            assert!(
+                part.triangles
+                    .iter()
+                    .flatten()
+                    .all(|&i| (i as usize) < part.positions.len()),
+                "{file}: an index past the vertices"
+            );
+            for n in &part.normals {
+                let length = Vector3::new(n[0], n[1], n[2]).norm();
+                assert!((length - 1.0).abs() < 1e-4, "{file}: a normal of length {length}");
+            }
+            for p in &part.positions {
+                let p = Point3::new(f64::from(p[0]), f64::from(p[1]), f64::from(p[2]));
+                lo = lo.inf(&p);
+                hi = hi.sup(&p);
+            }
+            // Normals point out of the housing: the faces wind counter-clockwise seen from
+            // outside, as glTF asks (the enclosed volume is positive), and the vertex normals
+            // agree with the faces they join (a flipped cross product would make them all
+            // disagree).
+            let vertex = |i: u32| Vector3::from(part.positions[i as usize]).cast::<f64>();
+            let (mut volume, mut agreeing) = (0.0, 0usize);
+            for &[a, b, c] in &part.triangles {
+                let (pa, pb, pc) = (vertex(a), vertex(b), vertex(c));
+                volume += pa.dot(&pb.cross(&pc)) / 6.0;
+                let face = (pb - pa).cross(&(pc - pa));
+                agreeing += [a, b, c]
+                    .iter()
+                    .filter(|&&i| Vector3::from(part.normals[i as usize]).cast::<f64>().dot(&face) > 0.0)
+                    .count();
+            }
+            assert!(volume > 0.0, "{file}: a part encloses {volume} m³");
+            assert!(
+                agreeing * 10 >= part.triangles.len() * 3 * 9,
+                "{file}: {agreeing} of {} vertex normals agree with their faces",
+                part.triangles.len() * 3
+            );
+        }
+        assert!(
+            (lo - expected.0).norm() < 1e-6 && (hi - expected.1).norm() < 1e-6,
+            "{file}: decoded bounds {lo:?}–{hi:?}, the accessors' {expected:?}"
+        );
+    }
+}
+
+#[test]
+fn a_broken_or_missing_mesh_is_an_error_that_names_it() {
+    let bytes = std::fs::read(dir().join("wrist3.glb")).expect("the glb");
+    let e = mesh::decode_glb(&bytes[..bytes.len() / 2], "cut.glb").expect_err("half a file");
+    assert!(e.to_string().starts_with("mesh cut.glb: "), "{e}");
+    let e = mesh::decode_glb(b"not a mesh at all", "text.glb").expect_err("not glTF");
+    assert!(e.to_string().starts_with("mesh text.glb: "), "{e}");
+    let e = mesh::shipped("meshes/ur10/base.glb").expect_err("not shipped");
+    assert!(e.to_string().contains("meshes/ur10/base.glb"), "{e}");
 }

@@ -263,20 +263,60 @@ fn a_full_disk_is_a_clear_recording_error_not_a_hang() {
 }
 
 /// Runs the binary with `args` under a file-size limit of `kib` KiB (`ulimit -f`, with SIGXFSZ
-/// ignored so that writes past it fail with EFBIG, as on a full disk).
+/// ignored so that writes past it fail with EFBIG, as on a full disk). POSIX `sh` counts the
+/// limit in 512-byte blocks (bash alone in KiB).
 fn under_file_limit(kib: u32, args: &[&str]) -> std::process::Command {
     let mut command = std::process::Command::new("sh");
     command
         .arg("-c")
-        .arg(format!("trap '' XFSZ; ulimit -f {kib}; exec \"$0\" \"$@\""))
+        .arg(format!("trap '' XFSZ; ulimit -f {}; exec \"$0\" \"$@\"", 2 * kib))
         .arg(env!("CARGO_BIN_EXE_shared-control"))
         .args(args);
     command
 }
 
+/// A child process killed when the test ends, also when it fails (a server left running would
+/// hold the test harness's output open).
+struct KillOnDrop(std::process::Child);
+
+impl Drop for KillOnDrop {
+    fn drop(&mut self) {
+        self.0.kill().ok();
+        self.0.wait().ok();
+    }
+}
+
+/// The size in KiB of a 5.1 s `run --record` of one lane: the arm's meshes (logged once, about
+/// 2.6 MB) and about 100 steps. The disk-full tests set their limits from it, so that the disk
+/// fills after the statics, during the steps.
+fn short_recording_kib(dir: &std::path::Path) -> u32 {
+    let file = dir.join("short.rrd");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"))
+        .args([
+            "run",
+            "--controller",
+            "mpc",
+            "--synth",
+            "set1",
+            "--duration",
+            "5.1",
+            "--record",
+        ])
+        .arg(&file)
+        .output()
+        .expect("run starts");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let bytes = std::fs::metadata(&file).expect("recorded").len();
+    u32::try_from(bytes / 1024).expect("a few MB")
+}
+
 #[test]
 fn a_disk_that_fills_during_a_run_loses_the_recording_tail_only() {
     let dir = tempfile::tempdir().expect("temp dir");
+    let short_kib = short_recording_kib(dir.path());
+    // The 20 s run's file would be about 1.3 MB larger than the 5.1 s one's: it fills 150 KiB
+    // after the short run's size, some 45 steps later.
+    let limit_kib = short_kib + 150;
     let file = dir.path().join("full.rrd");
     let file_arg = file.to_str().expect("utf-8");
     let args = [
@@ -291,7 +331,7 @@ fn a_disk_that_fills_during_a_run_loses_the_recording_tail_only() {
         file_arg,
         "--json",
     ];
-    let o = under_file_limit(300, &args).output().expect("sh runs");
+    let o = under_file_limit(limit_kib, &args).output().expect("sh runs");
     // The episode ran to its end and its figures are printed; the failure is reported after.
     assert!(!o.status.success());
     let summary: serde_json::Value = serde_json::from_slice(&o.stdout).expect("the summary is printed");
@@ -301,9 +341,14 @@ fn a_disk_that_fills_during_a_run_loses_the_recording_tail_only() {
         stderr.contains("the recording is incomplete") && stderr.contains(file_arg),
         "{stderr}"
     );
-    // What was written before the disk filled stays: an RRD stream (its magic) of whole flushes.
+    // What was written before the disk filled stays: an RRD stream (its magic) of whole
+    // flushes, the meshes and the steps up to the last whole flush.
     let bytes = std::fs::read(&file).expect("the file stays");
-    assert!(bytes.len() > 50_000 && bytes.len() <= 300 * 1024, "{}", bytes.len());
+    let kib = bytes.len() / 1024;
+    assert!(
+        kib * 10 >= short_kib as usize * 9 && kib <= limit_kib as usize,
+        "{kib} KiB written; the short run's file has {short_kib} KiB, the limit is {limit_kib} KiB"
+    );
     assert_eq!(&bytes[..4], b"RRF2");
 }
 
@@ -316,11 +361,18 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
         .expect("free port")
         .port();
     let addr = format!("127.0.0.1:{port}");
-    let recordings = dir.path().to_str().expect("utf-8");
-    let mut server = under_file_limit(200, &["serve", "--addr", &addr, "--recordings", recordings])
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("serve starts");
+    // A one-lane run's size: it fills within this two-lane session's first second, while the
+    // second lane's meshes are written.
+    let limit_kib = short_recording_kib(dir.path());
+    let recordings = dir.path().join("recordings");
+    std::fs::create_dir(&recordings).expect("recordings directory");
+    let recordings = recordings.to_str().expect("utf-8");
+    let mut server = KillOnDrop(
+        under_file_limit(limit_kib, &["serve", "--addr", &addr, "--recordings", recordings])
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("serve starts"),
+    );
     let request = |method: &str, path: &str, body: &str| -> Option<serde_json::Value> {
         let mut stream = std::net::TcpStream::connect(&addr).ok()?;
         stream.set_read_timeout(Some(Duration::from_secs(10))).ok()?;
@@ -341,7 +393,7 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
     let spec = r#"{"lanes": ["drl", "mpc"], "source": {"kind": "trace", "id": "set1:0"}, "speed": 2}"#;
     let started = request("POST", "/api/sessions", spec).expect("session");
     let name = started["recording"].as_str().expect("recorded").to_owned();
-    // 200 KiB fill within about two seconds of this session; it keeps playing well past that.
+    // It keeps playing well past the fill.
     std::thread::sleep(Duration::from_secs(4));
     let a = request("GET", "/api/sessions", "").expect("status")["ref_t"]
         .as_f64()
@@ -351,8 +403,10 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
         .as_f64()
         .expect("t");
     assert!(b > a + 1.5, "the session goes on after the disk filled: {a} → {b}");
-    let size = std::fs::metadata(dir.path().join(&name)).expect("file").len();
-    assert!(size > 0 && size <= 200 * 1024, "{size}");
+    let size = std::fs::metadata(std::path::Path::new(recordings).join(&name))
+        .expect("file")
+        .len();
+    assert!(size > 0 && size <= u64::from(limit_kib) * 1024, "{size}");
     // The recorder learns of the failure at its next flush, which may wait out its 5 s timeout;
     // then the status says so.
     std::thread::sleep(Duration::from_secs(6));
@@ -363,12 +417,12 @@ fn a_disk_that_fills_while_serving_ends_the_recording_not_the_session() {
     let live = r#"{"lanes": ["mpc"], "source": {"kind": "live"}}"#;
     let replaced = request("POST", "/api/sessions", live).expect("a new session starts");
     assert!(replaced["id"].as_u64() > started["id"].as_u64(), "{replaced}");
-    server.kill().ok();
+    server.0.kill().ok();
     let mut stderr = String::new();
-    if let Some(mut e) = server.stderr.take() {
+    if let Some(mut e) = server.0.stderr.take() {
         e.read_to_string(&mut stderr).ok();
     }
-    server.wait().ok();
+    server.0.wait().ok();
     assert!(
         stderr.contains("recording stopped") && stderr.contains("File too large"),
         "{stderr}"
@@ -435,12 +489,14 @@ fn two_hundred_sessions_leave_no_threads_behind() {
     use std::io::{BufRead, BufReader, Read, Write};
     let dir = tempfile::tempdir().expect("temp dir");
     let recordings = dir.path().to_str().expect("utf-8");
-    let mut server = std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"))
-        .args(["serve", "--addr", "127.0.0.1:0", "--recordings", recordings])
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .expect("serve starts");
-    let mut stderr = BufReader::new(server.stderr.take().expect("stderr"));
+    let mut server = KillOnDrop(
+        std::process::Command::new(env!("CARGO_BIN_EXE_shared-control"))
+            .args(["serve", "--addr", "127.0.0.1:0", "--recordings", recordings])
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("serve starts"),
+    );
+    let mut stderr = BufReader::new(server.0.stderr.take().expect("stderr"));
     let mut line = String::new();
     let addr = loop {
         line.clear();
@@ -466,16 +522,15 @@ fn two_hundred_sessions_leave_no_threads_behind() {
     let spec = r#"{"lanes": ["drl", "mpc"], "source": {"kind": "trace", "id": "set1:0"}}"#;
     post(spec);
     std::thread::sleep(Duration::from_secs(1));
-    let one = threads_of(server.id());
+    let one = threads_of(server.0.id());
     for _ in 0..200 {
         post(spec);
         std::thread::sleep(Duration::from_millis(20));
     }
     // The replaced sessions' threads end within a tick or two, their recordings' once flushed.
     std::thread::sleep(Duration::from_secs(3));
-    let after = threads_of(server.id());
-    server.kill().ok();
-    server.wait().ok();
+    let after = threads_of(server.0.id());
+    drop(server);
     assert!(
         after <= one + 4,
         "{one} threads with one session, {after} after 200 more"

@@ -3,8 +3,8 @@
 Run by .ci/run. Checks that:
 1. the console mirrors the scene (table, box, its ellipsoid, the reference) and both lanes' arms
    into meshcat's scene tree, as meshcat itself reports it (`get_scene`), each arm in its
-   controller's colour (`GET /api/controllers`), and that the arms' transforms change as the
-   session plays;
+   controller's colour (`GET /api/controllers`), each link as its UR5 mesh (the glb's vertex
+   and triangle counts), and that the arms' transforms change as the session plays;
 2. when the meshcat server dies, the console goes on ticking (a warning, no stall);
 3. a console started with no meshcat server listening serves normally.
 
@@ -15,16 +15,19 @@ import base64
 import json
 import re
 import socket
+import struct
 import subprocess
 import sys
 import tempfile
 import time
 import urllib.request
+from pathlib import Path
 
 import umsgpack
 import zmq
 
 ROOT = "/meshcat/shared-control"
+REPO = Path(__file__).resolve().parents[2]
 
 
 def free_port():
@@ -76,6 +79,21 @@ def scene(zmq_url):
     return commands
 
 
+def glb_counts():
+    """(vertices, indices) per shipped mesh file, from its glTF JSON chunk's accessors."""
+    counts = {}
+    for glb in sorted((REPO / "urdf/meshes/ur5").glob("*.glb")):
+        data = glb.read_bytes()
+        (length,) = struct.unpack_from("<I", data, 12)
+        gltf = json.loads(data[20:20 + length])
+        primitives = [p for m in gltf["meshes"] for p in m["primitives"]]
+        counts[glb.name] = (
+            sum(gltf["accessors"][p["attributes"]["POSITION"]]["count"] for p in primitives),
+            sum(gltf["accessors"][p["indices"]]["count"] for p in primitives),
+        )
+    return counts
+
+
 def ticking(base, seconds):
     """The session's reference time advances while we watch."""
     t0 = request(f"{base}/api/sessions")["ref_t"]
@@ -104,14 +122,32 @@ def main(binary):
         for lane in (0, 1):
             visuals = [p for p in objects if p.startswith(f"{ROOT}/lanes/{lane}/links/")]
             assert len(visuals) >= 6, (lane, visuals)
-        assert ("set_object", f"{ROOT}/lanes/2/links/wrist_3_link/visual_0") not in first
+        assert not any(p.startswith(f"{ROOT}/lanes/2/") for p in objects)
+        # Every link is drawn with its UR5 mesh: as many vertices, normals and triangles as its
+        # glb file has (typed arrays, as meshcat-python sends them).
+        glb = glb_counts()
+        urdf = (REPO / "urdf/ur5.urdf").read_text()
+        link_meshes = dict(re.findall(r'<link name="([^"]+)">(?:(?!</link>).)*?<mesh filename="meshes/ur5/([^"]+)"', urdf, re.S))
+        assert len(link_meshes) == 7, link_meshes
+        for link, name in link_meshes.items():
+            parts = [v for (kind, path), v in first.items() if kind == "set_object" and path.startswith(f"{ROOT}/lanes/0/links/{link}/mesh_")]
+            data = [p["object"]["geometries"][0]["data"] for p in parts]
+            vertices = sum(len(d["attributes"]["position"]["array"].data) // 12 for d in data)
+            normals = sum(len(d["attributes"]["normal"]["array"].data) // 12 for d in data)
+            indices = sum(len(d["index"]["array"].data) // 4 for d in data)
+            assert (vertices, normals, indices) == (glb[name][0], glb[name][0], glb[name][1]), (link, name, vertices, normals, indices, glb[name])
         # Each arm in its controller's colour, as in the console and the recordings (DRL blue,
-        # MPC green), whatever lane it runs in.
+        # MPC green), whatever lane it runs in: every part of it is that colour, shaded.
         controllers = {c["name"]: c["colour"] for c in request(f"{base}/api/controllers")}
         for lane, controller in [(0, "drl"), (1, "mpc")]:
-            upper_arm = next(v for (kind, path), v in first.items() if kind == "set_object" and path.startswith(f"{ROOT}/lanes/{lane}/links/upper_arm_link/visual_"))
-            drawn = upper_arm["object"]["materials"][0]["color"]
-            assert f"#{drawn:06x}" == controllers[controller], (lane, controller, hex(drawn), controllers)
+            expected = [int(controllers[controller][k:k + 2], 16) for k in (1, 3, 5)]
+            parts = [v for (kind, path), v in first.items() if kind == "set_object" and path.startswith(f"{ROOT}/lanes/{lane}/links/upper_arm_link/mesh_")]
+            assert parts, (lane, "no mesh of the upper arm")
+            for part in parts:
+                drawn = part["object"]["materials"][0]["color"]
+                rgb = [(drawn >> 16) & 255, (drawn >> 8) & 255, drawn & 255]
+                shade = max(rgb) / max(expected)
+                assert 0.5 <= shade <= 1.5 and all(abs(d - e * shade) <= 2 for d, e in zip(rgb, expected)), (lane, controller, rgb, expected)
         wrist = ("set_transform", f"{ROOT}/lanes/0/links/wrist_3_link")
         assert wrist in first, sorted(p for k, p in first if k == "set_transform")[:10]
         assert len(first[wrist]["matrix"]) == 16

@@ -29,8 +29,10 @@ finished, each lane's summary (steps, J_n, Ĵ_n, contact steps) under `/__proper
 
 import json
 import os
+import re
 import signal
 import socket
+import struct
 import subprocess
 import sys
 import tempfile
@@ -46,6 +48,8 @@ for _xdg in ["XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_CACHE_HOME", "XDG_STATE_HO
 
 import rerun.experimental as rrx  # noqa: E402
 import websocket  # noqa: E402  (PyPI websocket-client: the console's operator)
+
+ROOT = Path(__file__).resolve().parents[2]
 
 LINKS = ["shoulder_link", "upper_arm_link", "forearm_link", "wrist_1_link", "wrist_2_link", "wrist_3_link"]
 PLOTS = ["tracking_error", "J_n", "J_hat_n", "d_O", "compute_us"]
@@ -108,6 +112,41 @@ def column_rows(path, entity, suffix):
                 value = value[0]
             rows.append((times[k] if times else k, value))
     return [v for _, v in sorted(rows, key=lambda r: r[0])]
+
+
+def glb_vertex_counts():
+    """Vertices per shipped mesh file, from its glTF JSON chunk's POSITION accessors (read here
+    with the standard library, independently of the server's decoder)."""
+    counts = {}
+    for glb in sorted((ROOT / "urdf/meshes/ur5").glob("*.glb")):
+        data = glb.read_bytes()
+        (length,) = struct.unpack_from("<I", data, 12)
+        gltf = json.loads(data[20:20 + length])
+        counts[glb.name] = sum(gltf["accessors"][p["attributes"]["POSITION"]]["count"] for m in gltf["meshes"] for p in m["primitives"])
+    return counts
+
+
+def check_meshes(path, lane="direct"):
+    """Each link of `lane` is drawn with its URDF mesh: static `Mesh3D` parts with as many
+    vertices (and normals) as the glb file has, logged once."""
+    urdf = (ROOT / "urdf/ur5.urdf").read_text()
+    link_meshes = dict(re.findall(r'<link name="([^"]+)">(?:(?!</link>).)*?<mesh filename="meshes/ur5/([^"]+)"', urdf, re.S))
+    assert len(link_meshes) == 7, link_meshes
+    counts = glb_vertex_counts()
+    for link, glb in link_meshes.items():
+        prefix = f"/world/lanes/{lane}/links/{link}/mesh_"
+        vertices = normals = 0
+        for chunk in rrx.RrdReader(path).stream():
+            if not str(chunk.entity_path).startswith(prefix):
+                continue
+            batch = chunk.to_record_batch()
+            for name, column in zip(batch.schema.names, batch.columns):
+                if name.endswith("vertex_positions"):
+                    assert chunk.num_rows == 1 and "sim_time" not in batch.schema.names, f"{chunk.entity_path}: not logged once, static"
+                    vertices += sum(len(v) for v in column.to_pylist() if v)
+                if name.endswith("vertex_normals"):
+                    normals += sum(len(v) for v in column.to_pylist() if v)
+        assert vertices == normals == counts[glb], (link, glb, vertices, normals, counts[glb])
 
 
 def verify(path, env):
@@ -331,12 +370,15 @@ def main(binary):
     onsets = sum(1 for before, now in zip([1.0] + d_o, d_o) if before > 0 >= now)
     assert direct["collisions"] > 0 and onsets > 0, (direct["collisions"], onsets)
     assert len(begins) == onsets and len(ends) in (onsets, onsets - 1), (len(begins), len(ends), onsets, texts[:4])
-    # The arm turns red at each contact and back at its end (every primitive of it).
-    upper_arm = [e for e in rows_by_entity(contact) if e.startswith("/world/lanes/direct/links/upper_arm_link/visual_")]
-    assert upper_arm, "no primitive of the upper arm"
-    colours = column_rows(contact, upper_arm[0], "colors")
-    lane_rgba = colours[0]
-    assert lane_rgba != CONTACT_RGBA and colours[1:] == [CONTACT_RGBA, lane_rgba] * len(ends) + [CONTACT_RGBA] * (len(begins) - len(ends)), (
+    # The arm is the UR5's meshes, each logged once, and it turns red at each contact and back
+    # at its end (every part of it, each shaded by its material).
+    check_meshes(contact)
+    upper_arm = sorted(e for e in rows_by_entity(contact) if e.startswith("/world/lanes/direct/links/upper_arm_link/mesh_"))
+    assert upper_arm, "no mesh of the upper arm"
+    colours = column_rows(contact, upper_arm[0], "albedo_factor")
+    lane_rgba, contact_rgba = colours[0], colours[1]
+    assert lane_rgba != contact_rgba and contact_rgba >> 24 > 0 and (contact_rgba >> 8) & 0xFFFF == 0, (hex(lane_rgba), hex(contact_rgba))
+    assert colours[1:] == [contact_rgba, lane_rgba] * len(ends) + [contact_rgba] * (len(begins) - len(ends)), (
         upper_arm[0], [hex(c) for c in colours[:6]])
     assert texts[0] == f"direct on {direct['trace']} begins" and texts[-1].startswith("the recording ends: direct "), (texts[0], texts[-1])
     print(f"events: {len(begins)} contacts of a direct run begin and {len(ends)} end on the timeline; its arm turns red {len(begins)} times")
