@@ -2,9 +2,12 @@
 //! fixed episodes so that runs compare.
 //!
 //! `bench mpc`: per-tick controller time of the real-time-iteration MPC on a fixed 40 s set1
-//! episode (mean, median, p99, worst), its closed-loop Ĵ_n against SQP run to convergence on
-//! the same episode, and a collision sweep over generated set1/set2/set3 traces and a trace
-//! straight through the box, scored with the exact distance (not the ellipsoid).
+//! episode (mean, median, p99, worst, and its split into linearisation, QP assembly and solve),
+//! with the stage-wise QP solver and with clarabel; its closed-loop Ĵ_n against clarabel's and
+//! against SQP run to convergence on the same episode; the same episode with the 23-sphere cover
+//! and every constraint, and planning at 100 and 500 Hz; and a collision sweep over generated
+//! set1/set2/set3 traces and a trace straight through the box, scored with the exact distance
+//! (not the ellipsoid).
 
 use std::io::Write;
 
@@ -19,6 +22,9 @@ use shared_control::reference::synth::{self, TraceSet};
 use super::run::simulate;
 use super::setup::SetupArgs;
 use shared_control::control::ControllerKind;
+use shared_control::control::mpc::qp::{ConstraintSelection, QpSolver};
+use shared_control::episode;
+use shared_control::link::SimLink;
 
 #[derive(Subcommand, Debug)]
 pub enum BenchCommand {
@@ -185,26 +191,57 @@ struct EpisodeFigures {
     trace: String,
     steps: usize,
     compute_us: TimingStats,
+    /// Mean per tick of each part of the controller's time (µs).
+    split_us: SplitFigures,
     #[serde(rename = "J_n")]
     j_n: f64,
     #[serde(rename = "J_hat_n")]
     j_hat_n: f64,
+    /// Mean distance from p_e to p_d (m), comparable across control rates.
+    mean_tracking_error_m: f64,
     collisions: usize,
+    min_distance_m: Option<f64>,
     mpc: serde_json::Value,
 }
 
+#[derive(Serialize)]
+struct SplitFigures {
+    linearise: f64,
+    assemble: f64,
+    solve: f64,
+}
+
 impl EpisodeFigures {
-    fn of(log: &EpisodeLog) -> Self {
+    /// The MPC of `setup` on `trace`, timed part by part.
+    fn of_mpc(setup: &Setup, trace: &Trace) -> Result<Self> {
+        let mut mpc = setup.plant().mpc();
+        let log = episode::run(
+            setup,
+            trace,
+            &mut mpc,
+            &mut SimLink::at_home(&setup.arm_setup()),
+            &mut |_| {},
+        )?;
+        let split = mpc.time_split();
+        let per_tick = |d: std::time::Duration| d.as_secs_f64() * 1e6 / split.ticks.max(1) as f64;
         let s = &log.summary;
-        Self {
+        Ok(Self {
             trace: s.trace.clone(),
             steps: s.steps,
             compute_us: s.compute_us,
+            split_us: SplitFigures {
+                linearise: per_tick(split.linearise),
+                assemble: per_tick(split.assemble),
+                solve: per_tick(split.solve),
+            },
             j_n: s.returns.j_n,
             j_hat_n: s.returns.j_hat_n,
+            mean_tracking_error_m: log.steps.iter().map(|r| (r.p_e - r.p_d).norm()).sum::<f64>()
+                / log.steps.len().max(1) as f64,
             collisions: s.collisions,
+            min_distance_m: s.min_distance_m,
             mpc: s.controller_report.get("mpc").cloned().unwrap_or_default(),
-        }
+        })
     }
 }
 
@@ -222,11 +259,30 @@ struct SweepFigures {
 }
 
 #[derive(Serialize)]
+struct RateFigures {
+    hz: f64,
+    #[serde(flatten)]
+    figures: EpisodeFigures,
+}
+
+#[derive(Serialize)]
 struct MpcBench {
+    /// The real-time iteration with the stage-wise QP solver (the default).
     rti: EpisodeFigures,
+    /// The same with clarabel, the reference solver.
+    rti_clarabel: EpisodeFigures,
+    /// (Ĵ_n stage-wise − Ĵ_n clarabel) / |Ĵ_n clarabel|, in %.
+    j_hat_stagewise_vs_clarabel_pct: f64,
     converged: EpisodeFigures,
     /// (Ĵ_n RTI − Ĵ_n converged) / |Ĵ_n converged|, in %.
     j_hat_rti_vs_converged_pct: f64,
+    /// The paper's 7-sphere cover with every constraint of every step (13, as the CasADi
+    /// comparison in tools/mpc_casadi.py imposes them).
+    paper_all: EpisodeFigures,
+    /// The 23-sphere cover with every constraint of every step.
+    fine_all: EpisodeFigures,
+    /// The MPC planning again every 10 ms and every 2 ms, its model's step kept at 50 ms.
+    rates: Vec<RateFigures>,
     sweep: Vec<SweepFigures>,
 }
 
@@ -264,18 +320,49 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
     let trace = synth::generate(TraceSet::Set1, args.seed, 0, 40.0);
 
-    eprintln!("benchmark episode {} (real-time iteration)…", trace.name());
-    let rti = EpisodeFigures::of(&simulate(&setup, ControllerKind::Mpc, &PolicyDirs::default(), &trace)?);
+    eprintln!(
+        "benchmark episode {} (real-time iteration, stage-wise QP)…",
+        trace.name()
+    );
+    let rti = EpisodeFigures::of_mpc(&setup, &trace)?;
+    eprintln!("the same with clarabel…");
+    let mut clarabel_setup = setup.clone();
+    clarabel_setup.params.mpc.solver = QpSolver::Clarabel;
+    let rti_clarabel = EpisodeFigures::of_mpc(&clarabel_setup, &trace)?;
     eprintln!("same episode, SQP to convergence…");
     let mut converged_setup = setup.clone();
     converged_setup.params.mpc.sqp_iterations = args.converged_iterations;
     converged_setup.params.mpc.sqp_tolerance = 1e-6;
-    let converged = EpisodeFigures::of(&simulate(
-        &converged_setup,
-        ControllerKind::Mpc,
-        &PolicyDirs::default(),
-        &trace,
-    )?);
+    let converged = EpisodeFigures::of_mpc(&converged_setup, &trace)?;
+    eprintln!("every constraint, with the paper's cover and the fine one…");
+    let mut every_constraint = Vec::new();
+    for cover in ["paper", "fine"] {
+        let mut all_setup = SetupArgs {
+            cover: Some(cover.to_owned()),
+            ..args.setup.clone()
+        }
+        .load()?;
+        all_setup.params.mpc.constraint_slots = ConstraintSelection::All;
+        every_constraint.push(EpisodeFigures::of_mpc(&all_setup, &trace)?);
+    }
+    let (Some(fine_all), Some(paper_all)) = (every_constraint.pop(), every_constraint.pop()) else {
+        bail!("both covers were run");
+    };
+    let mut rates = Vec::new();
+    for hz in [100.0, 500.0] {
+        eprintln!("planning at {hz} Hz…");
+        let mut fast = setup.clone();
+        let step = setup.period();
+        fast.params.episode.time_step_s = 1.0 / hz;
+        fast.params.servo.substep_s = fast.params.servo.substep_s.min(1.0 / hz);
+        fast.params.mpc.prediction_step_s = Some(step);
+        fast.params.mpc.solver_time_limit_s = 0.6 / hz;
+        fast.params.validate()?;
+        rates.push(RateFigures {
+            hz,
+            figures: EpisodeFigures::of_mpc(&fast, &trace)?,
+        });
+    }
 
     let mut sweeps = Vec::new();
     if args.traces > 0 {
@@ -296,10 +383,16 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         )?);
     }
 
+    let relative = |a: f64, b: f64| (a - b) / b.abs() * 100.0;
     let report = MpcBench {
-        j_hat_rti_vs_converged_pct: (rti.j_hat_n - converged.j_hat_n) / converged.j_hat_n.abs() * 100.0,
+        j_hat_stagewise_vs_clarabel_pct: relative(rti.j_hat_n, rti_clarabel.j_hat_n),
+        j_hat_rti_vs_converged_pct: relative(rti.j_hat_n, converged.j_hat_n),
         rti,
+        rti_clarabel,
         converged,
+        paper_all,
+        fine_all,
+        rates,
         sweep: sweeps,
     };
     let mut out = std::io::stdout().lock();
@@ -308,24 +401,54 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         writeln!(out)?;
         return Ok(());
     }
-    let c = &report.rti.compute_us;
     writeln!(out, "MPC benchmark: {} ({} ticks)", report.rti.trace, report.rti.steps)?;
+    let line = |out: &mut dyn Write, name: &str, e: &EpisodeFigures| -> std::io::Result<()> {
+        let (c, split) = (&e.compute_us, &e.split_us);
+        writeln!(
+            out,
+            "  {name:<28} mean {:.0} µs  median {:.0}  p99 {:.0}  worst {:.0}   (linearise {:.0}, assemble {:.0}, solve {:.0}; {:.1} iterations per QP)",
+            c.mean,
+            c.p50,
+            c.p99,
+            c.max,
+            split.linearise,
+            split.assemble,
+            split.solve,
+            e.mpc["solver_iterations_mean"].as_f64().unwrap_or(f64::NAN)
+        )
+    };
+    line(&mut out, "RTI, stage-wise", &report.rti)?;
+    line(&mut out, "RTI, clarabel", &report.rti_clarabel)?;
+    line(&mut out, "SQP to convergence", &report.converged)?;
+    line(&mut out, "paper cover, all constraints", &report.paper_all)?;
+    line(&mut out, "fine cover, all constraints", &report.fine_all)?;
+    for r in &report.rates {
+        line(&mut out, &format!("RTI every {:.0} ms", 1000.0 / r.hz), &r.figures)?;
+    }
     writeln!(
         out,
-        "  time per tick (RTI)   mean {:.0} µs  median {:.0}  p99 {:.0}  worst {:.0}",
-        c.mean, c.p50, c.p99, c.max
+        "  J_hat_n  RTI {:.1}  clarabel {:.1} ({:+.3} %)  converged {:.1} ({:+.3} %)",
+        report.rti.j_hat_n,
+        report.rti_clarabel.j_hat_n,
+        report.j_hat_stagewise_vs_clarabel_pct,
+        report.converged.j_hat_n,
+        report.j_hat_rti_vs_converged_pct
     )?;
-    let k = &report.converged.compute_us;
-    writeln!(
-        out,
-        "  time per tick (SQP)   mean {:.0} µs  median {:.0}  p99 {:.0}  worst {:.0}",
-        k.mean, k.p50, k.p99, k.max
-    )?;
-    writeln!(
-        out,
-        "  J_hat_n  RTI {:.1}  converged {:.1}  difference {:+.3} %",
-        report.rti.j_hat_n, report.converged.j_hat_n, report.j_hat_rti_vs_converged_pct
-    )?;
+    let outcome = |e: &EpisodeFigures| {
+        format!(
+            "{} collisions, min distance {}, mean tracking error {:.1} mm, fallbacks {}",
+            e.collisions,
+            e.min_distance_m.map_or("-".into(), |d| format!("{:.1} mm", d * 1e3)),
+            e.mean_tracking_error_m * 1e3,
+            e.mpc["fallback_ticks"]
+        )
+    };
+    writeln!(out, "  RTI, stage-wise              {}", outcome(&report.rti))?;
+    writeln!(out, "  paper cover, all constraints {}", outcome(&report.paper_all))?;
+    writeln!(out, "  fine cover, all constraints  {}", outcome(&report.fine_all))?;
+    for r in &report.rates {
+        writeln!(out, "  RTI at {:>3.0} Hz                {}", r.hz, outcome(&r.figures))?;
+    }
     writeln!(out, "  RTI solver counters   {}", report.rti.mpc)?;
     for s in &report.sweep {
         writeln!(

@@ -284,6 +284,30 @@ fn bench_mpc_measures_time_quality_and_collisions() {
     assert!(rti["p50"].as_f64().expect("p50") <= rti["max"].as_f64().expect("max"));
     assert_eq!(report["rti"]["steps"], 800);
     assert!(report["j_hat_rti_vs_converged_pct"].is_f64());
+    // The stage-wise solver against clarabel on the same episode: the same closed loop.
+    let against_clarabel = report["j_hat_stagewise_vs_clarabel_pct"].as_f64().expect("number");
+    assert!(against_clarabel.abs() < 0.5, "{report}");
+    assert_eq!(report["rti"]["mpc"]["solver"], "stagewise");
+    assert_eq!(report["rti_clarabel"]["mpc"]["solver"], "clarabel");
+    // The time split covers the controller's time, and no more.
+    for case in ["rti", "rti_clarabel", "paper_all", "fine_all"] {
+        let split = &report[case]["split_us"];
+        let parts: f64 = ["linearise", "assemble", "solve"]
+            .iter()
+            .map(|p| split[p].as_f64().expect("µs"))
+            .sum();
+        let mean = report[case]["compute_us"]["mean"].as_f64().expect("mean");
+        assert!(
+            parts > 0.0 && parts <= mean * 1.01,
+            "{case}: parts {parts} µs, tick {mean} µs"
+        );
+    }
+    assert_eq!(report["paper_all"]["collisions"], 0, "{report}");
+    assert_eq!(report["fine_all"]["collisions"], 0, "{report}");
+    let rates = report["rates"].as_array().expect("rates");
+    let steps: Vec<u64> = rates.iter().map(|r| r["steps"].as_u64().expect("steps")).collect();
+    assert_eq!(steps, [4000, 20000], "40 s at 100 and 500 Hz");
+    assert!(rates.iter().all(|r| r["collisions"] == 0), "{report}");
     let sweep = report["sweep"].as_array().expect("sweep");
     assert_eq!(sweep.len(), 4, "set1, set2, set3, through-box");
     assert!(sweep.iter().all(|s| s["episodes_with_collisions"] == 0), "{report}");

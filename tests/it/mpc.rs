@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector, Matrix3x6, Point3, RowVector6, Vector3};
 use shared_control::config::Setup;
 use shared_control::control::mpc::constraints::{Keepout, SphereConstraint, constraints_for};
 use shared_control::control::mpc::predict::{PredictorKind, ReferencePredictor};
-use shared_control::control::mpc::qp::{Margin, Qp, QpShape, StageModel};
+use shared_control::control::mpc::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
 use shared_control::control::{Controller, Mpc, Observation};
 use shared_control::episode::{self, EpisodeLog};
 use shared_control::link::SimLink;
@@ -27,8 +27,9 @@ fn simulate(s: &Setup, controller: &mut dyn Controller, trace: &Trace) -> Episod
 fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
     QpShape {
         horizon,
-        slots: 1,
+        selection: ConstraintSelection::Smallest(1),
         period: s.period(),
+        control_period: s.period(),
         c1: s.params.reward.c1,
         c2: s.params.reward.c2,
         // Above the constraint multipliers of the tests below (2c2/τ² · 0.1 = 16 000).
@@ -91,18 +92,26 @@ fn unconstrained_qp_matches_the_normal_equations() {
     h += DMatrix::<f64>::identity(DOF * n, DOF * n) * (2.0 * c2);
     let expected = h.lu().solve(&(-g)).expect("positive definite");
 
-    let mut qp = Qp::new(shape(&s, n, false));
-    let solution = qp
-        .solve(&s.params.episode.home, &JointVector::zeros(), &stages)
-        .expect("solves");
-    for k in 0..n {
-        for i in 0..DOF {
-            let (got, want) = (solution.u[k][i], expected[DOF * k + i]);
-            assert!((got - want).abs() < 1e-6, "u[{k}][{i}] = {got}, optimum {want}");
+    for solver in SOLVERS {
+        let mut qp = Qp::new(shape(&s, n, false), solver);
+        let solution = qp
+            .solve(&s.params.episode.home, &JointVector::zeros(), &stages)
+            .expect("solves");
+        for k in 0..n {
+            for i in 0..DOF {
+                let (got, want) = (solution.u[k][i], expected[DOF * k + i]);
+                assert!(
+                    (got - want).abs() < 1e-6,
+                    "{solver:?}: u[{k}][{i}] = {got}, optimum {want}"
+                );
+            }
         }
+        assert!(solution.max_slack < 1e-8, "{solver:?}");
     }
-    assert!(solution.max_slack < 1e-8);
 }
+
+/// Both QP solvers: the stage-wise one, and clarabel, its reference.
+const SOLVERS: [QpSolver; 2] = [QpSolver::Stagewise, QpSolver::Clarabel];
 
 #[test]
 fn an_obstacle_constraint_binds_and_relaxes_exactly_when_it_must() {
@@ -122,26 +131,124 @@ fn an_obstacle_constraint_binds_and_relaxes_exactly_when_it_must() {
             metres: -0.1,
         }],
     };
-    let mut free = Qp::new(shape(&s, 1, false));
-    let solution = free
-        .solve(&stage.q_bar, &JointVector::zeros(), std::slice::from_ref(&stage))
-        .expect("solves");
-    assert!((solution.u[0][0] - 0.1 / tau).abs() < 1e-6, "{}", solution.u[0]);
-    assert!(solution.u[0].rows(1, 5).norm() < 1e-6);
-    assert!(
-        solution.max_slack < 1e-7,
-        "feasible: no relaxation, slack {}",
-        solution.max_slack
-    );
+    for solver in SOLVERS {
+        let mut free = Qp::new(shape(&s, 1, false), solver);
+        let solution = free
+            .solve(&stage.q_bar, &JointVector::zeros(), std::slice::from_ref(&stage))
+            .expect("solves");
+        assert!(
+            (solution.u[0][0] - 0.1 / tau).abs() < 1e-6,
+            "{solver:?}: {}",
+            solution.u[0]
+        );
+        assert!(solution.u[0].rows(1, 5).norm() < 1e-6, "{solver:?}");
+        assert!(
+            solution.max_slack < 1e-7,
+            "{solver:?}: feasible, so no relaxation; slack {}",
+            solution.max_slack
+        );
 
-    // From rest, the acceleration bound allows only a·τ = 0.6 rad/s: the hard problem is
-    // infeasible, and the slack takes exactly the rest, 0.1 − 0.6 τ = 0.07.
-    let mut bounded = Qp::new(shape(&s, 1, true));
-    let solution = bounded
-        .solve(&stage.q_bar, &JointVector::zeros(), std::slice::from_ref(&stage))
-        .expect("solves");
-    assert!((solution.u[0][0] - 0.6).abs() < 1e-6, "{}", solution.u[0]);
-    assert!((solution.max_slack - 0.07).abs() < 1e-6, "slack {}", solution.max_slack);
+        // From rest, the acceleration bound allows only a·τ = 0.6 rad/s: the hard problem is
+        // infeasible, and the slack takes exactly the rest, 0.1 − 0.6 τ = 0.07.
+        let mut bounded = Qp::new(shape(&s, 1, true), solver);
+        let solution = bounded
+            .solve(&stage.q_bar, &JointVector::zeros(), std::slice::from_ref(&stage))
+            .expect("solves");
+        assert!((solution.u[0][0] - 0.6).abs() < 1e-6, "{solver:?}: {}", solution.u[0]);
+        assert!(
+            (solution.max_slack - 0.07).abs() < 1e-6,
+            "{solver:?}: slack {}",
+            solution.max_slack
+        );
+    }
+}
+
+/// A horizon of stages like the MPC's, with random Jacobians, errors and speeds, and
+/// `constraints` random obstacle constraints per step, some violated at the linearisation
+/// point (so that they bind, or need their slack), near a joint's position limit.
+fn random_horizon(s: &Setup, rng: &mut rand_chacha::ChaCha8Rng, horizon: usize, constraints: usize) -> Vec<StageModel> {
+    use rand::Rng;
+    let limits = s.arm.limits();
+    let mut q = s.params.episode.home;
+    // Joint 0 within reach of its upper limit over the horizon.
+    q[0] = limits.upper[0] - 0.3;
+    (0..horizon)
+        .map(|_| {
+            let u_bar = JointVector::from_fn(|i, _| rng.random_range(-0.6..0.6) * limits.velocity[i].min(1.0));
+            q += u_bar * s.period();
+            StageModel {
+                q_bar: q,
+                u_bar,
+                p_bar: Point3::new(0.4, 0.1, 0.3),
+                jacobian: Matrix3x6::from_fn(|_, _| rng.random_range(-0.6..0.6)),
+                target: Point3::new(
+                    0.4 + rng.random_range(-0.05..0.05),
+                    0.1 + rng.random_range(-0.05..0.05),
+                    0.3 + rng.random_range(-0.05..0.05),
+                ),
+                margins: (0..constraints)
+                    .map(|_| {
+                        let value = rng.random_range(-0.03..0.3);
+                        Margin {
+                            value,
+                            gradient: RowVector6::from_fn(|_, _| rng.random_range(-1.0..1.0)),
+                            metres: value * 0.2,
+                        }
+                    })
+                    .collect(),
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn the_stagewise_solver_finds_clarabels_optimum_on_random_horizons() {
+    // The QPs of random linearisations, with every constraint or the smallest few, with and
+    // without the acceleration bound: the two solvers plan the same speeds, to far below what a
+    // servo could tell apart.
+    let s = setup();
+    let mut rng = rng(34);
+    let mut worst = 0.0f64;
+    let mut relaxed = 0;
+    for case in 0..40 {
+        let constraints = 1 + case % 13;
+        let stages = random_horizon(&s, &mut rng, 20, constraints);
+        let mut shape = shape(&s, 20, case % 2 == 0);
+        shape.slack_penalty = 1e4;
+        shape.tolerance = 1e-8;
+        shape.selection = if case % 3 == 0 {
+            ConstraintSelection::All
+        } else {
+            ConstraintSelection::Smallest(constraints.min(4))
+        };
+        let u_prev = stages[0].u_bar;
+        let solve = |solver| {
+            Qp::new(shape.clone(), solver)
+                .solve(&stages[0].q_bar, &u_prev, &stages)
+                .unwrap_or_else(|e| panic!("case {case}, {solver:?}: {e}"))
+        };
+        let (stagewise, reference) = (solve(QpSolver::Stagewise), solve(QpSolver::Clarabel));
+        for (k, (a, b)) in stagewise.u.iter().zip(&reference.u).enumerate() {
+            let difference = (a - b).amax();
+            assert!(difference < 1e-4, "case {case}, step {k}: {a} vs clarabel {b}");
+            worst = worst.max(difference);
+        }
+        assert!(
+            (stagewise.max_slack - reference.max_slack).abs() < 1e-6,
+            "case {case}: slack {} vs clarabel {}",
+            stagewise.max_slack,
+            reference.max_slack
+        );
+        relaxed += usize::from(reference.max_slack > 1e-6);
+        assert!(
+            stagewise.iterations <= 30,
+            "case {case}: {} iterations",
+            stagewise.iterations
+        );
+    }
+    // The cases exercised the slack, and not only it.
+    assert!((1..40).contains(&relaxed), "{relaxed} of 40 cases relaxed");
+    eprintln!("largest difference in a planned speed: {worst:.2e} rad/s");
 }
 
 #[test]
@@ -233,11 +340,11 @@ fn constant_velocity_prediction_extrapolates_a_straight_line() {
     let fitted = predictor.velocity();
     assert!((fitted - v).norm() < 1e-12, "{fitted}");
     let now = p0 + v * 0.45;
-    assert!((predictor.predict(&fitted, 20) - (now + v)).norm() < 1e-12);
+    assert!((predictor.predict(&fitted, 1.0) - (now + v)).norm() < 1e-12);
     let mut hold = ReferencePredictor::new(PredictorKind::Hold, 4, 0.05);
     hold.observe(p0);
     hold.observe(now);
-    assert_eq!(hold.predict(&hold.velocity(), 20), now);
+    assert_eq!(hold.predict(&hold.velocity(), 1.0), now);
 }
 
 /// Wraps the MPC and checks every plan it makes: the planned configurations keep every
@@ -422,27 +529,110 @@ fn the_fine_cover_also_avoids_the_box() {
 
 #[test]
 fn a_solve_over_its_time_budget_is_abandoned_for_the_fallback_in_real_time_only() {
+    for solver in SOLVERS {
+        let mut shipped = setup();
+        shipped.params.mpc.solver = solver;
+        let mut s = shipped.clone();
+        // A budget no solve can meet (1 µs). In real time every tick gives its QP up and falls
+        // back, so an overrunning solver cannot hold the command past its tick.
+        s.params.mpc.solver_time_limit_s = 1e-6;
+        let trace = synth::generate(TraceSet::Set1, 4, 0, 8.0);
+        let mut controller = mpc(&s).with_time_budget();
+        let log = simulate(&s, &mut controller, &trace);
+        let stats = controller.stats();
+        assert_eq!(stats.fallback_ticks, log.steps.len(), "{solver:?}: {stats:?}");
+        assert!(
+            log.steps.iter().all(|r| r.qd == JointVector::zeros()),
+            "{solver:?}: no plan, so the arm is held"
+        );
+        // Offline the budget is not applied: the same episode as with the shipped one, step
+        // for step, however long the solves took.
+        let mut offline = mpc(&s);
+        let unbudgeted = simulate(&s, &mut offline, &trace);
+        assert_eq!(offline.stats().fallback_ticks, 0, "{solver:?}");
+        let mut reference = mpc(&shipped);
+        let with_shipped = simulate(&shipped, &mut reference, &trace);
+        let commands = |log: &EpisodeLog| log.steps.iter().map(|r| r.qd).collect::<Vec<_>>();
+        assert_eq!(commands(&unbudgeted), commands(&with_shipped), "{solver:?}");
+    }
+}
+
+#[test]
+fn the_closed_loop_is_the_same_with_either_solver() {
     let mut s = setup();
-    // A budget no solve can meet (1 µs). In real time every tick gives its QP up and falls
-    // back, so an overrunning solver cannot hold the command past its tick.
-    s.params.mpc.solver_time_limit_s = 1e-6;
-    let trace = synth::generate(TraceSet::Set1, 4, 0, 8.0);
-    let mut controller = mpc(&s).with_time_budget();
-    let log = simulate(&s, &mut controller, &trace);
+    let trace = through_box_trace();
+    let stagewise = simulate(&s, &mut mpc(&s), &trace);
+    s.params.mpc.solver = QpSolver::Clarabel;
+    let reference = simulate(&s, &mut mpc(&s), &trace);
+    let (a, b) = (stagewise.summary.returns.j_hat_n, reference.summary.returns.j_hat_n);
+    assert!((a - b).abs() <= 0.005 * b.abs(), "J_hat_n {a} vs clarabel {b}");
+    assert_eq!(stagewise.summary.collisions, 0);
+    assert_eq!(reference.summary.collisions, 0);
+    for report in [&stagewise, &reference].map(|l| &l.summary.controller_report["mpc"]) {
+        assert_eq!(report["fallback_ticks"], 0, "{report}");
+    }
+    assert_eq!(stagewise.summary.controller_report["mpc"]["solver"], "stagewise");
+    assert_eq!(reference.summary.controller_report["mpc"]["solver"], "clarabel");
+}
+
+#[test]
+fn every_constraint_of_the_fine_cover_at_every_step_avoids_the_box() {
+    let mut s = Setup::load(&shared_control::config::SetupFiles {
+        cover: Some("fine".to_owned()),
+        ..Default::default()
+    })
+    .expect("cover loads");
+    s.params.mpc.constraint_slots = ConstraintSelection::All;
+    let mut controller = mpc(&s);
+    let log = simulate(&s, &mut controller, &through_box_trace());
+    assert_eq!(log.summary.collisions, 0);
+    assert!(log.summary.min_distance_m.expect("obstacles") > 0.005);
     let stats = controller.stats();
-    assert_eq!(stats.fallback_ticks, log.steps.len(), "{stats:?}");
+    assert_eq!((stats.fallback_ticks, stats.relaxed_ticks), (0, 0), "{stats:?}");
+    // 23 spheres against the box, and all but the ones of constant height against the table.
     assert!(
-        log.steps.iter().all(|r| r.qd == JointVector::zeros()),
-        "no plan: the arm is held"
+        controller.constraints().len() > 40,
+        "{}",
+        controller.constraints().len()
     );
-    // Offline the budget is not applied: the same episode as with the shipped one, step for
-    // step, however long the solves took.
-    let mut offline = mpc(&s);
-    let unbudgeted = simulate(&s, &mut offline, &trace);
-    assert_eq!(offline.stats().fallback_ticks, 0);
-    let shipped = setup();
-    let mut reference = mpc(&shipped);
-    let with_shipped = simulate(&shipped, &mut reference, &trace);
-    let commands = |log: &shared_control::episode::EpisodeLog| log.steps.iter().map(|r| r.qd).collect::<Vec<_>>();
-    assert_eq!(commands(&unbudgeted), commands(&with_shipped));
+}
+
+#[test]
+fn at_a_real_arms_500_hz_the_mpc_still_plans_a_second_ahead() {
+    // A 2 ms loop with the model's step kept at 50 ms: the same 20-step horizon, planned again
+    // every tick. The arm avoids the box, and tracks as well as at 20 Hz.
+    let slow = setup();
+    let mut fast = setup();
+    fast.params.episode.time_step_s = 0.002;
+    fast.params.mpc.prediction_step_s = Some(0.05);
+    fast.params.mpc.solver_time_limit_s = 0.0015;
+    fast.params.validate().expect("a valid 500 Hz set-up");
+    let trace = through_box_trace();
+    let at_20_hz = simulate(&slow, &mut mpc(&slow), &trace);
+    let mut controller = mpc(&fast);
+    let at_500_hz = simulate(&fast, &mut controller, &trace);
+    let ratio = at_500_hz.steps.len() as f64 / at_20_hz.steps.len() as f64;
+    assert!((ratio - 25.0).abs() < 0.1, "{ratio} times the ticks");
+    assert_eq!(at_500_hz.summary.collisions, 0);
+    assert!(at_500_hz.summary.min_distance_m.expect("obstacles") > 0.005);
+    assert_eq!(controller.stats().fallback_ticks, 0);
+    // The acceleration bound is per control period: no command jumps more than a·2 ms.
+    let step = fast.arm.limits().acceleration * 0.002;
+    for pair in at_500_hz.steps.windows(2) {
+        for i in 0..DOF {
+            assert!(
+                (pair[1].qd[i] - pair[0].qd[i]).abs() <= step[i] + 1e-9,
+                "jump at {} s",
+                pair[1].t
+            );
+        }
+    }
+    let error =
+        |log: &EpisodeLog| log.steps.iter().map(|r| (r.p_e - r.p_d).norm()).sum::<f64>() / log.steps.len() as f64;
+    assert!(
+        error(&at_500_hz) < 1.5 * error(&at_20_hz),
+        "mean tracking error {} m at 500 Hz, {} m at 20 Hz",
+        error(&at_500_hz),
+        error(&at_20_hz)
+    );
 }

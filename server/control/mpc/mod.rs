@@ -6,24 +6,33 @@
 //! reference and plans again at the next tick.
 //!
 //! Solved by sequential quadratic programming with a Gauss–Newton Hessian and linearised
-//! constraints ([`qp`], clarabel). By default one QP per tick from the previous plan shifted by
-//! one step (real-time iteration); `sqp_iterations` > 1 iterates towards convergence. A QP that
+//! constraints ([`qp`]): each QP is written in the horizon's stage structure ([`problem`]) and
+//! solved by an interior point that factors it stage by stage ([`ipm`]), or by clarabel
+//! ([`clarabel`], the reference). By default one QP per tick from the previous plan shifted by
+//! one tick (real-time iteration); `sqp_iterations` > 1 iterates towards convergence. A QP that
 //! fails never yields a jump: the controller falls back to the rest of the previous plan, and
 //! stops once that is used up.
+//!
+//! The model's step τ (`prediction_step_s`) is the control period τs by default, as in the
+//! paper; on a real arm's 100–500 Hz loop it stays at 50 ms while the MPC plans again every
+//! tick, so the horizon still looks 1 s ahead.
 
+pub mod clarabel;
 pub mod constraints;
+pub mod ipm;
 pub mod predict;
+pub mod problem;
 pub mod qp;
 
-use std::collections::VecDeque;
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
 
 use self::constraints::{SphereConstraint, constraints_for};
 use self::predict::{PredictorKind, ReferencePredictor};
-use self::qp::{Margin, Qp, QpShape, StageModel};
+use self::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
 use super::{Controller, Observation, RewardParams};
 use crate::checks::{OutOfRange, count, positive, within};
 use crate::robot::{Arm, ArmPose, JointVector, SphereCover};
@@ -45,12 +54,22 @@ pub struct MpcParams {
     /// tight, so a sphere tangent to the table may mean link geometry touching it, and the
     /// linearisation and the servo's lag each cost a few millimetres.
     pub safety_margin_m: f64,
-    /// Obstacle constraints imposed per predicted step: the ones of smallest margin (of the
-    /// 13 sphere–keep-out pairs of the default scene and cover).
-    pub constraint_slots: usize,
+    /// Obstacle constraints imposed per predicted step: the number of smallest margin (of the
+    /// 13 sphere–keep-out pairs of the default scene and cover), or `"all"`.
+    #[serde(with = "constraint_selection")]
+    pub constraint_slots: ConstraintSelection,
+    /// The QP solver: the stage-wise interior point, or clarabel (the reference).
+    #[serde(default)]
+    pub solver: QpSolver,
+    /// τ: the model's step (s), each planned speed held for τ (38c); absent, the control
+    /// period τs. Longer than τs, the MPC plans N·τ ahead and plans again every τs (a real
+    /// arm's 2–10 ms).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub prediction_step_s: Option<f64>,
     /// How the reference is extrapolated over the horizon.
     pub predictor: PredictorKind,
-    /// Samples the reference velocity is fitted over.
+    /// Model steps τ the reference velocity is fitted over (the samples of that span, one
+    /// per control period).
     pub velocity_window: usize,
     /// Also bound |u_k − u_{k−1}| by the joint acceleration limit (what the link will clamp
     /// anyway), so that the plan is one the arm can follow.
@@ -66,6 +85,9 @@ pub struct MpcParams {
     pub solver_time_limit_s: f64,
 }
 
+/// Longest model step τ accepted (s).
+pub const MAX_PREDICTION_STEP_S: f64 = 0.5;
+
 fn default_solver_time_limit() -> f64 {
     0.03
 }
@@ -80,7 +102,12 @@ impl MpcParams {
         positive("mpc.sqp_tolerance", self.sqp_tolerance, 1.0)?;
         positive("mpc.slack_penalty", self.slack_penalty, 1e12)?;
         within("mpc.safety_margin_m", self.safety_margin_m, 0.0..=0.2)?;
-        count("mpc.constraint_slots", self.constraint_slots, 1..=256)?;
+        if let ConstraintSelection::Smallest(slots) = self.constraint_slots {
+            count("mpc.constraint_slots", slots, 1..=256)?;
+        }
+        if let Some(step) = self.prediction_step_s {
+            within("mpc.prediction_step_s", step, period..=MAX_PREDICTION_STEP_S)?;
+        }
         count("mpc.velocity_window", self.velocity_window, 2..=1000)?;
         count(
             "mpc.solver_max_iterations",
@@ -89,6 +116,53 @@ impl MpcParams {
         )?;
         positive("mpc.solver_tolerance", self.solver_tolerance, 1.0)?;
         positive("mpc.solver_time_limit_s", self.solver_time_limit_s, period)
+    }
+
+    /// τ for a control period of `period`.
+    pub fn prediction_step(&self, period: f64) -> f64 {
+        self.prediction_step_s.unwrap_or(period)
+    }
+}
+
+/// `constraint_slots` in the parameter file: a number of constraints per step, or `"all"`.
+mod constraint_selection {
+    use serde::de::{self, Visitor};
+    use serde::{Deserializer, Serializer};
+
+    use super::ConstraintSelection;
+
+    pub fn serialize<S: Serializer>(selection: &ConstraintSelection, serializer: S) -> Result<S::Ok, S::Error> {
+        match selection {
+            ConstraintSelection::All => serializer.serialize_str("all"),
+            ConstraintSelection::Smallest(n) => serializer.serialize_u64(*n as u64),
+        }
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(deserializer: D) -> Result<ConstraintSelection, D::Error> {
+        struct Selection;
+        impl Visitor<'_> for Selection {
+            type Value = ConstraintSelection;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number of constraints per step, or \"all\"")
+            }
+            fn visit_u64<E: de::Error>(self, n: u64) -> Result<Self::Value, E> {
+                usize::try_from(n)
+                    .map(ConstraintSelection::Smallest)
+                    .map_err(|_| E::invalid_value(de::Unexpected::Unsigned(n), &self))
+            }
+            fn visit_i64<E: de::Error>(self, n: i64) -> Result<Self::Value, E> {
+                u64::try_from(n)
+                    .map_err(|_| E::invalid_value(de::Unexpected::Signed(n), &self))
+                    .and_then(|n| self.visit_u64(n))
+            }
+            fn visit_str<E: de::Error>(self, s: &str) -> Result<Self::Value, E> {
+                match s {
+                    "all" => Ok(ConstraintSelection::All),
+                    _ => Err(E::invalid_value(de::Unexpected::Str(s), &self)),
+                }
+            }
+        }
+        deserializer.deserialize_any(Selection)
     }
 }
 
@@ -105,9 +179,24 @@ pub struct MpcStats {
     pub fallback_ticks: usize,
     /// Ticks where no plan was left and the arm was stopped.
     pub stop_ticks: usize,
+    /// The QP solver.
+    pub solver: QpSolver,
     /// Times clarabel was set up: once, and again whenever the set of joints near a position
-    /// limit changes the QP's sparsity.
+    /// limit changes the QP's sparsity (0 for the stage-wise solver, which has no set-up).
     pub solver_setups: usize,
+}
+
+/// Where an episode's controller time went (wall clock; for `bench mpc`, kept out of the
+/// reports so that those depend on their inputs only).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct TimeSplit {
+    pub ticks: usize,
+    /// Poses, Jacobians and constraint linearisations along the horizon.
+    pub linearise: Duration,
+    /// Building the QP from them.
+    pub assemble: Duration,
+    /// The QP solver.
+    pub solve: Duration,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -131,11 +220,16 @@ pub struct Mpc {
     cover: Arc<SphereCover>,
     constraints: Vec<SphereConstraint>,
     params: MpcParams,
+    /// τs: the control period.
     period: f64,
+    /// τ: the model's step.
+    step: f64,
     predictor: ReferencePredictor,
     qp: Qp,
-    /// The rest of the last plan; its front is the next command.
-    plan: VecDeque<JointVector>,
+    /// The last plan, u_0 … u_{N−1} at steps of τ (empty before the first and after a reset).
+    plan: Vec<JointVector>,
+    /// Control periods since the plan was made (0 at the tick that made it).
+    plan_ticks: usize,
     u_prev: Option<JointVector>,
     stages: Vec<StageModel>,
     /// p̂_d,t+k|t, k = 1..N (reused every tick).
@@ -144,6 +238,7 @@ pub struct Mpc {
     warm_start: Vec<JointVector>,
     pose: ArmPose,
     counters: Counters,
+    time: TimeSplit,
 }
 
 impl Mpc {
@@ -158,27 +253,40 @@ impl Mpc {
     ) -> Self {
         let constraints = constraints_for(&arm, &cover, scene);
         let horizon = params.horizon.max(1);
-        let qp = Qp::new(QpShape {
-            horizon,
-            slots: params.constraint_slots.clamp(1, constraints.len().max(1)),
-            period,
-            c1: reward.c1,
-            c2: reward.c2,
-            slack_penalty: params.slack_penalty,
-            limits: arm.limits().clone(),
-            limit_acceleration: params.limit_acceleration,
-            max_iterations: params.solver_max_iterations,
-            tolerance: params.solver_tolerance,
-            time_limit_s: f64::INFINITY,
-        });
+        let step = params.prediction_step(period);
+        let selection = match params.constraint_slots {
+            ConstraintSelection::All => ConstraintSelection::All,
+            ConstraintSelection::Smallest(n) => ConstraintSelection::Smallest(n.clamp(1, constraints.len().max(1))),
+        };
+        // The velocity window spans `velocity_window` model steps of samples.
+        let samples_per_step = (step / period).round().max(1.0) as usize;
+        let qp = Qp::new(
+            QpShape {
+                horizon,
+                selection,
+                period: step,
+                control_period: period,
+                c1: reward.c1,
+                c2: reward.c2,
+                slack_penalty: params.slack_penalty,
+                limits: arm.limits().clone(),
+                limit_acceleration: params.limit_acceleration,
+                max_iterations: params.solver_max_iterations,
+                tolerance: params.solver_tolerance,
+                time_limit_s: f64::INFINITY,
+            },
+            params.solver,
+        );
         let pose = arm.pose(&JointVector::zeros());
         Self {
-            predictor: ReferencePredictor::new(params.predictor, params.velocity_window, period),
+            predictor: ReferencePredictor::new(params.predictor, params.velocity_window * samples_per_step, period),
             constraints,
             params: MpcParams { horizon, ..params },
             period,
+            step,
             qp,
-            plan: VecDeque::with_capacity(horizon),
+            plan: Vec::with_capacity(horizon),
+            plan_ticks: 0,
             u_prev: None,
             stages: vec![StageModel::default(); horizon],
             targets: vec![Point3::origin(); horizon],
@@ -187,6 +295,7 @@ impl Mpc {
             arm,
             cover,
             counters: Counters::default(),
+            time: TimeSplit::default(),
         }
     }
 
@@ -213,8 +322,14 @@ impl Mpc {
             relaxed_ticks: c.relaxed,
             fallback_ticks: c.fallback,
             stop_ticks: c.stopped,
+            solver: self.qp.solver(),
             solver_setups: self.qp.setups() - c.setups_before,
         }
+    }
+
+    /// Where the controller's time went since the last reset.
+    pub fn time_split(&self) -> TimeSplit {
+        self.time
     }
 
     /// A tick this MPC does not command (the `hybrid`'s policy is in charge): it goes on
@@ -227,12 +342,18 @@ impl Mpc {
         self.u_prev = Some(*applied);
         self.plan.clear();
         self.plan.extend(std::iter::repeat_n(*applied, self.params.horizon));
+        self.plan_ticks = 0;
     }
 
-    /// The current plan (u_k, k = 0..N−1) as planned at the last tick, first element already
-    /// applied.
+    /// The rest of the current plan after the command just sent, at steps of τ.
     pub fn plan(&self) -> impl Iterator<Item = &JointVector> {
-        self.plan.iter()
+        self.plan.iter().skip(self.plan_index(self.plan_ticks) + 1)
+    }
+
+    /// The plan's step that is under way `ticks` control periods after it was made.
+    fn plan_index(&self, ticks: usize) -> usize {
+        // The small offset keeps τs = τ from rounding down a whole step.
+        (ticks as f64 * self.period / self.step + 1e-9).floor() as usize
     }
 
     /// Linearises the prediction along the speeds `u_bar` from `q_meas`, towards the predicted
@@ -241,7 +362,7 @@ impl Mpc {
         let tool = self.arm.tool_link();
         let mut q = *q_meas;
         for (k, stage) in self.stages.iter_mut().enumerate() {
-            q += u_bar[k] * self.period;
+            q += u_bar[k] * self.step;
             stage.u_bar = u_bar[k];
             self.arm.pose_into(&q, &mut self.pose);
             let p = Point3::from(self.pose.link(tool).translation.vector);
@@ -250,7 +371,7 @@ impl Mpc {
             stage.jacobian = self.arm.point_jacobian(&self.pose, tool, &p);
             stage.target = self.targets[k];
             stage.margins.clear();
-            let ahead = (k + 1) as f64 * self.period;
+            let ahead = (k + 1) as f64 * self.step;
             for constraint in &self.constraints {
                 let constraint = constraint.predicted(now, ahead);
                 let sphere = &self.cover.spheres()[constraint.sphere];
@@ -270,17 +391,31 @@ impl Mpc {
     /// One tick of SQP: a plan, or `None` when the QP failed.
     fn solve(&mut self, q_meas: &JointVector, u_prev: &JointVector, now: &Scene) -> Option<(Vec<JointVector>, bool)> {
         let n = self.params.horizon;
-        // Warm start: the previous plan shifted by one step, its last speed held.
+        // Warm start: the previous plan from where it has got to (shifted by one step when
+        // τ = τs), its last speed held; the last command held when it is used up.
         let mut u_bar = std::mem::take(&mut self.warm_start);
         u_bar.clear();
-        u_bar.extend(self.plan.iter().copied());
-        let hold = u_bar.last().copied().unwrap_or(*u_prev);
-        u_bar.resize(n, hold);
+        let start = self.plan_index(self.plan_ticks);
+        match self.plan.last() {
+            Some(last) if start < self.plan.len() => {
+                u_bar.extend(self.plan[start..].iter().copied());
+                u_bar.resize(n, *last);
+            }
+            _ => u_bar.resize(n, *u_prev),
+        }
         let mut relaxed = false;
         for _ in 0..self.params.sqp_iterations.max(1) {
+            let started = Instant::now();
             self.linearise(q_meas, &u_bar, now);
+            let linearised = Instant::now();
+            self.qp.assemble(q_meas, u_prev, &self.stages);
+            let assembled = Instant::now();
+            let result = self.qp.solve_assembled(&self.stages);
+            self.time.linearise += linearised - started;
+            self.time.assemble += assembled - linearised;
+            self.time.solve += assembled.elapsed();
             self.counters.qps += 1;
-            let solution = match self.qp.solve(q_meas, u_prev, &self.stages) {
+            let solution = match result {
                 Ok(solution) => solution,
                 Err(e) => {
                     tracing::debug!("MPC QP failed: {e}");
@@ -312,6 +447,8 @@ impl Controller for Mpc {
     fn reset(&mut self) {
         self.predictor.reset();
         self.plan.clear();
+        self.plan_ticks = 0;
+        self.time = TimeSplit::default();
         self.u_prev = None;
         self.counters = Counters {
             setups_before: self.qp.setups(),
@@ -321,10 +458,12 @@ impl Controller for Mpc {
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
         self.counters.ticks += 1;
+        self.time.ticks += 1;
+        self.plan_ticks += 1;
         self.predictor.observe(obs.p_d);
         let velocity = self.predictor.velocity();
         for (k, target) in self.targets.iter_mut().enumerate() {
-            *target = self.predictor.predict(&velocity, k + 1);
+            *target = self.predictor.predict(&velocity, (k + 1) as f64 * self.step);
         }
         let u_prev = self.u_prev.unwrap_or(obs.qd);
         for constraint in &mut self.constraints {
@@ -334,17 +473,22 @@ impl Controller for Mpc {
         let command = match self.solve(&obs.q, &u_prev, obs.scene) {
             Some((plan, relaxed)) => {
                 self.counters.relaxed += usize::from(relaxed);
-                self.plan = plan.into();
-                self.plan.pop_front().unwrap_or_else(JointVector::zeros)
+                self.warm_start = std::mem::replace(&mut self.plan, plan);
+                self.plan_ticks = 0;
+                self.plan.first().copied().unwrap_or_else(JointVector::zeros)
             }
             None => {
                 // Follow the rest of the last plan, without a jump: only its first step was
                 // bounded in acceleration against the command before it.
                 self.counters.fallback += 1;
-                let next = self.plan.pop_front().unwrap_or_else(|| {
-                    self.counters.stopped += 1;
-                    JointVector::zeros()
-                });
+                let next = self
+                    .plan
+                    .get(self.plan_index(self.plan_ticks))
+                    .copied()
+                    .unwrap_or_else(|| {
+                        self.counters.stopped += 1;
+                        JointVector::zeros()
+                    });
                 let step = self.arm.limits().acceleration * self.period;
                 next.zip_zip_map(&u_prev, &step, |u, previous, s| u.clamp(previous - s, previous + s))
             }

@@ -70,9 +70,9 @@ impl ReferencePredictor {
         num / (den * self.period)
     }
 
-    /// p̂_d at `k` periods after the latest sample.
-    pub fn predict(&self, velocity: &Vector3<f64>, k: usize) -> Point3<f64> {
+    /// p̂_d `ahead_s` seconds after the latest sample.
+    pub fn predict(&self, velocity: &Vector3<f64>, ahead_s: f64) -> Point3<f64> {
         let last = self.recent.back().copied().unwrap_or_else(Point3::origin);
-        last + velocity * (k as f64 * self.period)
+        last + velocity * ahead_s
     }
 }
