@@ -173,7 +173,14 @@ impl Ipm {
             for (w, (s, l)) in self.weight.iter_mut().zip(self.s.iter().zip(&self.lambda)) {
                 *w = l / s;
             }
-            self.factor(qp, iteration)?;
+            if let Err(e) = self.factor(qp, iteration) {
+                // Lost to the conditioning of the end game: the best point, if good enough.
+                if best.is_finite() {
+                    self.z.clone_from(&self.best_z);
+                    break;
+                }
+                return Err(e);
+            }
 
             // Predictor (affine scaling): r_c = s∘λ, so S⁻¹r_c = λ.
             self.centring.copy_from_slice(&self.lambda);
