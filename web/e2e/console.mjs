@@ -370,6 +370,7 @@ try {
   assert.ok(await page.locator("#messages li").first().isVisible(), "the refusal is visible");
 
   // On a desktop and on a phone, the E-STOP button and the stopped state are on screen.
+  const armPointsSeen = [];
   for (const viewport of [{ width: 1600, height: 1000 }, { width: 1280, height: 720 }, { width: 390, height: 844 }]) {
     await page.setViewportSize(viewport);
     await page.evaluate(() => window.scrollTo(0, 0));
@@ -382,6 +383,30 @@ try {
     assert.match(await page.textContent("#session-line"), /stopped \(E-STOP\)/);
     const view = await page.locator("#viewport").boundingBox();
     assert.ok(view && view.width >= Math.min(300, viewport.width - 20), `the 3D view is ${view?.width} px wide at ${viewport.width}`);
+    // Nothing covers the arms: every point drawn on an arm (its link frames and sphere-cover
+    // centres) is the 3D view's own pixel, not a panel's; on a desktop the whole arm is in view.
+    await page.waitForTimeout(300);
+    const sight = await page.evaluate(() => {
+      const canvas = document.querySelector("#viewport canvas");
+      const r = canvas.getBoundingClientRect();
+      const seen = { inside: 0, outside: 0, covered: [] };
+      window.consoleState.snapshot().drawn.onPage.forEach((points, lane) => {
+        for (const [x, y] of points) {
+          if (x < r.left || x > r.right || y < r.top || y > r.bottom) {
+            seen.outside += 1;
+            continue;
+          }
+          seen.inside += 1;
+          const hit = document.elementFromPoint(x, y);
+          if (hit !== canvas) seen.covered.push(`lane ${lane + 1} at (${x.toFixed(0)}, ${y.toFixed(0)}) under ${hit?.closest("[id]")?.id ?? hit?.tagName}`);
+        }
+      });
+      return seen;
+    });
+    assert.ok(sight.inside > 0, `no arm drawn in the 3D view at ${viewport.width}×${viewport.height}`);
+    assert.deepEqual(sight.covered, [], `arms covered at ${viewport.width}×${viewport.height}`);
+    if (viewport.width >= 1280) assert.equal(sight.outside, 0, `arm points outside the 3D view at ${viewport.width}×${viewport.height}`);
+    armPointsSeen.push(`${sight.inside} at ${viewport.width}×${viewport.height}`);
     await page.screenshot({ path: screenshot.replace(/\.png$/, `-${viewport.width}x${viewport.height}.png`) });
   }
   // At 390×844, clicking the E-STOP stops a running session.
@@ -445,7 +470,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; a dragged box's place shown in both editors; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; a dragged box's place shown in both editors; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; nothing over the arms (points seen: ${armPointsSeen.join(", ")}); failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

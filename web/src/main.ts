@@ -120,10 +120,11 @@ class Console {
       ),
       this.messages.list,
       element("main", {}, this.controls(controllers), viewport),
+      this.summary.panel,
       plotArea,
     );
     this.view = new View3d(viewport);
-    viewport.append(this.summary.panel, this.cameraBar());
+    viewport.append(this.cameraBar());
     this.view.setModel(urdf, model);
     this.view.setScene(scene);
     this.sceneEditor.show(scene);

@@ -59,19 +59,23 @@ export class Summary {
       element("thead", {}, element("tr", {}, ...HEADERS.map((h) => element("th", {}, h)))),
       this.body,
     );
-    // Folded on a phone, where it would cover the arms; open elsewhere.
+    // Folded on a phone, where its nine columns are wider than the screen; open elsewhere.
     const fold = element("details", { id: "hud-fold" }, element("summary", {}, "Summary"), table);
     fold.open = !window.matchMedia("(max-width: 700px)").matches;
     this.panel = element(
       "section",
-      { id: "hud" },
+      { id: "hud", "aria-label": "summary" },
       fold,
-      this.readout,
       element(
         "div",
-        { class: "row" },
-        button("CSV", "summary-csv", () => this.export("csv")),
-        button("JSON", "summary-json", () => this.export("json")),
+        { class: "side" },
+        this.readout,
+        element(
+          "div",
+          { class: "row" },
+          button("CSV", "summary-csv", () => this.export("csv")),
+          button("JSON", "summary-json", () => this.export("json")),
+        ),
       ),
     );
   }

@@ -102,6 +102,10 @@ export interface Drawn {
   meshes: number[];
   /** The arms are drawn as their primitives, not their meshes. */
   primitives: boolean;
+  /** Per visible lane, where points on its arm (its link frames and sphere-cover centres) are
+   * drawn on the page, in CSS pixels as `document.elementFromPoint` takes them: what the user
+   * sees of the arm, and whether anything covers it. */
+  onPage: [number, number][][];
 }
 
 function triple(v: THREE.Vector3): Vec3 {
@@ -556,7 +560,18 @@ export class View3d {
       meshes: this.arms.map((a) => a.meshes),
       primitives: this.showPrimitives,
       colours: this.arms.map((a) => `#${a.materials[0]?.color.getHexString() ?? ""}`),
+      onPage: this.arms.map((a) => (a.holder.visible ? this.onPage([...Object.values(a.robot.links), ...a.spheres]) : [])),
     };
+  }
+
+  /// Page coordinates (CSS px) of these objects' origins, as drawn by the current camera.
+  private onPage(objects: THREE.Object3D[]): [number, number][] {
+    const canvas = this.renderer.domElement.getBoundingClientRect();
+    this.camera.updateMatrixWorld();
+    return objects.map((o) => {
+      const ndc = o.getWorldPosition(new THREE.Vector3()).project(this.camera);
+      return [canvas.left + ((ndc.x + 1) / 2) * canvas.width, canvas.top + ((1 - ndc.y) / 2) * canvas.height];
+    });
   }
 
   showEllipsoids(on: boolean) {
