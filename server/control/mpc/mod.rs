@@ -329,7 +329,10 @@ impl Mpc {
 
     /// Where the controller's time went since the last reset.
     pub fn time_split(&self) -> TimeSplit {
-        self.time
+        TimeSplit {
+            ticks: self.counters.ticks,
+            ..self.time
+        }
     }
 
     /// A tick this MPC does not command (the `hybrid`'s policy is in charge): it goes on
@@ -458,7 +461,6 @@ impl Controller for Mpc {
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
         self.counters.ticks += 1;
-        self.time.ticks += 1;
         self.plan_ticks += 1;
         self.predictor.observe(obs.p_d);
         let velocity = self.predictor.velocity();
