@@ -10,8 +10,12 @@ use std::sync::Arc;
 
 use serde::Deserialize;
 
-use crate::checks::{OutOfRange, count, within};
+use crate::checks::{OutOfRange, count, positive, within};
 use crate::control::naf::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyError};
+use crate::control::mpc::MpcObstacle;
+use crate::control::mpc::qp::ConstraintSelection;
+pub use crate::control::Profile;
+use crate::control::registry::ProfilePolicies;
 use crate::control::{Controllers, DirectParams, MpcParams, Plant, Policies, RewardParams};
 use crate::link::ArmSetup;
 use crate::reference::guard::TargetParams;
@@ -107,6 +111,136 @@ pub struct Params {
     /// How a policy's out-of-distribution monitor is calibrated (`[ood]`; defaults when absent).
     #[serde(default)]
     pub ood: crate::control::naf::monitor::CalibrationParams,
+    /// What each profile changes of the above (`[profile.teleop]`; its defaults when absent).
+    #[serde(default)]
+    pub profile: ProfileParams,
+}
+
+/// The profiles' parameters (`[profile.*]`): the paper's profile is the sections above as
+/// they are; the operator's changes what its table names.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProfileParams {
+    #[serde(default)]
+    pub teleop: TeleopParams,
+}
+
+/// The operator profile (`[profile.teleop]`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TeleopParams {
+    pub mpc: TeleopMpcParams,
+    pub naf: TeleopNafParams,
+}
+
+/// How the operator profile's learned controllers are trained (`[profile.teleop.naf]`): as
+/// residual policies over the `direct` tracker, u = u_direct + μ(x).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TeleopNafParams {
+    /// |μ_i| ≤ this share of joint i's speed limit.
+    pub residual_limit_share: f64,
+    /// The learning reward's price of ‖μ‖², in place of c2‖u‖² (the tracker's speed is the
+    /// operator's to ask for; only departing from it costs).
+    pub correction_weight: f64,
+}
+
+impl Default for TeleopNafParams {
+    fn default() -> Self {
+        Self {
+            residual_limit_share: 0.5,
+            correction_weight: 200.0,
+        }
+    }
+}
+
+/// How the operator profile's MPC differs from the paper's (`[profile.teleop.mpc]`).
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TeleopMpcParams {
+    /// Weight of ½‖p_e − p_d‖² in the cost (the paper: c1 = 1000).
+    pub tracking_weight: f64,
+    /// Price of ‖u‖² (the paper: c2 = 200).
+    pub effort_weight: f64,
+    /// The speed price rises by up to this where the arm closes on an obstacle (the paper: none)
+    pub near_effort_weight: f64,
+    /// when contact is nearer than this at the speed it closes (s).
+    pub near_time_s: f64,
+    /// The boxes themselves rather than their ellipsoids.
+    pub obstacle: MpcObstacle,
+    /// Every obstacle constraint of every step, or the `n` of smallest margin.
+    #[serde(with = "crate::control::mpc::constraint_selection")]
+    pub constraint_slots: ConstraintSelection,
+    /// Clearance added to every sphere (m).
+    pub safety_margin_m: f64,
+    /// The spheres it keeps off the obstacles: the shield's (`"shield"`: the finer shipped cover
+    /// by default, which hugs the links, so that clear spheres mean a clear arm) or the setup's
+    /// (`"setup"`: `--cover`'s, the paper's 7 by default).
+    pub cover: MpcCover,
+}
+
+/// Which sphere cover the operator profile's MPC constrains.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MpcCover {
+    #[default]
+    Shield,
+    Setup,
+}
+
+impl Default for TeleopMpcParams {
+    fn default() -> Self {
+        Self {
+            tracking_weight: 1000.0,
+            effort_weight: 1.0,
+            near_effort_weight: 200.0,
+            near_time_s: 0.5,
+            obstacle: MpcObstacle::Box,
+            constraint_slots: ConstraintSelection::All,
+            safety_margin_m: 0.02,
+            cover: MpcCover::Shield,
+        }
+    }
+}
+
+impl ProfileParams {
+    pub fn validate(&self) -> Result<(), OutOfRange> {
+        let m = &self.teleop.mpc;
+        positive("profile.teleop.mpc.tracking_weight", m.tracking_weight, 1e9)?;
+        positive("profile.teleop.mpc.effort_weight", m.effort_weight, 1e9)?;
+        within("profile.teleop.mpc.near_effort_weight", m.near_effort_weight, 0.0..=1e9)?;
+        positive("profile.teleop.mpc.near_time_s", m.near_time_s, 10.0)?;
+        within("profile.teleop.mpc.safety_margin_m", m.safety_margin_m, 0.0..=0.2)?;
+        if let ConstraintSelection::Smallest(slots) = m.constraint_slots {
+            count("profile.teleop.mpc.constraint_slots", slots, 1..=256)?;
+        }
+        let n = &self.teleop.naf;
+        positive("profile.teleop.naf.residual_limit_share", n.residual_limit_share, 1.0)?;
+        within("profile.teleop.naf.correction_weight", n.correction_weight, 0.0..=1e9)?;
+        Ok(())
+    }
+}
+
+impl Params {
+    /// The MPC's parameters in `profile`.
+    pub fn mpc_in(&self, profile: Profile) -> MpcParams {
+        match profile {
+            Profile::Paper => self.mpc,
+            Profile::Teleop => {
+                let t = &self.profile.teleop.mpc;
+                MpcParams {
+                    tracking_weight: Some(t.tracking_weight),
+                    effort_weight: Some(t.effort_weight),
+                    near_effort_weight: Some(t.near_effort_weight),
+                    near_time_s: Some(t.near_time_s),
+                    obstacle: t.obstacle,
+                    constraint_slots: t.constraint_slots,
+                    safety_margin_m: t.safety_margin_m,
+                    ..self.mpc
+                }
+            }
+        }
+    }
 }
 
 impl Params {
@@ -134,7 +268,8 @@ impl Params {
         self.targets.validate()?;
         self.shield.validate()?;
         self.hybrid.validate()?;
-        self.ood.validate()
+        self.ood.validate()?;
+        self.profile.validate()
     }
 }
 
@@ -176,7 +311,10 @@ pub struct Setup {
     pub shield_cover: Arc<SphereCover>,
     pub scene: Arc<Scene>,
     pub clearance: Arc<Clearance>,
+    /// The parameters as the files give them; [`Setup::plant`] applies the profile's.
     pub params: Params,
+    /// Whose cost the controllers optimise ([`Setup::with_profile`]; the paper's by default).
+    pub profile: Profile,
 }
 
 fn read(path: &Path) -> Result<String, ConfigError> {
@@ -264,6 +402,15 @@ impl Setup {
             scene: Arc::new(scene),
             clearance: Arc::new(clearance),
             params,
+            profile: Profile::Paper,
+        }
+    }
+
+    /// The same setup with the controllers built for `profile`.
+    pub fn with_profile(&self, profile: Profile) -> Self {
+        Self {
+            profile,
+            ..self.clone()
         }
     }
 
@@ -291,15 +438,20 @@ impl Setup {
 
     /// What the controllers are built for: the arm, cover, scene, period and their parameters.
     pub fn plant(&self) -> Plant {
+        let cover = match (self.profile, self.params.profile.teleop.mpc.cover) {
+            (Profile::Teleop, MpcCover::Shield) => self.shield_cover.clone(),
+            _ => self.cover.clone(),
+        };
         Plant {
             arm: self.arm.clone(),
-            cover: self.cover.clone(),
+            cover,
             scene: self.scene.clone(),
             reward: self.params.reward,
-            mpc: self.params.mpc,
+            mpc: self.params.mpc_in(self.profile),
             direct: self.params.direct,
             hybrid: self.params.hybrid,
             period: self.period(),
+            profile: self.profile,
         }
     }
 
@@ -324,9 +476,16 @@ impl Setup {
     }
 
     /// Every controller for this setup, the DRL ones with the policies in `policy_dirs` (the
-    /// shipped ones where `None`).
+    /// shipped ones where `None`), each of which must have been trained for this setup's
+    /// profile.
     pub fn controllers(&self, policy_dirs: &PolicyDirs) -> Result<Controllers, PolicyError> {
-        Ok(Controllers::new(self.plant(), policy_dirs.load()?))
+        self.controllers_in(policy_dirs, Some(self.profile))
+    }
+
+    /// [`Setup::controllers`] for a driver that runs either profile (the console): with
+    /// `profile` `None`, each policy of `policy_dirs` serves the profile it was trained for.
+    pub fn controllers_in(&self, policy_dirs: &PolicyDirs, profile: Option<Profile>) -> Result<Controllers, PolicyError> {
+        Ok(Controllers::new(self.plant(), policy_dirs.load(profile)?))
     }
 }
 
@@ -340,35 +499,78 @@ pub struct PolicyDirs {
 }
 
 impl PolicyDirs {
-    /// Both policies. One without an out-of-distribution monitor (made before issue 21) loads,
-    /// and says what that means.
-    pub fn load(&self) -> Result<Policies, PolicyError> {
-        let policies = Policies {
-            paper: load_policy(self.paper.as_deref())?,
-            scene: load_scene_policy(self.scene.as_deref())?,
+    /// The shipped policies of both profiles, with the ones named here in place of those of
+    /// `profile` (each checked to be trained for it), or with `profile` `None` of the profile
+    /// each was trained for. One without an out-of-distribution monitor (made before issue 21)
+    /// loads, and says what that means.
+    pub fn load(&self, profile: Option<Profile>) -> Result<ProfilePolicies, PolicyError> {
+        let mut policies = ProfilePolicies {
+            paper: shipped_policies(Profile::Paper)?,
+            teleop: shipped_policies(Profile::Teleop)?,
         };
-        let named = [
-            (
-                &policies.paper,
-                &self.paper,
-                "--policy",
-                ", and `hybrid` over it runs the MPC throughout",
-            ),
-            (&policies.scene, &self.scene, "--scene-policy", ""),
-        ];
-        for (policy, dir, flag, hybrid) in named {
+        for (dir, flag, hybrid) in [
+            (&self.paper, "--policy", ", and `hybrid` over it runs the MPC throughout"),
+            (&self.scene, "--scene-policy", ""),
+        ] {
+            let Some(dir) = dir else { continue };
+            let policy = load_policy(Some(dir))?;
+            let origin = dir.display().to_string();
+            let slot = match profile {
+                Some(profile) => {
+                    policy.check_profile(profile, &origin)?;
+                    profile
+                }
+                None => policy.config().profile,
+            };
             if policy.monitor().is_none() {
-                let dir = dir
-                    .as_ref()
-                    .map_or_else(|| "the shipped policy".to_owned(), |d| d.display().to_string());
                 tracing::warn!(
-                    "{flag} {dir} has no out-of-distribution monitor (made before issue 21): it shows no score{hybrid}; \
+                    "{flag} {origin} has no out-of-distribution monitor (made before issue 21): it shows no score{hybrid}; \
                      `shared-control calibrate --policy DIR` adds one"
                 );
+            }
+            let target = match slot {
+                Profile::Paper => &mut policies.paper,
+                Profile::Teleop => &mut policies.teleop,
+            };
+            if flag == "--policy" {
+                target.paper = policy;
+            } else {
+                target.scene = policy;
             }
         }
         Ok(policies)
     }
+}
+
+/// The shipped `drl` and `drl-scene` policies of `profile`.
+pub fn shipped_policies(profile: Profile) -> Result<Policies, PolicyError> {
+    let embedded = |config: &[u8], weights: &[u8], origin: &str| Policy::from_bytes(config, weights, origin);
+    Ok(match profile {
+        Profile::Paper => Policies {
+            paper: embedded(
+                embedded::POLICY_CONFIG,
+                embedded::POLICY_WEIGHTS,
+                "urdf/naf-policy (embedded)",
+            )?,
+            scene: embedded(
+                embedded::SCENE_POLICY_CONFIG,
+                embedded::SCENE_POLICY_WEIGHTS,
+                "urdf/naf-policy-scene (embedded)",
+            )?,
+        },
+        Profile::Teleop => Policies {
+            paper: embedded(
+                embedded::POLICY_CONFIG,
+                embedded::POLICY_WEIGHTS,
+                "urdf/naf-policy (embedded)",
+            )?,
+            scene: embedded(
+                embedded::SCENE_POLICY_CONFIG,
+                embedded::SCENE_POLICY_WEIGHTS,
+                "urdf/naf-policy-scene (embedded)",
+            )?,
+        },
+    })
 }
 
 /// The shipped NAF policy, or the one in `dir` (its `policy.json` and `policy.safetensors`).

@@ -29,7 +29,7 @@ use listener::{Connections, ListenerLimits};
 use site::SiteCheck;
 use tokio::sync::{broadcast, watch};
 
-use crate::config::Setup;
+use crate::config::{Profile, Setup};
 use crate::control::{ControllerKind, Controllers};
 use crate::link::{EstopEpoch, EstopLatch, LinkSpec};
 use crate::live::wire::{EstopAck, ServerMessage, SessionEvent};
@@ -74,6 +74,7 @@ pub struct Console {
     site: SiteCheck,
     limits: ListenerLimits,
     shield_live: bool,
+    profile: Option<Profile>,
     connections: Arc<Connections>,
 }
 
@@ -98,6 +99,9 @@ pub struct ConsoleOptions {
     /// Live sessions' lanes, and every lane on a real arm, run under the safety shield
     /// (`serve --shield`, on by default).
     pub shield_live: bool,
+    /// Every session's profile unless its spec names one (`serve --profile`); `None`: the
+    /// operator's for live sessions and on a real arm, the paper's for traces.
+    pub profile: Option<Profile>,
 }
 
 impl Default for ConsoleOptions {
@@ -110,6 +114,7 @@ impl Default for ConsoleOptions {
             allowed_hosts: Vec::new(),
             limits: ListenerLimits::default(),
             shield_live: true,
+            profile: None,
         }
     }
 }
@@ -153,6 +158,7 @@ impl Console {
             allowed_hosts,
             limits,
             shield_live,
+            profile,
         } = options;
         let home = setup.params.episode.home;
         let (frames, _) = broadcast::channel(FRAME_BUFFER);
@@ -181,6 +187,7 @@ impl Console {
             site: SiteCheck::new(allowed_hosts),
             limits,
             shield_live,
+            profile,
             connections: Arc::new(Connections::default()),
         });
         console.start_session(SessionSpec {
@@ -188,6 +195,7 @@ impl Console {
             source: SourceSpec::Live,
             speed: 1.0,
             shield: None,
+            profile: None,
         })?;
         Ok(console)
     }
@@ -223,6 +231,7 @@ impl Console {
             setup: read(&self.setup).clone(),
             controllers: read(&self.controllers).clone(),
             shield_live: self.shield_live,
+            profile: self.profile,
             operator: self.operator.clone(),
             frames: self.frames.clone(),
             ticks: self.ticks.clone(),

@@ -95,7 +95,7 @@ fn info(id: String, kind: &'static str, trace: &Trace, description: String) -> T
 }
 
 /// A built-in trace by id (`set2:7`).
-fn builtin(id: &str) -> Option<Trace> {
+pub fn builtin(id: &str) -> Option<Trace> {
     let (set, index) = id.split_once(':')?;
     let set: TraceSet = set.parse().ok()?;
     let index: u32 = index.parse().ok()?;

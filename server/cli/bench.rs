@@ -40,6 +40,8 @@ pub enum BenchCommand {
     Shield(super::bench_shield::ShieldBenchArgs),
     /// The policy's out-of-distribution monitor: AUROC against set 1, ROC, time per call.
     Ood(super::bench_ood::OodBenchArgs),
+    /// Trace sessions started from random poses: the largest step of the reference from the tool.
+    Ramp(super::bench_ramp::RampBenchArgs),
 }
 
 #[derive(Args, Debug)]
@@ -313,6 +315,7 @@ pub fn run(command: &BenchCommand) -> Result<()> {
         BenchCommand::Estop(args) => super::bench_estop::run(args),
         BenchCommand::Shield(args) => super::bench_shield::run(args),
         BenchCommand::Ood(args) => super::bench_ood::run(args),
+        BenchCommand::Ramp(args) => super::bench_ramp::run(args),
     }
 }
 

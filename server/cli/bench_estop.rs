@@ -127,6 +127,7 @@ async fn time_estops(
         source: SourceSpec::Trace { id: "set1:0".into() },
         speed: 1.0,
         shield: None,
+        profile: None,
     };
     let mut acks = Vec::new();
     for _ in 0..rounds {

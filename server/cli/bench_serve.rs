@@ -178,6 +178,7 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             },
             speed: 1.0,
             shield: None,
+            profile: None,
         };
         let session_console = console.clone();
         tokio::task::spawn_blocking(move || session_console.start_session(spec)).await??;

@@ -8,7 +8,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use shared_control::config::embedded;
+use shared_control::config::{Profile, embedded};
 use shared_control::control::ControllerKind;
 use shared_control::control::naf::POLICY_CONFIG_FILE;
 use shared_control::eval::figures::{self, LabelledCurve};
@@ -144,14 +144,23 @@ fn setup_description(args: &EvalRunArgs) -> Result<serde_json::Value> {
             ),
         })
     };
-    Ok(serde_json::json!({
+    let mut description = serde_json::json!({
         "scene": file(&args.setup.scene)?,
         "params": file(&args.setup.params)?,
         "urdf": file(&args.setup.urdf)?,
         "cover": cover,
         "policy": policy(&args.policies.policy)?,
         "scene_policy": policy(&args.policies.scene_policy)?,
-    }))
+    });
+    // The paper's profile is what every earlier output was made in: it leaves the description
+    // as it was, so those outputs still merge and compare byte for byte.
+    if let (Some(profile), Some(map)) = (
+        args.setup.profile.filter(|p| *p != Profile::Paper),
+        description.as_object_mut(),
+    ) {
+        map.insert("profile".to_owned(), profile.name().into());
+    }
+    Ok(description)
 }
 
 /// SHA-256 of the files' contents, one after the other, in hex.

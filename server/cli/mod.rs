@@ -4,6 +4,7 @@
 pub mod bench;
 pub mod bench_estop;
 pub mod bench_ood;
+pub mod bench_ramp;
 pub mod bench_serve;
 pub mod bench_shield;
 pub mod calibrate;

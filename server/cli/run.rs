@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use shared_control::config::{PolicyDirs, Setup};
+use shared_control::config::{PolicyDirs, Profile, Setup};
 use shared_control::control::ControllerKind;
 use shared_control::episode::{self, EpisodeLog, FREE_SPACE_M, StepRecord, Summary};
 use shared_control::link::{LinkSpec, RobotLink, SimLink};
@@ -55,7 +55,11 @@ pub struct RunArgs {
 }
 
 pub fn run(args: &RunArgs) -> Result<()> {
-    let mut setup = args.setup.load()?;
+    // A real arm is driven by an operator: the operator's profile unless told otherwise.
+    let spec = args.robot.link()?;
+    let mut setup = args
+        .setup
+        .load_or(if spec.is_real_time() { Profile::Teleop } else { Profile::Paper })?;
     if let Some(k) = args.mpc_iterations {
         setup.params.mpc.sqp_iterations = k as usize;
     }
@@ -119,7 +123,6 @@ pub fn run(args: &RunArgs) -> Result<()> {
     let controllers = setup.controllers(&args.policies.dirs())?;
     // On the simulator the result must not depend on the machine's load; on a real arm every
     // command must be in time for its tick.
-    let spec = args.robot.link()?;
     let shielded = args
         .shield
         .unwrap_or(if spec.is_real_time() { Switch::On } else { Switch::Off })
@@ -132,6 +135,8 @@ pub fn run(args: &RunArgs) -> Result<()> {
             }
         })?;
     let log = if spec.is_real_time() {
+        // The arm stands wherever it stands: the episode's reference first sweeps from its tool
+        // to the trace's first sample at the reference speed limit, so no tick asks for a jump.
         let mut controller = controllers.build_real_time(args.controller);
         episode::run_in_real_time(&setup, &trace, controller.as_mut(), link.as_mut(), &mut on_step)?
     } else {
@@ -274,6 +279,22 @@ fn print_summary(out: &mut impl Write, s: &Summary) -> Result<()> {
             out,
             "free space   no step with the reference ≥ {:.0} cm from every obstacle",
             FREE_SPACE_M * 100.0
+        )?,
+    }
+    match &s.free_space_lag_m {
+        Some(l) => writeln!(
+            out,
+            "following    lag median {:.1} mm, p90 {:.1}, max {:.1} over {} settled free-space steps; stalled {:.2} s",
+            l.median_m * 1e3,
+            l.p90_m * 1e3,
+            l.max_m * 1e3,
+            l.steps,
+            s.stalled_s
+        )?,
+        None => writeln!(
+            out,
+            "following    the reference never settled in free space; stalled {:.2} s",
+            s.stalled_s
         )?,
     }
     let c = &s.compute_us;

@@ -55,7 +55,9 @@ pub struct ServeArgs {
 
 pub fn run(args: &ServeArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let controllers = setup.controllers(&args.policies.dirs())?;
+    // The console runs sessions in either profile: each `--policy` serves the profile it was
+    // trained for, unless `--profile` names the one every session runs.
+    let controllers = setup.controllers_in(&args.policies.dirs(), args.setup.profile)?;
     let urdf = match &args.setup.urdf {
         Some(path) => std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?,
         None => embedded::URDF.to_owned(),
@@ -89,6 +91,7 @@ pub fn run(args: &ServeArgs) -> Result<()> {
                 ..ListenerLimits::default()
             },
             shield_live: args.shield == Switch::On,
+            profile: args.setup.profile,
         };
         if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
             anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use shared_control::config::{PolicyDirs, Setup, SetupFiles};
+use shared_control::config::{PolicyDirs, Profile, Setup, SetupFiles};
 use shared_control::link::LinkSpec;
 use shared_control::link::rtde::RobotAddress;
 use shared_control::reference::synth::{self, TraceSet};
@@ -26,6 +26,12 @@ pub struct SetupArgs {
     /// Sphere cover: `paper` (7 spheres), `fine` (23), or a cover file.
     #[arg(long, value_name = "NAME|FILE")]
     pub cover: Option<String>,
+    /// Whose cost the shared controllers optimise: `paper` (Table 1, what reproduces its
+    /// Tables 2–3; the default offline) or `teleop` (the operator's: the arm follows the hand
+    /// wherever that is safe; the default of the console's live sessions and of `--robot`).
+    /// `[profile.teleop]` of the parameter file says what it changes.
+    #[arg(long, value_name = "paper|teleop")]
+    pub profile: Option<Profile>,
 }
 
 /// Where the DRL controllers' policies come from.
@@ -51,14 +57,20 @@ impl PolicyArgs {
 }
 
 impl SetupArgs {
-    /// Loads the setup these options describe.
+    /// Loads the setup these options describe, in `--profile` (the paper's when not given).
     pub fn load(&self) -> Result<Setup> {
-        Ok(Setup::load(&SetupFiles {
+        self.load_or(Profile::Paper)
+    }
+
+    /// Loads the setup, in `--profile` or else in `default`.
+    pub fn load_or(&self, default: Profile) -> Result<Setup> {
+        let setup = Setup::load(&SetupFiles {
             urdf: self.urdf.clone(),
             scene: self.scene.clone(),
             params: self.params.clone(),
             cover: self.cover.clone(),
-        })?)
+        })?;
+        Ok(setup.with_profile(self.profile.unwrap_or(default)))
     }
 }
 

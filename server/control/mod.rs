@@ -6,6 +6,7 @@ pub mod direct;
 pub mod hybrid;
 pub mod mpc;
 pub mod naf;
+pub mod profile;
 pub mod registry;
 pub mod reward;
 
@@ -18,6 +19,7 @@ use crate::scene::Scene;
 pub use direct::{DirectIk, DirectParams};
 pub use hybrid::{Hybrid, HybridParams};
 pub use mpc::{Mpc, MpcParams};
+pub use profile::Profile;
 pub use registry::{ControllerFactory, ControllerKind, Controllers, Plant, Policies, Rgb, Timing, lane_colours};
 pub use reward::{RewardParams, RewardTerms};
 

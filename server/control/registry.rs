@@ -10,7 +10,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::naf::{NafController, Policy};
-use super::{Controller, DirectIk, DirectParams, Hybrid, HybridParams, Mpc, MpcParams, RewardParams};
+use super::{Controller, DirectIk, DirectParams, Hybrid, HybridParams, Mpc, MpcParams, Profile, RewardParams};
 use crate::robot::{Arm, SphereCover};
 use crate::scene::Scene;
 
@@ -28,6 +28,9 @@ pub struct Plant {
     pub hybrid: HybridParams,
     /// τs (s).
     pub period: f64,
+    /// Whose cost the controllers optimise: `mpc` above is already the profile's; the learned
+    /// controllers deploy the profile's policies.
+    pub profile: Profile,
 }
 
 impl Plant {
@@ -46,6 +49,12 @@ impl Plant {
     /// The `direct` baseline for this plant.
     pub fn direct(&self) -> DirectIk {
         DirectIk::new(self.arm.clone(), self.direct, self.period)
+    }
+
+    /// `policy` deployed on this plant: over the `direct` tracker when it is an operator's
+    /// residual policy.
+    fn naf(&self, policy: &Policy) -> NafController {
+        NafController::new(policy.clone(), self.arm.clone()).over(self.direct())
     }
 }
 
@@ -147,10 +156,8 @@ impl ControllerKind {
     /// controllers deploy; in real time the MPC's QP gets its wall-clock budget.
     pub fn build(self, plant: &Plant, policies: &Policies, timing: Timing) -> Box<dyn Controller> {
         match (self, timing) {
-            (ControllerKind::Drl, _) => Box::new(NafController::new(policies.paper.clone(), plant.arm.clone())),
-            (ControllerKind::DrlScene, _) => {
-                Box::new(NafController::new(policies.scene.clone(), plant.arm.clone()).named("drl-scene"))
-            }
+            (ControllerKind::Drl, _) => Box::new(plant.naf(&policies.paper)),
+            (ControllerKind::DrlScene, _) => Box::new(plant.naf(&policies.scene).named("drl-scene")),
             (ControllerKind::Mpc, Timing::Offline) => Box::new(plant.mpc()),
             (ControllerKind::Mpc, Timing::RealTime) => Box::new(plant.mpc().with_time_budget()),
             (ControllerKind::Direct, _) => Box::new(plant.direct()),
@@ -160,7 +167,7 @@ impl ControllerKind {
                     Timing::RealTime => plant.mpc().with_time_budget(),
                 };
                 Box::new(Hybrid::new(
-                    NafController::new(policies.paper.clone(), plant.arm.clone()),
+                    plant.naf(&policies.paper),
                     mpc,
                     plant.hybrid,
                     plant.arm.limits().acceleration,
@@ -225,13 +232,30 @@ impl FromStr for ControllerKind {
     }
 }
 
-/// The learnt policies the DRL controllers deploy.
+/// The learnt policies the DRL controllers deploy, in one profile.
 #[derive(Debug, Clone)]
 pub struct Policies {
     /// `drl`'s: trained on the paper's scene (the shipped one, or `--policy`).
     pub paper: Policy,
     /// `drl-scene`'s: trained on random and moving scenes (the shipped one, or `--scene-policy`).
     pub scene: Policy,
+}
+
+/// The policies of both profiles: a console runs sessions in either.
+#[derive(Debug, Clone)]
+pub struct ProfilePolicies {
+    pub paper: Policies,
+    pub teleop: Policies,
+}
+
+impl ProfilePolicies {
+    /// The policies `profile` deploys.
+    pub fn of(&self, profile: Profile) -> &Policies {
+        match profile {
+            Profile::Paper => &self.paper,
+            Profile::Teleop => &self.teleop,
+        }
+    }
 }
 
 /// Builds a controller for a plant: how [`Controllers::replace`] plugs in another controller.
@@ -242,13 +266,13 @@ pub type ControllerFactory = Arc<dyn Fn(&Plant) -> Box<dyn Controller> + Send + 
 #[derive(Clone)]
 pub struct Controllers {
     plant: Plant,
-    policies: Policies,
+    policies: ProfilePolicies,
     replaced: Vec<(ControllerKind, ControllerFactory)>,
 }
 
 impl Controllers {
-    /// Controllers for `plant`, the DRL ones deploying `policies`.
-    pub fn new(plant: Plant, policies: Policies) -> Self {
+    /// Controllers for `plant`, the DRL ones deploying the policies of its profile.
+    pub fn new(plant: Plant, policies: ProfilePolicies) -> Self {
         Self {
             plant,
             policies,
@@ -288,7 +312,7 @@ impl Controllers {
     fn build_for(&self, kind: ControllerKind, timing: Timing) -> Box<dyn Controller> {
         match self.replaced.iter().find(|(k, _)| *k == kind) {
             Some((_, factory)) => factory(&self.plant),
-            None => kind.build(&self.plant, &self.policies, timing),
+            None => kind.build(&self.plant, self.policies.of(self.plant.profile), timing),
         }
     }
 }

@@ -17,7 +17,7 @@ use nalgebra::{Point3, Vector3};
 use serde::Serialize;
 
 use crate::config::Setup;
-use crate::control::{Controller, Observation, RewardTerms, Watch};
+use crate::control::{Controller, Observation, Profile, RewardTerms, Watch};
 use crate::link::{ArmState, Intervention, LinkError, RobotLink};
 use crate::reference::Trace;
 use crate::robot::ArmPose;
@@ -25,7 +25,10 @@ use crate::robot::JointVector;
 use crate::scene::Scene;
 
 mod tally;
-pub use tally::{AxisRmse, FREE_SPACE_M, FreeSpaceError, RunningFigures, Summary, Tally, TimingStats};
+pub use tally::{
+    AxisRmse, FREE_SPACE_M, FreeSpaceError, FreeSpaceLag, RunningFigures, SETTLE_S, STALL_ERROR_M, STALL_SPEED_M_S, Summary,
+    Tally, TimingStats,
+};
 
 /// One step of an episode: the state reached at `t`, and what led there.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -221,6 +224,11 @@ impl<'a> Episode<'a> {
     /// Steps taken so far.
     pub fn steps(&self) -> usize {
         self.steps
+    }
+
+    /// The arm's state now (as the link last reported it).
+    pub fn state(&self) -> ArmState {
+        self.state
     }
 
     /// The end-effector position p_e now.
@@ -433,7 +441,8 @@ impl<'a> Episode<'a> {
 }
 
 /// Runs `controller` on `link` along `reference`, from the link's current state, for as many
-/// control periods as the reference lasts. `on_step` sees every record as it is made. The arm
+/// control periods as the reference lasts (in the operator's profile, after the approach from
+/// the tool to the trace's start at the reference speed limit). `on_step` sees every record as it is made. The arm
 /// is stopped at the end, and when the link fails. Offline: no wall-clock deadline, so the
 /// result is the same under any load (compute times are measured and reported, not acted on).
 pub fn run(
@@ -447,7 +456,8 @@ pub fn run(
 }
 
 /// [`run`] on a real arm, in real time: a command computed after its tick's deadline (one
-/// period) is replaced by a stop ([`Episode::with_deadline`]).
+/// period) is replaced by a stop ([`Episode::with_deadline`]), and the reference first moves
+/// from the tool to the trace's start at the speed limit.
 pub fn run_in_real_time(
     setup: &Setup,
     reference: &Trace,
@@ -467,6 +477,18 @@ fn run_paced(
     on_step: &mut dyn FnMut(&StepRecord),
 ) -> Result<EpisodeLog, EpisodeError> {
     let period = setup.period();
+    // On a real arm, and in the operator's profile, a trace is played as a console session plays
+    // it: from where the tool stands, the reference first moves to the trace's start at the
+    // reference speed limit (issue 37), instead of asking for a jump there.
+    let approach = deadline_s.is_some() || setup.profile == Profile::Teleop;
+    let approached;
+    let reference = if approach {
+        let tool = setup.arm.tool_position(&link.state().q);
+        approached = reference.approached_from(tool, setup.params.targets.max_speed_m_s);
+        &approached
+    } else {
+        reference
+    };
     let targets = reference.resample(period);
     if targets.len() < 2 {
         return Err(EpisodeError::EmptyReference);

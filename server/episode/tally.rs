@@ -27,6 +27,12 @@ pub struct RunningFigures {
     pub min_distance_m: Option<f64>,
     /// RMS of ‖p_e − p_d‖ over the steps so far (m).
     pub tracking_rmse_m: f64,
+    /// The operator's lag so far ([`FreeSpaceLag`]): its median and 90th percentile to the
+    /// millimetre (m); `None` before the reference has settled in free space.
+    pub free_space_lag_median_m: Option<f64>,
+    pub free_space_lag_p90_m: Option<f64>,
+    /// Time stalled so far (s; see [`Summary::stalled_s`]).
+    pub stalled_s: f64,
     /// Mean compute time per step so far (µs).
     pub compute_mean_us: f64,
     /// Largest compute time so far (µs).
@@ -97,6 +103,42 @@ pub struct FreeSpaceError {
     pub max_m: f64,
 }
 
+/// How long (s) the reference must have stayed in free space before its tracking error counts
+/// as the operator's lag (issue 37): catching up after an obstacle held the arm back is not lag.
+pub const SETTLE_S: f64 = 1.0;
+
+/// A tool this far (m) from a reference in free space, and standing still, is stalled.
+pub const STALL_ERROR_M: f64 = 0.05;
+
+/// Below this tool speed (m/s) the tool counts as standing still.
+pub const STALL_SPEED_M_S: f64 = 0.01;
+
+/// The operator's figure of how well an arm follows the hand (issue 37): ‖p_e − p_d‖ over the
+/// steps whose reference has been at least [`FREE_SPACE_M`] from every obstacle for the last
+/// [`SETTLE_S`], so that only the lag the controller chose is counted, never the catching up
+/// after an obstacle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FreeSpaceLag {
+    pub steps: usize,
+    pub median_m: f64,
+    pub p90_m: f64,
+    pub max_m: f64,
+}
+
+impl FreeSpaceLag {
+    /// Median, 90th percentile and maximum of `errors`; `None` when there are none.
+    pub fn of(errors: &[f64]) -> Option<Self> {
+        let mut sorted = errors.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        Some(Self {
+            steps: sorted.len(),
+            median_m: TimingStats::percentile(&sorted, 0.5),
+            p90_m: TimingStats::percentile(&sorted, 0.9),
+            max_m: *sorted.last()?,
+        })
+    }
+}
+
 /// What an episode amounts to. Serialises to the `run --json` contract.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
@@ -114,6 +156,14 @@ pub struct Summary {
     /// The tracking error where the reference is in free space; `null` when it never is.
     #[serde(default)]
     pub free_space_error_m: Option<FreeSpaceError>,
+    /// The operator's lag: the free-space error once the reference has settled there
+    /// ([`FreeSpaceLag`]); `null` when it never has.
+    #[serde(default)]
+    pub free_space_lag_m: Option<FreeSpaceLag>,
+    /// Time the tool stood still (below [`STALL_SPEED_M_S`]) more than [`STALL_ERROR_M`] from
+    /// a reference in free space: the arm stalled where a safe way to the hand existed (s).
+    #[serde(default)]
+    pub stalled_s: f64,
     pub compute_us: TimingStats,
     /// The controller's own figures (see [`Controller::report`]), e.g. `"mpc": {…}`.
     #[serde(flatten)]
@@ -137,15 +187,66 @@ pub struct Tally {
     min_distance: f64,
     compute_max_us: f64,
     compute_sum_us: f64,
+    /// When the reference entered free space and has stayed there since (s); `None` while it
+    /// is near an obstacle.
+    free_since: Option<f64>,
+    /// The last step's time and tool position, for the tool's speed.
+    last: Option<(f64, nalgebra::Point3<f64>)>,
+    stalled_s: f64,
+    /// The settled free-space errors in millimetre bins: a console lane's running lag in
+    /// constant memory.
+    lag_bins: LagHistogram,
     /// Every compute time, and every free-space tracking error, for the percentiles of a
     /// summary; `None` for a tally that may run for hours (a console lane).
     samples: Option<Samples>,
+}
+
+/// Errors counted in 1 mm bins up to [`LagHistogram::BINS`] mm (the last bin holds the rest).
+#[derive(Debug, Clone)]
+struct LagHistogram {
+    counts: Vec<u32>,
+    total: u64,
+}
+
+impl LagHistogram {
+    const BINS: usize = 1000;
+
+    fn new() -> Self {
+        Self {
+            counts: vec![0; Self::BINS + 1],
+            total: 0,
+        }
+    }
+
+    fn add(&mut self, error_m: f64) {
+        let bin = ((error_m * 1000.0).max(0.0) as usize).min(Self::BINS);
+        self.counts[bin] = self.counts[bin].saturating_add(1);
+        self.total += 1;
+    }
+
+    /// The upper edge of the bin holding the `p`-quantile (nearest rank), in metres.
+    fn quantile(&self, p: f64) -> Option<f64> {
+        if self.total == 0 {
+            return None;
+        }
+        let rank = ((p * self.total as f64).ceil() as u64).clamp(1, self.total);
+        let mut seen = 0u64;
+        for (bin, &count) in self.counts.iter().enumerate() {
+            seen += u64::from(count);
+            if seen >= rank {
+                return Some((bin + 1) as f64 / 1000.0);
+            }
+        }
+        None
+    }
 }
 
 #[derive(Debug, Clone, Default)]
 struct Samples {
     compute_us: Vec<f64>,
     free_space_error_m: Vec<f64>,
+    /// The free-space errors once the reference has settled there ([`FreeSpaceLag`]).
+    settled_error_m: Vec<f64>,
 }
 
 impl Tally {
@@ -162,6 +263,10 @@ impl Tally {
             min_distance: f64::INFINITY,
             compute_max_us: 0.0,
             compute_sum_us: 0.0,
+            free_since: None,
+            last: None,
+            stalled_s: 0.0,
+            lag_bins: LagHistogram::new(),
             samples: None,
         }
     }
@@ -185,12 +290,35 @@ impl Tally {
         self.compute_sum_us += step.compute_us;
         self.min_distance = self.min_distance.min(step.d_o);
         self.compute_max_us = self.compute_max_us.max(step.compute_us);
-        if let Some(samples) = &mut self.samples {
-            samples.compute_us.push(step.compute_us);
-            if step.reference_clearance_m >= FREE_SPACE_M {
-                samples.free_space_error_m.push((step.p_e - step.p_d).norm());
+        let error = (step.p_e - step.p_d).norm();
+        let free = step.reference_clearance_m >= FREE_SPACE_M;
+        self.free_since = if free { self.free_since.or(Some(step.t)) } else { None };
+        let settled = self.free_since.is_some_and(|since| step.t - since >= SETTLE_S - 1e-9);
+        if let Some((t, p_e)) = self.last {
+            let dt = step.t - t;
+            let still = dt > 0.0 && (step.p_e - p_e).norm() < STALL_SPEED_M_S * dt;
+            if free && still && error > STALL_ERROR_M {
+                self.stalled_s += dt;
             }
         }
+        self.last = Some((step.t, step.p_e));
+        if settled {
+            self.lag_bins.add(error);
+        }
+        if let Some(samples) = &mut self.samples {
+            samples.compute_us.push(step.compute_us);
+            if free {
+                samples.free_space_error_m.push(error);
+            }
+            if settled {
+                samples.settled_error_m.push(error);
+            }
+        }
+    }
+
+    /// Time stalled so far (s; see [`Summary::stalled_s`]).
+    pub fn stalled_s(&self) -> f64 {
+        self.stalled_s
     }
 
     pub fn steps(&self) -> usize {
@@ -233,6 +361,9 @@ impl Tally {
             handed_over_steps: self.handed_over,
             min_distance_m: self.min_distance_m(),
             tracking_rmse_m: self.tracking_rmse().norm,
+            free_space_lag_median_m: self.lag_bins.quantile(0.5),
+            free_space_lag_p90_m: self.lag_bins.quantile(0.9),
+            stalled_s: self.stalled_s,
             compute_mean_us: self.compute_sum_us / self.steps.max(1) as f64,
             compute_max_us: self.compute_max_us,
         }
@@ -259,6 +390,8 @@ impl Tally {
                     max_m: *errors.last()?,
                 })
             }),
+            free_space_lag_m: self.samples.as_ref().and_then(|s| FreeSpaceLag::of(&s.settled_error_m)),
+            stalled_s: self.stalled_s,
             compute_us: TimingStats::from_samples(self.samples.as_ref().map_or(&[], |s| &s.compute_us)),
             controller_report: serde_json::Map::new(),
         }

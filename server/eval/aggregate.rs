@@ -10,7 +10,7 @@ use super::Contender;
 use super::stats::{ComputeFigures, LatencyHistogram, MeanStd, relative_change};
 use super::{EpisodeRow, Plan, latency_key};
 use crate::control::ControllerKind;
-use crate::episode::{AxisRmse, FreeSpaceError, Summary, TimingStats};
+use crate::episode::{AxisRmse, FreeSpaceError, FreeSpaceLag, Summary, TimingStats};
 use crate::shield::link::ShieldFigures;
 
 /// The set every other set is compared with (Table 3).
@@ -54,6 +54,10 @@ pub struct GroupStats {
     /// [`crate::episode::FREE_SPACE_M`]).
     #[serde(default)]
     pub free_space_error_m: Option<FreeSpaceFigures>,
+    /// How closely the arm followed the hand where that was safe (issue 37): the settled
+    /// free-space lag and the time stalled.
+    #[serde(default)]
+    pub following: Option<FollowingFigures>,
     /// What the shield did, for a shielded contender.
     #[serde(default)]
     pub shield: Option<ShieldGroup>,
@@ -84,6 +88,51 @@ impl FreeSpaceFigures {
             median_m: TimingStats::percentile(&medians, 0.5),
             worst_episode_median_m: *medians.last()?,
             max_m: episodes.iter().map(|e| e.max_m).fold(0.0, f64::max),
+        })
+    }
+}
+
+/// The operator's figures over a group's episodes (issue 37): each episode's settled free-space
+/// lag ([`FreeSpaceLag`]) — the median over episodes of its median and of its 90th percentile,
+/// and the worst episode's — and the time the arm stalled.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FollowingFigures {
+    /// Episodes whose reference settled in free space at all (the lag is over these).
+    pub episodes: usize,
+    pub steps: usize,
+    pub lag_median_m: f64,
+    pub worst_episode_lag_median_m: f64,
+    pub lag_p90_m: f64,
+    pub worst_episode_lag_p90_m: f64,
+    /// Time stalled over every episode (s), and the largest share of one episode's duration.
+    pub stalled_s: f64,
+    pub worst_episode_stalled_share: f64,
+}
+
+impl FollowingFigures {
+    fn of(summaries: &[&Summary]) -> Option<Self> {
+        let lags: Vec<&FreeSpaceLag> = summaries.iter().filter_map(|s| s.free_space_lag_m.as_ref()).collect();
+        if summaries.is_empty() {
+            return None;
+        }
+        let sorted = |f: fn(&FreeSpaceLag) -> f64| {
+            let mut v: Vec<f64> = lags.iter().map(|l| f(l)).collect();
+            v.sort_by(f64::total_cmp);
+            v
+        };
+        let (medians, p90s) = (sorted(|l| l.median_m), sorted(|l| l.p90_m));
+        Some(Self {
+            episodes: lags.len(),
+            steps: lags.iter().map(|l| l.steps).sum(),
+            lag_median_m: TimingStats::percentile(&medians, 0.5),
+            worst_episode_lag_median_m: medians.last().copied().unwrap_or(0.0),
+            lag_p90_m: TimingStats::percentile(&p90s, 0.5),
+            worst_episode_lag_p90_m: p90s.last().copied().unwrap_or(0.0),
+            stalled_s: summaries.iter().map(|s| s.stalled_s).sum(),
+            worst_episode_stalled_share: summaries
+                .iter()
+                .map(|s| s.stalled_s / s.duration_s.max(1e-9))
+                .fold(0.0, f64::max),
         })
     }
 }
@@ -220,6 +269,7 @@ pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, Laten
                         .filter_map(|s| s.free_space_error_m.as_ref())
                         .collect::<Vec<_>>(),
                 ),
+                following: FollowingFigures::of(&done),
                 shield: ShieldGroup::of(&done),
                 hand_over: HandOverGroup::of(&done),
                 compute: latency

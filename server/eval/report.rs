@@ -5,14 +5,14 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::aggregate::{BASE_SET, GroupStats};
+use super::aggregate::{BASE_SET, FollowingFigures, GroupStats};
 use super::export::{self, ExportError};
 use super::figures;
 use super::results::{Output, OutputError};
 use super::series::Series;
 use super::stats::MeanStd;
 use super::{Contender, RANDOM_SCENE_HOME_CLEARANCE_M, Scenes, TraceSource};
-use crate::episode::FREE_SPACE_M;
+use crate::episode::{FREE_SPACE_M, SETTLE_S, STALL_ERROR_M, STALL_SPEED_M_S};
 
 /// The figures drawn into an output directory.
 #[derive(Debug, Clone)]
@@ -263,6 +263,37 @@ pub fn markdown(output: &Output, figures: &DrawnFigures) -> String {
         md,
         "\nA collision step is one with d_O ≤ 0: the arm's exact geometry touches the table or the box. The free-space error is ‖p_e − p_d‖ over the steps whose reference is at least {:.0} cm from every obstacle (the table included), where nothing stops a controller from tracking: the median over episodes of each episode's median, and the worst episode's.\n",
         FREE_SPACE_M * 100.0
+    );
+
+    let _ = writeln!(md, "## Following the hand\n");
+    let _ = writeln!(
+        md,
+        "| set | controller | free-space lag median (mm) | worst episode's (mm) | lag p90 (mm) | worst episode's p90 (mm) | stalled (s, all episodes) | worst episode stalled |"
+    );
+    let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|");
+    for g in &r.groups {
+        let f = g.following;
+        let lag = |v: fn(&FollowingFigures) -> f64| millimetres(f.filter(|f| f.episodes > 0).as_ref().map(v));
+        let _ = writeln!(
+            md,
+            "| {} | {} | {} | {} | {} | {} | {} | {} |",
+            g.set,
+            g.controller,
+            lag(|f| f.lag_median_m),
+            lag(|f| f.worst_episode_lag_median_m),
+            lag(|f| f.lag_p90_m),
+            lag(|f| f.worst_episode_lag_p90_m),
+            f.map_or_else(|| "–".to_owned(), |f| format!("{:.2}", f.stalled_s)),
+            f.map_or_else(|| "–".to_owned(), |f| format!("{:.1} %", f.worst_episode_stalled_share * 100.0))
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nThe operator's figures: the lag is ‖p_e − p_d‖ over the steps whose reference has been at least {:.0} cm from every obstacle for the last {:.0} s (catching up after an obstacle is not counted), per episode, then the median over episodes (and the worst episode). Stalled: the tool stood still (below {:.0} cm/s) more than {:.0} cm from a reference in free space. J_n above is the paper's reward (26) whatever the profile, so profiles compare.\n",
+        FREE_SPACE_M * 100.0,
+        SETTLE_S,
+        STALL_SPEED_M_S * 100.0,
+        STALL_ERROR_M * 100.0
     );
 
     let shielded: Vec<_> = r.groups.iter().filter_map(|g| Some((g, g.shield?))).collect();

@@ -13,7 +13,7 @@ use serde::Serialize;
 
 use super::{Operator, SessionContext};
 use crate::config::Setup;
-use crate::control::ControllerKind;
+use crate::control::{ControllerKind, Controllers};
 use crate::episode::{Episode, Reached, RunningFigures, Tally};
 use crate::link::{Halt, HaltedLink, RobotLink};
 use crate::reference::guard::step_towards;
@@ -49,6 +49,10 @@ pub struct LaneFrame {
     pub box_centers: Vec<Point3<f64>>,
     /// Set when the lane's link failed; the lane then stops.
     pub error: Option<String>,
+    /// The lane is connected to its arm and `reached` is the arm's state (before the first
+    /// tick: where it stands), so the session's reference can start from its tool.
+    #[serde(skip)]
+    pub connected: bool,
 }
 
 /// One tick's instruction to a lane.
@@ -73,6 +77,7 @@ pub(super) struct Lane {
 pub(super) fn spawn_lane(
     index: usize,
     kind: ControllerKind,
+    controllers: &Controllers,
     context: &SessionContext,
     halt: &Halt,
     shielded: bool,
@@ -93,8 +98,9 @@ pub(super) fn spawn_lane(
         shield_spheres: Vec::new(),
         box_centers: setup.scene.boxes.iter().map(|b| b.center).collect(),
         error: None,
+        connected: false,
     }));
-    let controller = context.controllers.build_real_time(kind);
+    let controller = controllers.build_real_time(kind);
     let operator = context.operator.clone();
     let published = frame.clone();
     let robot = context.robot.clone();
@@ -144,6 +150,12 @@ fn run_lane(
     let targets = setup.params.targets;
     let table_height = setup.scene.table.map(|t| t.height);
     let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(period);
+    {
+        let mut f = lock(&frame);
+        let tool = episode.tool_position();
+        f.reached = Reached::at_rest(episode.state().q, tool, tool);
+        f.connected = true;
+    }
     let mut tally = Tally::running();
     let mut placed_seen = 0;
     while let Ok(order) = inbox.recv() {

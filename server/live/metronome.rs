@@ -47,6 +47,28 @@ pub(super) struct Metronome {
 }
 
 impl Metronome {
+    /// Where the tools stand before the first tick: the first lane's, once every lane that has
+    /// not failed is connected to its arm and has reported its state; `None` until then.
+    fn tool_start(&self) -> Option<Point3<f64>> {
+        let mut start = None;
+        for lane in &self.lanes {
+            let frame = lock(&lane.frame);
+            match (frame.connected, frame.error.is_some()) {
+                (true, _) => start = start.or(Some(frame.reached.p_e)),
+                (false, true) => {}
+                (false, false) => return None,
+            }
+        }
+        start
+    }
+
+    /// The first lane's tool as it last reported it.
+    fn lane_tool(&self) -> Point3<f64> {
+        self.lanes
+            .first()
+            .map_or_else(Point3::origin, |lane| lock(&lane.frame).reached.p_e)
+    }
+
     /// What the recording gets of this tick: every lane that stepped since the last tick, and
     /// the reference it was scored against (the tick's `p_d` when none stepped).
     fn stepped(&mut self, p_d: Point3<f64>, lanes: &[LaneFrame]) -> (Point3<f64>, Vec<Option<LaneSample>>) {
@@ -89,13 +111,28 @@ impl Metronome {
                     p.state = SessionState::Stopped;
                 }
                 let max_step = self.targets.max_step(self.period);
-                let order = match &self.trace {
-                    None => {
+                // The reference starts where the tools stand (a real arm may stand anywhere),
+                // once every lane knows; until then the arms are held.
+                let start = match self.reference {
+                    Some(_) => None,
+                    None => self.tool_start(),
+                };
+                let order = match (&self.trace, self.reference.or(start.map(|tool| (f64::NAN, tool)))) {
+                    (_, None) => {
+                        let p_d = self.lane_tool();
+                        p.approaching = self.trace.is_some();
+                        TickOrder {
+                            p_d,
+                            p_d_next: Some(p_d),
+                            hold: true,
+                            issued: now,
+                        }
+                    }
+                    (None, Some((_, last))) => {
                         // Whoever sent it, the target is moved into the workspace and reached at
                         // no more than the speed limit.
                         let target = self.targets.clamp_to_workspace(&operator_target, self.table_height);
-                        let from = self.reference.map_or(target, |(_, last)| last);
-                        let p_d = step_towards(&from, &target, max_step);
+                        let p_d = step_towards(&last, &target, max_step);
                         self.reference = Some((p.ref_t, p_d));
                         TickOrder {
                             p_d,
@@ -104,18 +141,21 @@ impl Metronome {
                             issued: now,
                         }
                     }
-                    Some(trace) => {
+                    (Some(trace), Some((t, last))) => {
                         let playing = p.state == SessionState::Playing;
-                        let step = if playing { p.speed * self.period } else { 0.0 };
                         let wanted = trace.position_at(p.ref_t);
-                        // What the last tick promised for this time, unless a seek moved it:
-                        // then the reference sweeps to the new point at the speed limit.
-                        let p_d = match self.reference {
-                            Some((t, promised)) if t == p.ref_t => promised,
-                            Some((_, last)) => step_towards(&last, &wanted, max_step),
-                            None => wanted,
+                        // What the last tick promised for this time; after the start or a seek,
+                        // a step of the sweep to the trace's point.
+                        let p_d = if t == p.ref_t { last } else { step_towards(&last, &wanted, max_step) };
+                        // Until the reference is on the trace it moves there at the speed limit
+                        // ("moving to the start"), and the trace's time waits for it.
+                        p.approaching = (p_d - wanted).norm() > 1e-9;
+                        let step = if playing && !p.approaching { p.speed * self.period } else { 0.0 };
+                        let p_d_next = if playing {
+                            step_towards(&p_d, &trace.position_at(p.ref_t + step), max_step)
+                        } else {
+                            p_d
                         };
-                        let p_d_next = step_towards(&p_d, &trace.position_at(p.ref_t + step), max_step);
                         self.reference = Some((p.ref_t + step, p_d_next));
                         let order = TickOrder {
                             p_d,

@@ -28,7 +28,7 @@ use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
 use tokio::sync::{broadcast, watch};
 
-use crate::config::Setup;
+use crate::config::{Profile, Setup};
 use crate::control::{ControllerKind, Controllers, Rgb, lane_colours};
 use crate::link::{EstopEpoch, Halt, LinkSpec};
 use crate::record::sink::SessionRecorder;
@@ -72,6 +72,11 @@ pub struct SessionSpec {
     /// arm the shield is the console's to set, never a client's: a spec may only repeat it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shield: Option<Vec<bool>>,
+    /// Whose cost the lanes' controllers optimise; absent: the console's default (the
+    /// operator's for live sessions and on a real arm, the paper's for traces on simulated
+    /// arms, as `eval` plays them; `serve --profile` sets it for every session).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<Profile>,
 }
 
 fn one() -> f64 {
@@ -153,6 +158,8 @@ impl Operator {
 #[derive(Debug, Clone, Serialize)]
 pub struct SessionStatus {
     pub id: u64,
+    /// Whose cost the lanes' controllers optimise.
+    pub profile: Profile,
     pub state: SessionState,
     pub source: SourceSpec,
     pub lanes: Vec<ControllerKind>,
@@ -163,6 +170,9 @@ pub struct SessionStatus {
     pub ref_t: f64,
     /// Length of the trace (s); `null` for live sessions.
     pub duration_s: Option<f64>,
+    /// A trace session's reference is moving to the trace's point at `ref_t` (the start, or a
+    /// seek's) at the speed limit, from where the tool stands; the trace's time waits for it.
+    pub approaching: bool,
     /// An e-stop has stopped this session.
     pub estop: bool,
     /// File name of the session's Rerun recording (see `GET /api/recordings`); `null`: none.
@@ -198,6 +208,9 @@ pub struct SessionContext {
     pub controllers: Controllers,
     /// Lanes run under the safety shield: live sessions' lanes, and every lane on a real arm.
     pub shield_live: bool,
+    /// Every session's profile unless its spec names one (`serve --profile`); `None`: the
+    /// operator's for live sessions and on a real arm, the paper's for traces on simulated arms.
+    pub profile: Option<Profile>,
     /// A real arm (or `sim-robot`, or one on a ROS 2 graph) for the session's single lane;
     /// `LinkSpec::Sim`: simulated arms.
     pub robot: LinkSpec,
@@ -285,6 +298,17 @@ impl Session {
         }
     }
 
+    /// The profile the session's controllers run in (see [`SessionSpec::profile`]).
+    fn profile(spec: &SessionSpec, context: &SessionContext) -> Profile {
+        spec.profile.or(context.profile).unwrap_or(
+            if context.robot.is_real_time() || matches!(spec.source, SourceSpec::Live) {
+                Profile::Teleop
+            } else {
+                Profile::Paper
+            },
+        )
+    }
+
     /// Starts the lanes and the metronome. `trace` is the resolved trace of a trace source.
     pub fn start(
         id: u64,
@@ -304,11 +328,16 @@ impl Session {
             state: SessionState::Playing,
             speed,
             ref_t: 0.0,
+            approaching: trace.is_some(),
         }));
+        let profile = Self::profile(&spec, context);
+        let controllers = context
+            .controllers
+            .with_plant(context.setup.with_profile(profile).plant());
         let halt = Halt::new(context.estop.clone());
         let mut lanes: Vec<Lane> = Vec::with_capacity(spec.lanes.len());
         for (index, (&kind, &shielded)) in spec.lanes.iter().zip(&shielded).enumerate() {
-            match spawn_lane(index, kind, context, &halt, shielded) {
+            match spawn_lane(index, kind, &controllers, context, &halt, shielded) {
                 Ok(lane) => lanes.push(lane),
                 Err(e) => {
                     // The lanes already running end with their closed order channels.
@@ -342,6 +371,7 @@ impl Session {
             });
         let seed = StatusSeed {
             id,
+            profile,
             source: spec.source.clone(),
             lanes: spec.lanes.clone(),
             duration_s: trace.as_ref().map(|t| t.duration()),
@@ -525,6 +555,7 @@ impl Drop for Session {
 #[derive(Debug, Clone)]
 struct StatusSeed {
     id: u64,
+    profile: Profile,
     source: SourceSpec,
     lanes: Vec<ControllerKind>,
     duration_s: Option<f64>,
@@ -538,6 +569,7 @@ impl StatusSeed {
         let estop = halt.estopped();
         SessionStatus {
             id: self.id,
+            profile: self.profile,
             state: if estop { SessionState::Stopped } else { p.state },
             source: self.source.clone(),
             lane_colours: lane_colours(&self.lanes),
@@ -545,6 +577,7 @@ impl StatusSeed {
             speed: p.speed,
             ref_t: p.ref_t,
             duration_s: self.duration_s,
+            approaching: p.approaching,
             estop,
             recording: self.recording.clone(),
             recording_error: lock(&self.recording_error).clone(),

@@ -35,6 +35,9 @@ pub struct Playback {
     pub speed: f64,
     /// Reference time within the trace (s).
     pub ref_t: f64,
+    /// The reference is on its way to the trace's point at `ref_t` (the start, or a seek's), at
+    /// the speed limit, and the trace's time waits for it (issue 37).
+    pub approaching: bool,
 }
 
 impl Playback {

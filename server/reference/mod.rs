@@ -248,6 +248,26 @@ impl Trace {
         (0..=ticks).map(|k| self.position_at(k as f64 * period)).collect()
     }
 
+    /// The same trace played after a straight sweep from `from` (where the tool stands) to its
+    /// first sample at `max_speed` (m/s): what a real arm plays, so that no tick's reference is
+    /// farther than `max_speed` × τs from the last, starting from the tool (issue 37). The sweep
+    /// adds ‖first − from‖ / `max_speed` seconds in front; a tool already there adds nothing.
+    pub fn approached_from(&self, from: Point3<f64>, max_speed: f64) -> Trace {
+        let first = self.samples[0];
+        let distance = (first.p - from).norm();
+        if !(distance > 1e-9 && max_speed > 0.0 && from.iter().all(|v| v.is_finite())) {
+            return self.clone();
+        }
+        let sweep = distance / max_speed;
+        let mut samples = Vec::with_capacity(self.samples.len() + 1);
+        samples.push(TraceSample { t: first.t, p: from });
+        samples.extend(self.samples.iter().map(|s| TraceSample { t: s.t + sweep, p: s.p }));
+        Trace {
+            name: self.name.clone(),
+            samples,
+        }
+    }
+
     /// The trace as CSV text (`t,x,y,z`), which [`Trace::parse`] reads back exactly.
     pub fn to_csv(&self) -> String {
         let mut out = String::from("t,x,y,z\n");

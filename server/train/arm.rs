@@ -15,7 +15,7 @@ use crate::config::Setup;
 use crate::control::naf::features::FeatureLayout;
 use crate::control::naf::replay::Transition;
 use crate::control::naf::trainer::{Environment, EpisodeResult};
-use crate::control::{Controller, Observation};
+use crate::control::{Controller, DirectIk, Observation, Profile};
 use crate::episode;
 use crate::reference::synth::{self, IDLE_S, TraceSet};
 use crate::reference::{Trace, TraceSample};
@@ -138,25 +138,35 @@ impl ArmEnvironment {
 }
 
 /// Plays the trainer's exploring policy as a [`Controller`], keeping the features of every
-/// observation the loop showed it: the x_t of the transitions learnt from.
+/// observation the loop showed it: the x_t of the transitions learnt from. For an operator's
+/// residual policy, the `direct` tracker's command is added to the policy's, and kept: the
+/// action learnt from is what the arm was sent less the tracker's part.
 struct Exploring<'a> {
     act: &'a mut (dyn FnMut(&[f32]) -> Vec<f32> + Send),
     arm: &'a crate::robot::Arm,
     layout: FeatureLayout,
     seen: Vec<Vec<f32>>,
+    base: Option<DirectIk>,
+    bases: Vec<JointVector>,
 }
 
 impl Controller for Exploring<'_> {
     fn name(&self) -> &str {
         "naf-exploring"
     }
-    fn reset(&mut self) {}
+    fn reset(&mut self) {
+        if let Some(base) = &mut self.base {
+            base.reset();
+        }
+    }
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
         let mut x = Vec::with_capacity(self.layout.width());
         self.layout.of_observation(self.arm, obs, &mut x);
         let u = (self.act)(&x);
         self.seen.push(x);
-        JointVector::from_iterator(u.iter().map(|v| f64::from(*v)))
+        let base = self.base.as_mut().map_or_else(JointVector::zeros, |b| b.act(obs));
+        self.bases.push(base);
+        base + JointVector::from_iterator(u.iter().map(|v| f64::from(*v)))
     }
 }
 
@@ -177,7 +187,22 @@ impl Environment for ArmEnvironment {
     }
 
     fn action_limit(&self) -> Vec<f32> {
-        self.setup.arm.limits().velocity.iter().map(|v| *v as f32).collect()
+        // A residual corrects the tracker by at most this share of each joint's speed limit.
+        let share = match self.setup.profile {
+            Profile::Paper => 1.0,
+            Profile::Teleop => self.setup.params.profile.teleop.naf.residual_limit_share,
+        };
+        self.setup
+            .arm
+            .limits()
+            .velocity
+            .iter()
+            .map(|v| (*v * share) as f32)
+            .collect()
+    }
+
+    fn profile(&self) -> Profile {
+        self.setup.profile
     }
 
     fn normalisation(&self) -> (Vec<f32>, Vec<f32>) {
@@ -211,14 +236,20 @@ impl Environment for ArmEnvironment {
         let setup = self.episode_setup(index);
         let layout = self.layout();
         let steps = setup.params.episode.training_steps;
-        let mut taken: Vec<(Vec<f32>, f32)> = Vec::with_capacity(steps);
+        let mut taken: Vec<(JointVector, f64)> = Vec::with_capacity(steps);
         let mut last_reached = None;
         let (reward, margin) = (setup.params.reward, setup.params.naf.clearance_margin_m);
         let contact_penalty = setup.params.naf.contact_penalty;
+        let residual = setup.profile == Profile::Teleop;
         let mut record = |row: &episode::StepRecord| {
-            let learnt = reward.with_clearance_margin(&row.reward, row.d_o, margin)
+            let mut learnt = reward.with_clearance_margin(&row.reward, row.d_o, margin)
                 - if row.collision { contact_penalty } else { 0.0 };
-            taken.push((row.qd.iter().map(|v| *v as f32).collect(), learnt as f32));
+            if residual {
+                // The tracker's speed is the operator's to ask for: only the correction is priced
+                // (below, once the tracker's part of the command is known).
+                learnt += reward.c2 * row.reward.r_u;
+            }
+            taken.push((row.qd, learnt));
             last_reached = Some((row.q, row.p_e, row.p_d, row.t));
         };
         let arm = setup.arm.clone();
@@ -227,6 +258,8 @@ impl Environment for ArmEnvironment {
             arm: &arm,
             layout,
             seen: Vec::with_capacity(steps + 1),
+            base: residual.then(|| setup.plant().direct()),
+            bases: Vec::with_capacity(steps),
         };
         let played = episode::run(
             &setup,
@@ -236,6 +269,9 @@ impl Environment for ArmEnvironment {
             &mut record,
         );
         let mut seen = controller.seen;
+        let bases = controller.bases;
+        let limit = self.action_limit();
+        let correction_weight = setup.params.profile.teleop.naf.correction_weight;
         // The last x_{k+1}, in the scene as it is at that time (offline, the scene's clock is the
         // steps').
         seen.extend(last_reached.map(|(q, p_e, p_d, t)| {
@@ -246,11 +282,27 @@ impl Environment for ArmEnvironment {
         let transitions = taken
             .into_iter()
             .zip(seen.windows(2))
-            .map(|((action, reward), pair)| Transition {
-                observation: pair[0].to_vec(),
-                action,
-                reward,
-                next_observation: pair[1].to_vec(),
+            .enumerate()
+            .map(|(k, ((sent, reward), pair))| {
+                let (action, reward) = match bases.get(k).filter(|_| residual) {
+                    Some(base) => {
+                        let correction = sent - base;
+                        let reward = reward - correction_weight * correction.norm_squared();
+                        let action = correction
+                            .iter()
+                            .zip(&limit)
+                            .map(|(c, l)| (*c as f32).clamp(-l, *l))
+                            .collect();
+                        (action, reward)
+                    }
+                    None => (sent.iter().map(|v| *v as f32).collect(), reward),
+                };
+                Transition {
+                    observation: pair[0].to_vec(),
+                    action,
+                    reward: reward as f32,
+                    next_observation: pair[1].to_vec(),
+                }
             })
             .collect();
         match played {

@@ -18,6 +18,9 @@ const CALIBRATION_SALT: u64 = 0x6f6f_645f_6361_6c69;
 
 /// `policy` with a monitor calibrated on `setup.params.ood.episodes` episodes from `seed`.
 pub fn calibrate(setup: &Setup, policy: Policy, seed: u64) -> Result<Policy, MonitorError> {
+    // The episodes of the profile the policy was trained for (an operator's residual policy
+    // plays over the tracker).
+    let setup = &setup.with_profile(policy.config().profile);
     let params = setup.params.ood;
     let layout = policy.config().features;
     let scenes = match layout {

@@ -33,6 +33,8 @@ fn summary(j_n: f64, j_hat_n: f64, collisions: usize, min_distance: f64, rmse_x:
             norm: rmse_x,
         },
         free_space_error_m: None,
+        free_space_lag_m: None,
+        stalled_s: 0.0,
         compute_us: TimingStats {
             mean: 1.0,
             p50: 1.0,

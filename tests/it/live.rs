@@ -8,6 +8,7 @@ fn at(state: SessionState, ref_t: f64) -> Playback {
         state,
         speed: 1.0,
         ref_t,
+        approaching: false,
     }
 }
 

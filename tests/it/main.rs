@@ -34,4 +34,5 @@ mod shield;
 mod shield_qp;
 mod sim;
 mod sim_robot;
+mod teleop;
 mod traces;

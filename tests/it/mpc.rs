@@ -4,7 +4,7 @@
 
 use nalgebra::{DMatrix, DVector, Matrix3x6, Point3, RowVector6, Vector3};
 use shared_control::config::Setup;
-use shared_control::control::mpc::constraints::{Keepout, SphereConstraint, constraints_for};
+use shared_control::control::mpc::constraints::{Keepout, MpcObstacle, SphereConstraint, constraints_for};
 use shared_control::control::mpc::predict::{PredictorKind, ReferencePredictor};
 use shared_control::control::mpc::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
 use shared_control::control::{Controller, Mpc, Observation};
@@ -32,6 +32,7 @@ fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
         control_period: s.period(),
         c1: s.params.reward.c1,
         c2: s.params.reward.c2,
+        near_effort: None,
         // Above the constraint multipliers of the tests below (2c2/τ² · 0.1 = 16 000).
         slack_penalty: 1e6,
         limits: s.arm.limits().clone(),
@@ -254,7 +255,7 @@ fn the_stagewise_solver_finds_clarabels_optimum_on_random_horizons() {
 #[test]
 fn constraint_gradients_equal_finite_differences() {
     let s = setup();
-    let constraints = constraints_for(&s.arm, &s.cover, &s.scene);
+    let constraints = constraints_for(&s.arm, &s.cover, &s.scene, MpcObstacle::Ellipsoid);
     // 7 spheres against the box, 6 against the table (the shoulder sphere never changes height).
     assert_eq!(constraints.len(), 13);
     assert_eq!(
@@ -487,7 +488,7 @@ fn every_table_constraint_can_be_met_and_only_constant_ones_are_left_out() {
             ..Default::default()
         })
         .expect("cover loads");
-        let constraints = constraints_for(&s.arm, &s.cover, &s.scene);
+        let constraints = constraints_for(&s.arm, &s.cover, &s.scene, MpcObstacle::Ellipsoid);
         let mut rng = rng(33);
         let configurations: Vec<JointVector> = (0..200).map(|_| random_q(&s.arm, &mut rng)).collect();
         for (index, sphere) in s.cover.spheres().iter().enumerate() {

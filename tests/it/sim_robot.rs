@@ -294,6 +294,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         source: SourceSpec::Trace { id: "set1:0".into() },
         speed: 1.0,
         shield: None,
+        profile: None,
     };
     let refused = console.start_session(two).expect_err("one arm, one lane");
     assert!(refused.to_string().contains("exactly one lane"), "{refused}");
@@ -303,6 +304,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         source: SourceSpec::Live,
         speed: 1.0,
         shield: Some(vec![false]),
+        profile: None,
     };
     let refused = console
         .start_session(unshielded)
@@ -314,6 +316,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         source: SourceSpec::Trace { id: "set1:0".into() },
         speed: 1.0,
         shield: None,
+        profile: None,
     };
     let status = console.start_session(one).expect("session");
     let mut frames = console.subscribe();

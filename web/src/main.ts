@@ -84,6 +84,11 @@ class Console {
   private readonly traceRadio = element("input", { type: "radio", name: "source", value: "trace", id: "source-trace" });
   private readonly seek = element("input", { id: "seek", type: "range", min: "0", max: "40", step: "0.05", value: "0" });
   private readonly speed = element("select", { id: "speed", "aria-label": "speed" });
+  private readonly profile = element("select", {
+    id: "profile",
+    "aria-label": "profile",
+    title: "whose cost the controllers optimise: the operator's follows the hand wherever that is safe; the paper's is Table 1's",
+  });
   private readonly laneInputs: HTMLSelectElement[] = [];
   /// Per lane: the safety shield under it (on simulated arms; a real arm's is the console's).
   private readonly shieldInputs: HTMLInputElement[] = [];
@@ -265,6 +270,13 @@ class Console {
       const f = e.dataTransfer?.files?.[0];
       if (f) void this.upload(f);
     });
+    for (const [value, label] of [
+      ["teleop", "follow the hand (operator)"],
+      ["paper", "the paper's cost (Table 1)"],
+    ]) {
+      this.profile.append(element("option", { value }, label));
+    }
+    lanes.append(element("label", {}, "Profile ", this.profile));
     source.append(
       element("label", {}, this.liveRadio, " Live teleop (gizmo, arrows/PgUp/PgDn, typed target, gamepad)"),
       element("label", {}, this.traceRadio, " Trace ", this.traceSelect),
@@ -416,7 +428,7 @@ class Console {
       const status = await fetch("/api/sessions", {
         method: "POST",
         headers: this.headers({ "content-type": "application/json" }),
-        body: JSON.stringify({ lanes, shield, source, speed: Number(this.speed.value) }),
+        body: JSON.stringify({ lanes, shield, source, speed: Number(this.speed.value), profile: this.profile.value }),
       }).then((r) => json<SessionStatus>(r));
       this.adopt(status);
     } catch (e) {
@@ -635,7 +647,9 @@ class Console {
       : s.recording
         ? ` · recording ${s.recording}`
         : "";
-    this.sessionLine.textContent = `session ${s.id} · ${s.state}${s.estop ? " (E-STOP)" : ""} · ${clock}${who}${recording}`;
+    const phase = s.approaching && s.state === "playing" ? (s.ref_t === 0 ? " · moving to the start" : " · moving to the seek point") : "";
+    const profile = s.profile === "paper" ? " · paper's cost" : "";
+    this.sessionLine.textContent = `session ${s.id} · ${s.state}${phase}${s.estop ? " (E-STOP)" : ""} · ${clock}${profile}${who}${recording}`;
     if (document.activeElement !== this.seek && s.duration_s) this.seek.value = String(s.ref_t);
     for (const [k, input] of this.typed.entries()) {
       if (document.activeElement !== input && input.value === "") input.placeholder = frame.p_d[k].toFixed(3);

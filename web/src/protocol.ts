@@ -32,6 +32,13 @@ export interface LaneFrame {
   handed_over_steps: number;
   min_distance_m: number | null;
   tracking_rmse_m: number;
+  /** The lag behind the hand where that is safe: ‖p_e − p_d‖ once the reference has been 10 cm
+   *  from every obstacle for 1 s, its median and 90th percentile so far (m, to the mm); null
+   *  before it has. */
+  free_space_lag_median_m: number | null;
+  free_space_lag_p90_m: number | null;
+  /** Time the tool stood still more than 5 cm from a reference in free space (s). */
+  stalled_s: number;
   compute_mean_us: number;
   compute_max_us: number;
   held: boolean;
@@ -81,6 +88,8 @@ export type Source = { kind: "live" } | { kind: "trace"; id: string };
 
 export interface SessionStatus {
   id: number;
+  /** Whose cost the controllers optimise: the operator's (follow the hand) or the paper's. */
+  profile: "teleop" | "paper";
   state: "playing" | "paused" | "finished" | "stopped";
   source: Source;
   lanes: string[];
@@ -89,6 +98,9 @@ export interface SessionStatus {
   speed: number;
   ref_t: number;
   duration_s: number | null;
+  /** The reference is moving to the trace's point at ref_t (the start, or a seek's) at the speed
+   *  limit, from where the tool stands; the trace's time waits for it. */
+  approaching: boolean;
   estop: boolean;
   recording: string | null;
   /** Why the session's recording failed (it is readable up to its last flush); null if it did not. */

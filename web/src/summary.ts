@@ -4,7 +4,7 @@
 import { button, download, element } from "./dom";
 import type { LaneFrame, TickFrame, Vec3 } from "./protocol";
 
-const HEADERS = ["lane", "show", "J_n", "Ĵ_n", "contacts", "min d_O", "RMSE", "compute mean / max"];
+const HEADERS = ["lane", "show", "J_n", "Ĵ_n", "contacts", "min d_O", "RMSE", "lag median / p90", "stalled", "compute mean / max"];
 
 function mm(v: number | null): string {
   return v === null ? "–" : `${(v * 1000).toFixed(0)} mm`;
@@ -119,6 +119,16 @@ export class Summary {
           element("td", { title: `${l.collision_steps} ticks in contact` }, String(l.contact_events)),
           element("td", {}, mm(l.min_distance_m)),
           element("td", {}, mm(l.tracking_rmse_m)),
+          element(
+            "td",
+            { "data-lag": String(i), title: "‖p_e − p_d‖ once the reference has been 10 cm from every obstacle for 1 s" },
+            l.free_space_lag_median_m === null ? "–" : `${mm(l.free_space_lag_median_m)} / ${mm(l.free_space_lag_p90_m)}`,
+          ),
+          element(
+            "td",
+            { "data-stalled": String(i), title: "time the tool stood still more than 5 cm from a reference in free space" },
+            `${l.stalled_s.toFixed(1)} s`,
+          ),
           element("td", {}, `${l.compute_mean_us.toFixed(0)} / ${l.compute_max_us.toFixed(0)} µs`),
         );
       }),
@@ -142,6 +152,9 @@ export class Summary {
       handed_over_steps: l.handed_over_steps,
       min_distance_m: l.min_distance_m,
       tracking_rmse_m: l.tracking_rmse_m,
+      free_space_lag_median_m: l.free_space_lag_median_m,
+      free_space_lag_p90_m: l.free_space_lag_p90_m,
+      stalled_s: l.stalled_s,
       compute_mean_us: l.compute_mean_us,
       compute_max_us: l.compute_max_us,
       overruns: l.overruns,

@@ -1,20 +1,40 @@
-//! The conservative obstacle model of the MPC, eq. (38d): every sphere of the cover stays
-//! outside each box's over-approximating ellipsoid grown by the sphere's radius, and entirely
-//! above the table (RA-L 2019, Sec. II.C). Each constraint is a function g(c) ≥ 0 of a sphere
-//! centre c; the QP uses its linearisation in q through the centre's point Jacobian. A box that
+//! The obstacle model of the MPC, eq. (38d): every sphere of the cover stays outside each box's
+//! over-approximating ellipsoid grown by the sphere's radius (the paper's, RA-L 2019, Sec. II.C),
+//! or outside the box itself (the operator profile's [`MpcObstacle::Box`]: the exact
+//! sphere-to-box distance, linearised per step, so the arm may pass as close as its own
+//! geometry allows), and entirely above the table. Each constraint is a function g(c) ≥ 0 of a
+//! sphere centre c; the QP uses its linearisation in q through the centre's point Jacobian. A box that
 //! moves is constrained where it is predicted to be at each step, O_{t+k|t} = O_t + k τs v_t (the
 //! constant-velocity prediction, as for the reference): [`SphereConstraint::predicted`].
 
 use nalgebra::{Point3, Vector3};
+use serde::{Deserialize, Serialize};
 
 use crate::robot::{Arm, JointVector, SphereCover};
-use crate::scene::{Ellipsoid, Scene};
+use crate::scene::{BoxObstacle, Ellipsoid, Scene};
+
+/// Which shape of each box the MPC keeps its spheres out of (`[mpc] obstacle`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MpcObstacle {
+    /// The paper's ellipsoid through the box's corners: smooth, but 7–11 cm outside its faces.
+    #[default]
+    Ellipsoid,
+    /// The box itself: g = dist(c, box) − r, the exact distance, whose gradient is the unit
+    /// direction away from the nearest point (continuous outside the box).
+    Box,
+}
 
 /// What a sphere must stay clear of.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Keepout {
     /// Outside this ellipsoid, grown by the sphere's radius.
     Ellipsoid(Ellipsoid),
+    /// At least the sphere's radius from this axis-aligned box (centre, half-extents).
+    Box {
+        center: Point3<f64>,
+        half_extents: Vector3<f64>,
+    },
     /// Above the table plane at this height.
     Table(f64),
 }
@@ -29,13 +49,25 @@ pub struct SphereConstraint {
     pub obstacle: Option<usize>,
 }
 
+impl Keepout {
+    /// The box `b` itself, as a keep-out.
+    pub fn of_box(b: &BoxObstacle) -> Self {
+        Self::Box {
+            center: b.center,
+            half_extents: b.half_extents(),
+        }
+    }
+}
+
 impl SphereConstraint {
     /// Moves the keep-out to where `now` has its box (the scene at this tick, [`Scene::at`]).
     pub fn observe(&mut self, now: &Scene) {
-        if let (Some(i), Keepout::Ellipsoid(_)) = (self.obstacle, self.keepout)
-            && let Some(b) = now.boxes.get(i)
-        {
-            self.keepout = Keepout::Ellipsoid(b.ellipsoid());
+        if let Some(b) = self.obstacle.and_then(|i| now.boxes.get(i)) {
+            match self.keepout {
+                Keepout::Ellipsoid(_) => self.keepout = Keepout::Ellipsoid(b.ellipsoid()),
+                Keepout::Box { .. } => self.keepout = Keepout::of_box(b),
+                Keepout::Table(_) => {}
+            }
         }
     }
 
@@ -47,6 +79,13 @@ impl SphereConstraint {
                     center: e.center + b.velocity * ahead,
                     ..e
                 }),
+                ..*self
+            },
+            (Some(b), Keepout::Box { center, half_extents }) => Self {
+                keepout: Keepout::Box {
+                    center: center + b.velocity * ahead,
+                    half_extents,
+                },
                 ..*self
             },
             _ => *self,
@@ -66,6 +105,11 @@ impl SphereConstraint {
                 let norm = scaled.norm().max(1e-9);
                 (norm - 1.0, scaled.component_mul(&scale) / norm)
             }
+            Keepout::Box { center, half_extents } => {
+                let shape = BoxObstacle::fixed("", center, half_extents * 2.0);
+                let (distance, direction) = shape.distance_and_direction(c);
+                (distance - r, direction)
+            }
             Keepout::Table(h) => (c.z - r - h, Vector3::z()),
         }
     }
@@ -75,7 +119,7 @@ impl SphereConstraint {
     pub fn metres_per_unit(&self, r: f64) -> f64 {
         match self.keepout {
             Keepout::Ellipsoid(e) => e.semi_axes.min() + r,
-            Keepout::Table(_) => 1.0,
+            Keepout::Box { .. } | Keepout::Table(_) => 1.0,
         }
     }
 }
@@ -86,14 +130,17 @@ impl SphereConstraint {
 /// vertical base axis, never changes height whatever q is (the shoulder sphere; a sphere on
 /// the lift axis over the lift housing): its table constraint is left out rather than made
 /// permanently infeasible, since the mounting it covers stands on the table.
-pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene) -> Vec<SphereConstraint> {
+pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene, model: MpcObstacle) -> Vec<SphereConstraint> {
     let pose = arm.pose(&JointVector::zeros());
     let mut out = Vec::new();
     for (sphere, s) in cover.spheres().iter().enumerate() {
         for (i, b) in scene.boxes.iter().enumerate() {
             out.push(SphereConstraint {
                 sphere,
-                keepout: Keepout::Ellipsoid(b.ellipsoid()),
+                keepout: match model {
+                    MpcObstacle::Ellipsoid => Keepout::Ellipsoid(b.ellipsoid()),
+                    MpcObstacle::Box => Keepout::of_box(b),
+                },
                 obstacle: Some(i),
             });
         }

@@ -16,6 +16,12 @@
 //! The model's step τ (`prediction_step_s`) is the control period τs by default, as in the
 //! paper; on a real arm's 100–500 Hz loop it stays at 50 ms while the MPC plans again every
 //! tick, so the horizon still looks 1 s ahead.
+//!
+//! In the operator's profile ([`crate::config::Profile::Teleop`]) the same MPC optimises a
+//! tracking-first cost (its own `tracking_weight` and a small `effort_weight` in place of
+//! c1, c2 in (36)) and keeps its spheres out of the boxes themselves ([`MpcObstacle::Box`])
+//! with every constraint imposed, so that it follows the hand as closely as the arm's geometry
+//! allows and goes around a box instead of waiting in front of its ellipsoid.
 
 pub mod clarabel;
 pub mod constraints;
@@ -30,8 +36,10 @@ use std::time::{Duration, Instant};
 use nalgebra::Point3;
 use serde::{Deserialize, Serialize};
 
+pub use self::constraints::MpcObstacle;
 use self::constraints::{SphereConstraint, constraints_for};
 use self::predict::{PredictorKind, ReferencePredictor};
+use self::problem::NearEffort;
 use self::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
 use super::{Controller, Observation, RewardParams};
 use crate::checks::{OutOfRange, count, positive, within};
@@ -50,6 +58,23 @@ pub struct MpcParams {
     pub sqp_tolerance: f64,
     /// ρ: L1 price of relaxing the obstacle constraints of one step.
     pub slack_penalty: f64,
+    /// The shape of each box the spheres are kept out of: the paper's ellipsoid, or the box.
+    #[serde(default, skip_serializing_if = "is_ellipsoid")]
+    pub obstacle: MpcObstacle,
+    /// The tracking weight of the cost (36) in place of the reward's c1, and the speed price in
+    /// place of its c2 (the operator profile's tracking-first cost); absent: the paper's, so
+    /// that J_n and Ĵ_n are always scored with Table 1's weights whatever the MPC optimises.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracking_weight: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub effort_weight: Option<f64>,
+    /// The speed price where the arm closes on an obstacle: up to `effort_weight` +
+    /// `near_effort_weight` at contact, nothing where contact is `near_time_s` or more away at
+    /// the speed it closes (absent: none, the paper's cost).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub near_effort_weight: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub near_time_s: Option<f64>,
     /// Extra clearance (m) added to every sphere's radius in the constraints: the cover is
     /// tight, so a sphere tangent to the table may mean link geometry touching it, and the
     /// linearisation and the servo's lag each cost a few millimetres.
@@ -88,6 +113,10 @@ pub struct MpcParams {
 /// Longest model step τ accepted (s).
 pub const MAX_PREDICTION_STEP_S: f64 = 0.5;
 
+fn is_ellipsoid(obstacle: &MpcObstacle) -> bool {
+    *obstacle == MpcObstacle::Ellipsoid
+}
+
 fn default_solver_time_limit() -> f64 {
     0.03
 }
@@ -102,6 +131,18 @@ impl MpcParams {
         positive("mpc.sqp_tolerance", self.sqp_tolerance, 1.0)?;
         positive("mpc.slack_penalty", self.slack_penalty, 1e12)?;
         within("mpc.safety_margin_m", self.safety_margin_m, 0.0..=0.2)?;
+        if let Some(c1) = self.tracking_weight {
+            positive("mpc.tracking_weight", c1, 1e9)?;
+        }
+        if let Some(c2) = self.effort_weight {
+            positive("mpc.effort_weight", c2, 1e9)?;
+        }
+        if let Some(w) = self.near_effort_weight {
+            within("mpc.near_effort_weight", w, 0.0..=1e9)?;
+        }
+        if let Some(t) = self.near_time_s {
+            positive("mpc.near_time_s", t, 10.0)?;
+        }
         if let ConstraintSelection::Smallest(slots) = self.constraint_slots {
             count("mpc.constraint_slots", slots, 1..=256)?;
         }
@@ -125,7 +166,7 @@ impl MpcParams {
 }
 
 /// `constraint_slots` in the parameter file: a number of constraints per step, or `"all"`.
-mod constraint_selection {
+pub(crate) mod constraint_selection {
     use serde::de::{self, Visitor};
     use serde::{Deserializer, Serializer};
 
@@ -251,7 +292,7 @@ impl Mpc {
         params: MpcParams,
         period: f64,
     ) -> Self {
-        let constraints = constraints_for(&arm, &cover, scene);
+        let constraints = constraints_for(&arm, &cover, scene, params.obstacle);
         let horizon = params.horizon.max(1);
         let step = params.prediction_step(period);
         let selection = match params.constraint_slots {
@@ -266,8 +307,12 @@ impl Mpc {
                 selection,
                 period: step,
                 control_period: period,
-                c1: reward.c1,
-                c2: reward.c2,
+                c1: params.tracking_weight.unwrap_or(reward.c1),
+                c2: params.effort_weight.unwrap_or(reward.c2),
+                near_effort: params
+                    .near_effort_weight
+                    .zip(params.near_time_s)
+                    .map(|(weight, time_s)| NearEffort { weight, time_s }),
                 slack_penalty: params.slack_penalty,
                 limits: arm.limits().clone(),
                 limit_acceleration: params.limit_acceleration,

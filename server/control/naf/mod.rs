@@ -17,15 +17,18 @@ pub use checkpoint::CheckpointError;
 pub use policy::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyBytes, PolicyConfig, PolicyError};
 pub use trainer::{NafParams, Trainer, TrainerCheckpoint, TrainerState};
 
-use super::{Controller, InCharge, Observation, Watch};
+use super::{Controller, DirectIk, InCharge, Observation, Profile, Watch};
 use std::sync::Arc;
 
 use crate::robot::{Arm, JointVector};
 
-/// The deployed NAF policy as a controller: u = μ(x) (eq. 35).
+/// The deployed NAF policy as a controller: u = μ(x) (eq. 35); for an operator-profile policy,
+/// u = u_direct(x) + μ(x) (see [`PolicyConfig::profile`]).
 pub struct NafController {
     name: &'static str,
     policy: Policy,
+    /// The tracker a residual policy corrects; `None` for a paper policy.
+    base: Option<DirectIk>,
     /// The arm the policy's features are of.
     arm: Arc<Arm>,
     features: Vec<f32>,
@@ -45,6 +48,7 @@ impl NafController {
         policy.act(&inputs, &mut action);
         Self {
             name: "drl",
+            base: None,
             features: inputs,
             policy,
             arm,
@@ -60,6 +64,18 @@ impl NafController {
         &self.policy
     }
 
+    /// The same controller with `tracker` under it when its policy is an operator-profile
+    /// residual (a paper policy is left as it is).
+    pub fn over(self, tracker: DirectIk) -> Self {
+        match self.policy.config().profile {
+            Profile::Teleop => Self {
+                base: Some(tracker),
+                ..self
+            },
+            Profile::Paper => self,
+        }
+    }
+
     /// The same controller under another name (`drl-scene` for the scene-aware policy).
     pub fn named(self, name: &'static str) -> Self {
         Self { name, ..self }
@@ -71,14 +87,22 @@ impl Controller for NafController {
         self.name
     }
 
-    fn reset(&mut self) {}
+    fn reset(&mut self) {
+        if let Some(base) = &mut self.base {
+            base.reset();
+        }
+    }
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
         let layout = self.policy.config().features;
         layout.of_observation(&self.arm, obs, &mut self.features);
         self.policy.act(&self.features, &mut self.action);
         self.score = self.policy.ood_score().map(f64::from);
-        JointVector::from_iterator(self.action.iter().map(|v| f64::from(*v)))
+        let correction = JointVector::from_iterator(self.action.iter().map(|v| f64::from(*v)));
+        match &mut self.base {
+            Some(base) => base.act(obs) + correction,
+            None => correction,
+        }
     }
 
     fn watch(&self) -> Option<Watch> {

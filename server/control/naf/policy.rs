@@ -7,6 +7,7 @@
 
 use super::checkpoint::{Arrays, decode_arrays, encode_arrays};
 use super::features::FeatureLayout;
+use crate::control::Profile;
 use super::monitor::{
     Component, MAX_COMPONENTS, MEANS, Mixture, MonitorConfig, OFFSETS, OodMonitor, WHITENING, tensor_name,
 };
@@ -54,6 +55,12 @@ pub struct PolicyConfig {
     /// the scene-aware layout; [`Policy::check_arm_features`] checks it fits).
     #[serde(default)]
     pub features: FeatureLayout,
+    /// The profile it was trained for (`paper` when absent: every policy made before issue 37).
+    /// A `paper` policy commands u = μ(x) (eq. 35); a `teleop` one is a residual policy over
+    /// the `direct` tracker, u = u_direct(x) + μ(x): the tracker follows the hand, the policy
+    /// learns only the correction that keeps the arm off the obstacles.
+    #[serde(default, skip_serializing_if = "is_paper")]
+    pub profile: Profile,
     /// Input, hidden and output widths of the μ network, e.g. [18, 128, 128, 6].
     pub layers: Vec<usize>,
     /// Feature normalisation: x_n = (x − mean) / scale.
@@ -68,6 +75,10 @@ pub struct PolicyConfig {
     /// in policies made before issue 21: `shared-control calibrate` adds one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ood: Option<MonitorConfig>,
+}
+
+fn is_paper(profile: &Profile) -> bool {
+    *profile == Profile::Paper
 }
 
 impl PolicyConfig {
@@ -134,6 +145,22 @@ impl Policy {
 
     pub fn config(&self) -> &PolicyConfig {
         &self.config
+    }
+
+    /// That the policy was trained for `profile`: a paper policy run as an operator's residual
+    /// (or the other way round) would command something it never learnt.
+    pub fn check_profile(&self, profile: Profile, origin: &str) -> Result<(), PolicyError> {
+        let trained = self.config.profile;
+        if trained == profile {
+            return Ok(());
+        }
+        Err(PolicyError::Config {
+            path: format!("{origin}/{POLICY_CONFIG_FILE}"),
+            message: format!(
+                "the policy was trained for the `{trained}` profile, but it is asked to run in the `{profile}` profile: \
+                 train one with `shared-control train --profile {profile}`, or run with `--profile {trained}`"
+            ),
+        })
     }
 
     /// That the network takes the features its configuration names, as a policy for the arm

@@ -154,6 +154,11 @@ pub trait Environment {
     fn feature_layout(&self) -> FeatureLayout {
         FeatureLayout::Paper
     }
+    /// The profile the policy is learnt for (its actions are residuals over the `direct`
+    /// tracker in the operator's; the paper's for any other environment).
+    fn profile(&self) -> crate::control::Profile {
+        crate::control::Profile::Paper
+    }
     /// Plays episode `index`, asking `act` for the action from the raw features each step.
     /// Transitions hold raw features and the action actually applied.
     fn episode(&mut self, index: usize, act: &mut (dyn FnMut(&[f32]) -> Vec<f32> + Send)) -> EpisodeResult;
@@ -220,6 +225,7 @@ impl Trainer {
             rng: ChaCha8Rng::seed_from_u64(seed),
             config: PolicyConfig {
                 features: env.feature_layout(),
+                profile: env.profile(),
                 layers: [&[dim][..], &hidden, &[limit.len()]].concat(),
                 feature_mean: mean,
                 feature_scale: scale,

@@ -1,0 +1,208 @@
+//! The operator's profile (issue 37): its MPC keeps the spheres off the boxes themselves (the
+//! sphere-to-box distance and its gradient against finite differences), follows generated hand
+//! traces in free space within a centimetre under the shield in the shipped and in random
+//! scenes without touching anything or stalling, goes around the box on the trace through it;
+//! the paper's profile builds the paper's controllers; and a trace session's reference starts at
+//! the tool and moves to the trace at the speed limit, over the websocket of a live server.
+
+use std::time::{Duration, Instant};
+
+use nalgebra::{Point3, Vector3};
+use serde_json::json;
+use shared_control::config::{Profile, Setup};
+use shared_control::control::ControllerKind;
+use shared_control::control::mpc::constraints::{Keepout, MpcObstacle, SphereConstraint, constraints_for};
+use shared_control::episode::{self, Summary};
+use shared_control::link::LinkSpec;
+use shared_control::reference::Trace;
+use shared_control::reference::synth::{self, TraceSet};
+use shared_control::scene::random::{RandomKind, random_scene};
+use shared_control::shield;
+
+use crate::api::{next, send_json, start_server, websocket};
+use crate::common::{setup, through_box_trace};
+
+/// One episode of `kind` in the operator's profile under the shield, from home.
+fn shielded(s: &Setup, kind: ControllerKind, trace: &Trace) -> Summary {
+    let s = s.with_profile(Profile::Teleop);
+    let mut controller = s.controllers(&Default::default()).expect("policies").build(kind);
+    let mut link = shield::link::open(&LinkSpec::Sim, &s.arm_setup(), Some(s.shield()), None).expect("sim");
+    episode::run(&s, trace, controller.as_mut(), link.as_mut(), &mut |_| {})
+        .expect("episode")
+        .summary
+}
+
+#[test]
+fn the_papers_profile_builds_the_papers_mpc_and_the_operators_changes_only_its_cost_and_obstacles() {
+    let s = setup();
+    assert_eq!(s.profile, Profile::Paper);
+    assert_eq!(s.plant().mpc, s.params.mpc);
+    let teleop = s.with_profile(Profile::Teleop).plant().mpc;
+    let t = s.params.profile.teleop.mpc;
+    assert_eq!(teleop.obstacle, MpcObstacle::Box);
+    assert_eq!(teleop.tracking_weight, Some(t.tracking_weight));
+    assert_eq!(teleop.effort_weight, Some(t.effort_weight));
+    assert_eq!((teleop.horizon, teleop.solver), (s.params.mpc.horizon, s.params.mpc.solver));
+    // The reward every J_n is scored with is the paper's in both.
+    assert_eq!(s.with_profile(Profile::Teleop).plant().reward, s.params.reward);
+}
+
+#[test]
+fn the_box_keepout_is_the_exact_distance_and_its_gradient_that_of_finite_differences() {
+    let s = setup();
+    let b = &s.scene.boxes[0];
+    let constraint = SphereConstraint {
+        sphere: 0,
+        keepout: Keepout::of_box(b),
+        obstacle: Some(0),
+    };
+    let r = 0.05;
+    let h = 1e-6;
+    let mut rng = crate::common::rng(37);
+    let mut checked = 0;
+    while checked < 200 {
+        use rand::Rng;
+        let c = b.center + Vector3::from_fn(|_, _| rng.random_range(-0.4..0.4));
+        let (exact, _) = b.distance_and_direction(&c);
+        if exact < 0.01 {
+            continue;
+        }
+        let (g, grad) = constraint.margin(&c, r);
+        assert!((g - (exact - r)).abs() < 1e-12, "g {g} vs distance {exact} − r");
+        for axis in 0..3 {
+            let mut dc = Vector3::zeros();
+            dc[axis] = h;
+            let numeric = (constraint.margin(&(c + dc), r).0 - constraint.margin(&(c - dc), r).0) / (2.0 * h);
+            assert!((grad[axis] - numeric).abs() < 1e-5, "∂g/∂c_{axis} at {c}");
+        }
+        checked += 1;
+    }
+    // A sphere outside the ellipsoid but near a face: the box lets it be there, the ellipsoid not.
+    let near_face = Point3::new(b.center.x - b.size.x / 2.0 - 0.06, b.center.y, b.center.z);
+    assert!(constraint.margin(&near_face, r).0 > 0.0);
+    let ellipsoid = constraints_for(&s.arm, &s.cover, &s.scene, MpcObstacle::Ellipsoid)[0];
+    assert!(ellipsoid.margin(&near_face, r).0 < 0.0);
+}
+
+/// A generated trace's figures, with what they are asserted against in the message.
+fn follows(summary: &Summary, median_m: f64, p90_m: f64) {
+    let lag = summary.free_space_lag_m.expect("the reference settles in free space");
+    assert!(
+        lag.median_m <= median_m && lag.p90_m <= p90_m,
+        "{} on {}: free-space lag median {:.1} mm, p90 {:.1} mm",
+        summary.controller,
+        summary.trace,
+        lag.median_m * 1e3,
+        lag.p90_m * 1e3
+    );
+    assert_eq!(summary.collisions, 0, "{} on {}", summary.controller, summary.trace);
+    assert!(
+        summary.stalled_s <= 0.02 * summary.duration_s,
+        "{} on {} stalled {:.2} s",
+        summary.controller,
+        summary.trace,
+        summary.stalled_s
+    );
+}
+
+#[test]
+fn the_operators_mpc_follows_the_hand_in_free_space_under_the_shield() {
+    let s = setup();
+    for (set, seed) in [(TraceSet::Set1, 1371), (TraceSet::Set3, 1372)] {
+        let trace = synth::generate(set, seed, 0, 20.0);
+        follows(&shielded(&s, ControllerKind::Mpc, &trace), 0.01, 0.03);
+    }
+}
+
+#[test]
+fn the_operators_mpc_follows_the_hand_in_a_random_scene_it_was_not_tuned_on() {
+    let s = setup();
+    let table = s.scene.table.map_or(0.0, |t| t.height);
+    let scene_setup = random_scene(1373, 0, table, RandomKind::Fixed, |scene| {
+        let candidate = s.with_scene(scene);
+        shared_control::eval::starts_clear(&candidate).then_some(candidate)
+    })
+    .expect("a random scene the arm starts clear of");
+    let trace = synth::generate(TraceSet::Set1, 1374, 0, 20.0);
+    follows(&shielded(&scene_setup, ControllerKind::Mpc, &trace), 0.01, 0.03);
+}
+
+#[test]
+fn the_operators_mpc_goes_around_the_box_without_touching_it_or_its_shield() {
+    let s = setup().with_profile(Profile::Teleop);
+    let trace = through_box_trace();
+    // Unshielded: the MPC's own constraints keep the arm off the box.
+    let mut mpc = s.plant().mpc();
+    let raw = episode::run(
+        &s,
+        &trace,
+        &mut mpc,
+        &mut shared_control::link::SimLink::at_home(&s.arm_setup()),
+        &mut |_| {},
+    )
+    .expect("episode")
+    .summary;
+    assert_eq!(raw.collisions, 0, "{raw:?}");
+    assert!(raw.min_distance_m.expect("a box") > 0.0);
+    let paper = episode::run(
+        &setup(),
+        &trace,
+        &mut setup().plant().mpc(),
+        &mut shared_control::link::SimLink::at_home(&s.arm_setup()),
+        &mut |_| {},
+    )
+    .expect("episode")
+    .summary;
+    // Closer to the hand than the paper's, which waits outside the ellipsoid.
+    assert!(
+        raw.tracking_rmse_m.norm < paper.tracking_rmse_m.norm,
+        "teleop RMSE {:.3} m vs paper {:.3} m",
+        raw.tracking_rmse_m.norm,
+        paper.tracking_rmse_m.norm
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_trace_session_moves_from_the_tool_to_the_trace_at_the_speed_limit_then_plays() {
+    let s = setup();
+    let addr = start_server().await;
+    let mut socket = websocket(addr).await;
+    let (code, status) = send_json(
+        addr,
+        "POST",
+        "/api/sessions",
+        &json!({ "lanes": ["direct"], "source": { "kind": "trace", "id": "set1:0" } }),
+    )
+    .await;
+    assert_eq!(code, 201, "{status}");
+    assert_eq!(status["profile"], "paper", "traces on simulated arms play the paper's profile by default");
+    let id = status["id"].as_u64().expect("id");
+    let tool = s.arm.tool_position(&s.params.episode.home);
+    let first = shared_control::api::traces::builtin("set1:0").expect("built-in").position_at(0.0);
+    let limit = s.params.targets.max_step(s.period());
+    assert!((first - tool).norm() > 5.0 * limit, "the trace starts far from the tool");
+    let point = |v: &serde_json::Value| Point3::new(v[0].as_f64().unwrap(), v[1].as_f64().unwrap(), v[2].as_f64().unwrap());
+    let (mut last, mut approached, mut played) = (tool, 0, false);
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while !played {
+        assert!(Instant::now() < deadline, "the trace did not start playing within 5 s");
+        let tick = next(&mut socket, "tick").await;
+        if tick["session"]["id"].as_u64() != Some(id) {
+            continue;
+        }
+        let p_d = point(&tick["p_d"]);
+        let step = (p_d - last).norm();
+        assert!(step <= limit + 1e-9, "p_d moved {step} m in a tick (limit {limit})");
+        if tick["session"]["approaching"] == true {
+            assert_eq!(tick["session"]["ref_t"], 0.0, "the trace's time waits for the reference");
+            approached += 1;
+        } else {
+            assert!((p_d - first).norm() < 0.05, "playing starts at the trace's first sample");
+            played = true;
+        }
+        last = p_d;
+    }
+    // About ‖first − tool‖ / (max speed × τs) ticks of approach.
+    let expected = ((first - tool).norm() / limit).floor() as usize;
+    assert!(approached + 2 >= expected, "{approached} approaching ticks, {expected} expected");
+}
