@@ -162,10 +162,8 @@ pub struct TeleopMpcParams {
     pub tracking_weight: f64,
     /// Price of ‖u‖² (the paper: c2 = 200).
     pub effort_weight: f64,
-    /// The speed price rises by up to this where the arm closes on an obstacle (the paper: none)
-    pub near_effort_weight: f64,
-    /// when contact is nearer than this at the speed it closes (s).
-    pub near_time_s: f64,
+    /// How fast (1/s) an obstacle margin may shrink along the plan (the paper: no bound).
+    pub approach_rate_per_s: f64,
     /// The boxes themselves rather than their ellipsoids.
     pub obstacle: MpcObstacle,
     /// Every obstacle constraint of every step, or the `n` of smallest margin.
@@ -193,8 +191,7 @@ impl Default for TeleopMpcParams {
         Self {
             tracking_weight: 1000.0,
             effort_weight: 1.0,
-            near_effort_weight: 200.0,
-            near_time_s: 0.5,
+            approach_rate_per_s: 4.0,
             obstacle: MpcObstacle::Box,
             constraint_slots: ConstraintSelection::All,
             safety_margin_m: 0.02,
@@ -208,8 +205,7 @@ impl ProfileParams {
         let m = &self.teleop.mpc;
         positive("profile.teleop.mpc.tracking_weight", m.tracking_weight, 1e9)?;
         positive("profile.teleop.mpc.effort_weight", m.effort_weight, 1e9)?;
-        within("profile.teleop.mpc.near_effort_weight", m.near_effort_weight, 0.0..=1e9)?;
-        positive("profile.teleop.mpc.near_time_s", m.near_time_s, 10.0)?;
+        positive("profile.teleop.mpc.approach_rate_per_s", m.approach_rate_per_s, 1e3)?;
         within("profile.teleop.mpc.safety_margin_m", m.safety_margin_m, 0.0..=0.2)?;
         if let ConstraintSelection::Smallest(slots) = m.constraint_slots {
             count("profile.teleop.mpc.constraint_slots", slots, 1..=256)?;
@@ -231,8 +227,7 @@ impl Params {
                 MpcParams {
                     tracking_weight: Some(t.tracking_weight),
                     effort_weight: Some(t.effort_weight),
-                    near_effort_weight: Some(t.near_effort_weight),
-                    near_time_s: Some(t.near_time_s),
+                    approach_rate_per_s: Some(t.approach_rate_per_s),
                     obstacle: t.obstacle,
                     constraint_slots: t.constraint_slots,
                     safety_margin_m: t.safety_margin_m,

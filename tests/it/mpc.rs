@@ -32,7 +32,7 @@ fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
         control_period: s.period(),
         c1: s.params.reward.c1,
         c2: s.params.reward.c2,
-        near_effort: None,
+        approach_decay: None,
         // Above the constraint multipliers of the tests below (2c2/τ² · 0.1 = 16 000).
         slack_penalty: 1e6,
         limits: s.arm.limits().clone(),

@@ -344,6 +344,51 @@ try {
   const settled = await page.evaluate(() => window.consoleState.snapshot());
   close(settled.drawn.reference, settled.frame.p_d, "the live reference drawn after the step");
 
+  // Dragging the target's gizmo 30 cm in free space: an `mpc` lane (the operator's profile, the
+  // live default) brings its drawn tool within 2 cm of it within 2 s, while the drag holds.
+  const formLanes = [await page.inputValue("#lane-0"), await page.inputValue("#lane-1")];
+  await page.selectOption("#lane-0", "mpc");
+  await page.selectOption("#lane-1", "");
+  await page.click("#start");
+  await page.waitForFunction(
+    () => {
+      const s = window.consoleState.snapshot();
+      return s.frame?.session.source.kind === "live" && s.frame.lanes.length === 1 && s.frame.lanes[0].controller === "mpc";
+    },
+    null,
+    { timeout: 5000 },
+  );
+  await page.waitForTimeout(500);
+  const grab = await page.evaluate(() => window.consoleState.snapshot());
+  assert.equal(grab.session.profile, "teleop", "a live session runs the operator's profile");
+  const [gx, gy] = grab.drawn.referenceOnPage;
+  await page.mouse.move(gx, gy);
+  await page.mouse.down();
+  // Up and to the side of the home pose, away from the box and the table: free space.
+  let dragged = 0;
+  for (let i = 1; i <= 400 && dragged < 0.3; i++) {
+    await page.mouse.move(gx - 2 * i, gy - 2 * i);
+    const drawn = await page.evaluate(() => window.consoleState.snapshot().drawn.reference);
+    dragged = Math.hypot(...drawn.map((v, k) => v - grab.drawn.reference[k]));
+  }
+  assert.ok(dragged >= 0.3, `the gizmo dragged the target ${(dragged * 100).toFixed(1)} cm`);
+  const dropped = await page.evaluate(() => performance.now());
+  const caught = await page.waitForFunction(
+    () => {
+      const s = window.consoleState.snapshot();
+      const tool = s.drawn.tools[0];
+      const gap = Math.hypot(...tool.map((v, k) => v - s.drawn.reference[k]));
+      return gap <= 0.02 ? { gap, at: performance.now() } : null;
+    },
+    null,
+    { timeout: 2000, polling: 20 },
+  );
+  const reached = await caught.jsonValue();
+  await page.mouse.up();
+  const followMs = reached.at - dropped;
+  await page.selectOption("#lane-0", formLanes[0]);
+  await page.selectOption("#lane-1", formLanes[1]);
+
   // Back to a trace for the E-STOP.
   await page.check("#source-trace");
   await page.click("#start");
@@ -470,7 +515,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; a dragged box's place shown in both editors; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; nothing over the arms (points seen: ${armPointsSeen.join(", ")}); failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; a dragged box's place shown in both editors; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; a 30 cm drag followed by the mpc lane to 2 cm in ${followMs.toFixed(0)} ms; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; nothing over the arms (points seen: ${armPointsSeen.join(", ")}); failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

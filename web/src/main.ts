@@ -506,6 +506,7 @@ class Console {
       this.traceSelect.value = status.source.id;
     }
     this.speed.value = String(status.speed);
+    if (status.profile) this.profile.value = status.profile;
   }
 
   /// A new session: arms, plots and trails for its lanes; the target starts at its reference.

@@ -106,6 +106,8 @@ export interface Drawn {
    * drawn on the page, in CSS pixels as `document.elementFromPoint` takes them: what the user
    * sees of the arm, and whether anything covers it. */
   onPage: [number, number][][];
+  /** Where the reference's marker (the gizmo's centre) is drawn on the page, in CSS pixels. */
+  referenceOnPage: [number, number];
 }
 
 function triple(v: THREE.Vector3): Vec3 {
@@ -561,6 +563,7 @@ export class View3d {
       primitives: this.showPrimitives,
       colours: this.arms.map((a) => `#${a.materials[0]?.color.getHexString() ?? ""}`),
       onPage: this.arms.map((a) => (a.holder.visible ? this.onPage([...Object.values(a.robot.links), ...a.spheres]) : [])),
+      referenceOnPage: this.onPage([this.marker])[0],
     };
   }
 

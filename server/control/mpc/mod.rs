@@ -39,7 +39,6 @@ use serde::{Deserialize, Serialize};
 pub use self::constraints::MpcObstacle;
 use self::constraints::{SphereConstraint, constraints_for};
 use self::predict::{PredictorKind, ReferencePredictor};
-use self::problem::NearEffort;
 use self::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
 use super::{Controller, Observation, RewardParams};
 use crate::checks::{OutOfRange, count, positive, within};
@@ -68,13 +67,13 @@ pub struct MpcParams {
     pub tracking_weight: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub effort_weight: Option<f64>,
-    /// The speed price where the arm closes on an obstacle: up to `effort_weight` +
-    /// `near_effort_weight` at contact, nothing where contact is `near_time_s` or more away at
-    /// the speed it closes (absent: none, the paper's cost).
+    /// The rate (1/s) at which an obstacle margin may shrink along the plan: every step keeps
+    /// g(q_k) ≥ (1 − rate·τ)·g(q_{k−1}), a discrete-time barrier on (38d). With a small speed
+    /// price the plan would otherwise rush at an obstacle and stop at its last step, which
+    /// the arm, bounded in acceleration, cannot do; this way it slows down in proportion as it
+    /// nears (absent: (38d) alone, the paper's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub near_effort_weight: Option<f64>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub near_time_s: Option<f64>,
+    pub approach_rate_per_s: Option<f64>,
     /// Extra clearance (m) added to every sphere's radius in the constraints: the cover is
     /// tight, so a sphere tangent to the table may mean link geometry touching it, and the
     /// linearisation and the servo's lag each cost a few millimetres.
@@ -137,11 +136,8 @@ impl MpcParams {
         if let Some(c2) = self.effort_weight {
             positive("mpc.effort_weight", c2, 1e9)?;
         }
-        if let Some(w) = self.near_effort_weight {
-            within("mpc.near_effort_weight", w, 0.0..=1e9)?;
-        }
-        if let Some(t) = self.near_time_s {
-            positive("mpc.near_time_s", t, 10.0)?;
+        if let Some(rate) = self.approach_rate_per_s {
+            positive("mpc.approach_rate_per_s", rate, 1e3)?;
         }
         if let ConstraintSelection::Smallest(slots) = self.constraint_slots {
             count("mpc.constraint_slots", slots, 1..=256)?;
@@ -309,10 +305,7 @@ impl Mpc {
                 control_period: period,
                 c1: params.tracking_weight.unwrap_or(reward.c1),
                 c2: params.effort_weight.unwrap_or(reward.c2),
-                near_effort: params
-                    .near_effort_weight
-                    .zip(params.near_time_s)
-                    .map(|(weight, time_s)| NearEffort { weight, time_s }),
+                approach_decay: params.approach_rate_per_s.map(|rate| (rate * step).min(1.0)),
                 slack_penalty: params.slack_penalty,
                 limits: arm.limits().clone(),
                 limit_acceleration: params.limit_acceleration,

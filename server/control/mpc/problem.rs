@@ -12,8 +12,8 @@
 //!
 //! ```text
 //! minimise  Σ_k ½c1‖p̄_k − p̂_k + J_k d_k‖² + c2 Σ_k ‖u_k‖² + ρ Σ_k σ_k      (36)–(37), Gauss–Newton
-//!           (in the operator's profile c2 is each step's own, higher near the obstacles)
 //! s.t.      g(q̄_k) + ∇g(q̄_k) d_k + σ_k ≥ 0 for the step's imposed constraints      (38d)
+//!           (the operator's profile: ≥ (1 − γ)·g(q̄_{k−1}) instead, g(q_now) before step 0)
 //!           |u_k| ≤ v_max (every k), |u_0 − u_prev| ≤ a_max τc, q_lo ≤ q_k ≤ q_hi
 //! ```
 //!
@@ -86,8 +86,10 @@ pub struct QpShape {
     pub control_period: f64,
     pub c1: f64,
     pub c2: f64,
-    /// A speed price that rises near the obstacles (`None`: c2 everywhere, the paper's (36)).
-    pub near_effort: Option<NearEffort>,
+    /// γ of the operator profile's barrier along the plan: every step keeps its obstacle
+    /// margins g(q_k) ≥ (1 − γ)·g(q_{k−1}), so that a margin may shrink by at most this share
+    /// per step (`None`: (38d) alone, the paper's).
+    pub approach_decay: Option<f64>,
     pub slack_penalty: f64,
     pub limits: JointLimits,
     pub limit_acceleration: bool,
@@ -97,37 +99,6 @@ pub struct QpShape {
     /// The solver's time limit per solve (s): `f64::INFINITY` offline, where only the
     /// iteration limit bounds a solve, so that results never depend on how busy the machine is.
     pub time_limit_s: f64,
-}
-
-/// The operator profile's speed price where the arm closes on an obstacle: at step k, c2_k =
-/// c2 + `weight` · (1 − t_k/`time_s`)², where t_k is the shortest time to contact of the step's
-/// constraints at the speed the linearisation closes on them (its margin from step k−1 to k),
-/// below `time_s`; c2 where nothing closes that fast. Fast where the arm moves freely (beside
-/// the table, away from the box), as careful as the paper's where it heads into one.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NearEffort {
-    pub weight: f64,
-    pub time_s: f64,
-}
-
-impl NearEffort {
-    /// c2_k of `stage`, after `before` (the step before; the first step is measured by the
-    /// second's closing speed) at steps of `tau`.
-    pub fn price(&self, c2: f64, before: &StageModel, stage: &StageModel, tau: f64) -> f64 {
-        let closeness = before
-            .margins
-            .iter()
-            .zip(&stage.margins)
-            .map(|(was, is)| {
-                let closing = (was.metres - is.metres) / tau;
-                if closing <= 0.0 {
-                    return 0.0;
-                }
-                (1.0 - is.metres.max(0.0) / closing / self.time_s).max(0.0)
-            })
-            .fold(0.0, f64::max);
-        c2 + self.weight * closeness * closeness
-    }
 }
 
 /// A row `a · z_k ≤ bound` on one stage's variables (an obstacle constraint, or σ_k ≥ 0).
@@ -171,6 +142,8 @@ pub struct StagedQp {
     pub coupled_rows: Vec<CoupledRow>,
     /// Scratch: the ranking of a step's constraints.
     order: Vec<usize>,
+    /// Scratch: the barrier's floor of each of a step's margins.
+    floors: Vec<f64>,
 }
 
 impl StagedQp {
@@ -198,47 +171,22 @@ impl StagedQp {
         self.coupled_rows.clear();
 
         // Cost. Tracking: ½c1‖e + J d‖² → P += c1 JᵀJ, q += c1 Jᵀe. Effort: c2‖ū + (d_k − d_{k−1})/τ‖²
-        // → P += (2c2/τ²) on the differences, q += (2c2/τ)(ū_k − ū_{k+1}) on d_k. With a price
-        // that rises near the obstacles, each step's c2_k is its own (the same shape: the
-        // coupling stays diagonal).
-        let near = s.near_effort.map(|near| {
-            let price: Vec<f64> = (0..n)
-                .map(|k| {
-                    let (before, at) = if k == 0 { (0, 1.min(n - 1)) } else { (k - 1, k) };
-                    near.price(s.c2, &stages[before], &stages[at], tau)
-                })
-                .collect();
-            price
-        });
+        // → P += (2c2/τ²) on the differences, q += (2c2/τ)(ū_k − ū_{k+1}) on d_k.
         for (k, stage) in stages.iter().enumerate() {
             let jtj = stage.jacobian.transpose() * stage.jacobian * s.c1;
             let linear = stage.jacobian.transpose() * (stage.p_bar - stage.target) * s.c1;
             let next_u = stages.get(k + 1).map_or(JointVector::zeros(), |next| next.u_bar);
+            let band = if k + 1 < n { 2.0 * w } else { w };
             let mut block = StageMatrix::zeros();
             block.fixed_view_mut::<DOF, DOF>(0, 0).copy_from(&jtj);
             let mut q = StageVector::zeros();
+            for j in 0..DOF {
+                block[(j, j)] += band;
+                q[j] = linear[j] + 2.0 * s.c2 / tau * (stage.u_bar[j] - next_u[j]);
+            }
             let mut coupling = StageVector::zeros();
-            match &near {
-                None => {
-                    let band = if k + 1 < n { 2.0 * w } else { w };
-                    for j in 0..DOF {
-                        block[(j, j)] += band;
-                        q[j] = linear[j] + 2.0 * s.c2 / tau * (stage.u_bar[j] - next_u[j]);
-                    }
-                    if k > 0 {
-                        coupling.fixed_rows_mut::<DOF>(0).fill(-w);
-                    }
-                }
-                Some(price) => {
-                    let (here, next) = (price[k], price.get(k + 1).copied().unwrap_or(0.0));
-                    for j in 0..DOF {
-                        block[(j, j)] += 2.0 * (here + next) / (tau * tau);
-                        q[j] = linear[j] + 2.0 / tau * (here * stage.u_bar[j] - next * next_u[j]);
-                    }
-                    if k > 0 {
-                        coupling.fixed_rows_mut::<DOF>(0).fill(-2.0 * here / (tau * tau));
-                    }
-                }
+            if k > 0 {
+                coupling.fixed_rows_mut::<DOF>(0).fill(-w);
             }
             q[SLACK] = s.slack_penalty;
             self.hessian.push(block);
@@ -247,7 +195,21 @@ impl StagedQp {
         }
 
         for (k, stage) in stages.iter().enumerate() {
-            self.push_obstacle_rows(k, stage, s.selection);
+            let floors = s.approach_decay.map(|decay| {
+                // The margins before step k: step k−1's along the linearisation; before step 0,
+                // the arm's now, q_now = q̄_0 − ū_0 τ.
+                self.floors.clear();
+                match k.checked_sub(1).and_then(|before| stages.get(before)) {
+                    Some(before) => self.floors.extend(before.margins.iter().map(|m| m.value)),
+                    None => self.floors.extend(
+                        stage.margins.iter().map(|m| m.value - (m.gradient * stage.u_bar)[0] * tau),
+                    ),
+                }
+                for floor in &mut self.floors {
+                    *floor = (1.0 - decay) * floor.max(0.0);
+                }
+            });
+            self.push_obstacle_rows(k, stage, s.selection, floors.is_some());
             // σ_k ≥ 0.
             let mut a = StageVector::zeros();
             a[SLACK] = -1.0;
@@ -300,22 +262,26 @@ impl StagedQp {
         }
     }
 
-    /// The obstacle rows of step `k`: −∇g d − σ ≤ g(q̄) for the selected constraints.
-    fn push_obstacle_rows(&mut self, k: usize, stage: &StageModel, selection: ConstraintSelection) {
-        let row = |margin: &Margin| {
+    /// The obstacle rows of step `k`: −∇g d − σ ≤ g(q̄) − floor for the selected constraints
+    /// (the floor 0, or with `floored` the barrier's of `self.floors`, one per margin).
+    fn push_obstacle_rows(&mut self, k: usize, stage: &StageModel, selection: ConstraintSelection, floored: bool) {
+        let floors = &self.floors;
+        let row = |c: usize| {
+            let margin = &stage.margins[c];
             let mut a = StageVector::zeros();
             for i in 0..DOF {
                 a[i] = -margin.gradient[i];
             }
             a[SLACK] = -1.0;
+            let floor = if floored { floors.get(c).copied().unwrap_or(0.0) } else { 0.0 };
             StageRow {
                 stage: k,
                 a,
-                bound: margin.value,
+                bound: margin.value - floor,
             }
         };
         match selection {
-            ConstraintSelection::All => self.stage_rows.extend(stage.margins.iter().map(row)),
+            ConstraintSelection::All => self.stage_rows.extend((0..stage.margins.len()).map(row)),
             ConstraintSelection::Smallest(slots) => {
                 let order = &mut self.order;
                 order.clear();
@@ -327,7 +293,7 @@ impl StagedQp {
                 }
                 for slot in 0..slots {
                     self.stage_rows.push(match order.get(slot) {
-                        Some(&c) => row(&stage.margins[c]),
+                        Some(&c) => row(c),
                         None => StageRow {
                             stage: k,
                             a: StageVector::zeros(),
