@@ -11,10 +11,10 @@ use std::sync::Arc;
 use serde::Deserialize;
 
 use crate::checks::{OutOfRange, count, positive, within};
-use crate::control::naf::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyError};
+pub use crate::control::Profile;
 use crate::control::mpc::MpcObstacle;
 use crate::control::mpc::qp::ConstraintSelection;
-pub use crate::control::Profile;
+use crate::control::naf::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyError};
 use crate::control::registry::ProfilePolicies;
 use crate::control::{Controllers, DirectParams, MpcParams, Plant, Policies, RewardParams};
 use crate::link::ArmSetup;
@@ -48,6 +48,12 @@ pub mod embedded {
     pub const SCENE_POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy-scene/policy.safetensors");
     /// Its learning curve.
     pub const SCENE_LEARNING_CURVE: &str = include_str!("../urdf/naf-policy-scene/learning_curve.csv");
+    /// The operator profile's `drl` and `drl-scene` (issue 37): residual policies over the
+    /// `direct` tracker, trained with `--profile teleop`.
+    pub const TELEOP_POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy-teleop/policy.json");
+    pub const TELEOP_POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy-teleop/policy.safetensors");
+    pub const TELEOP_SCENE_POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy-scene-teleop/policy.json");
+    pub const TELEOP_SCENE_POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy-scene-teleop/policy.safetensors");
 }
 
 /// Why a configuration could not be loaded.
@@ -479,7 +485,11 @@ impl Setup {
 
     /// [`Setup::controllers`] for a driver that runs either profile (the console): with
     /// `profile` `None`, each policy of `policy_dirs` serves the profile it was trained for.
-    pub fn controllers_in(&self, policy_dirs: &PolicyDirs, profile: Option<Profile>) -> Result<Controllers, PolicyError> {
+    pub fn controllers_in(
+        &self,
+        policy_dirs: &PolicyDirs,
+        profile: Option<Profile>,
+    ) -> Result<Controllers, PolicyError> {
         Ok(Controllers::new(self.plant(), policy_dirs.load(profile)?))
     }
 }
@@ -504,7 +514,11 @@ impl PolicyDirs {
             teleop: shipped_policies(Profile::Teleop)?,
         };
         for (dir, flag, hybrid) in [
-            (&self.paper, "--policy", ", and `hybrid` over it runs the MPC throughout"),
+            (
+                &self.paper,
+                "--policy",
+                ", and `hybrid` over it runs the MPC throughout",
+            ),
             (&self.scene, "--scene-policy", ""),
         ] {
             let Some(dir) = dir else { continue };
@@ -555,14 +569,14 @@ pub fn shipped_policies(profile: Profile) -> Result<Policies, PolicyError> {
         },
         Profile::Teleop => Policies {
             paper: embedded(
-                embedded::POLICY_CONFIG,
-                embedded::POLICY_WEIGHTS,
-                "urdf/naf-policy (embedded)",
+                embedded::TELEOP_POLICY_CONFIG,
+                embedded::TELEOP_POLICY_WEIGHTS,
+                "urdf/naf-policy-teleop (embedded)",
             )?,
             scene: embedded(
-                embedded::SCENE_POLICY_CONFIG,
-                embedded::SCENE_POLICY_WEIGHTS,
-                "urdf/naf-policy-scene (embedded)",
+                embedded::TELEOP_SCENE_POLICY_CONFIG,
+                embedded::TELEOP_SCENE_POLICY_WEIGHTS,
+                "urdf/naf-policy-scene-teleop (embedded)",
             )?,
         },
     })

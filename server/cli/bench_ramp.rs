@@ -107,7 +107,11 @@ fn post(addr: std::net::SocketAddr, path: &str, body: &str) -> Result<String> {
 
 fn point(value: &serde_json::Value) -> Option<Point3<f64>> {
     let v = value.as_array()?;
-    Some(Point3::new(v.first()?.as_f64()?, v.get(1)?.as_f64()?, v.get(2)?.as_f64()?))
+    Some(Point3::new(
+        v.first()?.as_f64()?,
+        v.get(1)?.as_f64()?,
+        v.get(2)?.as_f64()?,
+    ))
 }
 
 /// One session from `q`: (largest step, first step, start distance, approaching at first).
@@ -176,8 +180,10 @@ async fn one_session(
             continue;
         }
         let p_d = point(&frame["p_d"]).context("a tick without p_d")?;
-        // Ticks before the lane reported where the arm stands hold it, at its tool.
-        if frame["lanes"][0]["held"] == true && first.is_none() && (p_d - tool).norm() < 1e-9 {
+        // Ticks before the lane reported where the arm stands (while it connects) show the
+        // lane's placeholder pose, held: the ramp starts from the first that shows the arm.
+        let lane_tool = point(&frame["lanes"][0]["p_e"]).context("a lane without p_e")?;
+        if first.is_none() && (lane_tool - tool).norm() > 1e-3 {
             continue;
         }
         if first.is_none() {

@@ -43,4 +43,3 @@ impl std::str::FromStr for Profile {
         }
     }
 }
-

@@ -26,8 +26,8 @@ use crate::scene::Scene;
 
 mod tally;
 pub use tally::{
-    AxisRmse, FREE_SPACE_M, FreeSpaceError, FreeSpaceLag, RunningFigures, SETTLE_S, STALL_ERROR_M, STALL_SPEED_M_S, Summary,
-    Tally, TimingStats,
+    AxisRmse, FREE_SPACE_M, FreeSpaceError, FreeSpaceLag, RunningFigures, SETTLE_S, STALL_ERROR_M, STALL_SPEED_M_S,
+    Summary, Tally, TimingStats,
 };
 
 /// One step of an episode: the state reached at `t`, and what led there.

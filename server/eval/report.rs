@@ -284,7 +284,10 @@ pub fn markdown(output: &Output, figures: &DrawnFigures) -> String {
             lag(|f| f.lag_p90_m),
             lag(|f| f.worst_episode_lag_p90_m),
             f.map_or_else(|| "–".to_owned(), |f| format!("{:.2}", f.stalled_s)),
-            f.map_or_else(|| "–".to_owned(), |f| format!("{:.1} %", f.worst_episode_stalled_share * 100.0))
+            f.map_or_else(
+                || "–".to_owned(),
+                |f| format!("{:.1} %", f.worst_episode_stalled_share * 100.0)
+            )
         );
     }
     let _ = writeln!(

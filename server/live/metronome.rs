@@ -146,11 +146,19 @@ impl Metronome {
                         let wanted = trace.position_at(p.ref_t);
                         // What the last tick promised for this time; after the start or a seek,
                         // a step of the sweep to the trace's point.
-                        let p_d = if t == p.ref_t { last } else { step_towards(&last, &wanted, max_step) };
+                        let p_d = if t == p.ref_t {
+                            last
+                        } else {
+                            step_towards(&last, &wanted, max_step)
+                        };
                         // Until the reference is on the trace it moves there at the speed limit
                         // ("moving to the start"), and the trace's time waits for it.
                         p.approaching = (p_d - wanted).norm() > 1e-9;
-                        let step = if playing && !p.approaching { p.speed * self.period } else { 0.0 };
+                        let step = if playing && !p.approaching {
+                            p.speed * self.period
+                        } else {
+                            0.0
+                        };
                         let p_d_next = if playing {
                             step_towards(&p_d, &trace.position_at(p.ref_t + step), max_step)
                         } else {

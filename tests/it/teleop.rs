@@ -42,7 +42,10 @@ fn the_papers_profile_builds_the_papers_mpc_and_the_operators_changes_only_its_c
     assert_eq!(teleop.obstacle, MpcObstacle::Box);
     assert_eq!(teleop.tracking_weight, Some(t.tracking_weight));
     assert_eq!(teleop.effort_weight, Some(t.effort_weight));
-    assert_eq!((teleop.horizon, teleop.solver), (s.params.mpc.horizon, s.params.mpc.solver));
+    assert_eq!(
+        (teleop.horizon, teleop.solver),
+        (s.params.mpc.horizon, s.params.mpc.solver)
+    );
     // The reward every J_n is scored with is the paper's in both.
     assert_eq!(s.with_profile(Profile::Teleop).plant().reward, s.params.reward);
 }
@@ -175,13 +178,22 @@ async fn a_trace_session_moves_from_the_tool_to_the_trace_at_the_speed_limit_the
     )
     .await;
     assert_eq!(code, 201, "{status}");
-    assert_eq!(status["profile"], "paper", "traces on simulated arms play the paper's profile by default");
+    assert_eq!(
+        status["profile"], "paper",
+        "traces on simulated arms play the paper's profile by default"
+    );
     let id = status["id"].as_u64().expect("id");
     let tool = s.arm.tool_position(&s.params.episode.home);
-    let first = shared_control::api::traces::builtin("set1:0").expect("built-in").position_at(0.0);
+    let first = shared_control::api::traces::builtin("set1:0")
+        .expect("built-in")
+        .position_at(0.0);
     let limit = s.params.targets.max_step(s.period());
-    assert!((first - tool).norm() > 5.0 * limit, "the trace starts far from the tool");
-    let point = |v: &serde_json::Value| Point3::new(v[0].as_f64().unwrap(), v[1].as_f64().unwrap(), v[2].as_f64().unwrap());
+    assert!(
+        (first - tool).norm() > 5.0 * limit,
+        "the trace starts far from the tool"
+    );
+    let point =
+        |v: &serde_json::Value| Point3::new(v[0].as_f64().unwrap(), v[1].as_f64().unwrap(), v[2].as_f64().unwrap());
     let (mut last, mut approached, mut played) = (tool, 0, false);
     let deadline = Instant::now() + Duration::from_secs(5);
     while !played {
@@ -194,15 +206,66 @@ async fn a_trace_session_moves_from_the_tool_to_the_trace_at_the_speed_limit_the
         let step = (p_d - last).norm();
         assert!(step <= limit + 1e-9, "p_d moved {step} m in a tick (limit {limit})");
         if tick["session"]["approaching"] == true {
-            assert_eq!(tick["session"]["ref_t"], 0.0, "the trace's time waits for the reference");
+            assert_eq!(
+                tick["session"]["ref_t"], 0.0,
+                "the trace's time waits for the reference"
+            );
             approached += 1;
         } else {
-            assert!((p_d - first).norm() < 0.05, "playing starts at the trace's first sample");
+            assert!(
+                (p_d - first).norm() < 0.05,
+                "playing starts at the trace's first sample"
+            );
             played = true;
         }
         last = p_d;
     }
     // About ‖first − tool‖ / (max speed × τs) ticks of approach.
     let expected = ((first - tool).norm() / limit).floor() as usize;
-    assert!(approached + 2 >= expected, "{approached} approaching ticks, {expected} expected");
+    assert!(
+        approached + 2 >= expected,
+        "{approached} approaching ticks, {expected} expected"
+    );
+}
+
+#[test]
+fn a_policy_trained_for_one_profile_is_refused_in_the_other_naming_both() {
+    let dir = std::env::temp_dir().join(format!("teleop-policy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    for file in ["policy.json", "policy.safetensors"] {
+        std::fs::copy(format!("urdf/naf-policy/{file}"), dir.join(file)).expect("copy the paper's policy");
+    }
+    let dirs = shared_control::config::PolicyDirs {
+        paper: Some(dir.clone()),
+        scene: None,
+    };
+    let refused = dirs
+        .load(Some(Profile::Teleop))
+        .expect_err("a paper policy in the operator profile");
+    let message = refused.to_string();
+    assert!(
+        message.contains("`paper` profile") && message.contains("`teleop` profile") && message.contains("policy.json"),
+        "{message}"
+    );
+    // In its own profile it loads, in the paper's slot.
+    let loaded = dirs.load(Some(Profile::Paper)).expect("in its own profile");
+    assert_eq!(loaded.of(Profile::Paper).paper.config().profile, Profile::Paper);
+    assert_eq!(loaded.of(Profile::Teleop).paper.config().profile, Profile::Teleop);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_operators_learned_lanes_follow_the_hand_under_the_shield() {
+    let s = setup();
+    let trace = synth::generate(TraceSet::Set1, 1375, 0, 20.0);
+    for kind in [ControllerKind::Drl, ControllerKind::DrlScene, ControllerKind::Hybrid] {
+        let summary = shielded(&s, kind, &trace);
+        let lag = summary.free_space_lag_m.expect("free-space ticks");
+        assert!(
+            lag.median_m <= 0.02,
+            "{kind:?}: free-space median lag {:.4} m",
+            lag.median_m
+        );
+        assert_eq!(summary.collisions, 0, "{kind:?}");
+    }
 }

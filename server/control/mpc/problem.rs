@@ -202,7 +202,10 @@ impl StagedQp {
                 match k.checked_sub(1).and_then(|before| stages.get(before)) {
                     Some(before) => self.floors.extend(before.margins.iter().map(|m| m.value)),
                     None => self.floors.extend(
-                        stage.margins.iter().map(|m| m.value - (m.gradient * stage.u_bar)[0] * tau),
+                        stage
+                            .margins
+                            .iter()
+                            .map(|m| m.value - (m.gradient * stage.u_bar)[0] * tau),
                     ),
                 }
                 for floor in &mut self.floors {
@@ -273,7 +276,11 @@ impl StagedQp {
                 a[i] = -margin.gradient[i];
             }
             a[SLACK] = -1.0;
-            let floor = if floored { floors.get(c).copied().unwrap_or(0.0) } else { 0.0 };
+            let floor = if floored {
+                floors.get(c).copied().unwrap_or(0.0)
+            } else {
+                0.0
+            };
             StageRow {
                 stage: k,
                 a,

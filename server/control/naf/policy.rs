@@ -7,10 +7,10 @@
 
 use super::checkpoint::{Arrays, decode_arrays, encode_arrays};
 use super::features::FeatureLayout;
-use crate::control::Profile;
 use super::monitor::{
     Component, MAX_COMPONENTS, MEANS, Mixture, MonitorConfig, OFFSETS, OodMonitor, WHITENING, tensor_name,
 };
+use crate::control::Profile;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
