@@ -209,7 +209,8 @@ async fn the_websocket_streams_ticks_at_the_control_rate_with_moving_arms() {
     let mut ticks = Vec::new();
     while ticks.len() < 30 {
         let tick = next(&mut socket, "tick").await;
-        if tick["session"]["id"] == id {
+        // After the reference has come from the tool to the trace's start.
+        if tick["session"]["id"] == id && tick["session"]["approaching"] != true {
             ticks.push((Instant::now(), tick));
         }
     }

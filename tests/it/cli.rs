@@ -19,7 +19,7 @@ fn write_through_box(dir: &Path) -> String {
     path.display().to_string()
 }
 
-const SUMMARY_KEYS: [&str; 11] = [
+const SUMMARY_KEYS: [&str; 13] = [
     "controller",
     "trace",
     "steps",
@@ -28,6 +28,8 @@ const SUMMARY_KEYS: [&str; 11] = [
     "J_hat_n",
     "collisions",
     "min_distance_m",
+    "free_space_lag_m",
+    "stalled_s",
     "tracking_rmse_m",
     "free_space_error_m",
     "compute_us",
