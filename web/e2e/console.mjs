@@ -202,8 +202,9 @@ try {
   const shieldSummary = await page.textContent("#summary");
   assert.match(shieldSummary, /1: direct \+shield/);
   assert.doesNotMatch(shieldSummary, /2: direct \+shield/);
-  // A hybrid on a trace above the training range: its monitor finds the state out of
-  // distribution, the MPC takes over, and the summary says both on screen.
+  // A hybrid on a trace above the training range, in the paper's profile: its monitor finds
+  // the state out of distribution, the MPC takes over, and the summary says both on screen.
+  await page.selectOption("#profile", "paper");
   await page.selectOption("#lane-0", "hybrid");
   await page.selectOption("#lane-1", "drl");
   await page.selectOption("#trace", "set3:0");
@@ -228,7 +229,9 @@ try {
     (await page.locator(".plot .u-title").allTextContents()).some((t) => t.startsWith("Out-of-distribution score")),
     "the score is plotted",
   );
-  // Back to DRL and MPC, both shielded (the page's default).
+  assert.match(await page.textContent("#session-line"), /paper's cost/, "the session line says the paper's profile runs");
+  // Back to DRL and MPC, both shielded (the page's default), in the operator's profile.
+  await page.selectOption("#profile", "teleop");
   await page.selectOption("#lane-0", "drl");
   await page.selectOption("#lane-1", "mpc");
   await page.check("#lane-1-shield");
