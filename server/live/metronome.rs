@@ -153,7 +153,9 @@ impl Metronome {
                         };
                         // Until the reference is on the trace it moves there at the speed limit
                         // ("moving to the start"), and the trace's time waits for it.
-                        p.approaching = (p_d - wanted).norm() > 1e-9;
+                        if p.approaching {
+                            p.approaching = (p_d - wanted).norm() > 1e-9;
+                        }
                         let step = if playing && !p.approaching {
                             p.speed * self.period
                         } else {

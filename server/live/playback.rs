@@ -36,7 +36,8 @@ pub struct Playback {
     /// Reference time within the trace (s).
     pub ref_t: f64,
     /// The reference is on its way to the trace's point at `ref_t` (the start, or a seek's), at
-    /// the speed limit, and the trace's time waits for it (issue 37).
+    /// the speed limit, and the trace's time waits for it (issue 37). Once there it plays,
+    /// falling behind a trace faster than the limit without stopping its clock.
     pub approaching: bool,
 }
 
@@ -45,6 +46,7 @@ impl Playback {
     pub fn play(&mut self, duration: Option<f64>) {
         if self.state == SessionState::Finished || duration.is_some_and(|d| self.ref_t >= d) {
             self.ref_t = 0.0;
+            self.approaching = true;
         }
         self.state = SessionState::Playing;
     }
@@ -60,6 +62,7 @@ impl Playback {
     /// there.
     pub fn seek(&mut self, t: f64) {
         self.ref_t = t;
+        self.approaching = true;
         if self.state == SessionState::Finished {
             self.state = SessionState::Paused;
         }

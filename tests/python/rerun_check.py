@@ -419,17 +419,19 @@ def main(binary):
         verify(path, env)
         rows = rows_by_entity(path)
         check_scene(rows, path)
-        # One step per tick while playing: ceil(duration / (speed · τs)).
+        # One step per tick while playing: ceil(duration / (speed · τs)), after the ticks of the
+        # ramp from the tool to the trace's start (issue 37: at 1 m/s, so at most 30 ticks for
+        # the 1.5 m the arm can reach across).
         duration = status["duration_s"]
         expected = -(-round(duration / (speed * 0.05) * 1e6) // 1_000_000)
         steps = rows["/world/lanes/drl/links/shoulder_link"]
-        assert abs(steps - expected) <= 1, (steps, expected)
+        assert expected - 1 <= steps <= expected + 30, (steps, expected)
         check_lane(rows, "drl", steps, path)
         check_lane(rows, "mpc", rows["/world/lanes/mpc/links/shoulder_link"], path)
         placed = box_centers(path, "/world/obstacles/box")
         assert len(placed) == 2, f"{path}: the dragged box was logged {placed}, expected at the start and once dragged"
         assert placed[0] == (0.0, [0.45, 0.15, 0.15]) and placed[1][1] == dragged and 0.0 < placed[1][0] < duration / speed, placed
-        assert abs(rows["/world/lanes/mpc/links/shoulder_link"] - expected) <= 1
+        assert abs(rows["/world/lanes/mpc/links/shoulder_link"] - steps) <= 1
         check_blueprint(path, ["drl", "mpc"])
         # Its name and properties (issue 24): what it is of, and how each lane did.
         described = properties(path)
