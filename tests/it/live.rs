@@ -12,6 +12,14 @@ fn at(state: SessionState, ref_t: f64) -> Playback {
     }
 }
 
+/// The same, with the reference on its way to the trace's point at `ref_t` (issue 37).
+fn approaching(state: SessionState, ref_t: f64) -> Playback {
+    Playback {
+        approaching: true,
+        ..at(state, ref_t)
+    }
+}
+
 #[test]
 fn a_trace_plays_to_its_end_finishes_and_starts_over_when_played_again() {
     let mut p = at(SessionState::Playing, 0.0);
@@ -22,7 +30,11 @@ fn a_trace_plays_to_its_end_finishes_and_starts_over_when_played_again() {
     p.advance(0.5, Some(1.2));
     assert_eq!(p.ref_t, 1.2, "a finished trace does not move");
     p.play(Some(1.2));
-    assert_eq!(p, at(SessionState::Playing, 0.0));
+    assert_eq!(
+        p,
+        approaching(SessionState::Playing, 0.0),
+        "from the start, after the ramp back to it"
+    );
 }
 
 #[test]
@@ -38,8 +50,8 @@ fn pause_and_seek_move_only_what_they_say() {
     finished.seek(4.0);
     assert_eq!(
         finished,
-        at(SessionState::Paused, 4.0),
-        "a seek into a finished trace pauses there"
+        approaching(SessionState::Paused, 4.0),
+        "a seek into a finished trace pauses there, and the reference moves to it at the speed limit"
     );
     let mut stopped = at(SessionState::Stopped, 2.0);
     stopped.pause();
