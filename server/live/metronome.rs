@@ -105,6 +105,7 @@ impl Metronome {
                 (operator.target, operator.active(now))
             };
             // This tick's reference, and whether the arms are held.
+            let waiting;
             let (order, status) = {
                 let mut p = lock(&self.playback);
                 if self.halt.estopped() {
@@ -117,6 +118,7 @@ impl Metronome {
                     Some(_) => None,
                     None => self.tool_start(),
                 };
+                waiting = self.reference.is_none() && start.is_none();
                 let order = match (&self.trace, self.reference.or(start.map(|tool| (f64::NAN, tool)))) {
                     (_, None) => {
                         let p_d = self.lane_tool();
@@ -208,8 +210,15 @@ impl Metronome {
                     frame
                 })
                 .collect();
+            // Before the lanes know where their arms stand the reference is held at the first
+            // lane's tool: shown where it is now, so that a lane connecting during the period
+            // does not show its arm and a reference from before side by side.
+            let p_d = match (waiting, lanes.first()) {
+                (true, Some(first)) => first.reached.p_e,
+                _ => order.p_d,
+            };
             if self.recorder.is_some() {
-                let (reference, samples) = self.stepped(order.p_d, &lanes);
+                let (reference, samples) = self.stepped(p_d, &lanes);
                 let t = k as f64 * self.period;
                 // Every lane has the operator's drags from its next tick: the first lane's boxes
                 // are the session's.
@@ -244,7 +253,7 @@ impl Metronome {
                 t: self.started.elapsed().as_secs_f64(),
                 k,
                 session: &status,
-                p_d: order.p_d,
+                p_d,
                 operator_active,
                 lanes: &lanes,
             });
@@ -255,7 +264,7 @@ impl Metronome {
                     session: status.id,
                     state: status.state,
                     k,
-                    p_d: order.p_d,
+                    p_d,
                     operator_active,
                     estop: status.estop,
                     lanes,
