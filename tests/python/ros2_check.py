@@ -325,7 +325,9 @@ def robot_check(binary, home):
     participant = DomainParticipant(domain)
     arm = SimArm(participant, home)
     try:
-        episode = ["--controller", "mpc", "--synth", "set1", "--duration", "20", "--shield", "off"]
+        # The operator's profile, `--robot`'s default, in process too: both ramp from the tool
+        # to the trace's start (issue 37) and optimise the same cost.
+        episode = ["--controller", "mpc", "--synth", "set1", "--duration", "20", "--shield", "off", "--profile", "teleop"]
         local = run_json(binary, *episode)
         # `--ros2` as well: the episode's tool pose on the graph as it runs.
         run_tool = Latest(participant, "rt/shared_control/tool_pose", PoseStamped, BEST_EFFORT)
@@ -336,7 +338,9 @@ def robot_check(binary, home):
         assert remote["steps"] == local["steps"], (remote["steps"], local["steps"])
         assert remote["collisions"] == 0, f"{remote['collisions']} collisions on the ROS arm"
         gap = abs(remote["J_n"] - local["J_n"]) / abs(local["J_n"])
-        assert gap < 0.05, f"J_n {remote['J_n']:.1f} on the ROS arm, {local['J_n']:.1f} in process: {gap:.1%} apart"
+        # Within 10 %: the operator profile's MPC moves fast, and the paper's reward prices its
+        # speed at c2 = 200, so a DDS loop's timing moves J_n more than the paper's cost did (5 %).
+        assert gap < 0.10, f"J_n {remote['J_n']:.1f} on the ROS arm, {local['J_n']:.1f} in process: {gap:.1%} apart"
         assert max(abs(v) for v in arm.qd) < 1e-9, f"the arm was left moving: {arm.qd}"
         print(
             f"ros2 check: run --robot ros2 (MPC, 20 s set1): {remote['steps']} steps, 0 collisions, "
