@@ -144,8 +144,11 @@ pub const STALL_TOOL_SPEED: f64 = 0.01;
 pub const STALL_SHARE: f64 = 0.1;
 
 /// The price of the barrier's slack per m/s, far above any correction's, and a small quadratic
-/// term on it: σ is non-zero only when the barrier cannot be met within the bounds.
-const SLACK_PRICE: f64 = 1e4;
+/// term on it: σ is non-zero only when the barrier cannot be met within the bounds. So far above
+/// that the relaxed command is the least violating one whatever the nominal asks: at 1e4 a
+/// nominal pushing hard into a crossing box bought millimetres per second of slack with its
+/// ‖u − u_nom‖ (a residual policy's lane touched a moving box in 1 of 50 scenes).
+const SLACK_PRICE: f64 = 1e8;
 const SLACK_QUADRATIC: f64 = 1.0;
 
 /// A pair (or a joint limit) farther than the activation distance is still constrained once it is
