@@ -271,3 +271,21 @@ fn the_operators_learned_lanes_follow_the_hand_under_the_shield() {
         assert_eq!(summary.collisions, 0, "{kind:?}");
     }
 }
+
+#[test]
+fn a_residual_lane_under_the_shield_stays_off_a_box_crossing_its_path() {
+    // Moving scene 21 of `eval --scenes moving --seed 2026`, with its trace: with the relaxed
+    // shield's slack priced at 1e4 against ‖u − u_nom‖, the operator's `drl` (out of
+    // distribution there, pushing into the crossing box) bought slack and touched it for 70
+    // steps.
+    let s = setup();
+    let table = s.scene.table.map_or(0.0, |t| t.height);
+    let scene_setup = random_scene(2026, 21, table, RandomKind::Moving, |scene| {
+        let candidate = s.with_scene(scene);
+        shared_control::eval::starts_clear(&candidate).then_some(candidate)
+    })
+    .expect("the moving scene");
+    let trace = synth::generate(TraceSet::Set1, 2026, 21, 40.0);
+    let summary = shielded(&scene_setup, ControllerKind::Drl, &trace);
+    assert_eq!(summary.collisions, 0, "{summary:?}");
+}
