@@ -125,11 +125,23 @@ pub struct FreeSpaceLag {
     pub max_m: f64,
 }
 
+impl FreeSpaceError {
+    /// Median, 95th percentile and maximum of `errors`; `None` when there are none.
+    pub fn of(errors: &[f64]) -> Option<Self> {
+        let sorted = sorted(errors);
+        Some(Self {
+            steps: sorted.len(),
+            median_m: TimingStats::percentile(&sorted, 0.5),
+            p95_m: TimingStats::percentile(&sorted, 0.95),
+            max_m: *sorted.last()?,
+        })
+    }
+}
+
 impl FreeSpaceLag {
     /// Median, 90th percentile and maximum of `errors`; `None` when there are none.
     pub fn of(errors: &[f64]) -> Option<Self> {
-        let mut sorted = errors.to_vec();
-        sorted.sort_by(f64::total_cmp);
+        let sorted = sorted(errors);
         Some(Self {
             steps: sorted.len(),
             median_m: TimingStats::percentile(&sorted, 0.5),
@@ -137,6 +149,12 @@ impl FreeSpaceLag {
             max_m: *sorted.last()?,
         })
     }
+}
+
+fn sorted(values: &[f64]) -> Vec<f64> {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted
 }
 
 /// What an episode amounts to. Serialises to the `run --json` contract.
@@ -380,16 +398,10 @@ impl Tally {
             collisions: self.collisions,
             min_distance_m: self.min_distance_m(),
             tracking_rmse_m: self.tracking_rmse(),
-            free_space_error_m: self.samples.as_ref().and_then(|s| {
-                let mut errors = s.free_space_error_m.clone();
-                errors.sort_by(f64::total_cmp);
-                Some(FreeSpaceError {
-                    steps: errors.len(),
-                    median_m: TimingStats::percentile(&errors, 0.5),
-                    p95_m: TimingStats::percentile(&errors, 0.95),
-                    max_m: *errors.last()?,
-                })
-            }),
+            free_space_error_m: self
+                .samples
+                .as_ref()
+                .and_then(|s| FreeSpaceError::of(&s.free_space_error_m)),
             free_space_lag_m: self.samples.as_ref().and_then(|s| FreeSpaceLag::of(&s.settled_error_m)),
             stalled_s: self.stalled_s,
             compute_us: TimingStats::from_samples(self.samples.as_ref().map_or(&[], |s| &s.compute_us)),

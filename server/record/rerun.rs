@@ -1,6 +1,7 @@
 //! The Rerun side of [`super::Recording`]: entity paths and archetypes (see the table in
 //! `record/mod.rs`); the viewer's layout is `blueprint.rs`'s. Only these two files know the
-//! Rerun SDK.
+//! Rerun SDK. It is one file past 650 lines on purpose: it is the one place that maps our types
+//! onto the SDK's, and splitting it would spread that mapping over files that each know the SDK.
 
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};

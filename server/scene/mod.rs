@@ -113,22 +113,7 @@ impl BoxObstacle {
     /// and the unit direction in which it grows fastest. Exact: the shield's barriers and the
     /// free-space test of the tracking error both measure with it.
     pub fn distance_and_direction(&self, point: &Point3<f64>) -> (f64, Vector3<f64>) {
-        let half = self.half_extents();
-        let d = point - self.center;
-        let outside = d.abs() - half;
-        if outside.max() > 0.0 {
-            let nearest = self.center + d.zip_map(&half, |v, h| v.clamp(-h, h));
-            let v = point - nearest;
-            let dist = v.norm();
-            if dist > 1e-12 {
-                return (dist, v / dist);
-            }
-        }
-        // Inside (or on the surface): out through the nearest face.
-        let axis = outside.imax();
-        let mut n = Vector3::zeros();
-        n[axis] = if d[axis] >= 0.0 { 1.0 } else { -1.0 };
-        (outside[axis], n)
+        box_distance_and_direction(&self.center, &self.half_extents(), point)
     }
 
     /// The smallest axis-aligned ellipsoid through the box's corners with the box's aspect
@@ -140,6 +125,31 @@ impl BoxObstacle {
             semi_axes: self.half_extents() * 3f64.sqrt(),
         }
     }
+}
+
+/// [`BoxObstacle::distance_and_direction`] of the axis-aligned box at `center` with
+/// `half_extents`, for callers that hold only its geometry (the MPC's keep-outs, predicted
+/// along the horizon).
+pub fn box_distance_and_direction(
+    center: &Point3<f64>,
+    half_extents: &Vector3<f64>,
+    point: &Point3<f64>,
+) -> (f64, Vector3<f64>) {
+    let d = point - center;
+    let outside = d.abs() - half_extents;
+    if outside.max() > 0.0 {
+        let nearest = center + d.zip_map(half_extents, |v, h| v.clamp(-h, h));
+        let v = point - nearest;
+        let dist = v.norm();
+        if dist > 1e-12 {
+            return (dist, v / dist);
+        }
+    }
+    // Inside (or on the surface): out through the nearest face.
+    let axis = outside.imax();
+    let mut n = Vector3::zeros();
+    n[axis] = if d[axis] >= 0.0 { 1.0 } else { -1.0 };
+    (outside[axis], n)
 }
 
 /// Table and boxes around the arm.

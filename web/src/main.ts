@@ -9,6 +9,8 @@
 // only then, and the
 // server holds the arms 0.5 s after the last one. With a token required, open the page as
 // /#token=… or press "Take control"; /#name=… names this page to the others.
+// Past 650 lines: the form, the session line and the teleop input still live here; issue 39
+// (who drives, what the shield does, the summary) moves the form and the session line out.
 
 import "./console.css";
 import { button, element, json } from "./dom";

@@ -11,7 +11,7 @@ use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::robot::{Arm, JointVector, SphereCover};
-use crate::scene::{BoxObstacle, Ellipsoid, Scene};
+use crate::scene::{BoxObstacle, Ellipsoid, Scene, box_distance_and_direction};
 
 /// Which shape of each box the MPC keeps its spheres out of (`[mpc] obstacle`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -106,8 +106,7 @@ impl SphereConstraint {
                 (norm - 1.0, scaled.component_mul(&scale) / norm)
             }
             Keepout::Box { center, half_extents } => {
-                let shape = BoxObstacle::fixed("", center, half_extents * 2.0);
-                let (distance, direction) = shape.distance_and_direction(c);
+                let (distance, direction) = box_distance_and_direction(&center, &half_extents, c);
                 (distance - r, direction)
             }
             Keepout::Table(h) => (c.z - r - h, Vector3::z()),
