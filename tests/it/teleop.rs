@@ -13,10 +13,10 @@ use shared_control::config::{Profile, Setup};
 use shared_control::control::ControllerKind;
 use shared_control::control::mpc::constraints::{Keepout, MpcObstacle, SphereConstraint, constraints_for};
 use shared_control::episode::{self, Summary};
+use shared_control::eval::{Scenes, TraceId};
 use shared_control::link::LinkSpec;
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
-use shared_control::scene::random::{RandomKind, random_scene};
 use shared_control::shield;
 
 use crate::api::{next, send_json, start_server, websocket};
@@ -30,6 +30,19 @@ fn shielded(s: &Setup, kind: ControllerKind, trace: &Trace) -> Summary {
     episode::run(&s, trace, controller.as_mut(), link.as_mut(), &mut |_| {})
         .expect("episode")
         .summary
+}
+
+/// The setup of trace `ordinal` of set 1 in `scenes`, as `eval --scenes` plays it.
+fn eval_scene(scenes: Scenes, ordinal: usize) -> Setup {
+    let id = TraceId {
+        ordinal,
+        set: "set1".into(),
+        index: ordinal,
+    };
+    scenes
+        .setup_for(&setup(), &id)
+        .expect("a scene the arm starts clear of")
+        .expect("a random scene")
 }
 
 #[test]
@@ -121,13 +134,7 @@ fn the_operators_mpc_follows_the_hand_in_free_space_under_the_shield() {
 
 #[test]
 fn the_operators_mpc_follows_the_hand_in_a_random_scene_it_was_not_tuned_on() {
-    let s = setup();
-    let table = s.scene.table.map_or(0.0, |t| t.height);
-    let scene_setup = random_scene(1373, 0, table, RandomKind::Fixed, |scene| {
-        let candidate = s.with_scene(scene);
-        shared_control::eval::starts_clear(&candidate).then_some(candidate)
-    })
-    .expect("a random scene the arm starts clear of");
+    let scene_setup = eval_scene(Scenes::Random { seed: 1373 }, 0);
     let trace = synth::generate(TraceSet::Set1, 1374, 0, 20.0);
     follows(&shielded(&scene_setup, ControllerKind::Mpc, &trace), 0.01, None);
 }
@@ -278,13 +285,7 @@ fn a_residual_lane_under_the_shield_stays_off_a_box_crossing_its_path() {
     // shield's slack priced at 1e4 against ‖u − u_nom‖, the operator's `drl` (out of
     // distribution there, pushing into the crossing box) bought slack and touched it for 70
     // steps.
-    let s = setup();
-    let table = s.scene.table.map_or(0.0, |t| t.height);
-    let scene_setup = random_scene(2026, 21, table, RandomKind::Moving, |scene| {
-        let candidate = s.with_scene(scene);
-        shared_control::eval::starts_clear(&candidate).then_some(candidate)
-    })
-    .expect("the moving scene");
+    let scene_setup = eval_scene(Scenes::Moving { seed: 2026 }, 21);
     let trace = synth::generate(TraceSet::Set1, 2026, 21, 40.0);
     let summary = shielded(&scene_setup, ControllerKind::Drl, &trace);
     assert_eq!(summary.collisions, 0, "{summary:?}");
