@@ -17,10 +17,11 @@ use crate::control::mpc::qp::ConstraintSelection;
 use crate::control::naf::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyError};
 use crate::control::registry::ProfilePolicies;
 use crate::control::{Controllers, DirectParams, MpcParams, Plant, Policies, RewardParams};
-use crate::link::ArmSetup;
+use crate::link::{ArmSetup, CommandFilter, Halt, LinkError, LinkSpec, RobotLink, SimLink};
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
+use crate::shield::guard::Guard;
 use crate::shield::{Shield, ShieldCover, ShieldParams};
 use crate::sim::ServoParams;
 
@@ -325,6 +326,9 @@ fn read(path: &Path) -> Result<String, ConfigError> {
     })
 }
 
+/// How far (m) the arm at home must be from a random scene's boxes: every episode starts free.
+pub const RANDOM_SCENE_HOME_CLEARANCE_M: f64 = 0.05;
+
 impl Setup {
     /// The shipped defaults: UR5, the paper's scene, cover and parameters.
     pub fn embedded() -> Result<Self, ConfigError> {
@@ -464,6 +468,51 @@ impl Setup {
             period: self.period(),
             home: self.params.episode.home,
         }
+    }
+
+    /// Whether the arm at home is [`RANDOM_SCENE_HOME_CLEARANCE_M`] from every box of the
+    /// scene, and its shield's cover outside the shield's margin, wherever the boxes go (checked
+    /// every 50 ms over a moving box's whole cycle): the test every random scene of evaluation
+    /// and training passes, so that every episode starts free.
+    pub fn home_is_clear(&self) -> bool {
+        let home_q = self.arm_setup().home;
+        let home = self.arm.pose(&home_q);
+        let mut shield = self.shield();
+        let cycle = self
+            .scene
+            .boxes
+            .iter()
+            .filter_map(|b| b.path.as_ref()?.waypoints.last().map(|w| 2.0 * w.t))
+            .fold(0.0, f64::max);
+        let samples = (cycle / 0.05).ceil() as usize;
+        (0..=samples).all(|k| {
+            let now = self.scene.at(k as f64 * 0.05);
+            shield.set_scene(&now);
+            self.clearance.min_distance_in(&home, &now) >= RANDOM_SCENE_HOME_CLEARANCE_M
+                && shield.min_clearance(&home_q) > self.params.shield.margin_m
+        })
+    }
+
+    /// Opens the link `spec` names to this setup's arm, with this setup's shield as the filter
+    /// of its pipe when `shielded`: the one place every driver (the console's lanes, `run`,
+    /// `bench shield`; `eval` through [`Setup::simulated_link`]) assembles its way to the arm.
+    pub fn open_link(
+        &self,
+        spec: &LinkSpec,
+        shielded: bool,
+        halt: Option<&Halt>,
+    ) -> Result<Box<dyn RobotLink>, LinkError> {
+        spec.open(&self.arm_setup(), self.filter(shielded), halt)
+    }
+
+    /// The simulated arm of [`Setup::open_link`] (which cannot fail to open).
+    pub fn simulated_link(&self, shielded: bool) -> SimLink {
+        SimLink::for_setup(&self.arm_setup(), self.filter(shielded))
+    }
+
+    /// The filter of a pipe to the arm: this setup's shield, when `shielded`.
+    fn filter(&self, shielded: bool) -> Option<Box<dyn CommandFilter>> {
+        shielded.then(|| Box::new(Guard::new(self.shield())) as Box<dyn CommandFilter>)
     }
 
     /// The safety shield for this arm, cover and scene.

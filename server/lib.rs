@@ -8,24 +8,10 @@
 //! arm model ([`robot`]) and its surroundings ([`scene`]). Equation numbers refer to the paper
 //! (`shared/paper.md`).
 //!
-//! The modules are layered (`shared/DESIGN.md`, "Layers"); a module imports only its own layer
-//! and those below, which `tests/it/layers.rs` checks over the sources:
-//!
-//! ```text
-//! 5  cli/                      the binary's commands (argument parsing, output)
-//! 4  api/  eval/  train/  live/ routes, websocket and the ROS 2 bridge; test sets → tables; NAF
-//!                               training and its files; the real-time console session
-//! 3  record/  episode  config  recordings; the closed loop and its tally; the files under
-//!                               urdf/ loaded into a Setup (the parameters of every layer below)
-//! 2  control/  link/  ros2/    controllers and their registry (no I/O, no threads); arms; ROS 2
-//!                               nodes, topics and messages
-//! 1  reference/  scene/  sim/  hand traces; obstacles and distances; the servo model
-//! 0  robot/  checks  sync      URDF chain, FK, limits, covers; range checks; lock helpers
-//! ```
-//!
-//! `config` sits on layer 3, not below `control` as DESIGN.md first drew it: a `Setup` holds the
-//! controllers' parameter types, so it is composed above them, and nothing under it reads it
-//! (a controller is built from a [`control::Plant`], a link from a [`link::ArmSetup`]).
+//! The modules are layered: each imports only modules on layers below its own. The one table of
+//! the layers, with what each module is for and the pairs kept apart, is `ARCHITECTURE.md` at
+//! the repository's root; `tests/it/layers.rs` reads it and checks the sources and this list of
+//! modules against it.
 
 pub mod api;
 pub mod checks;
@@ -44,4 +30,5 @@ pub mod scene;
 pub mod shield;
 pub mod sim;
 pub mod sync;
+pub mod timing;
 pub mod train;

@@ -22,6 +22,7 @@ use shared_control::reference::synth::{self, TraceSet};
 use super::run::simulate;
 use super::setup::SetupArgs;
 use shared_control::control::ControllerKind;
+use shared_control::control::MpcStats;
 use shared_control::control::mpc::qp::{ConstraintSelection, QpSolver};
 use shared_control::episode;
 use shared_control::link::SimLink;
@@ -203,7 +204,7 @@ struct EpisodeFigures {
     mean_tracking_error_m: f64,
     collisions: usize,
     min_distance_m: Option<f64>,
-    mpc: serde_json::Value,
+    mpc: Option<MpcStats>,
 }
 
 #[derive(Serialize)]
@@ -242,7 +243,7 @@ impl EpisodeFigures {
                 / log.steps.len().max(1) as f64,
             collisions: s.collisions,
             min_distance_m: s.min_distance_m,
-            mpc: s.controller_report.get("mpc").cloned().unwrap_or_default(),
+            mpc: s.controller_report.mpc,
         })
     }
 }
@@ -293,7 +294,7 @@ fn sweep(setup: &Setup, set: &str, traces: &[Trace]) -> Result<SweepFigures> {
         .iter()
         .map(|t| simulate(setup, ControllerKind::Mpc, &PolicyDirs::default(), t))
         .collect::<Result<_>>()?;
-    let counter = |log: &EpisodeLog, key: &str| log.summary.controller_report["mpc"][key].as_u64().unwrap_or(0);
+    let mpc = |log: &EpisodeLog| log.summary.controller_report.mpc.unwrap_or_default();
     Ok(SweepFigures {
         set: set.to_owned(),
         episodes: logs.len(),
@@ -301,8 +302,8 @@ fn sweep(setup: &Setup, set: &str, traces: &[Trace]) -> Result<SweepFigures> {
         collision_steps: logs.iter().map(|l| l.summary.collisions).sum(),
         min_distance_m: logs.iter().filter_map(|l| l.summary.min_distance_m).reduce(f64::min),
         mean_j_hat_n: logs.iter().map(|l| l.summary.returns.j_hat_n).sum::<f64>() / logs.len().max(1) as f64,
-        relaxed_ticks: logs.iter().map(|l| counter(l, "relaxed_ticks")).sum(),
-        fallback_ticks: logs.iter().map(|l| counter(l, "fallback_ticks")).sum(),
+        relaxed_ticks: logs.iter().map(|l| mpc(l).relaxed_ticks as u64).sum(),
+        fallback_ticks: logs.iter().map(|l| mpc(l).fallback_ticks as u64).sum(),
         compute_us_max: logs.iter().map(|l| l.summary.compute_us.max).fold(0.0, f64::max),
     })
 }
@@ -417,7 +418,7 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
             split.linearise,
             split.assemble,
             split.solve,
-            e.mpc["solver_iterations_mean"].as_f64().unwrap_or(f64::NAN)
+            e.mpc.map_or(f64::NAN, |m| m.solver_iterations_mean)
         )
     };
     line(&mut out, "RTI, stage-wise", &report.rti)?;
@@ -443,7 +444,7 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
             e.collisions,
             e.min_distance_m.map_or("-".into(), |d| format!("{:.1} mm", d * 1e3)),
             e.mean_tracking_error_m * 1e3,
-            e.mpc["fallback_ticks"]
+            e.mpc.map_or(0, |m| m.fallback_ticks)
         )
     };
     writeln!(out, "  RTI, stage-wise              {}", outcome(&report.rti))?;
@@ -452,7 +453,11 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
     for r in &report.rates {
         writeln!(out, "  RTI at {:>3.0} Hz                {}", r.hz, outcome(&r.figures))?;
     }
-    writeln!(out, "  RTI solver counters   {}", report.rti.mpc)?;
+    writeln!(
+        out,
+        "  RTI solver counters   {}",
+        serde_json::to_string(&report.rti.mpc)?
+    )?;
     for s in &report.sweep {
         writeln!(
             out,

@@ -8,9 +8,11 @@ use anyhow::Result;
 use clap::Args;
 use serde::Serialize;
 use shared_control::episode;
-use shared_control::link::SimLink;
+use shared_control::link::rtde::PacketFigures;
+use shared_control::link::{FilterFigures, SimLink};
 use shared_control::reference::synth::{self, TraceSet};
-use shared_control::shield::link::{CallTimes, ShieldFigures, ShieldedLink};
+use shared_control::shield::guard::Guard;
+use shared_control::timing::MicrosHistogram;
 
 use super::setup::SetupArgs;
 
@@ -41,7 +43,7 @@ struct Case {
     raw_min_distance_m: Option<f64>,
     shielded_collision_ticks: usize,
     shielded_min_distance_m: Option<f64>,
-    shield: ShieldFigures,
+    shield: FilterFigures,
 }
 
 #[derive(Serialize)]
@@ -58,7 +60,7 @@ struct Timing {
 struct ShieldBench {
     substeps: u32,
     cases: Vec<Case>,
-    /// Every call (free-space ones pass through at once), 1 µs resolution.
+    /// Every call (free-space ones pass through at once), upper bounds within 2.3 %.
     per_call: Timing,
     /// The shield at every RTDE state packet; `None` when skipped.
     rtde: Option<RtdeCase>,
@@ -70,8 +72,10 @@ struct RtdeCase {
     seconds: f64,
     collision_ticks: usize,
     min_distance_m: Option<f64>,
-    /// The link's and the shield's figures (`packets`: received, missed, late, lines sent).
-    shield: serde_json::Value,
+    /// The shield's figures, and how the state stream kept up (received, missed, late, lines
+    /// sent).
+    shield: FilterFigures,
+    packets: PacketFigures,
 }
 
 /// Runs `direct` for `seconds` on a `sim-robot` of the e-Series over RTDE, shielded.
@@ -96,21 +100,19 @@ fn over_rtde(setup: &shared_control::config::Setup, seconds: u32) -> Result<Rtde
         rtde_port: robot.rtde.port(),
         script_port: robot.script.port(),
     });
-    let mut link = shared_control::shield::link::open(&spec, &setup.arm_setup(), Some(setup.shield()), None)?;
+    let mut link = setup.open_link(&spec, true, None)?;
     let trace = synth::generate(TraceSet::Set1, 2026, 0, f64::from(seconds));
     eprintln!("{} s over RTDE…", seconds);
     let log = episode::run_in_real_time(setup, &trace, &mut setup.plant().direct(), link.as_mut(), &mut |_| {})?;
-    let shield = log
-        .summary
-        .controller_report
-        .get("shield")
-        .cloned()
-        .ok_or_else(|| anyhow::anyhow!("the RTDE link reported no shield figures"))?;
+    let (Some(shield), Some(packets)) = (log.summary.link_report.shield, log.summary.link_report.packets) else {
+        anyhow::bail!("the RTDE link reported no shield figures");
+    };
     Ok(RtdeCase {
         seconds: log.summary.duration_s,
         collision_ticks: log.summary.collisions,
         min_distance_m: log.summary.min_distance_m,
         shield,
+        packets,
     })
 }
 
@@ -128,7 +130,7 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
         traces.push(synth::generate(TraceSet::Set1, 2026, i, 40.0));
     }
     let mut cases = Vec::new();
-    let mut times = CallTimes::default();
+    let mut times = MicrosHistogram::default();
     for trace in &traces {
         eprintln!("{}…", trace.name());
         let mut controller = setup.plant().direct();
@@ -139,22 +141,31 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
             &mut SimLink::at_home(&setup.arm_setup()),
             &mut |_| {},
         )?;
-        let mut link = ShieldedLink::simulated(&setup.arm_setup(), setup.shield(), args.substeps as usize);
+        let mut link = SimLink::filtered(
+            &setup.arm_setup(),
+            Box::new(Guard::new(setup.shield())),
+            args.substeps as usize,
+        );
         let shielded = episode::run(&setup, trace, &mut controller, &mut link, &mut |_| {})?;
-        times.merge(link.call_times());
+        let shield = shielded
+            .summary
+            .link_report
+            .shield
+            .ok_or_else(|| anyhow::anyhow!("the shielded link reported no shield figures"))?;
+        times.merge(&shield.call_times);
         cases.push(Case {
             name: trace.name().to_owned(),
             raw_collision_ticks: raw.summary.collisions,
             raw_min_distance_m: raw.summary.min_distance_m,
             shielded_collision_ticks: shielded.summary.collisions,
             shielded_min_distance_m: shielded.summary.min_distance_m,
-            shield: link.figures(),
+            shield,
         });
     }
     let bench = ShieldBench {
         substeps: args.substeps,
         per_call: Timing {
-            calls: times.calls(),
+            calls: times.count(),
             mean_us: times.mean_us(),
             p50_us: times.quantile_us(0.5),
             p99_us: times.quantile_us(0.99),
@@ -193,22 +204,22 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
         );
     }
     if let Some(r) = &bench.rtde {
-        let (p, s) = (&r.shield["packets"], &r.shield);
+        let (p, s) = (&r.packets, &r.shield);
         println!(
             "  over RTDE  {:.0} s at {} Hz: {} packets, {} missed, {} late, {} lines sent by the shield; handling mean {:.1} µs, worst {:.0}; shield per call p99 {} µs, worst {:.0}; {} collision ticks (min d_O {}), {} stopped",
             r.seconds,
-            p["frequency_hz"],
-            p["packets"],
-            p["missed"],
-            p["late"],
-            p["lines_sent"],
-            p["handling_mean_us"].as_f64().unwrap_or(f64::NAN),
-            p["handling_max_us"].as_f64().unwrap_or(f64::NAN),
-            s["compute_p99_us"],
-            s["compute_max_us"].as_f64().unwrap_or(f64::NAN),
+            p.frequency_hz,
+            p.packets,
+            p.missed,
+            p.late,
+            p.lines_sent,
+            p.handling_mean_us,
+            p.handling_max_us,
+            s.compute_p99_us,
+            s.compute_max_us,
             r.collision_ticks,
             mm(r.min_distance_m),
-            s["stopped_substeps"],
+            s.stopped_substeps,
         );
     }
     Ok(())

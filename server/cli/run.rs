@@ -13,7 +13,6 @@ use shared_control::control::ControllerKind;
 use shared_control::episode::{self, EpisodeLog, FREE_SPACE_M, StepRecord, Summary};
 use shared_control::link::{LinkSpec, RobotLink, SimLink};
 use shared_control::record::{RecordedLane, Recording, RecordingTarget};
-use shared_control::shield;
 
 use super::setup::{PolicyArgs, RobotArgs, Ros2Args, SetupArgs, Switch, TraceArgs};
 
@@ -129,13 +128,10 @@ pub fn run(args: &RunArgs) -> Result<()> {
         .shield
         .unwrap_or(if spec.is_real_time() { Switch::On } else { Switch::Off })
         == Switch::On;
-    let mut link: Box<dyn RobotLink> =
-        shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield()), None).with_context(|| {
-            match &spec {
-                LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
-                real => format!("cannot drive the arm{}", real.whereabouts()),
-            }
-        })?;
+    let mut link: Box<dyn RobotLink> = setup.open_link(&spec, shielded, None).with_context(|| match &spec {
+        LinkSpec::Sim => "cannot start the simulated arm".to_owned(),
+        real => format!("cannot drive the arm{}", real.whereabouts()),
+    })?;
     let log = if spec.is_real_time() {
         // The arm stands wherever it stands: the episode's reference first sweeps from its tool
         // to the trace's first sample at the reference speed limit, so no tick asks for a jump.
@@ -305,22 +301,21 @@ fn print_summary(out: &mut impl Write, s: &Summary) -> Result<()> {
         "compute      mean {:.1} µs, p50 {:.1}, p99 {:.1}, max {:.1}",
         c.mean, c.p50, c.p99, c.max
     )?;
-    if let Some(f) = s.controller_report.get("shield") {
-        let number = |key: &str| f[key].as_f64().unwrap_or(f64::NAN);
+    if let Some(f) = &s.link_report.shield {
         writeln!(
             out,
             "shield       {} of {} sub-steps changed ({} ticks; {} relaxed, {} stopped; tool held back {:.2} s), |u − u_nom| mean {:.3} max {:.3} rad/s; per call mean {:.1} µs, p99 {:.0}, max {:.0}",
-            number("modified_substeps"),
-            number("calls"),
-            number("modified_ticks"),
-            number("relaxed_substeps"),
-            number("stopped_substeps"),
-            number("stalled_s"),
-            number("correction_mean"),
-            number("correction_max"),
-            number("compute_mean_us"),
-            number("compute_p99_us"),
-            number("compute_max_us"),
+            f.modified_substeps,
+            f.calls,
+            f.modified_ticks,
+            f.relaxed_substeps,
+            f.stopped_substeps,
+            f.stalled_s,
+            f.correction_mean,
+            f.correction_max,
+            f.compute_mean_us,
+            f.compute_p99_us,
+            f.compute_max_us,
         )?;
     }
     Ok(())

@@ -22,7 +22,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::naf::NafController;
-use super::{Controller, InCharge, Mpc, Observation, Watch};
+use super::{Controller, ControllerReport, InCharge, Mpc, Observation, Watch};
 use crate::checks::{OutOfRange, within};
 use crate::robot::JointVector;
 
@@ -53,7 +53,7 @@ impl HybridParams {
 }
 
 /// Counters of an episode, for its summary (`"hybrid"`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HybridStats {
     pub ticks: usize,
     /// Ticks the MPC commanded, and their share of all.
@@ -206,11 +206,10 @@ impl Controller for Hybrid {
         self.watch
     }
 
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
-        let mut report = serde_json::to_value(self.stats()).ok()?;
-        if let (Some(map), Some((_, mpc))) = (report.as_object_mut(), self.mpc.report()) {
-            map.insert("mpc".to_owned(), mpc);
+    fn report(&self) -> ControllerReport {
+        ControllerReport {
+            hybrid: Some(self.stats()),
+            ..self.mpc.report()
         }
-        Some(("hybrid", report))
     }
 }

@@ -11,14 +11,14 @@ pub mod registry;
 pub mod reward;
 
 use nalgebra::Point3;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::robot::JointVector;
 use crate::scene::Scene;
 
 pub use direct::{DirectIk, DirectParams};
-pub use hybrid::{Hybrid, HybridParams};
-pub use mpc::{Mpc, MpcParams};
+pub use hybrid::{Hybrid, HybridParams, HybridStats};
+pub use mpc::{Mpc, MpcParams, MpcStats};
 pub use profile::Profile;
 pub use registry::{ControllerFactory, ControllerKind, Controllers, Plant, Policies, Rgb, Timing, lane_colours};
 pub use reward::{RewardParams, RewardTerms};
@@ -40,13 +40,24 @@ pub struct Observation<'a> {
     pub scene: &'a Scene,
 }
 
+/// A controller's own figures over an episode, each under its name in a summary's reports.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct ControllerReport {
+    /// The MPC's solver counters (the hybrid's MPC's too).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mpc: Option<MpcStats>,
+    /// The hybrid's hand-overs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hybrid: Option<HybridStats>,
+}
+
 /// A shared-control law: one joint-speed reference per tick.
 ///
 /// Deterministic given the sequence of observations since the last [`Controller::reset`]; it
 /// may keep state between ticks (a warm start, a reference history). The episode loop measures
 /// the time `act` takes, and replaces a non-finite output with a stop.
 pub trait Controller: Send {
-    /// Short name, as on the command line (`direct`, `mpc`, `naf`).
+    /// Short name, as on the command line (`direct`, `mpc`, `drl`).
     fn name(&self) -> &str;
 
     /// Forgets everything from the previous episode.
@@ -55,10 +66,10 @@ pub trait Controller: Send {
     /// The joint-speed reference u_t = q̇_d (rad/s) for observation x_t.
     fn act(&mut self, observation: &Observation<'_>) -> JointVector;
 
-    /// Figures of this controller's own for the episode summary, under a key of its own
-    /// (the MPC's solver counters under `"mpc"`).
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
-        None
+    /// Figures of this controller's own for the episode summary (the MPC's solver counters,
+    /// the hybrid's hand-overs); none for the others.
+    fn report(&self) -> ControllerReport {
+        ControllerReport::default()
     }
 
     /// What a learned controller knows of the tick it just computed: how far its state was from

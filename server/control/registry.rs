@@ -1,7 +1,8 @@
 //! The controllers an arm can be driven with, in one table: the name the command line, the
 //! reports and the console use, what the console says of each, and how each is built for a
-//! [`Plant`]. Adding a controller means a variant here (and its name in `web/src/protocol.ts`,
-//! which `tests/it/protocol.rs` checks against `GET /api/controllers`).
+//! [`Plant`]. Adding a controller means a variant here: the console lists what
+//! `GET /api/controllers` serves (whose shape `tests/it/protocol.rs` checks against
+//! `web/src/protocol.ts`).
 
 use std::fmt;
 use std::str::FromStr;
@@ -281,7 +282,7 @@ impl Controllers {
     }
 
     /// Builds `kind` with `factory` from now on: your own controller in the console, `run` or
-    /// `eval` under one of the three names (and how the tests inject faulty ones).
+    /// `eval` under one of the registry's names (and how the tests inject faulty ones).
     pub fn replace(&mut self, kind: ControllerKind, factory: ControllerFactory) {
         self.replaced.retain(|(k, _)| *k != kind);
         self.replaced.push((kind, factory));

@@ -17,8 +17,8 @@ use nalgebra::{Point3, Vector3};
 use serde::Serialize;
 
 use crate::config::Setup;
-use crate::control::{Controller, Observation, Profile, RewardTerms, Watch};
-use crate::link::{ArmState, Intervention, LinkError, RobotLink};
+use crate::control::{Controller, ControllerReport, Observation, Profile, RewardTerms, Watch};
+use crate::link::{ArmState, Intervention, LinkError, LinkReport, RobotLink};
 use crate::reference::Trace;
 use crate::robot::ArmPose;
 use crate::robot::JointVector;
@@ -426,12 +426,12 @@ impl<'a> Episode<'a> {
     }
 
     /// The controller's own figures (see [`Controller::report`]).
-    pub fn controller_report(&self) -> Option<(&'static str, serde_json::Value)> {
+    pub fn controller_report(&self) -> ControllerReport {
         self.controller.report()
     }
 
     /// The link's own figures (the shield's), for the summary.
-    pub fn link_report(&self) -> Option<(&'static str, serde_json::Value)> {
+    pub fn link_report(&self) -> LinkReport {
         self.link.report()
     }
 
@@ -508,11 +508,7 @@ fn run_paced(
     episode.stop()?;
 
     let mut summary = tally.summary(episode.controller_name(), reference.name(), period);
-    for (key, report) in [episode.controller_report(), episode.link_report()]
-        .into_iter()
-        .flatten()
-    {
-        summary.controller_report.insert(key.to_owned(), report);
-    }
+    summary.controller_report = episode.controller_report();
+    summary.link_report = episode.link_report();
     Ok(EpisodeLog { steps, summary })
 }

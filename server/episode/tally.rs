@@ -6,8 +6,9 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::StepRecord;
-use crate::control::InCharge;
 use crate::control::reward::Returns;
+use crate::control::{ControllerReport, InCharge};
+use crate::link::LinkReport;
 
 /// A [`Tally`]'s running figures, as a console lane shows them every tick.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
@@ -183,9 +184,13 @@ pub struct Summary {
     #[serde(default)]
     pub stalled_s: f64,
     pub compute_us: TimingStats,
-    /// The controller's own figures (see [`Controller::report`]), e.g. `"mpc": {…}`.
+    /// The controller's own figures (`"mpc"`, `"hybrid"`; see
+    /// [`crate::control::Controller::report`]).
     #[serde(flatten)]
-    pub controller_report: serde_json::Map<String, serde_json::Value>,
+    pub controller_report: ControllerReport,
+    /// The link's own figures (`"shield"`, `"packets"`; see [`crate::link::RobotLink::report`]).
+    #[serde(flatten)]
+    pub link_report: LinkReport,
 }
 
 /// The running figures of an episode, a step at a time: what [`run`] sums into its
@@ -405,7 +410,8 @@ impl Tally {
             free_space_lag_m: self.samples.as_ref().and_then(|s| FreeSpaceLag::of(&s.settled_error_m)),
             stalled_s: self.stalled_s,
             compute_us: TimingStats::from_samples(self.samples.as_ref().map_or(&[], |s| &s.compute_us)),
-            controller_report: serde_json::Map::new(),
+            controller_report: ControllerReport::default(),
+            link_report: LinkReport::default(),
         }
     }
 }

@@ -7,11 +7,12 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::Contender;
-use super::stats::{ComputeFigures, LatencyHistogram, MeanStd, relative_change};
+use super::stats::{ComputeFigures, MeanStd, compute_figures, relative_change};
 use super::{EpisodeRow, Plan, latency_key};
 use crate::control::ControllerKind;
 use crate::episode::{AxisRmse, FreeSpaceError, FreeSpaceLag, Summary, TimingStats};
-use crate::shield::link::ShieldFigures;
+use crate::link::FilterFigures;
+use crate::timing::MicrosHistogram;
 
 /// The set every other set is compared with (Table 3).
 pub const BASE_SET: &str = "set1";
@@ -152,11 +153,8 @@ impl HandOverGroup {
     fn of(summaries: &[&Summary]) -> Option<Self> {
         let counts: Vec<(usize, usize, usize)> = summaries
             .iter()
-            .filter_map(|s| {
-                let h = s.controller_report.get("hybrid")?;
-                let count = |key: &str| h.get(key).and_then(serde_json::Value::as_u64).map(|v| v as usize);
-                Some((count("ticks")?, count("mpc_ticks")?, count("switches")?))
-            })
+            .filter_map(|s| s.controller_report.hybrid)
+            .map(|h| (h.ticks, h.mpc_ticks, h.switches))
             .collect();
         if counts.is_empty() {
             return None;
@@ -192,12 +190,9 @@ pub struct ShieldGroup {
 impl ShieldGroup {
     /// `None` when no episode carries shield figures.
     fn of(summaries: &[&Summary]) -> Option<Self> {
-        let figures: Vec<(usize, ShieldFigures)> = summaries
+        let figures: Vec<(usize, &FilterFigures)> = summaries
             .iter()
-            .filter_map(|s| {
-                let value = s.controller_report.get("shield")?.clone();
-                Some((s.steps, serde_json::from_value::<ShieldFigures>(value).ok()?))
-            })
+            .filter_map(|s| Some((s.steps, s.link_report.shield.as_ref()?)))
             .collect();
         if figures.is_empty() {
             return None;
@@ -224,7 +219,7 @@ impl ShieldGroup {
 }
 
 /// The groups of `plan` over `rows`, sets in plan order, controllers in plan order within each.
-pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, LatencyHistogram>) -> Vec<GroupStats> {
+pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, MicrosHistogram>) -> Vec<GroupStats> {
     let mut out: Vec<GroupStats> = Vec::new();
     for set in plan.source.sets() {
         for &controller in &plan.controllers {
@@ -274,9 +269,8 @@ pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, Laten
                 hand_over: HandOverGroup::of(&done),
                 compute: latency
                     .get(&latency_key(controller, &set))
-                    .cloned()
-                    .unwrap_or_default()
-                    .figures(),
+                    .map(compute_figures)
+                    .unwrap_or_else(|| compute_figures(&MicrosHistogram::default())),
             });
         }
     }
@@ -296,18 +290,18 @@ pub fn groups(plan: &Plan, rows: &[EpisodeRow], latency: &BTreeMap<String, Laten
 /// Compute time per tick of each controller over all its sets.
 pub fn compute_by_controller(
     plan: &Plan,
-    latency: &BTreeMap<String, LatencyHistogram>,
+    latency: &BTreeMap<String, MicrosHistogram>,
 ) -> Vec<(Contender, ComputeFigures)> {
     plan.controllers
         .iter()
         .map(|&controller| {
-            let mut all = LatencyHistogram::default();
+            let mut all = MicrosHistogram::default();
             for set in plan.source.sets() {
                 if let Some(h) = latency.get(&latency_key(controller, &set)) {
                     all.merge(h);
                 }
             }
-            (controller, all.figures())
+            (controller, compute_figures(&all))
         })
         .collect()
 }

@@ -19,7 +19,6 @@ pub mod stats;
 
 pub use contender::Contender;
 
-use crate::link::{RobotLink, SimLink};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -35,9 +34,8 @@ use crate::record::{RecordFile, RecordedLane, Recording, RecordingTarget};
 use crate::reference::synth::{self, TraceSet};
 use crate::reference::{Trace, TraceError};
 use crate::scene::random::RandomKind;
-use crate::shield::link::{SUBSTEPS, ShieldedLink};
+use crate::timing::MicrosHistogram;
 use series::Series;
-use stats::LatencyHistogram;
 
 /// Where the test references come from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -132,8 +130,7 @@ pub enum Scenes {
     Moving { seed: u64 },
 }
 
-/// How far (m) the arm at home must be from a random scene's boxes: every episode starts free.
-pub const RANDOM_SCENE_HOME_CLEARANCE_M: f64 = 0.05;
+pub use crate::config::RANDOM_SCENE_HOME_CLEARANCE_M;
 
 impl Scenes {
     /// The setup trace `t` runs on: `setup` itself, or the same in `t`'s random scene.
@@ -146,33 +143,11 @@ impl Scenes {
         let table_height = setup.scene.table.map_or(0.0, |t| t.height);
         crate::scene::random::random_scene(seed, t.ordinal as u64, table_height, kind, |scene| {
             let candidate = setup.with_scene(scene);
-            starts_clear(&candidate).then_some(candidate)
+            candidate.home_is_clear().then_some(candidate)
         })
         .map(Some)
         .ok_or(EvalError::NoRandomScene { ordinal: t.ordinal })
     }
-}
-
-/// Whether the arm at home is [`RANDOM_SCENE_HOME_CLEARANCE_M`] from every box of `setup`'s
-/// scene, and its shield's cover outside the shield's margin, wherever the boxes go (checked
-/// every 50 ms over a moving box's whole cycle).
-pub fn starts_clear(setup: &Setup) -> bool {
-    let home_q = setup.arm_setup().home;
-    let home = setup.arm.pose(&home_q);
-    let mut shield = setup.shield();
-    let cycle = setup
-        .scene
-        .boxes
-        .iter()
-        .filter_map(|b| b.path.as_ref()?.waypoints.last().map(|w| 2.0 * w.t))
-        .fold(0.0, f64::max);
-    let samples = (cycle / 0.05).ceil() as usize;
-    (0..=samples).all(|k| {
-        let now = setup.scene.at(k as f64 * 0.05);
-        shield.set_scene(&now);
-        setup.clearance.min_distance_in(&home, &now) >= RANDOM_SCENE_HOME_CLEARANCE_M
-            && shield.min_clearance(&home_q) > setup.params.shield.margin_m
-    })
 }
 
 /// One trace of a plan.
@@ -254,7 +229,7 @@ pub struct Evaluation {
     /// In plan order: trace by trace, the controllers in the plan's order.
     pub rows: Vec<EpisodeRow>,
     /// Compute time per tick, keyed by [`latency_key`].
-    pub latency: BTreeMap<String, LatencyHistogram>,
+    pub latency: BTreeMap<String, MicrosHistogram>,
     /// Step-by-step records of the figure trajectories (the first trace of every set).
     pub series: Vec<Series>,
     /// What went wrong writing the Rerun recording (`evaluate`'s `record`), trace by trace.
@@ -368,12 +343,8 @@ pub fn evaluate(
             });
             for (lane, &kind) in plan.controllers.iter().enumerate() {
                 let mut controller = controllers.build(kind.controller);
-                let mut link: Box<dyn RobotLink> = if kind.shielded {
-                    Box::new(ShieldedLink::simulated(&setup.arm_setup(), setup.shield(), SUBSTEPS))
-                } else {
-                    Box::new(SimLink::at_home(&setup.arm_setup()))
-                };
-                let result = episode::run(setup, &trace, controller.as_mut(), link.as_mut(), &mut |_| {});
+                let mut link = setup.simulated_link(kind.shielded);
+                let result = episode::run(setup, &trace, controller.as_mut(), &mut link, &mut |_| {});
                 let mut row = EpisodeRow {
                     set: t.set.clone(),
                     trace_index: t.index,

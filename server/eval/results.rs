@@ -12,8 +12,9 @@ use super::Contender;
 use super::aggregate::{self, Finding, GroupStats};
 use super::figures::{self, LabelledCurve};
 use super::series::Series;
-use super::stats::{ComputeFigures, LatencyHistogram};
+use super::stats::ComputeFigures;
 use super::{EpisodeRow, Evaluation, Plan, Shard};
+use crate::timing::MicrosHistogram;
 
 /// Compute time per tick of one controller over all sets.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -39,7 +40,7 @@ pub struct Results {
     pub compute_by_controller: Vec<ControllerCompute>,
     pub findings: Vec<Finding>,
     /// Compute time per tick per `controller/set`.
-    pub latency: BTreeMap<String, LatencyHistogram>,
+    pub latency: BTreeMap<String, MicrosHistogram>,
     pub episodes: Vec<EpisodeRow>,
 }
 

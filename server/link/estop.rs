@@ -119,7 +119,7 @@ impl RobotLink for HaltedLink {
         self.inner.stop()
     }
 
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+    fn report(&self) -> super::LinkReport {
         self.inner.report()
     }
 

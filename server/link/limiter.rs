@@ -1,6 +1,7 @@
-//! The last safety gate before an arm: every joint-speed command is clamped to the joint speed
-//! limit, to a change per period within the acceleration limit, and so that no joint is driven
-//! past its position limit within one period. Non-finite commands become 0.
+//! The clamp on either side of a command's filter ([`super::CommandPipe`]): every joint-speed
+//! command is kept inside the joint speed limit, short of the position limits within the time it
+//! covers, and (the second time, against the command sent before it) within one
+//! acceleration-limited change. Non-finite commands become 0.
 
 use crate::robot::{JointLimits, JointVector};
 
@@ -22,22 +23,42 @@ impl CommandLimiter {
         }
     }
 
-    /// The command to send instead of `requested`, with the arm at `q`.
-    pub fn clamp(&mut self, requested: &JointVector, q: &JointVector) -> JointVector {
+    /// `requested` inside the speed limits and short of the position limits within `dt` s, with
+    /// the arm at `q`: the clamp before a filter, which needs no history.
+    pub fn bound(&self, requested: &JointVector, q: &JointVector, dt: f64) -> JointVector {
         let l = &self.limits;
-        let mut out = JointVector::zeros();
-        for i in 0..out.len() {
-            let mut v = if requested[i].is_finite() { requested[i] } else { 0.0 };
-            v = v.clamp(-l.velocity[i], l.velocity[i]);
-            // Do not cross a position limit within one period.
-            let room_up = ((l.upper[i] - q[i]) / self.period).max(0.0);
-            let room_down = ((l.lower[i] - q[i]) / self.period).min(0.0);
-            v = v.clamp(room_down, room_up);
-            let max_dv = l.acceleration[i] * self.period;
-            out[i] = v.clamp(self.last[i] - max_dv, self.last[i] + max_dv);
-        }
-        self.last = out;
-        out
+        JointVector::from_fn(|i, _| {
+            let v = if requested[i].is_finite() { requested[i] } else { 0.0 };
+            let v = v.clamp(-l.velocity[i], l.velocity[i]);
+            // Do not cross a position limit within `dt`.
+            let room_up = ((l.upper[i] - q[i]) / dt).max(0.0);
+            let room_down = ((l.lower[i] - q[i]) / dt).min(0.0);
+            v.clamp(room_down, room_up)
+        })
+    }
+
+    /// [`CommandLimiter::bound`] over `runs_for` s, then within one acceleration-limited change
+    /// over `since_last` s of `last`, the command sent before.
+    pub fn within_reach(
+        &self,
+        requested: &JointVector,
+        q: &JointVector,
+        last: &JointVector,
+        since_last: f64,
+        runs_for: f64,
+    ) -> JointVector {
+        let bounded = self.bound(requested, q, runs_for);
+        JointVector::from_fn(|i, _| {
+            let max_dv = self.limits.acceleration[i] * since_last;
+            bounded[i].clamp(last[i] - max_dv, last[i] + max_dv)
+        })
+    }
+
+    /// The command to send instead of `requested`, with the arm at `q`, one period after the last
+    /// command, to run for a period; remembered as the last.
+    pub fn clamp(&mut self, requested: &JointVector, q: &JointVector) -> JointVector {
+        self.last = self.within_reach(requested, q, &self.last, self.period, self.period);
+        self.last
     }
 
     /// Forgets the last command, as after the arm has come to rest.

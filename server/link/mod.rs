@@ -1,9 +1,12 @@
 //! The connection to an arm, simulated or real. A link knows nothing of the controller that
-//! drives it; it guarantees that every command it passes on is inside the joint speed and
-//! acceleration limits ([`CommandLimiter`]), and that [`RobotLink::stop`] brings the arm to rest.
+//! drives it; every command it passes on goes through the one [`CommandPipe`] (clamp → filter →
+//! clamp: inside the joint speed, acceleration and position limits whatever the filter does),
+//! and [`RobotLink::stop`] brings the arm to rest. [`LinkSpec::open`] is the one place a link is
+//! opened, with or without a filter.
 
 mod estop;
 mod limiter;
+mod pipe;
 #[cfg(feature = "ros2")]
 pub mod ros2;
 pub mod rtde;
@@ -11,14 +14,15 @@ mod sim;
 
 pub use estop::{EstopEpoch, EstopLatch, Halt, HaltedLink};
 pub use limiter::CommandLimiter;
-pub use sim::SimLink;
+pub use pipe::{CommandFilter, CommandPipe, FilterFigures, Window};
+pub use sim::{SUBSTEPS, SimLink};
 
 use std::sync::Arc;
 
 use crate::robot::{Arm, JointVector};
 use crate::scene::Scene;
 use crate::sim::ServoParams;
-use rtde::{RobotAddress, RtdeLink};
+use rtde::{PacketFigures, RobotAddress, RtdeLink};
 
 /// What a link drives: the arm (its limits bound every command), the servo model a simulated
 /// arm follows, the control period and where a simulated arm starts.
@@ -62,14 +66,24 @@ impl LinkSpec {
     }
 
     /// Opens the link to the arm of `setup`: the simulated arm at rest at home, or a connection
-    /// to the controller (which may take seconds, or fail with the reason).
-    pub fn open(&self, setup: &ArmSetup) -> Result<Box<dyn RobotLink>, LinkError> {
+    /// to the controller (which may take seconds, or fail with the reason). With a `filter` (the
+    /// safety shield), the tick's command is re-checked at the rate the arm is commanded: a
+    /// simulated arm's [`SUBSTEPS`] sub-steps, a real arm's every state. Once `halt` is set the
+    /// filter sends nothing of its own between ticks (the caller's [`HaltedLink`] stops the arm).
+    pub fn open(
+        &self,
+        setup: &ArmSetup,
+        filter: Option<Box<dyn CommandFilter>>,
+        halt: Option<&Halt>,
+    ) -> Result<Box<dyn RobotLink>, LinkError> {
         match self {
-            Self::Sim => Ok(Box::new(SimLink::at_home(setup))),
+            Self::Sim => Ok(Box::new(SimLink::for_setup(setup, filter))),
             Self::Rtde(address) => Ok(Box::new(RtdeLink::connect(
                 address,
                 setup.arm.limits().clone(),
                 setup.period,
+                filter,
+                halt.cloned(),
             )?)),
             #[cfg(feature = "ros2")]
             Self::Ros2(options) => Ok(Box::new(ros2::Ros2Link::connect(
@@ -77,8 +91,8 @@ impl LinkSpec {
                 setup.arm.joint_names(),
                 setup.arm.limits().clone(),
                 setup.period,
-                None,
-                None,
+                filter,
+                halt.cloned(),
             )?)),
         }
     }
@@ -122,6 +136,17 @@ pub struct Intervention {
     pub constraining: u64,
 }
 
+/// A link's own figures over an episode, each under its name in a summary's reports.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+pub struct LinkReport {
+    /// What the filter in the link (the safety shield) did.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shield: Option<FilterFigures>,
+    /// How a real arm's state stream kept up, with a filter re-checking every packet.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub packets: Option<PacketFigures>,
+}
+
 /// One arm, ticked by the episode loop every control period.
 pub trait RobotLink: Send {
     /// The latest state of the arm.
@@ -138,10 +163,9 @@ pub trait RobotLink: Send {
     /// Brings the arm to a controlled stop (decelerating within the acceleration limits).
     fn stop(&mut self) -> Result<(), LinkError>;
 
-    /// Figures of this link's own for the episode summary, under a key of its own (the
-    /// shield's under `"shield"`).
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
-        None
+    /// Figures of this link's own for the episode summary.
+    fn report(&self) -> LinkReport {
+        LinkReport::default()
     }
 
     /// What a filter in the link did during the last period; `None` without one.

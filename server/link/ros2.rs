@@ -3,7 +3,7 @@
 //! its joint speeds sent as `std_msgs/Float64MultiArray` on `/forward_velocity_controller/commands`
 //! (`ros2_control`'s forward command controller; reliable), both under the node's namespace.
 //!
-//! The same guarantees as the RTDE link: every command is clamped by [`CommandLimiter`] before
+//! The same guarantees as the RTDE link: every command passes the link's [`CommandPipe`] before
 //! it leaves; with a [`CommandFilter`] (the safety shield) the tick's command is re-checked at
 //! every joint-state message and sent again when the filtered command changes; a state stream
 //! silent for two periods is a lost connection; and [`RobotLink::stop`] brings the arm to rest
@@ -15,8 +15,7 @@ use std::time::{Duration, Instant};
 use ros2_client::qos::Durability;
 use ros2_client::{Context, Node, Publisher, QosProfile, Subscription};
 
-use super::rtde::CommandFilter;
-use super::{ArmState, CommandLimiter, Halt, Intervention, LinkError, RobotLink};
+use super::{ArmState, CommandFilter, CommandPipe, Halt, Intervention, LinkError, LinkReport, RobotLink, Window};
 use crate::robot::{JointLimits, JointVector};
 use crate::ros2::msgs::{Float64MultiArray, JointState};
 use crate::ros2::{Complaints, Ros2Options, published, publisher, subscription};
@@ -36,17 +35,13 @@ pub struct Ros2Link {
     commands: Publisher<Float64MultiArray>,
     /// Our joints' names, in our order; a state message may list them in any order.
     names: Vec<String>,
-    limiter: CommandLimiter,
-    filter: Option<Box<dyn CommandFilter>>,
+    pipe: CommandPipe,
     halt: Option<Halt>,
     period: Duration,
     opened: Instant,
     next_tick: Instant,
     latest: ArmState,
     received: Instant,
-    /// The tick's clamped command and the one last sent.
-    nominal: JointVector,
-    sent: JointVector,
     complaints: Complaints,
     _node: Node,
     _context: Context,
@@ -86,8 +81,7 @@ impl Ros2Link {
             states,
             commands,
             names: names.to_vec(),
-            limiter: CommandLimiter::new(limits, period),
-            filter,
+            pipe: CommandPipe::new(limits, period, filter),
             halt,
             period: Duration::from_secs_f64(period),
             opened: now,
@@ -98,8 +92,6 @@ impl Ros2Link {
                 qd: JointVector::zeros(),
             },
             received: now,
-            nominal: JointVector::zeros(),
-            sent: JointVector::zeros(),
             complaints: Complaints::default(),
             _node: node,
             _context: context,
@@ -192,9 +184,7 @@ impl Ros2Link {
                 data: u.iter().copied().collect(),
                 ..Float64MultiArray::default()
             })
-            .map_err(|e| LinkError::Disconnected(format!("cannot publish the joint speeds: {e}")))?;
-        self.sent = *u;
-        Ok(())
+            .map_err(|e| LinkError::Disconnected(format!("cannot publish the joint speeds: {e}")))
     }
 }
 
@@ -205,15 +195,9 @@ impl RobotLink for Ros2Link {
 
     fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
         let state = self.checked()?;
-        self.nominal = self.limiter.clamp(qd, &state.q);
-        let dt = self.period.as_secs_f64();
-        let u = match self.filter.as_mut() {
-            Some(filter) => {
-                filter.new_tick();
-                filter.filter(&state.q, &self.nominal, &self.sent, dt)
-            }
-            None => self.nominal,
-        };
+        let u = self
+            .pipe
+            .begin_tick(qd, &state.q, Window::every(self.period.as_secs_f64()));
         self.send(&u)?;
         Ok(u)
     }
@@ -222,20 +206,22 @@ impl RobotLink for Ros2Link {
         self.next_tick += self.period;
         let mut last_state = self.received;
         while Instant::now() < self.next_tick {
-            if self.poll_states() && self.filter.is_some() && !self.halt.as_ref().is_some_and(Halt::is_set) {
-                // The shield re-checks the tick's command against each new state.
+            if self.poll_states() && !self.halt.as_ref().is_some_and(Halt::is_set) {
+                // The shield (if any) re-checks the tick's command against each new state.
                 let dt = self
                     .received
                     .saturating_duration_since(last_state)
                     .as_secs_f64()
                     .max(1e-4);
                 last_state = self.received;
-                let (q, nominal, sent) = (self.latest.q, self.nominal, self.sent);
-                if let Some(filter) = self.filter.as_mut() {
-                    let u = filter.filter(&q, &nominal, &sent, dt);
-                    if (u - sent).amax() > RESEND_TOLERANCE {
-                        self.send(&u)?;
-                    }
+                let window = Window {
+                    since_last: dt,
+                    runs_for: self.period.as_secs_f64(),
+                    next_check: dt,
+                };
+                let q = self.latest.q;
+                if let Some(u) = self.pipe.recheck(&q, window, RESEND_TOLERANCE) {
+                    self.send(&u)?;
                 }
             }
             std::thread::sleep(POLL);
@@ -251,9 +237,10 @@ impl RobotLink for Ros2Link {
     fn stop(&mut self) -> Result<(), LinkError> {
         // Decreasing speeds, each within the acceleration limit of the last, until at rest.
         let started = Instant::now();
-        while self.sent.amax() > 0.0 {
+        let period = self.period.as_secs_f64();
+        while self.pipe.sent().amax() > 0.0 {
             let q = self.latest.q;
-            let u = self.limiter.clamp(&JointVector::zeros(), &q);
+            let u = self.pipe.brake(&q, period);
             self.send(&u)?;
             if started.elapsed() > Duration::from_secs(5) {
                 break;
@@ -261,22 +248,22 @@ impl RobotLink for Ros2Link {
             std::thread::sleep(self.period);
             self.poll_states();
         }
-        self.limiter.reset();
-        self.nominal = JointVector::zeros();
+        self.pipe.stop();
         Ok(())
     }
 
     fn intervention(&self) -> Option<Intervention> {
-        self.filter.as_ref()?.intervention()
+        self.pipe.intervention()
     }
 
     fn observe_scene(&mut self, now: &Scene) {
-        if let Some(filter) = self.filter.as_mut() {
-            filter.observe_scene(now);
-        }
+        self.pipe.observe_scene(now);
     }
 
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
-        self.filter.as_ref()?.report()
+    fn report(&self) -> LinkReport {
+        LinkReport {
+            shield: self.pipe.figures(),
+            packets: None,
+        }
     }
 }

@@ -18,7 +18,6 @@ use crate::episode::{Episode, Reached, RunningFigures, Tally};
 use crate::link::{Halt, HaltedLink, RobotLink};
 use crate::reference::guard::step_towards;
 use crate::robot::JointVector;
-use crate::shield;
 use crate::sync::lock;
 
 /// What one lane reached at the last tick (part of every tick frame): the step, the running
@@ -115,7 +114,7 @@ pub(super) fn spawn_lane(
             if halt.is_set() {
                 return;
             }
-            match shield::link::open(&spec, &setup.arm_setup(), shielded.then(|| setup.shield()), Some(&halt)) {
+            match setup.open_link(&spec, shielded, Some(&halt)) {
                 Ok(link) => {
                     let link = HaltedLink::new(link, halt.clone());
                     run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)

@@ -1,6 +1,7 @@
-//! The live driver: a console session. one reference source (a trace played back, or the live operator) and one
-//! or more lanes, each lane one controller driving its own simulated arm on its own control
-//! thread (DESIGN.md, "Real time"). A metronome thread ticks every control period: it decides
+//! The live driver: a console session. One reference source (a trace played back, or the live
+//! operator) and one or more lanes, each lane one controller driving its own arm (simulated in
+//! this process, or the one real arm the session is pointed at) on its own control thread
+//! (ARCHITECTURE.md, "Real time"). A metronome thread ticks every control period: it decides
 //! the reference p_d of the tick, hands it to every lane, and one period later publishes what
 //! the lanes reached as one JSON frame on a broadcast channel. Nothing a client does can delay
 //! a tick: frames are fire-and-forget, and a lane that is still busy simply misses the tick.

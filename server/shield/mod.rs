@@ -29,7 +29,7 @@
 //! the command the hardest braking the joints can do, still within every bound the link's limiter
 //! enforces; when even that fails the shield commands a stop — never u_nom.
 
-pub mod link;
+pub mod guard;
 pub mod qp;
 
 use std::sync::Arc;

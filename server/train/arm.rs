@@ -105,7 +105,7 @@ impl ArmEnvironment {
         let table_height = self.setup.scene.table.map_or(0.0, |t| t.height);
         crate::scene::random::random_scene(self.seed ^ SCENE_SALT, index as u64, table_height, kind, |scene| {
             let candidate = self.setup.with_scene(scene);
-            crate::eval::starts_clear(&candidate).then_some(candidate)
+            candidate.home_is_clear().then_some(candidate)
         })
         .unwrap_or_else(|| self.setup.clone())
     }

@@ -92,7 +92,8 @@ impl SimRobotProcess {
     /// The joint positions, read over RTDE.
     fn q(&self) -> JointVector {
         let s = setup();
-        let link = RtdeLink::connect(&self.address, s.arm.limits().clone(), s.period()).expect("RTDE connects");
+        let link =
+            RtdeLink::connect(&self.address, s.arm.limits().clone(), s.period(), None, None).expect("RTDE connects");
         shared_control::link::RobotLink::state(&link).q
     }
 }

@@ -11,9 +11,10 @@ use shared_control::control::{ControllerKind, Controllers};
 use shared_control::episode::{AxisRmse, Summary, TimingStats};
 use shared_control::eval::aggregate::{self, GroupStats};
 use shared_control::eval::results::{Output, Results};
-use shared_control::eval::stats::{LatencyHistogram, MeanStd, relative_change};
+use shared_control::eval::stats::{MeanStd, compute_figures, relative_change};
 use shared_control::eval::{self, Contender, EpisodeRow, Plan, Shard, TraceSource};
 use shared_control::reference::synth::{self, TraceSet};
+use shared_control::timing::MicrosHistogram;
 
 use crate::common::{setup, shared_control};
 
@@ -41,7 +42,8 @@ fn summary(j_n: f64, j_hat_n: f64, collisions: usize, min_distance: f64, rmse_x:
             p99: 1.0,
             max: 1.0,
         },
-        controller_report: serde_json::Map::new(),
+        controller_report: Default::default(),
+        link_report: Default::default(),
     }
 }
 
@@ -169,23 +171,25 @@ fn plan_with(controllers: Vec<ControllerKind>, sets: Vec<TraceSet>) -> Plan {
 #[test]
 fn latency_histogram_bounds_quantiles_and_merges_exactly() {
     let times: Vec<f64> = (1..=1000).map(|i| i as f64).collect();
-    let mut all = LatencyHistogram::default();
-    let (mut a, mut b) = (LatencyHistogram::default(), LatencyHistogram::default());
+    let mut all = MicrosHistogram::default();
+    let (mut a, mut b) = (MicrosHistogram::default(), MicrosHistogram::default());
     for (i, t) in times.iter().enumerate() {
         all.record(*t);
         if i % 3 == 0 { a.record(*t) } else { b.record(*t) }
     }
     all.record(f64::NAN);
-    assert_eq!(all.count, 1000);
+    assert_eq!(all.count(), 1000);
     assert!(close(all.mean_us(), 500.5));
-    assert_eq!(all.max_us, 1000.0);
+    assert_eq!(all.max_us(), 1000.0);
     let p99 = all.quantile_us(0.99);
-    assert!((990.0..=990.0 * 1.13).contains(&p99), "p99 bound {p99}");
+    assert!((990.0..=990.0 * 1.024).contains(&p99), "p99 bound {p99}");
     let p50 = all.quantile_us(0.5);
-    assert!((500.0..=500.0 * 1.13).contains(&p50), "p50 bound {p50}");
+    assert!((500.0..=500.0 * 1.024).contains(&p50), "p50 bound {p50}");
     a.merge(&b);
-    assert_eq!(a.buckets, all.buckets);
-    assert_eq!(a.count, all.count);
+    assert_eq!(a.count(), all.count());
+    for p in [0.01, 0.25, 0.5, 0.9, 0.99, 1.0] {
+        assert_eq!(a.quantile_us(p), all.quantile_us(p), "quantile {p} after the merge");
+    }
 }
 
 #[test]
@@ -216,10 +220,10 @@ fn without_timing(mut output: Output) -> Output {
     r.threads = 0;
     r.latency.clear();
     for g in &mut r.groups {
-        g.compute = LatencyHistogram::default().figures();
+        g.compute = compute_figures(&MicrosHistogram::default());
     }
     for c in &mut r.compute_by_controller {
-        c.figures = LatencyHistogram::default().figures();
+        c.figures = compute_figures(&MicrosHistogram::default());
     }
     for e in &mut r.episodes {
         if let Some(s) = &mut e.summary {
@@ -537,8 +541,8 @@ fn the_same_evaluation_gives_the_same_numbers_alone_and_on_a_loaded_machine() {
     assert_eq!(alone.results.episodes, shipped.results.episodes);
     for episode in &alone.results.episodes {
         let summary = episode.summary.as_ref().expect("summary");
-        if let Some(mpc) = summary.controller_report.get("mpc") {
-            assert_eq!(mpc["fallback_ticks"], 0, "{mpc}");
+        if let Some(mpc) = summary.controller_report.mpc {
+            assert_eq!(mpc.fallback_ticks, 0, "{mpc:?}");
         }
     }
 }

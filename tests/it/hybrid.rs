@@ -38,9 +38,11 @@ fn hybrid_of(s: &Setup, policy: Policy) -> Hybrid {
 }
 
 fn share(log: &EpisodeLog) -> f64 {
-    log.summary.controller_report["hybrid"]["handed_over_share"]
-        .as_f64()
+    log.summary
+        .controller_report
+        .hybrid
         .expect("the summary carries the hybrid's share")
+        .handed_over_share
 }
 
 #[test]

@@ -21,6 +21,7 @@ mod moving;
 mod mpc;
 mod naf;
 mod pendulum;
+mod pipe;
 mod protocol;
 // Recording tests need the cargo feature `record` (on by default).
 #[cfg(feature = "record")]

@@ -12,7 +12,6 @@ use shared_control::link::SimLink;
 use shared_control::reference::synth::{self, TraceSet};
 use shared_control::robot::JointVector;
 use shared_control::scene::{BoxObstacle, Obstacle, Scene};
-use shared_control::shield::link::{SUBSTEPS, ShieldedLink};
 
 use crate::common::{setup, through_box_trace};
 
@@ -271,10 +270,10 @@ fn the_mpc_with_prediction_and_the_shielded_baseline_keep_clear_of_crossing_boxe
         // leaves no way through (issue 26): what prediction guarantees is the box.
         assert_eq!(box_contacts, 0, "mpc touched a box in moving scene {ordinal}");
         let mut direct = controllers.build(ControllerKind::Direct);
-        let mut link = ShieldedLink::simulated(&s.arm_setup(), s.shield(), SUBSTEPS);
+        let mut link = s.simulated_link(true);
         let log = episode::run(&s, &trace, direct.as_mut(), &mut link, &mut |_| {}).expect("runs");
         assert_eq!(log.summary.collisions, 0, "direct+shield in moving scene {ordinal}");
-        crossings += usize::from(link.figures().modified_ticks > 0);
+        crossings += usize::from(log.summary.link_report.shield.is_some_and(|f| f.modified_ticks > 0));
     }
     assert!(crossings > 0, "the boxes came near enough for the shield to act");
 }
@@ -292,10 +291,10 @@ fn a_box_that_turns_back_does_not_catch_the_shielded_baseline() {
             .controllers(&Default::default())
             .expect("policies")
             .build(ControllerKind::Direct);
-        let mut link = ShieldedLink::simulated(&s.arm_setup(), s.shield(), SUBSTEPS);
+        let mut link = s.simulated_link(true);
         let log = episode::run(&s, &trace, direct.as_mut(), &mut link, &mut |_| {}).expect("runs");
         assert_eq!(log.summary.collisions, 0, "direct+shield in moving scene {ordinal}");
-        let figures = link.figures();
+        let figures = log.summary.link_report.shield.expect("shield figures");
         assert!(
             figures.modified_ticks > 0,
             "the box came near enough for the shield to act"

@@ -383,7 +383,7 @@ impl Controller for Checked {
         }
         u
     }
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+    fn report(&self) -> shared_control::control::ControllerReport {
         self.mpc.report()
     }
 }
@@ -416,12 +416,9 @@ fn mpc_avoids_the_box_where_direct_collides_and_keeps_its_margin_along_every_pla
         log.summary.returns.j_n,
         direct.summary.returns.j_n
     );
-    let report = &log.summary.controller_report["mpc"];
-    assert_eq!(
-        report["qp_iterations_mean"], 1.0,
-        "real-time iteration: one QP per tick"
-    );
-    assert_eq!(report["fallback_ticks"], 0);
+    let report = log.summary.controller_report.mpc.expect("mpc figures");
+    assert_eq!(report.qp_iterations_mean, 1.0, "real-time iteration: one QP per tick");
+    assert_eq!(report.fallback_ticks, 0);
 }
 
 #[test]
@@ -525,7 +522,7 @@ fn the_fine_cover_also_avoids_the_box() {
     .expect("cover loads");
     let log = simulate(&s, &mut mpc(&s), &through_box_trace());
     assert_eq!(log.summary.collisions, 0);
-    assert_eq!(log.summary.controller_report["mpc"]["relaxed_ticks"], 0);
+    assert_eq!(log.summary.controller_report.mpc.expect("mpc figures").relaxed_ticks, 0);
 }
 
 #[test]
@@ -569,11 +566,17 @@ fn the_closed_loop_is_the_same_with_either_solver() {
     assert!((a - b).abs() <= 0.005 * b.abs(), "J_hat_n {a} vs clarabel {b}");
     assert_eq!(stagewise.summary.collisions, 0);
     assert_eq!(reference.summary.collisions, 0);
-    for report in [&stagewise, &reference].map(|l| &l.summary.controller_report["mpc"]) {
-        assert_eq!(report["fallback_ticks"], 0, "{report}");
+    for report in [&stagewise, &reference].map(|l| l.summary.controller_report.mpc.expect("mpc figures")) {
+        assert_eq!(report.fallback_ticks, 0, "{report:?}");
     }
-    assert_eq!(stagewise.summary.controller_report["mpc"]["solver"], "stagewise");
-    assert_eq!(reference.summary.controller_report["mpc"]["solver"], "clarabel");
+    assert_eq!(
+        stagewise.summary.controller_report.mpc.map(|m| m.solver),
+        Some(QpSolver::Stagewise)
+    );
+    assert_eq!(
+        reference.summary.controller_report.mpc.map(|m| m.solver),
+        Some(QpSolver::Clarabel)
+    );
 }
 
 #[test]

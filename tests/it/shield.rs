@@ -5,10 +5,11 @@
 use nalgebra::Point3;
 use shared_control::config::Setup;
 use shared_control::episode;
+use shared_control::link::SUBSTEPS;
 use shared_control::link::SimLink;
 use shared_control::robot::JointVector;
 use shared_control::scene::{BoxObstacle, Scene};
-use shared_control::shield::link::{SUBSTEPS, ShieldedLink};
+use shared_control::shield::guard::Guard;
 use shared_control::shield::{Shield, ShieldParams, Verdict};
 
 use crate::common::{setup, shared_control, through_box_trace};
@@ -48,9 +49,13 @@ fn a_controller_driving_into_the_box_is_stopped_short_of_it() {
     )
     .expect("simulated");
     assert!(raw.summary.collisions > 0, "unshielded, direct hits the box");
-    let mut link = ShieldedLink::simulated(&s.arm_setup(), shield(&s, ShieldParams::default()), SUBSTEPS);
+    let mut link = SimLink::filtered(
+        &s.arm_setup(),
+        Box::new(Guard::new(shield(&s, ShieldParams::default()))),
+        SUBSTEPS,
+    );
     let shielded = episode::run(&s, &trace, &mut controller, &mut link, &mut |_| {}).expect("simulated");
-    let figures = link.figures();
+    let figures = shielded.summary.link_report.shield.clone().expect("shield figures");
     assert_eq!(
         shielded.summary.collisions, 0,
         "shielded, nothing is touched (closest {:?} m)",
@@ -258,30 +263,27 @@ fn over_rtde_the_shield_filters_every_state_packet_and_keeps_the_arm_out_of_the_
         script_port: robot.script.port(),
     });
     let trace = short_through_box();
-    let mut link = shared_control::shield::link::open(&spec, &s.arm_setup(), Some(s.shield()), None).expect("connects");
+    let mut link = s.open_link(&spec, true, None).expect("connects");
     let log = episode::run(&s, &trace, &mut s.plant().direct(), link.as_mut(), &mut |_| {}).expect("runs");
     assert_eq!(log.summary.collisions, 0, "closest {:?} m", log.summary.min_distance_m);
-    let shield = &log.summary.controller_report["shield"];
-    let packets = &shield["packets"];
-    assert_eq!(packets["frequency_hz"], 500.0, "{packets}");
-    let received = packets["packets"].as_u64().expect("a count");
+    let shield = log.summary.link_report.shield.as_ref().expect("shield figures");
+    let packets = log.summary.link_report.packets.as_ref().expect("packet figures");
+    assert_eq!(packets.frequency_hz, 500.0, "{packets:?}");
+    let received = packets.packets;
     let expected = (log.summary.duration_s * 500.0) as u64;
     assert!(
         received >= expected * 9 / 10,
         "{received} packets in {} s",
         log.summary.duration_s
     );
-    assert!(
-        packets["lines_sent"].as_u64().expect("a count") > 0,
-        "the shield corrected between ticks"
-    );
+    assert!(packets.lines_sent > 0, "the shield corrected between ticks");
     // Every packet while a tick's line runs, and every tick's own command.
-    let calls = shield["calls"].as_u64().expect("a count");
+    let calls = shield.calls as u64;
     assert!(
         calls >= expected * 9 / 10 && calls <= received + log.steps.len() as u64,
-        "{shield}"
+        "{shield:?}"
     );
-    assert_eq!(shield["stopped_substeps"], 0, "{shield}");
+    assert_eq!(shield.stopped_substeps, 0, "{shield:?}");
     link.stop().expect("stops");
     std::thread::sleep(std::time::Duration::from_millis(300));
     let q = robot.q();
@@ -319,7 +321,7 @@ fn run_on_a_robot_is_shielded_by_default() {
     };
     let shielded = run(&[]);
     assert_eq!(shielded["collisions"], 0, "{shielded}");
-    assert!(shielded["shield"]["packets"]["packets"].as_u64().expect("a count") > 0);
+    assert!(shielded["packets"]["packets"].as_u64().expect("a count") > 0);
     let raw = run(&["--shield", "off"]);
     assert!(raw.get("shield").is_none(), "{raw}");
 }
@@ -357,7 +359,7 @@ fn a_shielded_contender_runs_beside_the_raw_one_and_keeps_clear() {
             .filter(|row| row.controller == contender)
             .map(|row| {
                 let summary = row.summary.as_ref().expect("the episode ran");
-                (summary.collisions, summary.controller_report.contains_key("shield"))
+                (summary.collisions, summary.link_report.shield.is_some())
             })
             .collect()
     };
@@ -433,6 +435,10 @@ async fn live_lanes_run_under_the_shield_and_trace_lanes_do_not() {
             (shielded["shielded"].as_bool(), raw["shielded"].as_bool()),
             (Some(true), Some(false))
         );
+        if shielded["held"] == true {
+            // The operator's heartbeat lapsed under load: a held lane steps nothing to filter.
+            continue;
+        }
         assert!(
             raw["intervention"].is_null() && raw["shield_spheres"] == serde_json::json!([]),
             "{raw}"
@@ -440,7 +446,7 @@ async fn live_lanes_run_under_the_shield_and_trace_lanes_do_not() {
         assert_eq!(shielded["collision"], false, "{shielded}");
         let modified = shielded["intervention"]["modified"]
             .as_u64()
-            .expect("the shield's figures");
+            .unwrap_or_else(|| panic!("the shield's figures: {shielded}"));
         let spheres = shielded["shield_spheres"].as_array().expect("spheres").clone();
         if modified > 0 && !spheres.is_empty() {
             acted = Some((shielded.clone(), spheres));
@@ -683,14 +689,14 @@ fn the_policy_runs_the_figure_eight_past_an_obstacle_it_never_saw_without_touchi
     .expect("simulated");
     assert!(raw.summary.collisions > 0, "raw, the policy runs into the post");
     let mut drl = controllers.build(shared_control::control::ControllerKind::Drl);
-    let mut link = ShieldedLink::simulated(&s.arm_setup(), s.shield(), SUBSTEPS);
+    let mut link = s.simulated_link(true);
     let shielded = episode::run(&s, &trace, drl.as_mut(), &mut link, &mut |_| {}).expect("simulated");
     assert_eq!(
         shielded.summary.collisions, 0,
         "shielded: {} collision steps raw, none now (closest {:?} m)",
         raw.summary.collisions, shielded.summary.min_distance_m
     );
-    let figures = link.figures();
+    let figures = shielded.summary.link_report.shield.expect("shield figures");
     assert_eq!(figures.stopped_substeps, 0, "{figures:?}");
     assert!(figures.min_h_m.is_some_and(|h| h > 0.0), "{figures:?}");
 }

@@ -201,7 +201,8 @@ fn rtde_link(robot: &SimRobot) -> shared_control::link::rtde::RtdeLink {
         rtde_port: robot.rtde.port(),
         script_port: robot.script.port(),
     };
-    shared_control::link::rtde::RtdeLink::connect(&address, s.arm.limits().clone(), s.period()).expect("connects")
+    shared_control::link::rtde::RtdeLink::connect(&address, s.arm.limits().clone(), s.period(), None, None)
+        .expect("connects")
 }
 
 #[test]

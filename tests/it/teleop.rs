@@ -14,10 +14,8 @@ use shared_control::control::ControllerKind;
 use shared_control::control::mpc::constraints::{Keepout, MpcObstacle, SphereConstraint, constraints_for};
 use shared_control::episode::{self, Summary};
 use shared_control::eval::{Scenes, TraceId};
-use shared_control::link::LinkSpec;
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
-use shared_control::shield;
 
 use crate::api::{next, send_json, start_server, websocket};
 use crate::common::{setup, through_box_trace};
@@ -26,8 +24,8 @@ use crate::common::{setup, through_box_trace};
 fn shielded(s: &Setup, kind: ControllerKind, trace: &Trace) -> Summary {
     let s = s.with_profile(Profile::Teleop);
     let mut controller = s.controllers(&Default::default()).expect("policies").build(kind);
-    let mut link = shield::link::open(&LinkSpec::Sim, &s.arm_setup(), Some(s.shield()), None).expect("sim");
-    episode::run(&s, trace, controller.as_mut(), link.as_mut(), &mut |_| {})
+    let mut link = s.simulated_link(true);
+    episode::run(&s, trace, controller.as_mut(), &mut link, &mut |_| {})
         .expect("episode")
         .summary
 }

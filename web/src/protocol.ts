@@ -1,5 +1,6 @@
 // The console's wire formats: the websocket frames and the REST bodies (see the README's
-// protocol section; the server side is server/api/).
+// protocol section; the server side is server/live/wire.rs for the frames and server/api/ for
+// the REST bodies and the websocket's messages).
 
 export type Vec3 = [number, number, number];
 

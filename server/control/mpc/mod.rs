@@ -40,7 +40,7 @@ pub use self::constraints::MpcObstacle;
 use self::constraints::{SphereConstraint, constraints_for};
 use self::predict::{PredictorKind, ReferencePredictor};
 use self::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
-use super::{Controller, Observation, RewardParams};
+use super::{Controller, ControllerReport, Observation, RewardParams};
 use crate::checks::{OutOfRange, count, positive, within};
 use crate::robot::{Arm, ArmPose, JointVector, SphereCover};
 use crate::scene::Scene;
@@ -204,7 +204,7 @@ pub(crate) mod constraint_selection {
 }
 
 /// Counters of one episode, for the run summary.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct MpcStats {
     /// QPs solved per tick, on average (1 for the real-time iteration).
     pub qp_iterations_mean: f64,
@@ -537,7 +537,10 @@ impl Controller for Mpc {
         command
     }
 
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
-        serde_json::to_value(self.stats()).ok().map(|v| ("mpc", v))
+    fn report(&self) -> ControllerReport {
+        ControllerReport {
+            mpc: Some(self.stats()),
+            ..ControllerReport::default()
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! Training checkpoints as bytes: everything needed to continue a run exactly where it stopped
 //! (the networks with their parameter ids, Adam's state, the replay buffer, the random
 //! generators' positions and the episode count). Tensors are encoded as safetensors, the rest is
-//! the typed [`super::trainer::TrainerState`]; `train::checkpoint` puts them in files.
+//! the typed [`super::trainer::TrainerState`]; `train::files` puts them in files.
 
 use std::collections::HashMap;
 

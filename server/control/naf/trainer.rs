@@ -40,7 +40,7 @@ pub struct TrainerState {
 }
 
 /// Everything needed to continue a training run exactly where it stopped, as the contents of
-/// the checkpoint's parts (`train::checkpoint` keeps them as files in a directory).
+/// the checkpoint's parts (`train::files` keeps them as files in a directory).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrainerCheckpoint {
     pub state: TrainerState,

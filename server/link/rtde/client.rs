@@ -6,12 +6,13 @@
 //! on the controller, and its `t` argument is a dead-man's switch — each line runs for at most
 //! two control periods, so if commands stop (this process dies, the network drops) the arm
 //! decelerates by itself. The cost is that the controller compiles each line (a few ms), which is
-//! well inside a 50 ms period. Every command is clamped by [`CommandLimiter`] before it leaves.
+//! well inside a 50 ms period. Every command passes the link's [`CommandPipe`] before it leaves.
 //!
 //! With a [`CommandFilter`] (the safety shield), the tick's command is re-checked against every
 //! state packet as it arrives (125 Hz on a CB3, 500 Hz on an e-Series), and a new line goes out
 //! whenever the filtered command changes; such a line runs only until the tick's own line would
-//! have lapsed, so the dead-man's switch is unchanged.
+//! have lapsed, so the dead-man's switch is unchanged. Each line is clamped for as long as it may
+//! run: a tick's for its two periods, a re-checked one until the tick's would have lapsed.
 
 use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream, ToSocketAddrs};
@@ -20,7 +21,7 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use super::codec::{self, Direction, Package, Recipe, Value};
-use crate::link::{ArmState, CommandLimiter, Halt, Intervention, LinkError, RobotLink};
+use crate::link::{ArmState, CommandFilter, CommandPipe, Halt, Intervention, LinkError, LinkReport, RobotLink, Window};
 use crate::robot::{JointLimits, JointVector};
 use crate::scene::Scene;
 use crate::sync::lock;
@@ -75,32 +76,12 @@ impl RobotAddress {
     }
 }
 
-/// Re-checks the command at every state packet of the arm: what the safety shield does on a
-/// real arm. (The shield lives above the link layer; this is the hook it fills.)
-pub trait CommandFilter: Send {
-    /// The command to send with the arm at `q`: `nominal` is the tick's clamped command,
-    /// `last` the one sent last, `dt` the time to the next state packet (s).
-    fn filter(&mut self, q: &JointVector, nominal: &JointVector, last: &JointVector, dt: f64) -> JointVector;
-
-    /// A new control period begins (its command is about to be filtered).
-    fn new_tick(&mut self) {}
-
-    /// The filter's figures for the episode summary, under its key.
-    fn report(&self) -> Option<(&'static str, serde_json::Value)>;
-
-    /// What it did since the current period began.
-    fn intervention(&self) -> Option<Intervention>;
-
-    /// The obstacles where they are as the period begins (see [`RobotLink::observe_scene`]).
-    fn observe_scene(&mut self, _now: &Scene) {}
-}
-
 /// A filtered command that differs from the last line by less than this (rad/s, any joint) is
 /// not sent again: a real controller compiles every line.
 const RESEND_TOLERANCE: f64 = 1e-4;
 
 /// How the state stream kept up, with a filter: every packet was filtered as it arrived.
-#[derive(Debug, Clone, Default, serde::Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PacketFigures {
     /// State packets received, and the stream's rate (Hz).
     pub packets: u64,
@@ -121,12 +102,10 @@ pub struct PacketFigures {
 /// What the tick's command and the filter share between the control thread and the reader.
 struct Commanding {
     script: TcpStream,
-    filter: Option<Box<dyn CommandFilter>>,
+    pipe: CommandPipe,
     /// Once set (an E-STOP, the session retired), the filter sends nothing more: the lane
     /// stops the arm at its next tick, and no line may go out in between.
     halt: Option<Halt>,
-    nominal: JointVector,
-    sent: JointVector,
     /// When the tick's line lapses; `None` once stopped (the filter sends nothing then).
     lapses: Option<Instant>,
     acceleration: f64,
@@ -141,9 +120,7 @@ impl Commanding {
         let line = format!("speedj([{}], {:.3}, {t:.4})\n", v.join(","), self.acceleration);
         self.script
             .write_all(line.as_bytes())
-            .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))?;
-        self.sent = *u;
-        Ok(())
+            .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))
     }
 
     /// A state packet at controller time `timestamp`: count it, and re-filter the tick's
@@ -172,15 +149,20 @@ impl Commanding {
             self.lapses = None;
             return Ok(());
         }
-        let (Some(lapses), Some(filter)) = (self.lapses, self.filter.as_mut()) else {
+        let Some(lapses) = self.lapses else {
             return Ok(());
         };
         let remaining = lapses.saturating_duration_since(now).as_secs_f64();
         if remaining <= 0.0 {
             return Ok(());
         }
-        let u = filter.filter(q, &self.nominal, &self.sent, 1.0 / self.packets.frequency_hz);
-        if (u - self.sent).amax() > RESEND_TOLERANCE {
+        let packet = 1.0 / self.packets.frequency_hz;
+        let window = Window {
+            since_last: packet,
+            runs_for: remaining,
+            next_check: packet,
+        };
+        if let Some(u) = self.pipe.recheck(q, window, RESEND_TOLERANCE) {
             self.send(&u, remaining)?;
             self.packets.lines_sent += 1;
         }
@@ -193,7 +175,6 @@ pub struct RtdeLink {
     commanding: Arc<Mutex<Commanding>>,
     latest: Arc<Mutex<Latest>>,
     running: Arc<AtomicBool>,
-    limiter: CommandLimiter,
     period: Duration,
     next_tick: Instant,
     started: Instant,
@@ -230,14 +211,9 @@ fn receive(stream: &mut TcpStream, buffer: &mut Vec<u8>) -> Result<Package, Link
 
 impl RtdeLink {
     /// Connects to the controller at `address`, negotiates protocol 2 and starts the state
-    /// stream. Commands are sent every `period` s.
-    pub fn connect(address: &RobotAddress, limits: JointLimits, period: f64) -> Result<Self, LinkError> {
-        Self::connect_filtered(address, limits, period, None, None)
-    }
-
-    /// [`RtdeLink::connect`], with `filter` re-checking the command at every state packet
-    /// until `halt` (if any) is set.
-    pub fn connect_filtered(
+    /// stream. Commands are sent every `period` s, through a pipe with `filter` re-checking the
+    /// command at every state packet until `halt` (if any) is set.
+    pub fn connect(
         address: &RobotAddress,
         limits: JointLimits,
         period: f64,
@@ -309,12 +285,10 @@ impl RtdeLink {
         let running = Arc::new(AtomicBool::new(true));
         let commanding = Arc::new(Mutex::new(Commanding {
             script,
-            filter,
-            halt,
-            nominal: JointVector::zeros(),
-            sent: JointVector::zeros(),
-            lapses: None,
             acceleration: limits.acceleration.max(),
+            pipe: CommandPipe::new(limits, period, filter),
+            halt,
+            lapses: None,
             packets: PacketFigures {
                 frequency_hz: frequency,
                 ..PacketFigures::default()
@@ -331,13 +305,11 @@ impl RtdeLink {
             };
             std::thread::spawn(move || read_states(rtde, buffer, stream, running));
         }
-        let period_s = period;
         let period = Duration::from_secs_f64(period);
         let link = Self {
             commanding,
             latest,
             running,
-            limiter: CommandLimiter::new(limits, period_s),
             period,
             next_tick: Instant::now(),
             started: Instant::now(),
@@ -458,22 +430,19 @@ impl RobotLink for RtdeLink {
         })
     }
 
-    /// Clamps the command, filters it against the latest state (with a filter) and sends it
-    /// as a line that runs for two periods unless the next tick's replaces it.
+    /// Passes the command through the pipe against the latest state and sends it as a line
+    /// that runs for two periods unless the next tick's replaces it.
     fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
         let state = self.checked()?;
-        let nominal = self.limiter.clamp(qd, &state.q);
-        let hold = 2.0 * self.period.as_secs_f64();
+        let period = self.period.as_secs_f64();
+        let hold = 2.0 * period;
         let mut c = lock(&self.commanding);
-        c.nominal = nominal;
-        let (last, frequency) = (c.sent, c.packets.frequency_hz);
-        let u = match c.filter.as_mut() {
-            Some(filter) => {
-                filter.new_tick();
-                filter.filter(&state.q, &nominal, &last, 1.0 / frequency)
-            }
-            None => nominal,
+        let window = Window {
+            since_last: period,
+            runs_for: hold,
+            next_check: 1.0 / c.packets.frequency_hz,
         };
+        let u = c.pipe.begin_tick(qd, &state.q, window);
         c.send(&u, hold)?;
         c.lapses = Some(Instant::now() + Duration::from_secs_f64(hold));
         Ok(u)
@@ -491,35 +460,31 @@ impl RobotLink for RtdeLink {
     }
 
     fn stop(&mut self) -> Result<(), LinkError> {
-        self.limiter.reset();
         let mut c = lock(&self.commanding);
         let a = c.acceleration;
         c.lapses = None;
-        c.nominal = JointVector::zeros();
-        c.sent = JointVector::zeros();
+        c.pipe.stop();
         c.script
             .write_all(format!("stopj({a:.3})\n").as_bytes())
             .map_err(|e| LinkError::Disconnected(format!("script port: {e}")))
     }
 
     fn intervention(&self) -> Option<Intervention> {
-        lock(&self.commanding).filter.as_ref()?.intervention()
+        lock(&self.commanding).pipe.intervention()
     }
 
     fn observe_scene(&mut self, now: &Scene) {
-        if let Some(filter) = lock(&self.commanding).filter.as_mut() {
-            filter.observe_scene(now);
-        }
+        lock(&self.commanding).pipe.observe_scene(now);
     }
 
-    /// The filter's figures, with how the state stream kept up under `packets`.
-    fn report(&self) -> Option<(&'static str, serde_json::Value)> {
+    /// The filter's figures, with how the state stream kept up.
+    fn report(&self) -> LinkReport {
         let c = lock(&self.commanding);
-        let (key, mut value) = c.filter.as_ref()?.report()?;
-        if let (Some(object), Ok(packets)) = (value.as_object_mut(), serde_json::to_value(&c.packets)) {
-            object.insert("packets".to_owned(), packets);
+        let shield = c.pipe.figures();
+        LinkReport {
+            packets: shield.is_some().then(|| c.packets.clone()),
+            shield,
         }
-        Some((key, value))
     }
 }
 

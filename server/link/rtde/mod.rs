@@ -7,5 +7,5 @@ pub mod codec;
 pub mod fields;
 pub mod sim_robot;
 
-pub use client::{CommandFilter, PacketFigures, RobotAddress, RtdeLink};
+pub use client::{PacketFigures, RobotAddress, RtdeLink};
 pub use codec::{CodecError, DataType, Direction, MessageLevel, Package, PackageType, Recipe, Value, decode};
