@@ -7,10 +7,10 @@ use std::path::{Path, PathBuf};
 use nalgebra::{Point3, Vector3};
 use serde::Serialize;
 
-use super::traces::UploadError;
 use crate::config::Setup;
 use crate::control::{ControllerKind, Rgb};
 use crate::live::HEARTBEAT_TIMEOUT;
+use crate::live::traces::UploadError;
 use crate::record::store::RecordingEntry;
 use crate::reference::Trace;
 use crate::robot::JointVector;
@@ -51,6 +51,10 @@ pub struct ControllerInfo {
     pub description: &'static str,
     /// Its colour (`#rrggbb`), the same in every view.
     pub colour: Rgb,
+    /// Its ticks carry a learned policy's out-of-distribution score.
+    pub watched: bool,
+    /// It hands over between a policy and the MPC.
+    pub hands_over: bool,
 }
 
 impl ControllerInfo {
@@ -63,6 +67,8 @@ impl ControllerInfo {
                 label: k.label(),
                 description: k.description(),
                 colour: k.colour(),
+                watched: k.watched(),
+                hands_over: k.hands_over(),
             })
             .collect()
     }

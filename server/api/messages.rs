@@ -10,17 +10,15 @@ use serde::Deserialize;
 pub enum ClientMessage {
     /// The live reference p_d (m, robot base frame); also counts as a heartbeat.
     Target { p: [f64; 3] },
-    /// "The operator is here": a live session holds its arms 0.5 s after the last one.
-    Heartbeat,
+    /// "The operator is here": a live session holds its arms 0.5 s after the last one. (The
+    /// variants without fields are written `{}`: serde would let a unit variant of an
+    /// internally tagged enum pass unknown fields.)
+    Heartbeat {},
     /// Stop every arm now.
-    Estop,
-    /// Session control: `{"type": "session", "command": "play" | "pause" | "stop" | "seek" |
-    /// "speed", "t": …, "speed": …}`.
-    Session {
-        command: String,
-        t: Option<f64>,
-        speed: Option<f64>,
-    },
+    Estop {},
+    /// Session control: `{"type": "session", "command": "play" | "pause" | "stop"}`,
+    /// `{"type": "session", "command": "seek", "t": …}`, `{… "command": "speed", "speed": …}`.
+    Session(SessionRequest),
     /// Take control: `{"type": "claim", "token": …, "name": …}` (the token may be left out when
     /// none is required; the name is what others see, `client N` without one).
     Claim {
@@ -28,7 +26,7 @@ pub enum ClientMessage {
         name: Option<String>,
     },
     /// Give control up.
-    Release,
+    Release {},
     /// Drag a box of the scene while a session runs: `{"type": "move_box", "name": …, "center":
     /// [x, y, z]}`. Every lane sees it there from its next tick, moving at the drag's velocity;
     /// the session goes on. `done` (the drag let go) also keeps it there for the next session.
@@ -38,6 +36,23 @@ pub enum ClientMessage {
         center: [f64; 3],
         #[serde(default)]
         done: bool,
+    },
+}
+
+/// A playback command as a client sends it: the command and exactly the fields it needs.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(tag = "command", rename_all = "lowercase", deny_unknown_fields)]
+pub enum SessionRequest {
+    Play {},
+    Pause {},
+    Stop {},
+    /// To `t` seconds into the trace.
+    Seek {
+        t: f64,
+    },
+    /// Playback at `speed` × real time.
+    Speed {
+        speed: f64,
     },
 }
 

@@ -14,13 +14,13 @@ use tokio::io::AsyncReadExt;
 
 use super::authority::AuthorityError;
 use super::bodies::{ControllerInfo, ErrorBody, ModelBody, RecordingList, TracePath, UploadErrorBody};
-use super::traces::UploadError;
 use super::{ApiError, Console};
+use crate::live::station::StationError;
+use crate::live::traces::UploadError;
 use crate::live::{SessionCommand, SessionError, SessionSpec};
 use crate::record::store::StoreError;
 use crate::reference::{Trace, TraceFormat};
 use crate::scene::Scene;
-use crate::sync::{read, write};
 
 fn error(status: StatusCode, message: impl Into<String>) -> Response {
     (status, Json(ErrorBody::new(message))).into_response()
@@ -29,10 +29,10 @@ fn error(status: StatusCode, message: impl Into<String>) -> Response {
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         let status = match &self {
-            ApiError::Session(SessionError::Stopped) => StatusCode::CONFLICT,
-            ApiError::Session(SessionError::Threads(_)) => StatusCode::SERVICE_UNAVAILABLE,
-            ApiError::Session(_) => StatusCode::BAD_REQUEST,
-            ApiError::UnknownTrace(_) | ApiError::UnknownSession(_) => StatusCode::NOT_FOUND,
+            ApiError::Station(StationError::Session(SessionError::Stopped)) => StatusCode::CONFLICT,
+            ApiError::Station(StationError::Session(SessionError::Threads(_))) => StatusCode::SERVICE_UNAVAILABLE,
+            ApiError::Station(StationError::Session(_)) => StatusCode::BAD_REQUEST,
+            ApiError::Station(StationError::UnknownTrace(_) | StationError::UnknownSession(_)) => StatusCode::NOT_FOUND,
             ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
         };
         error(status, self.to_string())
@@ -46,18 +46,18 @@ pub async fn controllers() -> Response {
 /// What the browser needs to draw the scene and the MPC's model: the sphere cover (per link,
 /// in the link's frame), each box's ellipsoid, the period and the home configuration.
 pub async fn model(State(console): State<Arc<Console>>) -> Response {
-    Json(ModelBody::of(&read(&console.setup))).into_response()
+    Json(ModelBody::of(&console.station().setup())).into_response()
 }
 
 pub async fn get_scene(State(console): State<Arc<Console>>) -> Response {
-    Json((*read(&console.setup).scene).clone()).into_response()
+    Json(console.station().scene()).into_response()
 }
 
 /// Replaces the scene (JSON, the fields of `urdf/scene.toml`) and restarts the running session
 /// in it, from home — unless that session is stopped or e-stopped: it stays stopped, and the
 /// scene is the next session's (a scene change never undoes an E-STOP).
 pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Response {
-    let epoch = console.estop_epoch();
+    let epoch = console.station().estop_epoch();
     let Ok(text) = std::str::from_utf8(&body) else {
         return error(StatusCode::BAD_REQUEST, "the scene must be UTF-8 JSON");
     };
@@ -66,31 +66,31 @@ pub async fn put_scene(State(console): State<Arc<Console>>, body: Bytes) -> Resp
         Ok(_) => return error(StatusCode::BAD_REQUEST, "the scene must be a JSON object"),
         Err(e) => return error(StatusCode::BAD_REQUEST, e.to_string()),
     };
-    let restart = tokio::task::spawn_blocking(move || console.replace_scene(scene, epoch)).await;
+    let restart = tokio::task::spawn_blocking(move || console.station().replace_scene(scene, epoch)).await;
     match restart {
         Ok(Ok(scene)) => Json(scene).into_response(),
-        Ok(Err(e)) => e.into_response(),
+        Ok(Err(e)) => ApiError::from(e).into_response(),
         Err(_) => ApiError::Internal.into_response(),
     }
 }
 
 pub async fn list_traces(State(console): State<Arc<Console>>) -> Response {
-    Json(read(&console.traces).list()).into_response()
+    Json(console.station().traces()).into_response()
 }
 
 /// A trace's samples at 10 Hz (for drawing its path).
 pub async fn get_trace(State(console): State<Arc<Console>>, Path(id): Path<String>) -> Response {
-    let Some(trace) = read(&console.traces).get(&id) else {
-        return ApiError::UnknownTrace(id).into_response();
+    let Some(trace) = console.station().trace(&id) else {
+        return ApiError::from(StationError::UnknownTrace(id)).into_response();
     };
     Json(TracePath::of(id, &trace)).into_response()
 }
 
 pub async fn delete_trace(State(console): State<Arc<Console>>, Path(id): Path<String>) -> Response {
-    if write(&console.traces).remove(&id) {
+    if console.station().remove_trace(&id) {
         StatusCode::NO_CONTENT.into_response()
     } else {
-        ApiError::UnknownTrace(id).into_response()
+        ApiError::from(StationError::UnknownTrace(id)).into_response()
     }
 }
 
@@ -149,7 +149,7 @@ pub async fn upload_trace(State(console): State<Arc<Console>>, request: Request)
         TraceFormat::sniff(&bytes)
     };
     match Trace::parse(&bytes, format, &name) {
-        Ok(trace) => match write(&console.traces).insert(trace) {
+        Ok(trace) => match console.station().add_trace(trace) {
             Ok(info) => (StatusCode::CREATED, Json(info)).into_response(),
             Err(full) => error(
                 StatusCode::INSUFFICIENT_STORAGE,
@@ -166,16 +166,16 @@ pub async fn upload_trace(State(console): State<Arc<Console>>, request: Request)
 }
 
 pub async fn get_session(State(console): State<Arc<Console>>) -> Response {
-    match console.with_session(0, |s| Ok(s.status())) {
+    match console.station().with_session(0, |s| Ok(s.status())) {
         Ok(status) => Json(status).into_response(),
-        Err(e) => e.into_response(),
+        Err(e) => ApiError::from(e).into_response(),
     }
 }
 
 pub async fn get_session_by_id(State(console): State<Arc<Console>>, Path(id): Path<u64>) -> Response {
-    match console.with_session(id, |s| Ok(s.status())) {
+    match console.station().with_session(id, |s| Ok(s.status())) {
         Ok(status) => Json(status).into_response(),
-        Err(e) => e.into_response(),
+        Err(e) => ApiError::from(e).into_response(),
     }
 }
 
@@ -186,17 +186,17 @@ pub async fn create_session(State(console): State<Arc<Console>>, body: Bytes) ->
         Ok(spec) => spec,
         Err(e) => return error(StatusCode::BAD_REQUEST, format!("bad session request: {e}")),
     };
-    match tokio::task::spawn_blocking(move || console.start_session(spec)).await {
+    match tokio::task::spawn_blocking(move || console.station().start_session(spec)).await {
         Ok(Ok(status)) => (StatusCode::CREATED, Json(status)).into_response(),
-        Ok(Err(e)) => e.into_response(),
+        Ok(Err(e)) => ApiError::from(e).into_response(),
         Err(_) => ApiError::Internal.into_response(),
     }
 }
 
 pub async fn stop_session(State(console): State<Arc<Console>>, Path(id): Path<u64>) -> Response {
-    match console.with_session(id, |s| Ok(s.stop())) {
+    match console.station().with_session(id, |s| Ok(s.stop())) {
         Ok(status) => Json(status).into_response(),
-        Err(e) => e.into_response(),
+        Err(e) => ApiError::from(e).into_response(),
     }
 }
 
@@ -224,18 +224,18 @@ pub async fn session_action(
     };
     let result = SessionCommand::parse(&action, body.t, body.speed)
         .map_err(SessionError::from)
-        .map_err(ApiError::from)
-        .and_then(|command| console.with_session(id, |s| s.command(command)));
+        .map_err(StationError::from)
+        .and_then(|command| console.station().with_session(id, |s| s.command(command)));
     match result {
         Ok(status) => Json(status).into_response(),
-        Err(e) => e.into_response(),
+        Err(e) => ApiError::from(e).into_response(),
     }
 }
 
 /// The session recordings, newest first, each with its download URL and the command that opens
 /// it in the Rerun viewer (the viewer reads a running session's file up to its last flush).
 pub async fn list_recordings(State(console): State<Arc<Console>>) -> Response {
-    let Some(store) = console.recordings() else {
+    let Some(store) = console.station().recordings() else {
         return Json(RecordingList::disabled()).into_response();
     };
     let store = store.clone();
@@ -248,7 +248,7 @@ pub async fn list_recordings(State(console): State<Arc<Console>>) -> Response {
 
 /// One recording's file, as a download.
 pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path<String>) -> Response {
-    let Some(store) = console.recordings() else {
+    let Some(store) = console.station().recordings() else {
         return error(StatusCode::NOT_FOUND, "this server does not record sessions");
     };
     let (store, wanted) = (store.clone(), name.clone());
@@ -287,7 +287,7 @@ pub const MAX_REQUEST_BYTES: usize = 64 * 1024;
 /// `POST /api/estop`: the E-STOP for clients without a websocket (a script, a foot pedal).
 /// Open to everyone, like the websocket's: stopping is always safe.
 pub async fn estop(State(console): State<Arc<Console>>) -> Response {
-    Json(console.estop()).into_response()
+    Json(console.station().estop()).into_response()
 }
 
 /// Refuses requests from other sites and under unknown host names ([`super::site`]).

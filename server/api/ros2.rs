@@ -192,7 +192,7 @@ impl ConsoleBridge {
     pub fn start(console: Arc<Console>, options: &Ros2Options) -> Result<Self, Ros2Error> {
         let (context, mut node) = options.node()?;
         // With the arm on the graph (`--robot ros2`) its driver publishes `/joint_states`.
-        let ours = !matches!(console.robot(), crate::link::LinkSpec::Ros2(_));
+        let ours = !console.station().drives_over_ros2();
         let topics = Topics {
             arm: ArmTopics::create(&mut node, options, ours)?,
             status: publisher(
@@ -213,7 +213,7 @@ impl ConsoleBridge {
         let holder = format!("ROS 2 {}", options.topic("shared_control/target")?);
         let stop = Arc::new(AtomicBool::new(false));
         let bridge = Bridge {
-            ticks: console.watch_ticks(),
+            ticks: console.station().watch_ticks(),
             console,
             topics,
             lease: None,
@@ -304,13 +304,13 @@ impl Bridge {
                 }
             }
         }
-        if let Err(message) = self.console.set_live_target(p, TARGET_TIMEOUT, now) {
+        if let Err(message) = self.console.station().set_live_target(p, TARGET_TIMEOUT, now) {
             self.complaints.warn("target", now, || message);
         }
     }
 
     fn publish(&mut self, tick: &LiveTick, now: Instant) {
-        let setup = self.console.setup();
+        let setup = self.console.station().setup();
         let Some(lane) = tick.lanes.first() else {
             return;
         };

@@ -20,10 +20,9 @@ use tokio::sync::broadcast::error::RecvError;
 use super::Console;
 use super::authority::{Access, AuthorityError};
 use super::listener::ConnectionSlot;
-use super::messages::ClientMessage;
+use super::messages::{ClientMessage, SessionRequest};
 use crate::live::wire::{Role, ServerMessage};
 use crate::live::{HEARTBEAT_TIMEOUT, SessionCommand};
-use crate::sync::lock;
 
 /// Largest client message accepted (bytes).
 const MAX_MESSAGE_BYTES: usize = 16 * 1024;
@@ -128,7 +127,7 @@ fn error_message(message: &str) -> Message {
 }
 
 async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAddr) {
-    let mut frames = console.subscribe();
+    let mut frames = console.station().subscribe();
     let mut client = Client {
         peer,
         name: format!("client {}", console.next_client_number()),
@@ -227,15 +226,17 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
                 ));
             }
             operate(console, client, now)?;
-            console.set_live_target(Point3::from(p), HEARTBEAT_TIMEOUT, now)?;
+            console
+                .station()
+                .set_live_target(Point3::from(p), HEARTBEAT_TIMEOUT, now)?;
         }
-        ClientMessage::Heartbeat => {
+        ClientMessage::Heartbeat {} => {
             operate(console, client, now)?;
-            lock(&console.operator).heartbeat(now, HEARTBEAT_TIMEOUT);
+            console.station().heartbeat(now, HEARTBEAT_TIMEOUT);
         }
         // Anyone watching may stop the arms; the acknowledgement goes to the sender at once.
-        ClientMessage::Estop => {
-            let ack = console.estop();
+        ClientMessage::Estop {} => {
+            let ack = console.station().estop();
             return Ok(Some(Message::text(ServerMessage::Estop(&ack).to_text().as_ref())));
         }
         ClientMessage::Claim { token, name } => {
@@ -254,7 +255,7 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
                     .map_err(|e| e.to_string())?,
             );
         }
-        ClientMessage::Release => {
+        ClientMessage::Release {} => {
             if let Some(lease) = client.lease.take() {
                 console.authority().release(&lease);
             }
@@ -265,12 +266,20 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
                 return Ok(None);
             }
             operate(console, client, now)?;
-            console.move_box(&name, Point3::from(center), done, now)?;
+            console.station().move_box(&name, Point3::from(center), done, now)?;
         }
-        ClientMessage::Session { command, t, speed } => {
+        ClientMessage::Session(request) => {
             operate(console, client, now)?;
+            let command = match request {
+                SessionRequest::Play {} => SessionCommand::Play,
+                SessionRequest::Pause {} => SessionCommand::Pause,
+                SessionRequest::Stop {} => SessionCommand::Stop,
+                SessionRequest::Seek { t } => SessionCommand::Seek { t },
+                SessionRequest::Speed { speed } => SessionCommand::Speed { speed },
+            };
             console
-                .with_session(0, |s| s.command(SessionCommand::parse(&command, t, speed)?))
+                .station()
+                .with_session(0, |s| s.command(command))
                 .map_err(|e| e.to_string())?;
         }
     }

@@ -21,6 +21,7 @@ use shared_control::control::Controllers;
 use shared_control::episode::TimingStats;
 use shared_control::link::LinkSpec;
 use shared_control::link::rtde::RobotAddress;
+use shared_control::live::station::StationOptions;
 use shared_control::live::{SessionSpec, SourceSpec};
 use tokio_tungstenite::tungstenite::Message;
 
@@ -109,7 +110,10 @@ async fn time_estops(
     rounds: u32,
 ) -> Result<Vec<f64>> {
     let options = ConsoleOptions {
-        robot: LinkSpec::Rtde(robot.address.clone()),
+        station: StationOptions {
+            robot: LinkSpec::Rtde(robot.address.clone()),
+            ..StationOptions::default()
+        },
         ..ConsoleOptions::default()
     };
     let console: Arc<Console> = Console::start_with(setup, controllers, embedded::URDF.to_owned(), options)?;
@@ -133,7 +137,7 @@ async fn time_estops(
     for _ in 0..rounds {
         for _ in 0..2 {
             let (console, spec) = (console.clone(), spec.clone());
-            tokio::task::spawn_blocking(move || console.start_session(spec)).await??;
+            tokio::task::spawn_blocking(move || console.station().start_session(spec)).await??;
         }
         let sent = Instant::now();
         socket.send(Message::text(r#"{"type": "estop"}"#)).await?;

@@ -21,6 +21,7 @@ use shared_control::episode::TimingStats;
 use shared_control::link::LinkSpec;
 use shared_control::link::rtde::RobotAddress;
 use shared_control::link::rtde::sim_robot::{SimRobot, SimRobotOptions};
+use shared_control::live::station::StationOptions;
 use shared_control::robot::JointVector;
 use tokio_tungstenite::tungstenite::Message;
 
@@ -138,11 +139,14 @@ async fn one_session(
     )
     .context("cannot start the simulated robot")?;
     let options = ConsoleOptions {
-        robot: LinkSpec::Rtde(RobotAddress {
-            host: "127.0.0.1".into(),
-            rtde_port: robot.rtde.port(),
-            script_port: robot.script.port(),
-        }),
+        station: StationOptions {
+            robot: LinkSpec::Rtde(RobotAddress {
+                host: "127.0.0.1".into(),
+                rtde_port: robot.rtde.port(),
+                script_port: robot.script.port(),
+            }),
+            ..StationOptions::default()
+        },
         ..ConsoleOptions::default()
     };
     let console: Arc<Console> =
@@ -163,7 +167,7 @@ async fn one_session(
     let id = serde_json::from_str::<serde_json::Value>(&response)?["id"]
         .as_u64()
         .with_context(|| format!("POST /api/sessions: {response}"))?;
-    let first_sample = shared_control::api::traces::builtin("set1:0")
+    let first_sample = shared_control::live::traces::builtin("set1:0")
         .context("no built-in trace set1:0")?
         .position_at(0.0);
     let deadline = Instant::now() + Duration::from_secs(30);

@@ -158,7 +158,7 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await?;
         let addr = listener.local_addr()?;
         let console: Arc<Console> = Console::start(setup.clone(), controllers, embedded::URDF.to_owned())?;
-        let started = console.started();
+        let started = console.station().started();
         tokio::spawn(api::serve(console.clone(), listener, std::future::pending()));
         let lanes: Vec<_> = args
             .lanes
@@ -181,7 +181,7 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             profile: None,
         };
         let session_console = console.clone();
-        tokio::task::spawn_blocking(move || session_console.start_session(spec)).await??;
+        tokio::task::spawn_blocking(move || session_console.station().start_session(spec)).await??;
         let settle = Instant::now() + Duration::from_secs(1);
         let until = settle + Duration::from_secs_f64(args.seconds);
         let url = format!("ws://{addr}/ws");

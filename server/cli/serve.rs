@@ -10,6 +10,7 @@ use shared_control::api::authority::Access;
 use shared_control::api::listener::{DEFAULT_MAX_CONNECTIONS, ListenerLimits};
 use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::embedded;
+use shared_control::live::station::StationOptions;
 use shared_control::record::store::RecordingStore;
 
 use super::setup::{PolicyArgs, RobotArgs, Ros2Args, SetupArgs, Switch};
@@ -81,8 +82,12 @@ pub fn run(args: &ServeArgs) -> Result<()> {
             None
         };
         let options = ConsoleOptions {
-            robot: args.robot.link()?,
-            recordings,
+            station: StationOptions {
+                robot: args.robot.link()?,
+                recordings,
+                shield_live: args.shield == Switch::On,
+                profile: args.setup.profile,
+            },
             meshcat: args.meshcat.clone(),
             access: access(args)?,
             allowed_hosts: args.allow_hosts.clone(),
@@ -90,8 +95,6 @@ pub fn run(args: &ServeArgs) -> Result<()> {
                 max_connections: usize::from(args.max_connections),
                 ..ListenerLimits::default()
             },
-            shield_live: args.shield == Switch::On,
-            profile: args.setup.profile,
         };
         if options.meshcat.is_some() && !cfg!(feature = "meshcat") {
             anyhow::bail!("--meshcat needs a build with the cargo feature `meshcat`");
@@ -126,7 +129,7 @@ pub fn run(args: &ServeArgs) -> Result<()> {
         if args.ros2.ros2 {
             anyhow::bail!("--ros2 needs a build with the cargo feature `ros2`");
         }
-        if let Some(store) = console.recordings() {
+        if let Some(store) = console.station().recordings() {
             eprintln!(
                 "session recordings in {}/  (open one with `rerun FILE.rrd`)",
                 store.dir().display()

@@ -138,6 +138,20 @@ impl ControllerKind {
         self.colour().shaded(SHADES[occurrence % SHADES.len()])
     }
 
+    /// Whether its every tick carries a learned policy's out-of-distribution score
+    /// ([`super::Controller::watch`]): the console plots it for these lanes.
+    pub fn watched(self) -> bool {
+        matches!(
+            self,
+            ControllerKind::Drl | ControllerKind::DrlScene | ControllerKind::Hybrid
+        )
+    }
+
+    /// Whether it hands over between a policy and the MPC (the console shows who commands).
+    pub fn hands_over(self) -> bool {
+        matches!(self, ControllerKind::Hybrid)
+    }
+
     /// One line for the console's controller picker (`GET /api/controllers`).
     pub fn description(self) -> &'static str {
         match self {

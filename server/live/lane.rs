@@ -16,7 +16,6 @@ use crate::config::Setup;
 use crate::control::{ControllerKind, Controllers};
 use crate::episode::{Episode, Reached, RunningFigures, Tally};
 use crate::link::{Halt, HaltedLink, RobotLink};
-use crate::reference::guard::step_towards;
 use crate::robot::JointVector;
 use crate::sync::lock;
 
@@ -201,8 +200,8 @@ fn run_lane(
         // as the metronome bounds it.
         let reached = || {
             order.p_d_next.unwrap_or_else(|| {
-                let target = targets.clamp_to_workspace(&lock(&operator).target, table_height);
-                step_towards(&order.p_d, &target, targets.max_step(period))
+                let target = lock(&operator).target;
+                targets.live_reference(&order.p_d, &target, table_height, period)
             })
         };
         let step = episode.step(order.p_d, reached);

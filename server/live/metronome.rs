@@ -133,8 +133,9 @@ impl Metronome {
                     (None, Some((_, last))) => {
                         // Whoever sent it, the target is moved into the workspace and reached at
                         // no more than the speed limit.
-                        let target = self.targets.clamp_to_workspace(&operator_target, self.table_height);
-                        let p_d = step_towards(&last, &target, max_step);
+                        let p_d = self
+                            .targets
+                            .live_reference(&last, &operator_target, self.table_height, self.period);
                         self.reference = Some((p.ref_t, p_d));
                         TickOrder {
                             p_d,

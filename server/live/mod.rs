@@ -18,6 +18,8 @@
 mod lane;
 mod metronome;
 mod playback;
+pub mod station;
+pub mod traces;
 pub mod wire;
 
 use std::sync::mpsc::{self, Receiver};
@@ -196,6 +198,22 @@ pub struct LiveTick {
     pub operator_active: bool,
     pub estop: bool,
     pub lanes: Vec<LaneFrame>,
+}
+
+/// The meshcat mirror draws the console's ticks as they are, typed.
+#[cfg(feature = "meshcat")]
+impl crate::record::meshcat::MirroredTick for LiveTick {
+    fn session(&self) -> u64 {
+        self.session
+    }
+
+    fn p_d(&self) -> Point3<f64> {
+        self.p_d
+    }
+
+    fn arms(&self) -> Vec<(ControllerKind, crate::robot::JointVector)> {
+        self.lanes.iter().map(|l| (l.controller, l.reached.q)).collect()
+    }
 }
 
 /// The latest tick of whichever session runs; `None` before the first.

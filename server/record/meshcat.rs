@@ -10,8 +10,8 @@
 //! the pure-Rust `zeromq` crate and `rmp-serde`, not the `meshcat` crate, which builds libzmq
 //! from source, pins old nalgebra and urdf-rs, and blocks forever when no server answers.
 //!
-//! The mirror is a task on the async side fed by the console's tick frames: a slow or absent
-//! meshcat server makes it skip frames, never delays a tick. Every connect and every request is
+//! The mirror is a task on the async side fed by the console's typed ticks ([`MirroredTick`]): a
+//! slow or absent meshcat server makes it skip ticks, never delays one. Every connect and every request is
 //! bounded by [`REQUEST_TIMEOUT`]; a failure is one warning, then a new attempt after [`RETRY`].
 
 use std::sync::Arc;
@@ -19,9 +19,9 @@ use std::time::Duration;
 
 use bytes::Bytes;
 use nalgebra::{Isometry3, Matrix4, Point3, UnitQuaternion, Vector3};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use serde_json::{Value, json};
-use tokio::sync::broadcast;
+use tokio::sync::watch;
 use zeromq::{ReqSocket, Socket, SocketRecv, SocketSend, ZmqMessage};
 
 use crate::config::Setup;
@@ -448,45 +448,32 @@ impl Meshcat {
     }
 }
 
-/// What the mirror reads of a console frame (`/ws` protocol): ticks and session events.
-#[derive(Deserialize)]
-struct Frame {
-    #[serde(rename = "type")]
-    kind: String,
-    session: Option<FrameSession>,
-    p_d: Option<Point3<f64>>,
-    #[serde(default)]
-    lanes: Vec<FrameLane>,
+/// What the mirror draws of a console tick: the session it belongs to (a new one redraws the
+/// scene), the reference, and each lane's controller and joint positions. The console's own
+/// typed tick implements it (`live::LiveTick`), so the mirror never parses the server's JSON.
+pub trait MirroredTick: Send + Sync + 'static {
+    fn session(&self) -> u64;
+    fn p_d(&self) -> Point3<f64>;
+    fn arms(&self) -> Vec<(ControllerKind, JointVector)>;
 }
 
-#[derive(Deserialize)]
-struct FrameSession {
-    id: u64,
-}
-
-#[derive(Deserialize)]
-struct FrameLane {
-    controller: ControllerKind,
-    q: JointVector,
-}
-
-/// Mirrors the console's `frames` to the meshcat server at `url` until the frames end.
-/// `setup` gives the console's current setup (the scene may be replaced while it runs).
-pub async fn mirror(url: String, setup: impl Fn() -> Setup + Send, mut frames: broadcast::Receiver<Arc<str>>) {
+/// Mirrors the console's `ticks` to the meshcat server at `url` until the ticks end. `setup`
+/// gives the console's current setup (the scene may be replaced while it runs). The mirror
+/// draws the latest tick whenever it is free: a slow server makes it skip ticks.
+pub async fn mirror<T: MirroredTick>(
+    url: String,
+    setup: impl Fn() -> Setup + Send,
+    mut ticks: watch::Receiver<Option<Arc<T>>>,
+) {
     let mut connection: Option<Meshcat> = None;
     let mut drawn: Option<(u64, Vec<ControllerKind>)> = None;
     let mut next_attempt = tokio::time::Instant::now();
     let mut warned = false;
     loop {
-        let text = match frames.recv().await {
-            Ok(text) => text,
-            Err(broadcast::error::RecvError::Lagged(_)) => continue,
-            Err(broadcast::error::RecvError::Closed) => return,
-        };
-        let Ok(frame) = serde_json::from_str::<Frame>(&text) else {
-            continue;
-        };
-        let (Some(session), Some(p_d), "tick") = (frame.session, frame.p_d, frame.kind.as_str()) else {
+        if ticks.changed().await.is_err() {
+            return;
+        }
+        let Some(tick) = ticks.borrow_and_update().clone() else {
             continue;
         };
         if connection.is_none() {
@@ -512,16 +499,17 @@ pub async fn mirror(url: String, setup: impl Fn() -> Setup + Send, mut frames: b
         }
         let Some(meshcat) = connection.as_mut() else { continue };
         let setup = setup();
-        let lanes: Vec<JointVector> = frame.lanes.iter().map(|l| l.q).collect();
-        let controllers: Vec<ControllerKind> = frame.lanes.iter().map(|l| l.controller).collect();
+        let arms = tick.arms();
+        let lanes: Vec<JointVector> = arms.iter().map(|(_, q)| *q).collect();
+        let controllers: Vec<ControllerKind> = arms.iter().map(|(c, _)| *c).collect();
         let mut result = Ok(());
-        let scene = (session.id, controllers);
+        let scene = (tick.session(), controllers);
         if drawn.as_ref() != Some(&scene) {
             result = meshcat.draw_scene(&setup, &scene.1).await;
             drawn = Some(scene);
         }
         if result.is_ok() {
-            result = meshcat.draw_tick(&setup, &lanes, p_d).await;
+            result = meshcat.draw_tick(&setup, &lanes, tick.p_d()).await;
         }
         if let Err(e) = result {
             // A REQ socket that missed a reply cannot go on: start again later.

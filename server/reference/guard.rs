@@ -75,6 +75,25 @@ impl TargetParams {
         p
     }
 
+    /// The live reference one period of `period` s after `from`, towards the operator's
+    /// `target`: the target moved into the workspace above a table at `table_height`, reached at
+    /// no more than the speed limit. The one shaping of a live target, wherever it is read (the
+    /// metronome at the start of a tick; a lane scoring the state it reached against the target
+    /// as it stands at the end of the tick).
+    pub fn live_reference(
+        &self,
+        from: &Point3<f64>,
+        target: &Point3<f64>,
+        table_height: Option<f64>,
+        period: f64,
+    ) -> Point3<f64> {
+        step_towards(
+            from,
+            &self.clamp_to_workspace(target, table_height),
+            self.max_step(period),
+        )
+    }
+
     /// The farthest a reference may move in one period of `period` s (m).
     pub fn max_step(&self, period: f64) -> f64 {
         self.max_speed_m_s * period

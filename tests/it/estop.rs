@@ -13,6 +13,7 @@ use serde_json::{Value, json};
 use shared_control::api::ConsoleOptions;
 use shared_control::link::LinkSpec;
 use shared_control::link::rtde::{Direction, Package, Recipe, RobotAddress, RtdeLink, Value as RtdeValue, decode};
+use shared_control::live::station::StationOptions;
 use shared_control::robot::JointVector;
 
 use crate::api::{Socket, next, send, send_json, start_console, websocket};
@@ -244,7 +245,10 @@ fn slow_rtde(mut stream: TcpStream, delay: Duration) {
 
 async fn robot_console(address: RobotAddress) -> SocketAddr {
     let options = ConsoleOptions {
-        robot: LinkSpec::Rtde(address),
+        station: StationOptions {
+            robot: LinkSpec::Rtde(address),
+            ..StationOptions::default()
+        },
         ..ConsoleOptions::default()
     };
     start_console(
@@ -510,7 +514,10 @@ fn lane_qs(tick: &Value) -> Vec<JointVector> {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn under_the_shield_the_estop_holds_every_live_lane_from_the_next_tick() {
     let options = ConsoleOptions {
-        shield_live: true,
+        station: StationOptions {
+            shield_live: true,
+            ..StationOptions::default()
+        },
         ..ConsoleOptions::default()
     };
     let addr = start_console(

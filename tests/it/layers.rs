@@ -11,11 +11,7 @@ use std::path::{Path, PathBuf};
 /// Forbidden or upward imports that remain, as (importing module, imported module), each with
 /// why. The check fails on any other, and on a listed one that is gone (so the list only
 /// shrinks).
-const KNOWN: [(&str, &str); 1] = [
-    // The console's state (`Console` in api/mod.rs) still opens the arms' links and the ROS 2
-    // bridge builds its lane there; it belongs in live/ (issue 38's station).
-    ("api", "link"),
-];
+const KNOWN: [(&str, &str); 0] = [];
 
 /// The document's tables: each module's layer, and the forbidden (module, imported) pairs.
 struct Architecture {

@@ -277,7 +277,7 @@ async fn live_targets_are_slew_limited_and_kept_above_the_table() {
 
 #[test]
 fn uploads_together_hold_a_bounded_number_of_samples() {
-    use shared_control::api::traces::{MAX_STORED_SAMPLES, StoreFull, TraceStore};
+    use shared_control::live::traces::{MAX_STORED_SAMPLES, StoreFull, TraceStore};
     use shared_control::reference::{MAX_TRACE_SAMPLES, TraceSample};
     let big = || {
         let samples = (0..MAX_TRACE_SAMPLES)

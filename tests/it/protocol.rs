@@ -115,3 +115,123 @@ async fn the_pages_protocol_types_match_what_the_server_sends() {
     let (_, refused) = http(addr, "POST", "/api/traces", "text/csv", b"t,x,y\n").await;
     same("UploadError", &refused["error"]);
 }
+
+/// The fields of protocol.ts's interface `name` with their TypeScript types, and whether each is
+/// optional.
+fn typed_fields(name: &str) -> Vec<(String, String, bool)> {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/src/protocol.ts"))
+        .expect("protocol.ts is readable");
+    let start = text
+        .find(&format!("export interface {name} {{"))
+        .unwrap_or_else(|| panic!("protocol.ts has no interface {name}"));
+    let body = &text[start..];
+    let body = &body[body.find('{').expect("{") + 1..body.find("\n}").expect("}")];
+    body.lines()
+        .filter_map(|line| {
+            let (field, ty) = line.trim().split_once(':')?;
+            let optional = field.ends_with('?');
+            Some((
+                field.trim_end_matches('?').to_owned(),
+                ty.trim().trim_end_matches(';').to_owned(),
+                optional,
+            ))
+        })
+        .collect()
+}
+
+/// Every value protocol.ts's type `ty` allows, one per literal of a union of string literals.
+fn examples(ty: &str) -> Vec<Value> {
+    match ty {
+        "Vec3" => vec![json!([0.4, 0.1, 0.3])],
+        "number" => vec![json!(1.5)],
+        "string" => vec![json!("box")],
+        "boolean" => vec![json!(true)],
+        literals => literals
+            .split('|')
+            .map(|l| {
+                let l = l.trim();
+                assert!(
+                    l.starts_with('"') && l.ends_with('"'),
+                    "type `{ty}` has no example here"
+                );
+                json!(l.trim_matches('"'))
+            })
+            .collect(),
+    }
+}
+
+/// What the page may send (protocol.ts's `ClientMessage`) is exactly what the server's parser
+/// takes: each message with all its fields parses, with only its required ones too, without any
+/// required one it is refused, and so is it with a field protocol.ts does not name.
+#[test]
+fn what_the_page_may_send_is_what_the_server_parses() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/src/protocol.ts"))
+        .expect("protocol.ts is readable");
+    let union = &text[text
+        .find("export type ClientMessage =")
+        .expect("the ClientMessage union")..];
+    let union = &union[..union.find(';').expect(";")];
+    let names: Vec<&str> = union
+        .trim_start_matches("export type ClientMessage =")
+        .split('|')
+        .map(str::trim)
+        .filter(|name| !name.is_empty())
+        .collect();
+    assert!(names.len() >= 9, "{names:?}");
+    let parses = |message: &Value| shared_control::api::ClientMessage::parse(&message.to_string());
+    let mut types = BTreeSet::new();
+    for name in names {
+        let fields = typed_fields(name);
+        let variants: Vec<Value> = fields.iter().fold(vec![json!({})], |messages, (field, ty, _)| {
+            messages
+                .iter()
+                .flat_map(|m| {
+                    examples(ty).into_iter().map(move |v| {
+                        let mut m = m.clone();
+                        m[field.as_str()] = v;
+                        m
+                    })
+                })
+                .collect()
+        });
+        for full in variants {
+            types.insert(full["type"].as_str().expect("a type").to_owned());
+            assert!(parses(&full).is_ok(), "{name}: {full} is refused: {:?}", parses(&full));
+            let mut required = full.clone();
+            for (field, _, optional) in &fields {
+                if *optional {
+                    required.as_object_mut().expect("an object").remove(field);
+                }
+            }
+            assert!(parses(&required).is_ok(), "{name}: {required} is refused");
+            for (field, _, optional) in &fields {
+                if !optional {
+                    let mut short = full.clone();
+                    short.as_object_mut().expect("an object").remove(field);
+                    assert!(parses(&short).is_err(), "{name}: {short} is taken without `{field}`");
+                }
+            }
+            let mut extra = full.clone();
+            extra["unknown_field"] = json!(1);
+            assert!(
+                parses(&extra).is_err(),
+                "{name}: {extra} is taken with a field protocol.ts lacks"
+            );
+        }
+    }
+    assert_eq!(
+        types,
+        [
+            "claim",
+            "estop",
+            "heartbeat",
+            "move_box",
+            "release",
+            "session",
+            "target"
+        ]
+        .map(str::to_owned)
+        .into(),
+        "every kind of message the server takes is in protocol.ts"
+    );
+}

@@ -12,6 +12,7 @@ use std::time::{Duration, Instant};
 use serde_json::json;
 use shared_control::api::ConsoleOptions;
 use shared_control::control::{ControllerKind, lane_colours};
+use shared_control::live::station::StationOptions;
 use shared_control::record::events::{LaneMoment, Level, SessionEvents, SessionMoment};
 use shared_control::record::store::{RecordingStore, StoreError, utc_stamp};
 use shared_control::record::{RecordedLane, Recording, RecordingTarget};
@@ -138,7 +139,10 @@ fn an_episode_recording_grows_with_every_flush() {
 
 async fn recording_server(dir: &Path) -> SocketAddr {
     let options = ConsoleOptions {
-        recordings: Some(RecordingStore::open(dir).expect("store")),
+        station: StationOptions {
+            recordings: Some(RecordingStore::open(dir).expect("store")),
+            ..StationOptions::default()
+        },
         ..ConsoleOptions::default()
     };
     start_console(
@@ -439,7 +443,10 @@ fn a_removed_recordings_directory_is_shown_as_a_failed_recording() {
         controllers,
         shared_control::config::embedded::URDF.to_owned(),
         ConsoleOptions {
-            recordings: Some(store),
+            station: StationOptions {
+                recordings: Some(store),
+                ..StationOptions::default()
+            },
             ..ConsoleOptions::default()
         },
     )
@@ -452,8 +459,9 @@ fn a_removed_recordings_directory_is_shown_as_a_failed_recording() {
         assert!(Instant::now() < deadline, "cannot remove {}: {e}", gone.display());
         std::thread::sleep(Duration::from_millis(20));
     }
-    let mut frames = console.subscribe();
+    let mut frames = console.station().subscribe();
     let status = console
+        .station()
         .start_session(serde_json::from_value(json!({ "lanes": ["mpc"], "source": { "kind": "live" } })).expect("spec"))
         .expect("the session runs without its recording");
     assert_eq!(status.recording, None);

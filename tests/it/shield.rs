@@ -7,6 +7,7 @@ use shared_control::config::Setup;
 use shared_control::episode;
 use shared_control::link::SUBSTEPS;
 use shared_control::link::SimLink;
+use shared_control::live::station::StationOptions;
 use shared_control::robot::JointVector;
 use shared_control::scene::{BoxObstacle, Scene};
 use shared_control::shield::guard::Guard;
@@ -391,7 +392,10 @@ async fn live_lanes_run_under_the_shield_and_trace_lanes_do_not() {
     use shared_control::api::ConsoleOptions;
 
     let options = ConsoleOptions {
-        shield_live: true,
+        station: StationOptions {
+            shield_live: true,
+            ..StationOptions::default()
+        },
         ..ConsoleOptions::default()
     };
     let addr = start_console(

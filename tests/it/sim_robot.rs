@@ -3,6 +3,7 @@
 //! requested rate, speedj on the script port, the dashboard, and a malformed stream.
 
 use shared_control::link::{LinkSpec, SimLink};
+use shared_control::live::station::StationOptions;
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::time::{Duration, Instant};
@@ -283,8 +284,11 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         controllers,
         embedded::URDF.to_owned(),
         ConsoleOptions {
-            robot: LinkSpec::Rtde(address),
-            recordings: None,
+            station: StationOptions {
+                robot: LinkSpec::Rtde(address),
+                recordings: None,
+                ..StationOptions::default()
+            },
             meshcat: None,
             ..ConsoleOptions::default()
         },
@@ -297,7 +301,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         shield: None,
         profile: None,
     };
-    let refused = console.start_session(two).expect_err("one arm, one lane");
+    let refused = console.station().start_session(two).expect_err("one arm, one lane");
     assert!(refused.to_string().contains("exactly one lane"), "{refused}");
     // The shield on a real arm is not a client's to switch.
     let unshielded = SessionSpec {
@@ -308,6 +312,7 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         profile: None,
     };
     let refused = console
+        .station()
         .start_session(unshielded)
         .expect_err("the console sets the shield");
     assert!(refused.to_string().contains("not by a session"), "{refused}");
@@ -319,8 +324,8 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         shield: None,
         profile: None,
     };
-    let status = console.start_session(one).expect("session");
-    let mut frames = console.subscribe();
+    let status = console.station().start_session(one).expect("session");
+    let mut frames = console.station().subscribe();
     let deadline = Instant::now() + Duration::from_secs(3);
     let mut last = serde_json::Value::Null;
     while Instant::now() < deadline {

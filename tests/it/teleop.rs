@@ -191,7 +191,7 @@ async fn a_trace_session_moves_from_the_tool_to_the_trace_at_the_speed_limit_the
     );
     let id = status["id"].as_u64().expect("id");
     let tool = s.arm.tool_position(&s.params.episode.home);
-    let first = shared_control::api::traces::builtin("set1:0")
+    let first = shared_control::live::traces::builtin("set1:0")
         .expect("built-in")
         .position_at(0.0);
     let limit = s.params.targets.max_step(s.period());

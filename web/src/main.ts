@@ -19,6 +19,7 @@ import { Messages } from "./messages";
 import { Plots } from "./plots";
 import type {
   AuthorityMessage,
+  ClientMessage,
   Controller,
   Model,
   RecordingList,
@@ -47,6 +48,8 @@ class Console {
   private socket: WebSocket | null = null;
   private session: SessionStatus | null = null;
   private lanes: string[] = [];
+  /// What `/api/controllers` says of each controller: the one source of names and colours.
+  private controllers: Controller[] = [];
   private view!: View3d;
   private plots!: Plots;
   private model!: Model;
@@ -110,6 +113,7 @@ class Console {
     ]);
     this.model = model;
     this.urdf = urdf;
+    this.controllers = controllers;
     const viewport = element("div", { id: "viewport" });
     const plotArea = element("div", { id: "plots" });
     const menu = button("☰ Controls", "toggle-controls", () => document.body.classList.toggle("controls-open"));
@@ -528,8 +532,9 @@ class Console {
     this.target = null;
     this.view.setLanes(status.lane_colours);
     this.view.clearTrails();
-    this.summary.reset(status.lane_colours);
-    this.plots.reset(status.lanes, status.lane_colours);
+    const lanes = status.lanes.map((name, i) => this.describe(name, status.lane_colours[i]));
+    this.summary.reset(lanes, status.lane_colours);
+    this.plots.reset(lanes, status.lane_colours);
     this.seek.max = String(status.duration_s ?? 40);
     this.updateTeleop();
     void this.refreshRecordings();
@@ -562,7 +567,22 @@ class Console {
     };
   }
 
-  private send(message: object) {
+  /// The registry's entry for controller `name` (a name the server did not list is drawn in
+  /// its lane's colour, with nothing to plot beyond the common charts).
+  private describe(name: string, colour: string): Controller {
+    return (
+      this.controllers.find((c) => c.name === name) ?? {
+        name,
+        label: name,
+        description: "",
+        colour,
+        watched: false,
+        hands_over: false,
+      }
+    );
+  }
+
+  private send(message: ClientMessage) {
     if (this.socket?.readyState === WebSocket.OPEN) this.socket.send(JSON.stringify(message));
   }
 

@@ -10,7 +10,7 @@
 import uPlot from "uplot";
 import "uplot/dist/uPlot.min.css";
 import { button, download, element } from "./dom";
-import type { TickFrame } from "./protocol";
+import type { Controller, TickFrame } from "./protocol";
 
 /// Axis labels that keep their sign and stay short: 1.2k, −35k, 0.004.
 export function axisLabel(v: number): string {
@@ -23,8 +23,6 @@ export function axisLabel(v: number): string {
 }
 
 const WINDOW = 400; // ticks: 20 s at 50 ms
-/// Controllers that carry a policy's out-of-distribution score.
-const LEARNED = ["drl", "drl-scene", "hybrid"];
 
 /// A lane's score in units of its threshold; null where it has none.
 function oodRatio(f: TickFrame, lane: number): number | null {
@@ -68,15 +66,15 @@ export class Plots {
     for (const c of this.charts) c.plot.setSize({ width: this.width(), height: 170 });
   }
 
-  /// New charts for these lanes' controllers.
-  reset(lanes: string[], colours: string[]) {
+  /// New charts for these lanes' controllers (as `/api/controllers` describes them).
+  reset(lanes: Controller[], colours: string[]) {
     this.lastT = -Infinity;
     for (const c of this.charts) c.plot.destroy();
     this.charts = [];
     this.container.replaceChildren();
     this.points = 0;
-    const laneSeries = lanes.map((name, i) => ({
-      label: `${i + 1}: ${name}`,
+    const laneSeries = lanes.map((controller, i) => ({
+      label: `${i + 1}: ${controller.name}`,
       stroke: colours[i],
       width: 1.5,
     }));
@@ -93,7 +91,7 @@ export class Plots {
     ];
     // Learned lanes: how far the state is from the policy's training data, in units of the
     // monitor's threshold (above 1: out of distribution; a hybrid hands over to the MPC there).
-    if (lanes.some((name) => LEARNED.includes(name))) {
+    if (lanes.some((controller) => controller.watched)) {
       shared.push(["Out-of-distribution score ÷ threshold (> 1: out of distribution)", (f, l) => oodRatio(f, l)]);
     }
     for (const [title, value, log] of shared) {

@@ -207,6 +207,10 @@ export interface Controller {
   description: string;
   /** The colour it is drawn in everywhere (`#rrggbb`). */
   colour: string;
+  /** Its ticks carry a learned policy's out-of-distribution score (`watch`). */
+  watched: boolean;
+  /** It hands over between a policy and the MPC (`watch.in_charge` says who commands). */
+  hands_over: boolean;
 }
 
 export interface RecordingInfo {
@@ -224,3 +228,71 @@ export interface RecordingList {
   viewer?: string;
   recordings: RecordingInfo[];
 }
+
+// What the page sends over the websocket (server/api/messages.rs parses it, refusing any other
+// field; tests/it/protocol.rs checks each of these against that parser).
+
+/** The live reference p_d (m, robot base frame); also a heartbeat. */
+export interface TargetMessage {
+  type: "target";
+  p: Vec3;
+}
+
+/** "The operator is here": a live session holds its arms 0.5 s after the last one. */
+export interface HeartbeatMessage {
+  type: "heartbeat";
+}
+
+/** Stop every arm now (anyone watching may send it). */
+export interface EstopMessage {
+  type: "estop";
+}
+
+/** Playback control of the running session. */
+export interface SessionPlayMessage {
+  type: "session";
+  command: "play" | "pause" | "stop";
+}
+
+export interface SessionSeekMessage {
+  type: "session";
+  command: "seek";
+  t: number;
+}
+
+export interface SessionSpeedMessage {
+  type: "session";
+  command: "speed";
+  speed: number;
+}
+
+/** Take control (the token only where one is required; the name is what others see). */
+export interface ClaimMessage {
+  type: "claim";
+  token?: string;
+  name?: string;
+}
+
+/** Give control up. */
+export interface ReleaseMessage {
+  type: "release";
+}
+
+/** Drag a box of the scene while a session runs; `done` (let go) keeps it there. */
+export interface MoveBoxMessage {
+  type: "move_box";
+  name: string;
+  center: Vec3;
+  done?: boolean;
+}
+
+export type ClientMessage =
+  | TargetMessage
+  | HeartbeatMessage
+  | EstopMessage
+  | SessionPlayMessage
+  | SessionSeekMessage
+  | SessionSpeedMessage
+  | ClaimMessage
+  | ReleaseMessage
+  | MoveBoxMessage;

@@ -2,7 +2,7 @@
 // the live readout of the reference and the tools, and the table as CSV or JSON.
 
 import { button, download, element } from "./dom";
-import type { LaneFrame, TickFrame, Vec3 } from "./protocol";
+import type { Controller, LaneFrame, TickFrame, Vec3 } from "./protocol";
 
 const HEADERS = ["lane", "show", "J_n", "Ĵ_n", "contacts", "min d_O", "RMSE", "lag median / p90", "stalled", "compute mean / max"];
 
@@ -16,7 +16,7 @@ function position(p: Vec3): string {
 
 /// A learned lane's badges: out of distribution (the policy's score above its monitor's
 /// threshold), and for a hybrid who commands and the share of ticks the MPC had.
-function watchBadges(l: LaneFrame, i: number): HTMLElement[] {
+function watchBadges(l: LaneFrame, i: number, controller: Controller | undefined): HTMLElement[] {
   const w = l.watch;
   if (!w) return [];
   const badges: HTMLElement[] = [];
@@ -29,7 +29,7 @@ function watchBadges(l: LaneFrame, i: number): HTMLElement[] {
       ),
     );
   }
-  if (l.controller === "hybrid") {
+  if (controller?.hands_over) {
     const share = l.steps > 0 ? (100 * l.handed_over_steps) / l.steps : 0;
     badges.push(
       element(
@@ -48,6 +48,7 @@ export class Summary {
   private readonly readout = element("div", { id: "readout" });
   private visible: boolean[] = [];
   private colours: string[] = [];
+  private lanes: Controller[] = [];
   private last: TickFrame | null = null;
   /// Called when a lane is shown or hidden.
   onVisibility: (visible: boolean[]) => void = () => {};
@@ -80,8 +81,10 @@ export class Summary {
     );
   }
 
-  /// A new session whose lanes have these colours.
-  reset(colours: string[]) {
+  /// A new session whose lanes run these controllers (as `/api/controllers` describes them) in
+  /// these colours.
+  reset(lanes: Controller[], colours: string[]) {
+    this.lanes = lanes;
     this.colours = colours;
     this.visible = colours.map(() => true);
     this.last = null;
@@ -111,7 +114,7 @@ export class Summary {
             "td",
             { style: `color:${this.colours[i] ?? "inherit"}` },
             `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`,
-            ...watchBadges(l, i),
+            ...watchBadges(l, i, this.lanes[i]),
           ),
           element("td", {}, show, solo),
           element("td", {}, l.J_n.toFixed(0)),
