@@ -376,7 +376,9 @@ fn status(tick: &LiveTick, header: &Header) -> DiagnosticArray {
                 value("shield_active", shield_active.to_string()),
                 value(
                     "obstacle_distance_m",
-                    reached.d_o.map_or_else(|| "none".to_owned(), |d| format!("{d:.4}")),
+                    reached
+                        .obstacle_distance()
+                        .map_or_else(|| "none".to_owned(), |d| format!("{d:.4}")),
                 ),
                 value("tracking_error_m", format!("{tracking_m:.4}")),
                 value("held", lane.held.to_string()),

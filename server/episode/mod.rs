@@ -30,8 +30,10 @@ pub use tally::{
     Summary, Tally, TimingStats,
 };
 
-/// One step of an episode: the state reached at `t`, and what led there.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// One step of an episode: the state reached at `t`, and what led there. What the console
+/// streams of a lane (distances without an obstacle, +∞, as `null`), what a recording logs, what
+/// the tally sums.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct StepRecord {
     /// Time of the state (s since the episode started).
     pub t: f64,
@@ -60,61 +62,29 @@ pub struct StepRecord {
     pub compute_us: f64,
 }
 
-/// What a step reached, as the console shows it and a recording logs it: a [`StepRecord`]
-/// without its time, d_O `None` when there is nothing to collide with.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Reached {
-    pub q: JointVector,
-    /// The joint-speed command of the step (rad/s).
-    pub qd: JointVector,
-    pub p_e: Point3<f64>,
-    /// The reference the state is scored against.
-    pub p_d: Point3<f64>,
-    pub reward: RewardTerms,
-    /// d_O (m); `None` with no obstacles.
-    pub d_o: Option<f64>,
-    pub collision: bool,
-    /// What the safety shield did during the step; `None` without one.
-    pub intervention: Option<Intervention>,
-    /// A learned controller's out-of-distribution score and who commanded; `None` for others.
-    pub watch: Option<Watch>,
-    /// Time the controller took (µs).
-    pub compute_us: f64,
-}
-
-impl Reached {
-    /// An arm at rest at `q` with its tool at `p_e`, before any step (or held): no command, no
-    /// reward, no distance measured.
-    pub fn at_rest(q: JointVector, p_e: Point3<f64>, p_d: Point3<f64>) -> Self {
+impl StepRecord {
+    /// An arm at rest at `q` with its tool at `p_e` at time `t`, before any step (or held): no
+    /// command, no reward, no distance measured.
+    pub fn at_rest(t: f64, q: JointVector, p_e: Point3<f64>, p_d: Point3<f64>) -> Self {
         Self {
+            t,
             q,
             qd: JointVector::zeros(),
             p_e,
             p_d,
             reward: RewardTerms::default(),
-            d_o: None,
+            d_o: f64::INFINITY,
             collision: false,
+            reference_clearance_m: f64::INFINITY,
             intervention: None,
             watch: None,
             compute_us: 0.0,
         }
     }
-}
 
-impl From<&StepRecord> for Reached {
-    fn from(step: &StepRecord) -> Self {
-        Self {
-            q: step.q,
-            qd: step.qd,
-            p_e: step.p_e,
-            p_d: step.p_d,
-            reward: step.reward,
-            d_o: step.d_o.is_finite().then_some(step.d_o),
-            collision: step.collision,
-            intervention: step.intervention,
-            watch: step.watch,
-            compute_us: step.compute_us,
-        }
+    /// d_O where there is something to collide with.
+    pub fn obstacle_distance(&self) -> Option<f64> {
+        self.d_o.is_finite().then_some(self.d_o)
     }
 }
 

@@ -14,7 +14,7 @@ use serde::Serialize;
 use super::{Operator, SessionContext};
 use crate::config::Setup;
 use crate::control::{ControllerKind, Controllers};
-use crate::episode::{Episode, Reached, RunningFigures, Tally};
+use crate::episode::{Episode, RunningFigures, StepRecord, Tally};
 use crate::link::{Halt, HaltedLink, RobotLink};
 use crate::robot::JointVector;
 use crate::sync::lock;
@@ -27,7 +27,7 @@ pub struct LaneFrame {
     pub controller: ControllerKind,
     /// The last step (p_d: the reference it is scored against, one period after the order's).
     #[serde(flatten)]
-    pub reached: Reached,
+    pub reached: StepRecord,
     #[serde(flatten)]
     pub figures: RunningFigures,
     /// The arm is being held at rest this tick (operator lost, paused, finished, e-stop).
@@ -87,7 +87,7 @@ pub(super) fn spawn_lane(
     let frame = Arc::new(Mutex::new(LaneFrame {
         lane: index,
         controller: kind,
-        reached: Reached::at_rest(home, tool, tool),
+        reached: StepRecord::at_rest(0.0, home, tool, tool),
         figures: RunningFigures::default(),
         held: true,
         missed_ticks: 0,
@@ -151,7 +151,8 @@ fn run_lane(
     {
         let mut f = lock(&frame);
         let tool = episode.tool_position();
-        f.reached = Reached::at_rest(episode.state().q, tool, tool);
+        let state = episode.state();
+        f.reached = StepRecord::at_rest(state.t, state.q, tool, tool);
         f.connected = true;
     }
     let mut tally = Tally::running();
@@ -177,9 +178,10 @@ fn run_lane(
                 Ok(state) => {
                     let mut f = lock(&frame);
                     // Still scored against the last reference: a held arm shows its error.
-                    let held = Reached::at_rest(state.q, episode.tool_position(), f.reached.p_d);
-                    f.reached = Reached {
+                    let held = StepRecord::at_rest(state.t, state.q, episode.tool_position(), f.reached.p_d);
+                    f.reached = StepRecord {
                         d_o: f.reached.d_o,
+                        reference_clearance_m: f.reached.reference_clearance_m,
                         collision: f.reached.collision,
                         compute_us: f.reached.compute_us,
                         watch: f.reached.watch,
@@ -213,7 +215,7 @@ fn run_lane(
                     .map(|i| constraining_spheres(&setup, &record.q, i.constraining))
                     .unwrap_or_default();
                 let mut f = lock(&frame);
-                f.reached = Reached::from(&record);
+                f.reached = record;
                 f.shield_spheres = spheres;
                 f.figures = tally.figures();
                 f.overruns = episode.overruns();

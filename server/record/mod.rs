@@ -45,7 +45,7 @@ use nalgebra::Point3;
 use crate::config::Setup;
 use crate::control::reward::Returns;
 use crate::control::{ControllerKind, Rgb, lane_colours};
-use crate::episode::{Reached, StepRecord, Tally};
+use crate::episode::{StepRecord, Tally};
 #[cfg(feature = "record")]
 use events::{Event, Level};
 use events::{SessionEvents, SessionMoment};
@@ -73,7 +73,7 @@ pub enum RecordError {
 /// including it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LaneSample {
-    pub reached: Reached,
+    pub reached: StepRecord,
     pub returns: Returns,
 }
 
@@ -81,7 +81,7 @@ impl LaneSample {
     /// A step record, with the returns accumulated up to and including it.
     pub fn of_step(step: &StepRecord, returns: &Returns) -> Self {
         Self {
-            reached: Reached::from(step),
+            reached: *step,
             returns: *returns,
         }
     }

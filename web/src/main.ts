@@ -1,19 +1,12 @@
-// The console page: connects to the server, builds the controls, and routes tick frames to the
-// 3D view, the plots and the per-lane summary. Every page draws the streamed reference p_d;
-// the operator (one client at a time) also gets its gizmo. Teleoperation moves the target from
-// where the server's reference is, by small steps: drag the gizmo, use the arrow keys (in the
-// camera's directions) and PageUp/PageDown (z), type a target, a gamepad, or the operator's own
-// hand in front of the webcam (`hand/`: it moves the target while it grips). With the dead-man
-// on (the default), the arms follow only while it is held (the "Hold to move" button, the
-// space bar, a key, the gizmo being moved, or the hand gripping): heartbeats go out every 100 ms
-// only then, and the
-// server holds the arms 0.5 s after the last one. With a token required, open the page as
-// /#token=… or press "Take control"; /#name=… names this page to the others.
-// Past 650 lines: the form, the session line and the teleop input still live here; issue 39
-// (who drives, what the shield does, the summary) moves the form and the session line out.
+// The console page: connects to the server's websocket, builds the controls, and routes tick
+// frames to the 3D view, the plots and the per-lane summary. Every page draws the streamed
+// reference p_d; the operator (one client at a time) also gets its gizmo. The live target and
+// its inputs are `teleop.ts`'s, the REST calls `rest.ts`'s, the webcam hand `hand/`'s. With a
+// token required, open the page as /#token=… or press "Take control"; /#name=… names this page
+// to the others.
 
 import "./console.css";
-import { button, element, json } from "./dom";
+import { button, element } from "./dom";
 import { HandPanel } from "./hand/panel";
 import { Messages } from "./messages";
 import { Plots } from "./plots";
@@ -28,21 +21,12 @@ import type {
   ServerMessage,
   SessionStatus,
   TickFrame,
-  TraceInfo,
-  UploadError,
-  Vec3,
 } from "./protocol";
+import { Rest } from "./rest";
 import { SceneEditor } from "./scene_editor";
 import { Summary } from "./summary";
+import { Teleop } from "./teleop";
 import { type CameraPreset, View3d } from "./view3d";
-
-const KEY_STEP_M = 0.01;
-const GAMEPAD_SPEED_M_S = 0.25;
-const HEARTBEAT_MS = 100;
-/// A key press holds the dead-man this long (longer than the keyboard's repeat interval).
-const KEY_HOLD_MS = 300;
-/// After this long without a local move, the next one starts from the streamed reference again.
-const RESYNC_MS = 1000;
 
 class Console {
   private socket: WebSocket | null = null;
@@ -60,23 +44,28 @@ class Console {
   private lease: string | null = null;
   private tokenRequired = false;
   private operatorElsewhere = false;
-  /// The operator's target (world frame) and when this page last moved it.
-  private target: Vec3 | null = null;
-  private lastMove = 0;
-  private deadmanButton = false;
-  private deadmanKey = false;
-  private readonly hand = new HandPanel({
-    reference: () => this.moveBase(),
+  private readonly rest = new Rest(() => this.lease);
+  private readonly teleop: Teleop = new Teleop({
+    view: () => this.view,
+    hand: () => this.hand,
+    live: () => this.live(),
+    mayDrive: () => this.mayDrive(),
+    holdsControl: () => this.lease !== null,
+    lastFrame: () => this.lastFrame,
+    send: (message) => this.send(message),
+    say: (text, level) => this.messages.show(text, level),
+  });
+  private readonly hand: HandPanel = new HandPanel({
+    reference: () => this.teleop.moveBase(),
     axes: () => this.view.screenAxes(),
     moveTo: (p) => {
       if (!this.live() || !this.mayDrive()) return false;
-      this.moveTo(p);
+      this.teleop.moveTo(p);
       return true;
     },
     upload: (file) => this.upload(file),
     say: (text, level) => this.messages.show(text, level),
   });
-  private lastKey = 0;
   private readonly messages = new Messages();
   private readonly summary = new Summary();
   private readonly sceneEditor = new SceneEditor();
@@ -99,17 +88,13 @@ class Console {
   private readonly shieldInputs: HTMLInputElement[] = [];
   private readonly recordings = element("ul", { id: "recordings" });
   private readonly recordingHint = element("p", { id: "recording-hint", class: "hint" });
-  private readonly deadmanSwitch = element("input", { type: "checkbox", id: "deadman" });
-  private readonly typed = [0, 1, 2].map((k) =>
-    element("input", { type: "number", step: "0.01", id: `target-${"xyz"[k]}`, "aria-label": `target ${"xyz"[k]} (m)` }),
-  );
 
   async start(root: HTMLElement) {
     const [model, scene, controllers, urdf] = await Promise.all([
-      fetch("/api/model").then((r) => json<Model>(r)),
-      fetch("/api/scene").then((r) => json<Scene>(r)),
-      fetch("/api/controllers").then((r) => json<Controller[]>(r)),
-      fetch("/urdf/ur5.urdf").then((r) => r.text()),
+      this.rest.model(),
+      this.rest.scene(),
+      this.rest.controllers(),
+      this.rest.urdf(),
     ]);
     this.model = model;
     this.urdf = urdf;
@@ -139,7 +124,7 @@ class Console {
     this.view.setModel(urdf, model);
     this.view.setScene(scene);
     this.sceneEditor.show(scene);
-    this.view.onTargetDragged = (p) => this.moveTo(p);
+    this.view.onTargetDragged = (p) => this.teleop.moveTo(p);
     // A dragged box moves in the running session at once (`move_box`); with none running, the
     // edited scene is applied when the box is let go.
     this.view.onSceneEdited = (s) => {
@@ -154,13 +139,8 @@ class Console {
     this.plots = new Plots(plotArea);
     await this.refreshTraces();
     this.connect();
-    this.teleopInputs();
+    this.teleop.listen();
     (window as unknown as { consoleState: unknown }).consoleState = this;
-  }
-
-  /// Headers for requests that change the console: this page's lease, when it holds control.
-  private headers(extra: Record<string, string> = {}): Record<string, string> {
-    return this.lease ? { ...extra, "x-operator-lease": this.lease } : extra;
   }
 
   private hashParameter(name: string): string | null {
@@ -308,29 +288,7 @@ class Console {
     this.seek.addEventListener("change", () => void this.action("seek", { t: Number(this.seek.value) }));
     playback.append(element("label", {}, " speed ", this.speed), element("label", { class: "wide" }, "seek ", this.seek));
 
-    this.deadmanSwitch.checked = true;
-    const hold = element("button", { type: "button", id: "hold" }, "Hold to move");
-    const press = (on: boolean) => (e: Event) => {
-      e.preventDefault();
-      this.deadmanButton = on;
-      hold.classList.toggle("held", on);
-    };
-    hold.addEventListener("pointerdown", press(true));
-    for (const end of ["pointerup", "pointerleave", "pointercancel"]) hold.addEventListener(end, press(false));
-    const teleop = element(
-      "fieldset",
-      { id: "teleop" },
-      element("legend", {}, "Live teleop"),
-      element("label", {}, this.deadmanSwitch, " dead-man: the arms move only while held (button, space, a key, the gizmo)"),
-      hold,
-      element(
-        "div",
-        { class: "row" },
-        "target ",
-        ...this.typed,
-        this.button("Go", "target-go", () => this.goToTyped()),
-      ),
-    );
+    const teleop = this.teleop.panel();
 
     const view = element("fieldset", {}, element("legend", {}, "Show"));
     const toggle = (label: string, id: string, on: (v: boolean) => void) => {
@@ -357,7 +315,7 @@ class Console {
   private async refreshRecordings() {
     let list: RecordingList;
     try {
-      list = await fetch("/api/recordings").then((r) => json<RecordingList>(r));
+      list = await this.rest.recordings();
     } catch (e) {
       this.recordingHint.textContent = `cannot list recordings: ${(e as Error).message}`;
       return;
@@ -384,7 +342,7 @@ class Console {
   }
 
   private async refreshTraces(select?: string) {
-    const traces = await fetch("/api/traces").then((r) => json<TraceInfo[]>(r));
+    const traces = await this.rest.traces();
     const chosen = select ?? this.traceSelect.value;
     this.traceSelect.replaceChildren(
       ...traces.map((t) =>
@@ -401,17 +359,14 @@ class Console {
   private async upload(file: File) {
     this.uploadMessage.className = "";
     this.uploadMessage.textContent = `uploading ${file.name}…`;
-    const form = new FormData();
-    form.append("file", file, file.name);
-    const response = await fetch("/api/traces", { method: "POST", body: form, headers: this.headers() });
-    const body = await response.json().catch(() => ({ error: { message: `HTTP ${response.status}` } }));
-    if (response.ok) {
-      const info = body as TraceInfo;
+    const outcome = await this.rest.uploadTrace(file);
+    if (outcome.ok) {
+      const info = outcome.trace;
       this.uploadMessage.className = "ok";
       this.uploadMessage.textContent = `${info.name}: ${info.samples} samples, ${info.duration_s.toFixed(1)} s`;
       await this.refreshTraces(info.id);
     } else {
-      const e = body.error as UploadError;
+      const e = outcome.error;
       const where = e.line ? `line ${e.line}${e.column ? `, column ${e.column}` : ""}` : e.sample !== null && e.sample !== undefined ? `sample ${e.sample}` : "";
       const text = `${file.name}${where ? ` (${where})` : ""}: ${e.reason ?? e.message}`;
       this.uploadMessage.className = "error";
@@ -429,13 +384,15 @@ class Console {
       this.messages.show("Cannot start: choose at least one controller for a lane", "warning");
       return;
     }
-    const source = live ? { kind: "live" } : { kind: "trace", id: this.traceSelect.value };
+    const source = live ? { kind: "live" as const } : { kind: "trace" as const, id: this.traceSelect.value };
     try {
-      const status = await fetch("/api/sessions", {
-        method: "POST",
-        headers: this.headers({ "content-type": "application/json" }),
-        body: JSON.stringify({ lanes, shield, source, speed: Number(this.speed.value), profile: this.profile.value }),
-      }).then((r) => json<SessionStatus>(r));
+      const status = await this.rest.startSession({
+        lanes,
+        shield,
+        source,
+        speed: Number(this.speed.value),
+        profile: this.profile.value,
+      });
       this.adopt(status);
     } catch (e) {
       const message = (e as Error).message;
@@ -447,11 +404,7 @@ class Console {
   private async action(name: string, body?: object) {
     if (!this.session) return;
     try {
-      const status = await fetch(`/api/sessions/${this.session.id}/${name}`, {
-        method: "POST",
-        headers: this.headers({ "content-type": "application/json" }),
-        body: body ? JSON.stringify(body) : "",
-      }).then((r) => json<SessionStatus>(r));
+      const status = await this.rest.sessionAction(this.session.id, name, body);
       this.session = status;
     } catch (e) {
       const hint = this.session.estop ? " (after an E-STOP, start a new session)" : "";
@@ -461,15 +414,11 @@ class Console {
 
   private async applyScene(scene: Scene) {
     try {
-      await fetch("/api/scene", {
-        method: "PUT",
-        headers: this.headers({ "content-type": "application/json" }),
-        body: JSON.stringify(scene),
-      }).then((r) => json<Scene>(r));
+      await this.rest.putScene(scene);
     } catch (e) {
       this.messages.show(`Scene refused: ${(e as Error).message}`);
       // Back to the scene the server runs.
-      const current = await fetch("/api/scene").then((r) => json<Scene>(r)).catch(() => null);
+      const current = await this.rest.scene().catch(() => null);
       if (current) this.showScene(current);
     }
   }
@@ -482,7 +431,7 @@ class Console {
   /// Every page redraws a replaced scene (and the MPC's ellipsoids of it) and says what happened.
   private async sceneChanged(event: SceneEvent) {
     this.showScene(event.scene);
-    const model = await fetch("/api/model").then((r) => json<Model>(r)).catch(() => null);
+    const model = await this.rest.model().catch(() => null);
     if (model) {
       this.model = model;
       this.view.setModel(this.urdf, model);
@@ -529,7 +478,7 @@ class Console {
     }
     this.session = status;
     this.lanes = status.lanes;
-    this.target = null;
+    this.teleop.reset();
     this.view.setLanes(status.lane_colours);
     this.view.clearTrails();
     const lanes = status.lanes.map((name, i) => this.describe(name, status.lane_colours[i]));
@@ -589,58 +538,9 @@ class Console {
   private estop() {
     if (this.socket?.readyState === WebSocket.OPEN) this.send({ type: "estop" });
     else
-      void fetch("/api/estop", { method: "POST" }).catch((e) =>
+      void this.rest.estop().catch((e) =>
         this.messages.show(`E-STOP could not reach the server: ${(e as Error).message}`),
       );
-  }
-
-  /// Where a move starts: the target this page moved lately, else the server's reference.
-  private moveBase(): Vec3 | null {
-    if (this.target && performance.now() - this.lastMove < RESYNC_MS) return this.target;
-    return this.lastFrame ? [...this.lastFrame.p_d] : null;
-  }
-
-  /// Sets the live target (world frame), when this page may drive.
-  private moveTo(p: Vec3) {
-    if (!this.live()) return;
-    if (!this.mayDrive()) {
-      this.messages.show("Take control to move the target: another client drives", "warning");
-      return;
-    }
-    this.target = p;
-    this.lastMove = performance.now();
-    this.view.setTarget(p, false);
-    this.send({ type: "target", p });
-  }
-
-  private moveBy(delta: Vec3) {
-    const base = this.moveBase();
-    if (base) this.moveTo([base[0] + delta[0], base[1] + delta[1], base[2] + delta[2]]);
-  }
-
-  private goToTyped() {
-    const p = this.typed.map((i) => Number(i.value));
-    if (!this.live()) {
-      this.messages.show("Typed targets are for live sessions: start one with the live reference", "warning");
-      return;
-    }
-    if (p.some((v, k) => !Number.isFinite(v) || this.typed[k].value === "")) {
-      this.messages.show("Target: type x, y and z in metres", "warning");
-      return;
-    }
-    this.moveTo(p as Vec3);
-  }
-
-  /// Whether the operator holds the dead-man now (or it is switched off).
-  private deadmanHeld(): boolean {
-    if (!this.deadmanSwitch.checked) return true;
-    return (
-      this.deadmanButton ||
-      this.deadmanKey ||
-      performance.now() - this.lastKey < KEY_HOLD_MS ||
-      this.view.dragging() ||
-      this.hand.gripping
-    );
   }
 
   private tick(frame: TickFrame) {
@@ -651,8 +551,7 @@ class Console {
     this.lastFrame = frame;
     const playing = frame.session.state === "playing" && frame.lanes.some((l) => !l.held);
     // Every page draws the streamed reference; the operator's own move shows until it streams.
-    const moving = this.target !== null && performance.now() - this.lastMove < RESYNC_MS;
-    if (!moving) this.view.setTarget(frame.p_d, playing);
+    if (!this.teleop.moving()) this.view.setTarget(frame.p_d, playing);
     frame.lanes.forEach((l, i) => {
       this.view.setArm(i, l.q, l.d_o, l.collision, playing);
       this.view.setConstraining(i, l.shield_spheres);
@@ -674,68 +573,12 @@ class Console {
     const profile = s.profile === "paper" ? " · paper's cost" : "";
     this.sessionLine.textContent = `session ${s.id} · ${s.state}${phase}${s.estop ? " (E-STOP)" : ""} · ${clock}${profile}${who}${recording}`;
     if (document.activeElement !== this.seek && s.duration_s) this.seek.value = String(s.ref_t);
-    for (const [k, input] of this.typed.entries()) {
-      if (document.activeElement !== input && input.value === "") input.placeholder = frame.p_d[k].toFixed(3);
-    }
+    this.teleop.showReference(frame.p_d);
   }
 
-  /// Keys, gamepad, the dead-man and heartbeats for live sessions.
-  private teleopInputs() {
-    const typing = (e: KeyboardEvent) => ["INPUT", "SELECT", "TEXTAREA"].includes((e.target as HTMLElement)?.tagName ?? "");
-    window.addEventListener("keydown", (e) => {
-      if (!this.live() || typing(e)) return;
-      if (e.key === " ") {
-        e.preventDefault();
-        this.deadmanKey = true;
-        return;
-      }
-      // Arrows move in the camera's directions on the table plane; PageUp/PageDown in z.
-      const { forward, right } = this.view.screenAxes();
-      const s = KEY_STEP_M;
-      const d: Record<string, Vec3> = {
-        ArrowUp: [forward[0] * s, forward[1] * s, 0],
-        ArrowDown: [-forward[0] * s, -forward[1] * s, 0],
-        ArrowRight: [right[0] * s, right[1] * s, 0],
-        ArrowLeft: [-right[0] * s, -right[1] * s, 0],
-        PageUp: [0, 0, s],
-        PageDown: [0, 0, -s],
-      };
-      const delta = d[e.key];
-      if (!delta) return;
-      e.preventDefault();
-      this.lastKey = performance.now();
-      // While the hand grips, keys move where it points (PageUp/PageDown: its depth).
-      if (this.hand.gripping && this.hand.teleop.nudge(delta)) return;
-      this.moveBy(delta);
-    });
-    window.addEventListener("keyup", (e) => {
-      if (e.key === " ") this.deadmanKey = false;
-    });
-    window.addEventListener("blur", () => {
-      this.deadmanKey = false;
-      this.deadmanButton = false;
-    });
-    let last = performance.now();
-    setInterval(() => {
-      const now = performance.now();
-      const dt = (now - last) / 1000;
-      last = now;
-      const pad = this.live() ? navigator.getGamepads?.().find((g) => g) : undefined;
-      if (pad) {
-        const dead = (v: number) => (Math.abs(v) < 0.15 ? 0 : v);
-        const [lx, ly, , ry] = pad.axes.map(dead);
-        if (lx || ly || ry) {
-          const v = GAMEPAD_SPEED_M_S * dt;
-          this.lastKey = now;
-          this.moveBy([-ly * v, -lx * v, -ry * v]);
-        }
-      }
-      // A heartbeat says "the operator is here": sent only while the dead-man is held in a live
-      // session. Otherwise a page holding control only renews its lease.
-      const visible = document.visibilityState === "visible";
-      if (this.live() && this.mayDrive() && this.deadmanHeld() && visible) this.send({ type: "heartbeat" });
-      else if (this.lease !== null && visible) this.send({ type: "claim" });
-    }, HEARTBEAT_MS);
+  /// For tests: the headers a request that changes the console goes with (this page's lease).
+  headers(extra: Record<string, string> = {}): Record<string, string> {
+    return this.rest.headers(extra);
   }
 
   /// Meshes that could not be loaded, with why.

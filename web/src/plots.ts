@@ -97,7 +97,7 @@ export class Plots {
     for (const [title, value, log] of shared) {
       this.add(title, laneSeries, (f) => lanes.map((_, l) => (f.lanes[l] ? value(f, l) : null)), log ?? false);
     }
-    lanes.forEach((name, l) => {
+    lanes.forEach(({ name }, l) => {
       this.add(
         `Lane ${l + 1} (${name}): reward terms r_T, r_U, r_O`,
         ["r_T", "r_U", "r_O"].map((label, i) => ({ label, stroke: TERM_COLOURS[i], width: 1.5 })),

@@ -15,6 +15,8 @@ export interface RewardTerms {
 export interface LaneFrame {
   lane: number;
   controller: string;
+  /** The time of the state this lane last reached (s since its episode began). */
+  t: number;
   q: number[];
   qd: number[];
   p_e: Vec3;
@@ -22,6 +24,8 @@ export interface LaneFrame {
   reward: RewardTerms;
   d_o: number | null;
   collision: boolean;
+  /** How far p_d was from the nearest obstacle (m); null with none. */
+  reference_clearance_m: number | null;
   J_n: number;
   J_hat_n: number;
   compute_us: number;

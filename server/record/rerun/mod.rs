@@ -267,7 +267,7 @@ impl RerunRecording {
                 lane.in_contact = reached.collision;
                 let event = if reached.collision {
                     let depth = reached
-                        .d_o
+                        .obstacle_distance()
                         .map_or_else(String::new, |d| format!(" (d_O = {:.1} mm)", d * 1000.0));
                     TextLog::new(format!("{}: contact begins{depth}", lane.name)).with_level(TextLogLevel::WARN)
                 } else {
@@ -312,7 +312,7 @@ impl RerunRecording {
             // In the order of `LaneEntities::plots`.
             let values = [
                 Some((reached.p_e - p_d).norm()),
-                reached.d_o,
+                reached.obstacle_distance(),
                 Some(sample.returns.j_n),
                 Some(sample.returns.j_hat_n),
                 Some(reached.compute_us),
