@@ -8,8 +8,9 @@ use serde_json::{Value, json};
 
 use crate::api::{http, next, send, send_json, start_server, websocket};
 
-/// The fields of `export interface NAME { … }` in protocol.ts (optional ones included).
-fn interface(name: &str) -> BTreeSet<String> {
+/// The lines of `export interface NAME { … }` in protocol.ts that declare a field, without
+/// the comments between them.
+fn interface_lines(name: &str) -> Vec<String> {
     let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/src/protocol.ts"))
         .expect("protocol.ts is readable");
     let start = text
@@ -18,12 +19,15 @@ fn interface(name: &str) -> BTreeSet<String> {
     let body = &text[start..];
     let body = &body[body.find('{').expect("{") + 1..body.find("\n}").expect("}")];
     body.lines()
-        .filter_map(|line| {
-            let field = line.trim().split(':').next()?.trim().trim_end_matches('?');
-            (!field.is_empty() && !field.starts_with("/*") && !field.starts_with("//") && !field.starts_with('*'))
-                .then(|| field.to_owned())
-        })
+        .map(str::trim)
+        .filter(|line| !line.is_empty() && !line.starts_with("/*") && !line.starts_with("//") && !line.starts_with('*'))
+        .map(str::to_owned)
         .collect()
+}
+
+/// The fields of `export interface NAME { … }` in protocol.ts (optional ones included).
+fn interface(name: &str) -> BTreeSet<String> {
+    typed_fields(name).into_iter().map(|(field, _, _)| field).collect()
 }
 
 fn keys(value: &Value) -> BTreeSet<String> {
@@ -119,21 +123,15 @@ async fn the_pages_protocol_types_match_what_the_server_sends() {
 /// The fields of protocol.ts's interface `name` with their TypeScript types, and whether each is
 /// optional.
 fn typed_fields(name: &str) -> Vec<(String, String, bool)> {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/src/protocol.ts"))
-        .expect("protocol.ts is readable");
-    let start = text
-        .find(&format!("export interface {name} {{"))
-        .unwrap_or_else(|| panic!("protocol.ts has no interface {name}"));
-    let body = &text[start..];
-    let body = &body[body.find('{').expect("{") + 1..body.find("\n}").expect("}")];
-    body.lines()
+    interface_lines(name)
+        .iter()
         .filter_map(|line| {
-            let (field, ty) = line.trim().split_once(':')?;
-            let optional = field.ends_with('?');
+            let (field, ty) = line.split_once(':')?;
+            let field = field.trim();
             Some((
                 field.trim_end_matches('?').to_owned(),
                 ty.trim().trim_end_matches(';').to_owned(),
-                optional,
+                field.ends_with('?'),
             ))
         })
         .collect()
