@@ -11,7 +11,6 @@ use shared_control::episode;
 use shared_control::link::rtde::PacketFigures;
 use shared_control::link::{FilterFigures, SimLink};
 use shared_control::reference::synth::{self, TraceSet};
-use shared_control::shield::guard::Guard;
 use shared_control::timing::MicrosHistogram;
 
 use super::setup::SetupArgs;
@@ -141,11 +140,7 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
             &mut SimLink::at_home(&setup.arm_setup()),
             &mut |_| {},
         )?;
-        let mut link = SimLink::filtered(
-            &setup.arm_setup(),
-            Box::new(Guard::new(setup.shield())),
-            args.substeps as usize,
-        );
+        let mut link = setup.shielded_link_substepped(args.substeps as usize);
         let shielded = episode::run(&setup, trace, &mut controller, &mut link, &mut |_| {})?;
         let shield = shielded
             .summary

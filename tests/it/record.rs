@@ -3,6 +3,9 @@
 //! a disk that fills while recording (the run finishes, the session goes on, the written part
 //! stays).
 //! What the files hold is checked by Rerun's own reader in `tests/python/rerun_check.py`.
+//!
+//! Past 650 lines on purpose: one file per component under test, and the recordings' cases
+//! (files, the console's sessions, a full disk, the viewer's layout) share its helpers.
 
 use shared_control::link::SimLink;
 use std::net::SocketAddr;

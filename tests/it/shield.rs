@@ -1,6 +1,10 @@
 //! The safety shield (issue 19, first part): transparent in free space, stops a controller that
 //! drives into the box short of it, moves an arm that starts inside its margin out, and stops
 //! (never passes the command through) when no safe command exists.
+//!
+//! Past 650 lines on purpose: one file per component under test, and the shield's cases (the
+//! QP's verdicts, the sub-stepped simulator, RTDE, the console's lanes, random and moving
+//! scenes) share its helpers.
 
 use nalgebra::Point3;
 use shared_control::config::Setup;

@@ -213,13 +213,13 @@ class Console {
 
   private controls(controllers: Controller[]): HTMLElement {
     const lanes = element("fieldset", {}, element("legend", {}, "Lanes (side by side on one reference)"));
-    ["drl", "mpc", "", ""].forEach((initial, i) => {
+    // Which controller each lane starts with is the running session's (`fillForm`): the names
+    // and colours are the registry's, from `/api/controllers`.
+    [0, 1, 2, 3].forEach((i) => {
       const select = element("select", { id: `lane-${i}`, "aria-label": `lane ${i + 1}` });
       select.append(element("option", { value: "" }, i === 0 ? "(choose)" : "—"));
       for (const c of controllers) {
-        const option = element("option", { value: c.name, title: c.description }, c.name.toUpperCase());
-        if (c.name === initial) option.selected = true;
-        select.append(option);
+        select.append(element("option", { value: c.name, title: c.description }, c.name.toUpperCase()));
       }
       // The swatch shows the colour the chosen controller is drawn in.
       const swatch = element("span", { class: "swatch" });

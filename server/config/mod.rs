@@ -14,9 +14,8 @@ use crate::checks::{OutOfRange, count, positive, within};
 pub use crate::control::Profile;
 use crate::control::mpc::MpcObstacle;
 use crate::control::mpc::qp::ConstraintSelection;
-use crate::control::naf::{POLICY_CONFIG_FILE, POLICY_WEIGHTS_FILE, Policy, PolicyError};
-use crate::control::registry::ProfilePolicies;
-use crate::control::{Controllers, DirectParams, MpcParams, Plant, Policies, RewardParams};
+use crate::control::naf::PolicyError;
+use crate::control::{Controllers, DirectParams, MpcParams, Plant, RewardParams};
 use crate::link::{ArmSetup, CommandFilter, Halt, LinkError, LinkSpec, RobotLink, SimLink};
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
@@ -26,35 +25,39 @@ use crate::shield::{Shield, ShieldCover, ShieldParams};
 use crate::sim::ServoParams;
 
 /// The default files, as shipped under `urdf/`.
+mod policies;
+pub use policies::{PolicyDirs, load_policy, load_scene_policy, shipped_policies};
+
 pub mod embedded {
     /// The UR5 (CB3) description.
-    pub const URDF: &str = include_str!("../urdf/ur5.urdf");
+    pub const URDF: &str = include_str!("../../urdf/ur5.urdf");
     /// The paper's scene: table top at z = 0 and one box.
-    pub const SCENE: &str = include_str!("../urdf/scene.toml");
+    pub const SCENE: &str = include_str!("../../urdf/scene.toml");
     /// Table 1, the servo model and the controllers' parameters.
-    pub const PARAMS: &str = include_str!("../urdf/params.toml");
+    pub const PARAMS: &str = include_str!("../../urdf/params.toml");
     /// The paper's 7-sphere cover.
-    pub const COVER_PAPER: &str = include_str!("../urdf/ur5-spheres-paper.toml");
+    pub const COVER_PAPER: &str = include_str!("../../urdf/ur5-spheres-paper.toml");
     /// A finer 23-sphere cover.
-    pub const COVER_FINE: &str = include_str!("../urdf/ur5-spheres-fine.toml");
+    pub const COVER_FINE: &str = include_str!("../../urdf/ur5-spheres-fine.toml");
     /// The shipped NAF policy: its description and weights (made by the command in its
     /// `provenance`).
-    pub const POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy/policy.json");
-    pub const POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy/policy.safetensors");
+    pub const POLICY_CONFIG: &[u8] = include_bytes!("../../urdf/naf-policy/policy.json");
+    pub const POLICY_WEIGHTS: &[u8] = include_bytes!("../../urdf/naf-policy/policy.safetensors");
     /// The shipped policy's learning curve (`learning_curve.csv` of its training run).
-    pub const LEARNING_CURVE: &str = include_str!("../urdf/naf-policy/learning_curve.csv");
+    pub const LEARNING_CURVE: &str = include_str!("../../urdf/naf-policy/learning_curve.csv");
     /// The shipped scene-aware policy (`drl-scene`, issue 20): trained on random and moving
     /// scenes with the `scene` features.
-    pub const SCENE_POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy-scene/policy.json");
-    pub const SCENE_POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy-scene/policy.safetensors");
+    pub const SCENE_POLICY_CONFIG: &[u8] = include_bytes!("../../urdf/naf-policy-scene/policy.json");
+    pub const SCENE_POLICY_WEIGHTS: &[u8] = include_bytes!("../../urdf/naf-policy-scene/policy.safetensors");
     /// Its learning curve.
-    pub const SCENE_LEARNING_CURVE: &str = include_str!("../urdf/naf-policy-scene/learning_curve.csv");
+    pub const SCENE_LEARNING_CURVE: &str = include_str!("../../urdf/naf-policy-scene/learning_curve.csv");
     /// The operator profile's `drl` and `drl-scene` (issue 37): residual policies over the
     /// `direct` tracker, trained with `--profile teleop`.
-    pub const TELEOP_POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy-teleop/policy.json");
-    pub const TELEOP_POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy-teleop/policy.safetensors");
-    pub const TELEOP_SCENE_POLICY_CONFIG: &[u8] = include_bytes!("../urdf/naf-policy-scene-teleop/policy.json");
-    pub const TELEOP_SCENE_POLICY_WEIGHTS: &[u8] = include_bytes!("../urdf/naf-policy-scene-teleop/policy.safetensors");
+    pub const TELEOP_POLICY_CONFIG: &[u8] = include_bytes!("../../urdf/naf-policy-teleop/policy.json");
+    pub const TELEOP_POLICY_WEIGHTS: &[u8] = include_bytes!("../../urdf/naf-policy-teleop/policy.safetensors");
+    pub const TELEOP_SCENE_POLICY_CONFIG: &[u8] = include_bytes!("../../urdf/naf-policy-scene-teleop/policy.json");
+    pub const TELEOP_SCENE_POLICY_WEIGHTS: &[u8] =
+        include_bytes!("../../urdf/naf-policy-scene-teleop/policy.safetensors");
 }
 
 /// Why a configuration could not be loaded.
@@ -510,6 +513,12 @@ impl Setup {
         SimLink::for_setup(&self.arm_setup(), self.filter(shielded))
     }
 
+    /// The shielded simulated arm of [`Setup::simulated_link`], re-checked `substeps` times per
+    /// period instead of [`crate::link::SUBSTEPS`] (`bench shield --substeps`).
+    pub fn shielded_link_substepped(&self, substeps: usize) -> SimLink {
+        SimLink::filtered(&self.arm_setup(), Box::new(Guard::new(self.shield())), substeps)
+    }
+
     /// The filter of a pipe to the arm: this setup's shield, when `shielded`.
     fn filter(&self, shielded: bool) -> Option<Box<dyn CommandFilter>> {
         shielded.then(|| Box::new(Guard::new(self.shield())) as Box<dyn CommandFilter>)
@@ -541,134 +550,4 @@ impl Setup {
     ) -> Result<Controllers, PolicyError> {
         Ok(Controllers::new(self.plant(), policy_dirs.load(profile)?))
     }
-}
-
-/// Where the DRL controllers' policies come from: a directory each, or the shipped ones.
-#[derive(Debug, Clone, Default)]
-pub struct PolicyDirs {
-    /// `drl`'s (`--policy`).
-    pub paper: Option<PathBuf>,
-    /// `drl-scene`'s (`--scene-policy`).
-    pub scene: Option<PathBuf>,
-}
-
-impl PolicyDirs {
-    /// The shipped policies of both profiles, with the ones named here in place of those of
-    /// `profile` (each checked to be trained for it), or with `profile` `None` of the profile
-    /// each was trained for. One without an out-of-distribution monitor (made before issue 21)
-    /// loads, and says what that means.
-    pub fn load(&self, profile: Option<Profile>) -> Result<ProfilePolicies, PolicyError> {
-        let mut policies = ProfilePolicies {
-            paper: shipped_policies(Profile::Paper)?,
-            teleop: shipped_policies(Profile::Teleop)?,
-        };
-        for (dir, flag, hybrid) in [
-            (
-                &self.paper,
-                "--policy",
-                ", and `hybrid` over it runs the MPC throughout",
-            ),
-            (&self.scene, "--scene-policy", ""),
-        ] {
-            let Some(dir) = dir else { continue };
-            let policy = load_policy(Some(dir))?;
-            let origin = dir.display().to_string();
-            let slot = match profile {
-                Some(profile) => {
-                    policy.check_profile(profile, &origin)?;
-                    profile
-                }
-                None => policy.config().profile,
-            };
-            if policy.monitor().is_none() {
-                tracing::warn!(
-                    "{flag} {origin} has no out-of-distribution monitor (made before issue 21): it shows no score{hybrid}; \
-                     `shared-control calibrate --policy DIR` adds one"
-                );
-            }
-            let target = match slot {
-                Profile::Paper => &mut policies.paper,
-                Profile::Teleop => &mut policies.teleop,
-            };
-            if flag == "--policy" {
-                target.paper = policy;
-            } else {
-                target.scene = policy;
-            }
-        }
-        Ok(policies)
-    }
-}
-
-/// The shipped `drl` and `drl-scene` policies of `profile`.
-pub fn shipped_policies(profile: Profile) -> Result<Policies, PolicyError> {
-    let embedded = |config: &[u8], weights: &[u8], origin: &str| Policy::from_bytes(config, weights, origin);
-    Ok(match profile {
-        Profile::Paper => Policies {
-            paper: embedded(
-                embedded::POLICY_CONFIG,
-                embedded::POLICY_WEIGHTS,
-                "urdf/naf-policy (embedded)",
-            )?,
-            scene: embedded(
-                embedded::SCENE_POLICY_CONFIG,
-                embedded::SCENE_POLICY_WEIGHTS,
-                "urdf/naf-policy-scene (embedded)",
-            )?,
-        },
-        Profile::Teleop => Policies {
-            paper: embedded(
-                embedded::TELEOP_POLICY_CONFIG,
-                embedded::TELEOP_POLICY_WEIGHTS,
-                "urdf/naf-policy-teleop (embedded)",
-            )?,
-            scene: embedded(
-                embedded::TELEOP_SCENE_POLICY_CONFIG,
-                embedded::TELEOP_SCENE_POLICY_WEIGHTS,
-                "urdf/naf-policy-scene-teleop (embedded)",
-            )?,
-        },
-    })
-}
-
-/// The shipped NAF policy, or the one in `dir` (its `policy.json` and `policy.safetensors`).
-pub fn load_policy(dir: Option<&Path>) -> Result<Policy, PolicyError> {
-    let Some(dir) = dir else {
-        return Policy::from_bytes(
-            embedded::POLICY_CONFIG,
-            embedded::POLICY_WEIGHTS,
-            "urdf/naf-policy (embedded)",
-        );
-    };
-    let policy = read_policy(dir)?;
-    policy.check_arm_features(&dir.display().to_string())?;
-    Ok(policy)
-}
-
-/// The shipped scene-aware policy, or the one in `dir`.
-pub fn load_scene_policy(dir: Option<&Path>) -> Result<Policy, PolicyError> {
-    match dir {
-        None => Policy::from_bytes(
-            embedded::SCENE_POLICY_CONFIG,
-            embedded::SCENE_POLICY_WEIGHTS,
-            "urdf/naf-policy-scene (embedded)",
-        ),
-        Some(dir) => load_policy(Some(dir)),
-    }
-}
-
-/// The policy files in `dir`, as they are.
-fn read_policy(dir: &Path) -> Result<Policy, PolicyError> {
-    let file = |name: &str| {
-        let path = dir.join(name);
-        std::fs::read(&path).map_err(|source| PolicyError::Io {
-            path: path.display().to_string(),
-            source,
-        })
-    };
-    Policy::from_bytes(
-        &file(POLICY_CONFIG_FILE)?,
-        &file(POLICY_WEIGHTS_FILE)?,
-        &dir.display().to_string(),
-    )
 }
