@@ -30,6 +30,26 @@ import { join } from "node:path";
 import { chromium } from "playwright-core";
 import { freePort, waitForServer } from "./serve.mjs";
 
+/// Pixels of `colour` (#rrggbb) in the canvas of the plot titled `title…`: what a user sees of a
+/// series' line there (the legend is HTML, not on the canvas).
+async function linePixels(page, title, colour) {
+  return page.evaluate(
+    ([title, colour]) => {
+      const plot = [...document.querySelectorAll(".plot")].find((p) => p.querySelector(".u-title")?.textContent.startsWith(title));
+      const canvas = plot?.querySelector("canvas");
+      if (!canvas) return -1;
+      const { data } = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height);
+      const [r, g, b] = [1, 3, 5].map((k) => parseInt(colour.slice(k, k + 2), 16));
+      let n = 0;
+      for (let k = 0; k < data.length; k += 4) {
+        if (data[k + 3] > 128 && Math.abs(data[k] - r) < 40 && Math.abs(data[k + 1] - g) < 40 && Math.abs(data[k + 2] - b) < 40) n++;
+      }
+      return n;
+    },
+    [title, colour],
+  );
+}
+
 const binary = process.env.SHARED_CONTROL_BIN ?? "../target/release/shared-control";
 const screenshot = process.argv[2] ?? "console-e2e.png";
 
@@ -137,7 +157,22 @@ try {
   assert.ok(after.frame.session.ref_t > before.frame.session.ref_t + 1.5, "the reference advances");
   // The summary table shows both lanes, the plots are drawn.
   assert.equal(await page.locator("#summary tr").count(), 2);
+  // The summary's rows keep their elements from tick to tick (only their values change): a click
+  // on *solo* lands on the button it was aimed at, and hides the other lane; *show* brings it back.
+  await page.evaluate(() => {
+    document.querySelector("#solo-0").dataset.aimed = "yes";
+  });
+  await page.waitForTimeout(500);
+  assert.equal(await page.getAttribute("#solo-0", "data-aimed"), "yes", "the solo button is the same element ten ticks later");
+  await page.click("#solo-0", { timeout: 2000 });
+  assert.equal(await page.isChecked('[data-show="1"]'), false, "solo hid lane 2");
+  await page.click('[data-show="1"]', { timeout: 2000 });
+  assert.equal(await page.isChecked('[data-show="1"]'), true, "show brought lane 2 back");
   assert.ok((await page.locator(".plot canvas").count()) >= 9, "shared and per-lane plots");
+  // A series without a value at a tick (the MPC lane has no out-of-distribution score) leaves a
+  // gap; the other lanes' lines are drawn beside it.
+  const oodPixels = await linePixels(page, "Out-of-distribution score", after.session.lane_colours[0]);
+  assert.ok(oodPixels > 20, `the DRL lane's score is drawn beside an MPC lane (${oodPixels} pixels of its colour)`);
   // What is drawn is where the loop says: every tool0 at its p_e, the marker at p_d, the scene.
   let worstDrawn = 0;
   const close = (a, b, what, tolerance = 0.001) => {
@@ -199,6 +234,10 @@ try {
     close(shieldState.drawn.constraining[0][i], sphere.slice(0, 3), `constraining sphere ${i}`),
   );
   assert.equal(shieldState.drawn.constraining[1].length, 0, "no sphere drawn constraining the raw lane");
+  // The raw lane has no shield figures: the shielded lane's correction is drawn all the same.
+  await page.waitForTimeout(1000);
+  const shieldPixels = await linePixels(page, "Shield intervention", shieldState.session.lane_colours[0]);
+  assert.ok(shieldPixels > 20, `the shielded lane's correction is drawn beside a raw lane (${shieldPixels} pixels of its colour)`);
   const shieldSummary = await page.textContent("#summary");
   assert.match(shieldSummary, /1: direct \+shield/);
   assert.doesNotMatch(shieldSummary, /2: direct \+shield/);

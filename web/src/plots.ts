@@ -35,7 +35,9 @@ const JOINT_COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#
 interface Chart {
   title: string;
   plot: uPlot;
-  columns: number[][]; // [time, ...series]
+  /// [time, ...series]; a series without a value at a tick holds null there: uPlot leaves a gap
+  /// and ranges its axis over the values that exist (a NaN would collapse the range).
+  columns: (number | null)[][];
   pick: (frame: TickFrame) => (number | null)[];
 }
 
@@ -117,7 +119,7 @@ export class Plots {
   private add(title: string, series: uPlot.Series[], pick: Chart["pick"], log = false) {
     const box = element("div", { class: "plot" });
     this.container.appendChild(box);
-    const columns: number[][] = [[], ...series.map(() => [])];
+    const columns: (number | null)[][] = [[], ...series.map(() => [])];
     const labels = (_: uPlot, values: number[]) => values.map(axisLabel);
     const plot = new uPlot(
       {
@@ -156,7 +158,7 @@ export class Plots {
     const header = chart.plot.series.map((s) => String(s.label ?? ""));
     const lines = [header.join(",")];
     for (let i = 0; i < chart.columns[0].length; i++) {
-      lines.push(chart.columns.map((c) => (Number.isFinite(c[i]) ? String(c[i]) : "")).join(","));
+      lines.push(chart.columns.map((c) => (c[i] !== null && Number.isFinite(c[i]) ? String(c[i]) : "")).join(","));
     }
     download(this.fileName(chart, "csv"), "text/csv", lines.join("\n") + "\n");
   }
@@ -177,7 +179,7 @@ export class Plots {
     this.lastT = t;
     for (const c of this.charts) {
       c.columns[0].push(t);
-      c.pick(frame).forEach((v, i) => c.columns[i + 1].push(v ?? NaN));
+      c.pick(frame).forEach((v, i) => c.columns[i + 1].push(v !== null && Number.isFinite(v) ? v : null));
       if (c.columns[0].length > WINDOW) for (const col of c.columns) col.shift();
     }
     this.points += 1;

@@ -42,6 +42,22 @@ function watchBadges(l: LaneFrame, i: number, controller: Controller | undefined
   return badges;
 }
 
+/// One lane's row of the summary, kept across ticks.
+interface LaneRow {
+  tr: HTMLElement;
+  label: HTMLElement;
+  badges: HTMLElement;
+  /// What the badges said last (they are rebuilt only when it changes).
+  badgeKey: string;
+  show: HTMLInputElement;
+  cells: Record<"j_n" | "j_hat_n" | "contacts" | "min_d_o" | "rmse" | "lag" | "stalled" | "compute", HTMLElement>;
+}
+
+/// Sets `node`'s text only when it changes (a tick that changes nothing touches nothing).
+function setText(node: HTMLElement, text: string) {
+  if (node.textContent !== text) node.textContent = text;
+}
+
 export class Summary {
   readonly panel: HTMLElement;
   private readonly body = element("tbody", { id: "summary" });
@@ -88,6 +104,7 @@ export class Summary {
     this.colours = colours;
     this.visible = colours.map(() => true);
     this.last = null;
+    this.rows_ = [];
     this.body.replaceChildren();
   }
 
@@ -97,50 +114,85 @@ export class Summary {
     if (this.last) this.update(this.last);
   }
 
+  /// The lanes' rows: built once per session, then only their values change, so that *show*,
+  /// *solo* and everything else in the table stay the same elements under the pointer.
+  private rows_: LaneRow[] = [];
+  private readoutLines: HTMLElement[] = [];
+
+  private buildRows(count: number) {
+    this.rows_ = Array.from({ length: count }, (_, i) => {
+      const show = element("input", { type: "checkbox", "aria-label": `show lane ${i + 1}`, "data-show": String(i) });
+      show.addEventListener("change", () => this.setVisible(this.visible.map((v, j) => (j === i ? show.checked : v))));
+      const solo = button("solo", `solo-${i}`, () => this.setVisible(this.visible.map((_, j) => j === i)), {
+        class: "small",
+      });
+      const label = element("span", {});
+      const badges = element("span", { class: "badges" });
+      const cell = (attributes: Record<string, string> = {}) => element("td", attributes);
+      const cells = {
+        j_n: cell(),
+        j_hat_n: cell(),
+        contacts: cell(),
+        min_d_o: cell(),
+        rmse: cell(),
+        lag: cell({ "data-lag": String(i), title: "‖p_e − p_d‖ once the reference has been 10 cm from every obstacle for 1 s" }),
+        stalled: cell({ "data-stalled": String(i), title: "time the tool stood still more than 5 cm from a reference in free space" }),
+        compute: cell(),
+      };
+      const tr = element(
+        "tr",
+        { "data-lane": String(i) },
+        element("td", { style: `color:${this.colours[i] ?? "inherit"}` }, label, badges),
+        element("td", {}, show, solo),
+        ...Object.values(cells),
+      );
+      return { tr, label, badges, badgeKey: "", show, cells };
+    });
+    this.body.replaceChildren(...this.rows_.map((r) => r.tr));
+  }
+
   update(frame: TickFrame) {
     this.last = frame;
-    this.body.replaceChildren(
-      ...frame.lanes.map((l, i) => {
-        const show = element("input", { type: "checkbox", "aria-label": `show lane ${i + 1}`, "data-show": String(i) });
-        show.checked = this.visible[i] ?? true;
-        show.addEventListener("change", () => this.setVisible(this.visible.map((v, j) => (j === i ? show.checked : v))));
-        const solo = button("solo", `solo-${i}`, () => this.setVisible(this.visible.map((_, j) => j === i)), {
-          class: "small",
-        });
-        return element(
-          "tr",
-          { "data-lane": String(i), "data-q": l.q.map((v) => v.toFixed(4)).join(",") },
-          element(
-            "td",
-            { style: `color:${this.colours[i] ?? "inherit"}` },
-            `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`,
-            ...watchBadges(l, i, this.lanes[i]),
-          ),
-          element("td", {}, show, solo),
-          element("td", {}, l.J_n.toFixed(0)),
-          element("td", {}, l.J_hat_n.toFixed(0)),
-          element("td", { title: `${l.collision_steps} ticks in contact` }, String(l.contact_events)),
-          element("td", {}, mm(l.min_distance_m)),
-          element("td", {}, mm(l.tracking_rmse_m)),
-          element(
-            "td",
-            { "data-lag": String(i), title: "‖p_e − p_d‖ once the reference has been 10 cm from every obstacle for 1 s" },
-            l.free_space_lag_median_m === null ? "–" : `${mm(l.free_space_lag_median_m)} / ${mm(l.free_space_lag_p90_m)}`,
-          ),
-          element(
-            "td",
-            { "data-stalled": String(i), title: "time the tool stood still more than 5 cm from a reference in free space" },
-            `${l.stalled_s.toFixed(1)} s`,
-          ),
-          element("td", {}, `${l.compute_mean_us.toFixed(0)} / ${l.compute_max_us.toFixed(0)} µs`),
-        );
-      }),
-    );
-    const tools = frame.lanes.map((l, i) => {
-      const e = Math.hypot(l.p_e[0] - frame.p_d[0], l.p_e[1] - frame.p_d[1], l.p_e[2] - frame.p_d[2]);
-      return element("div", { "data-tool": String(i) }, `tool ${i + 1}: ${position(l.p_e)} m · |e| ${mm(e)}`);
+    if (this.rows_.length !== frame.lanes.length || this.body.children.length !== frame.lanes.length) {
+      this.buildRows(frame.lanes.length);
+    }
+    frame.lanes.forEach((l, i) => {
+      const r = this.rows_[i];
+      r.tr.dataset.q = l.q.map((v) => v.toFixed(4)).join(",");
+      setText(r.label, `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`);
+      const badges = watchBadges(l, i, this.lanes[i]);
+      const key = badges.map((b) => `${b.className}|${b.textContent}|${b.title}`).join(";");
+      if (key !== r.badgeKey) {
+        r.badges.replaceChildren(...badges);
+        r.badgeKey = key;
+      }
+      r.show.checked = this.visible[i] ?? true;
+      const c = r.cells;
+      setText(c.j_n, l.J_n.toFixed(0));
+      setText(c.j_hat_n, l.J_hat_n.toFixed(0));
+      setText(c.contacts, String(l.contact_events));
+      c.contacts.title = `${l.collision_steps} ticks in contact`;
+      setText(c.min_d_o, mm(l.min_distance_m));
+      setText(c.rmse, mm(l.tracking_rmse_m));
+      setText(
+        c.lag,
+        l.free_space_lag_median_m === null ? "–" : `${mm(l.free_space_lag_median_m)} / ${mm(l.free_space_lag_p90_m)}`,
+      );
+      setText(c.stalled, `${l.stalled_s.toFixed(1)} s`);
+      setText(c.compute, `${l.compute_mean_us.toFixed(0)} / ${l.compute_max_us.toFixed(0)} µs`);
     });
-    this.readout.replaceChildren(element("div", { id: "readout-reference" }, `p_d: ${position(frame.p_d)} m`), ...tools);
+    if (this.readoutLines.length !== frame.lanes.length + 1) {
+      this.readoutLines = [
+        element("div", { id: "readout-reference" }),
+        ...frame.lanes.map((_, i) => element("div", { "data-tool": String(i) })),
+      ];
+      this.readout.replaceChildren(...this.readoutLines);
+    }
+    setText(this.readoutLines[0], `p_d: ${position(frame.p_d)} m`);
+    frame.lanes.forEach((l, i) => {
+      const e = Math.hypot(l.p_e[0] - frame.p_d[0], l.p_e[1] - frame.p_d[1], l.p_e[2] - frame.p_d[2]);
+      setText(this.readoutLines[i + 1], `tool ${i + 1}: ${position(l.p_e)} m · |e| ${mm(e)}`);
+    });
   }
 
   private rows(): Record<string, unknown>[] {
