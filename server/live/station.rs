@@ -28,6 +28,9 @@ use crate::sync::{lock, read, write};
 /// How long starting a session waits for the last one's recording to be finished.
 const RECORDING_FINISH_WAIT: Duration = Duration::from_secs(1);
 
+/// How far (m) a dragged box's bottom may be below the table top (the paper's box stands on it).
+const BOX_IN_TABLE_TOLERANCE_M: f64 = 0.001;
+
 /// Frames buffered per websocket client before a slow one starts missing frames.
 const FRAME_BUFFER: usize = 64;
 
@@ -278,6 +281,18 @@ impl Station {
             .iter()
             .position(|b| b.name == name)
             .ok_or_else(|| format!("the scene has no box `{name}`; ignored"))?;
+        // A box the operator drags stands on the table or above it: one pushed into the table
+        // top would be a scene no arm can be in, and no policy was trained with.
+        if let Some(table) = setup.scene.table {
+            let bottom = center.z - setup.scene.boxes[index].size.z / 2.0;
+            if bottom < table.height - BOX_IN_TABLE_TOLERANCE_M {
+                return Err(format!(
+                    "box `{name}`: its bottom would be {:.0} mm inside the table top (z = {:.3} m); a box stands on the table or above it; ignored",
+                    (table.height - bottom) * 1000.0,
+                    table.height
+                ));
+            }
+        }
         lock(&self.operator).placed.place(index, center, now);
         if done {
             let mut scene = (*setup.scene).clone();

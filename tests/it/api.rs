@@ -437,6 +437,11 @@ async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
             json!({ "type": "move_box", "name": "box", "center": "here" }),
             "cannot understand",
         ),
+        (
+            // 0.30 m tall: its bottom 77 mm under the table top.
+            json!({ "type": "move_box", "name": "box", "center": [0.45, -0.05, 0.073], "done": true }),
+            "77 mm inside the table top",
+        ),
     ] {
         send(&mut socket, bad).await;
         let error = next(&mut socket, "error").await;
