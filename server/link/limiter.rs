@@ -5,22 +5,16 @@
 
 use crate::robot::{JointLimits, JointVector};
 
-/// Clamps successive joint-speed commands, remembering the last one sent.
+/// Clamps joint-speed commands to an arm's limits. It keeps no history: the command sent before
+/// is the caller's ([`super::CommandPipe`] holds it).
 #[derive(Debug, Clone)]
 pub struct CommandLimiter {
     limits: JointLimits,
-    period: f64,
-    last: JointVector,
 }
 
 impl CommandLimiter {
-    /// A limiter for commands sent every `period` seconds, starting from rest.
-    pub fn new(limits: JointLimits, period: f64) -> Self {
-        Self {
-            limits,
-            period,
-            last: JointVector::zeros(),
-        }
+    pub fn new(limits: JointLimits) -> Self {
+        Self { limits }
     }
 
     /// `requested` inside the speed limits and short of the position limits within `dt` s, with
@@ -52,17 +46,5 @@ impl CommandLimiter {
             let max_dv = self.limits.acceleration[i] * since_last;
             bounded[i].clamp(last[i] - max_dv, last[i] + max_dv)
         })
-    }
-
-    /// The command to send instead of `requested`, with the arm at `q`, one period after the last
-    /// command, to run for a period; remembered as the last.
-    pub fn clamp(&mut self, requested: &JointVector, q: &JointVector) -> JointVector {
-        self.last = self.within_reach(requested, q, &self.last, self.period, self.period);
-        self.last
-    }
-
-    /// Forgets the last command, as after the arm has come to rest.
-    pub fn reset(&mut self) {
-        self.last = JointVector::zeros();
     }
 }

@@ -98,11 +98,10 @@ pub struct CommandPipe {
 }
 
 impl CommandPipe {
-    /// The pipe to an arm of `limits`, ticked every `period` s, with `filter` between the clamps
-    /// (or none).
-    pub fn new(limits: JointLimits, period: f64, filter: Option<Box<dyn CommandFilter>>) -> Self {
+    /// The pipe to an arm of `limits`, with `filter` between the clamps (or none).
+    pub fn new(limits: JointLimits, filter: Option<Box<dyn CommandFilter>>) -> Self {
         Self {
-            limiter: CommandLimiter::new(limits, period),
+            limiter: CommandLimiter::new(limits),
             filter,
             nominal: JointVector::zeros(),
             sent: JointVector::zeros(),
@@ -164,10 +163,6 @@ impl CommandPipe {
             .limiter
             .within_reach(&JointVector::zeros(), q, &self.sent, period, period);
         self.sent
-    }
-
-    pub fn is_filtered(&self) -> bool {
-        self.filter.is_some()
     }
 
     /// What the filter did since the period began; `None` without one.

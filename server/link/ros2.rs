@@ -81,7 +81,7 @@ impl Ros2Link {
             states,
             commands,
             names: names.to_vec(),
-            pipe: CommandPipe::new(limits, period, filter),
+            pipe: CommandPipe::new(limits, filter),
             halt,
             period: Duration::from_secs_f64(period),
             opened: now,

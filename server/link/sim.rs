@@ -35,7 +35,7 @@ impl SimLink {
     pub fn new(limits: JointLimits, servo: ServoParams, period: f64, q: JointVector) -> Self {
         Self {
             sim: Ur5Sim::new(limits.clone(), servo, q),
-            pipe: CommandPipe::new(limits, period, None),
+            pipe: CommandPipe::new(limits, None),
             substeps: 1,
             sub_period: period,
             stopping: false,
@@ -58,7 +58,7 @@ impl SimLink {
         let sub_period = setup.period / substeps as f64;
         Self {
             sim: Ur5Sim::new(setup.arm.limits().clone(), setup.servo, setup.home),
-            pipe: CommandPipe::new(setup.arm.limits().clone(), sub_period, Some(filter)),
+            pipe: CommandPipe::new(setup.arm.limits().clone(), Some(filter)),
             substeps,
             sub_period,
             stopping: false,

@@ -370,12 +370,6 @@ impl Station {
         self.started
     }
 
-    /// Whether every session's lane drives an arm outside this process (a UR controller, or one
-    /// on a ROS 2 graph).
-    pub fn drives_a_real_arm(&self) -> bool {
-        self.options.robot.is_real_time()
-    }
-
     /// Whether the arm every session drives is itself on the ROS 2 graph (`--robot ros2`).
     pub fn drives_over_ros2(&self) -> bool {
         #[cfg(feature = "ros2")]

@@ -63,7 +63,7 @@ fn assert_within(limits: &JointLimits, u: &JointVector, last: &JointVector, q: &
 fn what_a_filter_returns_is_clamped_again_at_the_tick_and_at_every_recheck() {
     let s = setup();
     let limits = s.arm.limits().clone();
-    let mut pipe = CommandPipe::new(limits.clone(), 0.05, Some(Box::new(Hostile { calls: 0 })));
+    let mut pipe = CommandPipe::new(limits.clone(), Some(Box::new(Hostile { calls: 0 })));
     let mut q = s.params.episode.home;
     // The first joint a hair inside its upper limit: the pipe must not push it through.
     q[0] = limits.upper[0] - 1e-4;

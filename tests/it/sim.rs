@@ -75,23 +75,29 @@ fn limiter_clamps_speed_acceleration_and_position() {
     let s = setup();
     let limits = s.arm.limits().clone();
     let period = 0.05;
-    let mut limiter = CommandLimiter::new(limits.clone(), period);
+    let limiter = CommandLimiter::new(limits.clone());
     let q = s.params.episode.home;
-    let first = limiter.clamp(&JointVector::repeat(100.0), &q);
+    let rest = JointVector::zeros();
+    let first = limiter.within_reach(&JointVector::repeat(100.0), &q, &rest, period, period);
     // From rest the first command may change by a·τs = 0.6 rad/s.
     assert!((first - JointVector::repeat(12.0 * period)).norm() < 1e-12, "{first}");
     let mut sent = first;
     for _ in 0..20 {
-        sent = limiter.clamp(&JointVector::repeat(-100.0), &q);
+        sent = limiter.within_reach(&JointVector::repeat(-100.0), &q, &sent, period, period);
     }
     assert!((sent - -limits.velocity).norm() < 1e-12, "{sent}");
     // Next to the elbow's upper limit, a positive speed is cut to what one period leaves.
     let mut near = q;
     near[2] = limits.upper[2] - 0.01;
-    let mut fresh = CommandLimiter::new(limits.clone(), period);
-    let cut = fresh.clamp(&JointVector::new(0.0, 0.0, 0.5, 0.0, 0.0, 0.0), &near);
+    let cut = limiter.within_reach(
+        &JointVector::new(0.0, 0.0, 0.5, 0.0, 0.0, 0.0),
+        &near,
+        &rest,
+        period,
+        period,
+    );
     assert!((cut[2] - 0.2).abs() < 1e-9, "{cut}");
-    let stopped = fresh.clamp(&JointVector::from_element(f64::NAN), &near);
+    let stopped = limiter.within_reach(&JointVector::from_element(f64::NAN), &near, &cut, period, period);
     assert!(stopped.iter().all(|v| v.is_finite()));
 }
 

@@ -47,8 +47,6 @@ interface LaneRow {
   tr: HTMLElement;
   label: HTMLElement;
   badges: HTMLElement;
-  /// What the badges said last (they are rebuilt only when it changes).
-  badgeKey: string;
   show: HTMLInputElement;
   cells: Record<"j_n" | "j_hat_n" | "contacts" | "min_d_o" | "rmse" | "lag" | "stalled" | "compute", HTMLElement>;
 }
@@ -146,7 +144,7 @@ export class Summary {
         element("td", {}, show, solo),
         ...Object.values(cells),
       );
-      return { tr, label, badges, badgeKey: "", show, cells };
+      return { tr, label, badges, show, cells };
     });
     this.body.replaceChildren(...this.rows_.map((r) => r.tr));
   }
@@ -160,12 +158,8 @@ export class Summary {
       const r = this.rows_[i];
       r.tr.dataset.q = l.q.map((v) => v.toFixed(4)).join(",");
       setText(r.label, `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`);
-      const badges = watchBadges(l, i, this.lanes[i]);
-      const key = badges.map((b) => `${b.className}|${b.textContent}|${b.title}`).join(";");
-      if (key !== r.badgeKey) {
-        r.badges.replaceChildren(...badges);
-        r.badgeKey = key;
-      }
+      // The badges carry the score of the tick in their titles: drawn afresh, nothing to click.
+      r.badges.replaceChildren(...watchBadges(l, i, this.lanes[i]));
       r.show.checked = this.visible[i] ?? true;
       const c = r.cells;
       setText(c.j_n, l.J_n.toFixed(0));

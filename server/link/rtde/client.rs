@@ -286,7 +286,7 @@ impl RtdeLink {
         let commanding = Arc::new(Mutex::new(Commanding {
             script,
             acceleration: limits.acceleration.max(),
-            pipe: CommandPipe::new(limits, period, filter),
+            pipe: CommandPipe::new(limits, filter),
             halt,
             lapses: None,
             packets: PacketFigures {
