@@ -12,8 +12,8 @@ use serde::Deserialize;
 
 use crate::checks::{OutOfRange, count, positive, within};
 pub use crate::control::Profile;
-use crate::control::mpc::MpcObstacle;
 use crate::control::mpc::qp::ConstraintSelection;
+use crate::control::mpc::{MpcObstacle, OverBoxes};
 use crate::control::naf::PolicyError;
 use crate::control::{Controllers, DirectParams, MpcParams, Plant, RewardParams};
 use crate::link::{ArmSetup, CommandFilter, Halt, LinkError, LinkSpec, RobotLink, SimLink};
@@ -181,6 +181,10 @@ pub struct TeleopMpcParams {
     pub constraint_slots: ConstraintSelection,
     /// Clearance added to every sphere (m).
     pub safety_margin_m: f64,
+    /// How far ahead (s) the reference is extrapolated (the paper: the whole horizon).
+    pub extrapolate_s: f64,
+    /// Over the boxes the hand passes through rather than round them (absent: round them).
+    pub over_boxes: Option<OverBoxes>,
     /// The spheres it keeps off the obstacles: the shield's (`"shield"`: the finer shipped cover
     /// by default, which hugs the links, so that clear spheres mean a clear arm) or the setup's
     /// (`"setup"`: `--cover`'s, the paper's 7 by default).
@@ -205,6 +209,12 @@ impl Default for TeleopMpcParams {
             obstacle: MpcObstacle::Box,
             constraint_slots: ConstraintSelection::All,
             safety_margin_m: 0.02,
+            extrapolate_s: 0.5,
+            over_boxes: Some(OverBoxes {
+                clearance_m: 0.08,
+                fade_m: 0.04,
+                highest_m: 0.6,
+            }),
             cover: MpcCover::Shield,
         }
     }
@@ -219,6 +229,10 @@ impl ProfileParams {
         within("profile.teleop.mpc.safety_margin_m", m.safety_margin_m, 0.0..=0.2)?;
         if let ConstraintSelection::Smallest(slots) = m.constraint_slots {
             count("profile.teleop.mpc.constraint_slots", slots, 1..=256)?;
+        }
+        within("profile.teleop.mpc.extrapolate_s", m.extrapolate_s, 0.0..=10.0)?;
+        if let Some(over) = &m.over_boxes {
+            over.validate("profile.teleop.mpc.over_boxes")?;
         }
         let n = &self.teleop.naf;
         positive("profile.teleop.naf.residual_limit_share", n.residual_limit_share, 1.0)?;
@@ -241,6 +255,8 @@ impl Params {
                     obstacle: t.obstacle,
                     constraint_slots: t.constraint_slots,
                     safety_margin_m: t.safety_margin_m,
+                    over_boxes: t.over_boxes,
+                    extrapolate_s: Some(t.extrapolate_s),
                     ..self.mpc
                 }
             }

@@ -99,8 +99,7 @@ fn the_box_keepout_is_the_exact_distance_and_its_gradient_that_of_finite_differe
 }
 
 /// A generated trace's figures, with what they are asserted against in the message (the p90
-/// where it is met: in random scenes the MPC can lag far on the way around a box for a tenth
-/// of the time, see the closing note of issue 37).
+/// where it is asked for).
 fn follows(summary: &Summary, median_m: f64, p90_m: Option<f64>) {
     let lag = summary.free_space_lag_m.expect("the reference settles in free space");
     assert!(
@@ -170,6 +169,76 @@ fn the_operators_mpc_goes_around_the_box_without_touching_it_or_its_shield() {
         raw.tracking_rmse_m.norm,
         paper.tracking_rmse_m.norm
     );
+}
+
+#[test]
+fn a_reference_through_a_box_is_lifted_over_its_top_continuously_and_left_alone_elsewhere() {
+    let s = setup();
+    let over = s
+        .params
+        .profile
+        .teleop
+        .mpc
+        .over_boxes
+        .expect("the operator's MPC goes over boxes");
+    let b = &s.scene.boxes[0];
+    let top = b.center.z + b.size.z / 2.0;
+    let lifted_to = top + over.clearance_m;
+    let lift = |p: Point3<f64>| over.lift(p, &s.scene, 0.0);
+    // Inside the box, and over its footprint below the top: just over the top.
+    for p in [b.center, Point3::new(b.center.x + 0.09, b.center.y - 0.14, 0.05)] {
+        assert!((lift(p).z - lifted_to).abs() < 1e-12, "{p} → {}", lift(p));
+        assert_eq!(lift(p).xy(), p.xy());
+    }
+    // Above the top, beside the box beyond the clearance, behind it towards the base: as is.
+    let beside = Point3::new(b.center.x, b.center.y + b.size.y / 2.0 + over.clearance_m + 1e-6, 0.1);
+    let behind = Point3::new(b.center.x - b.size.x / 2.0 - over.clearance_m - 0.01, b.center.y, 0.1);
+    for p in [Point3::new(b.center.x, b.center.y, lifted_to + 0.01), beside, behind] {
+        assert_eq!(lift(p), p);
+    }
+    // A hand sweeping through it at table height: the target rises and falls without a jump.
+    let (z, dy) = (0.05, 1e-3);
+    let slope = (lifted_to - z) / over.fade_m;
+    let mut last = lift(Point3::new(b.center.x, -0.4, z));
+    for i in 1..=1000 {
+        let now = lift(Point3::new(b.center.x, -0.4 + i as f64 * dy, z));
+        assert!((now.z - last.z).abs() <= slope * dy + 1e-9, "a jump at y = {}", now.y);
+        last = now;
+    }
+    // A box that moves is gone over where it will be.
+    let mut moving = (*s.scene).clone();
+    moving.boxes[0].velocity = Vector3::new(0.0, 0.2, 0.0);
+    let ahead = Point3::new(b.center.x, b.center.y + b.size.y / 2.0 + 0.15, z);
+    assert_eq!(over.lift(ahead, &moving, 0.0), ahead);
+    assert!((over.lift(ahead, &moving, 1.0).z - lifted_to).abs() < 1e-12);
+    // A post too tall to go over is left to the plan.
+    let mut tall = (*s.scene).clone();
+    tall.boxes[0].size.z = 2.0 * over.highest_m;
+    tall.boxes[0].center.z = over.highest_m;
+    assert_eq!(over.lift(b.center, &tall, 0.0), b.center);
+}
+
+#[test]
+fn the_operators_mpc_goes_over_the_box_instead_of_winding_round_behind_it() {
+    // set1 trace 95 of `eval --seed 2026`: sliding round the box's face towards the base, the
+    // MPC wound its base joint to 2π and its elbow to π and lagged 57 cm for 3 s once the hand
+    // was out on the far side. (Its first point is out of safe reach: the arm stretched to it
+    // touches the table, so the first seconds keep a few centimetres of lag.)
+    let trace = synth::generate(TraceSet::Set1, 2026, 95, 40.0);
+    let summary = shielded(&setup(), ControllerKind::Mpc, &trace);
+    follows(&summary, 0.01, None);
+    let worst = summary.free_space_lag_m.expect("free-space ticks").max_m;
+    assert!(worst < 0.12, "the worst free-space lag is {:.0} mm", worst * 1e3);
+}
+
+#[test]
+fn the_operators_mpc_does_not_reach_for_an_extrapolation_out_of_reach() {
+    // set3 trace 44 of `eval --seed 2026`: on the ramp to the trace's start (1 m/s), a second of
+    // straight extrapolation put the far targets out of reach; reaching for them the plan
+    // turned the base the long way round, flipped the shoulder over it, and then lagged 16 cm
+    // (median) for the whole episode, base joint at its limit.
+    let trace = synth::generate(TraceSet::Set3, 2026, 44, 40.0);
+    follows(&shielded(&setup(), ControllerKind::Mpc, &trace), 0.01, Some(0.03));
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -25,6 +25,7 @@
 
 pub mod clarabel;
 pub mod constraints;
+pub mod detour;
 pub mod ipm;
 pub mod predict;
 pub mod problem;
@@ -38,6 +39,7 @@ use serde::{Deserialize, Serialize};
 
 pub use self::constraints::MpcObstacle;
 use self::constraints::{SphereConstraint, constraints_for};
+pub use self::detour::OverBoxes;
 use self::predict::{PredictorKind, ReferencePredictor};
 use self::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
 use super::{Controller, ControllerReport, Observation, RewardParams};
@@ -74,6 +76,11 @@ pub struct MpcParams {
     /// nears (absent: (38d) alone, the paper's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub approach_rate_per_s: Option<f64>,
+    /// Lift the predicted references that lie inside a box to just over its top, so that the
+    /// plan goes over a box the hand passes through instead of round it ([`OverBoxes`]; absent:
+    /// the references as predicted, the paper's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub over_boxes: Option<OverBoxes>,
     /// Extra clearance (m) added to every sphere's radius in the constraints: the cover is
     /// tight, so a sphere tangent to the table may mean link geometry touching it, and the
     /// linearisation and the servo's lag each cost a few millimetres.
@@ -92,6 +99,13 @@ pub struct MpcParams {
     pub prediction_step_s: Option<f64>,
     /// How the reference is extrapolated over the horizon.
     pub predictor: PredictorKind,
+    /// How far ahead (s) the reference is extrapolated; beyond, the prediction holds where it
+    /// got to (absent: over the whole horizon, the paper's). At a hand's 0.5 m/s, or the
+    /// 1 m/s of a ramp to a trace's start, a second of straight extrapolation puts the far
+    /// targets out of the arm's reach, and the plan reaching for them flipped the shoulder over
+    /// the base and wound the base joint to its limit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub extrapolate_s: Option<f64>,
     /// Model steps τ the reference velocity is fitted over (the samples of that span, one
     /// per control period).
     pub velocity_window: usize,
@@ -141,6 +155,12 @@ impl MpcParams {
         }
         if let ConstraintSelection::Smallest(slots) = self.constraint_slots {
             count("mpc.constraint_slots", slots, 1..=256)?;
+        }
+        if let Some(over) = &self.over_boxes {
+            over.validate("mpc.over_boxes")?;
+        }
+        if let Some(ahead) = self.extrapolate_s {
+            within("mpc.extrapolate_s", ahead, 0.0..=10.0)?;
         }
         if let Some(step) = self.prediction_step_s {
             within("mpc.prediction_step_s", step, period..=MAX_PREDICTION_STEP_S)?;
@@ -503,7 +523,12 @@ impl Controller for Mpc {
         self.predictor.observe(obs.p_d);
         let velocity = self.predictor.velocity();
         for (k, target) in self.targets.iter_mut().enumerate() {
-            *target = self.predictor.predict(&velocity, (k + 1) as f64 * self.step);
+            let ahead = (k + 1) as f64 * self.step;
+            let extrapolated = self.params.extrapolate_s.map_or(ahead, |limit| ahead.min(limit));
+            *target = self.predictor.predict(&velocity, extrapolated);
+            if let Some(over) = &self.params.over_boxes {
+                *target = over.lift(*target, obs.scene, ahead);
+            }
         }
         let u_prev = self.u_prev.unwrap_or(obs.qd);
         for constraint in &mut self.constraints {
