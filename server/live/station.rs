@@ -293,6 +293,18 @@ impl Station {
                 ));
             }
         }
+        // Nor into the arm's base, which nothing can move out of its way.
+        let base = setup.arm.base_keepout();
+        let half = setup.scene.boxes[index].half_extents();
+        let off_axis = ((center.x.abs() - half.x).max(0.0)).hypot((center.y.abs() - half.y).max(0.0));
+        if off_axis < base.radius_m && center.z - half.z < base.top_m {
+            return Err(format!(
+                "box `{name}`: it would stand {:.0} mm into the arm's base (the base and shoulder take {:.0} mm round the base axis, up to z = {:.3} m); ignored",
+                (base.radius_m - off_axis) * 1000.0,
+                base.radius_m * 1000.0,
+                base.top_m
+            ));
+        }
         lock(&self.operator).placed.place(index, center, now);
         if done {
             let mut scene = (*setup.scene).clone();

@@ -10,7 +10,7 @@ use std::collections::HashMap;
 
 use nalgebra::{Isometry3, Matrix3x6, Point3, Translation3, Unit, UnitQuaternion, Vector3, Vector6};
 
-use super::geometry::{self, LinkShape, LinkVisual};
+use super::geometry::{self, LinkShape, LinkVisual, Primitive};
 use super::mesh::LinkMesh;
 
 /// Number of actuated joints the controllers are written for (every UR arm has six).
@@ -90,6 +90,16 @@ struct Joint {
     child: usize,
     origin: Isometry3<f64>,
     motion: Motion,
+}
+
+/// The space the arm's base sweeps ([`Arm::base_keepout`]): a vertical cylinder about the base
+/// axis from below the table up to `top_m`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseKeepout {
+    /// Its radius about the base axis (m).
+    pub radius_m: f64,
+    /// Its top (m, base frame).
+    pub top_m: f64,
 }
 
 /// Every link frame of the arm at one configuration, in the world frame. The default is empty:
@@ -408,6 +418,36 @@ impl Arm {
     /// Primitive collision shapes of all links (meshes are left out).
     pub fn collision_shapes(&self) -> &[LinkShape] {
         &self.collision
+    }
+
+    /// The space the arm's base occupies whatever its joints do: the collision shapes of the
+    /// links no joint moves, or only a first joint turning about the vertical axis through the
+    /// base origin (the base and the shoulder housing), each bounded by a sphere and swept about
+    /// that axis. No obstacle may stand in it: nothing can move the base out of its way.
+    pub fn base_keepout(&self) -> BaseKeepout {
+        let pose = self.pose(&JointVector::zeros());
+        let (point, axis) = self.joint_axis(&pose, 0);
+        let turns_on_the_axis = axis.z.abs() > 1.0 - 1e-9 && point.xy().coords.norm() < 1e-9;
+        let fixed = |link: LinkId| (0..DOF).all(|dof| !self.moves(dof, link) || (dof == 0 && turns_on_the_axis));
+        self.collision.iter().filter(|s| fixed(s.link)).fold(
+            BaseKeepout {
+                radius_m: 0.0,
+                top_m: f64::NEG_INFINITY,
+            },
+            |k, s| {
+                let bound = match s.primitive {
+                    Primitive::Box { half_extents } => half_extents.norm(),
+                    Primitive::Cylinder { radius, half_length } => radius.hypot(half_length),
+                    Primitive::Capsule { radius, half_length } => radius + half_length,
+                    Primitive::Sphere { radius } => radius,
+                };
+                let centre = pose.link(s.link) * s.origin * Point3::origin();
+                BaseKeepout {
+                    radius_m: k.radius_m.max(centre.xy().coords.norm() + bound),
+                    top_m: k.top_m.max(centre.z + bound),
+                }
+            },
+        )
     }
 
     /// Primitive visual shapes with their colours (meshes are left out).

@@ -7,6 +7,6 @@ mod geometry;
 pub mod mesh;
 mod spheres;
 
-pub use arm::{Arm, ArmError, ArmPose, DEFAULT_ACCELERATION_LIMIT, DOF, JointLimits, JointVector, LinkId};
+pub use arm::{Arm, ArmError, ArmPose, BaseKeepout, DEFAULT_ACCELERATION_LIMIT, DOF, JointLimits, JointVector, LinkId};
 pub use geometry::{LinkShape, LinkVisual, Primitive};
 pub use spheres::{CoverError, CoverSphere, SphereCover};

@@ -442,6 +442,11 @@ async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
             json!({ "type": "move_box", "name": "box", "center": [0.45, -0.05, 0.073], "done": true }),
             "77 mm inside the table top",
         ),
+        (
+            // Its footprint over the base axis, its bottom on the table: into the base.
+            json!({ "type": "move_box", "name": "box", "center": [0.05, 0.0, 0.15], "done": true }),
+            "into the arm's base",
+        ),
     ] {
         send(&mut socket, bad).await;
         let error = next(&mut socket, "error").await;

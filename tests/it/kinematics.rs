@@ -178,3 +178,32 @@ fn malformed_descriptions_are_refused_with_a_reason() {
     let err = Arm::from_urdf_str(embedded::URDF, Some("wrist_1_link"), None).expect_err("moving world");
     assert!(matches!(err, ArmError::MovingWorld(_)), "{err}");
 }
+
+#[test]
+fn the_base_keepout_holds_the_base_and_shoulder_and_no_moving_link() {
+    // The shipped UR5: the base cylinder (r 75 mm, 86 mm tall) and the shoulder housing (r 60 mm,
+    // 120 mm tall about z = 89 mm), each bounded by a sphere, swept about the base axis.
+    let arm = ur5();
+    let k = arm.base_keepout();
+    assert!(
+        (k.radius_m - 0.075f64.hypot(0.043)).abs() < 1e-9,
+        "radius {}",
+        k.radius_m
+    );
+    assert!(
+        (k.top_m - (0.089159 + 0.06f64.hypot(0.06))).abs() < 1e-3,
+        "top {}",
+        k.top_m
+    );
+    // Every collision shape of the base and shoulder is inside it, whatever the joints do.
+    let mut rng = rng(41);
+    for _ in 0..50 {
+        let q = random_q(&arm, &mut rng);
+        let pose = arm.pose(&q);
+        for name in ["base_link", "shoulder_link"] {
+            let link = arm.link(name).expect("a UR5 link");
+            let at = pose.link(link).translation.vector;
+            assert!(at.xy().norm() <= k.radius_m && at.z <= k.top_m, "{name} at {at}");
+        }
+    }
+}

@@ -234,6 +234,23 @@ try {
     close(shieldState.drawn.constraining[0][i], sphere.slice(0, 3), `constraining sphere ${i}`),
   );
   assert.equal(shieldState.drawn.constraining[1].length, 0, "no sphere drawn constraining the raw lane");
+  // Each lane's status chip says what its arm does, tick by tick: the raw lane drives, the
+  // shielded one goes to "held back by the shield" when the shield finds no safe motion towards
+  // the reference (direct pushing into the box), and the chip says so while the frame does.
+  const heldBack = await page.waitForFunction(
+    () => {
+      const l = window.consoleState?.snapshot()?.frame?.lanes;
+      const chip = document.querySelector('[data-status="0"]');
+      return l?.[0]?.intervention?.held_back && chip?.textContent === "held back by the shield"
+        ? { chip: chip.textContent, raw: document.querySelector('[data-status="1"]')?.textContent }
+        : null;
+    },
+    null,
+    { timeout: 20000, polling: "raf" },
+  );
+  const chips = await heldBack.jsonValue();
+  assert.equal(chips.raw, "driving", `the raw lane's chip while the shielded one is held back: ${JSON.stringify(chips)}`);
+  assert.ok(await page.isVisible('[data-status="0"]'), "the held-back chip is on screen");
   // The raw lane has no shield figures: the shielded lane's correction is drawn all the same.
   await page.waitForTimeout(1000);
   const shieldPixels = await linePixels(page, "Shield intervention", shieldState.session.lane_colours[0]);
@@ -263,6 +280,15 @@ try {
   assert.equal(drlLane.watch.in_charge, "policy", "a drl lane is always its policy's");
   await page.waitForFunction(() => document.querySelector('[data-in-charge="0"]')?.textContent === "MPC in charge", null, { timeout: 5000 });
   assert.ok(await page.isVisible('[data-in-charge="0"]'), "the hybrid's badge is on screen");
+  // Who drives the hybrid, in the colour of the controller that drives: the MPC's green, the
+  // DRL lane's badge never (it is always its policy's).
+  const rgb = (hex) => `rgb(${parseInt(hex.slice(1, 3), 16)}, ${parseInt(hex.slice(3, 5), 16)}, ${parseInt(hex.slice(5, 7), 16)})`;
+  const palette = Object.fromEntries((await (await fetch(`${url}/api/controllers`)).json()).map((c) => [c.name, c.colour]));
+  assert.equal(
+    await page.$eval('[data-in-charge="0"]', (e) => e.style.backgroundColor),
+    rgb(palette.mpc),
+    "the MPC-in-charge badge is in the MPC's colour",
+  );
   assert.ok(await page.isVisible('[data-ood="1"]') || (await page.isVisible('[data-ood="0"]')), "an out-of-distribution badge is on screen");
   assert.ok(
     (await page.locator(".plot .u-title").allTextContents()).some((t) => t.startsWith("Out-of-distribution score")),
@@ -361,6 +387,27 @@ try {
     });
   }
   await second.close();
+  // A drag that would sink the box into the table is refused on screen, with how far, and the
+  // box stays where it was placed; the box gizmo offers no handle off the table's plane.
+  const sunk = [placedAt[0], placedAt[1], placedAt[2] - 0.1];
+  await page.evaluate(
+    ([name, center]) => window.consoleState.send({ type: "move_box", name, center, done: true }),
+    [crossing.box[0].name, sunk],
+  );
+  await page.waitForFunction(() => /Server: box `[^`]+`: its bottom would be \d+ mm inside the table top/.test(document.querySelector("#messages")?.textContent ?? ""), null, {
+    timeout: 2000,
+  });
+  assert.ok(await page.locator("#messages li").first().isVisible(), "the refused drag is on screen");
+  close(
+    (await page.evaluate(() => window.consoleState.snapshot())).frame.lanes[0].box_centers[0],
+    placedAt,
+    "the box stays where it was placed",
+  );
+  assert.equal(
+    (await page.evaluate(() => window.consoleState.snapshot())).drawn.boxHandles,
+    "XY",
+    "the box's drag handles are x, y and the plane between them",
+  );
 
   // Live teleop: one key press moves the reference one small step from where it was.
   await page.check("#source-live");
@@ -468,6 +515,19 @@ try {
     );
     assert.ok(await page.locator("#session-line").isVisible(), `session line visible at ${viewport.width}×${viewport.height}`);
     assert.match(await page.textContent("#session-line"), /stopped \(E-STOP\)/);
+    // The dead-man is on screen beside the E-STOP and nothing covers it; the latched E-STOP's red
+    // banner is on screen, naming the reset, and the E-STOP button says it is latched.
+    for (const selector of ["#hold", "#estop-banner"]) {
+      const uncovered = await page.$eval(selector, (e) => {
+        const r = e.getBoundingClientRect();
+        const inside = r.width > 0 && r.left >= 0 && r.top >= 0 && r.right <= innerWidth && r.bottom <= innerHeight;
+        const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+        return inside && (hit === e || e.contains(hit));
+      });
+      assert.ok(uncovered, `${selector} on screen and uncovered at ${viewport.width}×${viewport.height}`);
+    }
+    assert.match(await page.textContent("#estop-banner"), /E-STOP latched.*Start session.*reset/);
+    assert.equal(await page.textContent("#estop"), "E-STOP latched");
     const view = await page.locator("#viewport").boundingBox();
     assert.ok(view && view.width >= Math.min(300, viewport.width - 20), `the 3D view is ${view?.width} px wide at ${viewport.width}`);
     // Nothing covers the arms: every point drawn on an arm (its link frames and sphere-cover

@@ -87,6 +87,18 @@ class Console {
   /// Per lane: the safety shield under it (on simulated arms; a real arm's is the console's).
   private readonly shieldInputs: HTMLInputElement[] = [];
   private readonly recordings = element("ul", { id: "recordings" });
+  private readonly estopButton = this.button("E-STOP", "estop", () => this.estop());
+  /// Across the page under the header's first row while an E-STOP is latched, naming the reset:
+  /// on screen wherever the page is scrolled, over none of the view.
+  private readonly estopBanner = element(
+    "div",
+    { id: "estop-banner", role: "alert", hidden: "" },
+    element("strong", {}, "E-STOP latched"),
+    " — every arm is stopped and stays stopped. ",
+    this.button("Start session", "estop-reset", () => void this.startSession(this.liveRadio.checked)),
+    " starts a new one: that is the reset.",
+  );
+  private startButton: HTMLButtonElement | null = null;
   private readonly recordingHint = element("p", { id: "recording-hint", class: "hint" });
 
   async start(root: HTMLElement) {
@@ -99,6 +111,7 @@ class Console {
     this.model = model;
     this.urdf = urdf;
     this.controllers = controllers;
+    this.summary.setControllers(controllers);
     const viewport = element("div", { id: "viewport" });
     const plotArea = element("div", { id: "plots" });
     const menu = button("☰ Controls", "toggle-controls", () => document.body.classList.toggle("controls-open"));
@@ -107,12 +120,14 @@ class Console {
         "header",
         {},
         element("h1", {}, "shared-control"),
-        this.button("E-STOP", "estop", () => this.estop()),
+        this.estopButton,
+        this.teleop.hold,
         menu,
         this.status,
         this.role,
         this.button("Take control", "claim", () => this.claim(true)),
         this.sessionLine,
+        this.estopBanner,
       ),
       this.messages.list,
       element("main", {}, this.controls(controllers), viewport),
@@ -271,6 +286,7 @@ class Console {
     );
 
     const startButton = this.button("Start session", "start", () => void this.startSession(this.liveRadio.checked));
+    this.startButton = startButton;
     const playback = element(
       "fieldset",
       {},
@@ -478,6 +494,7 @@ class Console {
     }
     this.session = status;
     this.lanes = status.lanes;
+    this.showEstop(status.estop);
     this.teleop.reset();
     this.view.setLanes(status.lane_colours);
     this.view.clearTrails();
@@ -511,8 +528,10 @@ class Console {
       else if (message.type === "authority") this.authority(message);
       else if (message.type === "scene") void this.sceneChanged(message);
       else if (message.type === "error") this.messages.show(`Server: ${message.message}`);
-      else if (message.type === "estop")
+      else if (message.type === "estop") {
+        this.showEstop(true);
         this.messages.show("E-STOP latched: every arm holds; start a new session to move again", "warning");
+      }
     };
   }
 
@@ -535,6 +554,17 @@ class Console {
     if (this.socket?.readyState === WebSocket.OPEN) this.socket.send(JSON.stringify(message));
   }
 
+  /// The latched E-STOP as the operator must see it: a red banner across the view that names the
+  /// reset, the E-STOP button marked latched, and *Start session* saying that it resets.
+  private showEstop(latched: boolean) {
+    if (this.estopBanner.hidden !== !latched) this.estopBanner.hidden = !latched;
+    this.estopButton.classList.toggle("latched", latched);
+    const label = latched ? "E-STOP latched" : "E-STOP";
+    if (this.estopButton.textContent !== label) this.estopButton.textContent = label;
+    const start = latched ? "Start session (resets the E-STOP)" : "Start session";
+    if (this.startButton && this.startButton.textContent !== start) this.startButton.textContent = start;
+  }
+
   private estop() {
     if (this.socket?.readyState === WebSocket.OPEN) this.send({ type: "estop" });
     else
@@ -549,6 +579,7 @@ class Console {
     }
     this.session = frame.session;
     this.lastFrame = frame;
+    this.showEstop(frame.session.estop);
     const playing = frame.session.state === "playing" && frame.lanes.some((l) => !l.held);
     // Every page draws the streamed reference; the operator's own move shows until it streams.
     if (!this.teleop.moving()) this.view.setTarget(frame.p_d, playing);

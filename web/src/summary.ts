@@ -14,9 +14,28 @@ function position(p: Vec3): string {
   return p.map((v) => v.toFixed(3)).join(", ");
 }
 
+/// What a lane's arm does this tick, as its status chip says it: failed, stopped (held: no
+/// operator on the dead-man, an E-STOP, a session not playing), held back by the shield (no
+/// motion towards the reference was safe), the shield acting (it changed a command), or driving
+/// (the controller's commands reach the arm as they are).
+function laneStatus(l: LaneFrame): { key: string; text: string; title: string } {
+  if (l.error) return { key: "failed", text: "failed", title: l.error };
+  if (l.held) return { key: "stopped", text: "stopped", title: "the arm holds: no operator on the dead-man, an E-STOP, or the session is not playing" };
+  const shield = l.intervention;
+  if (shield?.held_back) {
+    return { key: "held-back", text: "held back by the shield", title: "no motion towards the reference was safe during this tick" };
+  }
+  if (shield && shield.modified > 0) {
+    const title = `${shield.modified} of ${shield.checks} commands changed this tick, the largest by ${shield.correction_max.toFixed(2)} rad/s`;
+    return { key: "shield", text: "shield acting", title };
+  }
+  return { key: "driving", text: "driving", title: "the controller's commands reach the arm as they are" };
+}
+
 /// A learned lane's badges: out of distribution (the policy's score above its monitor's
-/// threshold), and for a hybrid who commands and the share of ticks the MPC had.
-function watchBadges(l: LaneFrame, i: number, controller: Controller | undefined): HTMLElement[] {
+/// threshold), and for a hybrid who commands, in the colour of the controller that does, and the
+/// share of ticks the MPC had.
+function watchBadges(l: LaneFrame, i: number, controller: Controller | undefined, palette: Map<string, string>): HTMLElement[] {
   const w = l.watch;
   if (!w) return [];
   const badges: HTMLElement[] = [];
@@ -31,10 +50,16 @@ function watchBadges(l: LaneFrame, i: number, controller: Controller | undefined
   }
   if (controller?.hands_over) {
     const share = l.steps > 0 ? (100 * l.handed_over_steps) / l.steps : 0;
+    const colour = palette.get(w.in_charge === "mpc" ? "mpc" : "drl") ?? "#6c757d";
     badges.push(
       element(
         "span",
-        { class: `badge in-charge ${w.in_charge}`, "data-in-charge": String(i), title: `${share.toFixed(0)} % of ticks by the MPC` },
+        {
+          class: `badge in-charge ${w.in_charge}`,
+          "data-in-charge": String(i),
+          style: `background:${colour}`,
+          title: `${share.toFixed(0)} % of ticks by the MPC`,
+        },
         w.in_charge === "mpc" ? "MPC in charge" : "policy in charge",
       ),
     );
@@ -46,6 +71,7 @@ function watchBadges(l: LaneFrame, i: number, controller: Controller | undefined
 interface LaneRow {
   tr: HTMLElement;
   label: HTMLElement;
+  status: HTMLElement;
   badges: HTMLElement;
   show: HTMLInputElement;
   cells: Record<"j_n" | "j_hat_n" | "contacts" | "min_d_o" | "rmse" | "lag" | "stalled" | "compute", HTMLElement>;
@@ -63,6 +89,8 @@ export class Summary {
   private visible: boolean[] = [];
   private colours: string[] = [];
   private lanes: Controller[] = [];
+  /// Every controller's colour, by name: a hybrid's badge is drawn in the colour of who drives.
+  private palette = new Map<string, string>();
   private last: TickFrame | null = null;
   /// Called when a lane is shown or hidden.
   onVisibility: (visible: boolean[]) => void = () => {};
@@ -95,6 +123,11 @@ export class Summary {
     );
   }
 
+  /// The controllers the server offers (`/api/controllers`), for their colours.
+  setControllers(controllers: Controller[]) {
+    this.palette = new Map(controllers.map((c) => [c.name, c.colour]));
+  }
+
   /// A new session whose lanes run these controllers (as `/api/controllers` describes them) in
   /// these colours.
   reset(lanes: Controller[], colours: string[]) {
@@ -125,6 +158,7 @@ export class Summary {
         class: "small",
       });
       const label = element("span", {});
+      const status = element("span", { class: "chip", "data-status": String(i) });
       const badges = element("span", { class: "badges" });
       const cell = (attributes: Record<string, string> = {}) => element("td", attributes);
       const cells = {
@@ -140,11 +174,11 @@ export class Summary {
       const tr = element(
         "tr",
         { "data-lane": String(i) },
-        element("td", { style: `color:${this.colours[i] ?? "inherit"}` }, label, badges),
+        element("td", { style: `color:${this.colours[i] ?? "inherit"}` }, label, status, badges),
         element("td", {}, show, solo),
         ...Object.values(cells),
       );
-      return { tr, label, badges, show, cells };
+      return { tr, label, status, badges, show, cells };
     });
     this.body.replaceChildren(...this.rows_.map((r) => r.tr));
   }
@@ -158,8 +192,15 @@ export class Summary {
       const r = this.rows_[i];
       r.tr.dataset.q = l.q.map((v) => v.toFixed(4)).join(",");
       setText(r.label, `${i + 1}: ${l.controller}${l.shielded ? " +shield" : ""}${l.error ? ` (${l.error})` : ""}`);
+      const status = laneStatus(l);
+      if (r.status.dataset.state !== status.key) {
+        r.status.dataset.state = status.key;
+        r.status.className = `chip ${status.key}`;
+        r.status.textContent = status.text;
+      }
+      r.status.title = status.title;
       // The badges carry the score of the tick in their titles: drawn afresh, nothing to click.
-      r.badges.replaceChildren(...watchBadges(l, i, this.lanes[i]));
+      r.badges.replaceChildren(...watchBadges(l, i, this.lanes[i], this.palette));
       r.show.checked = this.visible[i] ?? true;
       const c = r.cells;
       setText(c.j_n, l.J_n.toFixed(0));

@@ -46,25 +46,27 @@ export class Teleop {
     element("input", { type: "number", step: "0.01", id: `target-${"xyz"[k]}`, "aria-label": `target ${"xyz"[k]} (m)` }),
   );
 
-  constructor(private readonly host: TeleopHost) {}
+  /// The dead-man button: the page puts it beside the E-STOP, where it is on screen at every size.
+  readonly hold = element("button", { type: "button", id: "hold", title: "the arms follow the target only while this is held (or the space bar, a key, the gizmo)" }, "Hold to move");
 
-  /// The "Live teleop" fieldset: the dead-man switch and button, and the typed target.
-  panel(): HTMLElement {
-    this.deadmanSwitch.checked = true;
-    const hold = element("button", { type: "button", id: "hold" }, "Hold to move");
+  constructor(private readonly host: TeleopHost) {
     const press = (on: boolean) => (e: Event) => {
       e.preventDefault();
       this.deadmanButton = on;
-      hold.classList.toggle("held", on);
+      this.hold.classList.toggle("held", on);
     };
-    hold.addEventListener("pointerdown", press(true));
-    for (const end of ["pointerup", "pointerleave", "pointercancel"]) hold.addEventListener(end, press(false));
+    this.hold.addEventListener("pointerdown", press(true));
+    for (const end of ["pointerup", "pointerleave", "pointercancel"]) this.hold.addEventListener(end, press(false));
+  }
+
+  /// The "Live teleop" fieldset: the dead-man switch and the typed target.
+  panel(): HTMLElement {
+    this.deadmanSwitch.checked = true;
     return element(
       "fieldset",
       { id: "teleop" },
       element("legend", {}, "Live teleop"),
-      element("label", {}, this.deadmanSwitch, " dead-man: the arms move only while held (button, space, a key, the gizmo)"),
-      hold,
+      element("label", {}, this.deadmanSwitch, " dead-man: the arms move only while held (Hold to move, space, a key, the gizmo)"),
       element("div", { class: "row" }, "target ", ...this.typed, button("Go", "target-go", () => this.goToTyped())),
     );
   }

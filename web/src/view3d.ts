@@ -30,9 +30,11 @@ const JOINTS = [
 const TRAIL_POINTS = 200;
 /// Below this distance to an obstacle an arm glows (m).
 const NEAR_M = 0.05;
-/// The sphere cover, when shown; and a sphere whose barrier the shield is acting on.
+/// The sphere cover, when shown; and a sphere whose barrier the shield is acting on, in the
+/// shield's cyan (the summary's "shield acting" chip): apart from the proximity glow's orange.
 const COVER_MATERIAL = new THREE.MeshBasicMaterial({ color: "#444444", wireframe: true, transparent: true, opacity: 0.35 });
-const CONSTRAINING_MATERIAL = new THREE.MeshBasicMaterial({ color: "#ff6d00", transparent: true, opacity: 0.55 });
+export const SHIELD_COLOUR = "#15aabf";
+const CONSTRAINING_MATERIAL = new THREE.MeshBasicMaterial({ color: SHIELD_COLOUR, transparent: true, opacity: 0.6 });
 /// One geometry for every constraining sphere, scaled to its radius (none to dispose).
 const UNIT_SPHERE = new THREE.SphereGeometry(1, 20, 12);
 
@@ -90,6 +92,8 @@ class Trail {
 /// What the view draws, in the world frame: for tests and the readout.
 export interface Drawn {
   tools: (Vec3 | null)[];
+  /** The box gizmo's handles: which axes a box can be dragged along ("XY": the table's plane). */
+  boxHandles: string;
   /** Per lane, the centres of the spheres drawn as constraining the shield's command. */
   constraining: Vec3[][];
   reference: Vec3;
@@ -200,6 +204,10 @@ export class View3d {
       if (!dragging) this.boxEdited();
     });
     this.boxGizmo.addEventListener("objectChange", () => this.boxMoved(false));
+    // A box is dragged along the table: its x and y handles and the plane between them, no free
+    // handle in the camera's plane that would sink it into the table (its height is the scene
+    // editor's to set).
+    this.boxGizmo.showZ = false;
     this.renderer.domElement.addEventListener("pointerdown", (e) => this.pick(e));
 
     new ResizeObserver(() => this.resize()).observe(container);
@@ -564,6 +572,7 @@ export class View3d {
       colours: this.arms.map((a) => `#${a.materials[0]?.color.getHexString() ?? ""}`),
       onPage: this.arms.map((a) => (a.holder.visible ? this.onPage([...Object.values(a.robot.links), ...a.spheres]) : [])),
       referenceOnPage: this.onPage([this.marker])[0],
+      boxHandles: `${this.boxGizmo.showX ? "X" : ""}${this.boxGizmo.showY ? "Y" : ""}${this.boxGizmo.showZ ? "Z" : ""}`,
     };
   }
 
