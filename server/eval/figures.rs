@@ -260,18 +260,37 @@ fn head<DB: DrawingBackend>(
     Ok(panels)
 }
 
+/// Whether series `i` traces the p_e of an earlier one to within a micrometre at every sample
+/// (a hybrid whose policy never handed over, beside its DRL): drawn dashed over it, so that
+/// both lines show.
+fn retraces(series: &[&Series], i: usize) -> bool {
+    let own = &series[i].samples;
+    series[..i].iter().any(|other| {
+        other.samples.len() == own.len()
+            && other
+                .samples
+                .iter()
+                .zip(own)
+                .all(|(a, b)| (a.p_e - b.p_e).norm() < 1e-6)
+    })
+}
+
 /// Tracking of the first trace of `set`, as the paper's Fig. 7: one panel per axis, the
-/// reference p_d (dashed) and every controller's p_e in its colour over it.
+/// reference p_d (dashed) and every controller's p_e in its colour over it (dashed where it
+/// retraces an earlier controller's).
 pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), FigureError> {
     let fail = draw_error(path);
     let colours = contender_colours(series);
+    let dashed: Vec<bool> = (0..series.len()).map(|i| retraces(series, i)).collect();
     let mut entries = vec![("p_d (reference)".to_owned(), BLACK, Stroke::Dashed)];
-    entries.extend(
-        series
-            .iter()
-            .zip(&colours)
-            .map(|(s, c)| (format!("{} p_e", s.controller.label()), *c, Stroke::Solid(2))),
-    );
+    entries.extend(series.iter().zip(&colours).zip(&dashed).map(|((s, c), &d)| {
+        let label = format!("{} p_e", s.controller.label());
+        if d {
+            (format!("{label} (= an earlier line)"), *c, Stroke::Dashed)
+        } else {
+            (label, *c, Stroke::Solid(2))
+        }
+    }));
     let root = SVGBackend::new(path, (WIDTH, 3 * 190 + 70)).into_drawing_area();
     let panels = head(
         &root,
@@ -292,13 +311,17 @@ pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), Figure
         );
         let mut chart = time_panel(&panels[axis], None, end, (lo, hi), &format!("{name} (m)"), 2, axis == 2)
             .map_err(|e| fail(&e))?;
-        for (s, colour) in series.iter().zip(&colours) {
-            chart
-                .draw_series(LineSeries::new(
-                    s.samples.iter().map(|x| (x.t, x.p_e[axis])),
-                    colour.stroke_width(2),
-                ))
-                .map_err(|e| fail(&e))?;
+        for ((s, colour), &retraced) in series.iter().zip(&colours).zip(&dashed) {
+            let points = s.samples.iter().map(|x| (x.t, x.p_e[axis]));
+            if retraced {
+                chart
+                    .draw_series(DashedLineSeries::new(points, 8, 8, colour.stroke_width(2)))
+                    .map_err(|e| fail(&e))?;
+            } else {
+                chart
+                    .draw_series(LineSeries::new(points, colour.stroke_width(2)))
+                    .map_err(|e| fail(&e))?;
+            }
         }
         // On top: a controller that tracks it closely would hide it.
         if let Some(s) = reference {

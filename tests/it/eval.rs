@@ -632,3 +632,56 @@ fn figure_text_gets_real_subscripts_but_tags_do_not() {
         "<text>snake _case 3_4</text>"
     );
 }
+
+#[test]
+fn a_line_that_retraces_an_earlier_one_is_drawn_dashed_over_it_in_the_tracking_figure() {
+    use shared_control::control::ControllerKind;
+    use shared_control::eval::Contender;
+    use shared_control::eval::figures;
+    use shared_control::eval::series::{Series, SeriesSample};
+    let samples = |offset: f64| -> Vec<SeriesSample> {
+        (0..200)
+            .map(|i| {
+                let t = i as f64 * 0.05;
+                let p = nalgebra::Point3::new(0.4 + 0.1 * t.sin() + offset, 0.1, 0.3);
+                SeriesSample {
+                    t,
+                    p_d: p,
+                    p_e: p,
+                    qd: Default::default(),
+                }
+            })
+            .collect()
+    };
+    let series = |kind, offset| Series {
+        set: "set1".into(),
+        controller: Contender::raw(kind),
+        samples: samples(offset),
+    };
+    // DRL, the hybrid on exactly DRL's path, and the MPC elsewhere.
+    let (drl, hybrid, mpc) = (
+        series(ControllerKind::Drl, 0.0),
+        series(ControllerKind::Hybrid, 0.0),
+        series(ControllerKind::Mpc, 0.05),
+    );
+    let dir = std::env::temp_dir().join(format!("retrace-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("tracking.svg");
+    figures::tracking(&path, "set1", &[&drl, &hybrid, &mpc]).expect("figure");
+    let svg = std::fs::read_to_string(&path).expect("svg");
+    // Paths in a colour: one polyline a panel for a solid line, many short ones for a dashed.
+    let strokes = |kind: ControllerKind| {
+        let [r, g, b] = kind.colour().0;
+        svg.matches(&format!("stroke=\"#{r:02X}{g:02X}{b:02X}\"")).count()
+    };
+    assert!(
+        strokes(ControllerKind::Hybrid) > 10 * strokes(ControllerKind::Drl),
+        "the hybrid's line is not dashed"
+    );
+    assert!(strokes(ControllerKind::Mpc) < 10, "a line of its own stays solid");
+    assert!(
+        svg.contains("= an earlier line"),
+        "the legend says which line retraces another"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

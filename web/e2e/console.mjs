@@ -100,6 +100,8 @@ try {
     const off = Math.max(...lane.q.map((v, i) => Math.abs(v - model.home[i])));
     assert.ok(off < 1e-6, `an arm moved ${off} rad when the page opened`);
   }
+  // On loopback without a token, nobody driving: the page says it may drive (it does, below).
+  await page.waitForFunction(() => /may drive \(no token needed\)|operator/.test(document.querySelector("#role")?.textContent ?? ""), null, { timeout: 5000 });
   // Every arm is drawn with the UR5's seven meshes, each fetched once and served by the binary.
   await page.waitForFunction(() => window.consoleState.snapshot().drawn.meshes.every((n) => n === 7), null, { timeout: 15000 });
   const meshed = await page.evaluate(() => ({ drawn: window.consoleState.snapshot().drawn, errors: window.consoleState.meshErrors() }));
@@ -173,6 +175,8 @@ try {
   // gap; the other lanes' lines are drawn beside it.
   const oodPixels = await linePixels(page, "Out-of-distribution score", after.session.lane_colours[0]);
   assert.ok(oodPixels > 20, `the DRL lane's score is drawn beside an MPC lane (${oodPixels} pixels of its colour)`);
+  const thresholdPixels = await linePixels(page, "Out-of-distribution score", "#c92a2a");
+  assert.ok(thresholdPixels > 20, `the out-of-distribution plot draws its threshold (${thresholdPixels} pixels)`);
   // What is drawn is where the loop says: every tool0 at its p_e, the marker at p_d, the scene.
   let worstDrawn = 0;
   const close = (a, b, what, tolerance = 0.001) => {
@@ -208,6 +212,32 @@ try {
   assert.equal(await item.locator("code.on-server").textContent(), `rerun ${join(recordings, recording)}`);
   assert.equal(await item.locator("code.downloaded").textContent(), `rerun ${recording}`);
   assert.match(await page.textContent("#session-line"), new RegExp(`recording ${recording}`));
+
+  // Two lanes of one controller, raw, on one trace stand in one place tick by tick: the second is
+  // drawn as a wireframe over the first, and each carries its name tag, stacked, in the view.
+  await page.selectOption("#lane-0", "mpc");
+  await page.selectOption("#lane-1", "mpc");
+  await page.uncheck("#lane-0-shield");
+  await page.uncheck("#lane-1-shield");
+  await page.selectOption("#trace", "set1:0");
+  await page.click("#start");
+  const twins = await page.waitForFunction(
+    () => {
+      const s = window.consoleState?.snapshot();
+      const l = s?.frame?.lanes;
+      return l?.length === 2 && l[0].controller === "mpc" && l[1].controller === "mpc" && s.frame.session.state === "playing" && s.frame.session.ref_t > 0.5 ? s : null;
+    },
+    null,
+    { timeout: 20000 },
+  );
+  const twinState = await twins.jsonValue();
+  assert.deepEqual(twinState.frame.lanes[0].q, twinState.frame.lanes[1].q, "two raw mpc lanes move alike");
+  assert.deepEqual(twinState.drawn.overlaid, [false, true], "the second of two identical arms is drawn over the first");
+  const canvasBox = await page.locator("#viewport canvas").boundingBox();
+  twinState.drawn.tags.forEach((t, i) => {
+    assert.ok(t && t[0] > canvasBox.x && t[0] < canvasBox.x + canvasBox.width && t[1] > canvasBox.y && t[1] < canvasBox.y + canvasBox.height, `lane ${i + 1}'s name tag in the view: ${JSON.stringify(t)}`);
+  });
+  assert.ok(Math.abs(twinState.drawn.tags[0][1] - twinState.drawn.tags[1][1]) > 10, `the two tags stacked, not on each other: ${JSON.stringify(twinState.drawn.tags)}`);
 
   // The shield per lane: `direct`, which ignores the box, shielded beside `direct` raw. The
   // spheres the shield holds back are drawn where the server says they are, on lane 1 only.

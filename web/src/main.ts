@@ -184,7 +184,12 @@ class Console {
       this.role.textContent = "operator";
       this.role.className = "status ok";
     } else {
-      this.role.textContent = message.operator ? `viewer · ${message.operator} drives` : "viewer";
+      // Nobody drives and no token is asked for: this page may (it takes control as it does).
+      this.role.textContent = message.operator
+        ? `viewer · ${message.operator} drives`
+        : message.token_required
+          ? "viewer"
+          : "may drive (no token needed)";
       this.role.className = "status";
       if (was) this.messages.show("Control was lost: another client holds it now, or the lease lapsed", "warning");
     }
@@ -496,7 +501,7 @@ class Console {
     this.lanes = status.lanes;
     this.showEstop(status.estop);
     this.teleop.reset();
-    this.view.setLanes(status.lane_colours);
+    this.view.setLanes(status.lane_colours, status.lanes.map((name, i) => `${i + 1}: ${name}`));
     this.view.clearTrails();
     const lanes = status.lanes.map((name, i) => this.describe(name, status.lane_colours[i]));
     this.summary.reset(lanes, status.lane_colours);
@@ -586,7 +591,12 @@ class Console {
     frame.lanes.forEach((l, i) => {
       this.view.setArm(i, l.q, l.d_o, l.collision, playing);
       this.view.setConstraining(i, l.shield_spheres);
+      // An arm exactly where an earlier lane's stands (a hybrid whose policy drives, beside its
+      // DRL) would hide it: drawn as a wireframe over it.
+      const same = frame.lanes.slice(0, i).some((o) => o.q.every((v, k) => Math.abs(v - l.q[k]) < 1e-6));
+      this.view.setOverlaid(i, same);
     });
+    this.view.placeTags();
     // Every lane runs in the same scene at the same tick: the first lane's boxes are the scene's.
     if (frame.lanes[0]) this.view.setBoxCenters(frame.lanes[0].box_centers);
     if (playing) this.plots.push(frame);
@@ -624,6 +634,7 @@ class Console {
       plotted: this.plots.points,
       session: this.session,
       drawn: this.view.drawn(),
+      renderMs: [...this.view.renderTimes],
       hand: this.hand.last,
     };
   }

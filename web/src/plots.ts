@@ -23,6 +23,8 @@ export function axisLabel(v: number): string {
 }
 
 const WINDOW = 400; // ticks: 20 s at 50 ms
+/// A jump in session time longer than this between plotted ticks is a stretch not plotted (s).
+const RESUME_GAP_S = 0.2;
 
 /// A lane's score in units of its threshold; null where it has none.
 function oodRatio(f: TickFrame, lane: number): number | null {
@@ -91,13 +93,21 @@ export class Plots {
       ["Controller compute time (µs, log)", (f, l) => Math.max(f.lanes[l].compute_us, 0.1), true],
       ["Shield intervention: largest ‖u − u_nom‖ per tick (rad/s)", (f, l) => f.lanes[l].intervention?.correction_max ?? null],
     ];
+    // A lane held this tick (no operator on the dead-man, an E-STOP) has no value there: its line
+    // breaks instead of running straight across the stretch.
+    const perLane = (value: (f: TickFrame, lane: number) => number | null) => (f: TickFrame) =>
+      lanes.map((_, l) => (f.lanes[l] && !f.lanes[l].held ? value(f, l) : null));
+    for (const [title, value, log] of shared) this.add(title, laneSeries, perLane(value), log ?? false);
     // Learned lanes: how far the state is from the policy's training data, in units of the
-    // monitor's threshold (above 1: out of distribution; a hybrid hands over to the MPC there).
+    // monitor's threshold, with the threshold drawn (above it: out of distribution; a hybrid
+    // hands over to the MPC there).
     if (lanes.some((controller) => controller.watched)) {
-      shared.push(["Out-of-distribution score ÷ threshold (> 1: out of distribution)", (f, l) => oodRatio(f, l)]);
-    }
-    for (const [title, value, log] of shared) {
-      this.add(title, laneSeries, (f) => lanes.map((_, l) => (f.lanes[l] ? value(f, l) : null)), log ?? false);
+      const threshold = { label: "threshold", stroke: "#c92a2a", width: 1, dash: [6, 4] };
+      const ratios = perLane(oodRatio);
+      this.add("Out-of-distribution score ÷ threshold (> 1: out of distribution)", [...laneSeries, threshold], (f) => [
+        ...ratios(f),
+        1,
+      ]);
     }
     lanes.forEach(({ name }, l) => {
       this.add(
@@ -121,6 +131,9 @@ export class Plots {
     this.container.appendChild(box);
     const columns: (number | null)[][] = [[], ...series.map(() => [])];
     const labels = (_: uPlot, values: number[]) => values.map(axisLabel);
+    // On a log axis only the decades are labelled: the ticks between them would overlap.
+    const decades = (_: uPlot, values: number[]) =>
+      values.map((v) => (Math.abs(Math.log10(v) - Math.round(Math.log10(v))) < 1e-9 ? axisLabel(v) : ""));
     const plot = new uPlot(
       {
         title,
@@ -129,7 +142,7 @@ export class Plots {
         scales: { x: { time: false }, y: log ? { distr: 3 } : {} },
         axes: [
           { label: "session time (s)", values: labels },
-          { size: 56, values: labels, space: 24 },
+          { size: 56, values: log ? decades : labels, space: 24 },
         ],
         cursor: { sync: { key: "console-plots" } },
         legend: { live: false },
@@ -176,6 +189,14 @@ export class Plots {
   push(frame: TickFrame) {
     const t = frame.session.ref_t;
     if (t < this.lastT) for (const c of this.charts) for (const col of c.columns) col.length = 0;
+    // Ticks resume after a stretch that was not plotted (every lane held, the session paused):
+    // a row without values just after the last one breaks every line there.
+    const resumed = Number.isFinite(this.lastT) && t - this.lastT > RESUME_GAP_S;
+    for (const c of this.charts) {
+      if (!resumed) continue;
+      c.columns[0].push(this.lastT + 1e-6);
+      for (const col of c.columns.slice(1)) col.push(null);
+    }
     this.lastT = t;
     for (const c of this.charts) {
       c.columns[0].push(t);

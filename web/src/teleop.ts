@@ -2,8 +2,9 @@
 // `moveTo`), the arrow keys in the camera's directions and PageUp/PageDown (z), a typed target,
 // a gamepad, and the hand panel (which calls `moveTo` while the hand grips). Moves start from
 // where the server's reference is, by small steps; the dead-man decides whether heartbeats go
-// out (every 100 ms, only while it is held: the "Hold to move" button, the space bar, a key, the
-// gizmo being dragged, or the hand gripping), and the server holds the arms 0.5 s after the last.
+// out (every 100 ms, only while it is held: the "Hold to move" button, "Hold to go" of a typed
+// target, the space bar, a key, the gizmo being dragged, or the hand gripping), and the server
+// holds the arms 0.5 s after the last.
 
 import { button, element } from "./dom";
 import type { HandPanel } from "./hand/panel";
@@ -67,8 +68,28 @@ export class Teleop {
       { id: "teleop" },
       element("legend", {}, "Live teleop"),
       element("label", {}, this.deadmanSwitch, " dead-man: the arms move only while held (Hold to move, space, a key, the gizmo)"),
-      element("div", { class: "row" }, "target ", ...this.typed, button("Go", "target-go", () => this.goToTyped())),
+      element("div", { class: "row" }, "target ", ...this.typed, this.goButton()),
     );
+  }
+
+  /// *Hold to go*: sets the typed target and holds the dead-man while pressed, so that the arms
+  /// go to it while it is held and stop where they are when it is let go (a click alone moved
+  /// them for the heartbeat's 0.5 s and left them part-way).
+  private goButton(): HTMLElement {
+    const go = element("button", { type: "button", id: "target-go", title: "the arms go to the typed target while this is held" }, "Hold to go");
+    go.addEventListener("pointerdown", (e) => {
+      e.preventDefault();
+      if (!this.goToTyped()) return;
+      this.deadmanButton = true;
+      this.hold.classList.add("held");
+    });
+    for (const end of ["pointerup", "pointerleave", "pointercancel"]) {
+      go.addEventListener(end, () => {
+        this.deadmanButton = false;
+        this.hold.classList.remove("held");
+      });
+    }
+    return go;
   }
 
   /// A new session: the next move starts from its reference.
@@ -113,17 +134,19 @@ export class Teleop {
     if (base) this.moveTo([base[0] + delta[0], base[1] + delta[1], base[2] + delta[2]]);
   }
 
-  private goToTyped() {
+  /// Moves the target to the typed one; false (and why, on screen) when there is none to go to.
+  private goToTyped(): boolean {
     const p = this.typed.map((i) => Number(i.value));
     if (!this.host.live()) {
       this.host.say("Typed targets are for live sessions: start one with the live reference", "warning");
-      return;
+      return false;
     }
     if (p.some((v, k) => !Number.isFinite(v) || this.typed[k].value === "")) {
       this.host.say("Target: type x, y and z in metres", "warning");
-      return;
+      return false;
     }
     this.moveTo(p as Vec3);
+    return true;
   }
 
   /// Whether the operator holds the dead-man now (or it is switched off).
@@ -187,7 +210,14 @@ export class Teleop {
         if (lx || ly || ry) {
           const v = GAMEPAD_SPEED_M_S * dt;
           this.lastKey = now;
-          this.moveBy([-ly * v, -lx * v, -ry * v]);
+          // The left stick in the camera's directions on the table plane, as the arrows are;
+          // the right stick up and down in z.
+          const { forward, right } = this.host.view().screenAxes();
+          this.moveBy([
+            (-ly * forward[0] + lx * right[0]) * v,
+            (-ly * forward[1] + lx * right[1]) * v,
+            -ry * v,
+          ]);
         }
       }
       // A heartbeat says "the operator is here": sent only while the dead-man is held in a live

@@ -55,6 +55,52 @@ interface Arm {
   constraining: THREE.Group;
   trail: Trail;
   tool: THREE.Object3D | null;
+  /** Its name tag over the tool ("2: mpc"), a sprite of constant size on screen. */
+  tag: THREE.Sprite;
+  /** It stands exactly where an earlier lane's arm stands: drawn as a wireframe over it. */
+  overlaid: boolean;
+  /** Where its tool is this tick (world frame), for its tag. */
+  toolAt: THREE.Vector3 | null;
+}
+
+/// Height of a lane's name tag over its tool, and how much higher each later lane's stands, so
+/// that the tags of arms in one place stack instead of covering each other (m).
+const TAG_HEIGHT_M = 0.12;
+const TAG_STEP_M = 0.08;
+/// Tools closer than this (horizontally) share one stack of tags (m).
+const TAG_NEAR_M = 0.25;
+
+/// A name tag: the lane's label in its colour on a white plate, always facing the camera.
+function nameTag(text: string, colour: string): THREE.Sprite {
+  const canvas = document.createElement("canvas");
+  const font = "600 28px system-ui, sans-serif";
+  const context = canvas.getContext("2d");
+  let width = 200;
+  if (context) {
+    context.font = font;
+    width = Math.ceil(context.measureText(text).width) + 20;
+  }
+  canvas.width = width;
+  canvas.height = 40;
+  if (context) {
+    context.font = font;
+    context.fillStyle = "rgba(255, 255, 255, 0.9)";
+    context.fillRect(0, 0, canvas.width, canvas.height);
+    context.strokeStyle = colour;
+    context.lineWidth = 4;
+    context.strokeRect(2, 2, canvas.width - 4, canvas.height - 4);
+    context.fillStyle = colour;
+    context.textBaseline = "middle";
+    context.fillText(text, 10, canvas.height / 2 + 1);
+  }
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, sizeAttenuation: false }));
+  // About 20 px tall whatever the distance.
+  const height = 0.045;
+  sprite.scale.set((height * canvas.width) / canvas.height, height, 1);
+  sprite.renderOrder = 10;
+  return sprite;
 }
 
 /// A polyline of the last positions of something.
@@ -92,6 +138,10 @@ class Trail {
 /// What the view draws, in the world frame: for tests and the readout.
 export interface Drawn {
   tools: (Vec3 | null)[];
+  /** Per lane, where its name tag is on the page (null when hidden), and whether its arm is
+   *  drawn as a wireframe over an earlier lane's in the same place. */
+  tags: ([number, number] | null)[];
+  overlaid: boolean[];
   /** The box gizmo's handles: which axes a box can be dragged along ("XY": the table's plane). */
   boxHandles: string;
   /** Per lane, the centres of the spheres drawn as constraining the shield's command. */
@@ -137,6 +187,8 @@ export class View3d {
   private readonly camera: THREE.PerspectiveCamera;
   /// Something changed since the last frame was drawn.
   private dirty = true;
+  /// How long the last frames took to draw (ms), for the page's frame-time figures.
+  readonly renderTimes: number[] = [];
   private readonly world = new THREE.Group();
   private readonly obstacles = new THREE.Group();
   private readonly ellipsoids = new THREE.Group();
@@ -220,7 +272,10 @@ export class View3d {
       if (!this.dirty) return;
       this.dirty = false;
       if (this.follow) this.followTool();
+      const started = performance.now();
       this.renderer.render(this.scene, this.camera);
+      this.renderTimes.push(performance.now() - started);
+      if (this.renderTimes.length > 600) this.renderTimes.shift();
     });
   }
 
@@ -399,10 +454,12 @@ export class View3d {
   }
 
   /// One arm per lane, each in its lane's colour (its controller's).
-  setLanes(colours: string[]) {
+  /// One arm per lane, each in its lane's colour (its controller's) and with its name tag
+  /// (`labels`, "1: drl").
+  setLanes(colours: string[], labels: string[] = []) {
     const count = colours.length;
     this.dirty = true;
-    for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line, arm.constraining);
+    for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line, arm.constraining, arm.tag);
     this.arms.length = 0;
     const loader = new URDFLoader();
     loader.parseCollision = true;
@@ -462,8 +519,9 @@ export class View3d {
       const tool = this.model ? (robot.links[this.model.tool_link] ?? null) : null;
       if (tool) tool.add(new THREE.AxesHelper(0.08));
       const trail = new Trail(colour);
-      this.world.add(holder, trail.line, constraining);
-      arm = { holder, robot, materials, meshes: 0, spheres, constraining, trail, tool };
+      const tag = nameTag(labels[lane] ?? `${lane + 1}`, colour);
+      this.world.add(holder, trail.line, constraining, tag);
+      arm = { holder, robot, materials, meshes: 0, spheres, constraining, trail, tool, tag, overlaid: false, toolAt: null };
       this.arms.push(arm);
     }
     this.applyPrimitives();
@@ -490,6 +548,30 @@ export class View3d {
     arm.holder.visible = visible;
     arm.trail.line.visible = visible;
     arm.constraining.visible = visible;
+    arm.tag.visible = visible;
+  }
+
+  /// Puts each lane's name tag over its tool, above the highest tool near it and a step higher
+  /// for each later lane, so that the tags of arms close together stack instead of covering
+  /// each other.
+  placeTags() {
+    const near = (a: THREE.Vector3, b: THREE.Vector3) => Math.hypot(a.x - b.x, a.y - b.y) < TAG_NEAR_M;
+    this.arms.forEach((arm, lane) => {
+      const at = arm.toolAt;
+      if (!at) return;
+      const top = this.arms.reduce((z, other) => (other.toolAt && near(other.toolAt, at) ? Math.max(z, other.toolAt.z) : z), at.z);
+      arm.tag.position.set(at.x, at.y, top + TAG_HEIGHT_M + TAG_STEP_M * lane);
+    });
+  }
+
+  /// Lane `lane`'s arm stands exactly where an earlier lane's does (`over`): drawn as a
+  /// wireframe, so that both colours show where one arm would hide the other.
+  setOverlaid(lane: number, over: boolean) {
+    const arm = this.arms[lane];
+    if (!arm || arm.overlaid === over) return;
+    this.dirty = true;
+    arm.overlaid = over;
+    for (const m of arm.materials) m.wireframe = over;
   }
 
   setArm(lane: number, q: number[], distance: number | null, collision: boolean, trail: boolean) {
@@ -499,9 +581,11 @@ export class View3d {
     JOINTS.forEach((name, i) => arm.robot.setJointValue(name, q[i]));
     const glow = collision ? CONTACT_GLOW : distance !== null && distance < NEAR_M ? NEAR_GLOW : "#000000";
     for (const m of arm.materials) m.emissive.set(glow);
-    if (trail && arm.tool) {
+    if (arm.tool) {
       this.world.updateMatrixWorld(true);
-      arm.trail.push(this.world.worldToLocal(arm.tool.getWorldPosition(new THREE.Vector3())));
+      const tool = this.world.worldToLocal(arm.tool.getWorldPosition(new THREE.Vector3()));
+      arm.toolAt = tool;
+      if (trail) arm.trail.push(tool);
     }
   }
 
@@ -572,6 +656,8 @@ export class View3d {
       colours: this.arms.map((a) => `#${a.materials[0]?.color.getHexString() ?? ""}`),
       onPage: this.arms.map((a) => (a.holder.visible ? this.onPage([...Object.values(a.robot.links), ...a.spheres]) : [])),
       referenceOnPage: this.onPage([this.marker])[0],
+      tags: this.arms.map((a) => (a.tag.visible ? this.onPage([a.tag])[0] : null)),
+      overlaid: this.arms.map((a) => a.overlaid),
       boxHandles: `${this.boxGizmo.showX ? "X" : ""}${this.boxGizmo.showY ? "Y" : ""}${this.boxGizmo.showZ ? "Z" : ""}`,
     };
   }
