@@ -8,7 +8,8 @@
 //! - right, in tabs: tracking as p_e against p_d per axis (the paper's Figs. 7, 9, 11), the
 //!   errors and returns, each lane's reward terms, each lane's joint speeds, and the compute
 //!   time with the shield's and the policy monitor's figures;
-//! - the blueprint, selection and time panels collapsed, so that the views get the room.
+//! - the blueprint, selection and time panels collapsed, so that the views get the room, and
+//!   the time following the data: a finished recording opens at its end, not playing from 0.
 //!
 //! Only this file and `rerun.rs` know the Rerun SDK; the entity paths are `rerun.rs`'s.
 
@@ -17,7 +18,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
 
 use re_sdk::RecordingStreamBuilder;
-use re_sdk::blueprint::components::PanelState;
+use re_sdk::blueprint::components::{PanelState, PlayState};
 use re_sdk::blueprint::{
     Blueprint, BlueprintActivation, BlueprintPanel, ContainerLike, Grid, Horizontal, SelectionPanel, Spatial3DView,
     Tabs, TextLogView, TimePanel, TimeSeriesView, Vertical,
@@ -147,7 +148,14 @@ fn world_views(lanes: &[String]) -> (ContainerLike, Vec<String>) {
         })
         .collect();
     eyes.push(overlay_path);
-    let tabs = Tabs::new([Horizontal::new(side_by_side).with_name("side by side").into(), overlay]).with_name("3D");
+    // Two lanes side by side; more in a grid, each view as large as the room allows (four in a
+    // row were a quarter of the width each, the arm small and cut).
+    let lanes_view: ContainerLike = if side_by_side.len() > 2 {
+        Grid::new(side_by_side).with_name("side by side").into()
+    } else {
+        Horizontal::new(side_by_side).with_name("side by side").into()
+    };
+    let tabs = Tabs::new([lanes_view, overlay]).with_name("3D");
     (tabs.into(), eyes)
 }
 
@@ -157,9 +165,15 @@ fn series(title: impl Into<String>, origin: String) -> ContainerLike {
 
 /// The plot tabs.
 fn plots(lanes: &[String]) -> ContainerLike {
+    // With a hybrid, who is in charge sits under the tracking, on the tab the viewer opens on.
+    let in_charge = lanes
+        .iter()
+        .any(|lane| lane.starts_with("hybrid"))
+        .then(|| series("MPC in charge (1) or the policy (0)", paths::quantity("mpc_in_charge")));
     let tracking = Vertical::new(
         AXES.iter()
-            .map(|axis| series(format!("{axis}: p_e against p_d (m)"), paths::tracking(axis))),
+            .map(|axis| series(format!("{axis}: p_e against p_d (m)"), paths::tracking(axis)))
+            .chain(in_charge),
     )
     .with_name("tracking");
     let by_quantity = |quantities: &[(&str, &str)], name: &str| {
@@ -211,7 +225,12 @@ fn layout(lanes: &[String]) -> (Blueprint, Vec<String>) {
     .with_auto_views(false)
     .with_blueprint_panel(BlueprintPanel::from_state(PanelState::Collapsed))
     .with_selection_panel(SelectionPanel::from_state(PanelState::Collapsed))
-    .with_time_panel(TimePanel::new().with_state(PanelState::Collapsed));
+    // Opened on the whole run: the time at its end, the plots full, nothing playing from t = 0.
+    .with_time_panel(
+        TimePanel::new()
+            .with_state(PanelState::Collapsed)
+            .with_play_state(PlayState::Following),
+    );
     (blueprint, eyes)
 }
 

@@ -241,6 +241,8 @@ def check_blueprint(path, lanes):
     assert wanted <= origins, f"{path}: no plots of {sorted(wanted - origins)}"
     for panel, column in [("/blueprint_panel", "state"), ("/selection_panel", "state"), ("/time_panel", "state")]:
         assert rows.get(panel, {}).get(column) == 2, f"{path}: {panel} is {rows.get(panel)}, expected collapsed (2)"
+    # The time follows the data: a finished recording opens on its end, not playing from 0.
+    assert rows.get("/time_panel", {}).get("play_state") == 3, f"{path}: time panel {rows.get('/time_panel')}, expected following (3)"
 
 
 def free_port():
