@@ -374,7 +374,8 @@ pub fn joint_speeds(path: &Path, set: &str, series: &[&Series]) -> Result<(), Fi
 type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// One panel over time 0..`end` s: its caption (if any), a light grid, the y axis named, the
-/// time axis named under the bottom panel only, `decimals` on the y labels.
+/// time axis named under the bottom panel only, at least `decimals` on the y labels (more where
+/// the range is so small that its ticks would print alike: 0.1, 0.1, 0.2, 0.2).
 fn time_panel<'a, DB: DrawingBackend + 'a>(
     area: &'a DrawingArea<DB, Shift>,
     caption: Option<&str>,
@@ -395,6 +396,8 @@ fn time_panel<'a, DB: DrawingBackend + 'a>(
         .y_label_area_size(58)
         .build_cartesian_2d(0.0..end, lo..hi)?;
     let x_label = |v: &f64| format!("{v:.0}");
+    // About ten labels: a tick step of a tenth of the range needs its first significant digit.
+    let decimals = decimals.max((-((hi - lo) / 10.0).log10()).ceil().clamp(0.0, 6.0) as usize);
     // No "-0.00": a value that rounds to zero is written as zero.
     let y_label = |v: &f64| {
         let zero = 0.5 * 10f64.powi(-(decimals as i32));

@@ -685,3 +685,42 @@ fn a_line_that_retraces_an_earlier_one_is_drawn_dashed_over_it_in_the_tracking_f
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_joint_speed_panel_of_a_small_range_prints_every_tick_label_once() {
+    use shared_control::control::ControllerKind;
+    use shared_control::eval::Contender;
+    use shared_control::eval::figures;
+    use shared_control::eval::series::{Series, SeriesSample};
+    // Set 3's slow joints: speeds within ±0.1 rad/s, which one decimal printed as 0.1, 0.1, 0.0, …
+    let samples = (0..200)
+        .map(|i| {
+            let t = i as f64 * 0.05;
+            let p = nalgebra::Point3::new(0.4, 0.1, 0.3);
+            let qd = shared_control::robot::JointVector::from_element(0.1 * (t * 0.7).sin());
+            SeriesSample { t, p_d: p, p_e: p, qd }
+        })
+        .collect();
+    let series = Series {
+        set: "set3".into(),
+        controller: Contender::raw(ControllerKind::Mpc),
+        samples,
+    };
+    let dir = std::env::temp_dir().join(format!("labels-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("joint_speeds.svg");
+    figures::joint_speeds(&path, "set3", &[&series]).expect("figure");
+    let svg = std::fs::read_to_string(&path).expect("svg");
+    // The y labels are the texts with a decimal point (the time axis prints whole seconds).
+    let labels: Vec<&str> = svg
+        .split("</text>")
+        .filter_map(|t| t.rsplit('>').next().map(str::trim))
+        .filter(|t| t.contains('.') && t.trim_start_matches('-').parse::<f64>().is_ok())
+        .collect();
+    assert!(labels.len() >= 4, "y labels {labels:?}");
+    let mut unique = labels.clone();
+    unique.sort_unstable();
+    unique.dedup();
+    assert_eq!(unique.len(), labels.len(), "y labels printed alike: {labels:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}

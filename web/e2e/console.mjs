@@ -339,6 +339,15 @@ try {
   });
   await page.waitForSelector("#upload-message.error", { timeout: 5000 });
   const message = await page.textContent("#upload-message");
+  // The error and the trace picker stay inside the panel, wrapped rather than cut at its edge.
+  const inside = await page.evaluate(() => {
+    const panel = document.querySelector("aside").getBoundingClientRect();
+    return ["#upload-message", "#trace"].map((s) => {
+      const r = document.querySelector(s).getBoundingClientRect();
+      return { s, inside: r.left >= panel.left && r.right <= panel.right + 0.5, right: r.right, panel: panel.right };
+    });
+  });
+  for (const i of inside) assert.ok(i.inside, `${i.s} runs past the panel's edge: ${JSON.stringify(i)}`);
   assert.match(message, /broken\.csv \(line 3, column 3\)/);
   assert.match(message, /oops/);
   assert.match(await page.textContent("#messages"), /Upload refused: broken\.csv \(line 3, column 3\)/);
