@@ -459,7 +459,12 @@ export class View3d {
   setLanes(colours: string[], labels: string[] = []) {
     const count = colours.length;
     this.dirty = true;
-    for (const arm of this.arms) this.world.remove(arm.holder, arm.trail.line, arm.constraining, arm.tag);
+    for (const arm of this.arms) {
+      this.world.remove(arm.holder, arm.trail.line, arm.constraining, arm.tag);
+      // The tag's canvas texture is the arm's own: freed with it.
+      arm.tag.material.map?.dispose();
+      arm.tag.material.dispose();
+    }
     this.arms.length = 0;
     const loader = new URDFLoader();
     loader.parseCollision = true;
