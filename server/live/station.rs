@@ -296,7 +296,7 @@ impl Station {
         // Nor into the arm's base, which nothing can move out of its way.
         let base = setup.arm.base_keepout();
         let half = setup.scene.boxes[index].half_extents();
-        let off_axis = ((center.x.abs() - half.x).max(0.0)).hypot((center.y.abs() - half.y).max(0.0));
+        let off_axis = crate::scene::footprint_distance_from_axis(&center, &half);
         if off_axis < base.radius_m && center.z - half.z < base.top_m {
             return Err(format!(
                 "box `{name}`: it would stand {:.0} mm into the arm's base (the base and shoulder take {:.0} mm round the base axis, up to z = {:.3} m); ignored",

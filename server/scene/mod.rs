@@ -152,6 +152,14 @@ pub fn box_distance_and_direction(
     (outside[axis], n)
 }
 
+/// Horizontal distance (m) from the base's vertical axis (x = y = 0) to the footprint of the
+/// axis-aligned box at `center` with `half_extents`: 0 when the footprint covers the axis.
+pub fn footprint_distance_from_axis(center: &Point3<f64>, half_extents: &Vector3<f64>) -> f64 {
+    let dx = (center.x.abs() - half_extents.x).max(0.0);
+    let dy = (center.y.abs() - half_extents.y).max(0.0);
+    dx.hypot(dy)
+}
+
 /// Table and boxes around the arm.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

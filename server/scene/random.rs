@@ -9,7 +9,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use super::{BoxObstacle, BoxPath, PathEnd, Scene, Table, Waypoint};
+use super::{BoxObstacle, BoxPath, PathEnd, Scene, Table, Waypoint, footprint_distance_from_axis};
 
 /// Whether a random scene's boxes stand still.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -99,11 +99,7 @@ fn clear_of_base(scene: &Scene) -> bool {
         // Distance in the table's plane from the axis (0, 0) to the box's footprint; a path is
         // a straight line, so its ends and the point of it nearest the axis tell.
         let half = b.half_extents();
-        let footprint_clear = |c: Point3<f64>| {
-            let dx = (c.x.abs() - half.x).max(0.0);
-            let dy = (c.y.abs() - half.y).max(0.0);
-            dx.hypot(dy) >= BASE_CLEARANCE_M
-        };
+        let footprint_clear = |c: Point3<f64>| footprint_distance_from_axis(&c, &half) >= BASE_CLEARANCE_M;
         let nearest_on_path = b.path.as_ref().and_then(|p| p.waypoints.first()).map(|w| {
             let (a, d) = (b.center.xy().coords, (w.center - b.center).xy());
             let s = (-a.dot(&d) / d.norm_squared().max(1e-12)).clamp(0.0, 1.0);

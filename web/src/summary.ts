@@ -198,7 +198,7 @@ export class Summary {
         r.status.className = `chip ${status.key}`;
         r.status.textContent = status.text;
       }
-      r.status.title = status.title;
+      if (r.status.title !== status.title) r.status.title = status.title;
       // The badges carry the score of the tick in their titles: drawn afresh, nothing to click.
       r.badges.replaceChildren(...watchBadges(l, i, this.lanes[i], this.palette));
       r.show.checked = this.visible[i] ?? true;

@@ -53,11 +53,16 @@ export class Teleop {
   constructor(private readonly host: TeleopHost) {
     const press = (on: boolean) => (e: Event) => {
       e.preventDefault();
-      this.deadmanButton = on;
-      this.hold.classList.toggle("held", on);
+      this.setHeld(on);
     };
     this.hold.addEventListener("pointerdown", press(true));
     for (const end of ["pointerup", "pointerleave", "pointercancel"]) this.hold.addEventListener(end, press(false));
+  }
+
+  /// The dead-man's button held or let go (by itself or by *Hold to go*), and shown so.
+  private setHeld(on: boolean) {
+    this.deadmanButton = on;
+    this.hold.classList.toggle("held", on);
   }
 
   /// The "Live teleop" fieldset: the dead-man switch and the typed target.
@@ -79,16 +84,9 @@ export class Teleop {
     const go = element("button", { type: "button", id: "target-go", title: "the arms go to the typed target while this is held" }, "Hold to go");
     go.addEventListener("pointerdown", (e) => {
       e.preventDefault();
-      if (!this.goToTyped()) return;
-      this.deadmanButton = true;
-      this.hold.classList.add("held");
+      if (this.goToTyped()) this.setHeld(true);
     });
-    for (const end of ["pointerup", "pointerleave", "pointercancel"]) {
-      go.addEventListener(end, () => {
-        this.deadmanButton = false;
-        this.hold.classList.remove("held");
-      });
-    }
+    for (const end of ["pointerup", "pointerleave", "pointercancel"]) go.addEventListener(end, () => this.setHeld(false));
     return go;
   }
 
@@ -196,7 +194,7 @@ export class Teleop {
     });
     window.addEventListener("blur", () => {
       this.deadmanKey = false;
-      this.deadmanButton = false;
+      this.setHeld(false);
     });
     let last = performance.now();
     setInterval(() => {

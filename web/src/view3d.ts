@@ -14,6 +14,7 @@ import { TransformControls } from "three/examples/jsm/controls/TransformControls
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import URDFLoader, { URDFRobot } from "urdf-loader";
 import type { Model, Scene, Vec3 } from "./protocol";
+import { Trail, nameTag, stackTags } from "./marks";
 
 /// Lanes are drawn in their controllers' colours, which the server gives (`lane_colours` of a
 /// session's status): none of them red or orange, the contact and near-contact glows.
@@ -27,7 +28,6 @@ const JOINTS = [
   "wrist_2_joint",
   "wrist_3_joint",
 ];
-const TRAIL_POINTS = 200;
 /// Below this distance to an obstacle an arm glows (m).
 const NEAR_M = 0.05;
 /// The sphere cover, when shown; and a sphere whose barrier the shield is acting on, in the
@@ -61,78 +61,6 @@ interface Arm {
   overlaid: boolean;
   /** Where its tool is this tick (world frame), for its tag. */
   toolAt: THREE.Vector3 | null;
-}
-
-/// Height of a lane's name tag over its tool, and how much higher each later lane's stands, so
-/// that the tags of arms in one place stack instead of covering each other (m).
-const TAG_HEIGHT_M = 0.12;
-const TAG_STEP_M = 0.08;
-/// Tools closer than this (horizontally) share one stack of tags (m).
-const TAG_NEAR_M = 0.25;
-
-/// A name tag: the lane's label in its colour on a white plate, always facing the camera.
-function nameTag(text: string, colour: string): THREE.Sprite {
-  const canvas = document.createElement("canvas");
-  const font = "600 28px system-ui, sans-serif";
-  const context = canvas.getContext("2d");
-  let width = 200;
-  if (context) {
-    context.font = font;
-    width = Math.ceil(context.measureText(text).width) + 20;
-  }
-  canvas.width = width;
-  canvas.height = 40;
-  if (context) {
-    context.font = font;
-    context.fillStyle = "rgba(255, 255, 255, 0.9)";
-    context.fillRect(0, 0, canvas.width, canvas.height);
-    context.strokeStyle = colour;
-    context.lineWidth = 4;
-    context.strokeRect(2, 2, canvas.width - 4, canvas.height - 4);
-    context.fillStyle = colour;
-    context.textBaseline = "middle";
-    context.fillText(text, 10, canvas.height / 2 + 1);
-  }
-  const texture = new THREE.CanvasTexture(canvas);
-  texture.colorSpace = THREE.SRGBColorSpace;
-  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, sizeAttenuation: false }));
-  // About 20 px tall whatever the distance.
-  const height = 0.045;
-  sprite.scale.set((height * canvas.width) / canvas.height, height, 1);
-  sprite.renderOrder = 10;
-  return sprite;
-}
-
-/// A polyline of the last positions of something.
-class Trail {
-  readonly line: THREE.Line;
-  private readonly points: THREE.Vector3[] = [];
-
-  constructor(colour: string) {
-    const geometry = new THREE.BufferGeometry();
-    geometry.setAttribute("position", new THREE.BufferAttribute(new Float32Array(TRAIL_POINTS * 3), 3));
-    geometry.setDrawRange(0, 0);
-    this.line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: colour }));
-  }
-
-  push(p: THREE.Vector3) {
-    this.points.push(p.clone());
-    if (this.points.length > TRAIL_POINTS) this.points.shift();
-    this.draw();
-  }
-
-  clear() {
-    this.points.length = 0;
-    this.draw();
-  }
-
-  private draw() {
-    const position = this.line.geometry.getAttribute("position") as THREE.BufferAttribute;
-    this.points.forEach((v, i) => position.setXYZ(i, v.x, v.y, v.z));
-    position.needsUpdate = true;
-    this.line.geometry.setDrawRange(0, this.points.length);
-    this.line.geometry.computeBoundingSphere();
-  }
 }
 
 /// What the view draws, in the world frame: for tests and the readout.
@@ -560,12 +488,8 @@ export class View3d {
   /// for each later lane, so that the tags of arms close together stack instead of covering
   /// each other.
   placeTags() {
-    const near = (a: THREE.Vector3, b: THREE.Vector3) => Math.hypot(a.x - b.x, a.y - b.y) < TAG_NEAR_M;
-    this.arms.forEach((arm, lane) => {
-      const at = arm.toolAt;
-      if (!at) return;
-      const top = this.arms.reduce((z, other) => (other.toolAt && near(other.toolAt, at) ? Math.max(z, other.toolAt.z) : z), at.z);
-      arm.tag.position.set(at.x, at.y, top + TAG_HEIGHT_M + TAG_STEP_M * lane);
+    stackTags(this.arms.map((a) => a.toolAt)).forEach((p, lane) => {
+      if (p) this.arms[lane].tag.position.copy(p);
     });
   }
 
