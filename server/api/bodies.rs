@@ -10,6 +10,7 @@ use serde::Serialize;
 use crate::config::Setup;
 use crate::control::{ControllerKind, Rgb};
 use crate::live::HEARTBEAT_TIMEOUT;
+use crate::live::station::ShieldDefaults;
 use crate::live::traces::UploadError;
 use crate::record::store::RecordingEntry;
 use crate::reference::Trace;
@@ -86,6 +87,8 @@ pub struct ModelBody {
     pub world_link: String,
     pub tool_link: String,
     pub heartbeat_timeout_s: f64,
+    /// Which lanes run under the shield when a session's spec names none.
+    pub shield_default: ShieldDefaults,
 }
 
 /// The sphere cover: its name and spheres, each in its link's frame.
@@ -110,7 +113,7 @@ pub struct EllipsoidInfo {
 }
 
 impl ModelBody {
-    pub fn of(setup: &Setup) -> Self {
+    pub fn of(setup: &Setup, shield_default: ShieldDefaults) -> Self {
         let spheres = setup
             .cover
             .spheres()
@@ -145,6 +148,7 @@ impl ModelBody {
             world_link: setup.arm.link_name(setup.arm.world_link()).to_owned(),
             tool_link: setup.arm.link_name(setup.arm.tool_link()).to_owned(),
             heartbeat_timeout_s: HEARTBEAT_TIMEOUT.as_secs_f64(),
+            shield_default,
         }
     }
 }

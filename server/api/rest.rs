@@ -46,7 +46,8 @@ pub async fn controllers() -> Response {
 /// What the browser needs to draw the scene and the MPC's model: the sphere cover (per link,
 /// in the link's frame), each box's ellipsoid, the period and the home configuration.
 pub async fn model(State(console): State<Arc<Console>>) -> Response {
-    Json(ModelBody::of(&console.station().setup())).into_response()
+    let station = console.station();
+    Json(ModelBody::of(&station.setup(), station.shield_defaults())).into_response()
 }
 
 pub async fn get_scene(State(console): State<Arc<Console>>) -> Response {

@@ -255,6 +255,7 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
             add(Contender::shielded(c.controller));
         }
     }
+    let setup = args.setup.load()?;
     let plan = Plan {
         controllers: controllers_in_order,
         source,
@@ -264,8 +265,8 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
             SceneChoice::Random => Scenes::Random { seed: args.seed },
             SceneChoice::Moving => Scenes::Moving { seed: args.seed },
         },
+        table_height_m: setup.scene.table.map(|t| t.height),
     };
-    let setup = args.setup.load()?;
     let controllers = setup.controllers(&args.policies.dirs())?;
     let curves = if plan.controllers.iter().any(|c| c.controller == ControllerKind::Drl) {
         learning_curves(args.policies.policy.as_deref(), &args.compare_curve)?

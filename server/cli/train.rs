@@ -14,7 +14,7 @@ use shared_control::control::naf::features::FeatureLayout;
 use shared_control::control::naf::trainer::STATE_PART;
 use shared_control::control::naf::{NafParams, Policy, Trainer};
 use shared_control::eval::figures::{self, CurvePoint};
-use shared_control::scene::ObstacleModel;
+use shared_control::scene::{ObstacleModel, Scene};
 use shared_control::train::arm::{ArmEnvironment, TrainingScenes};
 use shared_control::train::{TwoCores, calibrate, files};
 
@@ -102,6 +102,11 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             FeaturesArg::Links => FeatureLayout::Links,
         });
     }
+    let run = TrainingRun {
+        args,
+        params: &params,
+        scene: &setup.scene,
+    };
     let mut trainer = Trainer::new(&env, params, args.seed).with_split(std::sync::Arc::new(TwoCores));
     tracing::info!(samples = env.training_samples(), "training set generated");
     // A checkpoint in the output directory means: continue that run.
@@ -163,7 +168,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
             let snapshot = args
                 .out
                 .join(format!("snapshots/episode-{:04}", trainer.episodes_done()));
-            save_policy(&trainer.online_policy(), 0, args, &params, &curve, wall_s, &snapshot)?;
+            save_policy(&trainer.online_policy(), 0, &run, &curve, wall_s, &snapshot)?;
         }
     }
     bar.finish();
@@ -172,7 +177,7 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     // The shipped policy carries its out-of-distribution monitor (what `hybrid` hands over by).
     let policy = calibrate::calibrate(&setup, trainer.policy(), args.seed)
         .context("cannot calibrate the policy's out-of-distribution monitor")?;
-    let mean_last_50 = save_policy(&policy, averaged, args, &params, &curve, wall_s, &args.out)?;
+    let mean_last_50 = save_policy(&policy, averaged, &run, &curve, wall_s, &args.out)?;
     let model = format!("{:?}", args.obstacle_model).to_lowercase();
     figures::learning_curve(
         &args.out.join("learning_curve.svg"),
@@ -188,21 +193,30 @@ pub fn run(args: &TrainArgs) -> Result<()> {
     Ok(())
 }
 
+/// What a training run was asked for, as its policies' provenance records it.
+struct TrainingRun<'a> {
+    args: &'a TrainArgs,
+    params: &'a NafParams,
+    /// The scene of every episode with `--scenes setup` (what the console compares a live
+    /// scene with, [`shared_control::control::naf::scene_fit`]).
+    scene: &'a Scene,
+}
+
 /// Writes `policy` (μ averaged over `averaged` last episodes, 0: μ as it was) into `dir` with how
 /// it was made; returns the mean J_n of the last 50 episodes.
 fn save_policy(
     policy: &Policy,
     averaged: usize,
-    args: &TrainArgs,
-    params: &NafParams,
+    run: &TrainingRun,
     curve: &[CurvePoint],
     wall_s: f64,
     dir: &Path,
 ) -> Result<f64> {
     let last = &curve[curve.len().saturating_sub(50)..];
     let mean_last_50 = last.iter().map(|p| p.j_n).sum::<f64>() / last.len().max(1) as f64;
+    let TrainingRun { args, params, scene } = run;
     let command: Vec<String> = std::env::args().collect();
-    let provenance = serde_json::json!({
+    let mut provenance = serde_json::json!({
         "command": command.join(" "),
         "seed": args.seed,
         "obstacle_model": format!("{:?}", args.obstacle_model).to_lowercase(),
@@ -214,6 +228,9 @@ fn save_policy(
         "mean_J_n_last_50": mean_last_50,
         "version": env!("CARGO_PKG_VERSION"),
     });
+    if matches!(args.scenes, ScenesArg::Setup) {
+        provenance["training_scene"] = serde_json::to_value(scene)?;
+    }
     files::write_policy(dir, &policy.clone().with_provenance(provenance))?;
     Ok(mean_last_50)
 }

@@ -311,6 +311,26 @@ impl Controllers {
         }
     }
 
+    /// Per lane, why `scene` is not one its learned policy was trained in (the console's notice
+    /// on the lane); `None` for a lane without a policy, a replaced controller, or a scene its
+    /// policy knows. See [`crate::control::naf::scene_fit`].
+    pub fn scene_notices(&self, lanes: &[ControllerKind], scene: &Scene) -> Vec<Option<String>> {
+        let policies = self.policies.of(self.plant.profile);
+        lanes
+            .iter()
+            .map(|kind| {
+                if self.replaced.iter().any(|(k, _)| k == kind) {
+                    return None;
+                }
+                match kind {
+                    ControllerKind::Drl | ControllerKind::Hybrid => policies.paper.scene_notice(scene),
+                    ControllerKind::DrlScene => policies.scene.scene_notice(scene),
+                    ControllerKind::Mpc | ControllerKind::Direct => None,
+                }
+            })
+            .collect()
+    }
+
     /// A controller of `kind` for real time (a live session, a real arm): with the wall-clock
     /// budgets that keep a command inside its tick (the MPC's QP time limit). Offline drivers
     /// use [`Controllers::build`], whose results never depend on the machine's load.

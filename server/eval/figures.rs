@@ -100,6 +100,10 @@ const JOINT_COLOURS: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The table top's line in the tracking figures: the brown of a wooden table, apart from every
+/// controller's colour.
+const TABLE_COLOUR: RGBColor = RGBColor(140, 98, 57);
+
 /// Colours of learning curves and ROC curves, in order.
 const CURVE_COLOURS: [RGBColor; 4] = [
     RGBColor(214, 39, 40),
@@ -165,6 +169,8 @@ fn light(colour: RGBColor) -> RGBColor {
 enum Stroke {
     Solid(u32),
     Dashed,
+    /// A filled band (stretches of time), sampled as a block.
+    Band,
 }
 
 /// Text widths as the SVG backend estimates them run short of DejaVu Sans as set: widened by
@@ -234,6 +240,7 @@ fn legend_strip<DB: DrawingBackend>(
                         ))?;
                     }
                 }
+                Stroke::Band => area.draw(&Rectangle::new([(x, y - 6), (x + sample, y + 6)], colour.filled()))?,
             }
             area.draw(&Text::new(
                 label.clone(),
@@ -275,13 +282,42 @@ fn retraces(series: &[&Series], i: usize) -> bool {
     })
 }
 
+/// Where each hybrid among `series` had handed over to the MPC: its stretches of time (s).
+fn hand_overs(series: &Series) -> Vec<(f64, f64)> {
+    let mut stretches = Vec::new();
+    let mut start = None;
+    let mut last_t = 0.0;
+    for x in &series.samples {
+        match (x.mpc_in_charge, start) {
+            (true, None) => start = Some(x.t),
+            (false, Some(t0)) => {
+                stretches.push((t0, x.t));
+                start = None;
+            }
+            _ => {}
+        }
+        last_t = x.t;
+    }
+    if let Some(t0) = start {
+        stretches.push((t0, last_t));
+    }
+    stretches
+}
+
 /// Tracking of the first trace of `set`, as the paper's Fig. 7: one panel per axis, the
 /// reference p_d (dashed) and every controller's p_e in its colour over it (dashed where it
-/// retraces an earlier controller's).
-pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), FigureError> {
+/// retraces an earlier controller's). Marked too: the table top (`table_height_m`) in the z
+/// panel, which no tool goes below however low the reference, and, shaded in the MPC's colour,
+/// the stretches where a hybrid had handed over to the MPC.
+pub fn tracking(path: &Path, set: &str, series: &[&Series], table_height_m: Option<f64>) -> Result<(), FigureError> {
     let fail = draw_error(path);
     let colours = contender_colours(series);
     let dashed: Vec<bool> = (0..series.len()).map(|i| retraces(series, i)).collect();
+    let mpc_colour = {
+        let [r, g, b] = crate::control::ControllerKind::Mpc.colour().0;
+        light(RGBColor(r, g, b))
+    };
+    let handed: Vec<Vec<(f64, f64)>> = series.iter().map(|s| hand_overs(s)).collect();
     let mut entries = vec![("p_d (reference)".to_owned(), BLACK, Stroke::Dashed)];
     entries.extend(series.iter().zip(&colours).zip(&dashed).map(|((s, c), &d)| {
         let label = format!("{} p_e", s.controller.label());
@@ -291,6 +327,18 @@ pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), Figure
             (label, *c, Stroke::Solid(2))
         }
     }));
+    for (s, stretches) in series.iter().zip(&handed) {
+        if !stretches.is_empty() {
+            entries.push((
+                format!("MPC in charge of {}", s.controller.label()),
+                mpc_colour,
+                Stroke::Band,
+            ));
+        }
+    }
+    if table_height_m.is_some() {
+        entries.push(("table top".to_owned(), TABLE_COLOUR, Stroke::Solid(2)));
+    }
     let root = SVGBackend::new(path, (WIDTH, 3 * 190 + 70)).into_drawing_area();
     let panels = head(
         &root,
@@ -303,14 +351,30 @@ pub fn tracking(path: &Path, set: &str, series: &[&Series]) -> Result<(), Figure
     // The reference is the same for every controller: drawn once, from the first.
     let reference = series.first();
     for (axis, name) in ["x", "y", "z"].iter().enumerate() {
+        let table = table_height_m.filter(|_| axis == 2);
         let (lo, hi) = range(
             series
                 .iter()
-                .flat_map(|s| s.samples.iter().flat_map(move |x| [x.p_d[axis], x.p_e[axis]])),
+                .flat_map(|s| s.samples.iter().flat_map(move |x| [x.p_d[axis], x.p_e[axis]]))
+                .chain(table),
             0.1,
         );
         let mut chart = time_panel(&panels[axis], None, end, (lo, hi), &format!("{name} (m)"), 2, axis == 2)
             .map_err(|e| fail(&e))?;
+        // Under the lines: the hand-overs' stretches, then the table top.
+        for &(t0, t1) in handed.iter().flatten() {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(t0, lo), (t1, hi)],
+                    mpc_colour.filled(),
+                )))
+                .map_err(|e| fail(&e))?;
+        }
+        if let Some(z) = table {
+            chart
+                .draw_series(LineSeries::new([(0.0, z), (end, z)], TABLE_COLOUR.stroke_width(2)))
+                .map_err(|e| fail(&e))?;
+        }
         for ((s, colour), &retraced) in series.iter().zip(&colours).zip(&dashed) {
             let points = s.samples.iter().map(|x| (x.t, x.p_e[axis]));
             if retraced {

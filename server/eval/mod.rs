@@ -172,6 +172,11 @@ pub struct Plan {
     /// The scene of every trace, or a random one per trace.
     #[serde(default)]
     pub scenes: Scenes,
+    /// The height of the setup's table top (m; random scenes stand on the same table), which
+    /// the tracking figures mark: a reference below it is one no arm can follow. `None`: no
+    /// table (or a results file made before issue 39).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub table_height_m: Option<f64>,
 }
 
 /// The i-th (from 0) of n disjoint slices of a plan's traces.

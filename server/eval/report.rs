@@ -48,7 +48,7 @@ pub fn draw_figures(dir: &Path, output: &Output) -> Result<DrawnFigures, OutputE
             continue;
         }
         let name = format!("tracking_{set}.svg");
-        figures::tracking(&dir.join(&name), &set, &series)?;
+        figures::tracking(&dir.join(&name), &set, &series, output.results.plan.table_height_m)?;
         files.push(name);
         let name = format!("joint_speeds_{set}.svg");
         figures::joint_speeds(&dir.join(&name), &set, &series)?;

@@ -1,18 +1,36 @@
-//! The step-by-step record of a figure trajectory: reference p_d, end effector p_e and the
-//! commanded joint speeds q̇_d over time, the data of the paper's Figs. 6–11. Kept as CSV next to
+//! The step-by-step record of a figure trajectory: reference p_d, end effector p_e, the
+//! commanded joint speeds q̇_d and, for a hybrid, whether the MPC commanded, over time: the data
+//! of the paper's Figs. 6–11. Kept as CSV next to
 //! the report (`series/<set>_<controller>.csv`) so that shards can be merged and users can plot
 //! them with their own tools.
 
 use nalgebra::Point3;
 
 use super::Contender;
+use crate::control::InCharge;
 use crate::episode::EpisodeLog;
 use crate::robot::JointVector;
 
 /// Column names of a series file.
-pub const COLUMNS: [&str; 13] = [
-    "t", "pd_x", "pd_y", "pd_z", "pe_x", "pe_y", "pe_z", "qd1", "qd2", "qd3", "qd4", "qd5", "qd6",
+pub const COLUMNS: [&str; 14] = [
+    "t",
+    "pd_x",
+    "pd_y",
+    "pd_z",
+    "pe_x",
+    "pe_y",
+    "pe_z",
+    "qd1",
+    "qd2",
+    "qd3",
+    "qd4",
+    "qd5",
+    "qd6",
+    "mpc_in_charge",
 ];
+
+/// The columns of files written before issue 39 (no `mpc_in_charge`), still read.
+const EARLIER_COLUMNS: usize = 13;
 
 /// One sample of a series.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,6 +39,9 @@ pub struct SeriesSample {
     pub p_d: Point3<f64>,
     pub p_e: Point3<f64>,
     pub qd: JointVector,
+    /// A hybrid's MPC computed this step's command (it had handed over); false for every other
+    /// controller.
+    pub mpc_in_charge: bool,
 }
 
 /// One controller on one trace, step by step.
@@ -53,6 +74,7 @@ impl Series {
                     p_d: s.p_d,
                     p_e: s.p_e,
                     qd: s.qd,
+                    mpc_in_charge: s.watch.is_some_and(|w| w.in_charge == InCharge::Mpc),
                 })
                 .collect(),
         }
@@ -71,6 +93,7 @@ impl Series {
                 .chain(s.p_d.iter().copied())
                 .chain(s.p_e.iter().copied())
                 .chain(s.qd.iter().copied())
+                .chain(std::iter::once(f64::from(u8::from(s.mpc_in_charge))))
                 .map(|v| v.to_string())
                 .collect();
             text.push_str(&values.join(","));
@@ -87,10 +110,11 @@ impl Series {
             message,
         };
         let mut lines = text.lines().enumerate();
-        match lines.next() {
-            Some((_, header)) if header.trim() == COLUMNS.join(",") => {}
+        let columns = match lines.next() {
+            Some((_, header)) if header.trim() == COLUMNS.join(",") => COLUMNS.len(),
+            Some((_, header)) if header.trim() == COLUMNS[..EARLIER_COLUMNS].join(",") => EARLIER_COLUMNS,
             _ => return Err(fail(1, format!("header must be `{}`", COLUMNS.join(",")))),
-        }
+        };
         let mut samples = Vec::new();
         for (number, line) in lines {
             if line.trim().is_empty() {
@@ -101,10 +125,10 @@ impl Series {
                 .map(|f| f.trim().parse::<f64>())
                 .collect::<Result<_, _>>()
                 .map_err(|e| fail(number + 1, format!("not a number: {e}")))?;
-            if values.len() != COLUMNS.len() {
+            if values.len() != columns {
                 return Err(fail(
                     number + 1,
-                    format!("expected {} fields, found {}", COLUMNS.len(), values.len()),
+                    format!("expected {columns} fields, found {}", values.len()),
                 ));
             }
             samples.push(SeriesSample {
@@ -112,6 +136,7 @@ impl Series {
                 p_d: Point3::new(values[1], values[2], values[3]),
                 p_e: Point3::new(values[4], values[5], values[6]),
                 qd: JointVector::from_column_slice(&values[7..13]),
+                mpc_in_charge: values.get(13).is_some_and(|&v| v != 0.0),
             });
         }
         Ok(Self {

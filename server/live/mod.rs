@@ -182,6 +182,9 @@ pub struct SessionStatus {
     pub recording: Option<String>,
     /// Why the recording failed (it is then complete up to its last flush); `null`: it did not.
     pub recording_error: Option<String>,
+    /// Per lane, why the scene is not one its learned policy was trained in (a box moved,
+    /// another added); `null` where it is, or the lane has no policy.
+    pub lane_notices: Vec<Option<String>>,
 }
 
 /// One tick of the running session as data (the websocket's tick frame is its JSON): for
@@ -396,6 +399,7 @@ impl Session {
             duration_s: trace.as_ref().map(|t| t.duration()),
             recording: recorder.as_ref().map(SessionRecorder::file_name),
             recording_error,
+            lane_notices: Arc::new(Mutex::new(controllers.scene_notices(&spec.lanes, &context.setup.scene))),
         };
         let (recorded_tx, recorded) = mpsc::channel();
         let lane_count = spec.lanes.len();
@@ -461,6 +465,13 @@ impl Session {
 
     pub fn status(&self) -> SessionStatus {
         self.seed.status(&lock(&self.playback), &self.halt)
+    }
+
+    /// The session's arms now run in `scene` (a dragged box let go): each lane's notice says
+    /// whether its policy was trained in such a scene.
+    pub fn scene_changed(&self, controllers: &Controllers, setup: &Setup) {
+        let ours = controllers.with_plant(setup.with_profile(self.seed.profile).plant());
+        *lock(&self.seed.lane_notices) = ours.scene_notices(&self.spec.lanes, &setup.scene);
     }
 
     /// The session is over or e-stopped: no command can move its arms again.
@@ -581,6 +592,8 @@ struct StatusSeed {
     recording: Option<String>,
     /// Set by the recorder thread when the recording fails.
     recording_error: Arc<Mutex<Option<String>>>,
+    /// Set when a box is let go elsewhere ([`Session::scene_changed`]).
+    lane_notices: Arc<Mutex<Vec<Option<String>>>>,
 }
 
 impl StatusSeed {
@@ -600,6 +613,7 @@ impl StatusSeed {
             estop,
             recording: self.recording.clone(),
             recording_error: lock(&self.recording_error).clone(),
+            lane_notices: lock(&self.lane_notices).clone(),
         }
     }
 }

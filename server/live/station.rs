@@ -63,6 +63,19 @@ impl Default for StationOptions {
     }
 }
 
+/// Whether a session's lanes run under the safety shield when its spec does not say
+/// ([`super::SessionSpec::shield`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+pub struct ShieldDefaults {
+    /// Live teleop's lanes (`serve --shield`, on unless turned off).
+    pub live: bool,
+    /// A trace's lanes: raw on simulated arms, the paper's controllers as `run` and `eval`
+    /// play them; shielded on a real arm.
+    pub trace: bool,
+    /// On a real arm the console sets the shield for every lane, and a session may only repeat it.
+    pub fixed: bool,
+}
+
 /// Why the station refused.
 #[derive(Debug, thiserror::Error)]
 pub enum StationError {
@@ -314,6 +327,9 @@ impl Station {
             b.path = None;
             let setup = setup.with_scene(scene);
             let controllers = read(&self.controllers).with_plant(setup.plant());
+            if let Some(session) = lock(&self.session).as_ref() {
+                session.scene_changed(&controllers, &setup);
+            }
             *write(&self.controllers) = controllers;
             // Every page's scene editor shows where the box now is.
             let event = ServerMessage::Scene {
@@ -340,6 +356,17 @@ impl Station {
     /// The live operator is still there, for `heartbeat` from `now`.
     pub fn heartbeat(&self, now: Instant, heartbeat: Duration) {
         lock(&self.operator).heartbeat(now, heartbeat);
+    }
+
+    /// Which lanes run under the shield when a session's spec names none: the one default the
+    /// page, REST clients and the CLI's `serve` share.
+    pub fn shield_defaults(&self) -> ShieldDefaults {
+        let real = self.options.robot.is_real_time();
+        ShieldDefaults {
+            live: self.options.shield_live,
+            trace: real && self.options.shield_live,
+            fixed: real,
+        }
     }
 
     /// The setup sessions run in now (the scene may have been replaced).

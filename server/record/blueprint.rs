@@ -2,17 +2,19 @@
 //! recording has:
 //!
 //! - left, in tabs: one 3D view per lane side by side (as the paper's Figs. 5 and 12 show the
-//!   controllers apart), and the overlay of every lane; each looks from a fixed eye above the
-//!   front right of the table, so that neither the box nor an arm hides the reference; below
-//!   them, the events log;
+//!   controllers apart), the overlay of every lane, and the overlay with the sphere covers; each
+//!   looks from a fixed eye above the front right of the table, so that neither the box nor an
+//!   arm hides the reference; below them, the events log;
 //! - right, in tabs: tracking as p_e against p_d per axis (the paper's Figs. 7, 9, 11), the
 //!   errors and returns, each lane's reward terms, each lane's joint speeds, and the compute
-//!   time with the shield's and the policy monitor's figures;
+//!   time with the shield's and the policy monitor's figures; each legend at the top right, off
+//!   the run's start;
 //! - the blueprint, selection and time panels collapsed, so that the views get the room, and
 //!   the time following the data: a finished recording opens at its end, not playing from 0.
 //!
 //! Only this file and `rerun.rs` know the Rerun SDK; the entity paths are `rerun.rs`'s.
 
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Duration;
@@ -25,8 +27,8 @@ use re_sdk::blueprint::{
 };
 use re_sdk::log::LogMsg;
 use re_sdk::sink::{LogSink, SinkFlushError};
-use re_sdk_types::blueprint::archetypes::EyeControls3D;
-use re_sdk_types::blueprint::components::Eye3DKind;
+use re_sdk_types::blueprint::archetypes::{EyeControls3D, PlotLegend};
+use re_sdk_types::blueprint::components::{Corner2D, Eye3DKind};
 
 use super::APPLICATION;
 use crate::sync::lock;
@@ -115,19 +117,21 @@ fn world_view(name: &str, contents: Vec<String>) -> (ContainerLike, String) {
         .with_origin(paths::WORLD)
         .with_contents(contents)
         .into();
-    let path = match &view {
-        ContainerLike::View(v) => v.blueprint_path().to_string(),
-        _ => String::new(),
-    };
+    let path = view_path(&view);
     (view, path)
 }
 
-/// The 3D views: one per lane (the scene, the reference and that lane only) and the overlay,
-/// in tabs; a single lane gets one view. Also each view's blueprint path, for its eye.
+/// The 3D views, in tabs: one per lane (the scene, the reference and that lane only) and the
+/// overlay of every lane, the arms as meshes; then the same overlay with the sphere covers the
+/// MPC and the shield reason with, on a tab of its own (over the meshes it hid them). A single
+/// lane gets its view and the cover's. Also each view's blueprint path, for its eye.
 fn world_views(lanes: &[String]) -> (ContainerLike, Vec<String>) {
-    let (overlay, overlay_path) = world_view("all lanes", vec!["+ $origin/**".to_owned()]);
+    let without_cover = || vec!["+ $origin/**".to_owned(), "- $origin/cover/**".to_owned()];
+    let (overlay, overlay_path) = world_view("all lanes", without_cover());
+    let (cover, cover_path) = world_view("sphere cover", vec!["+ $origin/**".to_owned()]);
     if lanes.len() < 2 {
-        return (overlay, vec![overlay_path]);
+        let tabs = Tabs::new([overlay, cover]).with_name("3D");
+        return (tabs.into(), vec![overlay_path, cover_path]);
     }
     let mut eyes = Vec::new();
     let side_by_side: Vec<ContainerLike> = lanes
@@ -140,14 +144,13 @@ fn world_views(lanes: &[String]) -> (ContainerLike, Vec<String>) {
                     "- $origin/lanes/**".to_owned(),
                     "- $origin/cover/**".to_owned(),
                     format!("+ /{}/**", paths::lane(lane)),
-                    format!("+ /{}/**", paths::cover(lane)),
                 ],
             );
             eyes.push(path);
             view
         })
         .collect();
-    eyes.push(overlay_path);
+    eyes.extend([overlay_path, cover_path]);
     // Two lanes side by side; more in a grid, each view as large as the room allows (four in a
     // row were a quarter of the width each, the arm small and cut).
     let lanes_view: ContainerLike = if side_by_side.len() > 2 {
@@ -155,21 +158,37 @@ fn world_views(lanes: &[String]) -> (ContainerLike, Vec<String>) {
     } else {
         Horizontal::new(side_by_side).with_name("side by side").into()
     };
-    let tabs = Tabs::new([lanes_view, overlay]).with_name("3D");
+    let tabs = Tabs::new([lanes_view, overlay, cover]).with_name("3D");
     (tabs.into(), eyes)
 }
 
-fn series(title: impl Into<String>, origin: String) -> ContainerLike {
-    TimeSeriesView::new(title).with_origin(origin).into()
+/// The blueprint path of a view (empty for a container, which has none of a view's properties).
+fn view_path(view: &ContainerLike) -> String {
+    match view {
+        ContainerLike::View(v) => v.blueprint_path().to_string(),
+        _ => String::new(),
+    }
 }
 
-/// The plot tabs.
-fn plots(lanes: &[String]) -> ContainerLike {
+/// A time-series view of `origin`'s series; its path goes to `legends`, whose legend is put off
+/// the run's start ([`made`]).
+fn series(legends: &RefCell<Vec<String>>, title: impl Into<String>, origin: String) -> ContainerLike {
+    let view: ContainerLike = TimeSeriesView::new(title).with_origin(origin).into();
+    legends.borrow_mut().push(view_path(&view));
+    view
+}
+
+/// The plot tabs, and the blueprint paths of their time-series views.
+fn plots(lanes: &[String]) -> (ContainerLike, Vec<String>) {
+    let legends = RefCell::new(Vec::new());
+    let series = |title: String, origin: String| series(&legends, title, origin);
     // With a hybrid, who is in charge sits under the tracking, on the tab the viewer opens on.
-    let in_charge = lanes
-        .iter()
-        .any(|lane| lane.starts_with("hybrid"))
-        .then(|| series("MPC in charge (1) or the policy (0)", paths::quantity("mpc_in_charge")));
+    let in_charge = lanes.iter().any(|lane| lane.starts_with("hybrid")).then(|| {
+        series(
+            "MPC in charge (1) or the policy (0)".to_owned(),
+            paths::quantity("mpc_in_charge"),
+        )
+    });
     let tracking = Vertical::new(
         AXES.iter()
             .map(|axis| series(format!("{axis}: p_e against p_d (m)"), paths::tracking(axis)))
@@ -180,7 +199,7 @@ fn plots(lanes: &[String]) -> ContainerLike {
         Grid::new(
             quantities
                 .iter()
-                .map(|(entity, title)| series(*title, paths::quantity(entity))),
+                .map(|(entity, title)| series((*title).to_owned(), paths::quantity(entity))),
         )
         .with_name(name)
     };
@@ -207,18 +226,20 @@ fn plots(lanes: &[String]) -> ContainerLike {
         tabs.push(joints.into());
     }
     tabs.push(by_quantity(&COMPUTE_AND_SHIELD, "compute and shield").into());
-    Tabs::new(tabs).with_name("plots").into()
+    let tabs = Tabs::new(tabs).with_name("plots").into();
+    (tabs, legends.into_inner())
 }
 
-/// The whole layout for `lanes`, and the blueprint paths of its 3D views.
-fn layout(lanes: &[String]) -> (Blueprint, Vec<String>) {
+/// The whole layout for `lanes`, and the blueprint paths of its 3D views and of its plots.
+fn layout(lanes: &[String]) -> (Blueprint, Vec<String>, Vec<String>) {
     let (world, eyes) = world_views(lanes);
+    let (plots, legends) = plots(lanes);
     let blueprint = Blueprint::new(
         Horizontal::new([
             Vertical::new([world, TextLogView::new("events").with_origin(paths::EVENTS).into()])
                 .with_row_shares([5.0, 1.0])
                 .into(),
-            plots(lanes),
+            plots,
         ])
         .with_column_shares([3.0, 2.0]),
     )
@@ -231,7 +252,7 @@ fn layout(lanes: &[String]) -> (Blueprint, Vec<String>) {
             .with_state(PanelState::Collapsed)
             .with_play_state(PlayState::Following),
     );
-    (blueprint, eyes)
+    (blueprint, eyes, legends)
 }
 
 /// A sink that keeps what it is sent.
@@ -251,7 +272,7 @@ impl LogSink for Kept {
 /// The layout's messages: the SDK's, with each 3D view's eye (a view property the Rust SDK
 /// has no call for) added to the same blueprint store before its activation.
 fn made(lanes: &[String]) -> Result<Vec<LogMsg>, String> {
-    let (blueprint, eyes) = layout(lanes);
+    let (blueprint, eyes, legends) = layout(lanes);
     let kept = Kept::default();
     let carrier = RecordingStreamBuilder::new(APPLICATION)
         .buffered()
@@ -288,6 +309,14 @@ fn made(lanes: &[String]) -> Result<Vec<LogMsg>, String> {
     for view in &eyes {
         stream
             .log(format!("{view}/EyeControls3D"), &eye)
+            .map_err(|e| e.to_string())?;
+    }
+    // The viewer puts a plot's legend at its left, over the run's first second (the approach,
+    // where the lanes differ most): at the right top instead.
+    let legend = PlotLegend::new().with_corner(Corner2D::RightTop);
+    for view in &legends {
+        stream
+            .log(format!("{view}/PlotLegend"), &legend)
             .map_err(|e| e.to_string())?;
     }
     stream.flush_blocking().map_err(|e| e.to_string())?;

@@ -20,8 +20,10 @@ pub enum RandomKind {
     Moving,
 }
 
+/// The fastest a random scene's box crosses (m/s): what a policy trained in random scenes knows.
+pub const MAX_CROSSING_SPEED_M_S: f64 = 0.30;
 /// Speed (m/s) and length (m) of a moving box's crossing.
-const CROSSING_SPEED: (f64, f64) = (0.10, 0.30);
+const CROSSING_SPEED: (f64, f64) = (0.10, MAX_CROSSING_SPEED_M_S);
 const CROSSING_LENGTH: (f64, f64) = (0.30, 0.60);
 
 /// Where box centres may stand (m, base frame): the x and y the generated traces sweep.

@@ -390,10 +390,15 @@ async fn the_scene_can_be_replaced_and_a_bad_one_is_refused() {
 async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
     let addr = start_server().await;
     let mut socket = websocket(addr).await;
-    let spec = json!({ "lanes": ["mpc", "direct"], "source": { "kind": "trace", "id": "set1:0" } });
+    let spec = json!({ "lanes": ["mpc", "drl"], "source": { "kind": "trace", "id": "set1:0" } });
     let (id, mut tick) = start_session(addr, &mut socket, &spec).await;
     let home = json!([0.45, 0.15, 0.15]);
     assert_eq!(tick["lanes"][0]["box_centers"][0], home);
+    assert_eq!(
+        tick["session"]["lane_notices"],
+        json!([null, null]),
+        "the scene drl was trained in: no notice"
+    );
     // Dragged in two moves, then let go: every lane has it there, the session goes on.
     for (center, done) in [([0.45, 0.05, 0.15], false), ([0.45, -0.05, 0.15], true)] {
         send(
@@ -418,6 +423,15 @@ async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
         tick = next(&mut socket, "tick").await;
     }
     assert_eq!(tick["session"]["id"], id, "the same session");
+    // The box is no longer where the paper's policy learnt it: its lane says so, the MPC's not.
+    let notices = &tick["session"]["lane_notices"];
+    assert!(notices[0].is_null(), "{notices}");
+    assert!(
+        notices[1].as_str().is_some_and(
+            |n| n.contains("box `box` is at (0.45, -0.05, 0.15) m, it was trained with it at (0.45, 0.15, 0.15) m")
+        ),
+        "{notices}"
+    );
     let (_, scene) = http(addr, "GET", "/api/scene", "text/plain", b"").await;
     assert_eq!(
         scene["box"][0]["center"], wanted,

@@ -68,6 +68,7 @@ fn plan(controllers: Vec<ControllerKind>, sets: Vec<TraceSet>, trajectories: usi
         },
         setup: serde_json::json!({ "scene": "embedded" }),
         scenes: Default::default(),
+        table_height_m: Some(0.0),
     }
 }
 
@@ -649,6 +650,7 @@ fn a_line_that_retraces_an_earlier_one_is_drawn_dashed_over_it_in_the_tracking_f
                     p_d: p,
                     p_e: p,
                     qd: Default::default(),
+                    mpc_in_charge: false,
                 }
             })
             .collect()
@@ -659,15 +661,19 @@ fn a_line_that_retraces_an_earlier_one_is_drawn_dashed_over_it_in_the_tracking_f
         samples: samples(offset),
     };
     // DRL, the hybrid on exactly DRL's path, and the MPC elsewhere.
-    let (drl, hybrid, mpc) = (
+    let (drl, mut hybrid, mpc) = (
         series(ControllerKind::Drl, 0.0),
         series(ControllerKind::Hybrid, 0.0),
         series(ControllerKind::Mpc, 0.05),
     );
+    // The hybrid hands over from 3 s to 5 s.
+    for x in &mut hybrid.samples {
+        x.mpc_in_charge = (3.0..5.0).contains(&x.t);
+    }
     let dir = std::env::temp_dir().join(format!("retrace-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("dir");
     let path = dir.join("tracking.svg");
-    figures::tracking(&path, "set1", &[&drl, &hybrid, &mpc]).expect("figure");
+    figures::tracking(&path, "set1", &[&drl, &hybrid, &mpc], Some(0.0)).expect("figure");
     let svg = std::fs::read_to_string(&path).expect("svg");
     // Paths in a colour: one polyline a panel for a solid line, many short ones for a dashed.
     let strokes = |kind: ControllerKind| {
@@ -683,7 +689,32 @@ fn a_line_that_retraces_an_earlier_one_is_drawn_dashed_over_it_in_the_tracking_f
         svg.contains("= an earlier line"),
         "the legend says which line retraces another"
     );
+    // The hand-over is shaded in each panel (and the legend), and the table top drawn in z.
+    assert!(
+        svg.contains("MPC in charge of hybrid"),
+        "the legend names the hand-over"
+    );
+    let light = ControllerKind::Mpc
+        .colour()
+        .0
+        .map(|c| (255.0 - (255.0 - f64::from(c)) * 0.35).round() as u8);
+    let fill = format!("fill=\"#{:02X}{:02X}{:02X}\"", light[0], light[1], light[2]);
+    let bands = regex_lite_count(&svg, "<rect ", &fill);
+    assert!(
+        bands >= 4,
+        "{bands} rectangles in {fill}: a band per panel and the legend's"
+    );
+    assert!(svg.contains("table top"), "the legend names the table top");
+    assert!(svg.contains("stroke=\"#8C6239\""), "the table top is drawn");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// How many of `text`'s elements that start with `start` carry `attribute` (`<rect ` with a fill).
+fn regex_lite_count(text: &str, start: &str, attribute: &str) -> usize {
+    text.split(start)
+        .skip(1)
+        .filter(|element| element.split('>').next().is_some_and(|e| e.contains(attribute)))
+        .count()
 }
 
 #[test]
@@ -698,7 +729,13 @@ fn a_joint_speed_panel_of_a_small_range_prints_every_tick_label_once() {
             let t = i as f64 * 0.05;
             let p = nalgebra::Point3::new(0.4, 0.1, 0.3);
             let qd = shared_control::robot::JointVector::from_element(0.1 * (t * 0.7).sin());
-            SeriesSample { t, p_d: p, p_e: p, qd }
+            SeriesSample {
+                t,
+                p_d: p,
+                p_e: p,
+                qd,
+                mpc_in_charge: false,
+            }
         })
         .collect();
     let series = Series {

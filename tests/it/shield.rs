@@ -355,6 +355,7 @@ fn a_shielded_contender_runs_beside_the_raw_one_and_keeps_clear() {
         },
         setup: serde_json::json!({ "scene": "embedded" }),
         scenes: Default::default(),
+        table_height_m: Some(0.0),
     };
     let rows = eval::evaluate(&plan, None, &s, &controllers, None, &|| {})
         .expect("runs")
@@ -639,6 +640,7 @@ fn in_random_scenes_the_shield_keeps_direct_clear() {
         },
         setup: serde_json::json!({ "scene": "embedded" }),
         scenes,
+        table_height_m: Some(0.0),
     };
     let rows = eval::evaluate(&plan, None, &s, &controllers, None, &|| {})
         .expect("runs")

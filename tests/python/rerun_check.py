@@ -215,13 +215,14 @@ def blueprint_rows(path):
 
 
 def check_blueprint(path, lanes):
-    """The layout the viewer opens on: one 3D view per lane (only that lane's arm and cover)
-    beside the overlay in tabs, each from the fixed eye; plots in tabs, per lane where they are
-    a lane's; the side panels collapsed."""
+    """The layout the viewer opens on: one 3D view per lane (only that lane's arm, no cover)
+    beside the overlay in tabs, the sphere covers on a tab of their own, each from the fixed eye;
+    plots in tabs, per lane where they are a lane's, their legends at the top right (off the
+    run's start); the side panels collapsed."""
     rows = blueprint_rows(path)
     views = {e: r for e, r in rows.items() if "class_identifier" in r}
     spatial = {r["display_name"]: e for e, r in views.items() if r["class_identifier"] == "3D"}
-    expected = set(lanes) | {"all lanes"} if len(lanes) > 1 else {"all lanes"}
+    expected = (set(lanes) if len(lanes) > 1 else set()) | {"all lanes", "sphere cover"}
     assert set(spatial) == expected, f"{path}: 3D views {sorted(spatial)}, expected {sorted(expected)}"
     for name, view in spatial.items():
         eye = rows.get(f"{view}/EyeControls3D", {})
@@ -229,16 +230,22 @@ def check_blueprint(path, lanes):
         query = rows[f"{view}/ViewContents"]["query"]
         if name in lanes:
             assert f"+ /world/lanes/{name}/**" in query and "- $origin/lanes/**" in query, (name, query)
-            assert f"+ /world/cover/{name}/**" in query and "- $origin/cover/**" in query, (name, query)
+        # The cover's spheres hide the meshes: shown on their own tab only.
+        covered = "- $origin/cover/**" not in query
+        assert covered == (name == "sphere cover"), (name, query)
     containers = {e: r for e, r in rows.items() if "container_kind" in r}
     tabs = {r.get("display_name"): r for r in containers.values() if r["container_kind"] == 1}
-    assert "plots" in tabs and ("3D" in tabs) == (len(lanes) > 1), f"{path}: tab containers {sorted(map(str, tabs))}"
+    assert "plots" in tabs and "3D" in tabs, f"{path}: tab containers {sorted(map(str, tabs))}"
     children = [containers.get(c, views.get(c, {})).get("display_name") for c in tabs["plots"]["contents"]]
     assert children == PLOT_TABS, f"{path}: plot tabs {children}"
     origins = {r["space_origin"] for r in views.values() if r["class_identifier"] == "TimeSeries"}
     wanted = {f"/plots/tracking/{axis}" for axis in AXES}
     wanted |= {f"/plots/reward/{lane}" for lane in lanes} | {f"/plots/joint_speeds/{lane}" for lane in lanes}
     assert wanted <= origins, f"{path}: no plots of {sorted(wanted - origins)}"
+    series_views = [e for e, r in views.items() if r["class_identifier"] == "TimeSeries"]
+    for view in series_views:
+        legend = rows.get(f"{view}/PlotLegend", {})
+        assert legend.get("corner") == 2, f"{path}: {views[view].get('display_name')}'s legend {legend}, expected right top (2)"
     for panel, column in [("/blueprint_panel", "state"), ("/selection_panel", "state"), ("/time_panel", "state")]:
         assert rows.get(panel, {}).get(column) == 2, f"{path}: {panel} is {rows.get(panel)}, expected collapsed (2)"
     # The time follows the data: a finished recording opens on its end, not playing from 0.

@@ -129,12 +129,24 @@ try {
   assert.equal(await page.inputValue("#lane-0"), "drl");
   assert.equal(await page.inputValue("#lane-1"), "");
 
+  // The shield's default is the server's, stated under the lanes: on for live teleop, off for
+  // a trace (as REST and the CLI play it); choosing the reference resets the boxes to it.
+  const modelBody = await (await fetch(`${url}/api/model`)).json();
+  assert.deepEqual(modelBody.shield_default, { live: true, trace: false, fixed: false });
+  assert.match(await page.textContent("#shield-note"), /on for live teleop, off for traces/);
+  assert.ok(await page.isChecked("#lane-0-shield"), "a live session's lanes are shielded by default");
+  await page.check("#source-trace");
+  assert.ok(!(await page.isChecked("#lane-0-shield")), "a trace's lanes run raw by default");
+  await page.check("#lane-0-shield");
+  await page.check("#source-live");
+  assert.ok(await page.isChecked("#lane-1-shield"), "back to live: the default again");
+
   // DRL and MPC side by side on set1 #0.
   await page.selectOption("#lane-0", "drl");
   await page.selectOption("#lane-1", "mpc");
+  await page.check("#source-trace");
   await page.uncheck("#lane-0-shield");
   await page.uncheck("#lane-1-shield");
-  await page.check("#source-trace");
   await page.selectOption("#trace", "set1:0");
   await page.click("#start");
   await page.waitForFunction(
@@ -377,6 +389,19 @@ try {
       { timeout: 2000 },
     );
   }
+  // The paper's policy was trained with the box where the scene file puts it: both lanes that
+  // run it (the hybrid's too) say the scene is not theirs, on a badge and once in a message.
+  await page.waitForFunction(() => document.querySelectorAll("#summary [data-scene-notice]").length === 2, null, { timeout: 2000 });
+  assert.ok(await page.locator('#summary [data-scene-notice="1"]').isVisible(), "the untrained-scene badge is on screen");
+  assert.match(
+    await page.getAttribute('#summary [data-scene-notice="1"]', "title"),
+    /box `[^`]+` is at \(0\.45, 0\.05, 0\.15\) m, it was trained with it at \(0\.45, 0\.15, 0\.15\) m/,
+  );
+  await page.waitForFunction(
+    () => /Lane 2 \(drl\): not the scene its policy was trained in: box/.test(document.querySelector("#messages")?.textContent ?? ""),
+    null,
+    { timeout: 2000 },
+  );
   // The scene edited in the page: a box added in the form and applied is drawn and said.
   await page.click("#scene-add");
   await page.click("#scene-apply");
@@ -565,6 +590,20 @@ try {
       });
       assert.ok(uncovered, `${selector} on screen and uncovered at ${viewport.width}×${viewport.height}`);
     }
+    // The newest message (the refused Play) is on screen at the page's top, beside the summary
+    // and over no plot on a desktop, floating beside the dead-man (not over it) on a phone.
+    const toast = await page.$eval("#messages li", (li) => {
+      const r = li.getBoundingClientRect();
+      const overlaps = (o) => r.left < o.right && o.left < r.right && r.top < o.bottom && o.top < r.bottom;
+      const under = innerWidth > 700 ? "#plots .plot, #hold, #viewport" : "#hold";
+      const covered = [...document.querySelectorAll(under)].filter((e) => overlaps(e.getBoundingClientRect()));
+      return {
+        inside: r.width > 0 && r.top >= 0 && r.bottom <= innerHeight && r.left >= 0 && r.right <= innerWidth,
+        covers: covered.map((e) => e.id || e.className),
+      };
+    });
+    assert.ok(toast.inside, `the newest message is off screen at ${viewport.width}×${viewport.height}`);
+    assert.deepEqual(toast.covers, [], `the newest message covers something at ${viewport.width}×${viewport.height}`);
     assert.match(await page.textContent("#estop-banner"), /E-STOP latched.*Start session.*reset/);
     assert.equal(await page.textContent("#estop"), "E-STOP latched");
     const view = await page.locator("#viewport").boundingBox();

@@ -39,6 +39,8 @@ class Console {
   private model!: Model;
   private urdf = "";
   private lastFrame: TickFrame | null = null;
+  /// The lanes' scene notices last said (see `showSceneNotices`).
+  private sceneNotices: (string | null)[] = [];
   private formFilled = false;
   /// This page's operator lease, when it holds control.
   private lease: string | null = null;
@@ -129,11 +131,13 @@ class Console {
         this.sessionLine,
         this.estopBanner,
       ),
-      this.messages.list,
       element("main", {}, this.controls(controllers), viewport),
       this.summary.panel,
       plotArea,
     );
+    // Beside the summary, in the page's flow: over nothing (not the plots, not the arms); on a
+    // phone it floats beside the hold button (console.css).
+    this.summary.panel.append(this.messages.list);
     this.view = new View3d(viewport);
     viewport.append(this.cameraBar());
     this.view.setModel(urdf, model);
@@ -219,6 +223,26 @@ class Console {
     return button(label, id, onClick);
   }
 
+  /// The shield's default as the server states it (`/api/model`), in words under the lanes.
+  private shieldNote(): HTMLElement {
+    const d = this.model.shield_default;
+    const onOff = (on: boolean) => (on ? "on" : "off");
+    const text = d.fixed
+      ? "The shield is on every lane: on a real arm the console sets it (serve --shield)."
+      : `Shield by default: ${onOff(d.live)} for live teleop, ${onOff(d.trace)} for traces (the paper's controllers as they are, as run and eval play them). Choosing the reference resets it.`;
+    return element("p", { class: "note", id: "shield-note" }, text);
+  }
+
+  /// The lanes' shield boxes at the server's default for the chosen reference; fixed on a real arm.
+  private applyShieldDefault() {
+    const d = this.model.shield_default;
+    const on = this.liveRadio.checked ? d.live : d.trace;
+    for (const box of this.shieldInputs) {
+      box.checked = on;
+      box.disabled = d.fixed;
+    }
+  }
+
   private cameraBar(): HTMLElement {
     const follow = element("input", { type: "checkbox", id: "camera-follow" });
     follow.addEventListener("change", () => this.view.setFollow(follow.checked));
@@ -251,7 +275,6 @@ class Console {
         id: `lane-${i}-shield`,
         title: "the safety shield under this lane: no command takes the arm into the scene",
       });
-      shield.checked = true;
       lanes.append(element("label", {}, swatch, `Lane ${i + 1} `, select, element("label", { class: "inline" }, shield, " shield")));
       this.laneInputs.push(select);
       this.shieldInputs.push(shield);
@@ -282,7 +305,9 @@ class Console {
     ]) {
       this.profile.append(element("option", { value }, label));
     }
-    lanes.append(element("label", {}, "Profile ", this.profile));
+    lanes.append(element("label", {}, "Profile ", this.profile), this.shieldNote());
+    for (const radio of [this.liveRadio, this.traceRadio]) radio.addEventListener("change", () => this.applyShieldDefault());
+    this.applyShieldDefault();
     source.append(
       element("label", {}, this.liveRadio, " Live teleop (gizmo, arrows/PgUp/PgDn, typed target, gamepad)"),
       element("label", {}, this.traceRadio, " Trace ", this.traceSelect),
@@ -481,6 +506,7 @@ class Console {
       this.traceRadio.checked = true;
       this.traceSelect.value = status.source.id;
     }
+    this.applyShieldDefault();
     this.speed.value = String(status.speed);
     if (status.profile) this.profile.value = status.profile;
   }
@@ -499,6 +525,7 @@ class Console {
     }
     this.session = status;
     this.lanes = status.lanes;
+    this.sceneNotices = [];
     this.showEstop(status.estop);
     this.teleop.reset();
     this.view.setLanes(status.lane_colours, status.lanes.map((name, i) => `${i + 1}: ${name}`));
@@ -570,6 +597,18 @@ class Console {
     if (this.startButton && this.startButton.textContent !== start) this.startButton.textContent = start;
   }
 
+  /// A learned lane whose scene is not the one its policy was trained in: said once, when the
+  /// session starts so or a dragged box makes it so (the lane's badge says it while it lasts).
+  private showSceneNotices(status: SessionStatus) {
+    const notices = status.lane_notices ?? [];
+    notices.forEach((notice, i) => {
+      if (notice && notice !== this.sceneNotices[i]) {
+        this.messages.show(`Lane ${i + 1} (${status.lanes[i]}): ${notice}.`, "warning");
+      }
+    });
+    this.sceneNotices = [...notices];
+  }
+
   private estop() {
     if (this.socket?.readyState === WebSocket.OPEN) this.send({ type: "estop" });
     else
@@ -585,6 +624,7 @@ class Console {
     this.session = frame.session;
     this.lastFrame = frame;
     this.showEstop(frame.session.estop);
+    this.showSceneNotices(frame.session);
     const playing = frame.session.state === "playing" && frame.lanes.some((l) => !l.held);
     // Every page draws the streamed reference; the operator's own move shows until it streams.
     if (!this.teleop.moving()) this.view.setTarget(frame.p_d, playing);

@@ -110,6 +110,9 @@ export interface SessionStatus {
   recording: string | null;
   /** Why the session's recording failed (it is readable up to its last flush); null if it did not. */
   recording_error: string | null;
+  /** Per lane, why the scene is not one its learned policy was trained in (a box moved, another
+   *  added); null where it is, or the lane has no policy. */
+  lane_notices: (string | null)[];
 }
 
 export interface TickFrame {
@@ -202,6 +205,15 @@ export interface Model {
   world_link: string;
   tool_link: string;
   heartbeat_timeout_s: number;
+  /** Which lanes run under the shield when a session's request names none. */
+  shield_default: ShieldDefaults;
+}
+
+/** The shield's default: for live teleop, for traces, and whether it is fixed (a real arm). */
+export interface ShieldDefaults {
+  live: boolean;
+  trace: boolean;
+  fixed: boolean;
 }
 
 export interface Controller {

@@ -32,13 +32,22 @@ function laneStatus(l: LaneFrame): { key: string; text: string; title: string } 
   return { key: "driving", text: "driving", title: "the controller's commands reach the arm as they are" };
 }
 
-/// A learned lane's badges: out of distribution (the policy's score above its monitor's
-/// threshold), and for a hybrid who commands, in the colour of the controller that does, and the
-/// share of ticks the MPC had.
-function watchBadges(l: LaneFrame, i: number, controller: Controller | undefined, palette: Map<string, string>): HTMLElement[] {
-  const w = l.watch;
-  if (!w) return [];
+/// A learned lane's badges: a scene its policy was not trained in (`notice` says how it differs),
+/// out of distribution (the policy's score above its monitor's threshold), and for a hybrid who
+/// commands, in the colour of the controller that does, and the share of ticks the MPC had.
+function watchBadges(
+  l: LaneFrame,
+  i: number,
+  controller: Controller | undefined,
+  palette: Map<string, string>,
+  notice: string | null,
+): HTMLElement[] {
   const badges: HTMLElement[] = [];
+  if (notice) {
+    badges.push(element("span", { class: "badge untrained-scene", "data-scene-notice": String(i), title: notice }, "untrained scene"));
+  }
+  const w = l.watch;
+  if (!w) return badges;
   if (w.ood_score !== null && w.threshold !== null && w.ood_score > w.threshold) {
     badges.push(
       element(
@@ -200,7 +209,8 @@ export class Summary {
       }
       if (r.status.title !== status.title) r.status.title = status.title;
       // The badges carry the score of the tick in their titles: drawn afresh, nothing to click.
-      r.badges.replaceChildren(...watchBadges(l, i, this.lanes[i], this.palette));
+      const notice = frame.session.lane_notices?.[i] ?? null;
+      r.badges.replaceChildren(...watchBadges(l, i, this.lanes[i], this.palette, notice));
       r.show.checked = this.visible[i] ?? true;
       const c = r.cells;
       setText(c.j_n, l.J_n.toFixed(0));

@@ -11,6 +11,7 @@ pub mod network;
 pub mod noise;
 pub mod policy;
 pub mod replay;
+pub mod scene_fit;
 pub mod trainer;
 
 pub use checkpoint::CheckpointError;

@@ -10,7 +10,9 @@ use super::features::FeatureLayout;
 use super::monitor::{
     Component, MAX_COMPONENTS, MEANS, Mixture, MonitorConfig, OFFSETS, OodMonitor, WHITENING, tensor_name,
 };
+use super::scene_fit::{TrainedScenes, scene_notice};
 use crate::control::Profile;
+use crate::scene::Scene;
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
@@ -130,6 +132,25 @@ impl Policy {
     pub fn with_provenance(mut self, provenance: serde_json::Value) -> Self {
         self.config.provenance = provenance;
         self
+    }
+
+    /// The scenes it was trained in, as its provenance records them (`scenes`, and for one
+    /// scene `training_scene`).
+    pub fn trained_scenes(&self) -> TrainedScenes {
+        let provenance = &self.config.provenance;
+        if provenance.get("scenes").and_then(|s| s.as_str()) == Some("varied") {
+            return TrainedScenes::Varied;
+        }
+        provenance
+            .get("training_scene")
+            .and_then(|scene| serde_json::from_value(scene.clone()).ok())
+            .map_or(TrainedScenes::Unknown, TrainedScenes::Setup)
+    }
+
+    /// Why `scene` is not one this policy was trained in (see [`super::scene_fit`]); `None`
+    /// when it is.
+    pub fn scene_notice(&self, scene: &Scene) -> Option<String> {
+        scene_notice(self.config.features, &self.trained_scenes(), scene)
     }
 
     pub fn monitor(&self) -> Option<&OodMonitor> {

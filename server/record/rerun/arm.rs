@@ -227,6 +227,12 @@ impl LaneEntities {
         if in_contact { CONTACT } else { self.colour.0 }
     }
 }
+/// The width (px) of lane `index`'s line in a plot of `lanes` lanes: 1.5 for the last, 2 px
+/// more for each earlier one.
+fn series_width(index: usize, lanes: usize) -> f32 {
+    1.5 + 2.0 * lanes.saturating_sub(index + 1) as f32
+}
+
 impl RerunRecording {
     /// A lane's arm geometry (fixed to its link frames), its cover's radii and its series'
     /// styles, static; the arm's colour at t = 0, temporal, as contacts change it.
@@ -262,9 +268,13 @@ impl RerunRecording {
                 .with_radii([0.01]),
         )
         .map_err(&err)?;
+        // Each earlier lane's line wider than the next: a lane that runs exactly where an earlier
+        // one does (a hybrid whose policy drives, beside its DRL) is drawn inside it, both seen.
+        let width = series_width(index, self.lanes.len());
         let lane_series = SeriesLines::new()
             .with_names([lane.name.as_str()])
-            .with_colors([color(rgb, 255)]);
+            .with_colors([color(rgb, 255)])
+            .with_widths([width]);
         for entity in &lane.plots {
             s.log_static(entity.as_str(), &lane_series).map_err(&err)?;
         }
@@ -273,7 +283,8 @@ impl RerunRecording {
                 entity.as_str(),
                 &SeriesLines::new()
                     .with_names([format!("{} p_e", lane.name)])
-                    .with_colors([color(rgb, 255)]),
+                    .with_colors([color(rgb, 255)])
+                    .with_widths([width]),
             )
             .map_err(&err)?;
         }
