@@ -51,3 +51,45 @@ pub fn count(field: &str, value: usize, range: RangeInclusive<usize>) -> Result<
         })
     }
 }
+
+/// Longest user-supplied name kept and served again (bytes): an uploaded file's name is listed
+/// to every client by `GET /api/traces`, so its size is everyone's cost.
+pub const MAX_STORED_NAME_BYTES: usize = 255;
+
+/// `name` as it is kept and served again: control characters (line breaks, escapes a terminal
+/// would act on) replaced by U+FFFD, cut to [`MAX_STORED_NAME_BYTES`] at a character boundary
+/// with "…" where it was cut, and "upload" for an empty one.
+pub fn stored_name(name: &str) -> String {
+    let cleaned: String = name
+        .trim()
+        .chars()
+        .map(|c| if c.is_control() { '\u{fffd}' } else { c })
+        .collect();
+    if cleaned.is_empty() {
+        return "upload".to_owned();
+    }
+    if cleaned.len() <= MAX_STORED_NAME_BYTES {
+        return cleaned;
+    }
+    let mut end = MAX_STORED_NAME_BYTES - '…'.len_utf8();
+    while !cleaned.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!("{}…", &cleaned[..end])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stored_name_is_bounded_printable_and_cut_at_a_character() {
+        assert_eq!(stored_name("  set1.csv "), "set1.csv");
+        assert_eq!(stored_name("a\nb\u{1b}[2J"), "a\u{fffd}b\u{fffd}[2J");
+        assert_eq!(stored_name(""), "upload");
+        let long = "é".repeat(1_000_000);
+        let kept = stored_name(&long);
+        assert!(kept.len() <= MAX_STORED_NAME_BYTES, "{}", kept.len());
+        assert!(kept.ends_with('…') && kept.starts_with("éé"));
+    }
+}

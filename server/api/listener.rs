@@ -7,7 +7,8 @@
 //! The E-STOP stays reachable when the listener is full: the page sends it over the websocket it
 //! already holds, and a new client still gets in, because a connection arriving at the cap
 //! evicts the oldest one that is not serving anything (half-open, or idle between requests), and
-//! websockets may hold all but [`RESERVED_FOR_REQUESTS`] of the slots.
+//! websockets may hold all but [`RESERVED_FOR_REQUESTS`] of the slots ([`super::seats`] gives
+//! them out).
 
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
@@ -71,7 +72,6 @@ struct Entry {
 pub struct Connections {
     entries: Mutex<BTreeMap<u64, Entry>>,
     next: AtomicU64,
-    websockets: AtomicUsize,
 }
 
 /// A connection's place in [`Connections`]; the place is freed when the last holder (the
@@ -108,31 +108,20 @@ impl Drop for Busy {
 #[derive(Clone)]
 pub struct ConnectionSlot(pub Arc<Slot>);
 
-/// A websocket's hold on its connection's slot and on the websocket count.
-pub struct WebsocketSeat {
+/// A websocket's hold on its connection's slot: busy for as long as the websocket lives, so
+/// that the listener never evicts it as idle (the websocket seats are [`super::seats`]'s).
+pub struct WebsocketHold {
     _slot: Arc<Slot>,
     _busy: Busy,
-    connections: Arc<Connections>,
-}
-
-impl Drop for WebsocketSeat {
-    fn drop(&mut self) {
-        self.connections.websockets.fetch_sub(1, Ordering::SeqCst);
-    }
 }
 
 impl ConnectionSlot {
-    /// Takes a websocket seat for this connection, unless websockets already hold `max`.
-    pub fn websocket(&self, max: usize) -> Option<WebsocketSeat> {
-        let connections = self.0.connections.clone();
-        let taken = connections
-            .websockets
-            .fetch_update(Ordering::SeqCst, Ordering::SeqCst, |n| (n < max).then_some(n + 1));
-        taken.ok().map(|_| WebsocketSeat {
+    /// Holds this connection's slot for a websocket upgraded from it.
+    pub fn websocket(&self) -> WebsocketHold {
+        WebsocketHold {
             _slot: self.0.clone(),
             _busy: Busy::new(&self.0.busy),
-            connections,
-        })
+        }
     }
 }
 

@@ -5,7 +5,8 @@
 //! ([`crate::live::station::Station`]) and respond; the control loops run on their own threads
 //! ([`crate::live`]), and this side only reads their frames from a broadcast channel, so no
 //! client can slow a tick. The listener bounds
-//! connections and their timing ([`listener`]); requests from other sites or under unknown host
+//! connections and their timing ([`listener`]), websockets take seats that no client can hold
+//! the operator out of ([`seats`]); requests from other sites or under unknown host
 //! names are refused ([`site`]); the E-STOP trips a latch without taking a lock.
 
 mod assets;
@@ -16,6 +17,7 @@ pub mod messages;
 mod rest;
 #[cfg(feature = "ros2")]
 pub mod ros2;
+pub mod seats;
 pub mod site;
 mod ws;
 
@@ -26,6 +28,7 @@ use axum::extract::DefaultBodyLimit;
 use axum::routing::{get, post};
 use axum::{Router, middleware};
 use listener::{Connections, ListenerLimits};
+use seats::Seats;
 use site::SiteCheck;
 
 use crate::config::Setup;
@@ -46,6 +49,8 @@ pub struct Console {
     site: SiteCheck,
     limits: ListenerLimits,
     connections: Arc<Connections>,
+    /// The websocket seats: the longest-connected viewer makes room for a newcomer.
+    seats: Arc<Seats>,
 }
 
 /// How a console is set up beyond its controllers. The default: simulated arms, no recordings,
@@ -105,6 +110,7 @@ impl Console {
             meshcat,
             authority: Authority::new(access),
             site: SiteCheck::new(allowed_hosts),
+            seats: Seats::new(limits.max_websockets()),
             limits,
             connections: Arc::new(Connections::default()),
         }))
@@ -118,6 +124,11 @@ impl Console {
     /// A number for the next websocket client's name (`client N`).
     pub fn next_client_number(&self) -> u64 {
         self.next_client.fetch_add(1, Ordering::Relaxed)
+    }
+
+    /// The websocket seats.
+    pub fn seats(&self) -> &Arc<Seats> {
+        &self.seats
     }
 
     /// Who holds control.
@@ -141,7 +152,12 @@ pub fn router(console: Arc<Console>) -> Router {
         .route("/urdf/meshes/{*path}", get(assets::mesh))
         .route("/api/controllers", get(rest::controllers))
         .route("/api/model", get(rest::model))
-        .route("/api/scene", get(rest::get_scene).put(rest::put_scene))
+        .route(
+            "/api/scene",
+            get(rest::get_scene)
+                .put(rest::put_scene)
+                .layer(DefaultBodyLimit::max(crate::scene::MAX_SCENE_BYTES)),
+        )
         .route(
             "/api/traces",
             get(rest::list_traces)
@@ -162,7 +178,7 @@ pub fn router(console: Arc<Console>) -> Router {
         .route("/api/authority", get(rest::authority))
         .route("/api/estop", post(rest::estop))
         .route("/ws", get(ws::upgrade))
-        // Scenes, session requests and commands are small; trace uploads (above) may be large.
+        // Session requests and commands are small; scenes and trace uploads (above) may be large.
         .layer(DefaultBodyLimit::max(rest::MAX_REQUEST_BYTES))
         .layer(middleware::from_fn_with_state(console.clone(), rest::require_operator))
         .layer(middleware::from_fn_with_state(console.clone(), rest::same_site))

@@ -29,10 +29,13 @@ fn error(status: StatusCode, message: impl Into<String>) -> Response {
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
         let status = match &self {
-            ApiError::Station(StationError::Session(SessionError::Stopped)) => StatusCode::CONFLICT,
+            ApiError::Station(StationError::Session(SessionError::Stopped | SessionError::Failed)) => {
+                StatusCode::CONFLICT
+            }
             ApiError::Station(StationError::Session(SessionError::Threads(_))) => StatusCode::SERVICE_UNAVAILABLE,
             ApiError::Station(StationError::Session(_)) => StatusCode::BAD_REQUEST,
             ApiError::Station(StationError::UnknownTrace(_) | StationError::UnknownSession(_)) => StatusCode::NOT_FOUND,
+            ApiError::Station(StationError::UntrackedMovingBox(_)) => StatusCode::UNPROCESSABLE_ENTITY,
             ApiError::Internal => StatusCode::INTERNAL_SERVER_ERROR,
         };
         error(status, self.to_string())
@@ -127,7 +130,8 @@ pub async fn upload_trace(State(console): State<Arc<Console>>, request: Request)
         };
         match form.next_field().await {
             Ok(Some(field)) => {
-                let name = field.file_name().unwrap_or("upload").to_owned();
+                // Kept, listed to every client and put in every error about the file: bounded.
+                let name = crate::checks::stored_name(field.file_name().unwrap_or("upload"));
                 match field.bytes().await {
                     Ok(bytes) => (bytes, name),
                     Err(e) => return error(StatusCode::BAD_REQUEST, format!("cannot read the form's file: {e}")),
@@ -282,7 +286,8 @@ pub async fn get_recording(State(console): State<Arc<Console>>, Path(name): Path
 /// Room for a multipart envelope around a trace file of the largest accepted size.
 pub const UPLOAD_ENVELOPE_BYTES: u64 = 64 * 1024;
 
-/// Largest body of any other request (a scene of the most boxes is about 3 KB).
+/// Largest body of any other request: a session request or command is well under 1 KB. Scenes
+/// have their own limit ([`crate::scene::MAX_SCENE_BYTES`]).
 pub const MAX_REQUEST_BYTES: usize = 64 * 1024;
 
 /// `POST /api/estop`: the E-STOP for clients without a websocket (a script, a foot pedal).

@@ -355,6 +355,7 @@ fn status(tick: &LiveTick, header: &Header) -> DiagnosticArray {
                 SessionState::Paused => "paused",
                 SessionState::Finished => "finished",
                 SessionState::Stopped => "stopped",
+                SessionState::Failed => "failed",
             };
             (DiagnosticStatus::WARN, format!("held: {why}"))
         } else {

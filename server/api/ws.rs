@@ -3,7 +3,8 @@
 //! Client → server: the live target, heartbeats, e-stop and session commands, and claiming or
 //! releasing control ([`super::authority`]). A message that cannot be understood, or that a
 //! viewer may not send, gets an error reply naming what was wrong; the connection stays open.
-//! Browsers may connect only from the console's own origin; live targets are rate-limited.
+//! Browsers may connect only from the console's own origin; every message kind is rate-limited
+//! but the E-STOP, whose repeats are acknowledged without being broadcast again.
 
 use std::net::SocketAddr;
 use std::sync::Arc;
@@ -21,59 +22,104 @@ use super::Console;
 use super::authority::{Access, AuthorityError};
 use super::listener::ConnectionSlot;
 use super::messages::{ClientMessage, SessionRequest};
+use super::seats::Seat;
 use crate::live::wire::{Role, ServerMessage};
 use crate::live::{HEARTBEAT_TIMEOUT, SessionCommand};
 
 /// Largest client message accepted (bytes).
 const MAX_MESSAGE_BYTES: usize = 16 * 1024;
 
-/// Live targets accepted per second from one connection (an operator streams at 60 Hz); more
-/// are dropped with one error reply per second.
-pub const MAX_TARGETS_PER_S: f64 = 200.0;
+/// Messages accepted per second from one connection, of every kind but the E-STOP (an operator
+/// streams targets at 60 Hz, or one per animation frame); more are dropped, with one error reply
+/// per second.
+pub const MAX_MESSAGES_PER_S: f64 = 200.0;
+
+/// Changes that rebuild the controllers or restart the loop accepted per second from one
+/// connection: a dragged box let go (`done`), a session command. Each costs the running session
+/// a moment and every client an event.
+pub const MAX_CHANGES_PER_S: f64 = 5.0;
+
+/// Pings go out this often, so that a client that is gone (a half-open socket, a suspended
+/// laptop) is noticed.
+const PING_EVERY: Duration = Duration::from_secs(10);
+
+/// A client that sends nothing for this long, not even the pong a browser sends on its own, is
+/// gone: its seat is freed.
+const SILENCE_LIMIT: Duration = Duration::from_secs(30);
+
+/// A frame the client does not take within this (it stopped reading) ends the connection.
+const SEND_TIMEOUT: Duration = Duration::from_secs(5);
 
 /// The upgrade (its Host and Origin are checked by [`super::rest::same_site`] first). A
-/// websocket keeps its connection's slot on the listener; websockets may hold all but
-/// [`super::listener::RESERVED_FOR_REQUESTS`] of them.
+/// websocket keeps its connection's slot on the listener, and takes a seat
+/// ([`super::seats`]): when they are full the longest-connected viewer gives its seat up.
 pub async fn upgrade(
     State(console): State<Arc<Console>>,
     ConnectInfo(peer): ConnectInfo<SocketAddr>,
     slot: Option<Extension<ConnectionSlot>>,
     ws: WebSocketUpgrade,
 ) -> Response {
-    let seat = match slot {
-        Some(Extension(slot)) => match slot.websocket(console.limits.max_websockets()) {
-            Some(seat) => Some(seat),
-            None => {
-                return (
-                    StatusCode::SERVICE_UNAVAILABLE,
-                    format!(
-                        "{} websockets are open, the most this console takes; close a tab and retry",
-                        console.limits.max_websockets()
-                    ),
-                )
-                    .into_response();
-            }
-        },
-        None => None,
+    let seat = match console.seats().take(peer.ip(), Instant::now()) {
+        Ok(seat) => seat,
+        Err(refused) => return (StatusCode::SERVICE_UNAVAILABLE, refused.to_string()).into_response(),
     };
+    let hold = slot.map(|Extension(slot)| slot.websocket());
     ws.max_message_size(MAX_MESSAGE_BYTES)
         .on_upgrade(move |socket| async move {
-            connection(console, socket, peer).await;
-            drop(seat);
+            connection(console, socket, peer, seat).await;
+            drop(hold);
         })
 }
 
-/// One connection's standing: its lease, if it is the operator, and its target budget.
+/// A token bucket: `rate` a second, at most `rate` saved up.
+struct RateLimit {
+    rate: f64,
+    budget: f64,
+    refilled: Instant,
+}
+
+impl RateLimit {
+    fn new(rate: f64, now: Instant) -> Self {
+        Self {
+            rate,
+            budget: rate,
+            refilled: now,
+        }
+    }
+
+    /// Spends one; false when the bucket is empty.
+    fn spend(&mut self, now: Instant) -> bool {
+        let elapsed = now.saturating_duration_since(self.refilled).as_secs_f64();
+        self.refilled = now;
+        self.budget = (self.budget + elapsed * self.rate).min(self.rate);
+        if self.budget >= 1.0 {
+            self.budget -= 1.0;
+            true
+        } else {
+            false
+        }
+    }
+}
+
+/// One connection's standing: its lease, if it is the operator, and its message budgets.
 struct Client {
     peer: SocketAddr,
     /// What others see of this client when it drives: a name it gave (`claim`'s `name`) or
     /// `client N`, numbered from the server's start.
     name: String,
     lease: Option<String>,
-    budget: f64,
-    refilled: Instant,
+    /// Every message but the E-STOP ([`MAX_MESSAGES_PER_S`]).
+    messages: RateLimit,
+    /// Drags let go and session commands ([`MAX_CHANGES_PER_S`]).
+    changes: RateLimit,
     last_rate_error: Option<Instant>,
+    /// The acknowledgement of this client's last E-STOP, and when: a repeat within
+    /// [`ESTOP_REPEAT`] trips the latch again and gets the same acknowledgement.
+    last_estop: Option<(Instant, Arc<str>)>,
 }
+
+/// An E-STOP from a client within this of its last one is a repeat (a held key, a flood).
+const ESTOP_REPEAT: Duration = Duration::from_millis(250);
 
 /// Longest name a client may give itself (characters).
 const MAX_NAME_CHARS: usize = 40;
@@ -97,17 +143,17 @@ impl Client {
         format!("{} at {}", self.name, self.peer.ip())
     }
 
-    /// Spends one live-target message; false when over [`MAX_TARGETS_PER_S`].
-    fn spend(&mut self, now: Instant) -> bool {
-        let elapsed = now.saturating_duration_since(self.refilled).as_secs_f64();
-        self.refilled = now;
-        self.budget = (self.budget + elapsed * MAX_TARGETS_PER_S).min(MAX_TARGETS_PER_S);
-        if self.budget >= 1.0 {
-            self.budget -= 1.0;
-            true
-        } else {
-            false
+    /// Whether a message over its budget gets an error reply: one a second, not one per
+    /// dropped message.
+    fn complain(&mut self, now: Instant) -> bool {
+        if self
+            .last_rate_error
+            .is_some_and(|t| now.saturating_duration_since(t) < Duration::from_secs(1))
+        {
+            return false;
         }
+        self.last_rate_error = Some(now);
+        true
     }
 }
 
@@ -126,24 +172,73 @@ fn error_message(message: &str) -> Message {
     Message::text(ServerMessage::Error { message }.to_text().as_ref())
 }
 
-async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAddr) {
+/// Sends `message` unless the client takes longer than [`SEND_TIMEOUT`]; false when the
+/// connection is to end.
+async fn send(socket: &mut WebSocket, message: Message) -> bool {
+    matches!(
+        tokio::time::timeout(SEND_TIMEOUT, socket.send(message)).await,
+        Ok(Ok(()))
+    )
+}
+
+/// Closes the socket with `reason` (cut to what a close frame holds).
+async fn close(socket: &mut WebSocket, code: u16, reason: &str) {
+    let mut end = reason.len().min(120);
+    while !reason.is_char_boundary(end) {
+        end -= 1;
+    }
+    let frame = axum::extract::ws::CloseFrame {
+        code,
+        reason: reason[..end].into(),
+    };
+    let _ = tokio::time::timeout(SEND_TIMEOUT, socket.send(Message::Close(Some(frame)))).await;
+}
+
+/// Close codes (RFC 6455 §7.4.1): the server is going away from this client (its seat went to
+/// a newcomer), and the client went silent.
+const CLOSE_EVICTED: u16 = 1013;
+const CLOSE_SILENT: u16 = 1001;
+
+async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAddr, mut seat: Seat) {
     let mut frames = console.station().subscribe();
+    let now = Instant::now();
     let mut client = Client {
         peer,
         name: format!("client {}", console.next_client_number()),
         lease: None,
-        budget: MAX_TARGETS_PER_S,
-        refilled: Instant::now(),
+        messages: RateLimit::new(MAX_MESSAGES_PER_S, now),
+        changes: RateLimit::new(MAX_CHANGES_PER_S, now),
         last_rate_error: None,
+        last_estop: None,
     };
-    if socket.send(authority_message(&console, None)).await.is_err() {
+    if !send(&mut socket, authority_message(&console, None)).await {
         return;
     }
+    let mut pings = tokio::time::interval(PING_EVERY);
+    pings.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let mut heard = Instant::now();
     loop {
         tokio::select! {
+            reason = &mut seat.evicted => {
+                let reason = reason.unwrap_or_else(|_| "the console took this seat back".to_owned());
+                tracing::info!("websocket of {peer} evicted: {reason}");
+                // Also an error message: a page shows it (a close frame's reason may not reach it).
+                let _ = send(&mut socket, error_message(&reason)).await;
+                close(&mut socket, CLOSE_EVICTED, &reason).await;
+                break;
+            }
+            _ = pings.tick() => {
+                if heard.elapsed() > SILENCE_LIMIT {
+                    close(&mut socket, CLOSE_SILENT, "nothing heard for 30 s (not even a pong)").await;
+                    break;
+                }
+                if !send(&mut socket, Message::Ping(Default::default())).await {
+                    break;
+                }
+            }
             frame = frames.recv() => match frame {
                 Ok(text) => {
-                    if socket.send(Message::text(text.as_ref())).await.is_err() {
+                    if !send(&mut socket, Message::text(text.as_ref())).await {
                         break;
                     }
                 }
@@ -151,29 +246,34 @@ async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAd
                 Err(RecvError::Lagged(_)) => continue,
                 Err(RecvError::Closed) => break,
             },
-            incoming = socket.recv() => match incoming {
-                Some(Ok(Message::Text(text))) => {
-                    let had_lease = client.lease.clone();
-                    let reply = match handle(&console, &mut client, text.as_str()) {
-                        Ok(Some(reply)) => Some(reply),
-                        Ok(None) if client.lease != had_lease => Some(authority_message(&console, client.lease.as_deref())),
-                        Ok(None) => None,
-                        Err(message) => Some(error_message(&message)),
-                    };
-                    if let Some(reply) = reply
-                        && socket.send(reply).await.is_err()
-                    {
-                        break;
+            incoming = socket.recv() => {
+                heard = Instant::now();
+                match incoming {
+                    Some(Ok(Message::Text(text))) => {
+                        let had_lease = client.lease.clone();
+                        let reply = match handle(&console, &mut client, text.as_str()) {
+                            Ok(Some(reply)) => Some(reply),
+                            Ok(None) if client.lease != had_lease => Some(authority_message(&console, client.lease.as_deref())),
+                            Ok(None) => None,
+                            Err(message) => Some(error_message(&message)),
+                        };
+                        // The operator's seat is never given up to a newcomer.
+                        seat.set_operator(client.lease.is_some());
+                        if let Some(reply) = reply
+                            && !send(&mut socket, reply).await
+                        {
+                            break;
+                        }
                     }
-                }
-                Some(Ok(Message::Binary(_))) => {
-                    if socket.send(error_message("binary messages are not understood; send JSON text")).await.is_err() {
-                        break;
+                    Some(Ok(Message::Binary(_))) => {
+                        if !send(&mut socket, error_message("binary messages are not understood; send JSON text")).await {
+                            break;
+                        }
                     }
+                    Some(Ok(_)) => {}
+                    Some(Err(_)) | None => break,
                 }
-                Some(Ok(_)) => {}
-                Some(Err(_)) | None => break,
-            },
+            }
         }
     }
     // A closed connection gives control up at once; its arms hold on the heartbeat timeout.
@@ -210,21 +310,32 @@ fn operate(console: &Console, client: &mut Client, now: Instant) -> Result<(), S
 fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<Message>, String> {
     let message = ClientMessage::parse(text)?;
     let now = Instant::now();
+    // The E-STOP is never dropped; everything else spends the client's budget, and what changes
+    // the scene or the session its budget of changes too.
+    let change = matches!(
+        message,
+        ClientMessage::MoveBox { done: true, .. } | ClientMessage::Session(_)
+    );
+    if !matches!(message, ClientMessage::Estop {}) && !client.messages.spend(now) {
+        return if client.complain(now) {
+            Err(format!(
+                "more than {MAX_MESSAGES_PER_S} messages per second: the extra ones are ignored"
+            ))
+        } else {
+            Ok(None)
+        };
+    }
+    if change && !client.changes.spend(now) {
+        return if client.complain(now) {
+            Err(format!(
+                "more than {MAX_CHANGES_PER_S} scene or session changes per second: the extra ones are ignored"
+            ))
+        } else {
+            Ok(None)
+        };
+    }
     match message {
         ClientMessage::Target { p } => {
-            if !client.spend(now) {
-                // One complaint per second, not one per dropped message.
-                if client
-                    .last_rate_error
-                    .is_some_and(|t| now.saturating_duration_since(t) < Duration::from_secs(1))
-                {
-                    return Ok(None);
-                }
-                client.last_rate_error = Some(now);
-                return Err(format!(
-                    "more than {MAX_TARGETS_PER_S} targets per second: the extra ones are ignored"
-                ));
-            }
             operate(console, client, now)?;
             console
                 .station()
@@ -235,9 +346,17 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
             console.station().heartbeat(now, HEARTBEAT_TIMEOUT);
         }
         // Anyone watching may stop the arms; the acknowledgement goes to the sender at once.
+        // A repeat trips the latch again and is answered as the first was.
         ClientMessage::Estop {} => {
-            let ack = console.station().estop();
-            return Ok(Some(Message::text(ServerMessage::Estop(&ack).to_text().as_ref())));
+            if let Some((at, ack)) = &client.last_estop
+                && now.saturating_duration_since(*at) < ESTOP_REPEAT
+            {
+                console.station().estop_again();
+                return Ok(Some(Message::text(ack.as_ref())));
+            }
+            let ack = ServerMessage::Estop(&console.station().estop()).to_text();
+            client.last_estop = Some((now, ack.clone()));
+            return Ok(Some(Message::text(ack.as_ref())));
         }
         ClientMessage::Claim { token, name } => {
             if let Some(name) = name {
@@ -261,10 +380,6 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
             }
         }
         ClientMessage::MoveBox { name, center, done } => {
-            // Drags share the targets' rate limit: both are streams of a pointer's motion.
-            if !client.spend(now) && !done {
-                return Ok(None);
-            }
             operate(console, client, now)?;
             console.station().move_box(&name, Point3::from(center), done, now)?;
         }

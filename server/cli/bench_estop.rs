@@ -3,7 +3,8 @@
 //! that is either stopped (SIGSTOP: the kernel still accepts its connections, nothing answers)
 //! or slow (every RTDE handshake reply 0.6 s late). Each round piles two new sessions on the arm
 //! — their lanes wait for it, or sit in its handshake — then sends the E-STOP over a websocket
-//! and times the acknowledgement.
+//! and times the acknowledgement. Then the same on simulated arms while `--flood` viewers send
+//! E-STOPs as fast as their sockets take them, a quiet viewer counting the ticks it misses.
 
 use std::net::TcpListener;
 use std::process::{Child, Command, Stdio};
@@ -32,6 +33,9 @@ pub struct EstopBenchArgs {
     /// E-STOPs timed per kind of robot.
     #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=1000))]
     rounds: u32,
+    /// Viewers flooding E-STOPs in the last measurement.
+    #[arg(long, default_value_t = 50, value_parser = clap::value_parser!(u32).range(1..=200))]
+    flood: u32,
     #[command(flatten)]
     setup: SetupArgs,
     /// Print the results as one JSON object.
@@ -45,6 +49,9 @@ struct EstopFigures {
     rounds: u32,
     /// E-STOP sent → acknowledgement read, over the websocket (ms).
     ack_ms: TimingStats,
+    /// Under the flood: the ticks a quiet viewer did not get.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    ticks_lost: Option<u64>,
 }
 
 /// A `sim-robot` child process on free ports.
@@ -158,6 +165,80 @@ async fn time_estops(
     Ok(acks)
 }
 
+/// Times `rounds` E-STOPs (each a client's first) on simulated arms while `flood` viewers send
+/// E-STOPs without pause; also the ticks a quiet viewer missed meanwhile.
+async fn time_estops_under_flood(
+    setup: Setup,
+    controllers: Controllers,
+    flood: u32,
+    rounds: u32,
+) -> Result<(Vec<f64>, u64)> {
+    let console: Arc<Console> =
+        Console::start_with(setup, controllers, embedded::URDF.to_owned(), ConsoleOptions::default())?;
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await?;
+    let addr = listener.local_addr()?;
+    tokio::spawn(api::serve(console.clone(), listener, std::future::pending()));
+    let url = format!("ws://{addr}/ws");
+    let (mut probe, _) = tokio_tungstenite::connect_async(&url).await?;
+    let (mut quiet, _) = tokio_tungstenite::connect_async(&url).await?;
+    let done = Arc::new(std::sync::atomic::AtomicBool::new(false));
+    for _ in 0..flood {
+        let (mut socket, _) = tokio_tungstenite::connect_async(&url).await?;
+        let done = done.clone();
+        tokio::spawn(async move {
+            let estop = Message::text(r#"{"type":"estop"}"#);
+            while !done.load(std::sync::atomic::Ordering::Relaxed) {
+                if socket.send(estop.clone()).await.is_err() {
+                    break;
+                }
+                while let Ok(Some(_)) = tokio::time::timeout(Duration::ZERO, socket.next()).await {}
+            }
+        });
+    }
+    let counting = {
+        let done = done.clone();
+        tokio::spawn(async move {
+            let (mut last, mut lost) = (None::<u64>, 0);
+            while !done.load(std::sync::atomic::Ordering::Relaxed) {
+                let Ok(Some(Ok(Message::Text(text)))) =
+                    tokio::time::timeout(Duration::from_secs(1), quiet.next()).await
+                else {
+                    continue;
+                };
+                let frame: serde_json::Value = serde_json::from_str(text.as_str()).unwrap_or_default();
+                if let Some(k) = frame["k"].as_u64().filter(|_| frame["type"] == "tick") {
+                    lost += last.map_or(0, |l| k.saturating_sub(l + 1));
+                    last = Some(k);
+                }
+            }
+            lost
+        })
+    };
+    let mut acks = Vec::new();
+    for _ in 0..rounds {
+        // Apart by more than a repeat's window: each is a first E-STOP.
+        tokio::time::sleep(Duration::from_millis(300)).await;
+        let sent = Instant::now();
+        probe.send(Message::text(r#"{"type": "estop"}"#)).await?;
+        loop {
+            let message = tokio::time::timeout(Duration::from_secs(10), probe.next())
+                .await
+                .context("no E-STOP acknowledgement within 10 s")?
+                .context("the websocket closed")??;
+            if let Message::Text(text) = message
+                && serde_json::from_str::<serde_json::Value>(text.as_str())?["type"] == "estop"
+            {
+                break;
+            }
+        }
+        acks.push(sent.elapsed().as_secs_f64() * 1e3);
+    }
+    done.store(true, std::sync::atomic::Ordering::Relaxed);
+    let lost = counting.await?;
+    console.shutdown();
+    Ok((acks, lost))
+}
+
 pub fn run(args: &EstopBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
     let controllers = setup.controllers(&Default::default())?;
@@ -179,14 +260,31 @@ pub fn run(args: &EstopBenchArgs) -> Result<()> {
             robot,
             rounds: args.rounds,
             ack_ms: TimingStats::from_samples(&acks),
+            ticks_lost: None,
         });
     }
+    let (acks, lost) = runtime.block_on(time_estops_under_flood(
+        setup.clone(),
+        controllers.clone(),
+        args.flood,
+        args.rounds,
+    ))?;
+    figures.push(EstopFigures {
+        robot: "simulated, viewers flooding E-STOPs (--flood)",
+        rounds: args.rounds,
+        ack_ms: TimingStats::from_samples(&acks),
+        ticks_lost: Some(lost),
+    });
     if args.json {
         println!("{}", serde_json::to_string_pretty(&figures)?);
     } else {
         for f in &figures {
+            let lost = f
+                .ticks_lost
+                .map(|n| format!("; {n} ticks lost by a quiet viewer"))
+                .unwrap_or_default();
             println!(
-                "E-STOP acknowledged, robot {}: median {:.2} ms, p99 {:.2} ms, worst {:.2} ms over {} rounds",
+                "E-STOP acknowledged, robot {}: median {:.2} ms, p99 {:.2} ms, worst {:.2} ms over {} rounds{lost}",
                 f.robot, f.ack_ms.p50, f.ack_ms.p99, f.ack_ms.max, f.rounds
             );
         }

@@ -56,11 +56,11 @@ pub struct RunArgs {
 pub fn run(args: &RunArgs) -> Result<()> {
     // A real arm is driven by an operator: the operator's profile unless told otherwise.
     let spec = args.robot.link()?;
-    let mut setup = args.setup.load_or(if spec.is_real_time() {
+    let mut setup = args.robot.for_the_arm(args.setup.load_or(if spec.is_real_time() {
         Profile::Teleop
     } else {
         Profile::Paper
-    })?;
+    })?)?;
     if let Some(k) = args.mpc_iterations {
         setup.params.mpc.sqp_iterations = k as usize;
     }

@@ -43,6 +43,10 @@ pub struct ServeArgs {
     /// Directory for the Rerun recording of every session (created if needed).
     #[arg(long, value_name = "DIR", default_value = "recordings")]
     pub recordings: PathBuf,
+    /// Keep the recordings directory under this size: each new session's file deletes the
+    /// oldest finished recordings until the rest fit (never one being written).
+    #[arg(long, value_name = "MB", default_value_t = shared_control::record::store::DEFAULT_MAX_MB)]
+    pub recordings_max_mb: u64,
     /// Also answer to this host name (repeatable). IP addresses and `localhost` always work;
     /// any other name in a request's Host is refused, against DNS rebinding.
     #[arg(long = "allow-host", value_name = "NAME")]
@@ -55,7 +59,7 @@ pub struct ServeArgs {
 }
 
 pub fn run(args: &ServeArgs) -> Result<()> {
-    let setup = args.setup.load()?;
+    let setup = args.robot.for_the_arm(args.setup.load()?)?;
     // The console runs sessions in either profile: each `--policy` serves the profile it was
     // trained for, unless `--profile` names the one every session runs.
     let controllers = setup.controllers_in(&args.policies.dirs(), args.setup.profile)?;
@@ -75,7 +79,8 @@ pub fn run(args: &ServeArgs) -> Result<()> {
         let recordings = if cfg!(feature = "record") {
             Some(
                 RecordingStore::open(&args.recordings)
-                    .with_context(|| format!("cannot use {} for recordings", args.recordings.display()))?,
+                    .with_context(|| format!("cannot use {} for recordings", args.recordings.display()))?
+                    .with_max_mb(args.recordings_max_mb),
             )
         } else {
             eprintln!("this build has no Rerun recording (cargo feature `record`): sessions are not recorded");
@@ -86,6 +91,7 @@ pub fn run(args: &ServeArgs) -> Result<()> {
                 robot: args.robot.link()?,
                 recordings,
                 shield_live: args.shield == Switch::On,
+                tracked_obstacles: args.robot.tracked_obstacles,
                 profile: args.setup.profile,
             },
             meshcat: args.meshcat.clone(),

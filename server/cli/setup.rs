@@ -132,11 +132,46 @@ pub struct RobotArgs {
     /// Script port of the robot (`--robot ur://…`).
     #[arg(long, default_value_t = 30003, requires = "robot")]
     pub script_port: u16,
+    /// The fastest any point of the arm may go (m/s) when the shield moves it out of an
+    /// obstacle's way faster than the controller asked (default `[shield] evasive_speed_m_s`,
+    /// else 0.25, ISO 10218's reduced speed).
+    #[arg(long, value_name = "M_S", requires = "robot")]
+    pub evasive_speed: Option<f64>,
+    /// The scene's moving boxes stand for obstacles someone tracks (their paths and velocities
+    /// follow real objects). Without it a scene with a moving box is refused on a real arm: its
+    /// shield would dodge an obstacle that is not there.
+    #[arg(long, requires = "robot")]
+    pub tracked_obstacles: bool,
     #[command(flatten)]
     pub graph: Ros2GraphArgs,
 }
 
 impl RobotArgs {
+    /// `setup` as a real arm runs it: the shield's evasive motions capped (see
+    /// [`RobotArgs::evasive_speed`]), and a scene whose boxes move refused unless they are
+    /// declared tracked. The simulator's setup is left as it is.
+    pub fn for_the_arm(&self, mut setup: Setup) -> Result<Setup> {
+        if self.robot.is_none() {
+            return Ok(setup);
+        }
+        let shield = &mut setup.params.shield;
+        shield.evasive_speed_m_s = Some(
+            self.evasive_speed
+                .or(shield.evasive_speed_m_s)
+                .unwrap_or(shared_control::shield::ROBOT_EVASIVE_SPEED_M_S),
+        );
+        shield.validate().context("--evasive-speed")?;
+        if !self.tracked_obstacles
+            && let Some(moving) = setup.scene.boxes.iter().find(|b| b.moves())
+        {
+            bail!(
+                "box `{}` of the scene moves: on a real arm the shield would move the arm out of the way of an obstacle that may not be there; pass --tracked-obstacles if the scene's moving boxes follow real objects",
+                moving.name
+            );
+        }
+        Ok(setup)
+    }
+
     /// The arm to drive: the simulator unless `--robot` names one.
     pub fn link(&self) -> Result<LinkSpec> {
         match self.robot.as_deref() {

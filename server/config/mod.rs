@@ -564,6 +564,10 @@ impl Setup {
         policy_dirs: &PolicyDirs,
         profile: Option<Profile>,
     ) -> Result<Controllers, PolicyError> {
-        Ok(Controllers::new(self.plant(), policy_dirs.load(profile)?))
+        let velocity = self.arm.limits().velocity;
+        Ok(Controllers::new(
+            self.plant(),
+            policy_dirs.load(profile, velocity.as_slice())?,
+        ))
     }
 }

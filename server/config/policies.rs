@@ -23,7 +23,10 @@ impl PolicyDirs {
     /// `profile` (each checked to be trained for it), or with `profile` `None` of the profile
     /// each was trained for. One without an out-of-distribution monitor (made before issue 21)
     /// loads, and says what that means.
-    pub fn load(&self, profile: Option<Profile>) -> Result<ProfilePolicies, PolicyError> {
+    ///
+    /// Each is checked to be deployable on joints of speed limits `velocity` (rad/s; see
+    /// [`Policy::check_deployable`]).
+    pub fn load(&self, profile: Option<Profile>, velocity: &[f64]) -> Result<ProfilePolicies, PolicyError> {
         let mut policies = ProfilePolicies {
             paper: shipped_policies(Profile::Paper)?,
             teleop: shipped_policies(Profile::Teleop)?,
@@ -39,6 +42,7 @@ impl PolicyDirs {
             let Some(dir) = dir else { continue };
             let policy = load_policy(Some(dir))?;
             let origin = dir.display().to_string();
+            policy.check_deployable(velocity, &origin)?;
             let slot = match profile {
                 Some(profile) => {
                     policy.check_profile(profile, &origin)?;

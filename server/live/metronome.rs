@@ -110,6 +110,10 @@ impl Metronome {
                 let mut p = lock(&self.playback);
                 if self.halt.estopped() {
                     p.state = SessionState::Stopped;
+                } else if !self.lanes.is_empty() && self.lanes.iter().all(|lane| lock(&lane.frame).error.is_some()) {
+                    // A session whose every lane is dead (a real arm lost) says so, rather than
+                    // playing on with nothing behind it.
+                    p.state = SessionState::Failed;
                 }
                 let max_step = self.targets.max_step(self.period);
                 // The reference starts where the tools stand (a real arm may stand anywhere),

@@ -261,6 +261,8 @@ pub struct Session {
     metronome: Option<JoinHandle<()>>,
     /// Closed by the metronome once the session's recording is finished (its last tick is past).
     recorded: Receiver<()>,
+    /// Every client has been told of the E-STOP that stopped this session.
+    estop_told: std::sync::atomic::AtomicBool,
 }
 
 /// A session request that cannot be honoured.
@@ -276,6 +278,8 @@ pub enum SessionError {
     Live(&'static str),
     #[error("the session is stopped; start a new one")]
     Stopped,
+    #[error("the session failed (each lane's error is in its frames); start a new one")]
+    Failed,
     #[error("one arm is connected: a session on it has exactly one lane, {0} were asked for")]
     OneLaneOnRealArm(usize),
     #[error("`shield` names {given} lanes, the session has {lanes}: one true/false per lane")]
@@ -373,8 +377,8 @@ impl Session {
             .recordings
             .as_ref()
             .and_then(|store| match store.create_session_file(id) {
-                Ok(path) => Some(SessionRecorder::spawn(
-                    path,
+                Ok(file) => Some(SessionRecorder::spawn(
+                    file,
                     id,
                     &spec.lanes,
                     &match &spec.source {
@@ -452,6 +456,7 @@ impl Session {
             halt,
             metronome: Some(metronome),
             recorded,
+            estop_told: Default::default(),
         })
     }
 
@@ -467,6 +472,12 @@ impl Session {
         self.seed.status(&lock(&self.playback), &self.halt)
     }
 
+    /// Whether an E-STOP now is the first to stop this session (every client is to be told),
+    /// not a repeat of one they were told of.
+    pub fn first_estop(&self) -> bool {
+        !self.estop_told.swap(true, std::sync::atomic::Ordering::SeqCst)
+    }
+
     /// The session's arms now run in `scene` (a dragged box let go): each lane's notice says
     /// whether its policy was trained in such a scene.
     pub fn scene_changed(&self, controllers: &Controllers, setup: &Setup) {
@@ -476,12 +487,15 @@ impl Session {
 
     /// The session is over or e-stopped: no command can move its arms again.
     pub fn is_stopped(&self) -> bool {
-        self.halt.is_set() || lock(&self.playback).state == SessionState::Stopped
+        self.halt.is_set() || matches!(lock(&self.playback).state, SessionState::Stopped | SessionState::Failed)
     }
 
     fn change(&self, f: impl FnOnce(&mut Playback) -> Result<(), SessionError>) -> Result<SessionStatus, SessionError> {
         {
             let mut p = lock(&self.playback);
+            if p.state == SessionState::Failed {
+                return Err(SessionError::Failed);
+            }
             if p.state == SessionState::Stopped || self.halt.is_set() {
                 return Err(SessionError::Stopped);
             }

@@ -14,6 +14,9 @@ pub enum SessionState {
     Finished,
     /// Stopped by the operator or an e-stop; the arms are at rest until a new session starts.
     Stopped,
+    /// Every lane failed (its arm lost, its controller broken; each lane's error says how):
+    /// nothing moves until a new session starts.
+    Failed,
 }
 
 impl SessionState {
@@ -24,6 +27,7 @@ impl SessionState {
             Self::Paused => "paused",
             Self::Finished => "finished",
             Self::Stopped => "stopped",
+            Self::Failed => "failed",
         }
     }
 }

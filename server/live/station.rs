@@ -50,6 +50,10 @@ pub struct StationOptions {
     /// Every session's profile unless its spec names one (`serve --profile`); `None`: the
     /// operator's for live sessions and on a real arm, the paper's for traces.
     pub profile: Option<Profile>,
+    /// On a real arm, scenes with moving boxes are accepted: they follow tracked objects
+    /// (`serve --tracked-obstacles`). Otherwise a moving box would make the shield dodge an
+    /// obstacle that is not there.
+    pub tracked_obstacles: bool,
 }
 
 impl Default for StationOptions {
@@ -59,6 +63,7 @@ impl Default for StationOptions {
             recordings: None,
             shield_live: true,
             profile: None,
+            tracked_obstacles: false,
         }
     }
 }
@@ -85,6 +90,10 @@ pub enum StationError {
     UnknownTrace(String),
     #[error("no session {0} is running")]
     UnknownSession(u64),
+    #[error(
+        "box `{0}` moves: on a real arm the shield would move the arm out of the way of an obstacle that may not be there; the console accepts moving boxes when started with --tracked-obstacles"
+    )]
+    UntrackedMovingBox(String),
 }
 
 /// The console's state.
@@ -222,8 +231,14 @@ impl Station {
     /// within a tick), then announces it with the running session's status.
     pub fn estop(&self) -> EstopAck {
         self.estop.trip();
-        let status = lock(&self.session).as_ref().map(Session::status);
-        if let Some(status) = &status {
+        let session = lock(&self.session);
+        let status = session.as_ref().map(Session::status);
+        // Every page is told once per stop: a repeat (a held button, a flood of them) latches
+        // the same stop again and is acknowledged to its sender only, so that it costs the
+        // other clients nothing (each broadcast is a frame to every client, ahead of the ticks).
+        let first = session.as_ref().is_some_and(|s| s.first_estop());
+        drop(session);
+        if let Some(status) = status.as_ref().filter(|_| first) {
             let event = ServerMessage::Session {
                 event: SessionEvent::Estop,
                 session: status,
@@ -234,6 +249,12 @@ impl Station {
             latched: true,
             session: status,
         }
+    }
+
+    /// An E-STOP repeated by a client that was just acknowledged: the latch is tripped again
+    /// (lock-free, so a held button or a flood costs the loop nothing), and nothing else.
+    pub fn estop_again(&self) {
+        self.estop.trip();
     }
 
     /// The E-STOP latch now (a request that may start a session takes it when it arrives).
@@ -258,6 +279,12 @@ impl Station {
     /// it from home (unless it is stopped or e-stopped: it stays stopped), and every client is
     /// told, so that every page draws the scene the arms now run in.
     pub fn replace_scene(&self, scene: Scene, epoch: EstopEpoch) -> Result<Scene, StationError> {
+        if self.options.robot.is_real_time()
+            && !self.options.tracked_obstacles
+            && let Some(moving) = scene.boxes.iter().find(|b| b.moves())
+        {
+            return Err(StationError::UntrackedMovingBox(moving.name.clone()));
+        }
         let setup = read(&self.setup).with_scene(scene);
         let controllers = read(&self.controllers).with_plant(setup.plant());
         *write(&self.controllers) = controllers;

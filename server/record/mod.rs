@@ -212,6 +212,8 @@ pub struct Recording {
     ends: Vec<(u64, Returns, u64)>,
     /// A live session's events so far ([`Recording::note`]).
     session: SessionEvents,
+    /// Steps between flushes ([`FLUSH_EVERY`], or what [`Recording::flushed_every`] set).
+    flush_every: u64,
 }
 
 /// An `.rrd` file that one or more recordings write into (`eval` writes one per trace). The
@@ -296,7 +298,15 @@ impl Recording {
             lanes: lanes.iter().map(|l| l.name.clone()).collect(),
             ends: vec![(0, Returns::default(), 0); lanes.len()],
             session: SessionEvents::default(),
+            flush_every: FLUSH_EVERY,
         })
+    }
+
+    /// The same recording flushed every `steps` steps (a console session's: every tick, so
+    /// that a full disk shows in the session's status at the next tick).
+    pub fn flushed_every(mut self, steps: u64) -> Self {
+        self.flush_every = steps.max(1);
+        self
     }
 
     pub fn path(&self) -> &Path {
@@ -331,7 +341,7 @@ impl Recording {
         #[cfg(feature = "record")]
         {
             self.inner.step(t, p_d, true, boxes, lanes)?;
-            if (k + 1).is_multiple_of(FLUSH_EVERY) {
+            if (k + 1).is_multiple_of(self.flush_every) {
                 self.flush()?;
             }
             Ok(())
@@ -362,7 +372,7 @@ impl Recording {
             samples[lane] = Some(LaneSample::of_step(step, &self.tallies[lane].returns));
             self.tally_samples(&samples);
             self.inner.step(step.t, step.p_d, lane == 0, &[], &samples)?;
-            if self.logged[lane].is_multiple_of(FLUSH_EVERY) {
+            if self.logged[lane].is_multiple_of(self.flush_every) {
                 self.flush()?;
             }
         }

@@ -1,8 +1,10 @@
 //! A session's recording written on a thread of its own, from what the live metronome hands
 //! over each tick: disk I/O can never delay a tick. Ticks that find the backlog full are counted
 //! and dropped; a failure (to start, to create the file, to write) is put where the session's
-//! status shows it. A session in which no arm ever stepped (the default session of a server
-//! nobody drove, one replaced at once) leaves no file behind.
+//! status shows it, within a tick (the file is flushed every tick). Nothing is written before
+//! an arm first steps: a session in which none ever did (the default session of a server nobody
+//! drove, one replaced at once) costs no more than an empty file, deleted at its end, instead of
+//! every lane's meshes.
 
 use std::sync::mpsc::{self, SyncSender, TrySendError};
 use std::sync::{Arc, Mutex};
@@ -11,6 +13,7 @@ use std::thread::JoinHandle;
 use nalgebra::Point3;
 
 use super::events::SessionMoment;
+use super::store::SessionFile;
 use super::{LaneSample, RecordedLane, Recording, RecordingTarget};
 use crate::control::ControllerKind;
 use crate::sync::lock;
@@ -46,7 +49,7 @@ impl SessionRecorder {
     /// Starts the recorder thread; a failure (to start, to create the file, to write) is put in
     /// `error`, which the session's status shows.
     pub fn spawn(
-        path: std::path::PathBuf,
+        file: SessionFile,
         id: u64,
         lanes: &[ControllerKind],
         source: &str,
@@ -59,7 +62,7 @@ impl SessionRecorder {
         let names: Vec<String> = lanes.iter().map(|l| l.name.clone()).collect();
         let setup = setup.clone();
         let source = source.to_owned();
-        let file = path.clone();
+        let path = file.path().to_owned();
         let failed = error.clone();
         let fail = move |message: String| {
             tracing::warn!("session {id}: {message}");
@@ -71,13 +74,18 @@ impl SessionRecorder {
                 .with("controllers", names.join(", "))
                 .with("reference", &source)
                 .of_setup(&setup);
-            let mut recording = match Recording::create(&file, &target, &setup, &lanes) {
-                Ok(r) => r,
-                Err(e) => return fail(format!("not recorded: {e}")),
-            };
-            let mut stepped = false;
+            // The file (held as being written until this thread ends) gets its header, the
+            // scene and the lanes' meshes when an arm first steps.
+            let path = file.path().to_owned();
+            let mut recording: Option<Recording> = None;
             while let Ok(tick) = inbox.recv() {
-                stepped |= tick.lanes.iter().any(Option::is_some);
+                if recording.is_none() && tick.lanes.iter().any(Option::is_some) {
+                    match Recording::create(&path, &target, &setup, &lanes) {
+                        Ok(r) => recording = Some(r.flushed_every(1)),
+                        Err(e) => return fail(format!("not recorded: {e}")),
+                    }
+                }
+                let Some(recording) = recording.as_mut() else { continue };
                 let written = recording
                     .note(tick.t, &tick.moment)
                     .and_then(|()| recording.step(tick.k, tick.t, tick.p_d, &tick.boxes, &tick.lanes));
@@ -85,11 +93,19 @@ impl SessionRecorder {
                     return fail(format!("recording stopped at tick {}: {e}", tick.k));
                 }
             }
-            if let Err(e) = recording.finish() {
-                fail(e.to_string());
-            } else if !stepped && let Err(e) = std::fs::remove_file(&file) {
-                tracing::warn!("{}: cannot remove the empty recording: {e}", file.display());
+            match recording {
+                Some(recording) => {
+                    if let Err(e) = recording.finish() {
+                        fail(e.to_string());
+                    }
+                }
+                None => {
+                    if let Err(e) = std::fs::remove_file(&path) {
+                        tracing::warn!("{}: cannot remove the empty recording: {e}", path.display());
+                    }
+                }
             }
+            drop(file);
         });
         let thread = match thread {
             Ok(thread) => Some(thread),

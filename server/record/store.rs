@@ -3,16 +3,23 @@
 //! them) are ever opened, so no request can reach outside the directory; and only files that
 //! are what the server writes — regular files (no symlink, no second hard link), owned by the
 //! server's user, beginning with Rerun's file header — are listed or served, so a link or a
-//! foreign file planted in the directory is never handed out. Each session's file is created
-//! exclusively, so two servers on one directory never write the same file.
+//! foreign file planted in the directory is never handed out, nor one without a header yet (a
+//! file just created, or one whose write failed at once). Each session's file is created
+//! exclusively, so two servers on one directory never write the same file. The directory is
+//! kept under a size limit: each new session's file deletes the oldest finished recordings
+//! until the rest fit, never one being written.
 
+use std::collections::BTreeSet;
 use std::fs::Metadata;
 use std::io::{Read, Seek, SeekFrom};
 use std::os::unix::fs::{MetadataExt, OpenOptionsExt};
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 use std::time::{SystemTime, UNIX_EPOCH};
 
 use serde::Serialize;
+
+use crate::sync::lock;
 
 /// A recording file, as listed to clients.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -65,10 +72,36 @@ fn open_ours(path: &Path) -> std::io::Result<Option<std::fs::File>> {
     Ok(Some(file))
 }
 
+/// The directory's size limit by default (`serve --recordings-max-mb`): 2 GiB, about 800
+/// four-lane sessions of a minute.
+pub const DEFAULT_MAX_MB: u64 = 2048;
+
 /// A directory of recordings.
 #[derive(Debug, Clone)]
 pub struct RecordingStore {
     dir: PathBuf,
+    max_bytes: u64,
+    /// The files sessions are writing now: never deleted to make room.
+    writing: Arc<Mutex<BTreeSet<PathBuf>>>,
+}
+
+/// A session's file, marked as being written for as long as this lives.
+#[derive(Debug)]
+pub struct SessionFile {
+    path: PathBuf,
+    writing: Arc<Mutex<BTreeSet<PathBuf>>>,
+}
+
+impl SessionFile {
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+impl Drop for SessionFile {
+    fn drop(&mut self) {
+        lock(&self.writing).remove(&self.path);
+    }
 }
 
 /// A name the store accepts: a plain file name of safe characters ending in `.rrd`.
@@ -105,9 +138,63 @@ pub fn utc_stamp(unix_s: u64) -> String {
 
 impl RecordingStore {
     /// Uses `dir`, creating it if needed.
+    /// Uses `dir`, creating it if needed, kept under [`DEFAULT_MAX_MB`].
     pub fn open(dir: &Path) -> std::io::Result<Self> {
         std::fs::create_dir_all(dir)?;
-        Ok(Self { dir: dir.to_owned() })
+        Ok(Self {
+            dir: dir.to_owned(),
+            max_bytes: DEFAULT_MAX_MB * 1024 * 1024,
+            writing: Arc::default(),
+        })
+    }
+
+    /// The same store kept under `mb` MiB.
+    pub fn with_max_mb(mut self, mb: u64) -> Self {
+        self.max_bytes = mb.saturating_mul(1024 * 1024);
+        self
+    }
+
+    /// Deletes the oldest recordings not being written until the rest fit the size limit, and
+    /// files without a header that nothing writes (a failed start). Returns what was deleted.
+    fn prune(&self) -> Vec<String> {
+        let Ok(entries) = std::fs::read_dir(&self.dir) else {
+            return Vec::new();
+        };
+        let writing = lock(&self.writing).clone();
+        let mut files: Vec<(u64, SystemTime, String, PathBuf)> = entries
+            .filter_map(Result::ok)
+            .filter_map(|entry| {
+                let name = entry.file_name().into_string().ok()?;
+                let meta = entry.metadata().ok()?;
+                (valid_name(&name) && is_ours(&meta)).then(|| {
+                    let modified = meta.modified().unwrap_or(UNIX_EPOCH);
+                    (meta.len(), modified, name, entry.path())
+                })
+            })
+            .collect();
+        let mut total: u64 = files.iter().map(|f| f.0).sum();
+        files.sort_by(|a, b| a.1.cmp(&b.1).then(a.2.cmp(&b.2)));
+        let mut deleted = Vec::new();
+        for (bytes, _, name, path) in files {
+            if writing.contains(&path) {
+                continue;
+            }
+            let headless = matches!(open_ours(&path), Ok(None));
+            if total <= self.max_bytes && !headless {
+                continue;
+            }
+            match std::fs::remove_file(&path) {
+                Ok(()) => {
+                    total = total.saturating_sub(bytes);
+                    deleted.push(name);
+                }
+                Err(e) => tracing::warn!(
+                    "{}: cannot delete it to keep the recordings under their limit: {e}",
+                    path.display()
+                ),
+            }
+        }
+        deleted
     }
 
     pub fn dir(&self) -> &Path {
@@ -116,8 +203,29 @@ impl RecordingStore {
 
     /// Creates the file session `id`, started now, is recorded in: `session-STAMP-ID.rrd`, or
     /// `session-STAMP-ID-N.rrd` when another server took that name. Created exclusively, so no
-    /// two sessions ever write one file, and never through a link planted in the directory.
-    pub fn create_session_file(&self, id: u64) -> std::io::Result<PathBuf> {
+    /// two sessions ever write one file, and never through a link planted in the directory;
+    /// then the oldest finished recordings are deleted until the directory fits its limit.
+    pub fn create_session_file(&self, id: u64) -> std::io::Result<SessionFile> {
+        let path = self.create_exclusively(id)?;
+        lock(&self.writing).insert(path.clone());
+        let file = SessionFile {
+            path,
+            writing: self.writing.clone(),
+        };
+        let deleted = self.prune();
+        if !deleted.is_empty() {
+            tracing::info!(
+                "deleted {} recording(s) to keep {} under {} MiB: {}",
+                deleted.len(),
+                self.dir.display(),
+                self.max_bytes / (1024 * 1024),
+                deleted.join(", ")
+            );
+        }
+        Ok(file)
+    }
+
+    fn create_exclusively(&self, id: u64) -> std::io::Result<PathBuf> {
         let now = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
         let stem = format!("session-{}-{id}", utc_stamp(now));
         for n in 1..=1000 {
@@ -138,7 +246,7 @@ impl RecordingStore {
         )))
     }
 
-    /// The recordings in the directory, newest first.
+    /// The recordings in the directory that can be read, newest first.
     pub fn list(&self) -> Vec<RecordingEntry> {
         let Ok(entries) = std::fs::read_dir(&self.dir) else {
             return Vec::new();
@@ -149,7 +257,9 @@ impl RecordingStore {
                 let name = entry.file_name().into_string().ok()?;
                 // `DirEntry::metadata` does not follow symlinks.
                 let meta = entry.metadata().ok()?;
-                (valid_name(&name) && is_ours(&meta)).then(|| RecordingEntry {
+                // A file with no header yet (just created, or failed at once) is no download.
+                let readable = || matches!(open_ours(&entry.path()), Ok(Some(_)));
+                (valid_name(&name) && is_ours(&meta) && readable()).then(|| RecordingEntry {
                     name,
                     bytes: meta.len(),
                     modified_unix_s: meta

@@ -56,6 +56,14 @@ pub const BOX_SIZE_M: std::ops::RangeInclusive<f64> = 0.001..=3.0;
 /// Longest box name accepted.
 pub const MAX_BOX_NAME: usize = 64;
 
+/// The most a scene within the limits ([`MAX_BOXES`] boxes, each with a path of
+/// [`motion::MAX_WAYPOINTS`]) takes as JSON, pretty-printed with every number at full
+/// precision: a waypoint `{"t": …, "center": [x, y, z]}` so written is about 200 bytes (each
+/// number on its own indented line), a box without its path under 1 KiB (a name of 64 four-byte
+/// characters, centre, size, velocity); 256 and 1024 bytes leave room. About 1 MiB: the body
+/// limit of `PUT /api/scene`, so that every valid scene can be sent.
+pub const MAX_SCENE_BYTES: usize = 1024 + MAX_BOXES * (1024 + motion::MAX_WAYPOINTS * 256);
+
 /// The table top: the half-space below the plane z = `height` is solid.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -74,7 +74,17 @@ pub struct ShieldParams {
     pub joint_activation_rad: f64,
     /// β (s²/m²·…): the weight of the tool's velocity change in W = I + β JᵀJ.
     pub tool_weight: f64,
+    /// The fastest any point of the arm (the tool, a cover sphere's centre) may go (m/s) in a
+    /// command the shield made faster than the controller's: a dodge. Absent (simulated arms):
+    /// only the joint limits bound it. With `--robot` it is ISO 10218's reduced speed,
+    /// [`ROBOT_EVASIVE_SPEED_M_S`], unless set: an obstacle that is not there (a box declared
+    /// moving, or dragged at the arm in the console) must not make a real arm lunge.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub evasive_speed_m_s: Option<f64>,
 }
+
+/// The evasive-speed cap on a real arm by default (m/s): ISO 10218-1's reduced speed.
+pub const ROBOT_EVASIVE_SPEED_M_S: f64 = 0.25;
 
 impl Default for ShieldParams {
     fn default() -> Self {
@@ -86,6 +96,7 @@ impl Default for ShieldParams {
             joint_alpha: 4.0,
             joint_activation_rad: 0.3,
             tool_weight: 50.0,
+            evasive_speed_m_s: None,
         }
     }
 }
@@ -97,7 +108,11 @@ impl ShieldParams {
         within("shield.alpha", self.alpha, 0.1..=1000.0)?;
         within("shield.joint_alpha", self.joint_alpha, 0.1..=1000.0)?;
         within("shield.joint_activation_rad", self.joint_activation_rad, 0.0..=1.0)?;
-        within("shield.tool_weight", self.tool_weight, 0.0..=1e6)
+        within("shield.tool_weight", self.tool_weight, 0.0..=1e6)?;
+        if let Some(speed) = self.evasive_speed_m_s {
+            within("shield.evasive_speed_m_s", speed, 0.01..=10.0)?;
+        }
+        Ok(())
     }
 }
 
@@ -360,6 +375,7 @@ impl Shield {
         };
         let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
         if let Some((u, relaxed)) = solve(&weight, u_nom, rows, &self.row_closing, &bounded, &mut self.qp_rows) {
+            let u = self.capped_evasion(u, u_nom);
             return Shielded {
                 u,
                 verdict: if relaxed || braking_hard {
@@ -381,6 +397,36 @@ impl Shield {
             constraining: 0,
             held_back: held_back(&JointVector::zeros()),
         }
+    }
+}
+
+impl Shield {
+    /// The fastest any point of the arm goes under `u` (m/s): the tool and every cover sphere's
+    /// centre, at the pose of the last [`Shield::filter`].
+    fn fastest_point(&self, u: &JointVector) -> f64 {
+        let tool_link = self.arm.tool_link();
+        let tool = Point3::from(self.pose.link(tool_link).translation.vector);
+        let points = self
+            .cover
+            .spheres()
+            .iter()
+            .map(|s| (s.link, self.pose.link(s.link) * s.center))
+            .chain(std::iter::once((tool_link, tool)));
+        points
+            .map(|(link, point)| (self.arm.point_jacobian(&self.pose, link, &point) * u).norm())
+            .fold(0.0, f64::max)
+    }
+
+    /// `u` slowed down, if need be, so that no point of the arm goes faster than the evasive cap
+    /// or than the controller's own command `u_nom` would take it, whichever is faster: the
+    /// shield may take the arm out of an obstacle's way, never faster than that.
+    fn capped_evasion(&self, u: JointVector, u_nom: &JointVector) -> JointVector {
+        let Some(cap) = self.params.evasive_speed_m_s else {
+            return u;
+        };
+        let fastest = self.fastest_point(&u);
+        let allowed = cap.max(self.fastest_point(u_nom));
+        if fastest > allowed { u * (allowed / fastest) } else { u }
     }
 }
 

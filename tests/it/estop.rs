@@ -576,3 +576,60 @@ async fn under_the_shield_the_estop_holds_every_live_lane_from_the_next_tick() {
     }
     assert!(last_step < 1e-6);
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_console_paused_and_resumed_keeps_its_arm() {
+    // `serve --robot` as its own process, paused with SIGSTOP and resumed (N6: the RTDE read came
+    // back with EINTR, taken for a lost arm, and the session played on with a dead lane).
+    let robot = SimRobotProcess::start();
+    let port = free_port();
+    let dir = tempfile::tempdir().expect("temp dir");
+    let mut serve = Command::new(env!("CARGO_BIN_EXE_shared-control"))
+        .args([
+            "serve",
+            "--addr",
+            &format!("127.0.0.1:{port}"),
+            "--robot",
+            "ur://127.0.0.1",
+        ])
+        .args(["--rtde-port", &robot.address.rtde_port.to_string()])
+        .args(["--script-port", &robot.address.script_port.to_string()])
+        .args(["--recordings", dir.path().to_str().expect("utf-8")])
+        .env("SHARED_CONTROL_TOKEN", "a-token-of-at-least-sixteen-characters")
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("serve starts");
+    let addr: SocketAddr = format!("127.0.0.1:{port}").parse().expect("address");
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while TcpStream::connect(addr).is_err() {
+        assert!(Instant::now() < deadline, "serve listens within 10 s");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    let connected = |status: &Value| status["state"] == "playing";
+    tokio::time::sleep(Duration::from_secs(1)).await;
+    let before = status(addr).await;
+    assert!(connected(&before), "{before}");
+    let pid = serve.id().to_string();
+    for signal in ["-STOP", "-CONT"] {
+        assert!(
+            Command::new("kill")
+                .args([signal, &pid])
+                .status()
+                .expect("kill")
+                .success()
+        );
+        tokio::time::sleep(Duration::from_millis(1000)).await;
+    }
+    let mut socket = websocket(addr).await;
+    let tick = next(&mut socket, "tick").await;
+    let _ = serve.kill();
+    let _ = serve.wait();
+    assert_eq!(
+        tick["session"]["state"], "playing",
+        "{} {}",
+        tick["session"], tick["lanes"][0]["error"]
+    );
+    assert_eq!(tick["session"]["id"], before["id"], "the same session");
+    assert!(tick["lanes"][0]["error"].is_null(), "{}", tick["lanes"][0]);
+}

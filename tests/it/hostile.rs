@@ -300,3 +300,237 @@ async fn other_sites_and_rebound_names_cannot_drive_the_console() {
     let (status, _) = http_with(addr, "GET", "/api/scene", &[("Host", "evil.example")], b"").await;
     assert_eq!(status, 403);
 }
+
+/// Reads `socket` until it closes; the reasons the server gave (its error messages and the close
+/// frame's), or `None` if it stays open for `within`.
+async fn closing_words(socket: &mut crate::api::Socket, within: Duration) -> Option<Vec<String>> {
+    use futures_util::StreamExt;
+    let mut words = Vec::new();
+    let deadline = Instant::now() + within;
+    loop {
+        let left = deadline.saturating_duration_since(Instant::now());
+        match tokio::time::timeout(left, socket.next()).await {
+            Err(_) => return None,
+            Ok(None | Some(Err(_))) => return Some(words),
+            Ok(Some(Ok(Message::Close(frame)))) => {
+                words.extend(frame.map(|f| f.reason.to_string()));
+                return Some(words);
+            }
+            Ok(Some(Ok(Message::Text(text)))) => {
+                let value: serde_json::Value = serde_json::from_str(text.as_str()).unwrap_or_default();
+                if value["type"] == "error" {
+                    words.push(value["message"].as_str().unwrap_or_default().to_owned());
+                }
+            }
+            Ok(Some(Ok(_))) => {}
+        }
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn three_hundred_idle_sockets_never_keep_the_operator_out() {
+    let addr = small_listener().await;
+    // 300 websockets that never read nor send, opened one after the other (N1: 240 of them held
+    // every seat, and the operator's page got 503).
+    let mut idle = Vec::new();
+    for _ in 0..300 {
+        idle.push(websocket(addr).await);
+    }
+    // The operator's page connects, and gets ticks.
+    let mut page = websocket(addr).await;
+    next(&mut page, "tick").await;
+    // Its seat came from the longest-connected viewer, which was told why.
+    let words = closing_words(&mut idle[0], Duration::from_secs(2)).await;
+    let words = words.expect("the oldest idle socket was closed");
+    assert!(
+        words.iter().any(|w| w.contains("gave its seat up to a new one")),
+        "{words:?}"
+    );
+    // The newest idle ones still hold their seats.
+    assert!(
+        closing_words(&mut idle[299], Duration::from_millis(300))
+            .await
+            .is_none()
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_file_name_of_a_megabyte_is_cut_and_the_list_stays_small() {
+    let addr = start_server().await;
+    let name = format!("{}.csv", "n".repeat(1 << 20));
+    let mut body = Vec::new();
+    body.extend_from_slice(b"--BOUNDARY\r\nContent-Disposition: form-data; name=\"file\"; filename=\"");
+    body.extend_from_slice(name.as_bytes());
+    body.extend_from_slice(
+        b"\"\r\nContent-Type: text/csv\r\n\r\nt,x,y,z\n0,0.4,0.1,0.3\n1,0.4,0.1,0.3\n\r\n--BOUNDARY--\r\n",
+    );
+    let (status, reply) = http(
+        addr,
+        "POST",
+        "/api/traces",
+        "multipart/form-data; boundary=BOUNDARY",
+        &body,
+    )
+    .await;
+    assert!(
+        status == 201 || status == 400,
+        "a megabyte name is cut or refused: {status} {}",
+        reply.to_string().len()
+    );
+    if status == 201 {
+        let kept = reply["name"].as_str().expect("a name");
+        assert!(kept.len() <= 255 && kept.starts_with("nnn"), "{} bytes", kept.len());
+    }
+    let (status, list) = http(addr, "GET", "/api/traces", "text/plain", b"").await;
+    assert_eq!(status, 200);
+    let bytes = list.to_string().len();
+    assert!(bytes < 64 * 1024, "GET /api/traces is {bytes} bytes");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_estop_flood_costs_a_quiet_viewer_no_tick_and_the_ack_stays_fast() {
+    let addr = start_server().await;
+    let mut quiet = websocket(addr).await;
+    let mut probe = websocket(addr).await;
+    next(&mut quiet, "tick").await;
+    // 50 viewers send E-STOPs as fast as their sockets take them (N3: each one was broadcast).
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let mut flooders = Vec::new();
+    for _ in 0..50 {
+        let mut socket = websocket(addr).await;
+        let stop = stop.clone();
+        flooders.push(tokio::spawn(async move {
+            use futures_util::StreamExt;
+            let estop = Message::text(r#"{"type":"estop"}"#);
+            while !stop.load(std::sync::atomic::Ordering::Relaxed) {
+                if socket.send(estop.clone()).await.is_err() {
+                    break;
+                }
+                // Take what comes back now and then, as a client would.
+                while let Ok(Some(_)) = tokio::time::timeout(Duration::ZERO, socket.next()).await {}
+            }
+        }));
+    }
+    // Meanwhile: the quiet viewer's ticks, and the probe's E-STOP acknowledgements (each a
+    // first, not a repeat the server answers from its last acknowledgement).
+    let probing = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let counting = {
+        let probing = probing.clone();
+        tokio::spawn(async move {
+            let first = next(&mut quiet, "tick").await["k"].as_u64().expect("k");
+            let mut last = first;
+            let mut gaps = 0;
+            while probing.load(std::sync::atomic::Ordering::Relaxed) {
+                let k = next(&mut quiet, "tick").await["k"].as_u64().expect("k");
+                gaps += usize::from(k != last + 1);
+                last = k;
+            }
+            (last - first, gaps)
+        })
+    };
+    let mut acks = Vec::new();
+    for _ in 0..40 {
+        tokio::time::sleep(Duration::from_millis(260)).await;
+        let sent = Instant::now();
+        crate::api::send(&mut probe, serde_json::json!({ "type": "estop" })).await;
+        next(&mut probe, "estop").await;
+        acks.push(sent.elapsed());
+    }
+    probing.store(false, std::sync::atomic::Ordering::Relaxed);
+    let (ticks, gaps) = counting.await.expect("counted");
+    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+    for f in flooders {
+        let _ = f.await;
+    }
+    acks.sort();
+    let (median, p99) = (acks[acks.len() / 2], acks[acks.len() * 99 / 100]);
+    eprintln!(
+        "E-STOP under a flood of 50: ack median {median:?}, p99 {p99:?}; quiet viewer {ticks} ticks, {gaps} gaps"
+    );
+    assert_eq!(gaps, 0, "the quiet viewer lost ticks ({ticks} of them seen)");
+    // The flood and this test's own clients share the machine's cores with the server (and
+    // with the other tests): `bench estop --flood` measures it alone.
+    assert!(median < Duration::from_millis(5), "ack median {median:?} (p99 {p99:?})");
+    assert!(p99 < Duration::from_millis(50), "ack p99 {p99:?} (median {median:?})");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn thirty_thousand_let_go_drags_rebuild_the_controllers_at_the_limit_rate() {
+    let addr = start_server().await;
+    let mut viewer = websocket(addr).await;
+    let mut dragger = websocket(addr).await;
+    next(&mut viewer, "tick").await;
+    let started = Instant::now();
+    let drag = Message::text(r#"{"type":"move_box","name":"box","center":[0.45,0.1,0.15],"done":true}"#);
+    for _ in 0..30_000 {
+        dragger.send(drag.clone()).await.expect("send");
+    }
+    // The viewer's scene events over the flood and a second after it.
+    let deadline = Instant::now() + Duration::from_secs(1);
+    let mut scenes = 0;
+    let mut ticks = 0;
+    use futures_util::StreamExt;
+    while let Ok(Some(Ok(message))) =
+        tokio::time::timeout(deadline.saturating_duration_since(Instant::now()), viewer.next()).await
+    {
+        if let Message::Text(text) = message {
+            let value: serde_json::Value = serde_json::from_str(text.as_str()).expect("JSON");
+            scenes += usize::from(value["type"] == "scene");
+            ticks += usize::from(value["type"] == "tick");
+        }
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    let limit = (5.0 * seconds).ceil() as usize + 5;
+    assert!(
+        scenes <= limit,
+        "{scenes} scene events in {seconds:.1} s (at most {limit})"
+    );
+    assert!(scenes >= 1, "the first drag let go is applied");
+    assert!(ticks > 0, "ticks go on");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_largest_valid_scene_is_accepted_over_rest() {
+    use shared_control::scene::motion::MAX_WAYPOINTS;
+    use shared_control::scene::{BoxObstacle, BoxPath, MAX_BOX_NAME, MAX_BOXES, PathEnd, Scene, Table, Waypoint};
+    let addr = start_server().await;
+    // 16 boxes of 64-character names (four bytes each), each along 256 waypoints, numbers at
+    // full precision, pretty-printed.
+    let boxes = (0..MAX_BOXES)
+        .map(|i| {
+            let name: String = std::iter::repeat_n('𝔅', MAX_BOX_NAME - 2)
+                .chain(format!("{i:02}").chars())
+                .collect();
+            let x = 0.3 + 0.0271828182845904 * i as f64;
+            let center = nalgebra::Point3::new(x, 0.3141592653589793, 0.1000000000000001);
+            let waypoints = (1..=MAX_WAYPOINTS)
+                .map(|k| Waypoint {
+                    t: 0.1234567890123456 * k as f64,
+                    center: nalgebra::Point3::new(
+                        x,
+                        0.3141592653589793 + 0.0001234567890123 * k as f64,
+                        0.1000000000000001,
+                    ),
+                })
+                .collect();
+            BoxObstacle {
+                name,
+                center,
+                size: nalgebra::Vector3::new(0.0512345678901234, 0.0512345678901234, 0.2000000000000001),
+                velocity: nalgebra::Vector3::zeros(),
+                path: Some(BoxPath {
+                    waypoints,
+                    then: PathEnd::BackAndForth,
+                }),
+            }
+        })
+        .collect();
+    let scene = Scene {
+        table: Some(Table { height: 0.0 }),
+        boxes,
+    };
+    let body = serde_json::to_string_pretty(&scene).expect("JSON");
+    assert!(body.len() > 64 * 1024, "{} bytes: over the old limit", body.len());
+    let (status, reply) = http(addr, "PUT", "/api/scene", "application/json", body.as_bytes()).await;
+    assert_eq!(status, 200, "{} bytes: {reply}", body.len());
+}

@@ -58,12 +58,19 @@ async fn a_long_trace_is_refused_over_http_and_the_server_stays_up() {
     );
     let (status, _) = http(addr, "GET", "/api/traces", "text/plain", b"").await;
     assert_eq!(status, 200, "still serving");
-    // Other requests than uploads take 64 KiB at most: a scene of ten thousand boxes is refused
-    // from its length.
-    let boxes: Vec<_> = (0..10_000)
-        .map(|i| json!({ "name": format!("b{i}"), "center": [0.5, 0.0, 0.1], "size": [0.1, 0.1, 0.1] }))
-        .collect();
-    let body = json!({ "table": { "height": 0.0 }, "box": boxes }).to_string();
+    // A scene takes what the largest valid one needs (about 1 MiB): ten thousand boxes are read
+    // and refused by the box limit, thirty thousand from their length.
+    let scene = |count: usize| {
+        let boxes: Vec<_> = (0..count)
+            .map(|i| json!({ "name": format!("b{i}"), "center": [0.5, 0.0, 0.1], "size": [0.1, 0.1, 0.1] }))
+            .collect();
+        json!({ "table": { "height": 0.0 }, "box": boxes }).to_string()
+    };
+    let (status, reply) = http(addr, "PUT", "/api/scene", "application/json", scene(10_000).as_bytes()).await;
+    assert_eq!(status, 400, "{reply}");
+    assert!(reply.to_string().contains("at most 16"), "{reply}");
+    let body = scene(30_000);
+    assert!(body.len() > shared_control::scene::MAX_SCENE_BYTES);
     let (status, reply) = http(addr, "PUT", "/api/scene", "application/json", body.as_bytes()).await;
     assert_eq!(status, 413, "{reply}");
 }

@@ -410,3 +410,43 @@ fn the_shipped_policy_is_the_mean_of_the_last_episodes_mus() {
     // The two averaged policies differ, so the mean is neither of them.
     assert!(moved > 1e-4, "μ did not change between the averaged episodes ({moved})");
 }
+
+#[test]
+fn a_policy_asking_more_than_the_joints_give_or_overflowing_is_refused_at_load() {
+    use shared_control::config::PolicyDirs;
+    use shared_control::control::naf::PolicyConfig;
+    let s = setup();
+    let shipped = load_policy(None).expect("shipped");
+    let velocity = s.arm.limits().velocity;
+    let with = |config: PolicyConfig, layers: Vec<_>| {
+        let dir = tempfile::tempdir().expect("temp dir");
+        files::write_policy(dir.path(), &Policy::new(config, layers)).expect("saves");
+        let dirs = PolicyDirs {
+            paper: Some(dir.path().to_path_buf()),
+            scene: None,
+        };
+        let refused = dirs.load(None, velocity.as_slice()).map(|_| ()).expect_err("refused");
+        (refused.to_string(), dir)
+    };
+    // `action_limit` 1e9 rad/s: named, with the joint's limit.
+    let mut fast = shipped.config().clone();
+    fast.action_limit[2] = 1e9;
+    let (message, _dir) = with(fast, shipped.layers().to_vec());
+    assert!(
+        message.contains("action_limit[2] = 1000000000 rad/s") && message.contains("speed limit of 3.14 rad/s"),
+        "{message}"
+    );
+    assert!(message.contains("policy.json"), "{message}");
+    // Every weight 3e38: finite numbers, but the forward pass overflows.
+    let huge = shipped
+        .layers()
+        .iter()
+        .map(|(w, b)| (w.map(|_| 3e38f32), b.map(|_| 3e38f32)))
+        .collect();
+    let (message, _dir) = with(shipped.config().clone(), huge);
+    assert!(message.contains("overflows"), "{message}");
+    // The shipped one deploys.
+    shipped
+        .check_deployable(velocity.as_slice(), "shipped")
+        .expect("the shipped policy deploys");
+}

@@ -32,27 +32,34 @@ fn file_names_carry_the_utc_time_and_nothing_else_is_served() {
 
     let dir = tempfile::tempdir().expect("temp dir");
     let store = RecordingStore::open(&dir.path().join("recordings")).expect("store");
-    let path = store.create_session_file(7).expect("created");
+    let file = store.create_session_file(7).expect("created");
+    let path = file.path().to_owned();
     let name = path.file_name().and_then(|n| n.to_str()).expect("name").to_owned();
     assert!(name.starts_with("session-") && name.ends_with("-7.rrd"), "{name}");
     // A second server on the same directory, in the same second, with the same session number,
     // gets a file of its own.
     let other = RecordingStore::open(&dir.path().join("recordings")).expect("store");
     let second = other.create_session_file(7).expect("created");
-    assert_ne!(second, path);
-    assert!(second.to_string_lossy().ends_with("-7-2.rrd"), "{}", second.display());
-    std::fs::remove_file(&second).expect("remove");
+    assert_ne!(second.path(), path);
+    assert!(
+        second.path().to_string_lossy().ends_with("-7-2.rrd"),
+        "{}",
+        second.path().display()
+    );
+    std::fs::remove_file(second.path()).expect("remove");
 
     std::fs::write(store.dir().join("notes.txt"), b"x").expect("write");
     std::fs::write(dir.path().join("outside.rrd"), b"x").expect("write");
     // Planted: a link to a file outside, and a link to one inside.
     std::os::unix::fs::symlink("/etc/passwd", store.dir().join("evil.rrd")).expect("symlink");
     std::os::unix::fs::symlink(&path, store.dir().join("alias.rrd")).expect("symlink");
-    let listed: Vec<String> = store.list().into_iter().map(|e| e.name).collect();
-    assert_eq!(listed, vec![name.clone()]);
-    // Not served until it is a Rerun file (a session that has not written its header yet).
+    // Neither listed nor served until it is a Rerun file (a session that has not written its
+    // header yet, or failed to).
+    assert!(store.list().is_empty(), "{:?}", store.list());
     assert!(matches!(store.open_recording(&name), Err(StoreError::NotFound(_))));
     std::fs::write(&path, b"RRF2 and the rest").expect("write");
+    let listed: Vec<String> = store.list().into_iter().map(|e| e.name).collect();
+    assert_eq!(listed, vec![name.clone()]);
     let mut served = String::new();
     std::io::Read::read_to_string(&mut store.open_recording(&name).expect("served"), &mut served).expect("read");
     assert_eq!(served, "RRF2 and the rest", "from its first byte");
@@ -74,6 +81,54 @@ fn file_names_carry_the_utc_time_and_nothing_else_is_served() {
         store.open_recording("gone.rrd").err(),
         Some(StoreError::NotFound("gone.rrd".into()))
     );
+    drop(file);
+}
+
+#[test]
+fn the_recordings_directory_is_kept_under_its_limit_oldest_first_never_what_is_written() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let store = RecordingStore::open(dir.path()).expect("store").with_max_mb(1);
+    // Three finished recordings of 400 KiB, oldest first (a second apart), and a failed start.
+    let old: Vec<std::path::PathBuf> = (0..3)
+        .map(|i| {
+            let path = dir.path().join(format!("session-20260101-00000{i}-{i}.rrd"));
+            let mut bytes = b"RRF2".to_vec();
+            bytes.resize(400 * 1024, 0);
+            std::fs::write(&path, &bytes).expect("write");
+            let when = std::time::SystemTime::UNIX_EPOCH + Duration::from_secs(1_000 + i);
+            std::fs::File::options()
+                .write(true)
+                .open(&path)
+                .and_then(|f| f.set_modified(when))
+                .expect("mtime");
+            path
+        })
+        .collect();
+    let failed = dir.path().join("session-20260101-000009-9.rrd");
+    std::fs::write(&failed, b"").expect("write");
+    // A session being written, then a new one: the oldest goes until the rest fit 1 MiB; the
+    // one being written stays although it is older than the others, and the failed start goes.
+    let writing = store.create_session_file(10).expect("created");
+    std::fs::write(writing.path(), vec![b'R'; 300 * 1024]).expect("write");
+    let touched = std::time::SystemTime::UNIX_EPOCH + Duration::from_secs(10);
+    std::fs::File::options()
+        .write(true)
+        .open(writing.path())
+        .and_then(|f| f.set_modified(touched))
+        .expect("mtime");
+    let next = store.create_session_file(11).expect("created");
+    let left: Vec<bool> = old.iter().map(|p| p.exists()).collect();
+    assert_eq!(left, [false, false, true], "the two oldest deleted");
+    assert!(writing.path().exists(), "the file being written stays");
+    assert!(!failed.exists(), "a headerless file nothing writes is deleted");
+    let total: u64 = std::fs::read_dir(dir.path())
+        .expect("dir")
+        .filter_map(Result::ok)
+        .filter_map(|e| e.metadata().ok())
+        .map(|m| m.len())
+        .sum();
+    assert!(total <= 1024 * 1024, "{total} bytes");
+    drop((writing, next));
 }
 
 #[test]

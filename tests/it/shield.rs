@@ -329,6 +329,35 @@ fn run_on_a_robot_is_shielded_by_default() {
     assert!(shielded["packets"]["packets"].as_u64().expect("a count") > 0);
     let raw = run(&["--shield", "off"]);
     assert!(raw.get("shield").is_none(), "{raw}");
+    // A scene whose box moves is refused on a real arm unless its moving boxes are declared
+    // tracked: the shield would dodge an obstacle that is not there.
+    let scene = dir.path().join("crossing.toml");
+    std::fs::write(
+        &scene,
+        "[table]\nheight = 0.0\n[[box]]\nname = \"cart\"\ncenter = [0.45, 0.15, 0.15]\nsize = [0.2, 0.3, 0.3]\nvelocity = [0.0, 0.1, 0.0]\n",
+    )
+    .expect("written");
+    let o = shared_control(&[
+        "run",
+        "--controller",
+        "direct",
+        "--trace",
+        trace.to_str().expect("utf-8"),
+        "--scene",
+        scene.to_str().expect("utf-8"),
+        "--robot",
+        "ur://127.0.0.1",
+        "--rtde-port",
+        &rtde,
+        "--script-port",
+        &script,
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("box `cart` of the scene moves") && stderr.contains("--tracked-obstacles"),
+        "{stderr}"
+    );
 }
 
 /// An evaluation of `direct` and `direct+shield` side by side: the shielded episodes carry the
@@ -734,4 +763,55 @@ fn the_shield_checks_the_fine_cover_unless_told_to_use_the_loops() {
     // The fine cover's spheres are smaller: it stands closer to the arm.
     let largest = |s: &Setup| s.shield_cover.spheres().iter().map(|c| c.radius).fold(0.0, f64::max);
     assert!(largest(&s) < largest(&own), "{} vs {}", largest(&s), largest(&own));
+}
+
+/// The fastest a sphere centre or the tool moves (m/s) from `q` under `u` for `dt`.
+fn fastest_point(s: &Setup, q: &JointVector, u: &JointVector, dt: f64) -> f64 {
+    let (before, after) = (s.arm.pose(q), s.arm.pose(&(q + u * dt)));
+    let spheres = s
+        .cover
+        .world_spheres(&before)
+        .zip(s.cover.world_spheres(&after))
+        .map(|((a, _), (b, _))| (b - a).norm() / dt);
+    let tool = (s.arm.tool_position(&(q + u * dt)) - s.arm.tool_position(q)).norm() / dt;
+    spheres.fold(tool, f64::max)
+}
+
+#[test]
+fn a_box_coming_at_a_still_arm_is_dodged_no_faster_than_the_evasive_cap() {
+    // A box dropping onto the arm's top sphere at 0.6 m/s while the controller holds still:
+    // the shield moves the arm away; capped (as on a real arm), no point of it faster than 0.25 m/s.
+    let (s, _) = box_beside_the_tool(&setup(), 0.12);
+    let dodge = |cap: Option<f64>| {
+        let params = ShieldParams {
+            evasive_speed_m_s: cap,
+            ..ShieldParams::default()
+        };
+        let mut shield = shield(&s, params);
+        let mut q = s.params.episode.home;
+        let mut u_prev = JointVector::zeros();
+        let mut fastest: f64 = 0.0;
+        let dt = 0.002;
+        let falling = nalgebra::Vector3::new(0.0, 0.0, -0.6);
+        for k in 0..500 {
+            let mut now = (*s.scene).clone();
+            now.boxes[0].center += falling * (k as f64 * dt);
+            now.boxes[0].velocity = falling;
+            shield.set_scene(&now);
+            let out = shield.filter(&q, &JointVector::zeros(), &u_prev, dt);
+            fastest = fastest.max(fastest_point(&s, &q, &out.u, dt));
+            q += out.u * dt;
+            u_prev = out.u;
+        }
+        fastest
+    };
+    let uncapped = dodge(None);
+    assert!(
+        uncapped > 0.3,
+        "the scenario makes an uncapped shield dodge fast: {uncapped:.2} m/s"
+    );
+    let capped = dodge(Some(0.25));
+    // Measured over each 2 ms step, a hair above the instantaneous speed the cap bounds.
+    assert!(capped <= 0.25 * 1.01, "a capped dodge at {capped:.3} m/s");
+    assert!(capped > 0.05, "it still dodges: {capped:.3} m/s");
 }

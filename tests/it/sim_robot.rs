@@ -316,6 +316,18 @@ fn the_console_drives_the_arm_behind_rtde_with_one_lane() {
         .start_session(unshielded)
         .expect_err("the console sets the shield");
     assert!(refused.to_string().contains("not by a session"), "{refused}");
+    // A scene with a moving box is a virtual obstacle the shield would dodge with the real arm:
+    // refused, unless the console was started to take tracked obstacles.
+    let mut crossing = (*s.scene).clone();
+    crossing.boxes[0].velocity = nalgebra::Vector3::new(0.0, 0.2, 0.0);
+    let refused = console
+        .station()
+        .replace_scene(crossing, console.station().estop_epoch())
+        .expect_err("a moving box on a real arm");
+    assert!(
+        refused.to_string().contains("box `box` moves") && refused.to_string().contains("--tracked-obstacles"),
+        "{refused}"
+    );
     let q0 = robot.q();
     let one = SessionSpec {
         lanes: vec![ControllerKind::Mpc],

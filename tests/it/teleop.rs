@@ -316,7 +316,7 @@ fn a_policy_trained_for_one_profile_is_refused_in_the_other_naming_both() {
         scene: None,
     };
     let refused = dirs
-        .load(Some(Profile::Teleop))
+        .load(Some(Profile::Teleop), setup().arm.limits().velocity.as_slice())
         .expect_err("a paper policy in the operator profile");
     let message = refused.to_string();
     assert!(
@@ -324,7 +324,9 @@ fn a_policy_trained_for_one_profile_is_refused_in_the_other_naming_both() {
         "{message}"
     );
     // In its own profile it loads, in the paper's slot.
-    let loaded = dirs.load(Some(Profile::Paper)).expect("in its own profile");
+    let loaded = dirs
+        .load(Some(Profile::Paper), setup().arm.limits().velocity.as_slice())
+        .expect("in its own profile");
     assert_eq!(loaded.of(Profile::Paper).paper.config().profile, Profile::Paper);
     assert_eq!(loaded.of(Profile::Teleop).paper.config().profile, Profile::Teleop);
     std::fs::remove_dir_all(&dir).ok();

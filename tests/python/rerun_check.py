@@ -62,7 +62,8 @@ PLOT_TABS = ["tracking", "errors and returns", "reward terms", "joint speeds", "
 CONTACT_RGBA = 0xFF0000C8
 # Logged only on shielded lanes (every lane has their static style row).
 SHIELD_PLOTS = ["shield_correction", "shield_min_h"]
-# Recording::step flushes every FLUSH_EVERY steps (server/record/mod.rs).
+# A console session's recording is flushed every tick (server/record/sink.rs); `eval --record`
+# files every FLUSH_EVERY steps (server/record/mod.rs). The SIGKILL check asks for two of these.
 FLUSH_EVERY = 20
 
 

@@ -208,7 +208,7 @@ class Console {
   /// A session is running (its arms follow): box drags go to it live.
   private sessionRunning(): boolean {
     const state = this.session?.state;
-    return state !== undefined && state !== "finished" && state !== "stopped" && !this.session?.estop;
+    return state !== undefined && state !== "finished" && state !== "stopped" && state !== "failed" && !this.session?.estop;
   }
 
   private live(): boolean {

@@ -95,7 +95,7 @@ export interface SessionStatus {
   id: number;
   /** Whose cost the controllers optimise: the operator's (follow the hand) or the paper's. */
   profile: "teleop" | "paper";
-  state: "playing" | "paused" | "finished" | "stopped";
+  state: "playing" | "paused" | "finished" | "stopped" | "failed";
   source: Source;
   lanes: string[];
   /** Each lane's colour (`#rrggbb`): its controller's, shaded for a controller's second lane. */

@@ -200,6 +200,49 @@ impl Policy {
         })
     }
 
+    /// That the policy can drive an arm whose joints go at most `velocity` (rad/s, the URDF's):
+    /// its action limits within them (asking for more, it would be cut by the limiter at every
+    /// tick it saturates, and never do what it learnt), and its forward pass finite at every
+    /// layer on the inputs it was normalised for (the feature means, and each feature three
+    /// scales to either side): weights that overflow there command saturated or NaN actions,
+    /// which the limiter would hide.
+    pub fn check_deployable(&self, velocity: &[f64], origin: &str) -> Result<(), PolicyError> {
+        let refuse = |message: String| PolicyError::Config {
+            path: format!("{origin}/{POLICY_CONFIG_FILE}"),
+            message,
+        };
+        for (joint, (&limit, &speed)) in self.config.action_limit.iter().zip(velocity).enumerate() {
+            if f64::from(limit) > speed + 1e-6 {
+                return Err(refuse(format!(
+                    "action_limit[{joint}] = {limit} rad/s is above joint {}'s speed limit of {speed} rad/s in the robot description",
+                    joint + 1
+                )));
+            }
+        }
+        let mut probe = self.clone();
+        let mut action = vec![0.0; self.config.action_limit.len()];
+        let mean = &self.config.feature_mean;
+        let mut inputs = vec![mean.clone()];
+        for (i, scale) in self.config.feature_scale.iter().enumerate() {
+            for side in [-3.0, 3.0] {
+                let mut x = mean.clone();
+                x[i] += side * scale;
+                inputs.push(x);
+            }
+        }
+        for x in &inputs {
+            probe.act(x, &mut action);
+            let layer = probe.buffers.iter().position(|b| b.iter().any(|v| !v.is_finite()));
+            if let Some(layer) = layer {
+                return Err(refuse(format!(
+                    "the network's layer {} overflows (a value that is not finite) on the inputs it was normalised for: its weights cannot be deployed",
+                    layer + 1
+                )));
+            }
+        }
+        Ok(())
+    }
+
     /// The weights, layer by layer.
     pub fn layers(&self) -> &[(DMatrix<f32>, DVector<f32>)] {
         &self.layers

@@ -197,9 +197,13 @@ fn receive(stream: &mut TcpStream, buffer: &mut Vec<u8>) -> Result<Package, Link
             Err(codec::CodecError::Incomplete { .. }) => {}
             Err(e) => return Err(LinkError::Disconnected(format!("malformed RTDE data: {e}"))),
         }
-        let n = stream
-            .read(&mut chunk)
-            .map_err(|e| LinkError::Disconnected(format!("RTDE read: {e}")))?;
+        let n = match stream.read(&mut chunk) {
+            Ok(n) => n,
+            // A signal (the process paused and resumed, a debugger) interrupted the read: the
+            // connection is as it was.
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(LinkError::Disconnected(format!("RTDE read: {e}"))),
+        };
         if n == 0 {
             return Err(LinkError::Disconnected(
                 "the controller closed the RTDE connection".into(),
@@ -330,7 +334,16 @@ impl RtdeLink {
 
     /// The latest state, or why there is none to trust (closed, stale, stopped or faulted).
     fn checked(&self) -> Result<ArmState, LinkError> {
-        let l = lock(&self.latest).clone();
+        let mut l = lock(&self.latest).clone();
+        // A stale state gets one more period to be refreshed before the arm counts as lost:
+        // after this process was paused (SIGSTOP, a debugger, a stalled machine) the reader
+        // thread has the controller's buffered packets to catch up on, and this thread may
+        // have woken first. A controller that is really gone is still noticed within three.
+        let grace = Instant::now() + self.period;
+        while l.closed.is_none() && l.received.elapsed() > 2 * self.period && Instant::now() < grace {
+            std::thread::sleep(Duration::from_millis(1));
+            l = lock(&self.latest).clone();
+        }
         if let Some(reason) = l.closed {
             return Err(LinkError::Disconnected(reason));
         }
