@@ -132,9 +132,9 @@ pub struct RobotArgs {
     /// Script port of the robot (`--robot ur://…`).
     #[arg(long, default_value_t = 30003, requires = "robot")]
     pub script_port: u16,
-    /// The fastest any point of the arm may go (m/s) when the shield moves it out of an
-    /// obstacle's way faster than the controller asked (default `[shield] evasive_speed_m_s`,
-    /// else 0.25, ISO 10218's reduced speed).
+    /// The fastest any point of the arm may go (m/s) under a command the shield changed (near
+    /// an obstacle or a joint limit, or out of a box's way); default `[shield]
+    /// evasive_speed_m_s`, else 0.25, ISO 10218's reduced speed.
     #[arg(long, value_name = "M_S", requires = "robot")]
     pub evasive_speed: Option<f64>,
     /// The scene's moving boxes stand for obstacles someone tracks (their paths and velocities

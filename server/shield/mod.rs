@@ -74,11 +74,12 @@ pub struct ShieldParams {
     pub joint_activation_rad: f64,
     /// β (s²/m²·…): the weight of the tool's velocity change in W = I + β JᵀJ.
     pub tool_weight: f64,
-    /// The fastest any point of the arm (the tool, a cover sphere's centre) may go (m/s) in a
-    /// command the shield made faster than the controller's: a dodge. Absent (simulated arms):
-    /// only the joint limits bound it. With `--robot` it is ISO 10218's reduced speed,
-    /// [`ROBOT_EVASIVE_SPEED_M_S`], unless set: an obstacle that is not there (a box declared
-    /// moving, or dragged at the arm in the console) must not make a real arm lunge.
+    /// The fastest any point of the arm (the tool, a cover sphere's centre) may go (m/s) under
+    /// a command the shield changed (near an obstacle or a joint limit, or dodging). Absent
+    /// (simulated arms): only the joint limits bound it. With `--robot` it is ISO 10218's
+    /// reduced speed, [`ROBOT_EVASIVE_SPEED_M_S`], unless set: an obstacle that is not there (a
+    /// box declared moving, or dragged at the arm in the console) must not make a real arm
+    /// lunge, and a controller pushing the arm back at one must not license a fast dodge.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub evasive_speed_m_s: Option<f64>,
 }
@@ -375,7 +376,7 @@ impl Shield {
         };
         let weight = Matrix6::identity() + p.tool_weight * jacobian.transpose() * jacobian;
         if let Some((u, relaxed)) = solve(&weight, u_nom, rows, &self.row_closing, &bounded, &mut self.qp_rows) {
-            let u = self.capped_evasion(u, u_nom);
+            let u = self.capped_evasion(u);
             return Shielded {
                 u,
                 verdict: if relaxed || braking_hard {
@@ -417,16 +418,19 @@ impl Shield {
             .fold(0.0, f64::max)
     }
 
-    /// `u` slowed down, if need be, so that no point of the arm goes faster than the evasive cap
-    /// or than the controller's own command `u_nom` would take it, whichever is faster: the
-    /// shield may take the arm out of an obstacle's way, never faster than that.
-    fn capped_evasion(&self, u: JointVector, u_nom: &JointVector) -> JointVector {
+    /// A command the shield changed, slowed down if need be so that no point of the arm goes
+    /// faster than the evasive cap. Slowing a command down keeps it clear of every obstacle that
+    /// stands still (each barrier row bounds ∇h·u from below by −α(h − margin) ≤ 0 outside the
+    /// margin, which s·∇h·u meets for any 0 ≤ s ≤ 1); against a box coming at the arm it may
+    /// not, which is the point: on a real arm a virtual box may not make the arm lunge. (Not
+    /// the controller's speed either: a controller pushing the arm back into a crossing box
+    /// would otherwise license the shield's fastest dodge.)
+    fn capped_evasion(&self, u: JointVector) -> JointVector {
         let Some(cap) = self.params.evasive_speed_m_s else {
             return u;
         };
         let fastest = self.fastest_point(&u);
-        let allowed = cap.max(self.fastest_point(u_nom));
-        if fastest > allowed { u * (allowed / fastest) } else { u }
+        if fastest > cap { u * (cap / fastest) } else { u }
     }
 }
 
