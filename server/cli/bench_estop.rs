@@ -108,6 +108,26 @@ impl Drop for RobotProcess {
     }
 }
 
+/// A websocket to the console.
+type Socket = tokio_tungstenite::WebSocketStream<tokio_tungstenite::MaybeTlsStream<tokio::net::TcpStream>>;
+
+/// Sends the E-STOP over `socket`; the time until its acknowledgement came back (ms).
+async fn estop_ack_ms(socket: &mut Socket) -> Result<f64> {
+    let sent = Instant::now();
+    socket.send(Message::text(r#"{"type": "estop"}"#)).await?;
+    loop {
+        let message = tokio::time::timeout(Duration::from_secs(10), socket.next())
+            .await
+            .context("no E-STOP acknowledgement within 10 s")?
+            .context("the websocket closed")??;
+        if let Message::Text(text) = message
+            && serde_json::from_str::<serde_json::Value>(text.as_str())?["type"] == "estop"
+        {
+            return Ok(sent.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+}
+
 /// Times `rounds` E-STOPs against `robot`, each after two new sessions.
 async fn time_estops(
     setup: Setup,
@@ -146,20 +166,7 @@ async fn time_estops(
             let (console, spec) = (console.clone(), spec.clone());
             tokio::task::spawn_blocking(move || console.station().start_session(spec)).await??;
         }
-        let sent = Instant::now();
-        socket.send(Message::text(r#"{"type": "estop"}"#)).await?;
-        loop {
-            let message = tokio::time::timeout(Duration::from_secs(10), socket.next())
-                .await
-                .context("no E-STOP acknowledgement within 10 s")?
-                .context("the websocket closed")??;
-            if let Message::Text(text) = message
-                && serde_json::from_str::<serde_json::Value>(text.as_str())?["type"] == "estop"
-            {
-                break;
-            }
-        }
-        acks.push(sent.elapsed().as_secs_f64() * 1e3);
+        acks.push(estop_ack_ms(&mut socket).await?);
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
     Ok(acks)
@@ -218,20 +225,7 @@ async fn time_estops_under_flood(
     for _ in 0..rounds {
         // Apart by more than a repeat's window: each is a first E-STOP.
         tokio::time::sleep(Duration::from_millis(300)).await;
-        let sent = Instant::now();
-        probe.send(Message::text(r#"{"type": "estop"}"#)).await?;
-        loop {
-            let message = tokio::time::timeout(Duration::from_secs(10), probe.next())
-                .await
-                .context("no E-STOP acknowledgement within 10 s")?
-                .context("the websocket closed")??;
-            if let Message::Text(text) = message
-                && serde_json::from_str::<serde_json::Value>(text.as_str())?["type"] == "estop"
-            {
-                break;
-            }
-        }
-        acks.push(sent.elapsed().as_secs_f64() * 1e3);
+        acks.push(estop_ack_ms(&mut probe).await?);
     }
     done.store(true, std::sync::atomic::Ordering::Relaxed);
     let lost = counting.await?;

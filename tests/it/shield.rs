@@ -304,7 +304,7 @@ fn run_on_a_robot_is_shielded_by_default() {
     let trace = dir.path().join("short.csv");
     std::fs::write(&trace, short_through_box().to_csv()).expect("written");
     let (rtde, script) = (robot.rtde.port().to_string(), robot.script.port().to_string());
-    let run = |shield: &[&str]| {
+    let on_the_arm = |more: &[&str]| {
         let mut args = vec![
             "run",
             "--controller",
@@ -317,10 +317,12 @@ fn run_on_a_robot_is_shielded_by_default() {
             &rtde,
             "--script-port",
             &script,
-            "--json",
         ];
-        args.extend_from_slice(shield);
-        let o = shared_control(&args);
+        args.extend_from_slice(more);
+        shared_control(&args)
+    };
+    let run = |shield: &[&str]| {
+        let o = on_the_arm(&[&["--json"], shield].concat());
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         serde_json::from_slice::<serde_json::Value>(&o.stdout).expect("the summary is JSON")
     };
@@ -337,21 +339,7 @@ fn run_on_a_robot_is_shielded_by_default() {
         "[table]\nheight = 0.0\n[[box]]\nname = \"cart\"\ncenter = [0.45, 0.15, 0.15]\nsize = [0.2, 0.3, 0.3]\nvelocity = [0.0, 0.1, 0.0]\n",
     )
     .expect("written");
-    let o = shared_control(&[
-        "run",
-        "--controller",
-        "direct",
-        "--trace",
-        trace.to_str().expect("utf-8"),
-        "--scene",
-        scene.to_str().expect("utf-8"),
-        "--robot",
-        "ur://127.0.0.1",
-        "--rtde-port",
-        &rtde,
-        "--script-port",
-        &script,
-    ]);
+    let o = on_the_arm(&["--scene", scene.to_str().expect("utf-8")]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success(), "{stderr}");
     assert!(
