@@ -8,8 +8,18 @@ use serde::Deserialize;
 #[derive(Debug, Deserialize, PartialEq)]
 #[serde(tag = "type", rename_all = "lowercase", deny_unknown_fields)]
 pub enum ClientMessage {
-    /// The live reference p_d (m, robot base frame); also counts as a heartbeat.
-    Target { p: [f64; 3] },
+    /// The live reference p_d (m, robot base frame); also counts as a heartbeat. `sent_ms`: when
+    /// the page sent it, on its own clock (ms since the Unix epoch): one older than the staleness
+    /// limit when it arrives is refused.
+    Target {
+        p: [f64; 3],
+        #[serde(default)]
+        sent_ms: Option<f64>,
+    },
+    /// The reply to the server's `clock` message: its `server_ms` back, with the client's own
+    /// time when it answered (ms since the Unix epoch), from which the server estimates the
+    /// offset between the two clocks.
+    Clock { server_ms: f64, client_ms: f64 },
     /// "The operator is here": a live session holds its arms 0.5 s after the last one. (The
     /// variants without fields are written `{}`: serde would let a unit variant of an
     /// internally tagged enum pass unknown fields.)

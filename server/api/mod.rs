@@ -12,6 +12,7 @@
 mod assets;
 pub mod authority;
 pub mod bodies;
+pub mod clock;
 pub mod listener;
 pub mod messages;
 mod rest;

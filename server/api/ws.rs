@@ -20,6 +20,7 @@ use tokio::sync::broadcast::error::RecvError;
 
 use super::Console;
 use super::authority::{Access, AuthorityError};
+use super::clock::{ClockOffset, now_ms};
 use super::listener::ConnectionSlot;
 use super::messages::{ClientMessage, SessionRequest};
 use super::seats::Seat;
@@ -116,6 +117,10 @@ struct Client {
     /// The acknowledgement of this client's last E-STOP, and when: a repeat within
     /// [`ESTOP_REPEAT`] trips the latch again and gets the same acknowledgement.
     last_estop: Option<(Instant, Arc<str>)>,
+    /// Its clock against the server's ([`super::clock`]), once it has answered a clock message.
+    clock: Option<ClockOffset>,
+    /// Oldest a stamped target may arrive (ms; `[targets] max_age_ms`).
+    max_age_ms: f64,
 }
 
 /// An E-STOP from a client within this of its last one is a repeat (a held key, a flood).
@@ -168,6 +173,11 @@ fn authority_message(console: &Console, lease: Option<&str>) -> Message {
     Message::text(message.to_text().as_ref())
 }
 
+/// The server's time, for the client to answer with its own ([`super::clock`]).
+fn clock_message() -> Message {
+    Message::text(ServerMessage::Clock { server_ms: now_ms() }.to_text().as_ref())
+}
+
 fn error_message(message: &str) -> Message {
     Message::text(ServerMessage::Error { message }.to_text().as_ref())
 }
@@ -210,8 +220,10 @@ async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAd
         changes: RateLimit::new(MAX_CHANGES_PER_S, now),
         last_rate_error: None,
         last_estop: None,
+        clock: None,
+        max_age_ms: console.station().setup().params.targets.max_age_ms,
     };
-    if !send(&mut socket, authority_message(&console, None)).await {
+    if !send(&mut socket, authority_message(&console, None)).await || !send(&mut socket, clock_message()).await {
         return;
     }
     let mut pings = tokio::time::interval(PING_EVERY);
@@ -232,7 +244,7 @@ async fn connection(console: Arc<Console>, mut socket: WebSocket, peer: SocketAd
                     close(&mut socket, CLOSE_SILENT, "nothing heard for 30 s (not even a pong)").await;
                     break;
                 }
-                if !send(&mut socket, Message::Ping(Default::default())).await {
+                if !send(&mut socket, Message::Ping(Default::default())).await || !send(&mut socket, clock_message()).await {
                     break;
                 }
             }
@@ -335,11 +347,32 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
         };
     }
     match message {
-        ClientMessage::Target { p } => {
+        ClientMessage::Target { p, sent_ms } => {
+            if let Some(sent_ms) = sent_ms {
+                if !sent_ms.is_finite() {
+                    return Err("a target's sent_ms must be a finite time in ms since the Unix epoch".to_owned());
+                }
+                // Aged on the server's clock once the offset is known; before the client has
+                // answered a clock message its stamps cannot be judged.
+                let age_ms = client.clock.map(|clock| clock.age_ms(sent_ms, now_ms()));
+                if let Some(age_ms) = age_ms.filter(|age| *age > client.max_age_ms) {
+                    return if client.complain(now) {
+                        Err(format!(
+                            "a target arrived {age_ms:.0} ms after it was sent, later than [targets] max_age_ms = {:.0}: not applied (the network or the page is lagging; the arm stays on the last fresh one)",
+                            client.max_age_ms
+                        ))
+                    } else {
+                        Ok(None)
+                    };
+                }
+            }
             operate(console, client, now)?;
             console
                 .station()
                 .set_live_target(Point3::from(p), HEARTBEAT_TIMEOUT, now)?;
+        }
+        ClientMessage::Clock { server_ms, client_ms } => {
+            client.clock = ClockOffset::with_sample(client.clock, server_ms, client_ms, now_ms());
         }
         ClientMessage::Heartbeat {} => {
             operate(console, client, now)?;

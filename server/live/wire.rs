@@ -45,6 +45,9 @@ pub enum ServerMessage<'a> {
     },
     /// What was wrong with a message the client sent.
     Error { message: &'a str },
+    /// The server's clock (ms since the Unix epoch), sent on connecting and with every ping: the
+    /// client answers with it and its own time, so that its targets' stamps can be aged.
+    Clock { server_ms: f64 },
 }
 
 impl ServerMessage<'_> {

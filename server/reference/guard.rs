@@ -24,6 +24,10 @@ pub struct TargetParams {
     pub workspace_radius_m: f64,
     /// Lowest a live target may be above the table top (m).
     pub min_height_above_table_m: f64,
+    /// Oldest a stamped live target may be when it arrives (ms, on the server's clock once the
+    /// connection's offset is known): an older one (a stalled network, a page that was frozen)
+    /// would move the arm to where the hand was, not where it is, and is refused with why.
+    pub max_age_ms: f64,
 }
 
 impl Default for TargetParams {
@@ -33,6 +37,7 @@ impl Default for TargetParams {
             workspace_center: Point3::new(0.0, 0.0, 0.0892),
             workspace_radius_m: 0.85,
             min_height_above_table_m: 0.05,
+            max_age_ms: 150.0,
         }
     }
 }
@@ -52,7 +57,8 @@ impl TargetParams {
             "targets.min_height_above_table_m",
             self.min_height_above_table_m,
             0.0..=1.0,
-        )
+        )?;
+        positive("targets.max_age_ms", self.max_age_ms, 10_000.0)
     }
 
     /// `target` moved into the workspace: onto the reach sphere if beyond it, up to the lowest

@@ -469,3 +469,63 @@ async fn a_box_dragged_during_a_session_moves_in_it_without_a_restart() {
     let tick = next(&mut socket, "tick").await;
     assert_eq!(tick["lanes"][0]["box_centers"][0], wanted);
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_target_older_than_the_staleness_limit_is_refused_with_its_age() {
+    let addr = start_server().await;
+    let mut socket = websocket(addr).await;
+    // The page's clock runs 5 s ahead of the server's: it answers the clock message so.
+    let clock = next(&mut socket, "clock").await;
+    let server_ms = clock["server_ms"].as_f64().expect("the server's time");
+    let ahead = 5000.0;
+    let now_ms = || {
+        std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .expect("after 1970")
+            .as_secs_f64()
+            * 1e3
+    };
+    send(
+        &mut socket,
+        json!({ "type": "clock", "server_ms": server_ms, "client_ms": now_ms() + ahead }),
+    )
+    .await;
+    // A target stamped 400 ms ago on the page's clock: refused, with its age and the limit.
+    send(
+        &mut socket,
+        json!({ "type": "target", "p": [0.4, 0.1, 0.4], "sent_ms": now_ms() + ahead - 400.0 }),
+    )
+    .await;
+    let refused = next(&mut socket, "error").await;
+    let message = refused["message"].as_str().expect("a message");
+    assert!(
+        message.contains("max_age_ms = 150") && message.contains("ms after it was sent"),
+        "{message}"
+    );
+    let age: f64 = message
+        .split("arrived ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .expect("the age in the message");
+    assert!((380.0..=450.0).contains(&age), "{message}");
+    // A fresh one is applied: the reference goes towards it.
+    let before = next(&mut socket, "tick").await["p_d"].clone();
+    let started = Instant::now();
+    loop {
+        send(
+            &mut socket,
+            json!({ "type": "target", "p": [0.4, 0.1, 0.4], "sent_ms": now_ms() + ahead }),
+        )
+        .await;
+        let tick = next(&mut socket, "tick").await;
+        assert!(tick["lanes"].is_array());
+        if tick["p_d"] != before {
+            break;
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(2),
+            "a fresh target never moved the reference"
+        );
+    }
+}

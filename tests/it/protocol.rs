@@ -52,6 +52,7 @@ async fn the_pages_protocol_types_match_what_the_server_sends() {
     let addr = start_server().await;
     let mut socket = websocket(addr).await;
     same("AuthorityMessage", &next(&mut socket, "authority").await);
+    same("ClockEvent", &next(&mut socket, "clock").await);
     let tick = next(&mut socket, "tick").await;
     same("TickFrame", &tick);
     same("SessionStatus", &tick["session"]);
@@ -221,6 +222,7 @@ fn what_the_page_may_send_is_what_the_server_parses() {
         types,
         [
             "claim",
+            "clock",
             "estop",
             "heartbeat",
             "move_box",

@@ -497,6 +497,24 @@ try {
   const settled = await page.evaluate(() => window.consoleState.snapshot());
   close(settled.drawn.reference, settled.frame.p_d, "the live reference drawn after the step");
 
+  // The dead-man held, then the tab hidden (another tab chosen, the phone locked): it lets go,
+  // and the server sees no operator within the heartbeat's 0.5 s (and some slack).
+  const holdBox = await page.locator("#hold").boundingBox();
+  await page.mouse.move(holdBox.x + holdBox.width / 2, holdBox.y + holdBox.height / 2);
+  await page.mouse.down();
+  await page.waitForFunction(() => window.consoleState.snapshot().frame?.operator_active === true, null, { timeout: 2000 });
+  await page.evaluate(() => {
+    Object.defineProperty(document, "visibilityState", { value: "hidden", configurable: true });
+    document.dispatchEvent(new Event("visibilitychange"));
+  });
+  await page.waitForFunction(() => window.consoleState.snapshot().frame?.operator_active === false, null, { timeout: 1500 });
+  assert.ok(!(await page.locator("#hold").evaluate((b) => b.classList.contains("held"))), "a hidden tab lets the dead-man go");
+  await page.evaluate(() => {
+    delete document.visibilityState;
+    document.dispatchEvent(new Event("visibilitychange"));
+  });
+  await page.mouse.up();
+
   // Dragging the target's gizmo 30 cm in free space: an `mpc` lane (the operator's profile, the
   // live default) brings its drawn tool within 2 cm of it within 2 s, while the drag holds.
   const formLanes = [await page.inputValue("#lane-0"), await page.inputValue("#lane-1")];

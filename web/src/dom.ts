@@ -33,3 +33,9 @@ export function download(name: string, type: string, text: string) {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
+
+/// This page's clock in ms since the Unix epoch, at the resolution of `performance.now()`: what
+/// its messages are stamped with (the server learns the offset to its own clock).
+export function wallClockMs(): number {
+  return performance.timeOrigin + performance.now();
+}

@@ -6,7 +6,7 @@
 // to the others.
 
 import "./console.css";
-import { button, element } from "./dom";
+import { button, element, wallClockMs } from "./dom";
 import { HandPanel } from "./hand/panel";
 import { Messages } from "./messages";
 import { Plots } from "./plots";
@@ -560,6 +560,7 @@ class Console {
       else if (message.type === "authority") this.authority(message);
       else if (message.type === "scene") void this.sceneChanged(message);
       else if (message.type === "error") this.messages.show(`Server: ${message.message}`);
+      else if (message.type === "clock") this.send({ type: "clock", server_ms: message.server_ms, client_ms: wallClockMs() });
       else if (message.type === "estop") {
         this.showEstop(true);
         this.messages.show("E-STOP latched: every arm holds; start a new session to move again", "warning");

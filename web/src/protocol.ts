@@ -161,7 +161,14 @@ export interface SceneEvent {
   placed: string | null;
 }
 
-export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage | EstopAck | SceneEvent;
+/** The server's clock (ms since the Unix epoch), on connecting and every 10 s: answered with a
+ *  `ClockReply`, so that the server can age this page's stamped targets on its own clock. */
+export interface ClockEvent {
+  type: "clock";
+  server_ms: number;
+}
+
+export type ServerMessage = TickFrame | SessionEvent | ErrorEvent | AuthorityMessage | EstopAck | SceneEvent | ClockEvent;
 
 export interface TraceInfo {
   id: string;
@@ -252,6 +259,16 @@ export interface RecordingList {
 export interface TargetMessage {
   type: "target";
   p: Vec3;
+  /** When the input that made it happened, on this page's clock (ms since the Unix epoch): the
+   *  server refuses a target older than its staleness limit when it arrives. */
+  sent_ms?: number;
+}
+
+/** The answer to a `ClockEvent`: its time back, and this page's own. */
+export interface ClockReply {
+  type: "clock";
+  server_ms: number;
+  client_ms: number;
 }
 
 /** "The operator is here": a live session holds its arms 0.5 s after the last one. */
@@ -304,6 +321,7 @@ export interface MoveBoxMessage {
 
 export type ClientMessage =
   | TargetMessage
+  | ClockReply
   | HeartbeatMessage
   | EstopMessage
   | SessionPlayMessage

@@ -6,7 +6,7 @@
 // target, the space bar, a key, the gizmo being dragged, or the hand gripping), and the server
 // holds the arms 0.5 s after the last.
 
-import { button, element } from "./dom";
+import { button, element, wallClockMs } from "./dom";
 import type { HandPanel } from "./hand/panel";
 import type { Level } from "./messages";
 import type { ClientMessage, TickFrame, Vec3 } from "./protocol";
@@ -39,6 +39,8 @@ export class Teleop {
   /// The operator's target (world frame) and when this page last moved it.
   private target: Vec3 | null = null;
   private lastMove = 0;
+  /// The latest move, waiting for the next animation frame to be sent.
+  private pending: { p: Vec3; sent_ms: number } | null = null;
   private lastKey = 0;
   private deadmanButton = false;
   private deadmanKey = false;
@@ -124,7 +126,18 @@ export class Teleop {
     this.target = p;
     this.lastMove = performance.now();
     this.host.view().setTarget(p, false);
-    this.host.send({ type: "target", p });
+    // Sent at the next animation frame, the latest move only (a pointer reports faster than
+    // the display draws), stamped with when the input came.
+    const first = this.pending === null;
+    this.pending = { p, sent_ms: wallClockMs() };
+    if (first) requestAnimationFrame(() => this.flush());
+  }
+
+  /// Sends the latest move not sent yet.
+  private flush() {
+    const pending = this.pending;
+    this.pending = null;
+    if (pending) this.host.send({ type: "target", ...pending });
   }
 
   private moveBy(delta: Vec3) {
@@ -195,6 +208,14 @@ export class Teleop {
     window.addEventListener("blur", () => {
       this.deadmanKey = false;
       this.setHeld(false);
+    });
+    // A hidden tab (another tab chosen, the window minimised, a phone locked) lets the
+    // dead-man go: the release that ends a press may never come to it.
+    document.addEventListener("visibilitychange", () => {
+      if (document.visibilityState === "visible") return;
+      this.deadmanKey = false;
+      this.setHeld(false);
+      this.pending = null;
     });
     let last = performance.now();
     setInterval(() => {
