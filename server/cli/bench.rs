@@ -37,6 +37,8 @@ pub enum BenchCommand {
     Serve(super::bench_serve::ServeBenchArgs),
     /// The E-STOP with a stopped and a slow arm: time to its acknowledgement.
     Estop(super::bench_estop::EstopBenchArgs),
+    /// A live target's way to the arm, stage by stage: how long the operator waits.
+    Latency(super::bench_latency::LatencyBenchArgs),
     /// The safety shield: time per call at 500 Hz, collisions of `direct` with and without it.
     Shield(super::bench_shield::ShieldBenchArgs),
     /// The policy's out-of-distribution monitor: AUROC against set 1, ROC, time per call.
@@ -314,6 +316,7 @@ pub fn run(command: &BenchCommand) -> Result<()> {
         BenchCommand::Drl(args) => bench_drl(args),
         BenchCommand::Serve(args) => super::bench_serve::run(args),
         BenchCommand::Estop(args) => super::bench_estop::run(args),
+        BenchCommand::Latency(args) => super::bench_latency::run(args),
         BenchCommand::Shield(args) => super::bench_shield::run(args),
         BenchCommand::Ood(args) => super::bench_ood::run(args),
         BenchCommand::Ramp(args) => super::bench_ramp::run(args),

@@ -137,6 +137,8 @@ pub struct Episode<'a> {
     periods: usize,
     deadline: Option<f64>,
     overruns: usize,
+    /// When the last step's command was handed to the link (the live latency's last stage).
+    command_sent: Option<Instant>,
     /// The scene as a description for every time (the setup's, with the operator's moves).
     scene: Scene,
     /// The scene at the current tick's time ([`Scene::at`]).
@@ -170,6 +172,7 @@ impl<'a> Episode<'a> {
             periods: 0,
             deadline: None,
             overruns: 0,
+            command_sent: None,
             now: scene.at(0.0),
             over_period: scene.at(0.0),
             dragged: vec![None; scene.boxes.len()],
@@ -333,7 +336,10 @@ impl<'a> Episode<'a> {
             u = JointVector::zeros();
         }
 
-        let stepped = self.link.command(&u).and_then(|sent| Ok((sent, self.link.tick()?)));
+        let stepped = self.link.command(&u).and_then(|sent| {
+            self.command_sent = Some(Instant::now());
+            Ok((sent, self.link.tick()?))
+        });
         let (sent, next) = match stepped {
             Ok(ok) => ok,
             Err(source) => {
@@ -367,6 +373,11 @@ impl<'a> Episode<'a> {
             watch: self.controller.watch(),
             compute_us,
         })
+    }
+
+    /// When the last step's command was handed to the link; `None` before the first.
+    pub fn last_command_sent(&self) -> Option<Instant> {
+        self.command_sent
     }
 
     /// A tick without the controller: the arm is commanded to rest (decelerating within its

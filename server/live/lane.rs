@@ -47,6 +47,9 @@ pub struct LaneFrame {
     pub box_centers: Vec<Point3<f64>>,
     /// Set when the lane's link failed; the lane then stops.
     pub error: Option<String>,
+    /// Live: the stages of the latest operator target's way to the arm, from the first tick
+    /// that used it; `null` before one has (and in trace sessions).
+    pub latency: Option<Latency>,
     /// The lane is connected to its arm and `reached` is the arm's state (before the first
     /// tick: where it stands), so the session's reference can start from its tool.
     #[serde(skip)]
@@ -63,6 +66,24 @@ pub(super) struct TickOrder {
     pub hold: bool,
     /// When the metronome gave the order: one found older than two periods is stale.
     pub issued: Instant,
+    /// Live: when the server received the operator's target this tick's reference follows.
+    pub target_at: Option<Instant>,
+}
+
+/// How long a live target took to reach the arm, stage by stage (ms), for the first tick that
+/// used it (each tick uses the freshest target; one a newer target replaced before any tick
+/// read it is never used): from its arrival at the server to the tick that read it (a tick
+/// every τs, so up to one period), from that tick's order to the lane taking it, the
+/// controller, and handing the command to the link (on a real arm, the line written to its
+/// script port; on a simulated one, before the period's sub-steps, which the shield filters).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Latency {
+    pub target_to_tick_ms: f64,
+    pub tick_to_lane_ms: f64,
+    pub controller_ms: f64,
+    pub link_ms: f64,
+    /// From the target's arrival to the command on the link.
+    pub total_ms: f64,
 }
 
 pub(super) struct Lane {
@@ -96,6 +117,7 @@ pub(super) fn spawn_lane(
         shield_spheres: Vec::new(),
         box_centers: setup.scene.boxes.iter().map(|b| b.center).collect(),
         error: None,
+        latency: None,
         connected: false,
     }));
     let controller = controllers.build_real_time(kind);
@@ -157,7 +179,9 @@ fn run_lane(
     }
     let mut tally = Tally::running();
     let mut placed_seen = 0;
+    let mut target_seen = None;
     while let Ok(order) = inbox.recv() {
+        let taken = Instant::now();
         // Boxes the operator dragged since the last tick.
         let placed = {
             let operator = lock(&operator);
@@ -207,6 +231,20 @@ fn run_lane(
             })
         };
         let step = episode.step(order.p_d, reached);
+        // The first tick that used a new target: its way to the link, stage by stage.
+        let latency = match (order.target_at, episode.last_command_sent()) {
+            (Some(arrived), Some(sent)) if target_seen != Some(arrived) => {
+                target_seen = Some(arrived);
+                Some(latency(
+                    arrived,
+                    &order,
+                    taken,
+                    sent,
+                    step.as_ref().map_or(0.0, |r| r.compute_us),
+                ))
+            }
+            _ => None,
+        };
         match step {
             Ok(record) => {
                 tally.add(&record);
@@ -220,6 +258,9 @@ fn run_lane(
                 f.figures = tally.figures();
                 f.overruns = episode.overruns();
                 f.held = false;
+                if latency.is_some() {
+                    f.latency = latency;
+                }
                 f.box_centers.clear();
                 f.box_centers.extend(episode.scene_now().boxes.iter().map(|b| b.center));
             }
@@ -231,6 +272,20 @@ fn run_lane(
     }
     if let Err(e) = episode.stop() {
         tracing::error!("could not stop the arm of a lane: {e}");
+    }
+}
+
+/// The stages of a target that `arrived` at the server, read by the tick of `order`, taken by
+/// the lane at `taken`, computed on for `compute_us` and handed to the link at `sent`.
+fn latency(arrived: Instant, order: &TickOrder, taken: Instant, sent: Instant, compute_us: f64) -> Latency {
+    let ms = |later: Instant, earlier: Instant| later.saturating_duration_since(earlier).as_secs_f64() * 1e3;
+    let controller_ms = compute_us / 1e3;
+    Latency {
+        target_to_tick_ms: ms(order.issued, arrived),
+        tick_to_lane_ms: ms(taken, order.issued),
+        controller_ms,
+        link_ms: (ms(sent, taken) - controller_ms).max(0.0),
+        total_ms: ms(sent, arrived),
     }
 }
 

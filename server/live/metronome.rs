@@ -100,9 +100,9 @@ impl Metronome {
                 break;
             }
             let now = Instant::now();
-            let (operator_target, operator_active) = {
+            let (operator_target, operator_target_at, operator_active) = {
                 let operator = lock(&self.operator);
-                (operator.target, operator.active(now))
+                (operator.target, operator.target_at, operator.active(now))
             };
             // This tick's reference, and whether the arms are held.
             let waiting;
@@ -132,6 +132,7 @@ impl Metronome {
                             p_d_next: Some(p_d),
                             hold: true,
                             issued: now,
+                            target_at: None,
                         }
                     }
                     (None, Some((_, last))) => {
@@ -146,6 +147,7 @@ impl Metronome {
                             p_d_next: None,
                             hold: !operator_active || p.state != SessionState::Playing,
                             issued: now,
+                            target_at: operator_target_at,
                         }
                     }
                     (Some(trace), Some((t, last))) => {
@@ -179,6 +181,7 @@ impl Metronome {
                             p_d_next: Some(p_d_next),
                             hold: !playing,
                             issued: now,
+                            target_at: None,
                         };
                         p.advance(step, Some(trace.duration()));
                         order

@@ -90,6 +90,8 @@ fn one() -> f64 {
 #[derive(Debug, Clone)]
 pub struct Operator {
     pub target: Point3<f64>,
+    /// When the server received `target` (for the latency stamps of the ticks that use it).
+    pub target_at: Option<Instant>,
     /// The operator counts as present until then: the last heartbeat plus its source's timeout
     /// ([`HEARTBEAT_TIMEOUT`] for the console's clients, 0.1 s for a ROS 2 topic).
     pub alive_until: Option<Instant>,

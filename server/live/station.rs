@@ -123,6 +123,7 @@ impl Station {
         let station = Self {
             operator: Arc::new(Mutex::new(Operator {
                 target: setup.arm.tool_position(&home),
+                target_at: None,
                 alive_until: None,
                 placed: Default::default(),
             })),
@@ -376,6 +377,7 @@ impl Station {
         let target = crate::reference::checked_target(target)?;
         let mut operator = lock(&self.operator);
         operator.target = target;
+        operator.target_at = Some(now);
         operator.heartbeat(now, heartbeat);
         Ok(())
     }

@@ -529,3 +529,33 @@ async fn a_target_older_than_the_staleness_limit_is_refused_with_its_age() {
         );
     }
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_live_targets_way_to_the_arm_is_stamped_stage_by_stage() {
+    let addr = start_server().await;
+    let mut socket = websocket(addr).await;
+    let started = Instant::now();
+    let latency = loop {
+        send(&mut socket, json!({ "type": "target", "p": [0.45, 0.15, 0.45] })).await;
+        let tick = next(&mut socket, "tick").await;
+        let latency = tick["lanes"][0]["latency"].clone();
+        if !latency.is_null() {
+            break latency;
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(3),
+            "no latency stamps in 3 s: {tick}"
+        );
+    };
+    let stage = |name: &str| latency[name].as_f64().unwrap_or_else(|| panic!("{name} in {latency}"));
+    let period_ms = setup().period() * 1e3;
+    // Read at the next tick (within a period), taken by the lane at once, and handed to the link
+    // after the controller: the stages add up to the total.
+    assert!(
+        (0.0..=period_ms + 5.0).contains(&stage("target_to_tick_ms")),
+        "{latency}"
+    );
+    let sum = stage("target_to_tick_ms") + stage("tick_to_lane_ms") + stage("controller_ms") + stage("link_ms");
+    assert!((sum - stage("total_ms")).abs() < 0.05, "{latency}");
+    assert!(stage("total_ms") < 2.0 * period_ms, "{latency}");
+}

@@ -496,6 +496,10 @@ try {
   await page.waitForTimeout(1200);
   const settled = await page.evaluate(() => window.consoleState.snapshot());
   close(settled.drawn.reference, settled.frame.p_d, "the live reference drawn after the step");
+  // The key's target's way to the arm, stage by stage, on screen with finite numbers.
+  const way = await page.textContent('#readout [data-tool="0"]');
+  const stages = [...(way.match(/target→link ([\d.]+) ms \(tick ([\d.]+), lane ([\d.]+), controller ([\d.]+), link ([\d.]+)\)/) ?? [])].slice(1).map(Number);
+  assert.ok(stages.length === 5 && stages.every(Number.isFinite), `the latency strip reads: ${way}`);
 
   // The dead-man held, then the tab hidden (another tab chosen, the phone locked): it lets go,
   // and the server sees no operator within the heartbeat's 0.5 s (and some slack).

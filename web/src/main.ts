@@ -385,7 +385,18 @@ class Console {
         ),
       ),
     );
+    // The running session's file is listed once it has its header, when an arm first steps:
+    // looked for again a little later until then.
+    if (current && !list.recordings.some((r) => r.name === current) && this.recordingRetries < 20) {
+      this.recordingRetries += 1;
+      window.setTimeout(() => void this.refreshRecordings(), 500);
+    } else {
+      this.recordingRetries = 0;
+    }
   }
+
+  /// Lists asked for again while the running session's recording had no header yet.
+  private recordingRetries = 0;
 
   private async refreshTraces(select?: string) {
     const traces = await this.rest.traces();

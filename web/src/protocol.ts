@@ -62,6 +62,18 @@ export interface LaneFrame {
   /** A learned lane's out-of-distribution score and who commanded this tick; null on others. */
   watch: Watch | null;
   error: string | null;
+  /** Live: the stages of the latest operator target's way to the arm (ms), from the first tick
+   *  that used it; null before one has, and in trace sessions. */
+  latency: Latency | null;
+}
+
+/** A live target's way to the arm, stage by stage (ms). */
+export interface Latency {
+  target_to_tick_ms: number;
+  tick_to_lane_ms: number;
+  controller_ms: number;
+  link_ms: number;
+  total_ms: number;
 }
 
 /** What a learned controller (drl, drl-scene, hybrid) knows of its tick. */
