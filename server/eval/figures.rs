@@ -4,7 +4,9 @@
 //! reference in one panel per axis (the paper's Fig. 7; also 9, 11); the commanded joint speeds,
 //! one panel per controller, each on its own range (Figs. 6, 8, 10); and the learning curves
 //! (Fig. 4), which `train` draws with the same function. [`super::export`] makes PDF and PNG
-//! copies.
+//! copies. One file (≈ 680 lines) because every figure is a few calls on the same layout
+//! helpers (title and legend strip, time panels, colours): split by figure, each file would
+//! import them all and hold little else.
 
 use std::path::Path;
 

@@ -15,13 +15,13 @@ import type {
   ClientMessage,
   Controller,
   Model,
-  RecordingList,
   Scene,
   SceneEvent,
   ServerMessage,
   SessionStatus,
   TickFrame,
 } from "./protocol";
+import { RecordingsPanel } from "./recordings";
 import { Rest } from "./rest";
 import { SceneEditor } from "./scene_editor";
 import { Summary } from "./summary";
@@ -88,8 +88,8 @@ class Console {
   private readonly laneInputs: HTMLSelectElement[] = [];
   /// Per lane: the safety shield under it (on simulated arms; a real arm's is the console's).
   private readonly shieldInputs: HTMLInputElement[] = [];
-  private readonly recordings = element("ul", { id: "recordings" });
-  private readonly estopButton = this.button("E-STOP", "estop", () => this.estop());
+  private readonly recordings = new RecordingsPanel(this.rest, () => this.session?.recording ?? null);
+  private readonly estopButton = button("E-STOP", "estop", () => this.estop());
   /// Across the page under the header's first row while an E-STOP is latched, naming the reset:
   /// on screen wherever the page is scrolled, over none of the view.
   private readonly estopBanner = element(
@@ -97,11 +97,10 @@ class Console {
     { id: "estop-banner", role: "alert", hidden: "" },
     element("strong", {}, "E-STOP latched"),
     " — every arm is stopped and stays stopped. ",
-    this.button("Start session", "estop-reset", () => void this.startSession(this.liveRadio.checked)),
+    button("Start session", "estop-reset", () => void this.startSession(this.liveRadio.checked)),
     " starts a new one: that is the reset.",
   );
   private startButton: HTMLButtonElement | null = null;
-  private readonly recordingHint = element("p", { id: "recording-hint", class: "hint" });
 
   async start(root: HTMLElement) {
     const [model, scene, controllers, urdf] = await Promise.all([
@@ -127,7 +126,7 @@ class Console {
         menu,
         this.status,
         this.role,
-        this.button("Take control", "claim", () => this.claim(true)),
+        button("Take control", "claim", () => this.claim(true)),
         this.sessionLine,
         this.estopBanner,
       ),
@@ -217,10 +216,6 @@ class Console {
 
   private updateTeleop() {
     this.view?.setTeleop(this.live() && this.mayDrive());
-  }
-
-  private button(label: string, id: string, onClick: () => void): HTMLButtonElement {
-    return button(label, id, onClick);
   }
 
   /// The shield's default as the server states it (`/api/model`), in words under the lanes.
@@ -315,15 +310,15 @@ class Console {
       this.uploadMessage,
     );
 
-    const startButton = this.button("Start session", "start", () => void this.startSession(this.liveRadio.checked));
+    const startButton = button("Start session", "start", () => void this.startSession(this.liveRadio.checked));
     this.startButton = startButton;
     const playback = element(
       "fieldset",
       {},
       element("legend", {}, "Playback"),
-      this.button("Play", "play", () => void this.action("play")),
-      this.button("Pause", "pause", () => void this.action("pause")),
-      this.button("Stop", "stop", () => void this.action("stop")),
+      button("Play", "play", () => void this.action("play")),
+      button("Pause", "pause", () => void this.action("pause")),
+      button("Stop", "stop", () => void this.action("stop")),
     );
     for (const s of ["0.25", "0.5", "1", "2", "4"]) {
       const o = element("option", { value: s }, `${s}×`);
@@ -346,57 +341,9 @@ class Console {
     toggle("sphere cover", "show-spheres", (v) => this.view.showSphereCover(v));
     toggle("primitives (collision geometry)", "show-primitives", (v) => this.view.showPrimitiveGeometry(v));
 
-    const recordings = element(
-      "section",
-      { id: "recordings-panel" },
-      element("h2", {}, "Recordings ", this.button("refresh", "refresh-recordings", () => void this.refreshRecordings())),
-      this.recordingHint,
-      this.recordings,
-    );
-    return element("aside", {}, lanes, source, startButton, playback, teleop, this.hand.panel, this.sceneEditor.panel, view, recordings);
+    return element("aside", {}, lanes, source, startButton, playback, teleop, this.hand.panel, this.sceneEditor.panel, view, this.recordings.panel);
   }
 
-  /// The server's session recordings: a download link, and the command that opens the
-  /// downloaded file in the Rerun viewer (and the file on the server, for a local one).
-  private async refreshRecordings() {
-    let list: RecordingList;
-    try {
-      list = await this.rest.recordings();
-    } catch (e) {
-      this.recordingHint.textContent = `cannot list recordings: ${(e as Error).message}`;
-      return;
-    }
-    if (!list.enabled) {
-      this.recordingHint.textContent = list.message ?? "sessions are not recorded";
-      this.recordings.replaceChildren();
-      return;
-    }
-    this.recordingHint.textContent = `Every session is recorded on the server in ${list.dir}/. Download one and open it in ${list.viewer}:`;
-    const current = this.session?.recording;
-    this.recordings.replaceChildren(
-      ...list.recordings.slice(0, 10).map((r) =>
-        element(
-          "li",
-          { "data-name": r.name },
-          element("a", { href: r.url, download: r.name }, r.name),
-          ` ${(r.bytes / 1024).toFixed(0)} KiB${r.name === current ? " (this session, still recording)" : ""}`,
-          element("code", { class: "downloaded" }, `rerun ${r.name}`),
-          element("code", { class: "on-server", title: "on the server's machine" }, r.open_command),
-        ),
-      ),
-    );
-    // The running session's file is listed once it has its header, when an arm first steps:
-    // looked for again a little later until then.
-    if (current && !list.recordings.some((r) => r.name === current) && this.recordingRetries < 20) {
-      this.recordingRetries += 1;
-      window.setTimeout(() => void this.refreshRecordings(), 500);
-    } else {
-      this.recordingRetries = 0;
-    }
-  }
-
-  /// Lists asked for again while the running session's recording had no header yet.
-  private recordingRetries = 0;
 
   private async refreshTraces(select?: string) {
     const traces = await this.rest.traces();
@@ -546,7 +493,7 @@ class Console {
     this.plots.reset(lanes, status.lane_colours);
     this.seek.max = String(status.duration_s ?? 40);
     this.updateTeleop();
-    void this.refreshRecordings();
+    void this.recordings.refresh();
   }
 
   private connect() {
@@ -567,7 +514,7 @@ class Console {
     socket.onmessage = (event) => {
       const message = JSON.parse(event.data as string) as ServerMessage;
       if (message.type === "tick") this.tick(message);
-      else if (message.type === "session") void this.refreshRecordings();
+      else if (message.type === "session") void this.recordings.refresh();
       else if (message.type === "authority") this.authority(message);
       else if (message.type === "scene") void this.sceneChanged(message);
       else if (message.type === "error") this.messages.show(`Server: ${message.message}`);
