@@ -21,6 +21,7 @@ pub mod episode;
 pub mod eval;
 pub mod link;
 pub mod live;
+pub mod realtime;
 pub mod record;
 pub mod reference;
 pub mod robot;

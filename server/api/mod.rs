@@ -28,7 +28,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use axum::extract::DefaultBodyLimit;
 use axum::routing::{get, post};
 use axum::{Router, middleware};
-use listener::{Connections, ListenerLimits};
+use listener::Connections;
+pub use listener::ListenerLimits;
 use seats::Seats;
 use site::SiteCheck;
 

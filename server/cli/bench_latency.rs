@@ -29,6 +29,9 @@ pub struct LatencyBenchArgs {
     /// How long targets are sent (s).
     #[arg(long, default_value_t = 10.0)]
     seconds: f64,
+    /// The live loop's rate (default `[live] rate_hz`, 500 Hz; 20 is the paper's τs).
+    #[arg(long, value_name = "HZ")]
+    rate_hz: Option<f64>,
     #[command(flatten)]
     setup: SetupArgs,
     /// Print the results as one JSON object.
@@ -51,9 +54,12 @@ struct LatencyFigures {
 }
 
 pub fn run(args: &LatencyBenchArgs) -> Result<()> {
-    let setup = args.setup.load()?;
+    let mut setup = args.setup.load()?;
+    if let Some(rate) = args.rate_hz {
+        setup = setup.with_live_rate(rate).context("--rate-hz")?;
+    }
     let controllers = setup.controllers(&Default::default())?;
-    let period_ms = setup.period() * 1e3;
+    let period_ms = setup.live().period() * 1e3;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
         .build()

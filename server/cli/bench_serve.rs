@@ -1,10 +1,11 @@
 //! `shared-control bench serve`: the console under load. Starts the server in-process on a
 //! loopback port with a DRL-vs-MPC session, connects N websocket viewers and, by default, an
 //! operator who drives the live session by streaming targets (along a built-in trace) at 60 Hz,
-//! and measures (1) tick jitter: how far the interval between the metronome's frames strays
-//! from the control period, (2) tick-to-client latency: from the moment a frame is published to
-//! the moment each viewer has read it, (3) ticks missed by the lanes and frames lost, and
-//! (4) the process's memory.
+//! and measures (1) tick jitter: how far the interval between two of the metronome's ticks
+//! strays from the loop's period (`[live] rate_hz`), as the metronome measures it, (2)
+//! frame-to-client latency: from the moment a frame is published (at most 60 a second) to the
+//! moment each viewer has read it, (3) ticks missed by the lanes and frames lost, and (4) the
+//! process's memory.
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -35,6 +36,9 @@ pub struct ServeBenchArgs {
     /// Lanes of the played session, comma-separated.
     #[arg(long, default_value = "drl,mpc")]
     lanes: String,
+    /// The live loop's rate (default `[live] rate_hz`, 500 Hz).
+    #[arg(long, value_name = "HZ")]
+    rate_hz: Option<f64>,
     #[command(flatten)]
     setup: SetupArgs,
     /// Print the results as one JSON object.
@@ -47,7 +51,7 @@ struct ServeBench {
     viewers: usize,
     seconds: f64,
     period_ms: f64,
-    /// |interval between consecutive frames − period| at the server (ms).
+    /// |interval between consecutive ticks − period| at the server (ms).
     tick_jitter_ms: TimingStats,
     /// Frame published → read by a viewer (ms), over every frame of every viewer.
     latency_ms: TimingStats,
@@ -147,8 +151,12 @@ async fn viewer(url: String, started: Instant, until: Instant) -> Result<Seen> {
 }
 
 pub fn run(args: &ServeBenchArgs) -> Result<()> {
-    let setup = args.setup.load()?;
-    let period = setup.period();
+    let mut setup = args.setup.load()?;
+    if let Some(rate) = args.rate_hz {
+        setup = setup.with_live_rate(rate).context("--rate-hz")?;
+    }
+    let period = setup.live().period();
+    let stride = shared_control::live::viewer_stride(period);
     let controllers = setup.controllers(&Default::default())?;
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .enable_all()
@@ -157,7 +165,17 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
     let result = runtime.block_on(async {
         let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await?;
         let addr = listener.local_addr()?;
-        let console: Arc<Console> = Console::start(setup.clone(), controllers, embedded::URDF.to_owned())?;
+        // Every viewer comes from loopback, one address: its seats (a quarter of the websockets)
+        // must hold them all, and the operator.
+        let options = api::ConsoleOptions {
+            limits: api::ListenerLimits {
+                max_connections: 4 * (args.viewers + 2) + 16,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        let console: Arc<Console> =
+            Console::start_with(setup.clone(), controllers, embedded::URDF.to_owned(), options)?;
         let started = console.station().started();
         tokio::spawn(api::serve(console.clone(), listener, std::future::pending()));
         let lanes: Vec<_> = args
@@ -184,6 +202,19 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
         tokio::task::spawn_blocking(move || session_console.station().start_session(spec)).await??;
         let settle = Instant::now() + Duration::from_secs(1);
         let until = settle + Duration::from_secs_f64(args.seconds);
+        let jitter_console = console.clone();
+        let jitter = tokio::spawn(async move {
+            let take = |console: &Console| {
+                console
+                    .station()
+                    .with_session(0, |s| Ok(s.take_tick_jitter()))
+                    .unwrap_or_default()
+            };
+            tokio::time::sleep_until(settle.into()).await;
+            take(&jitter_console);
+            tokio::time::sleep_until(until.into()).await;
+            take(&jitter_console)
+        });
         let url = format!("ws://{addr}/ws");
         let handles: Vec<_> = (0..args.viewers)
             .map(|_| tokio::spawn(viewer(url.clone(), started, until)))
@@ -219,13 +250,17 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             .first()
             .map(|s| s.iter().filter(|(t, ..)| *t >= settle_s).copied().collect())
             .unwrap_or_default();
-        let times: Vec<f64> = first.iter().map(|(t, ..)| *t).collect();
-        let frames_lost = first.windows(2).map(|w| w[1].2.saturating_sub(w[0].2 + 1)).sum();
+        // A frame waits up to a stride for the lanes to finish their tick; a longer gap is frames
+        // the server did not send.
+        let frames_lost = first
+            .windows(2)
+            .map(|w| (w[1].2.saturating_sub(w[0].2) / stride).saturating_sub(1))
+            .sum();
         let missed_ticks = match (first.first(), first.last()) {
             (Some(a), Some(b)) => b.3.saturating_sub(a.3),
             _ => 0,
         };
-        let jitter: Vec<f64> = times.windows(2).map(|w| ((w[1] - w[0]) - period).abs() * 1e3).collect();
+        let jitter = jitter.await?;
         let min_frames = all
             .iter()
             .map(|s| s.iter().filter(|(t, ..)| *t >= settle_s).count())
@@ -236,10 +271,15 @@ pub fn run(args: &ServeBenchArgs) -> Result<()> {
             viewers: args.viewers,
             seconds: args.seconds,
             period_ms: period * 1e3,
-            tick_jitter_ms: TimingStats::from_samples(&jitter),
+            tick_jitter_ms: TimingStats {
+                mean: jitter.mean_us() / 1e3,
+                p50: jitter.quantile_us(0.5) / 1e3,
+                p99: jitter.quantile_us(0.99) / 1e3,
+                max: jitter.max_us() / 1e3,
+            },
             latency_ms: TimingStats::from_samples(&latency),
             frames_per_viewer_min: min_frames,
-            frames_expected: (args.seconds / period).floor() as usize,
+            frames_expected: (args.seconds / (period * stride as f64)).floor() as usize,
             frames_lost,
             missed_ticks,
             operator_hz: args.operator_hz,

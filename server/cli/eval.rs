@@ -85,6 +85,11 @@ pub struct EvalRunArgs {
     /// for all.
     #[arg(long, value_enum, default_value_t = SceneChoice::Setup)]
     pub scenes: SceneChoice,
+    /// Tick the loop this many times a second, as a console session does (`[live] rate_hz`):
+    /// the MPC plans again and the shield filters every tick, a policy acts every τs. Every
+    /// figure is still scored every τs. Default: every τs (20 Hz), the paper's loop.
+    #[arg(long, value_name = "HZ")]
+    pub rate_hz: Option<f64>,
     /// Print the aggregate as one JSON object on stdout.
     #[arg(long)]
     pub json: bool,
@@ -159,6 +164,10 @@ fn setup_description(args: &EvalRunArgs) -> Result<serde_json::Value> {
         description.as_object_mut(),
     ) {
         map.insert("profile".to_owned(), profile.name().into());
+    }
+    // Likewise the paper's loop at τs; a faster one is named, so shards of two rates never merge.
+    if let (Some(rate), Some(map)) = (args.rate_hz, description.as_object_mut()) {
+        map.insert("rate_hz".to_owned(), rate.into());
     }
     Ok(description)
 }
@@ -255,7 +264,10 @@ fn run_eval(args: &EvalRunArgs) -> Result<()> {
             add(Contender::shielded(c.controller));
         }
     }
-    let setup = args.setup.load()?;
+    let mut setup = args.setup.load()?;
+    if let Some(rate) = args.rate_hz {
+        setup = setup.with_live_rate(rate).context("--rate-hz")?.live();
+    }
     let plan = Plan {
         controllers: controllers_in_order,
         source,

@@ -30,6 +30,10 @@ pub struct ServeArgs {
     /// With `--robot`, sessions have one lane, which drives that arm.
     #[command(flatten)]
     pub robot: RobotArgs,
+    /// Ticks per second of every session's loop (default `[live] rate_hz`, 500 Hz; a CB3 arm
+    /// sends its state at 125). Figures are still scored, and recordings sampled, every τs.
+    #[arg(long, value_name = "HZ")]
+    pub rate_hz: Option<f64>,
     /// Mirror the arms, the reference and the scene to the meshcat server at this ZeroMQ URL
     /// (`meshcat-server` prints it; usually tcp://127.0.0.1:6000). A missing server is a warning.
     #[arg(long, value_name = "URL")]
@@ -59,7 +63,10 @@ pub struct ServeArgs {
 }
 
 pub fn run(args: &ServeArgs) -> Result<()> {
-    let setup = args.robot.for_the_arm(args.setup.load()?)?;
+    let mut setup = args.robot.for_the_arm(args.setup.load()?)?;
+    if let Some(rate) = args.rate_hz {
+        setup = setup.with_live_rate(rate).context("--rate-hz")?;
+    }
     // The console runs sessions in either profile: each `--policy` serves the profile it was
     // trained for, unless `--profile` names the one every session runs.
     let controllers = setup.controllers_in(&args.policies.dirs(), args.setup.profile)?;

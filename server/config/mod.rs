@@ -16,7 +16,7 @@ use crate::control::mpc::qp::ConstraintSelection;
 use crate::control::mpc::{MpcObstacle, OverBoxes};
 use crate::control::naf::PolicyError;
 use crate::control::{Controllers, DirectParams, MpcParams, Plant, RewardParams};
-use crate::link::{ArmSetup, CommandFilter, Halt, LinkError, LinkSpec, RobotLink, SimLink};
+use crate::link::{ArmSetup, COMMAND_LIFE_MIN_S, CommandFilter, Halt, LinkError, LinkSpec, RobotLink, SimLink};
 use crate::reference::guard::TargetParams;
 use crate::robot::{Arm, ArmError, CoverError, JointVector, SphereCover};
 use crate::scene::{Clearance, ObstacleModel, Scene, SceneError};
@@ -124,6 +124,35 @@ pub struct Params {
     /// What each profile changes of the above (`[profile.teleop]`; its defaults when absent).
     #[serde(default)]
     pub profile: ProfileParams,
+    /// How fast a console session's loop ticks (`[live]`; its defaults when absent).
+    #[serde(default)]
+    pub live: LiveParams,
+}
+
+/// The console's live loop (`[live]`): the rate its sessions tick at. Each tick reads the
+/// reference and commands every arm; rewards and figures are still scored every τs, a learned
+/// policy still acts every τs (the period it was trained at), and the MPC still predicts in
+/// steps of τs (38c) while it plans again every tick. Offline (`run`, `eval`, training) the
+/// loop ticks at τs, as in the paper.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LiveParams {
+    /// Ticks per second (Hz), at most: 500 is a UR e-Series' RTDE rate; on a real arm the loop
+    /// ticks no faster than its controller sends its state (a CB3: 125 Hz).
+    pub rate_hz: f64,
+}
+
+impl Default for LiveParams {
+    fn default() -> Self {
+        Self { rate_hz: 500.0 }
+    }
+}
+
+impl LiveParams {
+    /// From 1/τs (the paper's loop) to 500 Hz (the fastest a UR controller takes commands).
+    pub fn validate(&self, period: f64) -> Result<(), OutOfRange> {
+        within("live.rate_hz", self.rate_hz, (1.0 / period)..=(1.0 / MIN_PERIOD_S))
+    }
 }
 
 /// The profiles' parameters (`[profile.*]`): the paper's profile is the sections above as
@@ -290,6 +319,7 @@ impl Params {
         self.shield.validate()?;
         self.hybrid.validate()?;
         self.ood.validate()?;
+        self.live.validate(period)?;
         self.profile.validate()
     }
 }
@@ -336,6 +366,9 @@ pub struct Setup {
     pub params: Params,
     /// Whose cost the controllers optimise ([`Setup::with_profile`]; the paper's by default).
     pub profile: Profile,
+    /// The loop's tick (s) when it is faster than τs ([`Setup::ticking_at`], a live session's
+    /// `[live] rate_hz`); `None`: every τs.
+    tick_s: Option<f64>,
 }
 
 fn read(path: &Path) -> Result<String, ConfigError> {
@@ -427,7 +460,34 @@ impl Setup {
             clearance: Arc::new(clearance),
             params,
             profile: Profile::Paper,
+            tick_s: None,
         }
+    }
+
+    /// The same setup with its loop ticking `rate_hz` times a second (a live session's `[live]
+    /// rate_hz`), rewards still scored every τs ([`Setup::scoring_period`]). At 1/τs or below
+    /// it is the setup itself.
+    pub fn ticking_at(&self, rate_hz: f64) -> Self {
+        let tick = 1.0 / rate_hz;
+        Self {
+            tick_s: (tick.is_finite() && tick < self.scoring_period() - 1e-12).then_some(tick.max(MIN_PERIOD_S)),
+            ..self.clone()
+        }
+    }
+
+    /// The same setup with live sessions ticking `rate_hz` times a second instead of `[live]
+    /// rate_hz` (`serve --rate-hz`), checked as the file's value is.
+    pub fn with_live_rate(&self, rate_hz: f64) -> Result<Self, OutOfRange> {
+        let live = LiveParams { rate_hz };
+        live.validate(self.scoring_period())?;
+        let mut setup = self.clone();
+        setup.params.live = live;
+        Ok(setup)
+    }
+
+    /// The same setup ticking at its `[live] rate_hz`: what a console session runs.
+    pub fn live(&self) -> Self {
+        self.ticking_at(self.params.live.rate_hz)
     }
 
     /// The same setup with the controllers built for `profile`.
@@ -455,8 +515,16 @@ impl Setup {
         }
     }
 
-    /// The control period τs (s).
+    /// The period the loop ticks at (s): τs, or a live session's faster tick
+    /// ([`Setup::ticking_at`]). Each tick observes, commands and lets this much time pass.
     pub fn period(&self) -> f64 {
+        self.tick_s.unwrap_or(self.params.episode.time_step_s)
+    }
+
+    /// τs (s), Table 1: the grid the reward (26) and every figure are scored on, the period a
+    /// learned policy acts at (it was trained at it) and the MPC's model step (38c). The loop's
+    /// own period when it ticks at τs.
+    pub fn scoring_period(&self) -> f64 {
         self.params.episode.time_step_s
     }
 
@@ -466,15 +534,25 @@ impl Setup {
             (Profile::Teleop, MpcCover::Shield) => self.shield_cover.clone(),
             _ => self.cover.clone(),
         };
+        let mut mpc = self.params.mpc_in(self.profile);
+        if let Some(tick) = self.tick_s {
+            // Ticking faster than τs, the MPC keeps its model step and horizon (N·τ ahead) and
+            // plans again every tick, each QP within the same share of a live command's
+            // deadline (the tick, and no less than a command lives) as of τs.
+            let step = mpc.prediction_step(self.scoring_period());
+            mpc.solver_time_limit_s *= tick.max(COMMAND_LIFE_MIN_S) / self.scoring_period();
+            mpc.prediction_step_s = Some(step);
+        }
         Plant {
             arm: self.arm.clone(),
             cover,
             scene: self.scene.clone(),
             reward: self.params.reward,
-            mpc: self.params.mpc_in(self.profile),
+            mpc,
             direct: self.params.direct,
             hybrid: self.params.hybrid,
             period: self.period(),
+            policy_period: self.scoring_period(),
             profile: self.profile,
         }
     }

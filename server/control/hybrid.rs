@@ -202,6 +202,13 @@ impl Controller for Hybrid {
         u
     }
 
+    fn fresh(&self) -> bool {
+        match self.in_charge {
+            InCharge::Mpc => self.mpc.fresh(),
+            InCharge::Policy => self.policy.fresh(),
+        }
+    }
+
     fn watch(&self) -> Option<Watch> {
         self.watch
     }

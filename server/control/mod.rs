@@ -66,6 +66,13 @@ pub trait Controller: Send {
     /// The joint-speed reference u_t = q̇_d (rad/s) for observation x_t.
     fn act(&mut self, observation: &Observation<'_>) -> JointVector;
 
+    /// Whether the last [`Controller::act`] computed its command from that observation, rather
+    /// than holding an earlier one (a learned policy between its τs ticks in a faster loop):
+    /// the live latency is measured to the first fresh command.
+    fn fresh(&self) -> bool {
+        true
+    }
+
     /// Figures of this controller's own for the episode summary (the MPC's solver counters,
     /// the hybrid's hand-overs); none for the others.
     fn report(&self) -> ControllerReport {

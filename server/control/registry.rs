@@ -27,8 +27,11 @@ pub struct Plant {
     pub mpc: MpcParams,
     pub direct: DirectParams,
     pub hybrid: HybridParams,
-    /// τs (s).
+    /// The loop's period (s): τs, or a live session's faster tick.
     pub period: f64,
+    /// τs (s): the period the learned policies act at, as they were trained (between their
+    /// ticks a faster loop holds their command).
+    pub policy_period: f64,
     /// Whose cost the controllers optimise: `mpc` above is already the profile's; the learned
     /// controllers deploy the profile's policies.
     pub profile: Profile,
@@ -55,7 +58,10 @@ impl Plant {
     /// `policy` deployed on this plant: over the `direct` tracker when it is an operator's
     /// residual policy.
     fn naf(&self, policy: &Policy) -> NafController {
-        NafController::new(policy.clone(), self.arm.clone()).over(self.direct())
+        let tracker = DirectIk::new(self.arm.clone(), self.direct, self.policy_period);
+        NafController::new(policy.clone(), self.arm.clone())
+            .over(tracker)
+            .acting_every(self.policy_period)
     }
 }
 

@@ -30,6 +30,34 @@ pub use tally::{
     Summary, Tally, TimingStats,
 };
 
+/// The τs grid a loop that ticks faster than τs is scored on (and a live session recorded on):
+/// the reward (26) and every figure are the paper's when each sample is a state one τs after
+/// the last, whatever the loop's rate. At τs itself every tick is on the grid.
+#[derive(Debug, Clone, Copy)]
+pub struct ScoringGrid {
+    step: f64,
+    /// The grid point last scored (0: the start, which is no step's).
+    last: i64,
+}
+
+impl ScoringGrid {
+    /// The grid of `step` (τs, [`Setup::scoring_period`]).
+    pub fn every(step: f64) -> Self {
+        Self { step, last: 0 }
+    }
+
+    /// Whether a state at time `t` (s since the start) is on a grid point not yet scored: the
+    /// first tick that reaches each multiple of τs after the start.
+    pub fn reached(&mut self, t: f64) -> bool {
+        let point = (t / self.step + 1e-6).floor() as i64;
+        if point <= self.last {
+            return false;
+        }
+        self.last = point;
+        true
+    }
+}
+
 /// One step of an episode: the state reached at `t`, and what led there. What the console
 /// streams of a lane (distances without an obstacle, +∞, as `null`), what a recording logs, what
 /// the tally sums.
@@ -336,8 +364,11 @@ impl<'a> Episode<'a> {
             u = JointVector::zeros();
         }
 
+        let fresh = self.controller.fresh();
         let stepped = self.link.command(&u).and_then(|sent| {
-            self.command_sent = Some(Instant::now());
+            if fresh {
+                self.command_sent = Some(Instant::now());
+            }
             Ok((sent, self.link.tick()?))
         });
         let (sent, next) = match stepped {
@@ -375,7 +406,8 @@ impl<'a> Episode<'a> {
         })
     }
 
-    /// When the last step's command was handed to the link; `None` before the first.
+    /// When the last command the controller computed afresh (not one a policy held between its
+    /// τs ticks) was handed to the link; `None` before the first.
     pub fn last_command_sent(&self) -> Option<Instant> {
         self.command_sent
     }
@@ -480,15 +512,20 @@ fn run_paced(
     }
     let mut steps = Vec::with_capacity(targets.len() - 1);
     let mut tally = Tally::with_timings();
+    // A loop ticking faster than τs ([`Setup::ticking_at`], `eval --rate-hz`) is scored, and
+    // logged, on the τs grid; at τs every step is.
+    let mut grid = ScoringGrid::every(setup.scoring_period());
     for window in targets.windows(2) {
         let record = episode.step(window[0], || window[1])?;
-        on_step(&record);
-        tally.add(&record);
-        steps.push(record);
+        if grid.reached(record.t) {
+            on_step(&record);
+            tally.add(&record);
+            steps.push(record);
+        }
     }
     episode.stop()?;
 
-    let mut summary = tally.summary(episode.controller_name(), reference.name(), period);
+    let mut summary = tally.summary(episode.controller_name(), reference.name(), setup.scoring_period());
     summary.controller_report = episode.controller_report();
     summary.link_report = episode.link_report();
     Ok(EpisodeLog { steps, summary })

@@ -24,6 +24,12 @@ use crate::scene::Scene;
 use crate::sim::ServoParams;
 use rtde::{PacketFigures, RobotAddress, RtdeLink};
 
+/// The shortest a command lives (s): a tick's `speedj` line runs for two periods and at least
+/// this long before a real arm decelerates by itself, and a live lane counts an order or a
+/// command as stale only past it. At τs = 50 ms two periods are longer; at a 500 Hz tick it
+/// lets the loop lose a few ticks to the scheduler without braking the arm.
+pub const COMMAND_LIFE_MIN_S: f64 = 0.02;
+
 /// What a link drives: the arm (its limits bound every command), the servo model a simulated
 /// arm follows, the control period and where a simulated arm starts.
 #[derive(Clone)]
@@ -53,6 +59,24 @@ impl LinkSpec {
     /// simulator waits for the controller, so offline results never depend on the machine).
     pub fn is_real_time(&self) -> bool {
         !matches!(self, Self::Sim)
+    }
+
+    /// How often the arm can be commanded (Hz): a UR controller's state rate, asked over RTDE
+    /// (500 Hz on an e-Series, 125 on a CB3; 125, every UR's, when it does not answer);
+    /// `None` where the driver takes commands at any rate (the simulator, a ROS 2 graph).
+    pub fn command_rate_hz(&self) -> Option<f64> {
+        match self {
+            Self::Sim => None,
+            Self::Rtde(address) => Some(rtde::client::state_rate_hz(address).unwrap_or_else(|e| {
+                tracing::warn!(
+                    "cannot ask the controller at {} its state rate ({e}); assuming 125 Hz, every UR's",
+                    address.host
+                );
+                125.0
+            })),
+            #[cfg(feature = "ros2")]
+            Self::Ros2(_) => None,
+        }
     }
 
     /// Where the arm is, for messages: empty for the simulator.
@@ -117,6 +141,9 @@ pub enum LinkError {
     /// The arm cannot move: a protective or emergency stop, or no program running.
     #[error("the arm is stopped: {0}")]
     Fault(String),
+    /// The arm cannot be driven as asked (e.g. faster than its controller's rate).
+    #[error("{0}")]
+    Unsupported(String),
 }
 
 /// What a filter between the controller and the arm (the safety shield) did during one control

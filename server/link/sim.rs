@@ -43,10 +43,14 @@ impl SimLink {
     }
 
     /// The simulated arm of `setup` at rest at home; with a `filter`, sub-stepped at the rate a
-    /// real arm is commanded ([`SUBSTEPS`]).
+    /// real arm is commanded (every servo sub-step, 2 ms: [`SUBSTEPS`] per period of τs = 50 ms,
+    /// one per tick of a 500 Hz loop).
     pub fn for_setup(setup: &ArmSetup, filter: Option<Box<dyn CommandFilter>>) -> Self {
         match filter {
-            Some(filter) => Self::filtered(setup, filter, SUBSTEPS),
+            Some(filter) => {
+                let substeps = (setup.period / setup.servo.substep_s).round().max(1.0) as usize;
+                Self::filtered(setup, filter, substeps)
+            }
             None => Self::at_home(setup),
         }
     }

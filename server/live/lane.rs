@@ -14,8 +14,8 @@ use serde::Serialize;
 use super::{Operator, SessionContext};
 use crate::config::Setup;
 use crate::control::{ControllerKind, Controllers};
-use crate::episode::{Episode, RunningFigures, StepRecord, Tally};
-use crate::link::{Halt, HaltedLink, RobotLink};
+use crate::episode::{Episode, RunningFigures, ScoringGrid, StepRecord, Tally};
+use crate::link::{COMMAND_LIFE_MIN_S, Halt, HaltedLink, RobotLink};
 use crate::robot::JointVector;
 use crate::sync::lock;
 
@@ -54,6 +54,9 @@ pub struct LaneFrame {
     /// tick: where it stands), so the session's reference can start from its tool.
     #[serde(skip)]
     pub connected: bool,
+    /// The tick whose order the lane carried out last: viewers get the lanes at one tick.
+    #[serde(skip)]
+    pub tick: Option<u64>,
 }
 
 /// One tick's instruction to a lane.
@@ -68,14 +71,17 @@ pub(super) struct TickOrder {
     pub issued: Instant,
     /// Live: when the server received the operator's target this tick's reference follows.
     pub target_at: Option<Instant>,
+    /// The tick's number in the session.
+    pub k: u64,
 }
 
-/// How long a live target took to reach the arm, stage by stage (ms), for the first tick that
-/// used it (each tick uses the freshest target; one a newer target replaced before any tick
-/// read it is never used): from its arrival at the server to the tick that read it (a tick
-/// every τs, so up to one period), from that tick's order to the lane taking it, the
-/// controller, and handing the command to the link (on a real arm, the line written to its
-/// script port; on a simulated one, before the period's sub-steps, which the shield filters).
+/// How long a live target took to reach the arm, stage by stage (ms), for the first tick whose
+/// command was computed from it (each tick uses the freshest target; one a newer target
+/// replaced before any tick read it is never used): from its arrival at the server to that
+/// tick (the next one, up to one period at `[live] rate_hz`; a learned policy's next τs tick),
+/// from that tick's order to the lane taking it, the controller, and handing the command to the
+/// link (on a real arm, the line written to its script port; on a simulated one, before the
+/// tick's servo sub-step, which the shield filters).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Latency {
     pub target_to_tick_ms: f64,
@@ -85,6 +91,9 @@ pub struct Latency {
     /// From the target's arrival to the command on the link.
     pub total_ms: f64,
 }
+
+/// At most this many missed ticks are made up at once (a second at 500 Hz).
+const MAX_CATCH_UP_TICKS: usize = 500;
 
 pub(super) struct Lane {
     pub orders: SyncSender<TickOrder>,
@@ -97,12 +106,17 @@ pub(super) fn spawn_lane(
     index: usize,
     kind: ControllerKind,
     controllers: &Controllers,
+    setup: &Setup,
     context: &SessionContext,
     halt: &Halt,
     shielded: bool,
 ) -> std::io::Result<Lane> {
-    let (orders, inbox) = mpsc::sync_channel::<TickOrder>(1);
-    let setup = context.setup.clone();
+    // Orders queue for as long as a command lives: a lane that lost a few ticks to the scheduler
+    // takes each in turn (every lane of a session steps through the same orders), one further
+    // behind misses ticks. One at τs.
+    let queued = (COMMAND_LIFE_MIN_S / setup.period() - 1e-9).ceil().max(1.0) as usize;
+    let (orders, inbox) = mpsc::sync_channel::<TickOrder>(queued);
+    let setup = setup.clone();
     let home = setup.params.episode.home;
     let tool = setup.arm.tool_position(&home);
     let frame = Arc::new(Mutex::new(LaneFrame {
@@ -119,6 +133,7 @@ pub(super) fn spawn_lane(
         error: None,
         latency: None,
         connected: false,
+        tick: None,
     }));
     let controller = controllers.build_real_time(kind);
     let operator = context.operator.clone();
@@ -129,6 +144,7 @@ pub(super) fn spawn_lane(
     let thread = std::thread::Builder::new()
         .name(format!("lane-{index}-{kind}"))
         .spawn(move || {
+            crate::realtime::raise_current_thread();
             let spec = robot;
             // One lane at a time talks to a real arm: wait until the last session's has let go.
             let _seat = spec.is_real_time().then(|| lock(&seat));
@@ -138,7 +154,17 @@ pub(super) fn spawn_lane(
             match setup.open_link(&spec, shielded, Some(&halt)) {
                 Ok(link) => {
                     let link = HaltedLink::new(link, halt.clone());
-                    run_lane(setup, controller, Box::new(link), inbox, operator, published, halt)
+                    let paced = !spec.is_real_time();
+                    run_lane(
+                        setup,
+                        controller,
+                        Box::new(link),
+                        paced,
+                        inbox,
+                        operator,
+                        published,
+                        halt,
+                    )
                 }
                 Err(e) => {
                     lock(&published).error = Some(format!("cannot connect to the arm{}: {e}", spec.whereabouts()));
@@ -153,11 +179,16 @@ pub(super) fn spawn_lane(
     })
 }
 
-/// A lane's control thread: one episode, a step per order, until the orders stop.
+/// A lane's control thread: one episode, a step per order, until the orders stop. A simulated
+/// arm (`simulated`: its time passes only when the lane ticks it) is held through the ticks the
+/// lane missed once they add up to [`COMMAND_LIFE_MIN_S`], as a real arm's command lapses and the
+/// arm stops while nobody commands it, and its clock keeps up with the session's.
+#[allow(clippy::too_many_arguments)]
 fn run_lane(
     setup: crate::config::Setup,
     mut controller: Box<dyn crate::control::Controller>,
     mut link: Box<dyn RobotLink>,
+    simulated: bool,
     inbox: Receiver<TickOrder>,
     operator: Arc<Mutex<Operator>>,
     frame: Arc<Mutex<LaneFrame>>,
@@ -165,11 +196,14 @@ fn run_lane(
 ) {
     let period = setup.period();
     // An order is picked up within a period (the lane may be finishing the last tick); two mean
-    // it waited in the channel while the lane could not take it.
-    let stale_after = Duration::from_secs_f64(2.0 * period);
+    // it waited in the channel while the lane could not take it (at 500 Hz, 20 ms: a lane that
+    // lost a few ticks to the scheduler runs on).
+    let stale_after = Duration::from_secs_f64((2.0 * period).max(COMMAND_LIFE_MIN_S));
     let targets = setup.params.targets;
     let table_height = setup.scene.table.map(|t| t.height);
-    let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(period);
+    // A command later than its tick, and than a command lives, is stale: a stop goes instead.
+    let deadline = period.max(COMMAND_LIFE_MIN_S);
+    let mut episode = Episode::start(&setup, controller.as_mut(), link.as_mut()).with_deadline(deadline);
     {
         let mut f = lock(&frame);
         let tool = episode.tool_position();
@@ -178,10 +212,27 @@ fn run_lane(
         f.connected = true;
     }
     let mut tally = Tally::running();
+    // Scored every τs whatever the tick (the running figures are the paper's).
+    let mut grid = ScoringGrid::every(setup.scoring_period());
     let mut placed_seen = 0;
     let mut target_seen = None;
+    let mut last_order: Option<Instant> = None;
     while let Ok(order) = inbox.recv() {
         let taken = Instant::now();
+        if simulated && let Some(previous) = last_order.replace(order.issued) {
+            let gap = order.issued.saturating_duration_since(previous).as_secs_f64();
+            if gap > COMMAND_LIFE_MIN_S {
+                let missed = ((gap / period).round() as usize)
+                    .saturating_sub(1)
+                    .min(MAX_CATCH_UP_TICKS);
+                for _ in 0..missed {
+                    if let Err(e) = episode.hold() {
+                        lock(&frame).error = Some(e.to_string());
+                        break;
+                    }
+                }
+            }
+        }
         // Boxes the operator dragged since the last tick.
         let placed = {
             let operator = lock(&operator);
@@ -212,6 +263,7 @@ fn run_lane(
                         ..held
                     };
                     f.held = true;
+                    f.tick = Some(order.k);
                     f.box_centers.clear();
                     f.box_centers.extend(episode.scene_now().boxes.iter().map(|b| b.center));
                 }
@@ -231,9 +283,10 @@ fn run_lane(
             })
         };
         let step = episode.step(order.p_d, reached);
-        // The first tick that used a new target: its way to the link, stage by stage.
+        // The first tick whose command was computed from a new target (a learned policy's
+        // next τs tick; every other controller's next tick): its way to the link, stage by stage.
         let latency = match (order.target_at, episode.last_command_sent()) {
-            (Some(arrived), Some(sent)) if target_seen != Some(arrived) => {
+            (Some(arrived), Some(sent)) if target_seen != Some(arrived) && sent >= taken => {
                 target_seen = Some(arrived);
                 Some(latency(
                     arrived,
@@ -247,7 +300,9 @@ fn run_lane(
         };
         match step {
             Ok(record) => {
-                tally.add(&record);
+                if grid.reached(record.t) {
+                    tally.add(&record);
+                }
                 let spheres = record
                     .intervention
                     .map(|i| constraining_spheres(&setup, &record.q, i.constraining))
@@ -258,6 +313,7 @@ fn run_lane(
                 f.figures = tally.figures();
                 f.overruns = episode.overruns();
                 f.held = false;
+                f.tick = Some(order.k);
                 if latency.is_some() {
                     f.latency = latency;
                 }

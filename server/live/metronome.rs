@@ -1,8 +1,10 @@
-//! The metronome: the session's clock thread. Every control period it decides the tick's
-//! reference p_d (the trace's, or the operator's target, bounded by [`TargetParams`]), hands it
-//! to every lane, and one period later publishes what the lanes reached as one JSON frame on the
-//! broadcast channel, and to the recording. Nothing a client does can delay a tick: frames are
-//! fire-and-forget, and a lane that is still busy simply misses the tick.
+//! The metronome: the session's clock thread. Every tick (`[live] rate_hz`, 500 Hz by default)
+//! it decides the tick's reference p_d (the trace's, or the operator's target, bounded by
+//! [`TargetParams`]) and hands it to every lane; one tick later it publishes what the lanes
+//! reached: to viewers as one JSON frame on the broadcast channel at most
+//! [`super::MAX_VIEWER_RATE_HZ`] times a second (the latest state, never a backlog), and to the
+//! recording every τs (the grid the figures are scored on). Nothing a client does can delay a
+//! tick: frames are fire-and-forget, and a lane that is still busy simply misses the tick.
 
 use std::sync::mpsc::{self, TrySendError};
 use std::sync::{Arc, Mutex};
@@ -15,6 +17,7 @@ use super::lane::{Lane, LaneFrame, TickOrder};
 use super::playback::{Playback, SessionState};
 use super::wire::{ServerMessage, SessionEvent, TickFrame};
 use super::{Operator, StatusSeed};
+use crate::episode::ScoringGrid;
 use crate::link::Halt;
 use crate::record::LaneSample;
 use crate::record::events::{LaneMoment, SessionMoment};
@@ -22,6 +25,7 @@ use crate::record::sink::{SessionRecorder, SessionTick};
 use crate::reference::Trace;
 use crate::reference::guard::{TargetParams, step_towards};
 use crate::sync::lock;
+use crate::timing::MicrosHistogram;
 
 pub(super) struct Metronome {
     pub(super) lanes: Vec<Lane>,
@@ -38,6 +42,12 @@ pub(super) struct Metronome {
     pub(super) ticks: super::TickWatch,
     pub(super) started: Instant,
     pub(super) period: f64,
+    /// The τs grid the recording samples.
+    pub(super) scoring: ScoringGrid,
+    /// Viewers get every this many ticks.
+    pub(super) publish_every: u64,
+    /// |interval between consecutive ticks − the period| (µs), since it was last taken.
+    pub(super) jitter: Arc<Mutex<MicrosHistogram>>,
     pub(super) status: StatusSeed,
     pub(super) recorder: Option<SessionRecorder>,
     /// Controller steps of each lane at the last recorded tick: a lane is recorded when it stepped.
@@ -60,6 +70,14 @@ impl Metronome {
             }
         }
         start
+    }
+
+    /// Whether every lane that works (connected, not failed) has carried out the order of tick `k`.
+    fn lanes_at(&self, k: u64) -> bool {
+        self.lanes.iter().all(|lane| {
+            let frame = lock(&lane.frame);
+            !frame.connected || frame.error.is_some() || frame.tick.is_some_and(|t| t >= k)
+        })
     }
 
     /// The first lane's tool as it last reported it.
@@ -91,10 +109,27 @@ impl Metronome {
         (reference, samples)
     }
 
+    /// Tells viewers once that the trace has played to its end (again after a replay).
+    fn announce_finish(&self, status: &super::SessionStatus, announced: &mut bool) {
+        if status.state == SessionState::Finished && !*announced {
+            *announced = true;
+            let event = ServerMessage::Session {
+                event: SessionEvent::Finished,
+                session: status,
+            };
+            let _ = self.frames.send(event.to_text());
+        } else if status.state != SessionState::Finished {
+            *announced = false;
+        }
+    }
+
     pub(super) fn run(mut self) {
+        crate::realtime::raise_current_thread();
         let period = Duration::from_secs_f64(self.period);
         let mut deadline = Instant::now();
         let mut finished_announced = false;
+        let mut publish_due: Option<u64> = None;
+        let mut last_wake: Option<Instant> = None;
         for k in 0u64.. {
             if self.halt.retired() {
                 break;
@@ -132,6 +167,7 @@ impl Metronome {
                             p_d_next: Some(p_d),
                             hold: true,
                             issued: now,
+                            k,
                             target_at: None,
                         }
                     }
@@ -147,6 +183,7 @@ impl Metronome {
                             p_d_next: None,
                             hold: !operator_active || p.state != SessionState::Playing,
                             issued: now,
+                            k,
                             target_at: operator_target_at,
                         }
                     }
@@ -181,6 +218,7 @@ impl Metronome {
                             p_d_next: Some(p_d_next),
                             hold: !playing,
                             issued: now,
+                            k,
                             target_at: None,
                         };
                         p.advance(step, Some(trace.duration()));
@@ -208,7 +246,28 @@ impl Metronome {
                 // Far behind (the machine stalled): start counting periods from now.
                 deadline = now;
             }
+            let woke = Instant::now();
+            if let Some(last) = last_wake.replace(woke) {
+                let interval = woke.duration_since(last).as_secs_f64();
+                lock(&self.jitter).record((interval - self.period).abs() * 1e6);
+            }
 
+            let record = self.recorder.is_some() && self.scoring.reached((k + 1) as f64 * self.period);
+            // Viewers get a tick every `publish_every`, once every working lane has carried out
+            // its order (at 500 Hz a lane may still be computing when the tick is over): the
+            // lanes at one tick, so that two lanes that move alike are drawn alike. A lane later
+            // than that is shown as it stands.
+            if k % self.publish_every == 0 {
+                publish_due.get_or_insert(k);
+            }
+            let publish = publish_due.is_some_and(|due| k >= due + self.publish_every - 1 || self.lanes_at(k));
+            if publish {
+                publish_due = None;
+            }
+            if !(record || publish) {
+                self.announce_finish(&status, &mut finished_announced);
+                continue;
+            }
             let lanes: Vec<LaneFrame> = self
                 .lanes
                 .iter()
@@ -225,7 +284,7 @@ impl Metronome {
                 (true, Some(first)) => first.reached.p_e,
                 _ => order.p_d,
             };
-            if self.recorder.is_some() {
+            if record {
                 let (reference, samples) = self.stepped(p_d, &lanes);
                 let t = k as f64 * self.period;
                 // Every lane has the operator's drags from its next tick: the first lane's boxes
@@ -257,6 +316,10 @@ impl Metronome {
                     });
                 }
             }
+            if !publish {
+                self.announce_finish(&status, &mut finished_announced);
+                continue;
+            }
             let frame = ServerMessage::Tick(TickFrame {
                 t: self.started.elapsed().as_secs_f64(),
                 k,
@@ -278,16 +341,7 @@ impl Metronome {
                     lanes,
                 })));
             }
-            if status.state == SessionState::Finished && !finished_announced {
-                finished_announced = true;
-                let event = ServerMessage::Session {
-                    event: SessionEvent::Finished,
-                    session: &status,
-                };
-                let _ = self.frames.send(event.to_text());
-            } else if status.state != SessionState::Finished {
-                finished_announced = false;
-            }
+            self.announce_finish(&status, &mut finished_announced);
         }
         // The recording is finished off the control threads, and only after the last tick.
         drop(self.recorder.take());

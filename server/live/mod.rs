@@ -33,11 +33,13 @@ use tokio::sync::{broadcast, watch};
 
 use crate::config::{Profile, Setup};
 use crate::control::{ControllerKind, Controllers, Rgb, lane_colours};
+use crate::episode::ScoringGrid;
 use crate::link::{EstopEpoch, Halt, LinkSpec};
 use crate::record::sink::SessionRecorder;
 use crate::record::store::RecordingStore;
 use crate::reference::Trace;
 use crate::sync::lock;
+use crate::timing::MicrosHistogram;
 pub use lane::LaneFrame;
 use lane::{Lane, spawn_lane};
 use metronome::Metronome;
@@ -46,6 +48,16 @@ pub use playback::{CommandError, SessionCommand, SessionState};
 
 /// A live session holds its arms when the operator's last heartbeat is older than this.
 pub const HEARTBEAT_TIMEOUT: Duration = Duration::from_millis(500);
+
+/// Viewers get the latest tick at most this often (a 500 Hz loop publishes every 9th tick):
+/// a browser draws at its display's rate, and a frame it cannot draw is only a backlog.
+pub const MAX_VIEWER_RATE_HZ: f64 = 60.0;
+
+/// Every how many ticks viewers get one, for a loop ticking every `period` seconds: the most
+/// that stays within [`MAX_VIEWER_RATE_HZ`] (every 9th at 500 Hz, every one at 20 Hz).
+pub fn viewer_stride(period: f64) -> u64 {
+    (1.0 / (period * MAX_VIEWER_RATE_HZ) - 1e-9).ceil().max(1.0) as u64
+}
 
 /// Most lanes one session may have.
 pub const MAX_LANES: usize = 4;
@@ -265,6 +277,8 @@ pub struct Session {
     recorded: Receiver<()>,
     /// Every client has been told of the E-STOP that stopped this session.
     estop_told: std::sync::atomic::AtomicBool,
+    /// How regularly the metronome ticks (see [`Session::take_tick_jitter`]).
+    jitter: Arc<Mutex<MicrosHistogram>>,
 }
 
 /// A session request that cannot be honoured.
@@ -359,13 +373,13 @@ impl Session {
             approaching: trace.is_some(),
         }));
         let profile = Self::profile(&spec, context);
-        let controllers = context
-            .controllers
-            .with_plant(context.setup.with_profile(profile).plant());
+        // The session's loop ticks at `[live] rate_hz`; everything offline stays at τs.
+        let setup = context.setup.live();
+        let controllers = context.controllers.with_plant(setup.with_profile(profile).plant());
         let halt = Halt::new(context.estop.clone());
         let mut lanes: Vec<Lane> = Vec::with_capacity(spec.lanes.len());
         for (index, (&kind, &shielded)) in spec.lanes.iter().zip(&shielded).enumerate() {
-            match spawn_lane(index, kind, &controllers, context, &halt, shielded) {
+            match spawn_lane(index, kind, &controllers, &setup, context, &halt, shielded) {
                 Ok(lane) => lanes.push(lane),
                 Err(e) => {
                     // The lanes already running end with their closed order channels.
@@ -408,6 +422,7 @@ impl Session {
             lane_notices: Arc::new(Mutex::new(controllers.scene_notices(&spec.lanes, &context.setup.scene))),
         };
         let (recorded_tx, recorded) = mpsc::channel();
+        let jitter = Arc::new(Mutex::new(MicrosHistogram::default()));
         let lane_count = spec.lanes.len();
         let metronome = {
             let playback = playback.clone();
@@ -417,7 +432,10 @@ impl Session {
             let frames = context.frames.clone();
             let ticks = context.ticks.clone();
             let started = context.started;
-            let period = context.setup.period();
+            let period = setup.period();
+            let scoring = ScoringGrid::every(setup.scoring_period());
+            let publish_every = viewer_stride(period);
+            let ticking_jitter = jitter.clone();
             let targets = context.setup.params.targets;
             let table_height = context.setup.scene.table.map(|t| t.height);
             let status = seed.clone();
@@ -437,6 +455,9 @@ impl Session {
                         ticks,
                         started,
                         period,
+                        scoring,
+                        publish_every,
+                        jitter: ticking_jitter,
                         status,
                         recorder,
                         recorded_steps: vec![0; lane_count],
@@ -459,6 +480,7 @@ impl Session {
             metronome: Some(metronome),
             recorded,
             estop_told: Default::default(),
+            jitter,
         })
     }
 
@@ -472,6 +494,12 @@ impl Session {
 
     pub fn status(&self) -> SessionStatus {
         self.seed.status(&lock(&self.playback), &self.halt)
+    }
+
+    /// How far each interval between two ticks strayed from the period (µs) since the last
+    /// call (or the start), and a fresh count from now: `bench serve`'s tick jitter.
+    pub fn take_tick_jitter(&self) -> MicrosHistogram {
+        std::mem::take(&mut *lock(&self.jitter))
     }
 
     /// Whether an E-STOP now is the first to stop this session (every client is to be told),

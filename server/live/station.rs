@@ -118,7 +118,15 @@ impl Station {
     /// A station over `setup` and its `controllers`. Starts the default session at once: the DRL
     /// policy following the live operator, held at home until an operator's heartbeat arrives,
     /// so that frames stream from the first moment.
-    pub fn start(setup: Setup, controllers: Controllers, options: StationOptions) -> Result<Self, StationError> {
+    pub fn start(mut setup: Setup, controllers: Controllers, options: StationOptions) -> Result<Self, StationError> {
+        // `[live] rate_hz` is the fastest the loop ticks: on a real arm, no faster than its
+        // controller takes commands.
+        if let Some(arm_rate) = options.robot.command_rate_hz()
+            && arm_rate < setup.params.live.rate_hz
+        {
+            tracing::info!("the arm takes commands at {arm_rate} Hz: sessions tick at that rate");
+            setup.params.live.rate_hz = arm_rate.max(1.0 / setup.scoring_period());
+        }
         let home = setup.params.episode.home;
         let station = Self {
             operator: Arc::new(Mutex::new(Operator {

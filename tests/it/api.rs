@@ -215,11 +215,23 @@ async fn the_websocket_streams_ticks_at_the_control_rate_with_moving_arms() {
         }
     }
     let span = ticks[29].0 - ticks[0].0;
-    // 29 periods of 50 ms, received on a busy 2-core machine.
-    assert!((1.0..2.2).contains(&span.as_secs_f64()), "30 ticks over {span:?}");
+    // 29 frames, each `viewer_stride` ticks of the live loop on (at 500 Hz, 18 ms: 60 Hz at
+    // most), received on a busy 2-core machine.
+    let period = setup().live().period();
+    let stride = shared_control::live::viewer_stride(period);
+    let expected = 29.0 * stride as f64 * period;
+    assert!(
+        (0.8 * expected..1.8 * expected).contains(&span.as_secs_f64()),
+        "30 frames over {span:?}, not {expected} s"
+    );
     for pair in ticks.windows(2) {
         let (a, b) = (&pair[0].1, &pair[1].1);
-        assert!(b["k"].as_u64() > a["k"].as_u64());
+        // A frame waits up to a stride for every lane to have carried out its tick.
+        let gap = b["k"].as_u64().zip(a["k"].as_u64()).map(|(b, a)| b - a);
+        assert!(
+            gap.is_some_and(|g| (1..2 * stride).contains(&g)),
+            "frames {gap:?} ticks apart"
+        );
         assert!(b["t"].as_f64() > a["t"].as_f64());
         assert!(b["session"]["ref_t"].as_f64() > a["session"]["ref_t"].as_f64());
     }
@@ -558,4 +570,60 @@ async fn a_live_targets_way_to_the_arm_is_stamped_stage_by_stage() {
     let sum = stage("target_to_tick_ms") + stage("tick_to_lane_ms") + stage("controller_ms") + stage("link_ms");
     assert!((sum - stage("total_ms")).abs() < 0.05, "{latency}");
     assert!(stage("total_ms") < 2.0 * period_ms, "{latency}");
+}
+
+/// At the console's 500 Hz, a target is read by the next tick (2 ms) and reaches the link in
+/// that tick with `direct` and with the MPC (which plans again every tick), shield on: the
+/// median from the target's arrival to its command on the link is a few milliseconds, where at
+/// 20 Hz it would be half a period (25 ms). A learned lane waits for its next τs tick.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn at_500_hz_a_target_reaches_the_link_within_a_tick() {
+    let addr = start_server().await;
+    let spec = json!({ "lanes": ["direct", "mpc", "drl"], "source": { "kind": "live" } });
+    let (status, body) = send_json(addr, "POST", "/api/sessions", &spec).await;
+    assert_eq!(status, 201, "{body}");
+    let mut socket = websocket(addr).await;
+    let period_ms = setup().live().period() * 1e3;
+    assert_eq!(period_ms, 2.0);
+    let mut totals: Vec<Vec<f64>> = vec![Vec::new(); 3];
+    let mut reads: Vec<f64> = Vec::new();
+    let mut seen: Vec<Option<f64>> = vec![None; 3];
+    let started = Instant::now();
+    let mut k = 0.0_f64;
+    while started.elapsed() < Duration::from_secs(3) {
+        // A new target every frame: the hand sweeps 10 cm back and forth in free space.
+        k += 1.0;
+        let x = 0.45 + 0.05 * (k * 0.2).sin();
+        send(&mut socket, json!({ "type": "target", "p": [x, 0.15, 0.45] })).await;
+        let tick = next(&mut socket, "tick").await;
+        for (lane, frame) in tick["lanes"].as_array().expect("lanes").iter().enumerate().take(3) {
+            let latency = &frame["latency"];
+            let Some(total) = latency["total_ms"].as_f64() else {
+                continue;
+            };
+            // Each new stamp once.
+            if seen[lane] != Some(total) {
+                seen[lane] = Some(total);
+                totals[lane].push(total);
+                if lane < 2 {
+                    reads.push(latency["target_to_tick_ms"].as_f64().expect("stage"));
+                }
+            }
+        }
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    for (lane, name) in ["direct", "mpc"].iter().enumerate() {
+        assert!(totals[lane].len() > 20, "{name}: {} stamps", totals[lane].len());
+        let m = median(&mut totals[lane]);
+        // The bench (`bench latency`, alone on the machine) measures 1.7 and 2.9 ms.
+        assert!(m <= 4.0 * period_ms, "{name}: median {m} ms from target to link");
+    }
+    let read = median(&mut reads);
+    assert!(read <= period_ms + 1.0, "a target waited {read} ms (median) for a tick");
+    // The policy acts every τs: its stamps are up to a τs later.
+    let drl = median(&mut totals[2]);
+    assert!(drl <= 50.0 + 4.0 * period_ms, "drl: median {drl} ms");
 }

@@ -431,7 +431,9 @@ fn bench_serve_reports_jitter_and_latency_for_every_viewer() {
     let report: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
     assert_eq!(report["viewers"], 4);
     let expected = report["frames_expected"].as_u64().expect("expected");
-    assert_eq!(expected, 30);
+    // 1.5 s of frames every 9 ticks of 2 ms (60 a second at most).
+    assert_eq!(report["period_ms"], 2.0);
+    assert_eq!(expected, 83);
     // Every viewer saw (nearly) every tick of the measured window.
     assert!(
         report["frames_per_viewer_min"].as_u64().expect("frames") * 10 >= expected * 8,

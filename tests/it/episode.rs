@@ -218,3 +218,75 @@ fn running_figures_count_contacts_as_events_and_average_compute_times() {
     assert!(figures.compute_max_us >= figures.compute_mean_us);
     assert_eq!(figures.returns, log.summary.returns);
 }
+
+/// A loop ticking at 500 Hz (a console session's, `eval --rate-hz 500`) is scored on the τs
+/// grid: the same number of records as at 20 Hz, each a state one τs after the last, and every
+/// command within the limits a tick (2 ms) apart; the arm tracks at least as closely.
+#[test]
+fn a_loop_at_500_hz_is_scored_every_tau_s_and_tracks_as_closely() {
+    let paper = setup();
+    let fast = paper.ticking_at(500.0);
+    assert_eq!(fast.period(), 0.002);
+    assert_eq!(fast.scoring_period(), paper.period());
+    let trace = through_box_trace();
+    let slow_log = episode::run(&paper, &trace, &mut direct(&paper), &mut sim_link(&paper), &mut |_| ()).expect("runs");
+    let mut link = fast.simulated_link(false);
+    let fast_log = episode::run(&fast, &trace, &mut direct(&fast), &mut link, &mut |_| ()).expect("runs");
+    assert_eq!(fast_log.steps.len(), slow_log.steps.len(), "one record per τs");
+    for pair in fast_log.steps.windows(2) {
+        assert!(
+            (pair[1].t - pair[0].t - 0.05).abs() < 1e-9,
+            "{} → {}",
+            pair[0].t,
+            pair[1].t
+        );
+    }
+    assert_eq!(fast_log.summary.duration_s, slow_log.summary.duration_s);
+    let rmse = |log: &episode::EpisodeLog| log.summary.tracking_rmse_m.norm;
+    assert!(
+        rmse(&fast_log) <= rmse(&slow_log) + 1e-3,
+        "500 Hz tracks worse: {} against {} m",
+        rmse(&fast_log),
+        rmse(&slow_log)
+    );
+}
+
+/// A learned policy in a 500 Hz loop acts every τs, the period it was trained at: its command
+/// is held for the 24 ticks between, and only the tick that computed it counts as fresh (the
+/// live latency is measured to it).
+#[test]
+fn a_policy_in_a_500_hz_loop_acts_every_tau_s_and_holds_its_command_between() {
+    let s = setup().ticking_at(500.0);
+    let controllers = s.controllers(&Default::default()).expect("shipped policies");
+    let mut drl = controllers.build(shared_control::control::ControllerKind::Drl);
+    let tool = s.arm.tool_position(&s.params.episode.home);
+    let scene = s.scene.as_ref().clone();
+    drl.reset();
+    let mut fresh_ticks = Vec::new();
+    let mut commands = Vec::new();
+    for k in 0..100 {
+        let observation = Observation {
+            t: k as f64 * s.period(),
+            q: s.params.episode.home,
+            qd: JointVector::zeros(),
+            p_e: tool,
+            // A reference that moves every tick: a policy that acted every tick would change.
+            p_d: tool + nalgebra::Vector3::new(0.001 * k as f64, 0.0, 0.0),
+            scene: &scene,
+        };
+        commands.push(drl.act(&observation));
+        if drl.fresh() {
+            fresh_ticks.push(k);
+        }
+    }
+    assert_eq!(fresh_ticks, vec![0, 25, 50, 75]);
+    for (k, u) in commands.iter().enumerate() {
+        assert_eq!(
+            *u,
+            commands[k - k % 25],
+            "tick {k} holds the command of tick {}",
+            k - k % 25
+        );
+    }
+    assert_ne!(commands[0], commands[25], "the policy saw the reference move");
+}

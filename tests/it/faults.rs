@@ -24,10 +24,11 @@ enum Fault {
     Slow(Duration),
 }
 
-/// Moves the arm (a constant, gentle joint speed) for `good_steps`, then fails as told.
+/// Moves the arm (a constant, gentle joint speed) for its first `good_s` seconds, then fails
+/// as told.
 struct Faulty {
     fault: Fault,
-    good_steps: usize,
+    good_s: f64,
     steps: usize,
 }
 
@@ -40,10 +41,10 @@ impl Controller for Faulty {
         self.steps = 0;
     }
 
-    fn act(&mut self, _: &Observation<'_>) -> JointVector {
+    fn act(&mut self, observation: &Observation<'_>) -> JointVector {
         self.steps += 1;
         let moving = JointVector::from_element(0.3);
-        if self.steps <= self.good_steps {
+        if observation.t < self.good_s {
             return moving;
         }
         match self.fault {
@@ -66,7 +67,7 @@ async fn faulty_console(fault: Fault) -> std::net::SocketAddr {
         Arc::new(move |_| {
             Box::new(Faulty {
                 fault,
-                good_steps: 10,
+                good_s: 0.5,
                 steps: 0,
             })
         }),
@@ -104,17 +105,21 @@ fn max_abs(v: &Value) -> f64 {
     numbers(v).into_iter().map(f64::abs).fold(0.0, f64::max)
 }
 
-/// The healthy MPC lane stepped through the whole window, and the server answers.
+/// The healthy MPC lane stepped through the whole window (scored every τs), and the server
+/// answers.
 async fn others_go_on(addr: std::net::SocketAddr, frames: &[Value]) {
-    let first = frames.first().expect("frames")["lanes"][1]["steps"]
-        .as_u64()
-        .expect("steps");
-    let last = frames.last().expect("frames")["lanes"][1]["steps"]
-        .as_u64()
-        .expect("steps");
+    let at = |f: &Value| {
+        (
+            f["lanes"][1]["steps"].as_u64().expect("steps"),
+            f["lanes"][1]["t"].as_f64().expect("t"),
+        )
+    };
+    let (first, started) = at(frames.first().expect("frames"));
+    let (last, ended) = at(frames.last().expect("frames"));
+    let scored = ((ended - started) / setup().scoring_period()).floor() as u64;
     assert!(
-        last >= first + frames.len() as u64 - 3,
-        "the MPC lane went on: {first} → {last}"
+        last + 2 >= first + scored && ended - started > 1.0,
+        "the MPC lane went on: {first} → {last} steps over {started} → {ended} s"
     );
     assert!(frames.iter().all(|f| f["lanes"][1]["error"].is_null()));
     let (status, _) = http(addr, "GET", "/api/sessions", "text/plain", b"").await;
@@ -147,16 +152,28 @@ async fn a_nan_command_becomes_a_stop_within_the_limits() {
     let s = setup();
     let addr = faulty_console(Fault::NotANumber).await;
     let frames = ticks(addr, 2.0).await;
+    // The last frame at the good steps' full speed.
     let moving = frames
         .iter()
-        .position(|f| max_abs(&f["lanes"][0]["qd"]) > 0.2)
+        .rposition(|f| max_abs(&f["lanes"][0]["qd"]) > 0.3 - 1e-9)
         .expect("the arm moved first");
-    // After the good steps the command falls to zero, one acceleration step per tick at most.
-    let step = s.arm.limits().acceleration.max() * s.period();
-    let speeds: Vec<f64> = frames[moving..].iter().map(|f| max_abs(&f["lanes"][0]["qd"])).collect();
-    let rest = speeds.iter().position(|v| *v == 0.0).expect("the arm comes to rest");
+    // After the good steps the command falls to zero, within the acceleration limit between
+    // the frames (a tick's step per tick).
+    let acceleration = s.arm.limits().acceleration.max();
+    let speeds: Vec<(f64, f64)> = frames[moving..]
+        .iter()
+        .map(|f| (f["lanes"][0]["t"].as_f64().expect("t"), max_abs(&f["lanes"][0]["qd"])))
+        .collect();
+    let rest = speeds
+        .iter()
+        .position(|(_, v)| *v == 0.0)
+        .expect("the arm comes to rest");
     for w in speeds[..=rest].windows(2) {
-        assert!(w[1] <= w[0] + 1e-12 && w[0] - w[1] <= step + 1e-9, "{speeds:?}");
+        let ((t0, v0), (t1, v1)) = (w[0], w[1]);
+        assert!(
+            v1 <= v0 + 1e-12 && v0 - v1 <= acceleration * (t1 - t0) + 1e-9,
+            "{speeds:?}"
+        );
     }
     assert!(
         frames.iter().all(|f| f["lanes"][0]["error"].is_null()),

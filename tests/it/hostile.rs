@@ -123,9 +123,10 @@ async fn oversized_messages_and_stalled_clients_leave_the_ticks_alone() {
         last = next(&mut viewer, "tick").await["k"].as_u64().expect("k");
     }
     let ticks = last - first;
+    let expected = 3.0 / crate::common::setup().live().period();
     assert!(
-        (55..=62).contains(&ticks),
-        "{ticks} ticks in 3 s with a stalled client connected"
+        (0.92 * expected..=1.04 * expected).contains(&(ticks as f64)),
+        "{ticks} ticks in 3 s with a stalled client connected, not {expected}"
     );
     drop(stalled);
 }
@@ -417,12 +418,14 @@ async fn an_estop_flood_costs_a_quiet_viewer_no_tick_and_the_ack_stays_fast() {
     let counting = {
         let probing = probing.clone();
         tokio::spawn(async move {
+            let stride = shared_control::live::viewer_stride(crate::common::setup().live().period());
             let first = next(&mut quiet, "tick").await["k"].as_u64().expect("k");
             let mut last = first;
             let mut gaps = 0;
             while probing.load(std::sync::atomic::Ordering::Relaxed) {
                 let k = next(&mut quiet, "tick").await["k"].as_u64().expect("k");
-                gaps += usize::from(k != last + 1);
+                // A frame may wait up to a stride for the lanes; one more is a frame lost.
+                gaps += usize::from(k >= last + 2 * stride);
                 last = k;
             }
             (last - first, gaps)

@@ -256,14 +256,29 @@ async fn live_targets_are_slew_limited_and_kept_above_the_table() {
     // A step of a metre and a point under the table top, in one message.
     let target = [home[0], home[1] - 1.0, -0.3];
     let mut last = home.clone();
-    let mut biggest: f64 = 0.0;
+    let mut last_k = None;
     let mut lowest = f64::INFINITY;
-    for _ in 0..40 {
+    let s = crate::common::setup().live();
+    let per_tick = s.params.targets.max_step(s.period());
+    let mut frames = 0;
+    while frames < 40 || last[2] > 0.05 + 1e-6 {
+        assert!(frames < 4000, "the reference never reached the floor: {last:?}");
+        frames += 1;
         send(&mut operator, json!({ "type": "target", "p": target })).await;
         let tick = next(&mut operator, "tick").await;
+        let k = tick["k"].as_u64().expect("k");
         let p: Vec<f64> = serde_json::from_value(tick["p_d"].clone()).expect("p_d");
         let moved = p.iter().zip(&last).map(|(a, b)| (a - b).powi(2)).sum::<f64>().sqrt();
-        biggest = biggest.max(moved);
+        // At 1 m/s, at most one tick's step per tick between the frames.
+        if let Some(before) = last_k {
+            let bound = (k - before) as f64 * per_tick;
+            assert!(
+                moved <= bound + 1e-9,
+                "the reference moved {moved} m in {} ticks",
+                k - before
+            );
+        }
+        last_k = Some(k);
         lowest = lowest.min(p[2]);
         for lane in tick["lanes"].as_array().expect("lanes") {
             if let Some(scored) = lane["p_d"].as_array() {
@@ -273,8 +288,6 @@ async fn live_targets_are_slew_limited_and_kept_above_the_table() {
         }
         last = p;
     }
-    // One tick's step at 1 m/s is 5 cm (two frames may fall in one tick's wait).
-    assert!(biggest <= 0.1 + 1e-9, "the reference jumped {biggest} m between frames");
     assert!(lowest >= 0.05 - 1e-9, "the reference went down to z = {lowest}");
     assert!(
         (last[2] - 0.05).abs() < 1e-6,

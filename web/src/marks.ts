@@ -3,8 +3,10 @@
 
 import * as THREE from "three";
 
-/// Positions kept in a trail.
-const TRAIL_POINTS = 200;
+/// A trail keeps this many points, each at least MIN_TRAIL_STEP_M from the last: its length
+/// in space, not in frames (which come at up to 60 Hz).
+const TRAIL_POINTS = 400;
+const MIN_TRAIL_STEP_M = 0.002;
 
 /// Height of a lane's name tag over its tool, and how much higher each later lane's stands, so
 /// that the tags of arms in one place stack instead of covering each other (m).
@@ -60,6 +62,8 @@ export class Trail {
   }
 
   push(p: THREE.Vector3) {
+    const last = this.points[this.points.length - 1];
+    if (last && last.distanceTo(p) < MIN_TRAIL_STEP_M) return;
     this.points.push(p.clone());
     if (this.points.length > TRAIL_POINTS) this.points.shift();
     this.draw();

@@ -22,7 +22,8 @@ export function axisLabel(v: number): string {
   return `${sign}${+a.toPrecision(3)}`;
 }
 
-const WINDOW = 400; // ticks: 20 s at 50 ms
+/// The plots show the last this many seconds of the session (frames come at up to 60 Hz).
+const WINDOW_S = 20;
 /// A jump in session time longer than this between plotted ticks is a stretch not plotted (s).
 const RESUME_GAP_S = 0.2;
 
@@ -201,7 +202,8 @@ export class Plots {
     for (const c of this.charts) {
       c.columns[0].push(t);
       c.pick(frame).forEach((v, i) => c.columns[i + 1].push(v !== null && Number.isFinite(v) ? v : null));
-      if (c.columns[0].length > WINDOW) for (const col of c.columns) col.shift();
+      const times = c.columns[0];
+      while (times.length > 0 && (times[0] ?? t) < t - WINDOW_S) for (const col of c.columns) col.shift();
     }
     this.points += 1;
     this.dirty = true;

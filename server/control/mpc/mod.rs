@@ -116,11 +116,43 @@ pub struct MpcParams {
     pub solver_max_iterations: u32,
     /// Feasibility and duality-gap tolerance of each QP.
     pub solver_tolerance: f64,
+    /// In a loop that ticks faster than the model's step τ (a console's 500 Hz): when the MPC
+    /// may follow its last plan by time instead of solving again ([`Replan`]); absent: it
+    /// solves every tick. At τs itself it always solves.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub replan: Option<Replan>,
     /// Wall-clock budget of each QP (s) in real time ([`Mpc::with_time_budget`]): a solve that
     /// overruns it is abandoned and the tick falls back to the last plan, so a slow solve can
     /// never hold the command past its tick. Offline runs have no budget.
     #[serde(default = "default_solver_time_limit")]
     pub solver_time_limit_s: f64,
+}
+
+/// When an MPC ticking faster than its model step plans again (`[mpc.replan]`): at the latest
+/// `max_age_s` after its last plan (the measured state fed back at that rate at least), and at
+/// once when the reference or a box leaves where that plan predicted it by more than
+/// `tolerance_m` (a new target, a dragged box). In between it follows the plan by time, each
+/// command within one acceleration step of the last: the same plan a solve would mostly
+/// return, at a fraction of 500 solves a second.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Replan {
+    pub tolerance_m: f64,
+    /// The reference's speed from one tick to the next changed by more than this (m/s) since
+    /// the plan: a new target turned it (solving at that tick, not a few ticks on, when its
+    /// path has left the prediction by `tolerance_m`).
+    pub turn_m_s: f64,
+    pub max_age_s: f64,
+}
+
+/// Where the reference and the boxes were, and were going, when the last plan was made.
+#[derive(Debug, Clone, Default)]
+struct PlanOrigin {
+    p_d: Point3<f64>,
+    velocity: nalgebra::Vector3<f64>,
+    /// The reference's velocity from the tick before to the plan's.
+    stepping: nalgebra::Vector3<f64>,
+    boxes: Vec<(Point3<f64>, nalgebra::Vector3<f64>)>,
 }
 
 /// Longest model step τ accepted (s).
@@ -164,6 +196,11 @@ impl MpcParams {
         }
         if let Some(step) = self.prediction_step_s {
             within("mpc.prediction_step_s", step, period..=MAX_PREDICTION_STEP_S)?;
+        }
+        if let Some(replan) = &self.replan {
+            positive("mpc.replan.tolerance_m", replan.tolerance_m, 0.1)?;
+            positive("mpc.replan.turn_m_s", replan.turn_m_s, 10.0)?;
+            positive("mpc.replan.max_age_s", replan.max_age_s, MAX_PREDICTION_STEP_S)?;
         }
         count("mpc.velocity_window", self.velocity_window, 2..=1000)?;
         count(
@@ -296,6 +333,12 @@ pub struct Mpc {
     pose: ArmPose,
     counters: Counters,
     time: TimeSplit,
+    /// What the last plan was made for; `None` when there is none to follow ([`Replan`]).
+    origin: Option<PlanOrigin>,
+    /// The last command was solved for, not followed from the plan.
+    fresh: bool,
+    /// The reference at the tick before (for its velocity tick to tick).
+    last_reference: Option<Point3<f64>>,
 }
 
 impl Mpc {
@@ -354,6 +397,9 @@ impl Mpc {
             cover,
             counters: Counters::default(),
             time: TimeSplit::default(),
+            origin: None,
+            fresh: false,
+            last_reference: None,
         }
     }
 
@@ -404,6 +450,42 @@ impl Mpc {
         self.plan.clear();
         self.plan.extend(std::iter::repeat_n(*applied, self.params.horizon));
         self.plan_ticks = 0;
+        self.origin = None;
+    }
+
+    /// Whether this tick may follow the last plan ([`Replan`]): ticking faster than τ, a plan
+    /// younger than `max_age_s` with a step left, and the reference and every box where it
+    /// predicted them.
+    fn may_follow_plan(&self, obs: &Observation<'_>, stepping: &nalgebra::Vector3<f64>) -> bool {
+        let (Some(rule), Some(origin)) = (&self.params.replan, &self.origin) else {
+            return false;
+        };
+        let age = self.plan_ticks as f64 * self.period;
+        if self.period >= self.step - 1e-12
+            || age > rule.max_age_s + 1e-9
+            || self.plan_index(self.plan_ticks) >= self.plan.len()
+            || obs.scene.boxes.len() != origin.boxes.len()
+        {
+            return false;
+        }
+        let ahead = self.params.extrapolate_s.map_or(age, |limit| age.min(limit));
+        let reference = origin.p_d + origin.velocity * ahead;
+        (obs.p_d - reference).norm() <= rule.tolerance_m
+            && (stepping - origin.stepping).norm() <= rule.turn_m_s
+            && obs
+                .scene
+                .boxes
+                .iter()
+                .zip(&origin.boxes)
+                .all(|(b, (center, velocity))| (b.center - (center + velocity * age)).norm() <= rule.tolerance_m)
+    }
+
+    /// The last plan's step under way now, within one acceleration step of `u_prev`: what the
+    /// arm is sent between plans, and after a failed solve.
+    fn plan_now(&self, u_prev: &JointVector) -> Option<JointVector> {
+        let next = self.plan.get(self.plan_index(self.plan_ticks)).copied()?;
+        let step = self.arm.limits().acceleration * self.period;
+        Some(next.zip_zip_map(u_prev, &step, |u, previous, s| u.clamp(previous - s, previous + s)))
     }
 
     /// The rest of the current plan after the command just sent, at steps of τ.
@@ -511,6 +593,9 @@ impl Controller for Mpc {
         self.plan_ticks = 0;
         self.time = TimeSplit::default();
         self.u_prev = None;
+        self.origin = None;
+        self.fresh = false;
+        self.last_reference = None;
         self.counters = Counters {
             setups_before: self.qp.setups(),
             ..Counters::default()
@@ -521,6 +606,19 @@ impl Controller for Mpc {
         self.counters.ticks += 1;
         self.plan_ticks += 1;
         self.predictor.observe(obs.p_d);
+        let stepping = self
+            .last_reference
+            .replace(obs.p_d)
+            .map_or_else(nalgebra::Vector3::zeros, |last| (obs.p_d - last) / self.period);
+        if let Some(u_prev) = self.u_prev
+            && self.may_follow_plan(obs, &stepping)
+            && let Some(command) = self.plan_now(&u_prev)
+        {
+            self.fresh = false;
+            self.u_prev = Some(command);
+            return command;
+        }
+        self.fresh = true;
         let velocity = self.predictor.velocity();
         for (k, target) in self.targets.iter_mut().enumerate() {
             let ahead = (k + 1) as f64 * self.step;
@@ -540,26 +638,38 @@ impl Controller for Mpc {
                 self.counters.relaxed += usize::from(relaxed);
                 self.warm_start = std::mem::replace(&mut self.plan, plan);
                 self.plan_ticks = 0;
+                if self.params.replan.is_some() {
+                    let mut origin = self.origin.take().unwrap_or_default();
+                    origin.p_d = obs.p_d;
+                    origin.velocity = velocity;
+                    origin.stepping = stepping;
+                    origin.boxes.clear();
+                    origin
+                        .boxes
+                        .extend(obs.scene.boxes.iter().map(|b| (b.center, b.velocity)));
+                    self.origin = Some(origin);
+                }
                 self.plan.first().copied().unwrap_or_else(JointVector::zeros)
             }
             None => {
                 // Follow the rest of the last plan, without a jump: only its first step was
                 // bounded in acceleration against the command before it.
                 self.counters.fallback += 1;
-                let next = self
-                    .plan
-                    .get(self.plan_index(self.plan_ticks))
-                    .copied()
-                    .unwrap_or_else(|| {
-                        self.counters.stopped += 1;
-                        JointVector::zeros()
-                    });
-                let step = self.arm.limits().acceleration * self.period;
-                next.zip_zip_map(&u_prev, &step, |u, previous, s| u.clamp(previous - s, previous + s))
+                self.origin = None;
+                self.plan_now(&u_prev).unwrap_or_else(|| {
+                    self.counters.stopped += 1;
+                    let step = self.arm.limits().acceleration * self.period;
+                    JointVector::zeros()
+                        .zip_zip_map(&u_prev, &step, |u, previous, s| u.clamp(previous - s, previous + s))
+                })
             }
         };
         self.u_prev = Some(command);
         command
+    }
+
+    fn fresh(&self) -> bool {
+        self.fresh
     }
 
     fn report(&self) -> ControllerReport {

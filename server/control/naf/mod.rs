@@ -36,6 +36,13 @@ pub struct NafController {
     action: Vec<f32>,
     /// The out-of-distribution score of the last tick.
     score: Option<f64>,
+    /// The period it acts at (s), as it was trained (τs); `None`: at every call.
+    acts_every: Option<f64>,
+    /// The grid index (observation time over `acts_every`) it last acted at, and what it
+    /// commanded then: held until the next grid point.
+    last: Option<(i64, JointVector)>,
+    /// The last call computed its command (rather than holding one).
+    fresh: bool,
 }
 
 impl NafController {
@@ -55,6 +62,9 @@ impl NafController {
             arm,
             action,
             score: None,
+            acts_every: None,
+            last: None,
+            fresh: false,
         }
     }
 }
@@ -77,6 +87,17 @@ impl NafController {
         }
     }
 
+    /// The same controller acting once every `period` seconds of observation time (the τs it
+    /// was trained at), its command held in between: a loop that ticks faster than τs (the
+    /// console's, 500 Hz) asks it every tick and gets the policy at the rate it learnt at; a
+    /// loop at τs gets it every tick, as before.
+    pub fn acting_every(self, period: f64) -> Self {
+        Self {
+            acts_every: Some(period),
+            ..self
+        }
+    }
+
     /// The same controller under another name (`drl-scene` for the scene-aware policy).
     pub fn named(self, name: &'static str) -> Self {
         Self { name, ..self }
@@ -92,9 +113,43 @@ impl Controller for NafController {
         if let Some(base) = &mut self.base {
             base.reset();
         }
+        self.last = None;
+        self.fresh = false;
     }
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
+        let grid = self
+            .acts_every
+            .map_or(0, |period| (obs.t / period + 1e-6).floor() as i64);
+        if let Some((acted, held)) = self.last
+            && self.acts_every.is_some()
+            && acted == grid
+        {
+            self.fresh = false;
+            return held;
+        }
+        let u = self.compute(obs);
+        self.last = Some((grid, u));
+        self.fresh = true;
+        u
+    }
+
+    fn fresh(&self) -> bool {
+        self.fresh
+    }
+
+    fn watch(&self) -> Option<Watch> {
+        Some(Watch {
+            ood_score: self.score,
+            threshold: self.policy.monitor().map(|m| m.threshold()),
+            in_charge: InCharge::Policy,
+        })
+    }
+}
+
+impl NafController {
+    /// u = μ(x) (35), over the tracker for a residual policy.
+    fn compute(&mut self, obs: &Observation<'_>) -> JointVector {
         let layout = self.policy.config().features;
         layout.of_observation(&self.arm, obs, &mut self.features);
         self.policy.act(&self.features, &mut self.action);
@@ -104,13 +159,5 @@ impl Controller for NafController {
             Some(base) => base.act(obs) + correction,
             None => correction,
         }
-    }
-
-    fn watch(&self) -> Option<Watch> {
-        Some(Watch {
-            ood_score: self.score,
-            threshold: self.policy.monitor().map(|m| m.threshold()),
-            in_charge: InCharge::Policy,
-        })
     }
 }

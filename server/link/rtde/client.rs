@@ -21,7 +21,10 @@ use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use super::codec::{self, Direction, Package, Recipe, Value};
-use crate::link::{ArmState, CommandFilter, CommandPipe, Halt, Intervention, LinkError, LinkReport, RobotLink, Window};
+use crate::link::{
+    ArmState, COMMAND_LIFE_MIN_S, CommandFilter, CommandPipe, Halt, Intervention, LinkError, LinkReport, RobotLink,
+    Window,
+};
 use crate::robot::{JointLimits, JointVector};
 use crate::scene::Scene;
 use crate::sync::lock;
@@ -170,6 +173,78 @@ impl Commanding {
     }
 }
 
+/// How long a connection to the controller's ports may take.
+const CONNECT_TIMEOUT: Duration = Duration::from_secs(2);
+
+/// An RTDE connection whose protocol is agreed, and the state rate its controller offers.
+struct Handshake {
+    rtde: TcpStream,
+    buffer: Vec<u8>,
+    rtde_addr: SocketAddr,
+    script_addr: SocketAddr,
+    /// 500 Hz on an e-Series (controller 5.x), 125 Hz on a CB3.
+    frequency: f64,
+}
+
+/// Sends `p` and reads the controller's answer.
+fn ask(rtde: &mut TcpStream, buffer: &mut Vec<u8>, rtde_addr: SocketAddr, p: Package) -> Result<Package, LinkError> {
+    let bytes = p
+        .encode()
+        .map_err(|e| LinkError::Disconnected(format!("cannot encode: {e}")))?;
+    rtde.write_all(&bytes).map_err(io("RTDE write to", rtde_addr))?;
+    receive(rtde, buffer)
+}
+
+/// Connects to RTDE at `address`, agrees protocol 2 and asks the controller's version.
+fn handshake(address: &RobotAddress) -> Result<Handshake, LinkError> {
+    let host = address.host.as_str();
+    let resolve = |port: u16| -> Result<SocketAddr, LinkError> {
+        (host, port)
+            .to_socket_addrs()
+            .map_err(io("cannot resolve", host))?
+            .next()
+            .ok_or_else(|| LinkError::Disconnected(format!("no address for {host}")))
+    };
+    let (rtde_addr, script_addr) = (resolve(address.rtde_port)?, resolve(address.script_port)?);
+    let mut rtde =
+        TcpStream::connect_timeout(&rtde_addr, CONNECT_TIMEOUT).map_err(io("cannot connect to RTDE at", rtde_addr))?;
+    rtde.set_read_timeout(Some(Duration::from_millis(2500)))
+        .map_err(io("RTDE socket", rtde_addr))?;
+    let _ = rtde.set_nodelay(true);
+    let mut buffer = Vec::new();
+    match ask(
+        &mut rtde,
+        &mut buffer,
+        rtde_addr,
+        Package::RequestProtocolVersion { version: 2 },
+    )? {
+        Package::ProtocolVersionReply { accepted: true } => {}
+        other => {
+            return Err(LinkError::Disconnected(format!(
+                "controller refused RTDE protocol 2: {other:?}"
+            )));
+        }
+    }
+    let frequency = match ask(&mut rtde, &mut buffer, rtde_addr, Package::GetUrcontrolVersion)? {
+        Package::UrcontrolVersion { major, .. } if major >= 5 => 500.0,
+        Package::UrcontrolVersion { .. } => 125.0,
+        other => return Err(LinkError::Disconnected(format!("no controller version: {other:?}"))),
+    };
+    Ok(Handshake {
+        rtde,
+        buffer,
+        rtde_addr,
+        script_addr,
+        frequency,
+    })
+}
+
+/// How often the controller at `address` sends its state (Hz), asked over RTDE and hung up:
+/// what a console's loop may tick at on that arm.
+pub fn state_rate_hz(address: &RobotAddress) -> Result<f64, LinkError> {
+    Ok(handshake(address)?.frequency)
+}
+
 /// A UR arm over RTDE and URScript.
 pub struct RtdeLink {
     commanding: Arc<Mutex<Commanding>>,
@@ -224,49 +299,32 @@ impl RtdeLink {
         filter: Option<Box<dyn CommandFilter>>,
         halt: Option<Halt>,
     ) -> Result<Self, LinkError> {
-        let host = address.host.as_str();
-        let resolve = |port: u16| -> Result<SocketAddr, LinkError> {
-            (host, port)
-                .to_socket_addrs()
-                .map_err(io("cannot resolve", host))?
-                .next()
-                .ok_or_else(|| LinkError::Disconnected(format!("no address for {host}")))
-        };
-        let (rtde_addr, script_addr) = (resolve(address.rtde_port)?, resolve(address.script_port)?);
-        let timeout = Duration::from_secs(2);
-        let mut rtde =
-            TcpStream::connect_timeout(&rtde_addr, timeout).map_err(io("cannot connect to RTDE at", rtde_addr))?;
-        rtde.set_read_timeout(Some(Duration::from_millis(2500)))
-            .map_err(io("RTDE socket", rtde_addr))?;
-        let _ = rtde.set_nodelay(true);
-        let mut buffer = Vec::new();
-        let ask = |rtde: &mut TcpStream, buffer: &mut Vec<u8>, p: Package| -> Result<Package, LinkError> {
-            let bytes = p
-                .encode()
-                .map_err(|e| LinkError::Disconnected(format!("cannot encode: {e}")))?;
-            rtde.write_all(&bytes).map_err(io("RTDE write to", rtde_addr))?;
-            receive(rtde, buffer)
-        };
-        match ask(&mut rtde, &mut buffer, Package::RequestProtocolVersion { version: 2 })? {
-            Package::ProtocolVersionReply { accepted: true } => {}
-            other => {
-                return Err(LinkError::Disconnected(format!(
-                    "controller refused RTDE protocol 2: {other:?}"
-                )));
-            }
+        let Handshake {
+            mut rtde,
+            mut buffer,
+            rtde_addr,
+            script_addr,
+            frequency,
+        } = handshake(address)?;
+        if period * frequency < 1.0 - 1e-9 {
+            return Err(LinkError::Unsupported(format!(
+                "the controller sends its state at {frequency} Hz, slower than the loop's {:.0} Hz tick: \
+                 set `[live] rate_hz` to at most {frequency} (`serve --rate-hz {frequency}`)",
+                1.0 / period
+            )));
         }
-        let frequency = match ask(&mut rtde, &mut buffer, Package::GetUrcontrolVersion)? {
-            Package::UrcontrolVersion { major, .. } if major >= 5 => 500.0,
-            Package::UrcontrolVersion { .. } => 125.0,
-            other => return Err(LinkError::Disconnected(format!("no controller version: {other:?}"))),
-        };
         let names = OUTPUTS.iter().map(|s| s.to_string()).collect();
-        let recipe = match ask(&mut rtde, &mut buffer, Package::SetupOutputs { frequency, names })? {
+        let recipe = match ask(
+            &mut rtde,
+            &mut buffer,
+            rtde_addr,
+            Package::SetupOutputs { frequency, names },
+        )? {
             Package::SetupOutputsReply { recipe_id, types } => Recipe::from_type_names(recipe_id, &types)
                 .map_err(|e| LinkError::Disconnected(format!("controller lacks a field we need: {e}")))?,
             other => return Err(LinkError::Disconnected(format!("no output setup reply: {other:?}"))),
         };
-        match ask(&mut rtde, &mut buffer, Package::Start)? {
+        match ask(&mut rtde, &mut buffer, rtde_addr, Package::Start)? {
             Package::StartReply { accepted: true } => {}
             other => {
                 return Err(LinkError::Disconnected(format!(
@@ -274,7 +332,7 @@ impl RtdeLink {
                 )));
             }
         }
-        let script = TcpStream::connect_timeout(&script_addr, timeout)
+        let script = TcpStream::connect_timeout(&script_addr, CONNECT_TIMEOUT)
             .map_err(io("cannot connect to the script port at", script_addr))?;
         let _ = script.set_nodelay(true);
 
@@ -332,6 +390,13 @@ impl RtdeLink {
         Ok(link)
     }
 
+    /// How old the latest state may be before the arm counts as lost: two periods, and at a
+    /// 500 Hz tick no less than [`COMMAND_LIFE_MIN_S`] (a packet late by a scheduler's hiccup is not a
+    /// lost controller).
+    fn stale_after(&self) -> Duration {
+        (2 * self.period).max(Duration::from_secs_f64(COMMAND_LIFE_MIN_S))
+    }
+
     /// The latest state, or why there is none to trust (closed, stale, stopped or faulted).
     fn checked(&self) -> Result<ArmState, LinkError> {
         let mut l = lock(&self.latest).clone();
@@ -339,8 +404,9 @@ impl RtdeLink {
         // after this process was paused (SIGSTOP, a debugger, a stalled machine) the reader
         // thread has the controller's buffered packets to catch up on, and this thread may
         // have woken first. A controller that is really gone is still noticed within three.
-        let grace = Instant::now() + self.period;
-        while l.closed.is_none() && l.received.elapsed() > 2 * self.period && Instant::now() < grace {
+        let grace = Instant::now() + self.period.max(Duration::from_secs_f64(COMMAND_LIFE_MIN_S / 2.0));
+        let stale = self.stale_after();
+        while l.closed.is_none() && l.received.elapsed() > stale && Instant::now() < grace {
             std::thread::sleep(Duration::from_millis(1));
             l = lock(&self.latest).clone();
         }
@@ -348,7 +414,7 @@ impl RtdeLink {
             return Err(LinkError::Disconnected(reason));
         }
         let age = l.received.elapsed();
-        if age > 2 * self.period {
+        if age > stale {
             return Err(LinkError::Disconnected(format!(
                 "no state from the controller for {} ms",
                 age.as_millis()
@@ -448,7 +514,7 @@ impl RobotLink for RtdeLink {
     fn command(&mut self, qd: &JointVector) -> Result<JointVector, LinkError> {
         let state = self.checked()?;
         let period = self.period.as_secs_f64();
-        let hold = 2.0 * period;
+        let hold = (2.0 * period).max(COMMAND_LIFE_MIN_S);
         let mut c = lock(&self.commanding);
         let window = Window {
             since_last: period,
