@@ -304,7 +304,7 @@ impl Bridge {
                 }
             }
         }
-        if let Err(message) = self.console.station().set_live_target(p, TARGET_TIMEOUT, now) {
+        if let Err(message) = self.console.station().set_live_target(p, None, TARGET_TIMEOUT, now) {
             self.complaints.warn("target", now, || message);
         }
     }

@@ -348,6 +348,7 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
     }
     match message {
         ClientMessage::Target { p, sent_ms } => {
+            let mut stamped_age_ms = None;
             if let Some(sent_ms) = sent_ms {
                 if !sent_ms.is_finite() {
                     return Err("a target's sent_ms must be a finite time in ms since the Unix epoch".to_owned());
@@ -365,11 +366,12 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
                         Ok(None)
                     };
                 }
+                stamped_age_ms = age_ms.map(|age| age.max(0.0));
             }
             operate(console, client, now)?;
             console
                 .station()
-                .set_live_target(Point3::from(p), HEARTBEAT_TIMEOUT, now)?;
+                .set_live_target(Point3::from(p), stamped_age_ms, HEARTBEAT_TIMEOUT, now)?;
         }
         ClientMessage::Clock { server_ms, client_ms } => {
             client.clock = ClockOffset::with_sample(client.clock, server_ms, client_ms, now_ms());

@@ -1,6 +1,7 @@
 //! `shared-control bench latency`: how long the operator waits, stage by stage. The console runs
 //! in-process on loopback with one live lane of `--controller` under the shield (a simulated
-//! arm); a websocket client sends a new target every 1/60 s along a circle in free space (each
+//! arm, or with `--robot sim` a simulated e-Series controller in this process over RTDE and its
+//! script port, the command's stage ending when its `speedj` line is written); a websocket client sends a new target every 1/60 s along a circle in free space (each
 //! one a heartbeat too, as the page's are). Each tick frame carries the lane's stages of the
 //! latest target's way to the arm (see `live::lane::Latency`). Each tick uses the freshest
 //! target, so what is measured is that one's way. Reported per stage: median, p99 and worst.
@@ -16,6 +17,9 @@ use shared_control::api::{self, Console, ConsoleOptions};
 use shared_control::config::embedded;
 use shared_control::control::ControllerKind;
 use shared_control::episode::TimingStats;
+use shared_control::link::LinkSpec;
+use shared_control::link::rtde::RobotAddress;
+use shared_control::link::rtde::sim_robot::{SimRobot, SimRobotOptions};
 use shared_control::live::{SessionSpec, SourceSpec};
 use tokio_tungstenite::tungstenite::Message;
 
@@ -34,9 +38,18 @@ pub struct LatencyBenchArgs {
     rate_hz: Option<f64>,
     #[command(flatten)]
     setup: SetupArgs,
+    /// `sim`: drive a simulated UR e-Series controller (as `sim-robot` runs it, RTDE at 500 Hz)
+    /// over the network instead of the in-process arm.
+    #[arg(long, value_enum)]
+    robot: Option<BenchRobot>,
     /// Print the results as one JSON object.
     #[arg(long)]
     json: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum BenchRobot {
+    Sim,
 }
 
 /// Each stage's distribution (ms), as the lane reports them.
@@ -64,9 +77,30 @@ pub fn run(args: &LatencyBenchArgs) -> Result<()> {
         .enable_all()
         .build()
         .context("cannot start the async runtime")?;
+    let robot = match args.robot {
+        Some(BenchRobot::Sim) => {
+            let loopback = |port| std::net::SocketAddr::from(([127, 0, 0, 1], port));
+            let options = SimRobotOptions {
+                rtde: loopback(0),
+                dashboard: loopback(0),
+                script: loopback(0),
+                version: "5.11.1".parse().map_err(anyhow::Error::msg)?,
+                reply_delay: Duration::ZERO,
+            };
+            Some(SimRobot::start(&setup.arm_setup(), &options).context("cannot start the simulated controller")?)
+        }
+        None => None,
+    };
+    let mut options = ConsoleOptions::default();
+    if let Some(robot) = &robot {
+        options.station.robot = LinkSpec::Rtde(RobotAddress {
+            host: "127.0.0.1".to_owned(),
+            rtde_port: robot.rtde.port(),
+            script_port: robot.script.port(),
+        });
+    }
     let stages = runtime.block_on(async {
-        let console: Arc<Console> =
-            Console::start_with(setup, controllers, embedded::URDF.to_owned(), ConsoleOptions::default())?;
+        let console: Arc<Console> = Console::start_with(setup, controllers, embedded::URDF.to_owned(), options)?;
         let spec = SessionSpec {
             lanes: vec![args.controller],
             source: SourceSpec::Live,
@@ -134,8 +168,12 @@ pub fn run(args: &LatencyBenchArgs) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&figures)?);
         return Ok(());
     }
+    let arm = match args.robot {
+        Some(BenchRobot::Sim) => "sim-robot (e-Series) over RTDE",
+        None => "simulated arm",
+    };
     println!(
-        "{} live, shielded, simulated arm, a tick every {:.0} ms: {} targets measured (stage: median / p99 / worst, ms)",
+        "{} live, shielded, {arm}, a tick every {:.0} ms: {} targets measured (stage: median / p99 / worst, ms)",
         figures.controller, figures.period_ms, figures.targets
     );
     for (name, s) in [

@@ -69,8 +69,10 @@ pub(super) struct TickOrder {
     pub hold: bool,
     /// When the metronome gave the order: one found older than two periods is stale.
     pub issued: Instant,
-    /// Live: when the server received the operator's target this tick's reference follows.
+    /// Live: when the server received the operator's target this tick's reference follows,
+    /// and how long it took from the page's input to get there (where stamped).
     pub target_at: Option<Instant>,
+    pub target_age_ms: Option<f64>,
     /// The tick's number in the session.
     pub k: u64,
 }
@@ -84,6 +86,9 @@ pub(super) struct TickOrder {
 /// tick's servo sub-step, which the shield filters).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Latency {
+    /// From the input on the page (a key, the pointer, a camera frame) to the server, on the
+    /// server's clock by the connection's offset; `null` for a target the page did not stamp.
+    pub input_to_server_ms: Option<f64>,
     pub target_to_tick_ms: f64,
     pub tick_to_lane_ms: f64,
     pub controller_ms: f64,
@@ -217,7 +222,14 @@ fn run_lane(
     let mut placed_seen = 0;
     let mut target_seen = None;
     let mut last_order: Option<Instant> = None;
-    while let Ok(order) = inbox.recv() {
+    while let Ok(mut order) = inbox.recv() {
+        // A real arm's link paces itself (it waits for the arm's next state): orders that queued
+        // meanwhile are history, and the newest is the one to carry out.
+        if !simulated {
+            while let Ok(newer) = inbox.try_recv() {
+                order = newer;
+            }
+        }
         let taken = Instant::now();
         if simulated && let Some(previous) = last_order.replace(order.issued) {
             let gap = order.issued.saturating_duration_since(previous).as_secs_f64();
@@ -337,6 +349,7 @@ fn latency(arrived: Instant, order: &TickOrder, taken: Instant, sent: Instant, c
     let ms = |later: Instant, earlier: Instant| later.saturating_duration_since(earlier).as_secs_f64() * 1e3;
     let controller_ms = compute_us / 1e3;
     Latency {
+        input_to_server_ms: order.target_age_ms,
         target_to_tick_ms: ms(order.issued, arrived),
         tick_to_lane_ms: ms(taken, order.issued),
         controller_ms,

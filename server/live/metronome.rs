@@ -135,9 +135,14 @@ impl Metronome {
                 break;
             }
             let now = Instant::now();
-            let (operator_target, operator_target_at, operator_active) = {
+            let (operator_target, operator_target_at, operator_target_age, operator_active) = {
                 let operator = lock(&self.operator);
-                (operator.target, operator.target_at, operator.active(now))
+                (
+                    operator.target,
+                    operator.target_at,
+                    operator.target_age_ms,
+                    operator.active(now),
+                )
             };
             // This tick's reference, and whether the arms are held.
             let waiting;
@@ -169,6 +174,7 @@ impl Metronome {
                             issued: now,
                             k,
                             target_at: None,
+                            target_age_ms: None,
                         }
                     }
                     (None, Some((_, last))) => {
@@ -185,6 +191,7 @@ impl Metronome {
                             issued: now,
                             k,
                             target_at: operator_target_at,
+                            target_age_ms: operator_target_age,
                         }
                     }
                     (Some(trace), Some((t, last))) => {
@@ -220,6 +227,7 @@ impl Metronome {
                             issued: now,
                             k,
                             target_at: None,
+                            target_age_ms: None,
                         };
                         p.advance(step, Some(trace.duration()));
                         order

@@ -104,6 +104,9 @@ pub struct Operator {
     pub target: Point3<f64>,
     /// When the server received `target` (for the latency stamps of the ticks that use it).
     pub target_at: Option<Instant>,
+    /// How long the page took from the input that made `target` to the server (ms, on the
+    /// server's clock by the connection's offset); `None` when it was not stamped.
+    pub target_age_ms: Option<f64>,
     /// The operator counts as present until then: the last heartbeat plus its source's timeout
     /// ([`HEARTBEAT_TIMEOUT`] for the console's clients, 0.1 s for a ROS 2 topic).
     pub alive_until: Option<Instant>,

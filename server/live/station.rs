@@ -132,6 +132,7 @@ impl Station {
             operator: Arc::new(Mutex::new(Operator {
                 target: setup.arm.tool_position(&home),
                 target_at: None,
+                target_age_ms: None,
                 alive_until: None,
                 placed: Default::default(),
             })),
@@ -380,12 +381,20 @@ impl Station {
     }
 
     /// Makes `target` the live operator's (checked first: finite, within reach), with a heartbeat
-    /// that lasts `heartbeat` (the operator is lost when it lapses). The caller holds the lease.
-    pub fn set_live_target(&self, target: Point3<f64>, heartbeat: Duration, now: Instant) -> Result<(), String> {
+    /// that lasts `heartbeat` (the operator is lost when it lapses); `age_ms`: how long it took
+    /// from the page's input to the server, where the page stamped it. The caller holds the lease.
+    pub fn set_live_target(
+        &self,
+        target: Point3<f64>,
+        age_ms: Option<f64>,
+        heartbeat: Duration,
+        now: Instant,
+    ) -> Result<(), String> {
         let target = crate::reference::checked_target(target)?;
         let mut operator = lock(&self.operator);
         operator.target = target;
         operator.target_at = Some(now);
+        operator.target_age_ms = age_ms;
         operator.heartbeat(now, heartbeat);
         Ok(())
     }

@@ -22,7 +22,7 @@ below as IDL structs under their ROS 2 DDS names (`geometry_msgs::msg::dds_::Pos
    DDS, and the arm holds when the target stops. An E-STOP while targets keep coming brings the
    commands to zero within 0.5 s, none larger than before it on the way, and they stay zero.
 It prints the latency from a target's publication to the first joint state that moved towards
-it (median and worst over the moves), which includes waiting for the session's next 50 ms tick,
+it (median and worst over the moves), which includes waiting for the default drl lane's next τs = 50 ms tick (its policy acts every τs),
 and, on the ROS arm, from a target to the first command it caused (median and p99).
 
     python tests/python/ros2_check.py path/to/shared-control
@@ -421,7 +421,7 @@ def robot_check(binary, home):
             print(
                 f"ros2 check: serve --ros2 --robot ros2: target → first command through DDS median "
                 f"{statistics.median(latencies):.1f} ms, p99 {p99:.1f} ms, worst {latencies[-1]:.1f} ms "
-                f"over {len(latencies)} targets (a 50 ms tick and the controller included)"
+                f"over {len(latencies)} targets (the drl lane's τs = 50 ms tick and the controller included)"
             )
             assert server.poll() is None
         finally:
@@ -550,7 +550,7 @@ def main(binary):
         latencies.sort()
         print(
             f"ros2 check: target → first moved joint state: median {statistics.median(latencies):.1f} ms, "
-            f"worst {latencies[-1]:.1f} ms over {len(latencies)} moves (a 50 ms tick included)"
+            f"worst {latencies[-1]:.1f} ms over {len(latencies)} moves (the drl lane's τs = 50 ms tick included)"
         )
         assert server.poll() is None
     finally:

@@ -69,6 +69,8 @@ export interface LaneFrame {
 
 /** A live target's way to the arm, stage by stage (ms). */
 export interface Latency {
+  /** From the input on the page to the server; null where the page did not stamp it. */
+  input_to_server_ms: number | null;
   target_to_tick_ms: number;
   tick_to_lane_ms: number;
   controller_ms: number;

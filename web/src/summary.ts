@@ -236,10 +236,13 @@ export class Summary {
     setText(this.readoutLines[0], `p_d: ${position(frame.p_d)} m`);
     frame.lanes.forEach((l, i) => {
       const e = Math.hypot(l.p_e[0] - frame.p_d[0], l.p_e[1] - frame.p_d[1], l.p_e[2] - frame.p_d[2]);
-      // Live: how long the latest target took from the server to the arm's link, by stage.
+      // Live: how long the latest target took from the page's input (where it stamped it) and
+      // from the server to the arm's link, by stage.
       const w = l.latency;
+      const input = w?.input_to_server_ms;
+      const from = w && input !== null && input !== undefined ? ` · input→link ${(input + w.total_ms).toFixed(1)} ms (page→server ${input.toFixed(1)})` : "";
       const way = w
-        ? ` · target→link ${w.total_ms.toFixed(1)} ms (tick ${w.target_to_tick_ms.toFixed(1)}, lane ${w.tick_to_lane_ms.toFixed(1)}, controller ${w.controller_ms.toFixed(1)}, link ${w.link_ms.toFixed(1)})`
+        ? `${from} · target→link ${w.total_ms.toFixed(1)} ms (tick ${w.target_to_tick_ms.toFixed(1)}, lane ${w.tick_to_lane_ms.toFixed(1)}, controller ${w.controller_ms.toFixed(1)}, link ${w.link_ms.toFixed(1)})`
         : "";
       setText(this.readoutLines[i + 1], `tool ${i + 1}: ${position(l.p_e)} m · |e| ${mm(e)}${way}`);
     });
