@@ -7,12 +7,7 @@
 //
 //   SHARED_CONTROL_BIN=…/shared-control node e2e/frames.mjs [--seconds 20]
 
-import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync } from "node:fs";
-import { tmpdir } from "node:os";
-import { join } from "node:path";
-import { chromium } from "playwright-core";
-import { freePort, waitForServer } from "./serve.mjs";
+import { launchChromium, startConsole } from "./serve.mjs";
 
 const binary = process.env.SHARED_CONTROL_BIN ?? "../target/release/shared-control";
 const lanesArg = process.argv.indexOf("--lanes");
@@ -37,19 +32,10 @@ function describe(values) {
   return `median ${f(quantile(sorted, 0.5))} ms, p99 ${f(quantile(sorted, 0.99))} ms, worst ${f(sorted[sorted.length - 1] ?? NaN)} ms (${sorted.length})`;
 }
 
-const port = await freePort();
-const url = `http://127.0.0.1:${port}`;
-const recordings = mkdtempSync(join(tmpdir(), "frames-bench-"));
-const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`, "--recordings", recordings], {
-  stdio: ["ignore", "ignore", "ignore"],
-});
+const { url, stop } = await startConsole(binary, "frames-bench");
 let browser;
 try {
-  await waitForServer(url, server);
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-first-run"],
-  });
+  browser = await launchChromium();
   for (const size of sizes) {
     const page = await browser.newPage({ viewport: size });
     await page.goto(url);
@@ -90,6 +76,5 @@ try {
   }
 } finally {
   await browser?.close();
-  server.kill("SIGTERM");
-  rmSync(recordings, { recursive: true, force: true });
+  stop();
 }

@@ -8,12 +8,7 @@
 //
 //   SHARED_CONTROL_BIN=…/shared-control node e2e/latency.mjs [--seconds 20] [--controller mpc]
 
-import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync } from "node:fs";
-import { tmpdir } from "node:os";
-import { join } from "node:path";
-import { chromium } from "playwright-core";
-import { freePort, waitForServer } from "./serve.mjs";
+import { launchChromium, startConsole } from "./serve.mjs";
 
 const binary = process.env.SHARED_CONTROL_BIN ?? "../target/release/shared-control";
 const option = (name, fallback) => {
@@ -34,19 +29,10 @@ function describe(values) {
   return `${f(quantile(sorted, 0.5))} / ${f(quantile(sorted, 0.99))} / ${f(sorted[sorted.length - 1] ?? NaN)}`;
 }
 
-const port = await freePort();
-const url = `http://127.0.0.1:${port}`;
-const recordings = mkdtempSync(join(tmpdir(), "latency-bench-"));
-const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`, "--recordings", recordings], {
-  stdio: ["ignore", "ignore", "ignore"],
-});
+const { url, stop } = await startConsole(binary, "latency-bench");
 let browser;
 try {
-  await waitForServer(url, server);
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium",
-    args: ["--headless", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--no-first-run"],
-  });
+  browser = await launchChromium();
   const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
   await page.goto(url);
   await page.waitForFunction(() => window.consoleState?.snapshot()?.frame, null, { timeout: 20000 });
@@ -82,6 +68,5 @@ try {
   console.log(`  total: key event → command on link   ${describe(column((s) => s.input_to_server_ms + s.total_ms))}`);
 } finally {
   await browser?.close();
-  server.kill("SIGTERM");
-  rmSync(recordings, { recursive: true, force: true });
+  stop();
 }

@@ -22,8 +22,11 @@ export function axisLabel(v: number): string {
   return `${sign}${+a.toPrecision(3)}`;
 }
 
-/// The plots show the last this many seconds of the session (frames come at up to 60 Hz).
+/// The plots show the last this many seconds of the session, a point every τs at most: frames
+/// come at up to 60 Hz, the figures are scored every τs, and the charts' drawing costs grow
+/// with their points.
 const WINDOW_S = 20;
+const PLOT_STEP_S = 0.05;
 /// A jump in session time longer than this between plotted ticks is a stretch not plotted (s).
 const RESUME_GAP_S = 0.2;
 
@@ -189,6 +192,7 @@ export class Plots {
   /// Adds a tick at its session time; a jump back in time (a seek) starts the window afresh.
   push(frame: TickFrame) {
     const t = frame.session.ref_t;
+    if (t >= this.lastT && t < this.lastT + PLOT_STEP_S - 1e-6) return;
     if (t < this.lastT) for (const c of this.charts) for (const col of c.columns) col.length = 0;
     // Ticks resume after a stretch that was not plotted (every lane held, the session paused):
     // a row without values just after the last one breaks every line there.
