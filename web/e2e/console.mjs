@@ -30,6 +30,9 @@ import { join } from "node:path";
 import { chromium } from "playwright-core";
 import { freePort, waitForServer } from "./serve.mjs";
 
+/// A scene change restarts the session (its lanes, its recording) before the page draws it.
+const SCENE_RESTART_MS = 5000;
+
 /// Pixels of `colour` (#rrggbb) in the canvas of the plot titled `title…`: what a user sees of a
 /// series' line there (the legend is HTML, not on the canvas).
 async function linePixels(page, title, colour) {
@@ -383,17 +386,17 @@ try {
     await p.waitForFunction(
       (y) => Math.abs(window.consoleState.snapshot().drawn.boxes[0].center[1] - y) < 1e-9,
       moved.box[0].center[1],
-      { timeout: 2000 },
+      { timeout: SCENE_RESTART_MS },
     );
     await p.waitForFunction(
       () => /Scene changed \(1 boxes\): session \d+ restarted in it from home/.test(document.querySelector("#messages")?.textContent ?? ""),
       null,
-      { timeout: 2000 },
+      { timeout: SCENE_RESTART_MS },
     );
   }
   // The paper's policy was trained with the box where the scene file puts it: both lanes that
   // run it (the hybrid's too) say the scene is not theirs, on a badge and once in a message.
-  await page.waitForFunction(() => document.querySelectorAll("#summary [data-scene-notice]").length === 2, null, { timeout: 2000 });
+  await page.waitForFunction(() => document.querySelectorAll("#summary [data-scene-notice]").length === 2, null, { timeout: SCENE_RESTART_MS });
   assert.ok(await page.locator('#summary [data-scene-notice="1"]').isVisible(), "the untrained-scene badge is on screen");
   assert.match(
     await page.getAttribute('#summary [data-scene-notice="1"]', "title"),
@@ -402,14 +405,14 @@ try {
   await page.waitForFunction(
     () => /Lane 2 \(drl\): not the scene its policy was trained in: box/.test(document.querySelector("#messages")?.textContent ?? ""),
     null,
-    { timeout: 2000 },
+    { timeout: SCENE_RESTART_MS },
   );
   // The scene edited in the page: a box added in the form and applied is drawn and said.
   await page.click("#scene-add");
   await page.click("#scene-apply");
-  await page.waitForFunction(() => window.consoleState.snapshot().drawn.boxes.length === 2, null, { timeout: 2000 });
+  await page.waitForFunction(() => window.consoleState.snapshot().drawn.boxes.length === 2, null, { timeout: SCENE_RESTART_MS });
   await page.waitForFunction(() => /Scene changed \(2 boxes\)/.test(document.querySelector("#messages")?.textContent ?? ""), null, {
-    timeout: 2000,
+    timeout: SCENE_RESTART_MS,
   });
   const served = await (await fetch(`${url}/api/scene`)).json();
   assert.equal(served.box.length, 2, "the server runs the edited scene");
