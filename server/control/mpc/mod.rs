@@ -480,12 +480,21 @@ impl Mpc {
                 .all(|(b, (center, velocity))| (b.center - (center + velocity * age)).norm() <= rule.tolerance_m)
     }
 
-    /// The last plan's step under way now, within one acceleration step of `u_prev`: what the
-    /// arm is sent between plans, and after a failed solve.
+    /// The last plan where it has got to, within one acceleration step of `u_prev`: what the
+    /// arm is sent between plans, and after a failed solve. Ticking faster than τ, the plan is
+    /// followed from each step's speed to the next's across the step (its first step may differ
+    /// from the last command by one tick's acceleration only, so holding it would hold the arm
+    /// back); at τs, the step itself.
     fn plan_now(&self, u_prev: &JointVector) -> Option<JointVector> {
-        let next = self.plan.get(self.plan_index(self.plan_ticks)).copied()?;
+        let index = self.plan_index(self.plan_ticks);
+        let current = self.plan.get(index).copied()?;
+        let into_step = self.plan_ticks as f64 * self.period / self.step - index as f64;
+        let wanted = match self.plan.get(index + 1) {
+            Some(next) if into_step > 1e-6 => current + (next - current) * into_step.min(1.0),
+            _ => current,
+        };
         let step = self.arm.limits().acceleration * self.period;
-        Some(next.zip_zip_map(u_prev, &step, |u, previous, s| u.clamp(previous - s, previous + s)))
+        Some(wanted.zip_zip_map(u_prev, &step, |u, previous, s| u.clamp(previous - s, previous + s)))
     }
 
     /// The rest of the current plan after the command just sent, at steps of τ.
