@@ -30,6 +30,11 @@ use rtde::{PacketFigures, RobotAddress, RtdeLink};
 /// lets the loop lose a few ticks to the scheduler without braking the arm.
 pub const COMMAND_LIFE_MIN_S: f64 = 0.02;
 
+/// The shortest silence of an arm's state stream (s) that counts as a lost arm: two periods, and
+/// no less than this at a fast tick. Longer than a command lives: the arm has stopped itself by
+/// then, and a loaded machine may deliver a packet that late without the arm being gone.
+pub const STATE_SILENCE_MIN_S: f64 = 0.05;
+
 /// What a link drives: the arm (its limits bound every command), the servo model a simulated
 /// arm follows, the control period and where a simulated arm starts.
 #[derive(Clone)]

@@ -6,7 +6,7 @@
 //! The same guarantees as the RTDE link: every command passes the link's [`CommandPipe`] before
 //! it leaves; with a [`CommandFilter`] (the safety shield) the tick's command is re-checked at
 //! every joint-state message and sent again when the filtered command changes; a state stream
-//! silent for two periods (and 20 ms at least) is a lost connection; and [`RobotLink::stop`] brings the arm to rest
+//! silent for two periods (and 50 ms at least) is a lost connection; and [`RobotLink::stop`] brings the arm to rest
 //! within the acceleration limits by sending decreasing speeds (the forward controller holds the
 //! last command it got, so a stop must be sent, not left to lapse).
 
@@ -16,7 +16,7 @@ use ros2_client::qos::Durability;
 use ros2_client::{Context, Node, Publisher, QosProfile, Subscription};
 
 use super::{
-    ArmState, COMMAND_LIFE_MIN_S, CommandFilter, CommandPipe, Halt, Intervention, LinkError, LinkReport, RobotLink,
+    ArmState, CommandFilter, CommandPipe, Halt, Intervention, LinkError, LinkReport, RobotLink, STATE_SILENCE_MIN_S,
     Window,
 };
 use crate::robot::{JointLimits, JointVector};
@@ -172,9 +172,9 @@ impl Ros2Link {
     /// The latest state, or why the arm is lost.
     fn checked(&self) -> Result<ArmState, LinkError> {
         let age = self.received.elapsed();
-        // Two periods, and at a 500 Hz tick no less than a command lives (a state late by a
+        // Two periods, and at a fast tick no less than STATE_SILENCE_MIN_S (a state late by a
         // scheduler's hiccup is not a lost arm).
-        if age > (2 * self.period).max(Duration::from_secs_f64(COMMAND_LIFE_MIN_S)) {
+        if age > (2 * self.period).max(Duration::from_secs_f64(STATE_SILENCE_MIN_S)) {
             return Err(LinkError::Disconnected(format!(
                 "no /joint_states from the arm for {} ms",
                 age.as_millis()

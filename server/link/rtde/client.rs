@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 use super::codec::{self, Direction, Package, Recipe, Value};
 use crate::link::{
     ArmState, COMMAND_LIFE_MIN_S, CommandFilter, CommandPipe, Halt, Intervention, LinkError, LinkReport, RobotLink,
-    Window,
+    STATE_SILENCE_MIN_S, Window,
 };
 use crate::robot::{JointLimits, JointVector};
 use crate::scene::Scene;
@@ -391,10 +391,10 @@ impl RtdeLink {
     }
 
     /// How old the latest state may be before the arm counts as lost: two periods, and at a
-    /// 500 Hz tick no less than [`COMMAND_LIFE_MIN_S`] (a packet late by a scheduler's hiccup is not a
+    /// fast tick no less than [`STATE_SILENCE_MIN_S`] (a packet late by a scheduler's hiccup is not a
     /// lost controller).
     fn stale_after(&self) -> Duration {
-        (2 * self.period).max(Duration::from_secs_f64(COMMAND_LIFE_MIN_S))
+        (2 * self.period).max(Duration::from_secs_f64(STATE_SILENCE_MIN_S))
     }
 
     /// The latest state, or why there is none to trust (closed, stale, stopped or faulted).
