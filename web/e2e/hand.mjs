@@ -61,18 +61,48 @@ async function handPage(browser, url, model = "lite") {
   return { page, foreign, errors };
 }
 
-/// Samples of the hand and the streamed reference, every 50 ms for `ms`.
-async function watch(page, ms) {
-  return page.evaluate(async (ms) => {
-    const out = [];
-    const end = performance.now() + ms;
-    while (performance.now() < end) {
-      const s = window.consoleState.snapshot();
-      out.push({ hand: s.hand, p_d: s.frame?.p_d, state: document.querySelector("#hand-state")?.textContent, clutch: document.querySelector("#hand-state")?.dataset.clutch });
-      await new Promise((r) => setTimeout(r, 50));
-    }
-    return out;
-  }, ms);
+/// The samples of distinct tracker frames (a sample taken while the page was busy repeats one).
+function distinctFrames(samples) {
+  return samples.filter((s, i) => s.hand && (i === 0 || s.hand.frames !== samples[i - 1].hand?.frames));
+}
+
+/// The frame counters where runs of more than two frames without a hand begin: the tracker losing
+/// the hand, not missing it for a frame as it jumps between two frames far apart (MediaPipe looks
+/// for a lost hand anew from the next frame on) or as the clip cuts from one photo to the next.
+function longLosses(frames) {
+  const out = [];
+  for (let i = 0; i < frames.length; i++) {
+    if (frames[i].hand.found || (i > 0 && !frames[i - 1].hand.found)) continue;
+    let j = i;
+    while (j + 1 < frames.length && !frames[j + 1].hand.found) j++;
+    if (j - i + 1 > 2) out.push(frames[i].hand.frames);
+  }
+  return out;
+}
+
+/// Samples of the hand and the streamed reference, every 50 ms for `ms`, and on until the tracker
+/// has handled `frames` frames (for `ms` × 4 at most: software WebGL on a loaded machine handles a
+/// few a second).
+async function watch(page, ms, frames = 0) {
+  return page.evaluate(
+    async ({ ms, frames }) => {
+      const out = [];
+      const started = performance.now();
+      const first = window.consoleState.snapshot().hand?.frames ?? 0;
+      const more = () => {
+        const elapsed = performance.now() - started;
+        const handled = (window.consoleState.snapshot().hand?.frames ?? 0) - first;
+        return elapsed < ms || (handled < frames && elapsed < 4 * ms);
+      };
+      while (more()) {
+        const s = window.consoleState.snapshot();
+        out.push({ t: performance.now(), hand: s.hand, p_d: s.frame?.p_d, state: document.querySelector("#hand-state")?.textContent, clutch: document.querySelector("#hand-state")?.dataset.clutch });
+        await new Promise((r) => setTimeout(r, 50));
+      }
+      return out;
+    },
+    { ms, frames },
+  );
 }
 
 const port = await freePort();
@@ -133,20 +163,27 @@ try {
     const fist = await launch(sweep);
     browsers.push(fist);
     const driving = await handPage(fist, url);
-    const seen = await watch(driving.page, 13000);
-    const found = seen.filter((s) => s.hand?.found);
-    assert.ok(found.length > 0.8 * seen.length, `the hand was found in ${found.length} of ${seen.length} samples`);
-    const gripping = seen.filter((s) => s.hand?.engaged);
-    assert.ok(gripping.length > 0.4 * seen.length, `gripping in ${gripping.length} of ${seen.length}`);
+    const seen = await watch(driving.page, 13000, 40);
+    // Found in the frames the tracker handled, lost for a frame at most (two at the clip's cuts):
+    // a share of frames found would depend on how many frames a second the page handles (a few,
+    // with software WebGL on a loaded machine, the fist moving far between two).
+    const frames = distinctFrames(seen);
+    const found = frames.filter((s) => s.hand.found);
+    const lost = longLosses(frames);
+    assert.ok(found.length >= 10 && found.length > frames.length / 2 && lost.length === 0, `the hand was found in ${found.length} of ${frames.length} frames, lost for more than two from frame(s) ${lost} (frames: ${frames.map((s) => (s.hand.engaged ? "G" : s.hand.found ? "o" : "_")).join("")}, G gripping, o open, _ none)`);
+    const gripping = frames.filter((s) => s.hand.engaged);
+    assert.ok(gripping.length > 0.4 * frames.length, `gripping in ${gripping.length} of ${frames.length} frames`);
     // Opened (or lost) after gripping: the reference stays where the grip left it until the next
     // grip.
     let released = 0;
     for (let i = 1; i < seen.length; i++) {
       if (!(seen[i - 1].hand?.engaged && !seen[i].hand?.engaged)) continue;
+      // Up to the next grip, even one begun in a frame the sampler missed.
       let j = i;
-      while (j + 1 < seen.length && !seen[j + 1].hand?.engaged) j++;
-      // From the next sample on (the last target may have been on its way), p_d holds still.
-      const open = seen.slice(i + 1, j + 1);
+      while (j + 1 < seen.length && !seen[j + 1].hand?.engaged && seen[j + 1].hand?.grips === seen[i].hand.grips) j++;
+      // From 500 ms on (the last target may have been on its way, the page busy with the
+      // model), p_d holds still.
+      const open = seen.slice(i, j + 1).filter((s) => s.t >= seen[i].t + 500);
       for (const s of open) {
         assert.ok(Math.hypot(...s.p_d.map((v, k) => v - open[0].p_d[k])) < 1e-9, `released, the reference moved: ${s.p_d} vs ${open[0].p_d}`);
       }
@@ -161,10 +198,10 @@ try {
     const along = (p) => p[0] * axes.right[0] + p[1] * axes.right[1];
     let agree = 0;
     let disagree = 0;
-    // Consecutive samples of one grip (a new grip anchors anew).
-    for (let i = 1; i < seen.length; i++) {
-      const [a, b] = [seen[i - 1].hand, seen[i].hand];
-      if (!a?.target || !b?.target) continue;
+    // Frames of one grip (a new grip anchors anew, maybe in a frame the sampler missed).
+    for (let i = 1; i < frames.length; i++) {
+      const [a, b] = [frames[i - 1].hand, frames[i].hand];
+      if (!a.target || !b.target || a.grips !== b.grips) continue;
       const dx = b.palm[0] - a.palm[0];
       const dr = along(b.target) - along(a.target);
       if (Math.abs(dx) < 0.005) continue;
@@ -172,13 +209,14 @@ try {
       else disagree++;
     }
     assert.ok(agree >= 5 && disagree === 0, `the target moved with the hand ${agree} times, against it ${disagree}`);
-    // The server's reference reaches each target the hand sends within 300 ms (six samples): it
-    // is limited to its speed, and the lanes step once a tick.
+    // The server's reference reaches each target the hand sends within the next six samples or
+    // 500 ms, whichever is longer: it is limited to its speed, and the page, busy with the model,
+    // takes the frames in late.
     const late = [];
     for (let i = 0; i < seen.length; i++) {
       const target = seen[i].hand?.target;
       if (!target) continue;
-      const next = seen.slice(i, i + 7).filter((s) => s.p_d);
+      const next = seen.filter((s, j) => s.p_d && j >= i && (j <= i + 6 || s.t <= seen[i].t + 500));
       late.push(Math.min(...next.map((s) => Math.hypot(...s.p_d.map((v, k) => v - target[k])))));
     }
     late.sort((a, b) => a - b);
@@ -223,7 +261,7 @@ try {
     assert.match(await refusing.textContent("#hand-state"), /Hand tracking could not start: /);
     const refusal = (await refusing.textContent("#hand-state")).trim();
     console.log(
-      `hand e2e ok: a gripping hand found in ${found.length}/${seen.length} samples moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target 300 ms on, median); an open palm found in ${inView.length}/${still.length} left it still, its state visible at 390×844; no camera: "${refusal}" on screen 2 s later; nothing fetched from outside the console`,
+      `hand e2e ok: a gripping hand found in ${found.length}/${frames.length} frames (lost for two at most) moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target six samples or 500 ms on, median); an open palm found in ${inView.length}/${still.length} left it still, its state visible at 390×844; no camera: "${refusal}" on screen 2 s later; nothing fetched from outside the console`,
     );
   }
 } finally {

@@ -96,6 +96,10 @@ function triple(v: THREE.Vector3): Vec3 {
   return [v.x, v.y, v.z];
 }
 
+/// How often the view is drawn at most without a GPU (Hz): the rate of the paper's ticks (τs =
+/// 50 ms), which the frames came at before the loop ran at the arm's rate.
+const SOFTWARE_MAX_FPS = 10;
+
 /// Whether WebGL runs on a GPU, not a software rasteriser. The browser's own test (a context that
 /// is to fail on a "major performance caveat") passes SwiftShader where it is enabled, as in
 /// headless Chromium; the driver's name tells.
@@ -115,6 +119,9 @@ export class View3d {
   private readonly camera: THREE.PerspectiveCamera;
   /// Something changed since the last frame was drawn.
   private dirty = true;
+  /// The least time between two frames drawn (ms), and when the last was.
+  private readonly minFrameMs: number;
+  private lastDrawnMs = -Infinity;
   /// How long the last frames took to draw (ms), for the page's frame-time figures.
   readonly renderTimes: number[] = [];
   private readonly world = new THREE.Group();
@@ -150,7 +157,9 @@ export class View3d {
     // Multisampling only on a GPU: software WebGL (SwiftShader, llvmpipe: a machine without a GPU,
     // a headless browser) pays for it on the CPU — measured here, it alone added 17 ms to each
     // frame of the webcam hand tracker, which shares that CPU (issue 22).
-    this.renderer = new THREE.WebGLRenderer({ antialias: webglIsAccelerated(), preserveDrawingBuffer: true });
+    const accelerated = webglIsAccelerated();
+    this.minFrameMs = accelerated ? 0 : 1000 / SOFTWARE_MAX_FPS;
+    this.renderer = new THREE.WebGLRenderer({ antialias: accelerated, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(window.devicePixelRatio);
     container.appendChild(this.renderer.domElement);
     this.scene.background = new THREE.Color("#f4f5f7");
@@ -193,12 +202,14 @@ export class View3d {
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
     // Drawn when something changed (a tick, the camera, a gizmo, a resize), not at the display's
-    // rate: software WebGL on a machine without a GPU would otherwise take the CPU the hand
-    // tracker needs.
+    // rate, and with software WebGL at SOFTWARE_MAX_FPS at most: frames come at up to 60 Hz, and
+    // a software rasteriser drawing each would take all of the page's time (and the CPU the hand
+    // tracker needs).
     this.orbit.addEventListener("change", () => (this.dirty = true));
-    this.renderer.setAnimationLoop(() => {
-      if (!this.dirty) return;
+    this.renderer.setAnimationLoop((now: number) => {
+      if (!this.dirty || now - this.lastDrawnMs < this.minFrameMs) return;
       this.dirty = false;
+      this.lastDrawnMs = now;
       if (this.follow) this.followTool();
       const started = performance.now();
       this.renderer.render(this.scene, this.camera);

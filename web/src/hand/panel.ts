@@ -61,6 +61,8 @@ export class HandPanel {
     /// From the camera frame to the hand's decision on it (a target sent, or frozen), ms.
     frameToDecisionMs: number | null;
     frames: number;
+    /// Grips begun so far: one grip's targets share its anchor.
+    grips: number;
   } | null = null;
 
   constructor(private readonly host: HandHost) {
@@ -183,6 +185,7 @@ export class HandPanel {
       frameToTargetMs: sentAfter,
       frameToDecisionMs: decidedAfter,
       frames: (this.last?.frames ?? 0) + 1,
+      grips: (this.last?.grips ?? 0) + (out.engaged && !this.last?.engaged ? 1 : 0),
     };
     this.state.textContent = !out.found
       ? "no hand in view: the target is frozen"
