@@ -10,11 +10,15 @@ use serde::Deserialize;
 pub enum ClientMessage {
     /// The live reference p_d (m, robot base frame); also counts as a heartbeat. `sent_ms`: when
     /// the page sent it, on its own clock (ms since the Unix epoch): one older than the staleness
-    /// limit when it arrives is refused.
+    /// limit when it arrives is refused. `input_ms`: when the input it comes from happened (a key,
+    /// the pointer, a camera frame's capture), if before: the latency figures count from there,
+    /// the staleness limit does not (a hand model's time on a frame is not the network lagging).
     Target {
         p: [f64; 3],
         #[serde(default)]
         sent_ms: Option<f64>,
+        #[serde(default)]
+        input_ms: Option<f64>,
     },
     /// The reply to the server's `clock` message: its `server_ms` back, with the client's own
     /// time when it answered (ms since the Unix epoch), from which the server estimates the

@@ -347,12 +347,13 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
         };
     }
     match message {
-        ClientMessage::Target { p, sent_ms } => {
+        ClientMessage::Target { p, sent_ms, input_ms } => {
             let mut stamped_age_ms = None;
             if let Some(sent_ms) = sent_ms {
                 if !sent_ms.is_finite() {
                     return Err("a target's sent_ms must be a finite time in ms since the Unix epoch".to_owned());
                 }
+                let lead_ms = input_lead_ms(input_ms, sent_ms)?;
                 // Aged on the server's clock once the offset is known; before the client has
                 // answered a clock message its stamps cannot be judged.
                 let age_ms = client.clock.map(|clock| clock.age_ms(sent_ms, now_ms()));
@@ -366,7 +367,9 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
                         Ok(None)
                     };
                 }
-                stamped_age_ms = age_ms.map(|age| age.max(0.0));
+                stamped_age_ms = age_ms.map(|age| age.max(0.0) + lead_ms);
+            } else if input_ms.is_some() {
+                return Err("a target's input_ms needs its sent_ms (when the page sent it)".to_owned());
             }
             operate(console, client, now)?;
             console
@@ -434,4 +437,24 @@ fn handle(console: &Console, client: &mut Client, text: &str) -> Result<Option<M
         }
     }
     Ok(None)
+}
+
+/// The longest a target's input may come before the page sends it (ms): a hand model on a slow
+/// CPU takes a few hundred; more is a stamp from another clock.
+const MAX_INPUT_LEAD_MS: f64 = 10_000.0;
+
+/// How long before it was sent (ms) a target's input happened: 0 unless the page said
+/// (`input_ms`); an input stamped after the target was sent, or long before, is refused.
+fn input_lead_ms(input_ms: Option<f64>, sent_ms: f64) -> Result<f64, String> {
+    let Some(input_ms) = input_ms else { return Ok(0.0) };
+    if !input_ms.is_finite() {
+        return Err("a target's input_ms must be a finite time in ms since the Unix epoch".to_owned());
+    }
+    let lead_ms = sent_ms - input_ms;
+    if !(0.0..=MAX_INPUT_LEAD_MS).contains(&lead_ms) {
+        return Err(format!(
+            "a target's input_ms must be a time up to {MAX_INPUT_LEAD_MS:.0} ms before its sent_ms, not {lead_ms:.0} ms before"
+        ));
+    }
+    Ok(lead_ms)
 }

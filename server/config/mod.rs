@@ -25,7 +25,9 @@ use crate::shield::{Shield, ShieldCover, ShieldParams};
 use crate::sim::ServoParams;
 
 /// The default files, as shipped under `urdf/`.
+mod live;
 mod policies;
+pub use live::LiveParams;
 pub use policies::{PolicyDirs, load_policy, load_scene_policy, shipped_policies};
 
 pub mod embedded {
@@ -127,32 +129,6 @@ pub struct Params {
     /// How fast a console session's loop ticks (`[live]`; its defaults when absent).
     #[serde(default)]
     pub live: LiveParams,
-}
-
-/// The console's live loop (`[live]`): the rate its sessions tick at. Each tick reads the
-/// reference and commands every arm; rewards and figures are still scored every τs, a learned
-/// policy still acts every τs (the period it was trained at), and the MPC still predicts in
-/// steps of τs (38c) while it plans again every tick. Offline (`run`, `eval`, training) the
-/// loop ticks at τs, as in the paper.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct LiveParams {
-    /// Ticks per second (Hz), at most: 500 is a UR e-Series' RTDE rate; on a real arm the loop
-    /// ticks no faster than its controller sends its state (a CB3: 125 Hz).
-    pub rate_hz: f64,
-}
-
-impl Default for LiveParams {
-    fn default() -> Self {
-        Self { rate_hz: 500.0 }
-    }
-}
-
-impl LiveParams {
-    /// From 1/τs (the paper's loop) to 500 Hz (the fastest a UR controller takes commands).
-    pub fn validate(&self, period: f64) -> Result<(), OutOfRange> {
-        within("live.rate_hz", self.rate_hz, (1.0 / period)..=(1.0 / MIN_PERIOD_S))
-    }
 }
 
 /// The profiles' parameters (`[profile.*]`): the paper's profile is the sections above as

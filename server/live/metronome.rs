@@ -110,17 +110,23 @@ impl Metronome {
     }
 
     /// Tells viewers once that the trace has played to its end (again after a replay).
-    fn announce_finish(&self, status: &super::SessionStatus, announced: &mut bool) {
-        if status.state == SessionState::Finished && !*announced {
+    fn announce_finish(&self, state: SessionState, announced: &mut bool) {
+        if state == SessionState::Finished && !*announced {
             *announced = true;
             let event = ServerMessage::Session {
                 event: SessionEvent::Finished,
-                session: status,
+                session: &self.session_status(),
             };
             let _ = self.frames.send(event.to_text());
-        } else if status.state != SessionState::Finished {
+        } else if state != SessionState::Finished {
             *announced = false;
         }
+    }
+
+    /// The session's status as viewers and the recording get it: built only on the ticks they
+    /// get (at 500 Hz most ticks go to neither).
+    fn session_status(&self) -> super::SessionStatus {
+        self.status.status(&lock(&self.playback), &self.halt)
     }
 
     pub(super) fn run(mut self) {
@@ -146,7 +152,7 @@ impl Metronome {
             };
             // This tick's reference, and whether the arms are held.
             let waiting;
-            let (order, status) = {
+            let (order, state) = {
                 let mut p = lock(&self.playback);
                 if self.halt.estopped() {
                     p.state = SessionState::Stopped;
@@ -236,7 +242,12 @@ impl Metronome {
                 if self.trace.is_none() {
                     p.advance(self.period, None);
                 }
-                (order, self.status.status(&p, &self.halt))
+                let state = if self.halt.estopped() {
+                    SessionState::Stopped
+                } else {
+                    p.state
+                };
+                (order, state)
             };
             for lane in &mut self.lanes {
                 match lane.orders.try_send(order) {
@@ -273,9 +284,10 @@ impl Metronome {
                 publish_due = None;
             }
             if !(record || publish) {
-                self.announce_finish(&status, &mut finished_announced);
+                self.announce_finish(state, &mut finished_announced);
                 continue;
             }
+            let status = self.session_status();
             let lanes: Vec<LaneFrame> = self
                 .lanes
                 .iter()
@@ -325,7 +337,7 @@ impl Metronome {
                 }
             }
             if !publish {
-                self.announce_finish(&status, &mut finished_announced);
+                self.announce_finish(state, &mut finished_announced);
                 continue;
             }
             let frame = ServerMessage::Tick(TickFrame {
@@ -349,7 +361,7 @@ impl Metronome {
                     lanes,
                 })));
             }
-            self.announce_finish(&status, &mut finished_announced);
+            self.announce_finish(state, &mut finished_announced);
         }
         // The recording is finished off the control threads, and only after the last tick.
         drop(self.recorder.take());

@@ -1,10 +1,13 @@
 //! The live driver: a console session. One reference source (a trace played back, or the live
 //! operator) and one or more lanes, each lane one controller driving its own arm (simulated in
 //! this process, or the one real arm the session is pointed at) on its own control thread
-//! (ARCHITECTURE.md, "Real time"). A metronome thread ticks every control period: it decides
-//! the reference p_d of the tick, hands it to every lane, and one period later publishes what
-//! the lanes reached as one JSON frame on a broadcast channel. Nothing a client does can delay
-//! a tick: frames are fire-and-forget, and a lane that is still busy simply misses the tick.
+//! (ARCHITECTURE.md, "Real time"). A metronome thread ticks at the loop's rate (`[live]
+//! rate_hz`, 500 Hz, never faster than a real arm's own): it decides the reference p_d of the
+//! tick and hands it to every lane; every few ticks (at most 60 Hz, [`viewer_stride`]), once
+//! every lane has carried out a tick, it publishes what they reached as one JSON frame on a
+//! broadcast channel, and every τs it records them (the scoring grid, [`ScoringGrid`]). Nothing
+//! a client does can delay a tick: frames are fire-and-forget, and a lane that is still busy
+//! takes its queued orders in turn (a command's life of them), further behind it misses ticks.
 //!
 //! Safety: a lane whose operator is lost (no heartbeat for [`HEARTBEAT_TIMEOUT`]), whose session
 //! is paused, finished or e-stopped, or whose controller output is not finite, brings its arm to
@@ -13,7 +16,7 @@
 //! through a link that turns any motion command into a stop once it is tripped
 //! ([`HaltedLink`]): an order queued before it, a lane that was still connecting to its arm, or a
 //! session restarted for a new scene can never move an arm after it. Orders older than two periods
-//! (queued while a lane was busy, e.g. connecting) are held, never executed late.
+//! and 20 ms (queued while a lane was busy, e.g. connecting) are held, never executed late.
 
 mod lane;
 mod metronome;

@@ -540,6 +540,39 @@ async fn a_target_older_than_the_staleness_limit_is_refused_with_its_age() {
             "a fresh target never moved the reference"
         );
     }
+    // Sent fresh from an input 400 ms before (a camera frame the hand model took that long on):
+    // applied, its latency counted from the input.
+    let started = Instant::now();
+    loop {
+        let sent = now_ms() + ahead;
+        send(
+            &mut socket,
+            json!({ "type": "target", "p": [0.42, 0.1, 0.4], "sent_ms": sent, "input_ms": sent - 400.0 }),
+        )
+        .await;
+        let tick = next(&mut socket, "tick").await;
+        let from_input = tick["lanes"][0]["latency"]["input_to_server_ms"].as_f64();
+        if from_input.is_some_and(|ms| ms >= 400.0) {
+            assert!(from_input.is_some_and(|ms| ms < 600.0), "{tick}");
+            break;
+        }
+        assert!(
+            started.elapsed() < Duration::from_secs(2),
+            "no latency from the input 400 ms before: {tick}"
+        );
+    }
+    // An input after the target was sent is another clock's stamp: refused, saying which field.
+    let sent = now_ms() + ahead;
+    send(
+        &mut socket,
+        json!({ "type": "target", "p": [0.42, 0.1, 0.4], "sent_ms": sent, "input_ms": sent + 50.0 }),
+    )
+    .await;
+    let refused = next(&mut socket, "error").await;
+    assert!(
+        refused["message"].as_str().is_some_and(|m| m.contains("input_ms")),
+        "{refused}"
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -506,7 +506,7 @@ try {
   const stages = [...(way.match(/target→link ([\d.]+) ms \(tick ([\d.]+), lane ([\d.]+), controller ([\d.]+), link ([\d.]+)\)/) ?? [])].slice(1).map(Number);
   assert.ok(stages.length === 5 && stages.every(Number.isFinite), `the latency strip reads: ${way}`);
   // The page stamped the key's target: its way from the key press, the page and network included.
-  const input = [...(way.match(/input→link ([\d.]+) ms \(page→server ([\d.]+)\)/) ?? [])].slice(1).map(Number);
+  const input = [...(way.match(/input→link ([\d.]+) ms \(input→server ([\d.]+)\)/) ?? [])].slice(1).map(Number);
   assert.ok(input.length === 2 && input.every(Number.isFinite) && input[0] >= stages[0] - 0.1, `the key's way from the page: ${way}`);
 
   // The dead-man held, then the tab hidden (another tab chosen, the phone locked): it lets go,

@@ -11,10 +11,12 @@
 //   not move while it is in view;
 // - at 390×844 the clutch state is on screen in the controls drawer;
 // - with no camera to be had, "Hand tracking could not start: …" is on screen, and 2 s later;
+// - the lane's stamps count the hand's way from the camera frame to the link (the model in it);
 // - nothing of MediaPipe is fetched from anywhere but the console (every request is to it).
 // With `--bench N`, it reports instead the model's time per frame and the time from a camera
-// frame to the target sent, median, p90 and worst over N frames, for the lite and the full model
-// (on the gliding fist; HAND_BENCH_CLIP=FILE feeds another clip).
+// frame to the target sent and to the command on the link (the lane's stamps), median, p90 and
+// worst over N frames, for the lite and the full model (on the gliding fist; HAND_BENCH_CLIP=FILE
+// feeds another clip). The test itself checks that the hand's way to the link is stamped too.
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/hand.mjs [--bench N]
 
@@ -96,7 +98,7 @@ async function watch(page, ms, frames = 0) {
       };
       while (more()) {
         const s = window.consoleState.snapshot();
-        out.push({ t: performance.now(), hand: s.hand, p_d: s.frame?.p_d, state: document.querySelector("#hand-state")?.textContent, clutch: document.querySelector("#hand-state")?.dataset.clutch });
+        out.push({ t: performance.now(), hand: s.hand, p_d: s.frame?.p_d, latency: s.frame?.lanes?.[0]?.latency, state: document.querySelector("#hand-state")?.textContent, clutch: document.querySelector("#hand-state")?.dataset.clutch });
         await new Promise((r) => setTimeout(r, 50));
       }
       return out;
@@ -139,7 +141,9 @@ try {
           const h = window.consoleState.snapshot().hand;
           if (h && h.frames > seen) {
             seen = h.frames;
-            out.push({ model: h.modelMs, sent: h.frameToTargetMs, decided: h.frameToDecisionMs });
+            const w = window.consoleState.snapshot().frame?.lanes?.[0]?.latency;
+            const link = h.frameToTargetMs !== null && w?.input_to_server_ms != null ? w.input_to_server_ms + w.total_ms : null;
+            out.push({ model: h.modelMs, sent: h.frameToTargetMs, decided: h.frameToDecisionMs, link });
           }
           await new Promise((r) => setTimeout(r, 5));
         }
@@ -154,6 +158,7 @@ try {
         model_ms: stat(samples.map((s) => s.model)),
         frame_to_decision_ms: stat(samples.map((s) => s.decided)),
         frame_to_target_sent_ms: stat(samples.map((s) => s.sent)),
+        frame_to_link_ms: stat(samples.map((s) => s.link)),
       };
       await browser.close();
     }
@@ -222,6 +227,15 @@ try {
     late.sort((a, b) => a - b);
     const gap = late[late.length >> 1];
     assert.ok(late.length > 10 && gap < 0.005, `the streamed reference came within ${(gap * 1000).toFixed(1)} mm of the hand's target (median over ${late.length})`);
+    // The hand's targets carry their camera frame's time: the lane's way from the camera to the
+    // link counts the model's time on the frame.
+    const cameraToLink = seen
+      .filter((s) => s.hand?.engaged && s.latency?.input_to_server_ms != null)
+      .map((s) => s.latency.input_to_server_ms + s.latency.total_ms)
+      .sort((a, b) => a - b);
+    const modelMs = frames.map((s) => s.hand.modelMs).sort((a, b) => a - b);
+    const [cameraToLinkMs, modelMedianMs] = [cameraToLink[cameraToLink.length >> 1], modelMs[modelMs.length >> 1]];
+    assert.ok(cameraToLink.length > 5 && cameraToLinkMs >= 0.5 * modelMedianMs, `camera → link ${cameraToLinkMs} ms (median of ${cameraToLink.length}), the model ${modelMedianMs} ms a frame`);
     const rights = seen.filter((s) => s.p_d).map((s) => along(s.p_d));
     const span = Math.max(...rights) - Math.min(...rights);
     assert.ok(span > 0.05, `the reference moved ${(span * 100).toFixed(1)} cm across`);
@@ -261,7 +275,7 @@ try {
     assert.match(await refusing.textContent("#hand-state"), /Hand tracking could not start: /);
     const refusal = (await refusing.textContent("#hand-state")).trim();
     console.log(
-      `hand e2e ok: a gripping hand found in ${found.length}/${frames.length} frames (lost for two at most) moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target six samples or 500 ms on, median); an open palm found in ${inView.length}/${still.length} left it still, its state visible at 390×844; no camera: "${refusal}" on screen 2 s later; nothing fetched from outside the console`,
+      `hand e2e ok: a gripping hand found in ${found.length}/${frames.length} frames (lost for two at most) moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target six samples or 500 ms on, median; camera → link ${cameraToLinkMs.toFixed(0)} ms median, the model ${modelMedianMs.toFixed(0)} ms); an open palm found in ${inView.length}/${still.length} left it still, its state visible at 390×844; no camera: "${refusal}" on screen 2 s later; nothing fetched from outside the console`,
     );
   }
 } finally {

@@ -60,9 +60,10 @@ class Console {
   private readonly hand: HandPanel = new HandPanel({
     reference: () => this.teleop.moveBase(),
     axes: () => this.view.screenAxes(),
-    moveTo: (p) => {
+    moveTo: (p, inputAt) => {
       if (!this.live() || !this.mayDrive()) return false;
-      this.teleop.moveTo(p);
+      if (inputAt === undefined) this.teleop.moveTo(p);
+      else this.teleop.moveFromFrame(p, inputAt);
       return true;
     },
     upload: (file) => this.upload(file),

@@ -273,9 +273,12 @@ export interface RecordingList {
 export interface TargetMessage {
   type: "target";
   p: Vec3;
-  /** When the input that made it happened, on this page's clock (ms since the Unix epoch): the
-   *  server refuses a target older than its staleness limit when it arrives. */
+  /** When this page sent it, on its clock (ms since the Unix epoch): the server refuses a target
+   *  older than its staleness limit when it arrives. */
   sent_ms?: number;
+  /** When the input it comes from happened (a key, the pointer, a camera frame's capture), on
+   *  the same clock, at most 10 s before `sent_ms`: the latency figures count from here. */
+  input_ms?: number;
 }
 
 /** The answer to a `ClockEvent`: its time back, and this page's own. */

@@ -40,7 +40,7 @@ export class Teleop {
   private target: Vec3 | null = null;
   private lastMove = 0;
   /// The latest move, waiting for the next animation frame to be sent.
-  private pending: { p: Vec3; sent_ms: number } | null = null;
+  private pending: { p: Vec3; input_ms: number } | null = null;
   private lastKey = 0;
   private deadmanButton = false;
   private deadmanKey = false;
@@ -116,8 +116,20 @@ export class Teleop {
     return frame ? [...frame.p_d] : null;
   }
 
-  /// Sets the live target (world frame), when this page may drive.
+  /// Sets the live target (world frame), when this page may drive, sent at the next animation
+  /// frame (the latest move only: a pointer reports faster than the display draws).
   moveTo(p: Vec3) {
+    this.move(p, performance.now(), true);
+  }
+
+  /// Sets the live target from a camera frame captured at `inputAt` (`performance.now()` ms),
+  /// sent at once: frames come at the camera's rate, slower than the display's, and waiting
+  /// for an animation frame would only add to the hand's way to the arm.
+  moveFromFrame(p: Vec3, inputAt: number) {
+    this.move(p, inputAt, false);
+  }
+
+  private move(p: Vec3, inputAt: number, coalesce: boolean) {
     if (!this.host.live()) return;
     if (!this.host.mayDrive()) {
       this.host.say("Take control to move the target: another client drives", "warning");
@@ -126,18 +138,18 @@ export class Teleop {
     this.target = p;
     this.lastMove = performance.now();
     this.host.view().setTarget(p, false);
-    // Sent at the next animation frame, the latest move only (a pointer reports faster than
-    // the display draws), stamped with when the input came.
+    // Stamped with when the input came and when it is sent.
     const first = this.pending === null;
-    this.pending = { p, sent_ms: wallClockMs() };
-    if (first) requestAnimationFrame(() => this.flush());
+    this.pending = { p, input_ms: performance.timeOrigin + inputAt };
+    if (!coalesce) this.flush();
+    else if (first) requestAnimationFrame(() => this.flush());
   }
 
   /// Sends the latest move not sent yet.
   private flush() {
     const pending = this.pending;
     this.pending = null;
-    if (pending) this.host.send({ type: "target", ...pending });
+    if (pending) this.host.send({ type: "target", ...pending, sent_ms: wallClockMs() });
   }
 
   private moveBy(delta: Vec3) {

@@ -30,6 +30,7 @@ pub mod ipm;
 pub mod predict;
 pub mod problem;
 pub mod qp;
+pub mod replan;
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -42,6 +43,8 @@ use self::constraints::{SphereConstraint, constraints_for};
 pub use self::detour::OverBoxes;
 use self::predict::{PredictorKind, ReferencePredictor};
 use self::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
+use self::replan::PlanOrigin;
+pub use self::replan::Replan;
 use super::{Controller, ControllerReport, Observation, RewardParams};
 use crate::checks::{OutOfRange, count, positive, within};
 use crate::robot::{Arm, ArmPose, JointVector, SphereCover};
@@ -126,33 +129,6 @@ pub struct MpcParams {
     /// never hold the command past its tick. Offline runs have no budget.
     #[serde(default = "default_solver_time_limit")]
     pub solver_time_limit_s: f64,
-}
-
-/// When an MPC ticking faster than its model step plans again (`[mpc.replan]`): at the latest
-/// `max_age_s` after its last plan (the measured state fed back at that rate at least), and at
-/// once when the reference or a box leaves where that plan predicted it by more than
-/// `tolerance_m` (a new target, a dragged box). In between it follows the plan by time, each
-/// command within one acceleration step of the last: the same plan a solve would mostly
-/// return, at a fraction of 500 solves a second.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Replan {
-    pub tolerance_m: f64,
-    /// The reference's speed from one tick to the next changed by more than this (m/s) since
-    /// the plan: a new target turned it (solving at that tick, not a few ticks on, when its
-    /// path has left the prediction by `tolerance_m`).
-    pub turn_m_s: f64,
-    pub max_age_s: f64,
-}
-
-/// Where the reference and the boxes were, and were going, when the last plan was made.
-#[derive(Debug, Clone, Default)]
-struct PlanOrigin {
-    p_d: Point3<f64>,
-    velocity: nalgebra::Vector3<f64>,
-    /// The reference's velocity from the tick before to the plan's.
-    stepping: nalgebra::Vector3<f64>,
-    boxes: Vec<(Point3<f64>, nalgebra::Vector3<f64>)>,
 }
 
 /// Longest model step τ accepted (s).
@@ -461,23 +437,11 @@ impl Mpc {
             return false;
         };
         let age = self.plan_ticks as f64 * self.period;
-        if self.period >= self.step - 1e-12
-            || age > rule.max_age_s + 1e-9
-            || self.plan_index(self.plan_ticks) >= self.plan.len()
-            || obs.scene.boxes.len() != origin.boxes.len()
-        {
+        if self.period >= self.step - 1e-12 || self.plan_index(self.plan_ticks) >= self.plan.len() {
             return false;
         }
         let ahead = self.params.extrapolate_s.map_or(age, |limit| age.min(limit));
-        let reference = origin.p_d + origin.velocity * ahead;
-        (obs.p_d - reference).norm() <= rule.tolerance_m
-            && (stepping - origin.stepping).norm() <= rule.turn_m_s
-            && obs
-                .scene
-                .boxes
-                .iter()
-                .zip(&origin.boxes)
-                .all(|(b, (center, velocity))| (b.center - (center + velocity * age)).norm() <= rule.tolerance_m)
+        origin.still_predicts(rule, obs, stepping, age, ahead)
     }
 
     /// The last plan where it has got to, within one acceleration step of `u_prev`: what the
@@ -649,13 +613,7 @@ impl Controller for Mpc {
                 self.plan_ticks = 0;
                 if self.params.replan.is_some() {
                     let mut origin = self.origin.take().unwrap_or_default();
-                    origin.p_d = obs.p_d;
-                    origin.velocity = velocity;
-                    origin.stepping = stepping;
-                    origin.boxes.clear();
-                    origin
-                        .boxes
-                        .extend(obs.scene.boxes.iter().map(|b| (b.center, b.velocity)));
+                    origin.remember(obs, velocity, stepping);
                     self.origin = Some(origin);
                 }
                 self.plan.first().copied().unwrap_or_else(JointVector::zeros)

@@ -19,8 +19,9 @@ export interface HandHost {
   /// Where the reference is now (to anchor a grip there), `null` before the first frame.
   reference(): Vec3 | null;
   axes(): ScreenAxes;
-  /// Sends the live target; returns whether this page may drive a live session now.
-  moveTo(p: Vec3): boolean;
+  /// Sends the live target, from an input at `inputAt` (`performance.now()` ms: the camera
+  /// frame's capture); returns whether this page may drive a live session now.
+  moveTo(p: Vec3, inputAt?: number): boolean;
   upload(file: File): Promise<void>;
   say(text: string, level?: "info" | "warning" | "error"): void;
 }
@@ -168,7 +169,7 @@ export class HandPanel {
       () => this.host.axes(),
     );
     let sentAfter: number | null = null;
-    if (out.target && this.host.moveTo(out.target)) sentAfter = performance.now() - f.frameMs;
+    if (out.target && this.host.moveTo(out.target, f.frameMs)) sentAfter = performance.now() - f.frameMs;
     this.show(out, f.modelMs, sentAfter, performance.now() - f.frameMs);
   }
 

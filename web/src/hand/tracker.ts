@@ -34,7 +34,8 @@ export interface TrackedFrame {
   palm: Palm | null;
   grip: Grip | null;
   landmarks: Landmark[] | null;
-  /// When the frame was presented (performance.now() ms), and the model's time on it (ms).
+  /// When the camera captured the frame (else when it was presented; performance.now() ms), and
+  /// the model's time on it (ms).
   frameMs: number;
   modelMs: number;
 }
@@ -139,13 +140,14 @@ export class HandTracker {
     this.draw(null);
   }
 
-  /// Resolves at the next video frame, with the time it was presented (ms).
+  /// Resolves at the next video frame, with the time the camera captured it where the browser
+  /// says (a local camera's frames carry it), else when it was presented (`performance.now()` ms).
   private nextFrame(): Promise<number> {
     const video = this.video as HTMLVideoElement & {
-      requestVideoFrameCallback?: (cb: (now: number) => void) => number;
+      requestVideoFrameCallback?: (cb: (now: number, metadata: { captureTime?: number }) => void) => number;
     };
     return new Promise((resolve) => {
-      if (video.requestVideoFrameCallback) video.requestVideoFrameCallback((now) => resolve(now));
+      if (video.requestVideoFrameCallback) video.requestVideoFrameCallback((now, metadata) => resolve(Math.min(now, metadata.captureTime ?? now)));
       else requestAnimationFrame(() => resolve(performance.now()));
     });
   }
