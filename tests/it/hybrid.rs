@@ -250,3 +250,41 @@ fn eval_reports_where_the_hybrid_handed_over() {
         .expect("the report has the hand-over table");
     assert!(table.contains("| set3 | hybrid |"), "{table}");
 }
+
+/// At the arm's 500 Hz an acceleration step is small: the MPC taking over from a command above
+/// its speed limit (the policy's, at a hand-over) must still find a plan — its first command
+/// slowing down by one acceleration step — rather than fail every QP and hold the policy's
+/// command (each failed solve also took longer than a tick: the console's hybrid lane missed
+/// ticks so).
+#[test]
+fn at_500_hz_the_mpc_takes_over_a_command_above_its_speed_limit() {
+    let s = setup().ticking_at(500.0);
+    let plant = s.plant();
+    let mut mpc = plant.mpc();
+    let limits = plant.arm.limits();
+    let step = limits.acceleration * s.period();
+    let q = s.params.episode.home;
+    let p_e = s.arm.tool_position(&q);
+    // The policy drove joint 1 at 1.5 × its limit, the others at rest.
+    let mut applied = JointVector::zeros();
+    applied[0] = 1.5 * limits.velocity[0];
+    mpc.shadow(p_e, &applied);
+    let observation = Observation {
+        t: 0.0,
+        q,
+        qd: applied,
+        p_e,
+        p_d: p_e,
+        scene: &s.scene,
+    };
+    let u = mpc.act(&observation);
+    let stats = mpc.stats();
+    assert_eq!(stats.fallback_ticks, 0, "the QP failed: {stats:?}");
+    assert!(
+        (u[0] - (applied[0] - step[0])).abs() < 1e-6,
+        "joint 1 slows by one acceleration step: {} from {}",
+        u[0],
+        applied[0]
+    );
+    assert!((u - applied).abs().iter().zip(step.iter()).all(|(d, s)| *d <= s + 1e-9));
+}

@@ -226,14 +226,23 @@ impl StagedQp {
         let l = &s.limits;
         for (k, stage) in stages.iter().enumerate() {
             for i in 0..DOF {
-                // Speed: u_k = ū_k + (d_k − d_{k−1})/τ within ±v_max (rows scaled by τ).
+                // Speed: u_k = ū_k + (d_k − d_{k−1})/τ within ±v_max (rows scaled by τ). The sent
+                // command may stay above v_max by what one acceleration step cannot take off a
+                // last command above it (one another controller sent: the hybrid's policy at a
+                // hand-over), so that the QP is feasible and its first command slows down as
+                // fast as the limit allows; the MPC's own commands are within v_max already.
+                let speed = if k == 0 && s.limit_acceleration {
+                    l.velocity[i].max(u_prev[i].abs() - l.acceleration[i] * s.control_period)
+                } else {
+                    l.velocity[i]
+                };
                 for sign in [1.0, -1.0] {
                     self.coupled_rows.push(CoupledRow {
                         stage: k,
                         coordinate: i,
                         here: sign,
                         before: if k > 0 { -sign } else { 0.0 },
-                        bound: tau * (l.velocity[i] - sign * stage.u_bar[i]),
+                        bound: tau * (speed - sign * stage.u_bar[i]),
                     });
                 }
                 // Acceleration of the command that is sent: |u_0 − u_prev| ≤ a τc.
