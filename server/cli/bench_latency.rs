@@ -64,6 +64,8 @@ struct LatencyFigures {
     link_ms: TimingStats,
     /// Target received → command on the link.
     total_ms: TimingStats,
+    /// Then the command on the link → the arm's first state after it.
+    link_to_arm_ms: TimingStats,
 }
 
 pub fn run(args: &LatencyBenchArgs) -> Result<()> {
@@ -163,6 +165,7 @@ pub fn run(args: &LatencyBenchArgs) -> Result<()> {
         controller_ms: stage("controller_ms"),
         link_ms: stage("link_ms"),
         total_ms: stage("total_ms"),
+        link_to_arm_ms: stage("link_to_arm_ms"),
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&figures)?);
@@ -182,6 +185,10 @@ pub fn run(args: &LatencyBenchArgs) -> Result<()> {
         ("the controller", &figures.controller_ms),
         ("command → handed to the link", &figures.link_ms),
         ("total: target received → command on the link", &figures.total_ms),
+        (
+            "then: command on the link → the arm's next state",
+            &figures.link_to_arm_ms,
+        ),
     ] {
         println!("  {name:<50} {:>7.2} / {:>7.2} / {:>7.2}", s.p50, s.p99, s.max);
     }

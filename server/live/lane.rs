@@ -83,7 +83,8 @@ pub(super) struct TickOrder {
 /// tick (the next one, up to one period at `[live] rate_hz`; a learned policy's next τs tick),
 /// from that tick's order to the lane taking it, the controller, and handing the command to the
 /// link (on a real arm, the line written to its script port; on a simulated one, before the
-/// tick's servo sub-step, which the shield filters).
+/// tick's servo sub-step, which the shield filters), and then to the arm's first state after
+/// it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Latency {
     /// From the input on the page (a key, the pointer, a camera frame) to the server, on the
@@ -95,6 +96,10 @@ pub struct Latency {
     pub link_ms: f64,
     /// From the target's arrival to the command on the link.
     pub total_ms: f64,
+    /// After the total: from the command on the link to the arm's first state after it, the
+    /// shield's filtering in it (a simulated arm: its servo sub-step; an arm over RTDE: its
+    /// next state packet, from the servo cycle that took the command).
+    pub link_to_arm_ms: f64,
 }
 
 /// At most this many missed ticks are made up at once (a second at 500 Hz).
@@ -295,6 +300,7 @@ fn run_lane(
             })
         };
         let step = episode.step(order.p_d, reached);
+        let stepped = Instant::now();
         // The first tick whose command was computed from a new target (a learned policy's
         // next τs tick; every other controller's next tick): its way to the link, stage by stage.
         let latency = match (order.target_at, episode.last_command_sent()) {
@@ -303,8 +309,7 @@ fn run_lane(
                 Some(latency(
                     arrived,
                     &order,
-                    taken,
-                    sent,
+                    [taken, sent, stepped],
                     step.as_ref().map_or(0.0, |r| r.compute_us),
                 ))
             }
@@ -344,8 +349,9 @@ fn run_lane(
 }
 
 /// The stages of a target that `arrived` at the server, read by the tick of `order`, taken by
-/// the lane at `taken`, computed on for `compute_us` and handed to the link at `sent`.
-fn latency(arrived: Instant, order: &TickOrder, taken: Instant, sent: Instant, compute_us: f64) -> Latency {
+/// the lane at `taken`, computed on for `compute_us`, handed to the link at `sent` and the arm's
+/// state after it read at `stepped`.
+fn latency(arrived: Instant, order: &TickOrder, [taken, sent, stepped]: [Instant; 3], compute_us: f64) -> Latency {
     let ms = |later: Instant, earlier: Instant| later.saturating_duration_since(earlier).as_secs_f64() * 1e3;
     let controller_ms = compute_us / 1e3;
     Latency {
@@ -355,6 +361,7 @@ fn latency(arrived: Instant, order: &TickOrder, taken: Instant, sent: Instant, c
         controller_ms,
         link_ms: (ms(sent, taken) - controller_ms).max(0.0),
         total_ms: ms(sent, arrived),
+        link_to_arm_ms: ms(stepped, sent),
     }
 }
 

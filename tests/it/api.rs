@@ -603,6 +603,8 @@ async fn a_live_targets_way_to_the_arm_is_stamped_stage_by_stage() {
     let sum = stage("target_to_tick_ms") + stage("tick_to_lane_ms") + stage("controller_ms") + stage("link_ms");
     assert!((sum - stage("total_ms")).abs() < 0.05, "{latency}");
     assert!(stage("total_ms") < 2.0 * period_ms, "{latency}");
+    // Then the simulated arm's sub-step on the command, the shield in it: no wait, a little work.
+    assert!((0.0..5.0).contains(&stage("link_to_arm_ms")), "{latency}");
 }
 
 /// At the console's 500 Hz, a target is read by the next tick (2 ms) and reaches the link in

@@ -505,6 +505,8 @@ try {
   const way = await page.textContent('#readout [data-tool="0"]');
   const stages = [...(way.match(/target→link ([\d.]+) ms \(tick ([\d.]+), lane ([\d.]+), controller ([\d.]+), link ([\d.]+)\)/) ?? [])].slice(1).map(Number);
   assert.ok(stages.length === 5 && stages.every(Number.isFinite), `the latency strip reads: ${way}`);
+  const toArm = Number(way.match(/link→arm ([\d.]+) ms/)?.[1]);
+  assert.ok(Number.isFinite(toArm), `the latency strip reads from the link to the arm: ${way}`);
   // The page stamped the key's target: its way from the key press, the page and network included.
   const input = [...(way.match(/input→link ([\d.]+) ms \(input→server ([\d.]+)\)/) ?? [])].slice(1).map(Number);
   assert.ok(input.length === 2 && input.every(Number.isFinite) && input[0] >= stages[0] - 0.1, `the key's way from the page: ${way}`);

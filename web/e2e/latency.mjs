@@ -66,6 +66,7 @@ try {
   console.log(`  the controller                       ${describe(column((s) => s.controller_ms))}`);
   console.log(`  target received → command on link    ${describe(column((s) => s.total_ms))}`);
   console.log(`  total: key event → command on link   ${describe(column((s) => s.input_to_server_ms + s.total_ms))}`);
+  console.log(`  then: link → the arm's next state    ${describe(column((s) => s.link_to_arm_ms))}`);
 } finally {
   await browser?.close();
   stop();

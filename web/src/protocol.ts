@@ -76,6 +76,8 @@ export interface Latency {
   controller_ms: number;
   link_ms: number;
   total_ms: number;
+  /** After the total: from the command on the link to the arm's first state after it. */
+  link_to_arm_ms: number;
 }
 
 /** What a learned controller (drl, drl-scene, hybrid) knows of its tick. */

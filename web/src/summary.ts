@@ -242,7 +242,7 @@ export class Summary {
       const input = w?.input_to_server_ms;
       const from = w && input !== null && input !== undefined ? ` · input→link ${(input + w.total_ms).toFixed(1)} ms (input→server ${input.toFixed(1)})` : "";
       const way = w
-        ? `${from} · target→link ${w.total_ms.toFixed(1)} ms (tick ${w.target_to_tick_ms.toFixed(1)}, lane ${w.tick_to_lane_ms.toFixed(1)}, controller ${w.controller_ms.toFixed(1)}, link ${w.link_ms.toFixed(1)})`
+        ? `${from} · target→link ${w.total_ms.toFixed(1)} ms (tick ${w.target_to_tick_ms.toFixed(1)}, lane ${w.tick_to_lane_ms.toFixed(1)}, controller ${w.controller_ms.toFixed(1)}, link ${w.link_ms.toFixed(1)}) · link→arm ${w.link_to_arm_ms.toFixed(1)} ms`
         : "";
       setText(this.readoutLines[i + 1], `tool ${i + 1}: ${position(l.p_e)} m · |e| ${mm(e)}${way}`);
     });
