@@ -115,6 +115,10 @@ impl RobotLink for HaltedLink {
         self.inner.tick()
     }
 
+    fn paced_by_caller(&mut self) {
+        self.inner.paced_by_caller();
+    }
+
     fn stop(&mut self) -> Result<(), LinkError> {
         self.inner.stop()
     }

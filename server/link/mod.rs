@@ -208,4 +208,11 @@ pub trait RobotLink: Send {
     /// The obstacles where they are as this period begins (each box with its velocity then),
     /// for a filter in the link that keeps the arm clear of them; a plain link ignores them.
     fn observe_scene(&mut self, _now: &Scene) {}
+
+    /// The caller paces the ticks (the console's metronome hands each one out): `tick` then
+    /// returns the newest state at once rather than waiting out a period by the link's own
+    /// clock, which would run out of phase with the caller's and send each command up to a
+    /// period late. A link that waits for a reason of its own (a filter between states) keeps
+    /// waiting.
+    fn paced_by_caller(&mut self) {}
 }

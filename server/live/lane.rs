@@ -96,9 +96,9 @@ pub struct Latency {
     pub link_ms: f64,
     /// From the target's arrival to the command on the link.
     pub total_ms: f64,
-    /// After the total: from the command on the link to the arm's first state after it, the
-    /// shield's filtering in it (a simulated arm: its servo sub-step; an arm over RTDE: its
-    /// next state packet, from the servo cycle that took the command).
+    /// After the total: from the command on the link to the arm's state the lane reads after
+    /// it (a simulated arm: its servo sub-step on the command, the shield filtering in it; a
+    /// real arm: its newest state packet, the lane paced by the metronome, not by the link).
     pub link_to_arm_ms: f64,
 }
 
@@ -163,7 +163,10 @@ pub(super) fn spawn_lane(
             }
             match setup.open_link(&spec, shielded, Some(&halt)) {
                 Ok(link) => {
-                    let link = HaltedLink::new(link, halt.clone());
+                    // The metronome paces the lane: a real arm's link must not wait out periods
+                    // of its own clock besides.
+                    let mut link = HaltedLink::new(link, halt.clone());
+                    link.paced_by_caller();
                     let paced = !spec.is_real_time();
                     run_lane(
                         setup,

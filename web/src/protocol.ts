@@ -76,7 +76,7 @@ export interface Latency {
   controller_ms: number;
   link_ms: number;
   total_ms: number;
-  /** After the total: from the command on the link to the arm's first state after it. */
+  /** After the total: from the command on the link to the arm's state the lane reads next. */
   link_to_arm_ms: number;
 }
 

@@ -252,6 +252,8 @@ pub struct RtdeLink {
     running: Arc<AtomicBool>,
     period: Duration,
     next_tick: Instant,
+    /// The caller paces the ticks ([`RobotLink::paced_by_caller`]): `tick` does not wait.
+    paced_by_caller: bool,
     started: Instant,
 }
 
@@ -374,6 +376,7 @@ impl RtdeLink {
             running,
             period,
             next_tick: Instant::now(),
+            paced_by_caller: false,
             started: Instant::now(),
         };
         // The first state, within the RTDE read timeout.
@@ -528,6 +531,9 @@ impl RobotLink for RtdeLink {
     }
 
     fn tick(&mut self) -> Result<ArmState, LinkError> {
+        if self.paced_by_caller {
+            return self.checked();
+        }
         self.next_tick += self.period;
         let now = Instant::now();
         if self.next_tick > now {
@@ -550,6 +556,12 @@ impl RobotLink for RtdeLink {
 
     fn intervention(&self) -> Option<Intervention> {
         lock(&self.commanding).pipe.intervention()
+    }
+
+    /// The shield filters every state packet in the receiving thread, so nothing here needs to
+    /// wait between the caller's ticks.
+    fn paced_by_caller(&mut self) {
+        self.paced_by_caller = true;
     }
 
     fn observe_scene(&mut self, now: &Scene) {
