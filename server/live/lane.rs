@@ -167,12 +167,12 @@ pub(super) fn spawn_lane(
                     // of its own clock besides.
                     let mut link = HaltedLink::new(link, halt.clone());
                     link.paced_by_caller();
-                    let paced = !spec.is_real_time();
+                    let simulated = !spec.is_real_time();
                     run_lane(
                         setup,
                         controller,
                         Box::new(link),
-                        paced,
+                        simulated,
                         inbox,
                         operator,
                         published,
@@ -231,8 +231,8 @@ fn run_lane(
     let mut target_seen = None;
     let mut last_order: Option<Instant> = None;
     while let Ok(mut order) = inbox.recv() {
-        // A real arm's link paces itself (it waits for the arm's next state): orders that queued
-        // meanwhile are history, and the newest is the one to carry out.
+        // A real arm's time passes whatever the lane does: orders that queued while it was busy
+        // are history, and the newest is the one to carry out.
         if !simulated {
             while let Ok(newer) = inbox.try_recv() {
                 order = newer;

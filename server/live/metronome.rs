@@ -242,12 +242,8 @@ impl Metronome {
                 if self.trace.is_none() {
                     p.advance(self.period, None);
                 }
-                let state = if self.halt.estopped() {
-                    SessionState::Stopped
-                } else {
-                    p.state
-                };
-                (order, state)
+                // Stopped above when e-stopped.
+                (order, p.state)
             };
             for lane in &mut self.lanes {
                 match lane.orders.try_send(order) {
