@@ -1,5 +1,5 @@
 //! The console's files: `static/` (the page, the built app bundle, and the vendored MediaPipe
-//! Hands files) embedded in the binary at build time, so the one binary is the whole
+//! Hand Landmarker files) embedded in the binary at build time, so the one binary is the whole
 //! application, and the robot description with its meshes.
 
 use std::sync::Arc;
@@ -18,7 +18,9 @@ struct Static;
 fn content_type(path: &str) -> &'static str {
     match path.rsplit('.').next() {
         Some("html") => "text/html; charset=utf-8",
-        Some("js") => "text/javascript; charset=utf-8",
+        // `.mjs`: an ES module (MediaPipe's vision bundle), which a browser imports only with a
+        // JavaScript type.
+        Some("js") | Some("mjs") => "text/javascript; charset=utf-8",
         Some("css") => "text/css; charset=utf-8",
         Some("map") | Some("json") => "application/json",
         Some("svg") => "image/svg+xml",
@@ -44,8 +46,8 @@ pub async fn app(Path(path): Path<String>) -> Response {
     file(&format!("app/{path}"))
 }
 
-/// Third-party files the page loads on demand (`static/vendor/`): MediaPipe Hands' script, wasm
-/// and models for the webcam hand tracking, served by the binary itself.
+/// Third-party files the page loads on demand (`static/vendor/`): MediaPipe's Hand Landmarker
+/// (tasks-vision) module, wasm and models for the webcam hand tracking, served by the binary itself.
 pub async fn vendor(Path(path): Path<String>) -> Response {
     file(&format!("vendor/{path}"))
 }

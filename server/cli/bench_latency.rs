@@ -5,11 +5,18 @@
 //! one a heartbeat too, as the page's are). Each tick frame carries the lane's stages of the
 //! latest target's way to the arm (see `live::lane::Latency`). Each tick uses the freshest
 //! target, so what is measured is that one's way. Reported per stage: median, p99 and worst.
+//!
+//! With `--hand N`, also the operator's hand: the real hand clip through headless Chromium's fake
+//! camera, the page's Hand Landmarker on it (lite and full models), from each camera frame to the
+//! target sent and to the command on the link, over N frames (`web/e2e/hand.mjs --bench`, which
+//! runs this binary's console; it needs Node.js, `npm ci` in `web/`, and Chromium).
 
+use std::path::{Path, PathBuf};
+use std::process::Command;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, bail};
 use clap::Args;
 use futures_util::{SinkExt, StreamExt};
 use serde::Serialize;
@@ -42,6 +49,13 @@ pub struct LatencyBenchArgs {
     /// over the network instead of the in-process arm.
     #[arg(long, value_enum)]
     robot: Option<BenchRobot>,
+    /// Also the real hand clip through headless Chromium (its fake camera), over this many of
+    /// the hand tracker's frames per model.
+    #[arg(long, value_name = "FRAMES")]
+    hand: Option<usize>,
+    /// The front end's folder, for `--hand` (`npm ci` run in it).
+    #[arg(long, value_name = "DIR", default_value = "web")]
+    web: PathBuf,
     /// Print the results as one JSON object.
     #[arg(long)]
     json: bool,
@@ -66,6 +80,56 @@ struct LatencyFigures {
     total_ms: TimingStats,
     /// Then the command on the link → the arm's first state after it.
     link_to_arm_ms: TimingStats,
+    /// With `--hand`: per model (`lite`, `full`), the model's time per frame and a camera frame's
+    /// way to the target sent and to the link (ms; median, p90, worst), as hand.mjs reports them.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    hand: Option<serde_json::Value>,
+}
+
+/// The hand clip's figures: `web/e2e/hand.mjs --bench FRAMES` run against this binary, with the
+/// lane's controller and the loop's rate of this bench.
+fn hand_clip(args: &LatencyBenchArgs, frames: usize, rate_hz: f64) -> Result<serde_json::Value> {
+    let script = args.web.join("e2e/hand.mjs");
+    if !script.is_file() {
+        bail!(
+            "--hand: no {} (run from the repository, or give --web DIR)",
+            script.display()
+        );
+    }
+    if !args.web.join("node_modules/playwright-core").is_dir() {
+        bail!(
+            "--hand: no {} (run `npm ci` in {})",
+            args.web.join("node_modules/playwright-core").display(),
+            args.web.display()
+        );
+    }
+    let out = std::env::temp_dir().join(format!("hand-bench-{}.json", std::process::id()));
+    let binary = std::env::current_exe().context("--hand: cannot find this binary to serve the console")?;
+    let status = Command::new("node")
+        .arg("e2e/hand.mjs")
+        .arg("--bench")
+        .arg(frames.to_string())
+        .current_dir(&args.web)
+        .env("SHARED_CONTROL_BIN", &binary)
+        .env("HAND_BENCH_OUT", &out)
+        .env("HAND_BENCH_CONTROLLER", args.controller.to_string())
+        .env("HAND_BENCH_RATE_HZ", rate_hz.to_string())
+        .status()
+        .context("--hand: cannot run node (Node.js is needed for the hand clip)")?;
+    if !status.success() {
+        bail!(
+            "--hand: {} failed ({status}); is Chromium installed (CHROMIUM=path, default /usr/bin/chromium)?",
+            script.display()
+        );
+    }
+    read_hand_figures(&out)
+}
+
+fn read_hand_figures(path: &Path) -> Result<serde_json::Value> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("--hand: hand.mjs wrote no {}", path.display()))?;
+    let _ = std::fs::remove_file(path);
+    serde_json::from_str(&text).with_context(|| format!("--hand: {} is not JSON", path.display()))
 }
 
 pub fn run(args: &LatencyBenchArgs) -> Result<()> {
@@ -156,6 +220,10 @@ pub fn run(args: &LatencyBenchArgs) -> Result<()> {
         let samples: Vec<f64> = stages.iter().filter_map(|s| s[name].as_f64()).collect();
         TimingStats::from_samples(&samples)
     };
+    let hand = match args.hand {
+        Some(frames) => Some(hand_clip(args, frames, 1e3 / period_ms)?),
+        None => None,
+    };
     let figures = LatencyFigures {
         controller: args.controller,
         period_ms,
@@ -166,6 +234,7 @@ pub fn run(args: &LatencyBenchArgs) -> Result<()> {
         link_ms: stage("link_ms"),
         total_ms: stage("total_ms"),
         link_to_arm_ms: stage("link_to_arm_ms"),
+        hand,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&figures)?);
@@ -192,5 +261,29 @@ pub fn run(args: &LatencyBenchArgs) -> Result<()> {
     ] {
         println!("  {name:<50} {:>7.2} / {:>7.2} / {:>7.2}", s.p50, s.p99, s.max);
     }
+    if let Some(hand) = &figures.hand {
+        print_hand(hand);
+    }
     Ok(())
+}
+
+/// The hand clip's figures, a line per stage and model.
+fn print_hand(hand: &serde_json::Value) {
+    println!("the hand clip in headless Chromium, the Hand Landmarker in the page (stage: median / p90 / worst, ms)");
+    for model in ["lite", "full"] {
+        for (key, name) in [
+            ("model_ms", "the model, per frame"),
+            ("frame_to_target_sent_ms", "camera frame → target sent"),
+            ("frame_to_link_ms", "camera frame → command on the link"),
+        ] {
+            let s = &hand[model][key];
+            let figure = |k: &str| s[k].as_f64().map_or("–".to_owned(), |v| format!("{v:.1}"));
+            println!(
+                "  {model} {name:<45} {:>7} / {:>7} / {:>7}",
+                figure("median"),
+                figure("p90"),
+                figure("worst")
+            );
+        }
+    }
 }

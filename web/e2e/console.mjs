@@ -510,6 +510,28 @@ try {
   // The page stamped the key's target: its way from the key press, the page and network included.
   const input = [...(way.match(/input→link ([\d.]+) ms \(input→server ([\d.]+)\)/) ?? [])].slice(1).map(Number);
   assert.ok(input.length === 2 && input.every(Number.isFinite) && input[0] >= stages[0] - 0.1, `the key's way from the page: ${way}`);
+  // The strip in the summary draws the lane's streamed stamps: every stage's figure finite in its
+  // title, the bar as long as the streamed total makes it (the log scale of latency_strip.ts),
+  // split between the stages in proportion, the total written beside it.
+  const strip = await page.evaluate(() => {
+    const cell = document.querySelector('[data-latency="0"]');
+    const w = window.consoleState.snapshot().frame.lanes[0].latency;
+    return {
+      title: cell.title,
+      total: cell.querySelector(".latency-total").textContent,
+      widths: Object.fromEntries([...cell.querySelectorAll("[data-stage]")].map((s) => [s.dataset.stage, s.getBoundingClientRect().width])),
+      streamed: w,
+    };
+  });
+  const stageFigures = [...strip.title.matchAll(/: ([\d.]+) ms/g)].map((m) => Number(m[1]));
+  assert.ok(stageFigures.length === 6 && stageFigures.every(Number.isFinite), `every stage of the strip has a figure: ${strip.title}`);
+  const w = strip.streamed;
+  const sum = w.input_to_server_ms + w.target_to_tick_ms + w.tick_to_lane_ms + w.controller_ms + w.link_ms + w.link_to_arm_ms;
+  const drawn = Object.values(strip.widths).reduce((a, v) => a + v, 0);
+  const expected = (96 * Math.log1p(sum)) / Math.log1p(1000);
+  assert.ok(Math.abs(drawn - expected) < 1, `the strip is ${drawn.toFixed(1)} px for ${sum.toFixed(2)} ms streamed (${expected.toFixed(1)} px expected)`);
+  assert.ok(Math.abs(strip.widths.controller - (w.controller_ms / sum) * expected) < 0.6, `the controller's share drawn: ${JSON.stringify(strip.widths)} for ${JSON.stringify(w)}`);
+  assert.equal(strip.total, `${sum.toFixed(1)} ms`, "the strip's total is the streamed one");
 
   // The dead-man held, then the tab hidden (another tab chosen, the phone locked): it lets go,
   // and the server sees no operator within the heartbeat's 0.5 s (and some slack).

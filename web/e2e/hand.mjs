@@ -1,6 +1,6 @@
 // End-to-end test of the webcam hand teleop (issue 22) in a real browser: Debian's Chromium with
 // its fake camera fed real photos and a real clip of a hand (`e2e/fixtures/hands/`), MediaPipe
-// Hands served by the console itself (CPU inference: headless Chromium has no GPU). It checks
+// Hand Landmarker (tasks-vision) served by the console itself (on the CPU: headless Chromium has no GPU). It checks
 // what the user sees and what the server gets:
 // - a gripping hand (the thumbs-up photo: a closed fist) gliding left and right across the
 //   camera is found in the frames, the clutch shows "gripping", and the streamed reference p_d
@@ -16,13 +16,15 @@
 // With `--bench N`, it reports instead the model's time per frame and the time from a camera
 // frame to the target sent and to the command on the link (the lane's stamps), median, p90 and
 // worst over N frames, for the lite and the full model (on the gliding fist; HAND_BENCH_CLIP=FILE
-// feeds another clip). The test itself checks that the hand's way to the link is stamped too.
+// feeds another clip; HAND_BENCH_CONTROLLER the lane's controller, HAND_BENCH_RATE_HZ the loop's
+// rate, HAND_BENCH_OUT=FILE writes the figures there, as `shared-control bench latency --hand`
+// has it). The test itself checks that the hand's way to the link is stamped too.
 //
 //   SHARED_CONTROL_BIN=path/to/shared-control node e2e/hand.mjs [--bench N]
 
 import { spawn } from "node:child_process";
 import { strict as assert } from "node:assert";
-import { mkdtempSync } from "node:fs";
+import { mkdtempSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
@@ -53,6 +55,7 @@ async function handPage(browser, url, model = "lite") {
   page.on("pageerror", (e) => errors.push(e.message));
   await page.goto(url);
   await page.waitForSelector("#connection.ok", { timeout: 10000 });
+  if (process.env.HAND_BENCH_CONTROLLER) await page.selectOption("#lane-0", process.env.HAND_BENCH_CONTROLLER);
   await page.selectOption("#lane-1", "");
   await page.check("#source-live");
   await page.click("#start");
@@ -109,7 +112,8 @@ async function watch(page, ms, frames = 0) {
 
 const port = await freePort();
 const url = `http://127.0.0.1:${port}`;
-const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`, "--recordings", mkdtempSync(join(tmpdir(), "hand-e2e-"))], {
+const rate = process.env.HAND_BENCH_RATE_HZ ? ["--rate-hz", process.env.HAND_BENCH_RATE_HZ] : [];
+const server = spawn(binary, ["serve", "--addr", `127.0.0.1:${port}`, "--recordings", mkdtempSync(join(tmpdir(), "hand-e2e-")), ...rate], {
   stdio: ["ignore", "inherit", "inherit"],
 });
 const browsers = [];
@@ -162,7 +166,8 @@ try {
       };
       await browser.close();
     }
-    console.log(JSON.stringify(figures, null, 1));
+    if (process.env.HAND_BENCH_OUT) writeFileSync(process.env.HAND_BENCH_OUT, JSON.stringify(figures));
+    else console.log(JSON.stringify(figures, null, 1));
   } else {
     // 1. A fist gliding across the camera drives the reference.
     const fist = await launch(sweep);

@@ -39,3 +39,16 @@ export function download(name: string, type: string, text: string) {
 export function wallClockMs(): number {
   return performance.timeOrigin + performance.now();
 }
+
+/// Whether WebGL runs on a GPU, not a software rasteriser. The browser's own test (a context that
+/// is to fail on a "major performance caveat") passes SwiftShader where it is enabled, as in
+/// headless Chromium; the driver's name tells.
+export function webglIsAccelerated(): boolean {
+  const probe = document.createElement("canvas");
+  const gl = probe.getContext("webgl2", { failIfMajorPerformanceCaveat: true }) ?? probe.getContext("webgl", { failIfMajorPerformanceCaveat: true });
+  if (!gl) return false;
+  const info = gl.getExtension("WEBGL_debug_renderer_info");
+  const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension("WEBGL_lose_context")?.loseContext();
+  return !/swiftshader|llvmpipe|softpipe|software|basic render/i.test(renderer);
+}

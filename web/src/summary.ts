@@ -1,10 +1,11 @@
-// The per-lane summary over the 3D view: each lane's figures so far, its show/solo switches,
-// the live readout of the reference and the tools, and the table as CSV or JSON.
+// The per-lane summary over the 3D view: each lane's figures so far, its latency strip, its
+// show/solo switches, the live readout of the reference and the tools, and the table as CSV or JSON.
 
 import { button, download, element } from "./dom";
+import { LatencyStrip, STAGES } from "./latency_strip";
 import type { Controller, LaneFrame, TickFrame, Vec3 } from "./protocol";
 
-const HEADERS = ["lane", "show", "J_n", "Ĵ_n", "contacts", "min d_O", "RMSE", "lag median / p90", "stalled", "compute mean / max"];
+const HEADERS = ["lane", "show", "J_n", "Ĵ_n", "contacts", "min d_O", "RMSE", "lag median / p90", "stalled", "compute mean / max", "latency"];
 
 function mm(v: number | null): string {
   return v === null ? "–" : `${(v * 1000).toFixed(0)} mm`;
@@ -84,6 +85,7 @@ interface LaneRow {
   badges: HTMLElement;
   show: HTMLInputElement;
   cells: Record<"j_n" | "j_hat_n" | "contacts" | "min_d_o" | "rmse" | "lag" | "stalled" | "compute", HTMLElement>;
+  latency: LatencyStrip;
 }
 
 /// Sets `node`'s text only when it changes (a tick that changes nothing touches nothing).
@@ -111,8 +113,15 @@ export class Summary {
       element("thead", {}, element("tr", {}, ...HEADERS.map((h) => element("th", {}, h)))),
       this.body,
     );
-    // Folded on a phone, where its nine columns are wider than the screen; open elsewhere.
-    const fold = element("details", { id: "hud-fold" }, element("summary", {}, "Summary"), table);
+    // The latency strips' colours, once for every lane.
+    const legend = element(
+      "div",
+      { id: "latency-legend" },
+      "latency: ",
+      ...STAGES.map((s) => element("span", { class: "stage" }, element("i", { style: `background:${s.colour}` }), s.name)),
+    );
+    // Folded on a phone, where its columns are wider than the screen; open elsewhere.
+    const fold = element("details", { id: "hud-fold" }, element("summary", {}, "Summary"), table, legend);
     fold.open = !window.matchMedia("(max-width: 700px)").matches;
     this.panel = element(
       "section",
@@ -180,14 +189,16 @@ export class Summary {
         stalled: cell({ "data-stalled": String(i), title: "time the tool stood still more than 5 cm from a reference in free space" }),
         compute: cell(),
       };
+      const latency = new LatencyStrip(i);
       const tr = element(
         "tr",
         { "data-lane": String(i) },
         element("td", { style: `color:${this.colours[i] ?? "inherit"}` }, label, status, badges),
         element("td", {}, show, solo),
         ...Object.values(cells),
+        latency.cell,
       );
-      return { tr, label, status, badges, show, cells };
+      return { tr, label, status, badges, show, cells, latency };
     });
     this.body.replaceChildren(...this.rows_.map((r) => r.tr));
   }
@@ -225,6 +236,7 @@ export class Summary {
       );
       setText(c.stalled, `${l.stalled_s.toFixed(1)} s`);
       setText(c.compute, `${l.compute_mean_us.toFixed(0)} / ${l.compute_max_us.toFixed(0)} µs`);
+      r.latency.update(l.latency ?? null);
     });
     if (this.readoutLines.length !== frame.lanes.length + 1) {
       this.readoutLines = [

@@ -14,6 +14,7 @@ import { TransformControls } from "three/examples/jsm/controls/TransformControls
 import { GLTFLoader } from "three/examples/jsm/loaders/GLTFLoader.js";
 import URDFLoader, { URDFRobot } from "urdf-loader";
 import type { Model, Scene, Vec3 } from "./protocol";
+import { webglIsAccelerated } from "./dom";
 import { Trail, nameTag, stackTags } from "./marks";
 
 /// Lanes are drawn in their controllers' colours, which the server gives (`lane_colours` of a
@@ -99,19 +100,6 @@ function triple(v: THREE.Vector3): Vec3 {
 /// How often the view is drawn at most without a GPU (Hz): the rate of the paper's ticks (τs =
 /// 50 ms), which the frames came at before the loop ran at the arm's rate.
 const SOFTWARE_MAX_FPS = 10;
-
-/// Whether WebGL runs on a GPU, not a software rasteriser. The browser's own test (a context that
-/// is to fail on a "major performance caveat") passes SwiftShader where it is enabled, as in
-/// headless Chromium; the driver's name tells.
-function webglIsAccelerated(): boolean {
-  const probe = document.createElement("canvas");
-  const gl = probe.getContext("webgl2", { failIfMajorPerformanceCaveat: true }) ?? probe.getContext("webgl", { failIfMajorPerformanceCaveat: true });
-  if (!gl) return false;
-  const info = gl.getExtension("WEBGL_debug_renderer_info");
-  const renderer = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-  gl.getExtension("WEBGL_lose_context")?.loseContext();
-  return !/swiftshader|llvmpipe|softpipe|software|basic render/i.test(renderer);
-}
 
 export class View3d {
   readonly renderer: THREE.WebGLRenderer;

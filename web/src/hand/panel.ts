@@ -3,7 +3,7 @@
 // and the hand's path saved as a trace (`t,x,y,z`, uploaded with POST /api/traces) to replay
 // through any controller — the paper's record-and-replay, from a webcam.
 
-import { button, element } from "../dom";
+import { button, element, webglIsAccelerated } from "../dom";
 import type { Vec3 } from "../protocol";
 import type { ScreenAxes } from "./mapping";
 import { type HandOutput, HandTeleop } from "./teleop";
@@ -75,7 +75,8 @@ export class HandPanel {
     for (const [value, label] of [["lite", "lite model (faster)"], ["full", "full model (steadier)"]]) {
       this.model.append(element("option", { value }, label));
     }
-    this.cpu.checked = true;
+    // On the GPU where there is one; without one (a software rasteriser) the CPU is faster.
+    this.cpu.checked = !webglIsAccelerated();
     this.mirror.checked = this.teleop.settings.mirror;
     this.scale.value = String(this.teleop.settings.scaleM);
     this.mirror.addEventListener("change", () => (this.teleop.settings.mirror = this.mirror.checked));
@@ -110,7 +111,7 @@ export class HandPanel {
       ),
       element("div", { class: "row" }, this.startButton, this.model),
       this.xrButton,
-      element("label", {}, this.cpu, " CPU inference (no GPU needed)"),
+      element("label", {}, this.cpu, " CPU inference (no GPU needed; unchecked: the GPU)"),
       element("label", {}, this.mirror, " mirror (selfie view)"),
       element("label", {}, " metres per image width ", this.scale),
       preview,
@@ -151,7 +152,7 @@ export class HandPanel {
     }
     this.state.textContent = "starting the camera and loading the model…";
     try {
-      await this.tracker.start({ model: this.model.value === "full" ? "full" : "lite", cpu: this.cpu.checked });
+      await this.tracker.start({ model: this.model.value === "full" ? "full" : "lite", cpu: this.cpu.checked }, (text) => this.host.say(text, "warning"));
       this.startButton.textContent = "Stop camera";
       this.path = [];
       this.pathStart = performance.now();

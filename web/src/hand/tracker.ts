@@ -1,32 +1,22 @@
-// The webcam as the hand tracker: the camera stream, MediaPipe Hands (npm `@mediapipe/hands`,
-// served by the console itself from /vendor/mediapipe-hands/ — no CDN), a frame at a time, and a
-// small preview with the landmarks drawn, mirrored as a selfie view is. Its results go through
-// `HandTeleop`. The script and models (24 MB) load only when the operator starts the camera.
+// The webcam as the hand tracker: the camera stream, MediaPipe's Hand Landmarker (npm
+// `@mediapipe/tasks-vision`, served by the console itself from /vendor/mediapipe-tasks-vision/ —
+// no CDN; its model bundles made from the legacy `@mediapipe/hands` package's models by
+// tools/hand_landmarker_task.py), a frame at a time in its video mode (it tracks the hand from the
+// last frame rather than looking for a palm anew), and a small preview with the landmarks drawn,
+// mirrored as a selfie view is. Its results go through `HandTeleop`. The module, wasm and model
+// (22–26 MB) load only when the operator starts the camera.
 
+import type { HandLandmarker, HandLandmarkerOptions } from "@mediapipe/tasks-vision";
 import type { Grip, Landmark, Palm } from "./gesture";
 import { gripOf, palmOf } from "./gesture";
 
-const VENDOR = "/vendor/mediapipe-hands/";
-
-/// The subset of hands.js (a classic script defining `window.Hands`) used here.
-interface HandsResults {
-  multiHandLandmarks?: Landmark[][];
-}
-interface HandsSolution {
-  setOptions(options: Record<string, unknown>): void;
-  onResults(callback: (results: HandsResults) => void): void;
-  initialize(): Promise<void>;
-  send(input: { image: HTMLVideoElement }): Promise<void>;
-  close(): Promise<void>;
-}
-type HandsConstructor = new (config: { locateFile: (file: string) => string }) => HandsSolution;
+const VENDOR = "/vendor/mediapipe-tasks-vision/";
 
 export interface TrackerOptions {
-  /// `lite` (hand_landmark_lite, faster) or `full` (hand_landmark_full, steadier).
+  /// `lite` (palm and landmark models lite: faster) or `full` (steadier).
   model: "lite" | "full";
-  /// TFLite on the CPU (`useCpuInference`, an option hands.js has but does not declare) rather
-  /// than its WebGL delegate: the only usable path without a GPU (headless Chromium's software
-  /// WebGL takes about 1 s a frame and reports ghost hands).
+  /// The model on the CPU (XNNPACK) rather than on the GPU (WebGL): the usable path without a GPU
+  /// (a software rasteriser makes the GPU delegate slower than the CPU).
   cpu: boolean;
 }
 
@@ -40,25 +30,49 @@ export interface TrackedFrame {
   modelMs: number;
 }
 
-let loading: Promise<HandsConstructor> | null = null;
+/// Where the runtime's loader script and wasm are (tasks-vision's `WasmFileset`, which its typings
+/// do not export).
+type WasmFileset = Parameters<typeof import("@mediapipe/tasks-vision").HandLandmarker.createFromOptions>[0];
+type HandLandmarkerClass = { createFromOptions(fileset: WasmFileset, options: HandLandmarkerOptions): Promise<HandLandmarker> };
+let loading: Promise<HandLandmarkerClass> | null = null;
 
-/// Loads hands.js once.
-function handsScript(): Promise<HandsConstructor> {
-  loading ??= new Promise((resolve, reject) => {
-    const script = document.createElement("script");
-    script.src = `${VENDOR}hands.js`;
-    script.onload = () => {
-      const ctor = (window as unknown as { Hands?: HandsConstructor }).Hands;
-      if (ctor) resolve(ctor);
-      else reject(new Error("hands.js loaded but defines no Hands"));
-    };
-    script.onerror = () => {
+/// Imports the vision module once (from the console: a URL, not bundled into the page's script).
+function visionModule(): Promise<HandLandmarkerClass> {
+  const url: string = `${VENDOR}vision_bundle.mjs`;
+  loading ??= (import(url) as Promise<{ HandLandmarker?: HandLandmarkerClass }>).then(
+    (module) => {
+      if (!module.HandLandmarker) throw new Error(`${url} loaded but exports no HandLandmarker`);
+      return module.HandLandmarker;
+    },
+    (e: unknown) => {
       loading = null;
-      reject(new Error(`cannot load ${script.src}`));
-    };
-    document.head.append(script);
-  });
+      throw new Error(`cannot load ${url}: ${(e as Error).message}`);
+    },
+  );
   return loading;
+}
+
+/// A Hand Landmarker for one hand on the video's frames, on the delegate asked for; on the CPU
+/// when the GPU one cannot start (no WebGL2), saying so through `fellBack`.
+async function landmarker(options: TrackerOptions, fellBack: (why: string) => void): Promise<HandLandmarker> {
+  const HandLandmarker = await visionModule();
+  const fileset: WasmFileset = { wasmLoaderPath: `${VENDOR}wasm/vision_wasm_internal.js`, wasmBinaryPath: `${VENDOR}wasm/vision_wasm_internal.wasm` };
+  const make = (delegate: "CPU" | "GPU") =>
+    HandLandmarker.createFromOptions(fileset, {
+      baseOptions: { modelAssetPath: `${VENDOR}hand_landmarker_${options.model}.task`, delegate },
+      runningMode: "VIDEO",
+      numHands: 1,
+      minHandDetectionConfidence: 0.5,
+      minHandPresenceConfidence: 0.5,
+      minTrackingConfidence: 0.5,
+    });
+  if (options.cpu) return make("CPU");
+  try {
+    return await make("GPU");
+  } catch (e) {
+    fellBack(`the GPU delegate could not start (${(e as Error).message}); the model runs on the CPU`);
+    return make("CPU");
+  }
 }
 
 /// The 21 landmarks' connections, for drawing (MediaPipe's HAND_CONNECTIONS).
@@ -70,7 +84,7 @@ const BONES: [number, number][] = [
 export class HandTracker {
   onFrame: (frame: TrackedFrame) => void = () => {};
   private stream: MediaStream | null = null;
-  private hands: HandsSolution | null = null;
+  private hands: HandLandmarker | null = null;
   private running = false;
 
   constructor(
@@ -82,38 +96,46 @@ export class HandTracker {
     return this.running;
   }
 
-  /// Asks for the camera, loads the model, and tracks every new frame until `stop`.
-  async start(options: TrackerOptions) {
+  /// Asks for the camera, loads the model, and tracks every new frame until `stop`. `note` hears
+  /// what the operator should know of how it runs (a fallback to the CPU).
+  async start(options: TrackerOptions, note: (text: string) => void = () => {}) {
     if (this.running) this.stop();
     if (!navigator.mediaDevices?.getUserMedia) throw new Error("this browser gives no camera (getUserMedia; a page not on localhost needs https)");
-    const Hands = await handsScript();
-    this.stream = await navigator.mediaDevices.getUserMedia({ video: { width: 640, height: 480 }, audio: false });
-    this.video.srcObject = this.stream;
-    this.video.muted = true;
-    await this.video.play();
-    const hands = new Hands({ locateFile: (file) => `${VENDOR}${file}` });
-    hands.setOptions({
-      maxNumHands: 1,
-      modelComplexity: options.model === "lite" ? 0 : 1,
-      minDetectionConfidence: 0.5,
-      minTrackingConfidence: 0.5,
-      useCpuInference: options.cpu,
-    });
-    let latest: HandsResults | null = null;
-    hands.onResults((r) => (latest = r));
-    await hands.initialize();
+    // The camera first: without one there is nothing to load the model for, and the browser's
+    // permission prompt comes at once.
+    const stream = await navigator.mediaDevices.getUserMedia({ video: { width: 640, height: 480 }, audio: false });
+    this.stream = stream;
+    let hands: HandLandmarker;
+    try {
+      this.video.srcObject = stream;
+      this.video.muted = true;
+      await this.video.play();
+      hands = await landmarker(options, note);
+    } catch (e) {
+      stream.getTracks().forEach((t) => t.stop());
+      this.stream = null;
+      throw e;
+    }
     this.hands = hands;
     this.running = true;
     // One frame at a time, the newest: a slow model skips frames rather than queueing them.
+    // The video mode wants strictly increasing time stamps.
+    let lastStamp = -Infinity;
     const loop = async () => {
       while (this.running && this.hands === hands) {
         const frameMs = await this.nextFrame();
-        if (!this.running) break;
-        latest = null;
+        if (!this.running || this.hands !== hands) break;
         const started = performance.now();
-        await hands.send({ image: this.video });
+        lastStamp = Math.max(lastStamp + 1e-3, frameMs);
+        let landmarks: Landmark[] | null;
+        try {
+          landmarks = hands.detectForVideo(this.video, lastStamp).landmarks[0] ?? null;
+        } catch (e) {
+          note(`hand tracking stopped: ${(e as Error).message}`);
+          this.stop();
+          break;
+        }
         const modelMs = performance.now() - started;
-        const landmarks = (latest as HandsResults | null)?.multiHandLandmarks?.[0] ?? null;
         const aspect = this.video.videoHeight / Math.max(1, this.video.videoWidth);
         const frame: TrackedFrame = {
           landmarks,
@@ -135,7 +157,7 @@ export class HandTracker {
     this.running = false;
     this.stream?.getTracks().forEach((t) => t.stop());
     this.stream = null;
-    void this.hands?.close();
+    this.hands?.close();
     this.hands = null;
     this.draw(null);
   }
