@@ -40,7 +40,8 @@ pub struct EvalRunArgs {
     /// (with the safety shield under it).
     #[arg(long, value_delimiter = ',', default_value = "drl,mpc,direct")]
     pub controllers: Vec<Contender>,
-    /// Generated test sets, comma-separated: set1 (in-distribution), set2 (faster), set3 (higher z), train.
+    /// Test sets, comma-separated: set1 (in-distribution), set2 (faster), set3 (higher z), train,
+    /// real (recorded human motion: the LASA handwriting demonstrations, 29 shapes × 7).
     #[arg(long, value_delimiter = ',', default_value = "set1,set2,set3")]
     pub sets: Vec<TraceSet>,
     /// Generated trajectories per set.

@@ -13,6 +13,7 @@ use super::series::Series;
 use super::stats::MeanStd;
 use super::{Contender, RANDOM_SCENE_HOME_CLEARANCE_M, Scenes, TraceSource};
 use crate::episode::{FREE_SPACE_M, SETTLE_S, STALL_ERROR_M, STALL_SPEED_M_S};
+use crate::reference::synth::TraceSet;
 
 /// The figures drawn into an output directory.
 #[derive(Debug, Clone)]
@@ -109,12 +110,18 @@ pub fn markdown(output: &Output, figures: &DrawnFigures) -> String {
             trajectories,
             duration_s,
             seed,
-            ..
+            sets,
         } => {
             let _ = writeln!(
                 md,
                 "{trajectories} generated trajectories of {duration_s} s per set (seed {seed}), every controller on every trajectory, on the simulated UR5 from its home configuration."
             );
+            if sets.contains(&TraceSet::Real) {
+                let _ = writeln!(
+                    md,
+                    "\n**`real`** is recorded human motion, not generated: the LASA handwriting demonstrations (29 shapes, 7 demonstrations each; `urdf/traces/lasa.csv`) mapped into the training set's ranges and speed, each as long as it lasts (seed and duration do not apply; trajectory i is shape i mod 29)."
+                );
+            }
         }
         TraceSource::Files { set, files } => {
             let _ = writeln!(

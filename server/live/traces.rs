@@ -10,11 +10,12 @@ use serde::Serialize;
 use crate::reference::synth::{self, TraceSet};
 use crate::reference::{Location, Trace, TraceError};
 
-/// Built-in traces per set, and their generator settings (the eval default seed, 40 s).
+/// Built-in traces per set, and their generator settings (the eval default seed, 40 s; the
+/// `real` set's are its first shapes' recorded motion, as long as each lasts).
 pub const BUILTIN_PER_SET: u32 = 10;
 pub const BUILTIN_SEED: u64 = 2026;
 pub const BUILTIN_DURATION_S: f64 = 40.0;
-const BUILTIN_SETS: [TraceSet; 3] = [TraceSet::Set1, TraceSet::Set2, TraceSet::Set3];
+const BUILTIN_SETS: [TraceSet; 4] = [TraceSet::Set1, TraceSet::Set2, TraceSet::Set3, TraceSet::Real];
 
 /// Most uploaded traces kept at once.
 pub const MAX_UPLOADS: usize = 64;

@@ -1,9 +1,10 @@
 //! What the operator asks for: timestamped end-effector references p_d in the world frame
-//! (metres), read from hand-trace files ([`Trace::parse`]) or generated ([`synth`]), and
+//! (metres), read from hand-trace files ([`Trace::parse`]), generated ([`synth`]) or recorded ([`real`]), and
 //! resampled to the control period.
 
 pub mod guard;
 mod parse;
+pub mod real;
 pub mod synth;
 
 use std::fmt;

@@ -6,7 +6,9 @@
 //!
 //! Named sets mirror the paper's data: `train` for training, `set1` new traces of the same
 //! distribution, `set2` the same paths about twice as fast, `set3` heights above the training
-//! range with shorter sweeps. Generation is deterministic for a (set, seed, index).
+//! range with shorter sweeps. Generation is deterministic for a (set, seed, index). One more set,
+//! `real`, is not generated: real recorded human motion mapped into the training ranges
+//! ([`super::real`]).
 
 use std::f64::consts::PI;
 use std::fmt;
@@ -33,11 +35,21 @@ pub enum TraceSet {
     Set1,
     Set2,
     Set3,
+    /// Real human motion (the LASA handwriting demonstrations), not generated.
+    Real,
 }
 
 impl TraceSet {
     /// Every set, in order.
-    pub const ALL: [TraceSet; 4] = [TraceSet::Train, TraceSet::Set1, TraceSet::Set2, TraceSet::Set3];
+    pub const ALL: [TraceSet; 5] = [
+        TraceSet::Train,
+        TraceSet::Set1,
+        TraceSet::Set2,
+        TraceSet::Set3,
+        TraceSet::Real,
+    ];
+    /// The generated ones (a seed and a duration make each trace).
+    pub const GENERATED: [TraceSet; 4] = [TraceSet::Train, TraceSet::Set1, TraceSet::Set2, TraceSet::Set3];
 
     /// The set's name as used on the command line and in file names.
     pub fn name(self) -> &'static str {
@@ -46,6 +58,7 @@ impl TraceSet {
             TraceSet::Set1 => "set1",
             TraceSet::Set2 => "set2",
             TraceSet::Set3 => "set3",
+            TraceSet::Real => "real",
         }
     }
 
@@ -56,11 +69,13 @@ impl TraceSet {
             TraceSet::Set1 => "test set 1: like training (in distribution)",
             TraceSet::Set2 => "test set 2: like set 1, about twice as fast",
             TraceSet::Set3 => "test set 3: higher above the table (out of distribution)",
+            TraceSet::Real => "real human motion: LASA handwriting demonstrations in the training ranges",
         }
     }
 
-    fn shape(self) -> SetShape {
-        let train = SetShape {
+    /// The ranges that define the set; the `real` set's traces are mapped into the training ones.
+    pub(crate) fn ranges(self) -> SetRanges {
+        let train = SetRanges {
             salt: 0x7472_6169_6e00_0000,
             x: (0.30, 0.60),
             z: (-0.10, 0.50),
@@ -71,20 +86,20 @@ impl TraceSet {
             drift_time: (3.0, 7.0),
         };
         match self {
-            TraceSet::Train => train,
+            TraceSet::Train | TraceSet::Real => train,
             // Same distribution, different random stream.
-            TraceSet::Set1 => SetShape {
+            TraceSet::Set1 => SetRanges {
                 salt: 0x7365_7431_0000_0000,
                 ..train
             },
-            TraceSet::Set2 => SetShape {
+            TraceSet::Set2 => SetRanges {
                 salt: 0x7365_7432_0000_0000,
                 sweep_time: (2.5, 4.0),
                 dwell: (0.0, 0.5),
                 drift_time: (1.5, 3.5),
                 ..train
             },
-            TraceSet::Set3 => SetShape {
+            TraceSet::Set3 => SetRanges {
                 salt: 0x7365_7433_0000_0000,
                 z: (0.50, 0.80),
                 sweep_length: (0.45, 0.65),
@@ -106,22 +121,34 @@ impl FromStr for TraceSet {
         TraceSet::ALL
             .into_iter()
             .find(|set| set.name() == s)
-            .ok_or_else(|| format!("unknown trace set `{s}` (expected train, set1, set2 or set3)"))
+            .ok_or_else(|| format!("unknown trace set `{s}` (expected train, set1, set2, set3 or real)"))
     }
 }
 
 /// The ranges that define a set (m, s).
 #[derive(Debug, Clone, Copy)]
-struct SetShape {
+pub(crate) struct SetRanges {
     salt: u64,
-    x: (f64, f64),
-    z: (f64, f64),
-    y_center: (f64, f64),
+    pub(crate) x: (f64, f64),
+    pub(crate) z: (f64, f64),
+    pub(crate) y_center: (f64, f64),
     sweep_length: (f64, f64),
     sweep_time: (f64, f64),
     dwell: (f64, f64),
     /// Duration of each drift of x and z to a new level.
     drift_time: (f64, f64),
+}
+
+impl SetRanges {
+    /// The mean length of a sweep in y (m).
+    pub(crate) fn mean_sweep_length(&self) -> f64 {
+        (self.sweep_length.0 + self.sweep_length.1) / 2.0
+    }
+
+    /// The mean speed of a sweep (m/s): mean length over mean time.
+    pub(crate) fn mean_sweep_speed(&self) -> f64 {
+        self.mean_sweep_length() / ((self.sweep_time.0 + self.sweep_time.1) / 2.0)
+    }
 }
 
 /// Minimum-jerk interpolation parameter: s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, τ ∈ [0, 1].
@@ -152,9 +179,14 @@ fn uniform(rng: &mut ChaCha8Rng, (lo, hi): (f64, f64)) -> f64 {
     if hi > lo { rng.random_range(lo..hi) } else { lo }
 }
 
-/// Generates trace `index` of `set` for `seed`, `duration_s` long in total (idle included).
+/// Generates trace `index` of `set` for `seed`, `duration_s` long in total (idle included). The
+/// `real` set's trace `index` is its recorded motion, as long as it lasts: seed and duration do
+/// not apply.
 pub fn generate(set: TraceSet, seed: u64, index: u32, duration_s: f64) -> Trace {
-    let shape = set.shape();
+    if set == TraceSet::Real {
+        return super::real::trace(index);
+    }
+    let shape = set.ranges();
     let mut rng = ChaCha8Rng::seed_from_u64(shape.salt ^ seed.rotate_left(20) ^ u64::from(index));
     let duration_s = duration_s.max(IDLE_S + 1.0);
 

@@ -761,3 +761,40 @@ fn a_joint_speed_panel_of_a_small_range_prints_every_tick_label_once() {
     assert_eq!(unique.len(), labels.len(), "y labels printed alike: {labels:?}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_real_set_runs_recorded_human_motion_beside_the_generated_ones() {
+    let setup = setup();
+    let controllers = setup.controllers(&Default::default()).expect("shipped policy");
+    let plan = plan(
+        vec![ControllerKind::Mpc, ControllerKind::Direct],
+        vec![TraceSet::Set1, TraceSet::Real],
+        2,
+        8.0,
+    );
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let output = run_plan(&plan, None, &setup, &controllers, tmp.path());
+    let real: Vec<_> = output.results.episodes.iter().filter(|e| e.set == "real").collect();
+    assert_eq!(real.len(), 4, "2 traces × 2 controllers");
+    for e in &real {
+        let s = e.summary.as_ref().expect("the episode ran");
+        // Two different shapes, each as long as it lasts (not the 8 s of the generated ones).
+        assert!(
+            s.steps as f64 * 0.05 > 10.0,
+            "trace {}: {} steps",
+            e.trace_index,
+            s.steps
+        );
+        // The MPC keeps the arm off the box the hand's drawing passes through (`direct` does not).
+        if e.controller.controller == ControllerKind::Mpc {
+            assert_eq!(s.collisions, 0, "mpc on real trace {}", e.trace_index);
+        }
+    }
+    let report = std::fs::read_to_string(tmp.path().join("report.md")).expect("report.md");
+    assert!(
+        report.contains("**`real`** is recorded human motion"),
+        "the report says what `real` is"
+    );
+    // The CLI takes it by name.
+    assert_eq!("real".parse::<TraceSet>(), Ok(TraceSet::Real));
+}

@@ -181,7 +181,7 @@ fn mean_speed(trace: &Trace) -> f64 {
 
 #[test]
 fn generated_sets_have_their_shape() {
-    for set in TraceSet::ALL {
+    for set in TraceSet::GENERATED {
         for index in 0..5 {
             let trace = synth::generate(set, 7, index, 40.0);
             assert_eq!(trace, synth::generate(set, 7, index, 40.0), "deterministic");
