@@ -5,6 +5,7 @@
 
 pub mod average;
 pub mod checkpoint;
+pub mod conformal;
 pub mod features;
 pub mod monitor;
 pub mod network;
