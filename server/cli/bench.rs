@@ -45,6 +45,8 @@ pub enum BenchCommand {
     Ood(super::bench_ood::OodBenchArgs),
     /// Trace sessions started from random poses: the largest step of the reference from the tool.
     Ramp(super::bench_ramp::RampBenchArgs),
+    /// A failure predictor for the DRL policy: AUROC, false-alarm rate, lead time per kind of episode.
+    Failure(super::bench_failure::FailureBenchArgs),
 }
 
 #[derive(Args, Debug)]
@@ -320,6 +322,7 @@ pub fn run(command: &BenchCommand) -> Result<()> {
         BenchCommand::Shield(args) => super::bench_shield::run(args),
         BenchCommand::Ood(args) => super::bench_ood::run(args),
         BenchCommand::Ramp(args) => super::bench_ramp::run(args),
+        BenchCommand::Failure(args) => super::bench_failure::run(args),
     }
 }
 

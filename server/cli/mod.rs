@@ -3,6 +3,7 @@
 
 pub mod bench;
 pub mod bench_estop;
+pub mod bench_failure;
 pub mod bench_latency;
 pub mod bench_ood;
 pub mod bench_ramp;

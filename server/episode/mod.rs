@@ -24,6 +24,7 @@ use crate::robot::ArmPose;
 use crate::robot::JointVector;
 use crate::scene::Scene;
 
+pub mod failure;
 mod tally;
 pub use tally::{
     AxisRmse, FREE_SPACE_M, FreeSpaceError, FreeSpaceLag, RunningFigures, SETTLE_S, STALL_ERROR_M, STALL_SPEED_M_S,

@@ -6,6 +6,7 @@
 pub mod average;
 pub mod checkpoint;
 pub mod conformal;
+pub mod failure;
 pub mod features;
 pub mod monitor;
 pub mod network;

@@ -1,0 +1,302 @@
+//! `shared-control bench failure`: how well a failure predictor for the `drl` policy sees its
+//! failures coming (issue 42), and with what false-alarm rate. A first study, before the
+//! hybrid uses one: the predictor is fitted here, not stored with the policy.
+//!
+//! For each kind of episode (set 1, set 3 and the real set in the setup's scene; set 1 in random
+//! scenes the paper's policy never saw), `drl` and `mpc` each drive the simulated arm on the same
+//! traces; the policy's ticks are labelled by [`episode::failure`] (an event within the horizon:
+//! near an obstacle, or tracking worse than the MPC by the margin). Traces are split three ways
+//! by index: the predictor is fitted on the first third of every kind, its threshold calibrated
+//! (conformal, `--alpha`) on the successful episodes of the second, and everything reported on the
+//! third: the AUROC over ticks, the realised false-alarm rate over successful episodes, the share
+//! of failure events alarmed before their onset and the lead time.
+
+use anyhow::{Context, Result};
+use clap::Args;
+use serde::Serialize;
+use shared_control::config::Setup;
+use shared_control::control::ControllerKind;
+use shared_control::control::naf::conformal;
+use shared_control::control::naf::failure::FailurePredictor;
+use shared_control::episode::failure::{self, FailureParams};
+use shared_control::episode::{self, StepRecord};
+use shared_control::eval::roc;
+use shared_control::eval::{Scenes, TraceId};
+use shared_control::link::SimLink;
+use shared_control::reference::synth::{self, TraceSet};
+
+use super::setup::{PolicyArgs, SetupArgs};
+
+#[derive(Args, Debug)]
+pub struct FailureBenchArgs {
+    /// Traces per kind of episode (split in thirds: fit, calibrate, test).
+    #[arg(long, default_value_t = 60)]
+    traces: usize,
+    /// Length of each generated trace (s).
+    #[arg(long, default_value_t = 40.0)]
+    duration: f64,
+    /// Seed of the traces and random scenes.
+    #[arg(long, default_value_t = 2026)]
+    seed: u64,
+    /// Tracking worse than the MPC by more than this (m) is a failure event.
+    #[arg(long, value_name = "M", default_value_t = FailureParams::default().tracking_margin_m)]
+    tracking_margin: f64,
+    /// The kinds of event that count as failing: `near-obstacle`, `shield-correction`,
+    /// `worse-than-mpc`. The last compares with the MPC's own episode on the trace, ticks aligned,
+    /// which is not the MPC from the policy's state: it marks a third to two thirds of every
+    /// episode's ticks (a shadowing MPC's counterfactual is to replace it), so it is not counted
+    /// unless asked for.
+    #[arg(long, value_delimiter = ',', default_value = "near-obstacle,shield-correction")]
+    events: Vec<EventKind>,
+    /// The false-alarm rate the threshold guarantees on successful episodes.
+    #[arg(long, default_value_t = 0.05)]
+    alpha: f64,
+    #[command(flatten)]
+    policies: PolicyArgs,
+    #[command(flatten)]
+    setup: SetupArgs,
+    /// Print the results as one JSON object.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum EventKind {
+    NearObstacle,
+    ShieldCorrection,
+    WorseThanMpc,
+}
+
+impl EventKind {
+    fn of(kind: failure::FailureKind) -> Self {
+        match kind {
+            failure::FailureKind::NearObstacle => EventKind::NearObstacle,
+            failure::FailureKind::ShieldCorrection => EventKind::ShieldCorrection,
+            failure::FailureKind::WorseThanMpc => EventKind::WorseThanMpc,
+        }
+    }
+}
+
+/// One policy episode, its ticks' features, events and labels.
+struct Labelled {
+    features: Vec<Vec<f64>>,
+    events: Vec<Option<failure::FailureKind>>,
+    labels: Vec<bool>,
+}
+
+impl Labelled {
+    fn failed(&self) -> bool {
+        self.events.iter().any(Option::is_some)
+    }
+}
+
+/// The figures of one kind on its test third.
+#[derive(Serialize)]
+struct KindFigures {
+    kind: String,
+    test_episodes: usize,
+    successful: usize,
+    false_alarm_rate: Option<f64>,
+    /// Over ticks, labelled by an event within the horizon; `None` where no tick is.
+    auroc: Option<f64>,
+    events: usize,
+    alarmed_before_onset: usize,
+    lead_time_median_s: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct FailureBench {
+    params: FailureParams,
+    alpha: f64,
+    threshold: f64,
+    calibration_episodes: usize,
+    weights: Vec<f64>,
+    kinds: Vec<KindFigures>,
+}
+
+fn steps_of(
+    setup: &Setup,
+    controllers: &shared_control::control::Controllers,
+    kind: ControllerKind,
+    trace: &shared_control::reference::Trace,
+) -> Result<Vec<StepRecord>> {
+    let mut controller = controllers.build(kind);
+    let mut steps = Vec::new();
+    episode::run(
+        setup,
+        trace,
+        controller.as_mut(),
+        &mut SimLink::at_home(&setup.arm_setup()),
+        &mut |s| steps.push(*s),
+    )
+    .with_context(|| format!("{kind} on {}", trace.name()))?;
+    Ok(steps)
+}
+
+fn episodes(
+    setup: &Setup,
+    policies: &PolicyArgs,
+    set: TraceSet,
+    scenes: Scenes,
+    args: &FailureBenchArgs,
+    params: &FailureParams,
+) -> Result<Vec<Labelled>> {
+    let controllers = setup.controllers(&policies.dirs())?;
+    let period = setup.period();
+    (0..args.traces)
+        .map(|index| {
+            let trace = synth::generate(set, args.seed, index as u32, args.duration);
+            let id = TraceId {
+                ordinal: index,
+                set: set.name().to_owned(),
+                index,
+            };
+            let own = scenes.setup_for(setup, &id)?.unwrap_or_else(|| setup.clone());
+            let own_controllers = controllers.with_plant(own.plant());
+            let policy = steps_of(&own, &own_controllers, ControllerKind::Drl, &trace)?;
+            let mpc = steps_of(&own, &own_controllers, ControllerKind::Mpc, &trace)?;
+            let events: Vec<_> = failure::events(&policy, Some(&mpc), params, period)
+                .into_iter()
+                .map(|e| e.filter(|kind| args.events.contains(&EventKind::of(*kind))))
+                .collect();
+            let labels = failure::labels(&events, period, params.horizon_s);
+            let features = (0..policy.len())
+                .map(|k| failure::features(&policy, k, params.horizon_s).to_vec())
+                .collect();
+            Ok(Labelled {
+                features,
+                events,
+                labels,
+            })
+        })
+        .collect()
+}
+
+fn median(mut v: Vec<f64>) -> Option<f64> {
+    v.sort_by(f64::total_cmp);
+    (!v.is_empty()).then(|| v[v.len() / 2])
+}
+
+pub fn run(args: &FailureBenchArgs) -> Result<()> {
+    let setup = args.setup.load()?;
+    let params = FailureParams {
+        tracking_margin_m: args.tracking_margin,
+        ..FailureParams::default()
+    };
+    params.validate().context("--tracking-margin")?;
+    let period = setup.period();
+    let kinds = [
+        ("set1", TraceSet::Set1, Scenes::Setup),
+        ("set3", TraceSet::Set3, Scenes::Setup),
+        ("real", TraceSet::Real, Scenes::Setup),
+        (
+            "set1, random scenes",
+            TraceSet::Set1,
+            Scenes::Random { seed: args.seed },
+        ),
+    ];
+    let mut all = Vec::new();
+    for (name, set, scenes) in kinds {
+        eprintln!("{name}: drl and mpc on {} traces…", args.traces);
+        let eps = episodes(&setup, &args.policies, set, scenes, args, &params)?;
+        let ticks: usize = eps.iter().map(|e| e.events.len()).sum();
+        let with_event: usize = eps
+            .iter()
+            .map(|e| e.events.iter().filter(|v| v.is_some()).count())
+            .sum();
+        let failed = eps.iter().filter(|e| e.failed()).count();
+        eprintln!(
+            "  {failed} of {} episodes with an event, {:.1} % of ticks",
+            eps.len(),
+            100.0 * with_event as f64 / ticks.max(1) as f64
+        );
+        all.push((name, eps));
+    }
+    let third = args.traces / 3;
+    let (mut x, mut y) = (Vec::new(), Vec::new());
+    for (_, eps) in &all {
+        for e in &eps[..third] {
+            x.extend(e.features.iter().cloned());
+            y.extend(e.labels.iter().copied());
+        }
+    }
+    let predictor = FailurePredictor::fit(&x, &y).context("fitting the predictor")?;
+    let episode_score = |e: &Labelled| e.features.iter().map(|f| predictor.score(f)).fold(0.0, f64::max);
+    let calibration: Vec<f64> = all
+        .iter()
+        .flat_map(|(_, eps)| eps[third..2 * third].iter().filter(|e| !e.failed()).map(episode_score))
+        .collect();
+    let calibrated = conformal::threshold(&calibration, args.alpha).context("calibrating the threshold")?;
+    let kinds = all
+        .iter()
+        .map(|(name, eps)| {
+            let test = &eps[2 * third..];
+            let successful: Vec<&Labelled> = test.iter().filter(|e| !e.failed()).collect();
+            let alarms = successful
+                .iter()
+                .filter(|e| episode_score(e) > calibrated.threshold)
+                .count();
+            let (mut negatives, mut positives) = (Vec::new(), Vec::new());
+            let (mut events, mut alarmed, mut leads) = (0, 0, Vec::new());
+            for e in test {
+                let scores: Vec<f64> = e.features.iter().map(|f| predictor.score(f)).collect();
+                for (s, l) in scores.iter().zip(&e.labels) {
+                    if *l { positives.push(*s) } else { negatives.push(*s) }
+                }
+                for lead in
+                    failure::lead_times(&scores, calibrated.threshold, &e.events, period, 2.0 * params.horizon_s)
+                {
+                    events += 1;
+                    if let Some(t) = lead {
+                        alarmed += usize::from(t > 0.0);
+                        leads.push(t);
+                    }
+                }
+            }
+            KindFigures {
+                kind: (*name).to_owned(),
+                test_episodes: test.len(),
+                successful: successful.len(),
+                false_alarm_rate: (!successful.is_empty()).then(|| alarms as f64 / successful.len() as f64),
+                auroc: (!positives.is_empty()).then(|| roc::auroc(&negatives, &positives)),
+                events,
+                alarmed_before_onset: alarmed,
+                lead_time_median_s: median(leads),
+            }
+        })
+        .collect();
+    let bench = FailureBench {
+        params,
+        alpha: args.alpha,
+        threshold: calibrated.threshold,
+        calibration_episodes: calibrated.episodes,
+        weights: predictor.weights.clone(),
+        kinds,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&bench)?);
+        return Ok(());
+    }
+    println!(
+        "failure predictor for drl: threshold {:.3} at α = {} on {} successful calibration episodes; on the test third:",
+        bench.threshold, bench.alpha, bench.calibration_episodes
+    );
+    println!(
+        "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}",
+        "kind", "AUROC", "successful", "false alarm", "events", "alarmed", "lead (s)"
+    );
+    for k in &bench.kinds {
+        println!(
+            "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}",
+            k.kind,
+            k.auroc.map_or("–".to_owned(), |a| format!("{a:.3}")),
+            format!("{}/{}", k.successful, k.test_episodes),
+            k.false_alarm_rate
+                .map_or("–".to_owned(), |r| format!("{:.1} %", 100.0 * r)),
+            k.events,
+            k.alarmed_before_onset,
+            k.lead_time_median_s.map_or("–".to_owned(), |t| format!("{t:.2}")),
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,305 @@
+//! What counts as a learned policy failing (issue 42), read off its episode: the events a failure
+//! predictor must see coming, the labels it is trained and judged on, and how long before each
+//! event it fired (its lead time). One home for the definitions, so that training the predictor,
+//! `bench failure` and the evaluation count the same things.
+//!
+//! Three kinds of event, at a tick of the policy's episode:
+//! - **worse than the MPC**: over the horizon from the tick, the policy's cost (−Σ r, (26)) is above
+//!   the MPC's by more than `cost_ratio` and its mean tracking error above the MPC's by more than
+//!   `tracking_margin_m` (the MPC's own episode on that trace, from the same home, ticks aligned:
+//!   a stand-in for what handing over would have given; an MPC shadowing the policy's own state
+//!   is the better counterfactual, and the next step);
+//! - **shield correction**: the safety shield changed a command by more than `correction_rad_s`
+//!   (the policy asked for something unsafe enough to be corrected hard);
+//! - **near an obstacle**: the arm's exact clearance d_O is below `clearance_m` (the safety
+//!   margin; with the shield off, the step before a collision).
+//!
+//! A tick is *positive* when an event happens within `horizon_s` from it (0.5 s: the MPC needs a
+//! few of its 50 ms steps to take over bumplessly). Episodes without any event are the successful
+//! ones that the conformal calibration ([`crate::control::naf::conformal`]) sets the threshold on.
+
+use serde::{Deserialize, Serialize};
+
+use super::StepRecord;
+use crate::checks::{OutOfRange, within};
+
+/// The events' sizes and the predictor's horizon (`[failure]` in `urdf/params.toml`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FailureParams {
+    /// How far ahead (s) an event makes a tick positive.
+    pub horizon_s: f64,
+    /// Over the horizon from a tick, the policy's cost (−Σ r, (26)) above the MPC's by more than
+    /// this share, and its mean tracking error above the MPC's by more than `tracking_margin_m`
+    /// (m), is an event.
+    pub cost_ratio: f64,
+    pub tracking_margin_m: f64,
+    /// A shield correction ‖u − u_nom‖ above this (rad/s) is an event.
+    pub correction_rad_s: f64,
+    /// A clearance d_O below this (m) is an event.
+    pub clearance_m: f64,
+}
+
+impl Default for FailureParams {
+    fn default() -> Self {
+        Self {
+            horizon_s: 0.5,
+            cost_ratio: 0.25,
+            tracking_margin_m: 0.02,
+            correction_rad_s: 0.2,
+            clearance_m: 0.02,
+        }
+    }
+}
+
+impl FailureParams {
+    pub fn validate(&self) -> Result<(), OutOfRange> {
+        within("failure.horizon_s", self.horizon_s, 0.0..=10.0)?;
+        within("failure.cost_ratio", self.cost_ratio, 0.0..=100.0)?;
+        within("failure.tracking_margin_m", self.tracking_margin_m, 0.0..=1.0)?;
+        within("failure.correction_rad_s", self.correction_rad_s, 0.0..=10.0)?;
+        within("failure.clearance_m", self.clearance_m, 0.0..=1.0)
+    }
+}
+
+/// How many features [`features`] gives a tick.
+pub const FEATURES: usize = 8;
+
+/// Distances are clipped here (m): beyond, an obstacle is as good as absent.
+const FAR_M: f64 = 0.5;
+
+/// What a predictor sees of tick `k` of an episode (and the tick before it), from the exact
+/// scene rather than the policy's own features, so that an obstacle the policy does not observe
+/// counts: the arm's clearance d_O and its rate, that clearance extrapolated over the horizon, the
+/// tracking error and its rate, the reference's clearance and speed, and the policy's
+/// out-of-distribution score in units of its threshold (0 without a monitor).
+pub fn features(steps: &[StepRecord], k: usize, horizon_s: f64) -> [f64; FEATURES] {
+    let s = &steps[k];
+    let before = &steps[k.saturating_sub(1)];
+    let dt = (s.t - before.t).max(1e-6);
+    let clearance = s.d_o.min(FAR_M);
+    let closing = (clearance - before.d_o.min(FAR_M)) / dt;
+    let error = (s.p_e - s.p_d).norm();
+    let growing = (error - (before.p_e - before.p_d).norm()) / dt;
+    let ood = s
+        .watch
+        .and_then(|w| Some(w.ood_score? / w.threshold?.max(1e-9)))
+        .unwrap_or(0.0);
+    [
+        clearance,
+        closing,
+        (clearance + closing * horizon_s).clamp(-FAR_M, FAR_M),
+        error,
+        growing,
+        s.reference_clearance_m.min(FAR_M),
+        (s.p_d - before.p_d).norm() / dt,
+        ood,
+    ]
+}
+
+/// Which event a tick has (the first that holds, in this order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FailureKind {
+    NearObstacle,
+    ShieldCorrection,
+    WorseThanMpc,
+}
+
+/// Each tick's event, if any, of the policy's episode `policy`; `mpc` is the MPC's episode on the
+/// same trace (ticks aligned by index: the same reference, the same period), without which the
+/// tracking comparison is not made.
+pub fn events(
+    policy: &[StepRecord],
+    mpc: Option<&[StepRecord]>,
+    params: &FailureParams,
+    period: f64,
+) -> Vec<Option<FailureKind>> {
+    let window = ((params.horizon_s / period).round() as usize).max(1);
+    policy
+        .iter()
+        .enumerate()
+        .map(|(k, s)| {
+            if s.d_o < params.clearance_m {
+                return Some(FailureKind::NearObstacle);
+            }
+            if s.intervention
+                .is_some_and(|i| i.correction_max > params.correction_rad_s)
+            {
+                return Some(FailureKind::ShieldCorrection);
+            }
+            let mpc = mpc?;
+            let end = (k + window).min(policy.len()).min(mpc.len());
+            if end <= k {
+                return None;
+            }
+            // Over the window from here: the policy's cost (−Σ r, (26)) against the MPC's, and its
+            // mean tracking error against the MPC's.
+            let cost = |steps: &[StepRecord]| -steps[k..end].iter().map(|s| s.reward.r).sum::<f64>();
+            let error = |steps: &[StepRecord]| {
+                steps[k..end].iter().map(|s| (s.p_e - s.p_d).norm()).sum::<f64>() / (end - k) as f64
+            };
+            let worse = cost(policy) > (1.0 + params.cost_ratio) * cost(mpc)
+                && error(policy) > error(mpc) + params.tracking_margin_m;
+            worse.then_some(FailureKind::WorseThanMpc)
+        })
+        .collect()
+}
+
+/// The ticks at which an event begins (the first of each run of ticks with one), and its kind.
+pub fn onsets(events: &[Option<FailureKind>]) -> Vec<(usize, FailureKind)> {
+    events
+        .iter()
+        .enumerate()
+        .filter_map(|(k, e)| match (e, k.checked_sub(1).and_then(|j| events[j])) {
+            (Some(kind), None) => Some((k, *kind)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Per tick: whether an event happens within `horizon_s` from it (itself included), ticks being
+/// `period` seconds apart.
+pub fn labels(events: &[Option<FailureKind>], period: f64, horizon_s: f64) -> Vec<bool> {
+    let ahead = (horizon_s / period).round() as usize;
+    let mut out = vec![false; events.len()];
+    // From the end: the distance to the next event.
+    let mut next: Option<usize> = None;
+    for k in (0..events.len()).rev() {
+        if events[k].is_some() {
+            next = Some(k);
+        }
+        out[k] = next.is_some_and(|n| n - k <= ahead);
+    }
+    out
+}
+
+/// For each event's onset: how long before it (s) the score first passed `threshold` — counted
+/// from the end of the event before (an alarm raised for that one does not count for this), at
+/// most `lookback_s` back — or `None` when it did not pass it before the onset (a missed event;
+/// an alarm at the onset tick itself has lead time 0).
+pub fn lead_times(
+    scores: &[f64],
+    threshold: f64,
+    events: &[Option<FailureKind>],
+    period: f64,
+    lookback_s: f64,
+) -> Vec<Option<f64>> {
+    let back = (lookback_s / period).round() as usize;
+    let mut out = Vec::new();
+    let mut quiet_from = 0;
+    for (k, e) in events.iter().enumerate() {
+        let begins = e.is_some() && (k == 0 || events[k - 1].is_none());
+        if begins {
+            let from = quiet_from.max(k.saturating_sub(back));
+            let first = (from..=k).find(|&j| scores.get(j).is_some_and(|s| *s > threshold));
+            out.push(first.map(|j| (k - j) as f64 * period));
+        }
+        if e.is_some() {
+            quiet_from = k + 1;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::Point3;
+
+    use super::*;
+    use crate::robot::JointVector;
+
+    fn step(k: usize, error_m: f64, d_o: f64) -> StepRecord {
+        let p_d = Point3::new(0.4, 0.1, 0.3);
+        let mut s = StepRecord::at_rest(
+            k as f64 * 0.05,
+            JointVector::zeros(),
+            p_d + nalgebra::Vector3::new(error_m, 0.0, 0.0),
+            p_d,
+        );
+        s.d_o = d_o;
+        s
+    }
+
+    #[test]
+    fn events_are_near_obstacles_hard_corrections_and_worse_tracking_than_the_mpc() {
+        let cost = |mut s: StepRecord, r: f64| {
+            s.reward.r = r;
+            s
+        };
+        // A horizon of one tick (0.05 s): each tick is judged on itself.
+        let params = FailureParams {
+            horizon_s: 0.05,
+            ..FailureParams::default()
+        };
+        let policy = vec![
+            cost(step(0, 0.01, 0.2), -1.0),
+            cost(step(1, 0.05, 0.2), -3.0),
+            cost(step(2, 0.01, 0.01), -1.0),
+            cost(step(3, 0.05, 0.2), -1.1),
+        ];
+        let mpc: Vec<StepRecord> = (0..4).map(|k| cost(step(k, 0.0, 0.2), -1.0)).collect();
+        // Tick 1 costs 3× the MPC's and tracks 5 cm worse; tick 3 tracks worse but costs only
+        // 10 % more: not an event.
+        assert_eq!(
+            events(&policy, Some(&mpc), &params, 0.05),
+            vec![
+                None,
+                Some(FailureKind::WorseThanMpc),
+                Some(FailureKind::NearObstacle),
+                None
+            ]
+        );
+        // Without the MPC's episode, only what the policy's own episode shows.
+        assert_eq!(
+            events(&policy, None, &params, 0.05),
+            vec![None, None, Some(FailureKind::NearObstacle), None]
+        );
+        // A hard shield correction.
+        let mut corrected = policy.clone();
+        corrected[0].intervention = Some(crate::link::Intervention {
+            correction_max: 0.5,
+            ..Default::default()
+        });
+        assert_eq!(
+            events(&corrected, None, &params, 0.05)[0],
+            Some(FailureKind::ShieldCorrection)
+        );
+    }
+
+    #[test]
+    fn a_tick_is_positive_when_an_event_comes_within_the_horizon() {
+        let e = |on: &[usize], n: usize| {
+            (0..n)
+                .map(|k| on.contains(&k).then_some(FailureKind::NearObstacle))
+                .collect::<Vec<_>>()
+        };
+        // 0.5 s at 50 ms: ten ticks ahead.
+        let labels = labels(&e(&[15], 20), 0.05, 0.5);
+        let positive: Vec<usize> = labels.iter().enumerate().filter(|(_, l)| **l).map(|(k, _)| k).collect();
+        assert_eq!(positive, vec![5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]);
+        assert_eq!(
+            onsets(&e(&[3, 4, 5, 9], 12)),
+            vec![(3, FailureKind::NearObstacle), (9, FailureKind::NearObstacle)]
+        );
+    }
+
+    #[test]
+    fn lead_time_counts_from_the_first_alarm_since_the_last_event() {
+        let events: Vec<Option<FailureKind>> = (0..30)
+            .map(|k| [10, 11, 25].contains(&k).then_some(FailureKind::ShieldCorrection))
+            .collect();
+        let mut scores = vec![0.0; 30];
+        // Fires at 4 (6 ticks = 0.3 s before the first event) and stays high through it;
+        // high again at 12–25: an alarm left over from the first event does not count for the
+        // second, whose lead is from 12, the tick after the first ended.
+        scores[4..=11].fill(2.0);
+        scores[12..=25].fill(2.0);
+        let lead = lead_times(&scores, 1.0, &events, 0.05, 1.0);
+        assert_eq!(lead.len(), 2);
+        assert!((lead[0].unwrap() - 0.30).abs() < 1e-9, "{lead:?}");
+        assert!((lead[1].unwrap() - 0.65).abs() < 1e-9, "{lead:?}");
+        // Never above the threshold: both missed.
+        assert_eq!(lead_times(&vec![0.0; 30], 1.0, &events, 0.05, 1.0), vec![None, None]);
+    }
+}
