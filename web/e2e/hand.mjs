@@ -11,6 +11,7 @@
 //   not move while it is in view;
 // - at 390×844 the clutch state is on screen in the controls drawer;
 // - with no camera to be had, "Hand tracking could not start: …" is on screen, and 2 s later;
+// - the served Hand Landmarker bundles find on the fixture photos what the legacy package found;
 // - the lane's stamps count the hand's way from the camera frame to the link (the model in it);
 // - nothing of MediaPipe is fetched from anywhere but the console (every request is to it).
 // With `--bench N`, it reports instead the model's time per frame and the time from a camera
@@ -24,7 +25,7 @@
 
 import { spawn } from "node:child_process";
 import { strict as assert } from "node:assert";
-import { mkdtempSync, writeFileSync } from "node:fs";
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
@@ -279,8 +280,46 @@ try {
     assert.match(await refusing.textContent("#messages"), /Hand tracking could not start: /, "the refusal stays on screen");
     assert.match(await refusing.textContent("#hand-state"), /Hand tracking could not start: /);
     const refusal = (await refusing.textContent("#hand-state")).trim();
+
+    // 4. The served model bundles (made from the legacy package's models, metadata added) find on
+    // the fixture photos what the legacy package found there (expected.json): the same number of
+    // hands, every landmark within 5 % of the image's size.
+    const expected = JSON.parse(readFileSync(join(fixtures, "expected.json"), "utf8")).images;
+    const photos = Object.keys(expected).filter((name) => existsSync(join(fixtures, name)));
+    const detected = await refusing.evaluate(
+      async ({ photos }) => {
+        const vendor = "/vendor/mediapipe-tasks-vision/";
+        const { HandLandmarker } = await import(`${vendor}vision_bundle.mjs`);
+        const landmarker = await HandLandmarker.createFromOptions(
+          { wasmLoaderPath: `${vendor}wasm/vision_wasm_internal.js`, wasmBinaryPath: `${vendor}wasm/vision_wasm_internal.wasm` },
+          { baseOptions: { modelAssetPath: `${vendor}hand_landmarker_full.task`, delegate: "CPU" }, runningMode: "IMAGE", numHands: 2 },
+        );
+        const out = {};
+        for (const [name, src] of photos) {
+          const image = new Image();
+          image.src = src;
+          await image.decode();
+          out[name] = landmarker.detect(image).landmarks.map((hand) => hand.map((l) => [l.x, l.y]));
+        }
+        landmarker.close();
+        return out;
+      },
+      { photos: photos.map((name) => [name, `data:image/jpeg;base64,${readFileSync(join(fixtures, name)).toString("base64")}`]) },
+    );
+    let worstLandmark = 0;
+    for (const name of photos) {
+      const legacy = expected[name].landmarks;
+      assert.equal(detected[name].length, legacy.length, `${name}: ${detected[name].length} hand(s) found, the legacy package ${legacy.length}`);
+      for (const hand of detected[name]) {
+        // The legacy hand with the nearest wrist.
+        const twin = legacy.reduce((a, b) => (Math.hypot(b[0][0] - hand[0][0], b[0][1] - hand[0][1]) < Math.hypot(a[0][0] - hand[0][0], a[0][1] - hand[0][1]) ? b : a));
+        const off = Math.max(...hand.map((p, k) => Math.hypot(p[0] - twin[k][0], p[1] - twin[k][1])));
+        worstLandmark = Math.max(worstLandmark, off);
+        assert.ok(off < 0.05, `${name}: a landmark ${(off * 100).toFixed(1)} % of the image from the legacy package's`);
+      }
+    }
     console.log(
-      `hand e2e ok: a gripping hand found in ${found.length}/${frames.length} frames (lost for two at most) moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target six samples or 500 ms on, median; camera → link ${cameraToLinkMs.toFixed(0)} ms median, the model ${modelMedianMs.toFixed(0)} ms); an open palm found in ${inView.length}/${still.length} left it still, its state visible at 390×844; no camera: "${refusal}" on screen 2 s later; nothing fetched from outside the console`,
+      `hand e2e ok: a gripping hand found in ${found.length}/${frames.length} frames (lost for two at most) moved p_d ${(span * 100).toFixed(1)} cm with it, opened ${released} time(s) froze it (target with the hand in ${agree} moves, against it in ${disagree}; the streamed p_d within ${(gap * 1000).toFixed(1)} mm of its target six samples or 500 ms on, median; camera → link ${cameraToLinkMs.toFixed(0)} ms median, the model ${modelMedianMs.toFixed(0)} ms); an open palm found in ${inView.length}/${still.length} left it still, its state visible at 390×844; no camera: "${refusal}" on screen 2 s later; the served models on ${photos.length} photos within ${(worstLandmark * 100).toFixed(1)} % of the legacy landmarks; nothing fetched from outside the console`,
     );
   }
 } finally {
