@@ -38,9 +38,10 @@ pub struct FailureBenchArgs {
     /// Seed of the traces and random scenes.
     #[arg(long, default_value_t = 2026)]
     seed: u64,
-    /// Tracking worse than the MPC by more than this (m) is a failure event.
-    #[arg(long, value_name = "M", default_value_t = FailureParams::default().tracking_margin_m)]
-    tracking_margin: f64,
+    /// Tracking worse than the MPC by more than this (m) is a failure event (default
+    /// `[failure] tracking_margin_m`).
+    #[arg(long, value_name = "M")]
+    tracking_margin: Option<f64>,
     /// The kinds of event that count as failing: `near-obstacle`, `shield-correction`,
     /// `worse-than-mpc`. The last compares with the MPC's own episode on the trace, ticks aligned,
     /// which is not the MPC from the policy's state: it marks a third to two thirds of every
@@ -179,10 +180,10 @@ fn median(mut v: Vec<f64>) -> Option<f64> {
 
 pub fn run(args: &FailureBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let params = FailureParams {
-        tracking_margin_m: args.tracking_margin,
-        ..FailureParams::default()
-    };
+    let mut params = setup.params.failure;
+    if let Some(margin) = args.tracking_margin {
+        params.tracking_margin_m = margin;
+    }
     params.validate().context("--tracking-margin")?;
     let period = setup.period();
     let kinds = [

@@ -129,6 +129,10 @@ pub struct Params {
     /// How fast a console session's loop ticks (`[live]`; its defaults when absent).
     #[serde(default)]
     pub live: LiveParams,
+    /// What counts as a learned policy failing, for its failure predictor (`[failure]`; its
+    /// defaults when absent).
+    #[serde(default)]
+    pub failure: crate::control::naf::failure::FailureParams,
 }
 
 /// The profiles' parameters (`[profile.*]`): the paper's profile is the sections above as
@@ -296,6 +300,7 @@ impl Params {
         self.hybrid.validate()?;
         self.ood.validate()?;
         self.live.validate(period)?;
+        self.failure.validate()?;
         self.profile.validate()
     }
 }

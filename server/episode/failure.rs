@@ -21,46 +21,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::StepRecord;
-use crate::checks::{OutOfRange, within};
-
-/// The events' sizes and the predictor's horizon (`[failure]` in `urdf/params.toml`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FailureParams {
-    /// How far ahead (s) an event makes a tick positive.
-    pub horizon_s: f64,
-    /// Over the horizon from a tick, the policy's cost (−Σ r, (26)) above the MPC's by more than
-    /// this share, and its mean tracking error above the MPC's by more than `tracking_margin_m`
-    /// (m), is an event.
-    pub cost_ratio: f64,
-    pub tracking_margin_m: f64,
-    /// A shield correction ‖u − u_nom‖ above this (rad/s) is an event.
-    pub correction_rad_s: f64,
-    /// A clearance d_O below this (m) is an event.
-    pub clearance_m: f64,
-}
-
-impl Default for FailureParams {
-    fn default() -> Self {
-        Self {
-            horizon_s: 0.5,
-            cost_ratio: 0.25,
-            tracking_margin_m: 0.02,
-            correction_rad_s: 0.2,
-            clearance_m: 0.02,
-        }
-    }
-}
-
-impl FailureParams {
-    pub fn validate(&self) -> Result<(), OutOfRange> {
-        within("failure.horizon_s", self.horizon_s, 0.0..=10.0)?;
-        within("failure.cost_ratio", self.cost_ratio, 0.0..=100.0)?;
-        within("failure.tracking_margin_m", self.tracking_margin_m, 0.0..=1.0)?;
-        within("failure.correction_rad_s", self.correction_rad_s, 0.0..=10.0)?;
-        within("failure.clearance_m", self.clearance_m, 0.0..=1.0)
-    }
-}
+pub use crate::control::naf::failure::FailureParams;
 
 /// How many features [`features`] gives a tick.
 pub const FEATURES: usize = 8;
@@ -265,6 +226,15 @@ mod tests {
             events(&corrected, None, &params, 0.05)[0],
             Some(FailureKind::ShieldCorrection)
         );
+    }
+
+    #[test]
+    fn a_bad_parameter_is_refused_by_name() {
+        let bad = FailureParams {
+            horizon_s: -1.0,
+            ..FailureParams::default()
+        };
+        assert!(bad.validate().unwrap_err().to_string().contains("failure.horizon_s"));
     }
 
     #[test]

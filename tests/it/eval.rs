@@ -798,3 +798,11 @@ fn the_real_set_runs_recorded_human_motion_beside_the_generated_ones() {
     // The CLI takes it by name.
     assert_eq!("real".parse::<TraceSet>(), Ok(TraceSet::Real));
 }
+
+#[test]
+fn the_shipped_failure_parameters_are_the_defaults() {
+    assert_eq!(
+        setup().params.failure,
+        shared_control::episode::failure::FailureParams::default()
+    );
+}

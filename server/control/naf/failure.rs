@@ -7,9 +7,54 @@
 //! fitted by Newton's method (iteratively reweighted least squares) with a small ridge, positives
 //! weighted so that both classes count alike (failures are rare). A score per tick costs F
 //! multiply–adds. The threshold is set apart, by conformal calibration ([`super::conformal`]).
+//! What counts as failing is [`FailureParams`] (`[failure]`), here below the episode that reads the
+//! events off a run ([`crate::episode::failure`]) so that the configuration can hold it.
 
 use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
+
+use crate::checks::{OutOfRange, within};
+
+/// What counts as failing ([`crate::episode::failure`] reads the events off an episode): the
+/// events' sizes and the predictor's horizon (`[failure]` in `urdf/params.toml`; these
+/// defaults when it is absent).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FailureParams {
+    /// How far ahead (s) an event makes a tick positive.
+    pub horizon_s: f64,
+    /// Over the horizon from a tick, the policy's cost (−Σ r, (26)) above the MPC's by more than
+    /// this share, and its mean tracking error above the MPC's by more than `tracking_margin_m`
+    /// (m), is an event.
+    pub cost_ratio: f64,
+    pub tracking_margin_m: f64,
+    /// A shield correction ‖u − u_nom‖ above this (rad/s) is an event.
+    pub correction_rad_s: f64,
+    /// A clearance d_O below this (m) is an event.
+    pub clearance_m: f64,
+}
+
+impl Default for FailureParams {
+    fn default() -> Self {
+        Self {
+            horizon_s: 0.5,
+            cost_ratio: 0.25,
+            tracking_margin_m: 0.02,
+            correction_rad_s: 0.2,
+            clearance_m: 0.02,
+        }
+    }
+}
+
+impl FailureParams {
+    pub fn validate(&self) -> Result<(), OutOfRange> {
+        within("failure.horizon_s", self.horizon_s, 0.0..=10.0)?;
+        within("failure.cost_ratio", self.cost_ratio, 0.0..=100.0)?;
+        within("failure.tracking_margin_m", self.tracking_margin_m, 0.0..=1.0)?;
+        within("failure.correction_rad_s", self.correction_rad_s, 0.0..=10.0)?;
+        within("failure.clearance_m", self.clearance_m, 0.0..=1.0)
+    }
+}
 
 /// Why a predictor could not be fitted.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
