@@ -9,7 +9,8 @@
 //! by index: the predictor is fitted on the first third of every kind, its threshold calibrated
 //! (conformal, `--alpha`) on the successful episodes of the second, and everything reported on the
 //! third: the AUROC over ticks, the realised false-alarm rate over successful episodes, the share
-//! of failure events alarmed before their onset and the lead time.
+//! of failure events alarmed before their onset and the lead time — at the threshold calibrated on
+//! every kind pooled, and at one calibrated on the kind's own episodes.
 
 use anyhow::{Context, Result};
 use clap::Args;
@@ -98,6 +99,11 @@ struct KindFigures {
     test_episodes: usize,
     successful: usize,
     false_alarm_rate: Option<f64>,
+    /// The threshold calibrated on this kind's own successful calibration episodes (`None`: too
+    /// few for α), and the false-alarm rate and the events alarmed before onset at it.
+    own_threshold: Option<f64>,
+    own_false_alarm_rate: Option<f64>,
+    own_alarmed_before_onset: Option<usize>,
     /// Over ticks, labelled by an event within the horizon; `None` where no tick is.
     auroc: Option<f64>,
     events: usize,
@@ -233,6 +239,26 @@ pub fn run(args: &FailureBenchArgs) -> Result<()> {
         .map(|(name, eps)| {
             let test = &eps[2 * third..];
             let successful: Vec<&Labelled> = test.iter().filter(|e| !e.failed()).collect();
+            let own: Vec<f64> = eps[third..2 * third]
+                .iter()
+                .filter(|e| !e.failed())
+                .map(episode_score)
+                .collect();
+            let own_threshold = conformal::threshold(&own, args.alpha).ok().map(|c| c.threshold);
+            let own_false_alarm_rate = own_threshold
+                .filter(|_| !successful.is_empty())
+                .map(|t| successful.iter().filter(|e| episode_score(e) > t).count() as f64 / successful.len() as f64);
+            let own_alarmed_before_onset = own_threshold.map(|t| {
+                test.iter()
+                    .map(|e| {
+                        let scores: Vec<f64> = e.features.iter().map(|f| predictor.score(f)).collect();
+                        failure::lead_times(&scores, t, &e.events, period, 2.0 * params.horizon_s)
+                            .into_iter()
+                            .filter(|lead| lead.is_some_and(|t| t > 0.0))
+                            .count()
+                    })
+                    .sum()
+            });
             let alarms = successful
                 .iter()
                 .filter(|e| episode_score(e) > calibrated.threshold)
@@ -258,6 +284,9 @@ pub fn run(args: &FailureBenchArgs) -> Result<()> {
                 kind: (*name).to_owned(),
                 test_episodes: test.len(),
                 successful: successful.len(),
+                own_threshold,
+                own_false_alarm_rate,
+                own_alarmed_before_onset,
                 false_alarm_rate: (!successful.is_empty()).then(|| alarms as f64 / successful.len() as f64),
                 auroc: (!positives.is_empty()).then(|| roc::auroc(&negatives, &positives)),
                 events,
@@ -283,12 +312,12 @@ pub fn run(args: &FailureBenchArgs) -> Result<()> {
         bench.threshold, bench.alpha, bench.calibration_episodes
     );
     println!(
-        "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}",
+        "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}   at the kind's own threshold: false alarm, alarmed",
         "kind", "AUROC", "successful", "false alarm", "events", "alarmed", "lead (s)"
     );
     for k in &bench.kinds {
         println!(
-            "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}",
+            "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}   {}",
             k.kind,
             k.auroc.map_or("–".to_owned(), |a| format!("{a:.3}")),
             format!("{}/{}", k.successful, k.test_episodes),
@@ -297,6 +326,10 @@ pub fn run(args: &FailureBenchArgs) -> Result<()> {
             k.events,
             k.alarmed_before_onset,
             k.lead_time_median_s.map_or("–".to_owned(), |t| format!("{t:.2}")),
+            match (k.own_false_alarm_rate, k.own_alarmed_before_onset) {
+                (Some(rate), Some(alarmed)) => format!("{:.1} %, {alarmed}", 100.0 * rate),
+                _ => "– (too few successful calibration episodes of the kind for α)".to_owned(),
+            },
         );
     }
     Ok(())
