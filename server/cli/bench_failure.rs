@@ -179,6 +179,55 @@ fn episodes(
         .collect()
 }
 
+/// An episode with its ticks' scores and their largest.
+struct Scored<'a> {
+    episode: &'a Labelled,
+    scores: Vec<f64>,
+    peak: f64,
+}
+
+impl<'a> Scored<'a> {
+    fn new(episode: &'a Labelled, predictor: &FailurePredictor) -> Self {
+        let scores: Vec<f64> = episode.features.iter().map(|f| predictor.score(f)).collect();
+        let peak = scores.iter().copied().fold(0.0, f64::max);
+        Self { episode, scores, peak }
+    }
+}
+
+/// Test episodes at one threshold: false alarms over the successful ones, and the events alarmed
+/// before their onset with their lead times.
+struct AtThreshold {
+    successful: usize,
+    false_alarm_rate: Option<f64>,
+    events: usize,
+    alarmed: usize,
+    leads: Vec<f64>,
+}
+
+impl AtThreshold {
+    fn of(test: &[Scored], threshold: f64, period: f64, lookback_s: f64) -> Self {
+        let successful: Vec<&Scored> = test.iter().filter(|e| !e.episode.failed()).collect();
+        let alarms = successful.iter().filter(|e| e.peak > threshold).count();
+        let (mut events, mut alarmed, mut leads) = (0, 0, Vec::new());
+        for e in test {
+            for lead in failure::lead_times(&e.scores, threshold, &e.episode.events, period, lookback_s) {
+                events += 1;
+                if let Some(t) = lead {
+                    alarmed += usize::from(t > 0.0);
+                    leads.push(t);
+                }
+            }
+        }
+        Self {
+            successful: successful.len(),
+            false_alarm_rate: (!successful.is_empty()).then(|| alarms as f64 / successful.len() as f64),
+            events,
+            alarmed,
+            leads,
+        }
+    }
+}
+
 fn median(mut v: Vec<f64>) -> Option<f64> {
     v.sort_by(f64::total_cmp);
     (!v.is_empty()).then(|| v[v.len() / 2])
@@ -228,70 +277,45 @@ pub fn run(args: &FailureBenchArgs) -> Result<()> {
         }
     }
     let predictor = FailurePredictor::fit(&x, &y).context("fitting the predictor")?;
-    let episode_score = |e: &Labelled| e.features.iter().map(|f| predictor.score(f)).fold(0.0, f64::max);
-    let calibration: Vec<f64> = all
+    // Every tick scored once.
+    let scored: Vec<(&str, Vec<Scored>)> = all
         .iter()
-        .flat_map(|(_, eps)| eps[third..2 * third].iter().filter(|e| !e.failed()).map(episode_score))
+        .map(|(name, eps)| (*name, eps.iter().map(|e| Scored::new(e, &predictor)).collect()))
+        .collect();
+    let successful_peaks =
+        |eps: &[Scored]| -> Vec<f64> { eps.iter().filter(|e| !e.episode.failed()).map(|e| e.peak).collect() };
+    let calibration: Vec<f64> = scored
+        .iter()
+        .flat_map(|(_, eps)| successful_peaks(&eps[third..2 * third]))
         .collect();
     let calibrated = conformal::threshold(&calibration, args.alpha).context("calibrating the threshold")?;
-    let kinds = all
+    let lookback_s = 2.0 * params.horizon_s;
+    let kinds = scored
         .iter()
         .map(|(name, eps)| {
             let test = &eps[2 * third..];
-            let successful: Vec<&Labelled> = test.iter().filter(|e| !e.failed()).collect();
-            let own: Vec<f64> = eps[third..2 * third]
-                .iter()
-                .filter(|e| !e.failed())
-                .map(episode_score)
-                .collect();
-            let own_threshold = conformal::threshold(&own, args.alpha).ok().map(|c| c.threshold);
-            let own_false_alarm_rate = own_threshold
-                .filter(|_| !successful.is_empty())
-                .map(|t| successful.iter().filter(|e| episode_score(e) > t).count() as f64 / successful.len() as f64);
-            let own_alarmed_before_onset = own_threshold.map(|t| {
-                test.iter()
-                    .map(|e| {
-                        let scores: Vec<f64> = e.features.iter().map(|f| predictor.score(f)).collect();
-                        failure::lead_times(&scores, t, &e.events, period, 2.0 * params.horizon_s)
-                            .into_iter()
-                            .filter(|lead| lead.is_some_and(|t| t > 0.0))
-                            .count()
-                    })
-                    .sum()
-            });
-            let alarms = successful
-                .iter()
-                .filter(|e| episode_score(e) > calibrated.threshold)
-                .count();
+            let pooled = AtThreshold::of(test, calibrated.threshold, period, lookback_s);
+            let own = conformal::threshold(&successful_peaks(&eps[third..2 * third]), args.alpha)
+                .ok()
+                .map(|c| (c.threshold, AtThreshold::of(test, c.threshold, period, lookback_s)));
             let (mut negatives, mut positives) = (Vec::new(), Vec::new());
-            let (mut events, mut alarmed, mut leads) = (0, 0, Vec::new());
             for e in test {
-                let scores: Vec<f64> = e.features.iter().map(|f| predictor.score(f)).collect();
-                for (s, l) in scores.iter().zip(&e.labels) {
+                for (s, l) in e.scores.iter().zip(&e.episode.labels) {
                     if *l { positives.push(*s) } else { negatives.push(*s) }
-                }
-                for lead in
-                    failure::lead_times(&scores, calibrated.threshold, &e.events, period, 2.0 * params.horizon_s)
-                {
-                    events += 1;
-                    if let Some(t) = lead {
-                        alarmed += usize::from(t > 0.0);
-                        leads.push(t);
-                    }
                 }
             }
             KindFigures {
                 kind: (*name).to_owned(),
                 test_episodes: test.len(),
-                successful: successful.len(),
-                own_threshold,
-                own_false_alarm_rate,
-                own_alarmed_before_onset,
-                false_alarm_rate: (!successful.is_empty()).then(|| alarms as f64 / successful.len() as f64),
+                successful: pooled.successful,
+                own_threshold: own.as_ref().map(|(t, _)| *t),
+                own_false_alarm_rate: own.as_ref().and_then(|(_, at)| at.false_alarm_rate),
+                own_alarmed_before_onset: own.as_ref().map(|(_, at)| at.alarmed),
+                false_alarm_rate: pooled.false_alarm_rate,
                 auroc: (!positives.is_empty()).then(|| roc::auroc(&negatives, &positives)),
-                events,
-                alarmed_before_onset: alarmed,
-                lead_time_median_s: median(leads),
+                events: pooled.events,
+                alarmed_before_onset: pooled.alarmed,
+                lead_time_median_s: median(pooled.leads),
             }
         })
         .collect();

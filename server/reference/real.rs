@@ -156,8 +156,8 @@ pub fn mapped(demo: &Demonstration) -> Trace {
     let middle = Point2::new(lo.x + size.x / 2.0, lo.y + size.y / 2.0);
     let y_middle = (train.y_center.0 + train.y_center.1) / 2.0;
     let z_middle = (z_lo + z_hi) / 2.0;
-    let depths = 7.max(demo.index + 1) - 1;
-    let x = train.x.0 + (train.x.1 - train.x.0) * demo.index as f64 / depths as f64;
+    let of_shape = demonstrations().iter().filter(|d| d.shape == demo.shape).count();
+    let x = train.x.0 + (train.x.1 - train.x.0) * demo.index as f64 / (of_shape.max(2) - 1) as f64;
     let at = |p: &Point2<f64>| {
         Point3::new(
             x,
