@@ -1,58 +1,43 @@
-//! `shared-control bench failure`: how well a failure predictor for the `drl` policy sees its
-//! failures coming (issue 42), and with what false-alarm rate. A first study, before the
-//! hybrid uses one: the predictor is fitted here, not stored with the policy.
+//! `shared-control bench failure`: how well the `drl` policy's failure predictor (issue 42; stored
+//! with the policy by `calibrate --failure`) sees the policy's failures coming, and with what
+//! false-alarm rate, on episodes it was neither fitted nor calibrated on.
 //!
-//! For each kind of episode (set 1, set 3 and the real set in the setup's scene; set 1 in random
-//! scenes the paper's policy never saw), `drl` and `mpc` each drive the simulated arm on the same
-//! traces; the policy's ticks are labelled by [`episode::failure`] (an event within the horizon:
-//! near an obstacle, or tracking worse than the MPC by the margin). Traces are split three ways
-//! by index: the predictor is fitted on the first third of every kind, its threshold calibrated
-//! (conformal, `--alpha`) on the successful episodes of the second, and everything reported on the
-//! third: the AUROC over ticks, the realised false-alarm rate over successful episodes, the share
-//! of failure events alarmed before their onset and the lead time — at the threshold calibrated on
-//! every kind pooled, and at one calibrated on the kind's own episodes.
+//! For each kind of episode ([`failure::judging_kinds`]: set 1–3 and the real set in the setup's
+//! scene, set 1 in random scenes the paper's policy never saw), `drl` drives the simulated arm
+//! along `--traces` traces from `--seed` (not the calibration's); its ticks are labelled by
+//! [`shared_control::episode::failure`] with the events the predictor was fitted for. Per kind:
+//! the AUROC over ticks, the realised false-alarm rate over successful episodes (the predictor's
+//! score above its threshold at any tick), the share of failure events alarmed before their onset
+//! and the lead time; and the same at a threshold calibrated on the kind's own even-numbered
+//! successful episodes, judged on its odd ones (what a per-scene calibration would give). Then
+//! the cost of a score: features and predictor, per tick.
 
-use anyhow::{Context, Result};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
 use clap::Args;
 use serde::Serialize;
-use shared_control::config::Setup;
-use shared_control::control::ControllerKind;
 use shared_control::control::naf::conformal;
-use shared_control::control::naf::failure::FailurePredictor;
+use shared_control::control::naf::failure::{AlarmUnit, FailureEye, FailureFeatures, FailureModel};
+use shared_control::control::{ControllerKind, Observation};
+use shared_control::episode::TimingStats;
 use shared_control::episode::failure::{self, FailureParams};
-use shared_control::episode::{self, StepRecord};
+use shared_control::eval::failure::{self as fitting, RolloutPlan};
 use shared_control::eval::roc;
-use shared_control::eval::{Scenes, TraceId};
-use shared_control::link::SimLink;
-use shared_control::reference::synth::{self, TraceSet};
 
 use super::setup::{PolicyArgs, SetupArgs};
 
 #[derive(Args, Debug)]
 pub struct FailureBenchArgs {
-    /// Traces per kind of episode (split in thirds: fit, calibrate, test).
-    #[arg(long, default_value_t = 60)]
+    /// Traces per kind of episode.
+    #[arg(long, default_value_t = 40)]
     traces: usize,
     /// Length of each generated trace (s).
     #[arg(long, default_value_t = 40.0)]
     duration: f64,
-    /// Seed of the traces and random scenes.
+    /// Seed of the traces and random scenes (the calibration's is 1).
     #[arg(long, default_value_t = 2026)]
     seed: u64,
-    /// Tracking worse than the MPC by more than this (m) is a failure event (default
-    /// `[failure] tracking_margin_m`).
-    #[arg(long, value_name = "M")]
-    tracking_margin: Option<f64>,
-    /// The kinds of event that count as failing: `near-obstacle`, `shield-correction`,
-    /// `worse-than-mpc`. The last compares with the MPC's own episode on the trace, ticks aligned,
-    /// which is not the MPC from the policy's state: it marks a third to two thirds of every
-    /// episode's ticks (a shadowing MPC's counterfactual is to replace it), so it is not counted
-    /// unless asked for.
-    #[arg(long, value_delimiter = ',', default_value = "near-obstacle,shield-correction")]
-    events: Vec<EventKind>,
-    /// The false-alarm rate the threshold guarantees on successful episodes.
-    #[arg(long, default_value_t = 0.05)]
-    alpha: f64,
     #[command(flatten)]
     policies: PolicyArgs,
     #[command(flatten)]
@@ -62,142 +47,61 @@ pub struct FailureBenchArgs {
     json: bool,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum EventKind {
-    NearObstacle,
-    ShieldCorrection,
-    WorseThanMpc,
-}
-
-impl EventKind {
-    fn of(kind: failure::FailureKind) -> Self {
-        match kind {
-            failure::FailureKind::NearObstacle => EventKind::NearObstacle,
-            failure::FailureKind::ShieldCorrection => EventKind::ShieldCorrection,
-            failure::FailureKind::WorseThanMpc => EventKind::WorseThanMpc,
-        }
-    }
-}
-
-/// One policy episode, its ticks' features, events and labels.
-struct Labelled {
-    features: Vec<Vec<f64>>,
-    events: Vec<Option<failure::FailureKind>>,
-    labels: Vec<bool>,
-}
-
-impl Labelled {
-    fn failed(&self) -> bool {
-        self.events.iter().any(Option::is_some)
-    }
-}
-
-/// The figures of one kind on its test third.
+/// The figures of one predictor on one kind.
 #[derive(Serialize)]
 struct KindFigures {
     kind: String,
-    test_episodes: usize,
-    successful: usize,
+    events_of: String,
+    unit: AlarmUnit,
+    episodes: usize,
+    /// Successful episodes, or negative ticks, as `unit` says: what false alarms are counted over.
+    negatives: usize,
     false_alarm_rate: Option<f64>,
-    /// The threshold calibrated on this kind's own successful calibration episodes (`None`: too
-    /// few for α), and the false-alarm rate and the events alarmed before onset at it.
-    own_threshold: Option<f64>,
-    own_false_alarm_rate: Option<f64>,
-    own_alarmed_before_onset: Option<usize>,
     /// Over ticks, labelled by an event within the horizon; `None` where no tick is.
     auroc: Option<f64>,
     events: usize,
     alarmed_before_onset: usize,
     lead_time_median_s: Option<f64>,
+    /// At a threshold calibrated on the kind's even episodes, on its odd ones.
+    own: Option<OwnThreshold>,
+}
+
+#[derive(Serialize)]
+struct OwnThreshold {
+    threshold: f64,
+    false_alarm_rate: Option<f64>,
+    alarmed_before_onset: usize,
+    events: usize,
 }
 
 #[derive(Serialize)]
 struct FailureBench {
     params: FailureParams,
     alpha: f64,
-    threshold: f64,
-    calibration_episodes: usize,
-    weights: Vec<f64>,
     kinds: Vec<KindFigures>,
+    /// Microseconds per tick for the features and the score.
+    score_us: TimingStats,
 }
 
-fn steps_of(
-    setup: &Setup,
-    controllers: &shared_control::control::Controllers,
-    kind: ControllerKind,
-    trace: &shared_control::reference::Trace,
-) -> Result<Vec<StepRecord>> {
-    let mut controller = controllers.build(kind);
-    let mut steps = Vec::new();
-    episode::run(
-        setup,
-        trace,
-        controller.as_mut(),
-        &mut SimLink::at_home(&setup.arm_setup()),
-        &mut |s| steps.push(*s),
-    )
-    .with_context(|| format!("{kind} on {}", trace.name()))?;
-    Ok(steps)
-}
-
-fn episodes(
-    setup: &Setup,
-    policies: &PolicyArgs,
-    set: TraceSet,
-    scenes: Scenes,
-    args: &FailureBenchArgs,
-    params: &FailureParams,
-) -> Result<Vec<Labelled>> {
-    let controllers = setup.controllers(&policies.dirs())?;
-    let period = setup.period();
-    (0..args.traces)
-        .map(|index| {
-            let trace = synth::generate(set, args.seed, index as u32, args.duration);
-            let id = TraceId {
-                ordinal: index,
-                set: set.name().to_owned(),
-                index,
-            };
-            let own = scenes.setup_for(setup, &id)?.unwrap_or_else(|| setup.clone());
-            let own_controllers = controllers.with_plant(own.plant());
-            let policy = steps_of(&own, &own_controllers, ControllerKind::Drl, &trace)?;
-            let mpc = steps_of(&own, &own_controllers, ControllerKind::Mpc, &trace)?;
-            let events: Vec<_> = failure::events(&policy, Some(&mpc), params, period)
-                .into_iter()
-                .map(|e| e.filter(|kind| args.events.contains(&EventKind::of(*kind))))
-                .collect();
-            let labels = failure::labels(&events, period, params.horizon_s);
-            let features = (0..policy.len())
-                .map(|k| failure::features(&policy, k, params.horizon_s).to_vec())
-                .collect();
-            Ok(Labelled {
-                features,
-                events,
-                labels,
-            })
-        })
-        .collect()
-}
-
-/// An episode with its ticks' scores and their largest.
-struct Scored<'a> {
-    episode: &'a Labelled,
+/// An episode under one predictor: its events of the predictor's family, labels, each tick's
+/// score (in units of the threshold) and the largest.
+struct Scored {
+    events: Vec<Option<shared_control::control::naf::failure::FailureKind>>,
+    labels: Vec<bool>,
     scores: Vec<f64>,
     peak: f64,
 }
 
-impl<'a> Scored<'a> {
-    fn new(episode: &'a Labelled, predictor: &FailurePredictor) -> Self {
-        let scores: Vec<f64> = episode.features.iter().map(|f| predictor.score(f)).collect();
-        let peak = scores.iter().copied().fold(0.0, f64::max);
-        Self { episode, scores, peak }
+impl Scored {
+    fn failed(&self) -> bool {
+        self.events.iter().any(Option::is_some)
     }
 }
 
-/// Test episodes at one threshold: false alarms over the successful ones, and the events alarmed
-/// before their onset with their lead times.
+/// Episodes at one threshold: false alarms (over successful episodes or negative ticks), and the
+/// events alarmed before their onset with their lead times.
 struct AtThreshold {
-    successful: usize,
+    negatives: usize,
     false_alarm_rate: Option<f64>,
     events: usize,
     alarmed: usize,
@@ -205,12 +109,12 @@ struct AtThreshold {
 }
 
 impl AtThreshold {
-    fn of(test: &[Scored], threshold: f64, period: f64, lookback_s: f64) -> Self {
-        let successful: Vec<&Scored> = test.iter().filter(|e| !e.episode.failed()).collect();
-        let alarms = successful.iter().filter(|e| e.peak > threshold).count();
+    fn of(episodes: &[&Scored], threshold: f64, unit: AlarmUnit, period: f64, lookback_s: f64) -> Self {
+        let negatives = negatives_of(episodes, unit);
+        let alarms = negatives.iter().filter(|s| **s > threshold).count();
         let (mut events, mut alarmed, mut leads) = (0, 0, Vec::new());
-        for e in test {
-            for lead in failure::lead_times(&e.scores, threshold, &e.episode.events, period, lookback_s) {
+        for e in episodes {
+            for lead in failure::lead_times(&e.scores, threshold, &e.events, period, lookback_s) {
                 events += 1;
                 if let Some(t) = lead {
                     alarmed += usize::from(t > 0.0);
@@ -219,8 +123,8 @@ impl AtThreshold {
             }
         }
         Self {
-            successful: successful.len(),
-            false_alarm_rate: (!successful.is_empty()).then(|| alarms as f64 / successful.len() as f64),
+            negatives: negatives.len(),
+            false_alarm_rate: (!negatives.is_empty()).then(|| alarms as f64 / negatives.len() as f64),
             events,
             alarmed,
             leads,
@@ -233,128 +137,181 @@ fn median(mut v: Vec<f64>) -> Option<f64> {
     (!v.is_empty()).then(|| v[v.len() / 2])
 }
 
+/// The time to compute the failure features and score of `ticks` observations of a set 1 episode.
+fn score_timing(setup: &shared_control::config::Setup, model: &FailureModel) -> Result<TimingStats> {
+    let plant = setup.plant();
+    let trace =
+        shared_control::reference::synth::generate(shared_control::reference::synth::TraceSet::Set1, 7, 0, 20.0);
+    let controllers = setup.controllers(&Default::default())?;
+    let mut direct = controllers.build(ControllerKind::Direct);
+    let mut observations = Vec::new();
+    shared_control::episode::run(
+        setup,
+        &trace,
+        direct.as_mut(),
+        &mut shared_control::link::SimLink::at_home(&setup.arm_setup()),
+        &mut |s| observations.push((s.t, s.q, s.p_e, s.p_d)),
+    )?;
+    let eye = FailureEye::new(&plant.arm, plant.cover.clone(), model.params);
+    let mut features = FailureFeatures::default();
+    let mut samples = Vec::with_capacity(observations.len());
+    for (t, q, p_e, p_d) in observations {
+        let obs = Observation {
+            t,
+            q,
+            qd: Default::default(),
+            p_e,
+            p_d,
+            scene: &plant.scene,
+        };
+        let started = Instant::now();
+        let x = features.observe(eye.clearance(&plant.arm, &obs), &obs, 0.5, model.params.horizon_s);
+        let score = model.score(&x);
+        samples.push(started.elapsed().as_secs_f64() * 1e6);
+        std::hint::black_box(score);
+    }
+    Ok(TimingStats::from_samples(&samples))
+}
+
 pub fn run(args: &FailureBenchArgs) -> Result<()> {
     let setup = args.setup.load()?;
-    let mut params = setup.params.failure;
-    if let Some(margin) = args.tracking_margin {
-        params.tracking_margin_m = margin;
-    }
-    params.validate().context("--tracking-margin")?;
-    let period = setup.period();
-    let kinds = [
-        ("set1", TraceSet::Set1, Scenes::Setup),
-        ("set3", TraceSet::Set3, Scenes::Setup),
-        ("real", TraceSet::Real, Scenes::Setup),
-        (
-            "set1, random scenes",
-            TraceSet::Set1,
-            Scenes::Random { seed: args.seed },
-        ),
-    ];
-    let mut all = Vec::new();
-    for (name, set, scenes) in kinds {
-        eprintln!("{name}: drl and mpc on {} traces…", args.traces);
-        let eps = episodes(&setup, &args.policies, set, scenes, args, &params)?;
-        let ticks: usize = eps.iter().map(|e| e.events.len()).sum();
-        let with_event: usize = eps
-            .iter()
-            .map(|e| e.events.iter().filter(|v| v.is_some()).count())
-            .sum();
-        let failed = eps.iter().filter(|e| e.failed()).count();
-        eprintln!(
-            "  {failed} of {} episodes with an event, {:.1} % of ticks",
-            eps.len(),
-            100.0 * with_event as f64 / ticks.max(1) as f64
+    let controllers = setup.controllers(&args.policies.dirs())?;
+    let policy = shared_control::config::load_policy(args.policies.policy.as_deref())?;
+    let Some(model) = policy.failure().cloned() else {
+        bail!(
+            "the policy has no failure predictor (made before issue 42): `shared-control calibrate --failure --policy DIR` fits one"
         );
-        all.push((name, eps));
-    }
-    let third = args.traces / 3;
-    let (mut x, mut y) = (Vec::new(), Vec::new());
-    for (_, eps) in &all {
-        for e in &eps[..third] {
-            x.extend(e.features.iter().cloned());
-            y.extend(e.labels.iter().copied());
-        }
-    }
-    let predictor = FailurePredictor::fit(&x, &y).context("fitting the predictor")?;
-    // Every tick scored once.
-    let scored: Vec<(&str, Vec<Scored>)> = all
-        .iter()
-        .map(|(name, eps)| (*name, eps.iter().map(|e| Scored::new(e, &predictor)).collect()))
-        .collect();
-    let successful_peaks =
-        |eps: &[Scored]| -> Vec<f64> { eps.iter().filter(|e| !e.episode.failed()).map(|e| e.peak).collect() };
-    let calibration: Vec<f64> = scored
-        .iter()
-        .flat_map(|(_, eps)| successful_peaks(&eps[third..2 * third]))
-        .collect();
-    let calibrated = conformal::threshold(&calibration, args.alpha).context("calibrating the threshold")?;
-    let lookback_s = 2.0 * params.horizon_s;
-    let kinds = scored
-        .iter()
-        .map(|(name, eps)| {
-            let test = &eps[2 * third..];
-            let pooled = AtThreshold::of(test, calibrated.threshold, period, lookback_s);
-            let own = conformal::threshold(&successful_peaks(&eps[third..2 * third]), args.alpha)
-                .ok()
-                .map(|c| (c.threshold, AtThreshold::of(test, c.threshold, period, lookback_s)));
+    };
+    let period = setup.period();
+    let horizon_s = model.params.horizon_s;
+    let plan = RolloutPlan {
+        traces: 0..args.traces,
+        seed: args.seed,
+        duration_s: args.duration,
+        params: model.params,
+        counted: model.events(),
+    };
+    let lookback_s = 2.0 * horizon_s;
+    let mut rows = Vec::new();
+    for kind in fitting::judging_kinds(args.seed) {
+        eprintln!("{}: drl on {} traces…", kind.name, args.traces);
+        let rollouts = fitting::rollouts(&setup, &controllers, &kind, &plan).with_context(|| kind.name)?;
+        for calibrated in &model.predictors {
+            let family = &calibrated.events;
+            let scored: Vec<Scored> = rollouts
+                .iter()
+                .map(|r| {
+                    let scores: Vec<f64> = r.features.iter().map(|f| calibrated.ratio(f)).collect();
+                    let peak = scores.iter().copied().fold(0.0, f64::max);
+                    Scored {
+                        events: r.events_of(family),
+                        labels: r.labels(family, period, horizon_s),
+                        scores,
+                        peak,
+                    }
+                })
+                .collect();
+            let all: Vec<&Scored> = scored.iter().collect();
+            let at = AtThreshold::of(&all, 1.0, calibrated.unit, period, lookback_s);
             let (mut negatives, mut positives) = (Vec::new(), Vec::new());
-            for e in test {
-                for (s, l) in e.scores.iter().zip(&e.episode.labels) {
+            for e in &scored {
+                for (s, l) in e.scores.iter().zip(&e.labels) {
                     if *l { positives.push(*s) } else { negatives.push(*s) }
                 }
             }
-            KindFigures {
-                kind: (*name).to_owned(),
-                test_episodes: test.len(),
-                successful: pooled.successful,
-                own_threshold: own.as_ref().map(|(t, _)| *t),
-                own_false_alarm_rate: own.as_ref().and_then(|(_, at)| at.false_alarm_rate),
-                own_alarmed_before_onset: own.as_ref().map(|(_, at)| at.alarmed),
-                false_alarm_rate: pooled.false_alarm_rate,
-                auroc: (!positives.is_empty()).then(|| roc::auroc(&negatives, &positives)),
-                events: pooled.events,
-                alarmed_before_onset: pooled.alarmed,
-                lead_time_median_s: median(pooled.leads),
-            }
-        })
-        .collect();
+            // A threshold of the kind's own: calibrated on its even episodes, judged on its odd.
+            let (even, odd): (Vec<_>, Vec<_>) = scored.iter().enumerate().partition(|(i, _)| i % 2 == 0);
+            let even: Vec<&Scored> = even.into_iter().map(|(_, e)| e).collect();
+            let odd: Vec<&Scored> = odd.into_iter().map(|(_, e)| e).collect();
+            let own = conformal::threshold(&negatives_of(&even, calibrated.unit), model.alpha)
+                .ok()
+                .map(|c| {
+                    let at = AtThreshold::of(&odd, c.threshold, calibrated.unit, period, lookback_s);
+                    OwnThreshold {
+                        threshold: c.threshold,
+                        false_alarm_rate: at.false_alarm_rate,
+                        alarmed_before_onset: at.alarmed,
+                        events: at.events,
+                    }
+                });
+            rows.push(KindFigures {
+                kind: kind.name.to_owned(),
+                events_of: fitting::family_name(family),
+                unit: calibrated.unit,
+                episodes: scored.len(),
+                negatives: at.negatives,
+                false_alarm_rate: at.false_alarm_rate,
+                auroc: (!positives.is_empty() && !negatives.is_empty()).then(|| roc::auroc(&negatives, &positives)),
+                events: at.events,
+                alarmed_before_onset: at.alarmed,
+                lead_time_median_s: median(at.leads),
+                own,
+            });
+        }
+    }
     let bench = FailureBench {
-        params,
-        alpha: args.alpha,
-        threshold: calibrated.threshold,
-        calibration_episodes: calibrated.episodes,
-        weights: predictor.weights.clone(),
-        kinds,
+        params: model.params,
+        alpha: model.alpha,
+        kinds: rows,
+        score_us: score_timing(&setup, &model)?,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&bench)?);
         return Ok(());
     }
     println!(
-        "failure predictor for drl: threshold {:.3} at α = {} on {} successful calibration episodes; on the test third:",
-        bench.threshold, bench.alpha, bench.calibration_episodes
+        "failure predictors of drl, each at its threshold calibrated for α = {}; on {} held-out traces per kind (seed {}):",
+        bench.alpha, args.traces, args.seed
     );
     println!(
-        "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}   at the kind's own threshold: false alarm, alarmed",
-        "kind", "AUROC", "successful", "false alarm", "events", "alarmed", "lead (s)"
+        "  {:<20} {:<32} {:>7} {:>16} {:>7} {:>8} {:>8}   own threshold (odd episodes): false alarm, alarmed",
+        "kind", "events (false alarms per)", "AUROC", "false alarm", "events", "alarmed", "lead (s)"
     );
+    let percent = |r: Option<f64>| r.map_or("–".to_owned(), |r| format!("{:.1} %", 100.0 * r));
     for k in &bench.kinds {
         println!(
-            "  {:<22} {:>8} {:>10} {:>11} {:>7} {:>9} {:>8}   {}",
+            "  {:<20} {:<32} {:>7} {:>16} {:>7} {:>8} {:>8}   {}",
             k.kind,
+            format!(
+                "{} ({})",
+                k.events_of,
+                match k.unit {
+                    AlarmUnit::Episode => "episode",
+                    AlarmUnit::Tick => "tick",
+                }
+            ),
             k.auroc.map_or("–".to_owned(), |a| format!("{a:.3}")),
-            format!("{}/{}", k.successful, k.test_episodes),
-            k.false_alarm_rate
-                .map_or("–".to_owned(), |r| format!("{:.1} %", 100.0 * r)),
+            format!("{} of {}", percent(k.false_alarm_rate), k.negatives),
             k.events,
             k.alarmed_before_onset,
             k.lead_time_median_s.map_or("–".to_owned(), |t| format!("{t:.2}")),
-            match (k.own_false_alarm_rate, k.own_alarmed_before_onset) {
-                (Some(rate), Some(alarmed)) => format!("{:.1} %, {alarmed}", 100.0 * rate),
-                _ => "– (too few successful calibration episodes of the kind for α)".to_owned(),
+            match &k.own {
+                Some(own) => format!(
+                    "{}, {} of {}",
+                    percent(own.false_alarm_rate),
+                    own.alarmed_before_onset,
+                    own.events
+                ),
+                None => "– (too few negatives of the kind for α)".to_owned(),
             },
         );
     }
+    let t = &bench.score_us;
+    println!(
+        "  features and score per tick: median {:.2} µs, p99 {:.2} µs, worst {:.2} µs",
+        t.p50, t.p99, t.max
+    );
     Ok(())
+}
+
+/// What a threshold is calibrated on: each successful episode's largest score, or every
+/// negative tick's score.
+fn negatives_of(episodes: &[&Scored], unit: AlarmUnit) -> Vec<f64> {
+    match unit {
+        AlarmUnit::Episode => episodes.iter().filter(|e| !e.failed()).map(|e| e.peak).collect(),
+        AlarmUnit::Tick => episodes
+            .iter()
+            .flat_map(|e| e.scores.iter().zip(&e.labels).filter(|(_, l)| !**l).map(|(s, _)| *s))
+            .collect(),
+    }
 }

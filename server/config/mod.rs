@@ -532,6 +532,7 @@ impl Setup {
             mpc,
             direct: self.params.direct,
             hybrid: self.params.hybrid,
+            failure: self.params.failure,
             period: self.period(),
             policy_period: self.scoring_period(),
             profile: self.profile,

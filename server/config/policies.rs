@@ -56,6 +56,12 @@ impl PolicyDirs {
                      `shared-control calibrate --policy DIR` adds one"
                 );
             }
+            if flag == "--policy" && policy.failure().is_none() {
+                tracing::warn!(
+                    "{flag} {origin} has no failure predictor (made before issue 42): `hybrid` over it hands over on its \
+                     out-of-distribution score; `shared-control calibrate --failure --policy DIR` fits one"
+                );
+            }
             let target = match slot {
                 Profile::Paper => &mut policies.paper,
                 Profile::Teleop => &mut policies.teleop,

@@ -102,11 +102,24 @@ pub struct Watch {
     pub ood_score: Option<f64>,
     pub threshold: Option<f64>,
     pub in_charge: InCharge,
+    /// The policy's failure score at this tick, in units of its calibrated threshold, and that
+    /// threshold (1): above it the policy is predicted to fail within the predictor's horizon
+    /// (`None`: its policy has no predictor; see [`naf::failure::FailureModel`]).
+    pub failure_score: Option<f64>,
+    pub failure_threshold: Option<f64>,
+    /// What the predictor saw at this tick (kept for fitting it, not streamed).
+    #[serde(skip)]
+    pub failure_features: Option<[f64; naf::failure::FEATURES]>,
 }
 
 impl Watch {
     /// The score is above the threshold.
     pub fn out_of_distribution(&self) -> bool {
         matches!((self.ood_score, self.threshold), (Some(s), Some(t)) if s > t)
+    }
+
+    /// The failure predictor's score is above its threshold.
+    pub fn failure_predicted(&self) -> bool {
+        matches!((self.failure_score, self.failure_threshold), (Some(s), Some(t)) if s > t)
     }
 }

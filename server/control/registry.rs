@@ -10,6 +10,7 @@ use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
+use super::naf::failure::FailureParams;
 use super::naf::{NafController, Policy};
 use super::{Controller, DirectIk, DirectParams, Hybrid, HybridParams, Mpc, MpcParams, Profile, RewardParams};
 use crate::robot::{Arm, SphereCover};
@@ -27,6 +28,9 @@ pub struct Plant {
     pub mpc: MpcParams,
     pub direct: DirectParams,
     pub hybrid: HybridParams,
+    /// What counts as a learned policy failing, for the failure features of a policy without a
+    /// predictor of its own.
+    pub failure: FailureParams,
     /// The loop's period (s): τs, or a live session's faster tick.
     pub period: f64,
     /// τs (s): the period the learned policies act at, as they were trained (between their
@@ -62,6 +66,7 @@ impl Plant {
         NafController::new(policy.clone(), self.arm.clone())
             .over(tracker)
             .acting_every(self.policy_period)
+            .watching_failure(self.cover.clone(), self.failure)
     }
 }
 
@@ -306,6 +311,17 @@ impl Controllers {
     pub fn replace(&mut self, kind: ControllerKind, factory: ControllerFactory) {
         self.replaced.retain(|(k, _)| *k != kind);
         self.replaced.push((kind, factory));
+    }
+
+    /// The same, every policy without its failure predictor: what fitting a new one plays (its
+    /// features then computed as the setup's `[failure]` says, not as an older predictor's).
+    pub fn without_failure_predictors(mut self) -> Self {
+        for policies in [&mut self.policies.paper, &mut self.policies.teleop] {
+            for policy in [&mut policies.paper, &mut policies.scene] {
+                *policy = policy.clone().with_failure(None);
+            }
+        }
+        self
     }
 
     /// The same policy and replacements, for another plant (e.g. after the scene changed).

@@ -4,79 +4,59 @@
 //! `bench failure` and the evaluation count the same things.
 //!
 //! Three kinds of event, at a tick of the policy's episode:
-//! - **worse than the MPC**: over the horizon from the tick, the policy's cost (−Σ r, (26)) is above
+//! - **worse than the MPC**: over `compare_s` from the tick, the policy's cost (−Σ r, (26)) is above
 //!   the MPC's by more than `cost_ratio` and its mean tracking error above the MPC's by more than
-//!   `tracking_margin_m` (the MPC's own episode on that trace, from the same home, ticks aligned:
-//!   a stand-in for what handing over would have given; an MPC shadowing the policy's own state
-//!   is the better counterfactual, and the next step);
+//!   `tracking_margin_m`, the MPC's being what it did from the policy's state at that tick (an MPC
+//!   taking over there, branched off the policy's run by `eval/failure.rs`);
 //! - **shield correction**: the safety shield changed a command by more than `correction_rad_s`
 //!   (the policy asked for something unsafe enough to be corrected hard);
 //! - **near an obstacle**: the arm's exact clearance d_O is below `clearance_m` (the safety
 //!   margin; with the shield off, the step before a collision).
 //!
 //! A tick is *positive* when an event happens within `horizon_s` from it (0.5 s: the MPC needs a
-//! few of its 50 ms steps to take over bumplessly). Episodes without any event are the successful
-//! ones that the conformal calibration ([`crate::control::naf::conformal`]) sets the threshold on.
-
-use serde::{Deserialize, Serialize};
+//! few of its 50 ms steps to take over bumplessly). The conformal calibration
+//! ([`crate::control::naf::conformal`]) sets a predictor's threshold on the episodes without any
+//! of its events (the safety events), or on the ticks without one ahead (tracking worse than the
+//! MPC; see [`crate::control::naf::failure::AlarmUnit`]).
 
 use super::StepRecord;
-pub use crate::control::naf::failure::FailureParams;
+pub use crate::control::naf::failure::{FEATURES, FailureKind, FailureModel, FailureParams};
 
-/// How many features [`features`] gives a tick.
-pub const FEATURES: usize = 8;
-
-/// Distances are clipped here (m): beyond, an obstacle is as good as absent.
-const FAR_M: f64 = 0.5;
-
-/// What a predictor sees of tick `k` of an episode (and the tick before it), from the exact
-/// scene rather than the policy's own features, so that an obstacle the policy does not observe
-/// counts: the arm's clearance d_O and its rate, that clearance extrapolated over the horizon, the
-/// tracking error and its rate, the reference's clearance and speed, and the policy's
-/// out-of-distribution score in units of its threshold (0 without a monitor).
-pub fn features(steps: &[StepRecord], k: usize, horizon_s: f64) -> [f64; FEATURES] {
-    let s = &steps[k];
-    let before = &steps[k.saturating_sub(1)];
-    let dt = (s.t - before.t).max(1e-6);
-    let clearance = s.d_o.min(FAR_M);
-    let closing = (clearance - before.d_o.min(FAR_M)) / dt;
-    let error = (s.p_e - s.p_d).norm();
-    let growing = (error - (before.p_e - before.p_d).norm()) / dt;
-    let ood = s
-        .watch
-        .and_then(|w| Some(w.ood_score? / w.threshold?.max(1e-9)))
-        .unwrap_or(0.0);
-    [
-        clearance,
-        closing,
-        (clearance + closing * horizon_s).clamp(-FAR_M, FAR_M),
-        error,
-        growing,
-        s.reference_clearance_m.min(FAR_M),
-        (s.p_d - before.p_d).norm() / dt,
-        ood,
-    ]
+/// What the predictor saw at tick `k` (the policy's own
+/// [`crate::control::naf::failure::FailureFeatures`], kept in its watch;
+/// `None` when the controller computed none).
+pub fn features(steps: &[StepRecord], k: usize) -> Option<[f64; FEATURES]> {
+    steps.get(k)?.watch?.failure_features
 }
 
-/// Which event a tick has (the first that holds, in this order).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum FailureKind {
-    NearObstacle,
-    ShieldCorrection,
-    WorseThanMpc,
+/// A controller's figures over a window of ticks: its cost −Σ r (26) and its mean tracking
+/// error ‖p_e − p_d‖ (m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WindowFigures {
+    pub cost: f64,
+    pub mean_error_m: f64,
 }
 
-/// Each tick's event, if any, of the policy's episode `policy`; `mpc` is the MPC's episode on the
-/// same trace (ticks aligned by index: the same reference, the same period), without which the
-/// tracking comparison is not made.
+impl WindowFigures {
+    /// Over `steps`; `None` when there are none.
+    pub fn of(steps: &[StepRecord]) -> Option<Self> {
+        (!steps.is_empty()).then(|| Self {
+            cost: -steps.iter().map(|s| s.reward.r).sum::<f64>(),
+            mean_error_m: steps.iter().map(|s| (s.p_e - s.p_d).norm()).sum::<f64>() / steps.len() as f64,
+        })
+    }
+}
+
+/// Each tick's event, if any, of the policy's episode `policy`. `mpc[k]`, where given, is what
+/// the MPC did over the horizon from the policy's state at tick k (its counterfactual: an MPC
+/// taking over there); an empty `mpc` makes no tracking comparison.
 pub fn events(
     policy: &[StepRecord],
-    mpc: Option<&[StepRecord]>,
+    mpc: &[Option<WindowFigures>],
     params: &FailureParams,
     period: f64,
 ) -> Vec<Option<FailureKind>> {
-    let window = ((params.horizon_s / period).round() as usize).max(1);
+    let window = ((params.compare_s / period).round() as usize).max(1);
     policy
         .iter()
         .enumerate()
@@ -89,32 +69,11 @@ pub fn events(
             {
                 return Some(FailureKind::ShieldCorrection);
             }
-            let mpc = mpc?;
-            let end = (k + window).min(policy.len()).min(mpc.len());
-            if end <= k {
-                return None;
-            }
-            // Over the window from here: the policy's cost (−Σ r, (26)) against the MPC's, and its
-            // mean tracking error against the MPC's.
-            let cost = |steps: &[StepRecord]| -steps[k..end].iter().map(|s| s.reward.r).sum::<f64>();
-            let error = |steps: &[StepRecord]| {
-                steps[k..end].iter().map(|s| (s.p_e - s.p_d).norm()).sum::<f64>() / (end - k) as f64
-            };
-            let worse = cost(policy) > (1.0 + params.cost_ratio) * cost(mpc)
-                && error(policy) > error(mpc) + params.tracking_margin_m;
+            let mpc = (*mpc.get(k)?)?;
+            let own = WindowFigures::of(&policy[k..(k + window).min(policy.len())])?;
+            let worse = own.cost > (1.0 + params.cost_ratio) * mpc.cost
+                && own.mean_error_m > mpc.mean_error_m + params.tracking_margin_m;
             worse.then_some(FailureKind::WorseThanMpc)
-        })
-        .collect()
-}
-
-/// The ticks at which an event begins (the first of each run of ticks with one), and its kind.
-pub fn onsets(events: &[Option<FailureKind>]) -> Vec<(usize, FailureKind)> {
-    events
-        .iter()
-        .enumerate()
-        .filter_map(|(k, e)| match (e, k.checked_sub(1).and_then(|j| events[j])) {
-            (Some(kind), None) => Some((k, *kind)),
-            _ => None,
         })
         .collect()
 }
@@ -188,9 +147,10 @@ mod tests {
             s.reward.r = r;
             s
         };
-        // A horizon of one tick (0.05 s): each tick is judged on itself.
+        // A comparison over one tick (0.05 s): each tick is judged on itself.
         let params = FailureParams {
             horizon_s: 0.05,
+            compare_s: 0.05,
             ..FailureParams::default()
         };
         let policy = vec![
@@ -199,11 +159,13 @@ mod tests {
             cost(step(2, 0.01, 0.01), -1.0),
             cost(step(3, 0.05, 0.2), -1.1),
         ];
-        let mpc: Vec<StepRecord> = (0..4).map(|k| cost(step(k, 0.0, 0.2), -1.0)).collect();
+        let mpc: Vec<Option<WindowFigures>> = (0..4)
+            .map(|k| WindowFigures::of(&[cost(step(k, 0.0, 0.2), -1.0)]))
+            .collect();
         // Tick 1 costs 3× the MPC's and tracks 5 cm worse; tick 3 tracks worse but costs only
         // 10 % more: not an event.
         assert_eq!(
-            events(&policy, Some(&mpc), &params, 0.05),
+            events(&policy, &mpc, &params, 0.05),
             vec![
                 None,
                 Some(FailureKind::WorseThanMpc),
@@ -213,7 +175,7 @@ mod tests {
         );
         // Without the MPC's episode, only what the policy's own episode shows.
         assert_eq!(
-            events(&policy, None, &params, 0.05),
+            events(&policy, &[], &params, 0.05),
             vec![None, None, Some(FailureKind::NearObstacle), None]
         );
         // A hard shield correction.
@@ -223,7 +185,7 @@ mod tests {
             ..Default::default()
         });
         assert_eq!(
-            events(&corrected, None, &params, 0.05)[0],
+            events(&corrected, &[], &params, 0.05)[0],
             Some(FailureKind::ShieldCorrection)
         );
     }
@@ -248,10 +210,6 @@ mod tests {
         let labels = labels(&e(&[15], 20), 0.05, 0.5);
         let positive: Vec<usize> = labels.iter().enumerate().filter(|(_, l)| **l).map(|(k, _)| k).collect();
         assert_eq!(positive, vec![5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15]);
-        assert_eq!(
-            onsets(&e(&[3, 4, 5, 9], 12)),
-            vec![(3, FailureKind::NearObstacle), (9, FailureKind::NearObstacle)]
-        );
     }
 
     #[test]

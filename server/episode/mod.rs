@@ -482,6 +482,27 @@ pub fn run_in_real_time(
     run_paced(setup, reference, controller, link, Some(setup.period()), on_step)
 }
 
+/// Whether a trace is first approached from where the tool stands: on a real arm, and in the
+/// operator's profile, a trace is played as a console session plays it, the reference first
+/// moving to the trace's start at the reference speed limit (issue 37), instead of asking for a
+/// jump there.
+fn approaches(setup: &Setup, real_time: bool) -> bool {
+    real_time || setup.profile == Profile::Teleop
+}
+
+/// The targets [`run`] steps through along `reference` from an arm at `q`: tick k observes the
+/// k-th and is scored against the next.
+pub fn targets(setup: &Setup, reference: &Trace, q: &JointVector) -> Vec<Point3<f64>> {
+    if approaches(setup, false) {
+        let tool = setup.arm.tool_position(q);
+        reference
+            .approached_from(tool, setup.params.targets.max_speed_m_s)
+            .resample(setup.period())
+    } else {
+        reference.resample(setup.period())
+    }
+}
+
 fn run_paced(
     setup: &Setup,
     reference: &Trace,
@@ -490,20 +511,15 @@ fn run_paced(
     deadline_s: Option<f64>,
     on_step: &mut dyn FnMut(&StepRecord),
 ) -> Result<EpisodeLog, EpisodeError> {
-    let period = setup.period();
-    // On a real arm, and in the operator's profile, a trace is played as a console session plays
-    // it: from where the tool stands, the reference first moves to the trace's start at the
-    // reference speed limit (issue 37), instead of asking for a jump there.
-    let approach = deadline_s.is_some() || setup.profile == Profile::Teleop;
     let approached;
-    let reference = if approach {
+    let reference = if approaches(setup, deadline_s.is_some()) {
         let tool = setup.arm.tool_position(&link.state().q);
         approached = reference.approached_from(tool, setup.params.targets.max_speed_m_s);
         &approached
     } else {
         reference
     };
-    let targets = reference.resample(period);
+    let targets = reference.resample(setup.period());
     if targets.len() < 2 {
         return Err(EpisodeError::EmptyReference);
     }

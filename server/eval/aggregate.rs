@@ -401,3 +401,59 @@ pub fn findings(groups: &[GroupStats]) -> Vec<Finding> {
     });
     out
 }
+
+/// A `hybrid`'s J_n (39) against the better of `drl` and `mpc` (with the same shield) on the
+/// same traces of a set: what issue 42 asks of it (within 2 % per set and per episode).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AgainstBest {
+    /// Traces all three ran to their end on.
+    pub episodes: usize,
+    /// The hybrid's mean cost −J_n over the better of the other two's mean costs (1: as good).
+    pub cost_ratio: f64,
+    /// Episodes whose cost is within 2 % of the better of the two on that trace.
+    pub within_2_percent: usize,
+    /// Episodes the MPC did better than `drl` on.
+    pub mpc_better: usize,
+}
+
+/// Per set, the hybrid contender `hybrid` against the better of `drl` and `mpc` with its shield
+/// setting; `None` without both of them on any trace.
+pub fn against_best(episodes: &[EpisodeRow], set: &str, hybrid: Contender) -> Option<AgainstBest> {
+    let cost = |kind: ControllerKind, index: usize| {
+        episodes
+            .iter()
+            .find(|e| {
+                e.set == set
+                    && e.trace_index == index
+                    && e.controller
+                        == Contender {
+                            controller: kind,
+                            shielded: hybrid.shielded,
+                        }
+            })
+            .and_then(|e| Some(-e.summary.as_ref()?.returns.j_n))
+    };
+    let triples: Vec<(f64, f64, f64)> = episodes
+        .iter()
+        .filter(|e| e.set == set && e.controller == hybrid)
+        .filter_map(|e| {
+            let index = e.trace_index;
+            Some((
+                -e.summary.as_ref()?.returns.j_n,
+                cost(ControllerKind::Drl, index)?,
+                cost(ControllerKind::Mpc, index)?,
+            ))
+        })
+        .collect();
+    if triples.is_empty() {
+        return None;
+    }
+    let mean = |pick: fn(&(f64, f64, f64)) -> f64| triples.iter().map(pick).sum::<f64>() / triples.len() as f64;
+    let better = mean(|t| t.1).min(mean(|t| t.2));
+    Some(AgainstBest {
+        episodes: triples.len(),
+        cost_ratio: mean(|t| t.0) / better.max(1e-12),
+        within_2_percent: triples.iter().filter(|t| t.0 <= 1.02 * t.1.min(t.2)).count(),
+        mpc_better: triples.iter().filter(|t| t.2 < t.1).count(),
+    })
+}

@@ -10,6 +10,7 @@
 pub mod aggregate;
 pub mod contender;
 pub mod export;
+pub mod failure;
 pub mod figures;
 pub mod report;
 pub mod results;

@@ -5,7 +5,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::aggregate::{BASE_SET, FollowingFigures, GroupStats};
+use super::aggregate::{self, BASE_SET, FollowingFigures, GroupStats};
 use super::export::{self, ExportError};
 use super::figures;
 use super::results::{Output, OutputError};
@@ -352,24 +352,28 @@ pub fn markdown(output: &Output, figures: &DrawnFigures) -> String {
         let _ = writeln!(md, "## The hybrid's hand-overs\n");
         let _ = writeln!(
             md,
-            "| set | controller | ticks by the MPC | episodes with a hand-over | hand-overs (either way) |"
+            "| set | controller | ticks by the MPC | episodes with a hand-over | hand-overs (either way) | cost ÷ better of DRL, MPC | episodes within 2 % of the better | MPC better than DRL |"
         );
-        let _ = writeln!(md, "|---|---|---:|---:|---:|");
+        let _ = writeln!(md, "|---|---|---:|---:|---:|---:|---:|---:|");
         for (g, h) in handed {
+            let best = aggregate::against_best(&r.episodes, &g.set, g.controller);
             let _ = writeln!(
                 md,
-                "| {} | {} | {:.1} % | {} / {} | {} |",
+                "| {} | {} | {:.1} % | {} / {} | {} | {} | {} | {} |",
                 g.set,
                 g.controller,
                 h.handed_over_share * 100.0,
                 h.episodes_handed_over,
                 g.episodes,
-                h.switches
+                h.switches,
+                best.map_or("–".to_owned(), |b| format!("{:.3}", b.cost_ratio)),
+                best.map_or("–".to_owned(), |b| format!("{} / {}", b.within_2_percent, b.episodes)),
+                best.map_or("–".to_owned(), |b| format!("{} / {}", b.mpc_better, b.episodes)),
             );
         }
         let _ = writeln!(
             md,
-            "\nThe hybrid runs `drl` while its out-of-distribution monitor finds the state like the policy's training data and hands over to the MPC at the first tick it does not (`[hybrid]` in `urdf/params.toml`); each episode's figures are under `hybrid` in `results.json`.\n"
+            "\nThe hybrid runs `drl` and hands over to the MPC at the first tick its failure predictor fires (the policy predicted, within half a second, to come near an obstacle, need a hard shield correction, or track worse than the MPC taking over would), back once it has been quiet (`[hybrid]` in `urdf/params.toml`); a policy without a failure predictor hands over on its out-of-distribution score. Cost ÷ better: the hybrid's mean cost −J_n (39) over the lower of `drl`'s and `mpc`'s mean costs on the same traces (1: as good as the better; the same shield setting); within 2 %: episodes whose cost is at most 1.02 × the better of the two on that trace. Each episode's figures are under `hybrid` in `results.json`.\n"
         );
     }
 

@@ -31,6 +31,14 @@ impl SimLink {
         Self::new(setup.arm.limits().clone(), setup.servo, setup.period, setup.home)
     }
 
+    /// The simulated arm of `setup` at `q` moving at `qd` (see [`Ur5Sim::moving`]), unfiltered.
+    pub fn moving(setup: &ArmSetup, q: JointVector, qd: JointVector) -> Self {
+        Self {
+            sim: Ur5Sim::moving(setup.arm.limits().clone(), setup.servo, q, qd),
+            ..Self::at_home(setup)
+        }
+    }
+
     /// A simulated arm at rest at `q`, ticked every `period` seconds.
     pub fn new(limits: JointLimits, servo: ServoParams, period: f64, q: JointVector) -> Self {
         Self {

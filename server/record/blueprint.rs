@@ -93,18 +93,20 @@ pub(super) const ERRORS_AND_RETURNS: [(&str, &str); 4] = [
     ("J_n", "J_n (39)"),
     ("J_hat_n", "Ĵ_n (40)"),
 ];
-pub(super) const COMPUTE_AND_SHIELD: [(&str, &str); 5] = [
+pub(super) const COMPUTE_AND_SHIELD: [(&str, &str); 6] = [
     ("compute_us", "compute time (µs)"),
     // The safety shield's, on shielded lanes: its largest change to the command in each tick,
     // and the smallest clearance of its sphere model.
     ("shield_correction", "shield: largest ‖u − u_nom‖ per tick (rad/s)"),
     ("shield_min_h", "shield: smallest clearance h (m)"),
-    // Learned lanes': the policy's out-of-distribution score in units of its threshold, and who
-    // commanded (1: the MPC a hybrid handed over to, 0: the policy).
+    // Learned lanes': the policy's out-of-distribution score and its failure score, each in
+    // units of its threshold, and who commanded (1: the MPC a hybrid handed over to, 0: the
+    // policy).
     (
         "ood_score",
         "out-of-distribution score ÷ threshold (> 1: out of distribution)",
     ),
+    ("failure_score", "failure score ÷ threshold (> 1: failure predicted)"),
     ("mpc_in_charge", "MPC in charge (1) or the policy (0)"),
 ];
 

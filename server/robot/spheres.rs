@@ -6,7 +6,7 @@
 use nalgebra::Point3;
 use serde::Deserialize;
 
-use super::arm::{Arm, ArmPose, LinkId};
+use super::arm::{Arm, ArmPose, DOF, JointVector, LinkId};
 
 /// Why a sphere-cover file could not be used with an arm.
 #[derive(Debug, thiserror::Error)]
@@ -111,6 +111,30 @@ impl SphereCover {
     /// The spheres, in file order.
     pub fn spheres(&self) -> &[CoverSphere] {
         &self.spheres
+    }
+
+    /// Per sphere, whether its height is the same whatever q is: its centre lies on the axis of
+    /// every joint that moves it, or is moved only about the vertical base axis (the shoulder
+    /// sphere; a sphere on the lift axis over the lift housing). Its distance to the table is
+    /// then a constant of the mounting, not a clearance to keep (the MPC leaves its table
+    /// constraint out rather than make it permanently infeasible).
+    pub fn height_fixed(&self, arm: &Arm) -> Vec<bool> {
+        let pose = arm.pose(&JointVector::zeros());
+        self.spheres
+            .iter()
+            .map(|s| {
+                let center = pose.link(s.link) * s.center;
+                // The centre's place relative to each axis is a fixed fact of the chain, so one
+                // configuration tells.
+                let keeps_height = |dof: usize| {
+                    let (point, axis) = arm.joint_axis(&pose, dof);
+                    let off_axis = (center - point) - axis.into_inner() * axis.dot(&(center - point));
+                    let vertical_base = dof == 0 && axis.z.abs() > 1.0 - 1e-12;
+                    vertical_base || off_axis.norm() < 1e-9
+                };
+                (0..DOF).filter(|&dof| arm.moves(dof, s.link)).all(keeps_height)
+            })
+            .collect()
     }
 
     /// World-frame centre and radius of every sphere at the configuration of `pose`.

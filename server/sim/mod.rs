@@ -64,6 +64,20 @@ impl Ur5Sim {
         }
     }
 
+    /// An arm at `q` moving at `qd`, its servo settled on that speed (its reference and lagged
+    /// speed both `qd`), time 0: a branch from another run's state.
+    pub fn moving(limits: JointLimits, params: ServoParams, q: JointVector, qd: JointVector) -> Self {
+        let qd = qd.zip_map(&limits.velocity, |v, limit| {
+            if v.is_finite() { v.clamp(-limit, limit) } else { 0.0 }
+        });
+        Self {
+            qd,
+            lagged: qd,
+            reference: qd,
+            ..Self::new(limits, params, q)
+        }
+    }
+
     /// Sets the joint-speed reference q̇_d (rad/s) the servo tracks from now on, as `speedj`
     /// does. Non-finite components are taken as 0.
     pub fn set_speed_reference(&mut self, qd: &JointVector) {

@@ -1,7 +1,7 @@
-//! The out-of-distribution monitor and the `hybrid` controller (issue 21): the shipped policy's
-//! monitor tells set 3 from set 1, the hybrid hands the one to the MPC and keeps the other with
-//! the policy, hand-overs do not jump, a policy without a monitor is never trusted, and the
-//! monitor survives its file and `shared-control calibrate`.
+//! The out-of-distribution monitor and the `hybrid` controller (issues 21, 42): the hybrid hands
+//! set 3 to the MPC and keeps set 1 with the policy (on the shipped policy's failure predictor;
+//! its own tests are in `failure.rs`), hand-overs do not jump, a policy without a monitor is never
+//! trusted, and the monitor survives its file and `shared-control calibrate`.
 
 use shared_control::config::{Setup, load_policy};
 use shared_control::control::naf::{NafController, Policy, PolicyError};

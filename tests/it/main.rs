@@ -8,6 +8,7 @@ mod cover;
 mod episode;
 mod estop;
 mod eval;
+mod failure;
 mod faults;
 mod hostile;
 mod hybrid;

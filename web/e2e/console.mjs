@@ -305,8 +305,9 @@ try {
   const shieldSummary = await page.textContent("#summary");
   assert.match(shieldSummary, /1: direct \+shield/);
   assert.doesNotMatch(shieldSummary, /2: direct \+shield/);
-  // A hybrid on a trace above the training range, in the paper's profile: its monitor finds
-  // the state out of distribution, the MPC takes over, and the summary says both on screen.
+  // A hybrid on a trace above the training range, in the paper's profile: its failure predictor
+  // fires (the MPC would track far better there), the MPC takes over, and the summary says so on
+  // screen; the out-of-distribution score, a second signal, is shown beside it.
   await page.selectOption("#profile", "paper");
   await page.selectOption("#lane-0", "hybrid");
   await page.selectOption("#lane-1", "drl");
@@ -323,7 +324,8 @@ try {
   );
   const handedState = await handed.jsonValue();
   const [hybridLane, drlLane] = handedState.frame.lanes;
-  assert.ok(hybridLane.watch.ood_score > hybridLane.watch.threshold, `the hybrid's state is out of distribution: ${JSON.stringify(hybridLane.watch)}`);
+  assert.equal(hybridLane.watch.failure_threshold, 1, `the hybrid's policy has a failure predictor: ${JSON.stringify(hybridLane.watch)}`);
+  assert.ok(Number.isFinite(hybridLane.watch.failure_score), `the hybrid streams its failure score: ${JSON.stringify(hybridLane.watch)}`);
   assert.equal(drlLane.watch.in_charge, "policy", "a drl lane is always its policy's");
   await page.waitForFunction(() => document.querySelector('[data-in-charge="0"]')?.textContent === "MPC in charge", null, { timeout: 5000 });
   assert.ok(await page.isVisible('[data-in-charge="0"]'), "the hybrid's badge is on screen");
@@ -336,7 +338,16 @@ try {
     rgb(palette.mpc),
     "the MPC-in-charge badge is in the MPC's colour",
   );
-  assert.ok(await page.isVisible('[data-ood="1"]') || (await page.isVisible('[data-ood="0"]')), "an out-of-distribution badge is on screen");
+  await page.waitForSelector('[data-failure="0"]', { timeout: 10000 });
+  assert.match(await page.textContent('[data-failure="0"]'), /failure predicted/, "the failure badge is on screen");
+  const failurePixels = await linePixels(page, "Failure score", handedState.session.lane_colours[0]);
+  assert.ok(failurePixels > 20, `the hybrid's failure score is drawn (${failurePixels} pixels of its colour)`);
+  // Both lanes see the same state until the hand-over, so the later-drawn DRL line may cover the
+  // hybrid's: either colour counts.
+  const oodLines =
+    (await linePixels(page, "Out-of-distribution score", handedState.session.lane_colours[0])) +
+    (await linePixels(page, "Out-of-distribution score", handedState.session.lane_colours[1]));
+  assert.ok(oodLines > 20, `the out-of-distribution score is drawn beside it, a second signal (${oodLines} pixels)`);
   assert.ok(
     (await page.locator(".plot .u-title").allTextContents()).some((t) => t.startsWith("Out-of-distribution score")),
     "the score is plotted",
@@ -749,7 +760,7 @@ try {
     guarded.kill("SIGINT");
   }
   console.log(
-    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC (score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; a dragged box's place shown in both editors; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; a 30 cm drag followed by the mpc lane to 2 cm in ${followMs.toFixed(0)} ms; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; nothing over the arms (points seen: ${armPointsSeen.join(", ")}); failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
+    `e2e ok: no arm moved on opening; drawn tools, reference and scene equal the streamed ones (worst ${(worstDrawn * 1e6).toFixed(1)} µm apart); shield per lane with ${shieldedLane.shield_spheres.length} constraining sphere(s) drawn where streamed; hybrid on set3 handed to the MPC on its failure predictor (its failure score and badge drawn; OOD score ${(hybridLane.watch.ood_score / hybridLane.watch.threshold).toFixed(2)}× its threshold drawn beside it), badges on screen; both arms moved, ${after.plotted} ticks plotted; recording listed; upload error shown; scene change drawn by two pages; a moving box drawn where streamed; a dragged box's place shown in both editors; one key = one ${(step * 1000).toFixed(1)} mm step, no lunge; a 30 cm drag followed by the mpc lane to 2 cm in ${followMs.toFixed(0)} ms; E-STOP held, refusal on screen 2 s later, E-STOP on screen at 1600×1000, 1280×720 and 390×844 and stopping at 390; nothing over the arms (points seen: ${armPointsSeen.join(", ")}); failed recording shown; token: Alice drives and the viewer is refused; screenshots ${screenshot}`,
   );
 } finally {
   await browser?.close();

@@ -35,6 +35,11 @@ function oodRatio(f: TickFrame, lane: number): number | null {
   const w = f.lanes[lane]?.watch;
   return w && w.ood_score !== null && w.threshold ? w.ood_score / w.threshold : null;
 }
+
+function failureRatio(f: TickFrame, lane: number): number | null {
+  const w = f.lanes[lane]?.watch;
+  return w && w.failure_score !== null && w.failure_threshold ? w.failure_score / w.failure_threshold : null;
+}
 const TERM_COLOURS = ["#e76f51", "#2a9d8f", "#264653"];
 const JOINT_COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf"];
 
@@ -103,13 +108,21 @@ export class Plots {
       lanes.map((_, l) => (f.lanes[l] && !f.lanes[l].held ? value(f, l) : null));
     for (const [title, value, log] of shared) this.add(title, laneSeries, perLane(value), log ?? false);
     // Learned lanes: how far the state is from the policy's training data, in units of the
-    // monitor's threshold, with the threshold drawn (above it: out of distribution; a hybrid
-    // hands over to the MPC there).
+    // monitor's threshold, with the threshold drawn (above it: out of distribution; a second
+    // signal beside the failure score, on which a hybrid hands over — or on this one, for a
+    // policy without a failure predictor).
     if (lanes.some((controller) => controller.watched)) {
       const threshold = { label: "threshold", stroke: "#c92a2a", width: 1, dash: [6, 4] };
       const ratios = perLane(oodRatio);
       this.add("Out-of-distribution score ÷ threshold (> 1: out of distribution)", [...laneSeries, threshold], (f) => [
         ...ratios(f),
+        1,
+      ]);
+      // The failure predictor's score, in units of its calibrated threshold: above 1 the policy
+      // is predicted to fail within half a second, and a hybrid hands over to the MPC.
+      const failures = perLane(failureRatio);
+      this.add("Failure score ÷ threshold (> 1: failure predicted)", [...laneSeries, threshold], (f) => [
+        ...failures(f),
         1,
       ]);
     }

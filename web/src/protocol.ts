@@ -88,6 +88,11 @@ export interface Watch {
   threshold: number | null;
   /** Who computed the command: the policy, or the MPC a hybrid handed over to. */
   in_charge: "policy" | "mpc";
+  /** The policy's failure score in units of its calibrated threshold, and that threshold (1):
+   *  above it the policy is predicted to fail within half a second (a hybrid hands over on
+   *  it); null for a policy without a failure predictor. */
+  failure_score: number | null;
+  failure_threshold: number | null;
 }
 
 /** The safety shield's work during one tick of a lane. */

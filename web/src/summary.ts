@@ -58,6 +58,19 @@ function watchBadges(
       ),
     );
   }
+  if (w.failure_score !== null && w.failure_threshold !== null && w.failure_score > w.failure_threshold) {
+    badges.push(
+      element(
+        "span",
+        {
+          class: "badge failure",
+          "data-failure": String(i),
+          title: `failure score ${w.failure_score.toFixed(2)} > ${w.failure_threshold.toFixed(2)}: the policy is predicted to fail within 0.5 s`,
+        },
+        "failure predicted",
+      ),
+    );
+  }
   if (controller?.hands_over) {
     const share = l.steps > 0 ? (100 * l.handed_over_steps) / l.steps : 0;
     const colour = palette.get(w.in_charge === "mpc" ? "mpc" : "drl") ?? "#6c757d";

@@ -10,7 +10,7 @@
 use nalgebra::{Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::robot::{Arm, JointVector, SphereCover};
+use crate::robot::{Arm, SphereCover};
 use crate::scene::{BoxObstacle, Ellipsoid, Scene, box_distance_and_direction};
 
 /// Which shape of each box the MPC keeps its spheres out of (`[mpc] obstacle`).
@@ -130,9 +130,8 @@ impl SphereConstraint {
 /// the lift axis over the lift housing): its table constraint is left out rather than made
 /// permanently infeasible, since the mounting it covers stands on the table.
 pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene, model: MpcObstacle) -> Vec<SphereConstraint> {
-    let pose = arm.pose(&JointVector::zeros());
     let mut out = Vec::new();
-    for (sphere, s) in cover.spheres().iter().enumerate() {
+    for (sphere, height_fixed) in cover.height_fixed(arm).into_iter().enumerate() {
         for (i, b) in scene.boxes.iter().enumerate() {
             out.push(SphereConstraint {
                 sphere,
@@ -143,18 +142,6 @@ pub fn constraints_for(arm: &Arm, cover: &SphereCover, scene: &Scene, model: Mpc
                 obstacle: Some(i),
             });
         }
-        let center = pose.link(s.link) * s.center;
-        // Whether turning joint `dof` leaves the centre's height alone. The centre's place
-        // relative to each axis is a fixed fact of the chain, so one configuration tells.
-        let keeps_height = |dof: usize| {
-            let (point, axis) = arm.joint_axis(&pose, dof);
-            let off_axis = (center - point) - axis.into_inner() * axis.dot(&(center - point));
-            let vertical_base = dof == 0 && axis.z.abs() > 1.0 - 1e-12;
-            vertical_base || off_axis.norm() < 1e-9
-        };
-        let height_fixed = (0..crate::robot::DOF)
-            .filter(|&dof| arm.moves(dof, s.link))
-            .all(keeps_height);
         if let Some(table) = scene.table
             && !height_fixed
         {

@@ -23,7 +23,8 @@ pub use trainer::{NafParams, Trainer, TrainerCheckpoint, TrainerState};
 use super::{Controller, DirectIk, InCharge, Observation, Profile, Watch};
 use std::sync::Arc;
 
-use crate::robot::{Arm, JointVector};
+use crate::robot::{Arm, JointVector, SphereCover};
+use failure::{FEATURES, FailureEye, FailureFeatures, FailureParams};
 
 /// The deployed NAF policy as a controller: u = μ(x) (eq. 35); for an operator-profile policy,
 /// u = u_direct(x) + μ(x) (see [`PolicyConfig::profile`]).
@@ -45,6 +46,12 @@ pub struct NafController {
     last: Option<(i64, JointVector)>,
     /// The last call computed its command (rather than holding one).
     fresh: bool,
+    /// How the failure features measure the arm's clearance; `None`: no failure features.
+    failure_eye: Option<FailureEye>,
+    failure_features: FailureFeatures,
+    /// The last tick's failure features, and the failure score of them (in units of the
+    /// threshold).
+    failure_tick: Option<([f64; FEATURES], Option<f64>)>,
 }
 
 impl NafController {
@@ -67,6 +74,9 @@ impl NafController {
             acts_every: None,
             last: None,
             fresh: false,
+            failure_eye: None,
+            failure_features: FailureFeatures::default(),
+            failure_tick: None,
         }
     }
 }
@@ -75,6 +85,12 @@ impl NafController {
     /// The policy it deploys.
     pub fn policy(&self) -> &Policy {
         &self.policy
+    }
+
+    /// Its policy has a failure predictor and it computes the features for it
+    /// ([`NafController::watching_failure`]): a score every tick.
+    pub fn predicts_failure(&self) -> bool {
+        self.failure_eye.is_some() && self.policy.failure().is_some()
     }
 
     /// The same controller with `tracker` under it when its policy is an operator-profile
@@ -100,6 +116,16 @@ impl NafController {
         }
     }
 
+    /// The same controller computing its failure features every tick (the arm's clearance
+    /// measured with `cover`) and, when its policy has a failure predictor, its score
+    /// ([`failure`]); `params` says what counts as failing for a policy without one.
+    pub fn watching_failure(self, cover: Arc<SphereCover>, params: FailureParams) -> Self {
+        Self {
+            failure_eye: Some(FailureEye::new(&self.arm, cover, params)),
+            ..self
+        }
+    }
+
     /// The same controller under another name (`drl-scene` for the scene-aware policy).
     pub fn named(self, name: &'static str) -> Self {
         Self { name, ..self }
@@ -117,6 +143,8 @@ impl Controller for NafController {
         }
         self.last = None;
         self.fresh = false;
+        self.failure_features.reset();
+        self.failure_tick = None;
     }
 
     fn act(&mut self, obs: &Observation<'_>) -> JointVector {
@@ -145,6 +173,9 @@ impl Controller for NafController {
             ood_score: self.score,
             threshold: self.policy.monitor().map(|m| m.threshold()),
             in_charge: InCharge::Policy,
+            failure_score: self.failure_tick.and_then(|(_, score)| score),
+            failure_threshold: self.policy.failure().map(|_| 1.0),
+            failure_features: self.failure_tick.map(|(features, _)| features),
         })
     }
 }
@@ -156,6 +187,18 @@ impl NafController {
         layout.of_observation(&self.arm, obs, &mut self.features);
         self.policy.act(&self.features, &mut self.action);
         self.score = self.policy.ood_score().map(f64::from);
+        if let Some(eye) = &self.failure_eye {
+            let model = self.policy.failure();
+            let horizon_s = model.map_or(eye.params.horizon_s, |m| m.params.horizon_s);
+            let threshold = self.policy.monitor().map(|m| m.threshold());
+            let ood_ratio = match (self.score, threshold) {
+                (Some(s), Some(t)) => s / t.max(1e-9),
+                _ => 0.0,
+            };
+            let clearance = eye.clearance(&self.arm, obs);
+            let features = self.failure_features.observe(clearance, obs, ood_ratio, horizon_s);
+            self.failure_tick = Some((features, model.map(|m| m.score(&features))));
+        }
         let correction = JointVector::from_iterator(self.action.iter().map(|v| f64::from(*v)));
         match &mut self.base {
             Some(base) => base.act(obs) + correction,

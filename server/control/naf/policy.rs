@@ -6,6 +6,7 @@
 //! out-of-distribution monitor where it has one ([`super::monitor`]).
 
 use super::checkpoint::{Arrays, decode_arrays, encode_arrays};
+use super::failure::FailureModel;
 use super::features::FeatureLayout;
 use super::monitor::{
     Component, MAX_COMPONENTS, MEANS, Mixture, MonitorConfig, OFFSETS, OodMonitor, WHITENING, tensor_name,
@@ -77,6 +78,11 @@ pub struct PolicyConfig {
     /// in policies made before issue 21: `shared-control calibrate` adds one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ood: Option<MonitorConfig>,
+    /// The failure predictor and its calibrated threshold (issue 42; small enough to live here
+    /// whole). Absent in policies made before it: `shared-control calibrate --failure` adds one,
+    /// and the hybrid hands over on the out-of-distribution score meanwhile.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub failure: Option<FailureModel>,
 }
 
 fn is_paper(profile: &Profile) -> bool {
@@ -126,6 +132,17 @@ impl Policy {
         self.config.ood = monitor.as_ref().map(|m| m.config().clone());
         self.monitor = monitor;
         self
+    }
+
+    /// The same policy with `failure` as its failure predictor (or none).
+    pub fn with_failure(mut self, failure: Option<FailureModel>) -> Self {
+        self.config.failure = failure;
+        self
+    }
+
+    /// Its failure predictor, if it has one.
+    pub fn failure(&self) -> Option<&FailureModel> {
+        self.config.failure.as_ref()
     }
 
     /// The same policy with another provenance (how it was made), its monitor kept.
@@ -354,6 +371,11 @@ impl Policy {
             return Err(bad_config(
                 "normalisation and limits must be finite, scales positive".into(),
             ));
+        }
+        if let Some(failure) = &config.failure {
+            failure
+                .check()
+                .map_err(|problem| bad_config(format!("failure: {problem}")))?;
         }
         let (mut tensors, _) = decode_arrays(weights).map_err(|message| PolicyError::Weights {
             path: path.clone(),

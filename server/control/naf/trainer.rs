@@ -232,6 +232,7 @@ impl Trainer {
                 action_limit: limit,
                 provenance: serde_json::Value::Null,
                 ood: None,
+                failure: None,
             },
             params,
             next_episode: 0,

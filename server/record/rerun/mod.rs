@@ -319,6 +319,9 @@ impl RerunRecording {
                 reached.intervention.map(|i| i.correction_max),
                 reached.intervention.and_then(|i| i.min_h_m),
                 reached.watch.and_then(|w| Some(w.ood_score? / w.threshold?)),
+                reached
+                    .watch
+                    .and_then(|w| Some(w.failure_score? / w.failure_threshold?)),
                 reached.watch.map(|w| f64::from(u8::from(w.in_charge == InCharge::Mpc))),
             ];
             for (entity, value) in lane.plots.iter().zip(values) {
