@@ -264,13 +264,13 @@ pub fn run(args: &FailureBenchArgs) -> Result<()> {
         bench.alpha, args.traces, args.seed
     );
     println!(
-        "  {:<20} {:<32} {:>7} {:>16} {:>7} {:>8} {:>8}   own threshold (odd episodes): false alarm, alarmed",
+        "  {:<20} {:<42} {:>7} {:>16} {:>7} {:>8} {:>8}   own threshold (odd episodes): false alarm, alarmed",
         "kind", "events (false alarms per)", "AUROC", "false alarm", "events", "alarmed", "lead (s)"
     );
     let percent = |r: Option<f64>| r.map_or("–".to_owned(), |r| format!("{:.1} %", 100.0 * r));
     for k in &bench.kinds {
         println!(
-            "  {:<20} {:<32} {:>7} {:>16} {:>7} {:>8} {:>8}   {}",
+            "  {:<20} {:<42} {:>7} {:>16} {:>7} {:>8} {:>8}   {}",
             k.kind,
             format!(
                 "{} ({})",

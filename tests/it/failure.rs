@@ -103,7 +103,7 @@ fn the_predictor_survives_the_policys_files_and_a_broken_one_is_refused_by_name(
     let back = Policy::from_bytes(files.config.as_bytes(), &files.weights, "round trip").expect("decodes");
     assert_eq!(back.failure(), shipped.failure());
     let model = shipped.failure().expect("a predictor");
-    let x = [0.05, -0.2, -0.05, 0.1, 0.3, 0.2, 0.5, 0.4];
+    let x = [0.05, -0.2, -0.05, 0.1, 0.3, 0.2, 0.5, 0.4, 0.0, 0.05];
     assert_eq!(back.failure().map(|m| m.score(&x)), Some(model.score(&x)));
     // A weight that is not a number.
     let mut broken: serde_json::Value = serde_json::from_str(&files.config).expect("JSON");

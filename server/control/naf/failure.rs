@@ -78,10 +78,12 @@ pub enum FailureKind {
 }
 
 /// How many features [`FailureFeatures`] gives a tick.
-pub const FEATURES: usize = 8;
+pub const FEATURES: usize = 10;
 
 /// Distances are clipped here (m): beyond, an obstacle is as good as absent.
 const FAR_M: f64 = 0.5;
+/// The near range of the clearance (m), a feature of its own.
+const NEAR_M: f64 = 0.1;
 
 /// How a controller measures the arm's clearance for the failure features: its sphere cover
 /// against every obstacle of the scene the tick observes (each box where it is now, and the
@@ -126,8 +128,8 @@ impl FailureEye {
 /// (so that fitting, calibration and deployment see the same numbers): the clearance of the arm
 /// ([`FailureEye::clearance`]), its rate and that clearance extrapolated over the horizon; the
 /// tracking error ‖p_e − p_d‖ and its rate; the reference's clearance and speed; the policy's
-/// out-of-distribution score in units of its threshold (0 without a monitor). The rates are over
-/// the ticks the policy acted at.
+/// out-of-distribution score in units of its threshold (0 without a monitor) and its excess over
+/// 1; the clearance within its near range. The rates are over the ticks the policy acted at.
 #[derive(Debug, Clone, Default)]
 pub struct FailureFeatures {
     previous: Option<(f64, f64, f64, Point3<f64>)>,
@@ -148,6 +150,7 @@ impl FailureFeatures {
         horizon_s: f64,
     ) -> [f64; FEATURES] {
         let error = (obs.p_e - obs.p_d).norm();
+        let ood = if ood_ratio.is_finite() { ood_ratio } else { 0.0 };
         let (t0, clearance0, error0, p_d0) = self.previous.unwrap_or((obs.t, clearance, error, obs.p_d));
         self.previous = Some((obs.t, clearance, error, obs.p_d));
         let dt = (obs.t - t0).max(1e-6);
@@ -160,7 +163,12 @@ impl FailureFeatures {
             (error - error0) / dt,
             obs.scene.distance_to_point(&obs.p_d).min(FAR_M),
             (obs.p_d - p_d0).norm() / dt,
-            if ood_ratio.is_finite() { ood_ratio } else { 0.0 },
+            ood,
+            // Out of distribution, and by how much: the ratio's excess over 1, which a linear
+            // score cannot carve out of the ratio itself.
+            (ood - 1.0).max(0.0),
+            // Near an obstacle, where a centimetre matters more than at half a metre.
+            clearance.min(NEAR_M),
         ]
     }
 }
