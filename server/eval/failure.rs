@@ -269,9 +269,10 @@ pub fn fit(
     let horizon_s = plan.params.horizon_s;
     let mut predictors = Vec::new();
     let mut counts = serde_json::Map::new();
+    // The same ticks for every family; only their labels differ.
+    let x: Vec<Vec<f64>> = fit.iter().flat_map(|r| r.features.iter().map(|f| f.to_vec())).collect();
     for (family, unit) in FAMILIES {
         let family: Vec<FailureKind> = family.iter().copied().filter(|k| plan.counted.contains(k)).collect();
-        let x: Vec<Vec<f64>> = fit.iter().flat_map(|r| r.features.iter().map(|f| f.to_vec())).collect();
         let y: Vec<bool> = fit.iter().flat_map(|r| r.labels(&family, period, horizon_s)).collect();
         if family.is_empty() || !y.contains(&true) {
             continue;
