@@ -51,7 +51,7 @@ impl Default for HybridParams {
         Self {
             exit_ratio: 0.9,
             min_dwell_s: 3.0,
-            quiet_s: 1.0,
+            quiet_s: 3.0,
         }
     }
 }
