@@ -19,6 +19,7 @@ use shared_control::episode::{EpisodeLog, TimingStats};
 use shared_control::reference::Trace;
 use shared_control::reference::synth::{self, TraceSet};
 
+use super::bench_qp;
 use super::run::simulate;
 use super::setup::SetupArgs;
 use shared_control::control::ControllerKind;
@@ -186,6 +187,9 @@ pub struct MpcBenchArgs {
     /// SQP iterations allowed for the converged reference run.
     #[arg(long, default_value_t = 30)]
     converged_iterations: usize,
+    /// Interior-point iterations of the fixed-iteration mode measured beside the default.
+    #[arg(long, default_value_t = 8)]
+    fixed_iterations: u32,
     #[command(flatten)]
     setup: SetupArgs,
     /// Print the results as one JSON object.
@@ -216,6 +220,8 @@ struct SplitFigures {
     linearise: f64,
     assemble: f64,
     solve: f64,
+    /// Of `solve`: forming and factoring the normal matrices (the stage-wise solver).
+    factor: f64,
 }
 
 impl EpisodeFigures {
@@ -240,6 +246,7 @@ impl EpisodeFigures {
                 linearise: per_tick(split.linearise),
                 assemble: per_tick(split.assemble),
                 solve: per_tick(split.solve),
+                factor: per_tick(split.factor),
             },
             j_n: s.returns.j_n,
             j_hat_n: s.returns.j_hat_n,
@@ -262,6 +269,7 @@ struct SweepFigures {
     mean_j_hat_n: f64,
     relaxed_ticks: u64,
     fallback_ticks: u64,
+    compute_us_mean: f64,
     compute_us_max: f64,
 }
 
@@ -290,7 +298,23 @@ struct MpcBench {
     fine_all: EpisodeFigures,
     /// The MPC planning again every 10 ms and every 2 ms, its model's step kept at 50 ms.
     rates: Vec<RateFigures>,
+    /// The stage-wise solver's fixed-iteration mode on the same episode.
+    fixed: EpisodeFigures,
+    fixed_iterations: u32,
+    /// (Ĵ_n fixed − Ĵ_n RTI) / |Ĵ_n RTI|, in %.
+    j_hat_fixed_vs_rti_pct: f64,
+    /// The QPs of the episodes, each solved again apart from the episode.
+    replay: Vec<NamedReplay>,
     sweep: Vec<SweepFigures>,
+    /// The same sweep in the fixed-iteration mode.
+    fixed_sweep: Vec<SweepFigures>,
+}
+
+#[derive(Serialize)]
+struct NamedReplay {
+    name: String,
+    #[serde(flatten)]
+    figures: bench_qp::ReplayFigures,
 }
 
 fn sweep(setup: &Setup, set: &str, traces: &[Trace]) -> Result<SweepFigures> {
@@ -308,6 +332,7 @@ fn sweep(setup: &Setup, set: &str, traces: &[Trace]) -> Result<SweepFigures> {
         mean_j_hat_n: logs.iter().map(|l| l.summary.returns.j_hat_n).sum::<f64>() / logs.len().max(1) as f64,
         relaxed_ticks: logs.iter().map(|l| mpc(l).relaxed_ticks as u64).sum(),
         fallback_ticks: logs.iter().map(|l| mpc(l).fallback_ticks as u64).sum(),
+        compute_us_mean: logs.iter().map(|l| l.summary.compute_us.mean).sum::<f64>() / logs.len().max(1) as f64,
         compute_us_max: logs.iter().map(|l| l.summary.compute_us.max).fold(0.0, f64::max),
     })
 }
@@ -339,6 +364,14 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
     let mut clarabel_setup = setup.clone();
     clarabel_setup.params.mpc.solver = QpSolver::Clarabel;
     let rti_clarabel = EpisodeFigures::of_mpc(&clarabel_setup, &trace)?;
+    eprintln!(
+        "the same in the fixed-iteration mode ({} iterations)…",
+        args.fixed_iterations
+    );
+    let mut fixed_setup = setup.clone();
+    fixed_setup.params.mpc.solver_fixed_iterations = Some(args.fixed_iterations);
+    fixed_setup.params.validate()?;
+    let fixed = EpisodeFigures::of_mpc(&fixed_setup, &trace)?;
     eprintln!("same episode, SQP to convergence…");
     let mut converged_setup = setup.clone();
     converged_setup.params.mpc.sqp_iterations = args.converged_iterations;
@@ -346,6 +379,7 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
     let converged = EpisodeFigures::of_mpc(&converged_setup, &trace)?;
     eprintln!("every constraint, with the paper's cover and the fine one…");
     let mut every_constraint = Vec::new();
+    let mut all_setups = Vec::new();
     for cover in ["paper", "fine"] {
         let mut all_setup = SetupArgs {
             cover: Some(cover.to_owned()),
@@ -354,6 +388,7 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         .load()?;
         all_setup.params.mpc.constraint_slots = ConstraintSelection::All;
         every_constraint.push(EpisodeFigures::of_mpc(&all_setup, &trace)?);
+        all_setups.push(all_setup);
     }
     let (Some(fine_all), Some(paper_all)) = (every_constraint.pop(), every_constraint.pop()) else {
         bail!("both covers were run");
@@ -374,29 +409,61 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         });
     }
 
+    eprintln!("QP replay: the episodes' QPs, each solved {} times…", bench_qp::REPEATS);
+    let (mut recorded, qps) = bench_qp::record(&setup, &trace)?;
+    let mut replay = vec![NamedReplay {
+        name: "stage-wise".into(),
+        figures: bench_qp::replay(&mut recorded, &qps, true)?,
+    }];
+    let (mut fixed_mpc, _) = bench_qp::record(&fixed_setup, &trace)?;
+    replay.push(NamedReplay {
+        name: format!("stage-wise, {} fixed", args.fixed_iterations),
+        figures: bench_qp::replay(&mut fixed_mpc, &qps, true)?,
+    });
+    let (mut clarabel_mpc, _) = bench_qp::record(&clarabel_setup, &trace)?;
+    replay.push(NamedReplay {
+        name: "clarabel".into(),
+        figures: bench_qp::replay(&mut clarabel_mpc, &qps, false)?,
+    });
+    for (name, all_setup) in ["paper cover, all", "fine cover, all"].into_iter().zip(&all_setups) {
+        let (mut mpc, qps) = bench_qp::record(all_setup, &trace)?;
+        replay.push(NamedReplay {
+            name: name.into(),
+            figures: bench_qp::replay(&mut mpc, &qps, true)?,
+        });
+    }
+
     let mut sweeps = Vec::new();
+    let mut fixed_sweeps = Vec::new();
     if args.traces > 0 {
-        for set in [TraceSet::Set1, TraceSet::Set2, TraceSet::Set3] {
-            eprintln!("collision sweep: {} traces of {set}…", args.traces);
-            let traces: Vec<Trace> = (0..args.traces)
-                .map(|i| synth::generate(set, args.seed, i, 40.0))
-                .collect();
-            sweeps.push(sweep(&setup, set.name(), &traces)?);
-        }
         let Some(first_box) = setup.scene.boxes.first() else {
             bail!("the scene has no box to drive through");
         };
-        sweeps.push(sweep(
-            &setup,
-            "through-box",
-            &[synth::through_box(&first_box.name, first_box.center, first_box.size)?],
-        )?);
+        for (setup, sweeps) in [(&setup, &mut sweeps), (&fixed_setup, &mut fixed_sweeps)] {
+            for set in [TraceSet::Set1, TraceSet::Set2, TraceSet::Set3] {
+                eprintln!("collision sweep: {} traces of {set}…", args.traces);
+                let traces: Vec<Trace> = (0..args.traces)
+                    .map(|i| synth::generate(set, args.seed, i, 40.0))
+                    .collect();
+                sweeps.push(sweep(setup, set.name(), &traces)?);
+            }
+            sweeps.push(sweep(
+                setup,
+                "through-box",
+                &[synth::through_box(&first_box.name, first_box.center, first_box.size)?],
+            )?);
+        }
     }
 
     let relative = |a: f64, b: f64| (a - b) / b.abs() * 100.0;
     let report = MpcBench {
         j_hat_stagewise_vs_clarabel_pct: relative(rti.j_hat_n, rti_clarabel.j_hat_n),
         j_hat_rti_vs_converged_pct: relative(rti.j_hat_n, converged.j_hat_n),
+        j_hat_fixed_vs_rti_pct: relative(fixed.j_hat_n, rti.j_hat_n),
+        fixed,
+        fixed_iterations: args.fixed_iterations,
+        replay,
+        fixed_sweep: fixed_sweeps,
         rti,
         rti_clarabel,
         converged,
@@ -416,7 +483,7 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         let (c, split) = (&e.compute_us, &e.split_us);
         writeln!(
             out,
-            "  {name:<28} mean {:.0} µs  median {:.0}  p99 {:.0}  worst {:.0}   (linearise {:.0}, assemble {:.0}, solve {:.0}; {:.1} iterations per QP)",
+            "  {name:<28} mean {:.0} µs  median {:.0}  p99 {:.0}  worst {:.0}   (linearise {:.0}, assemble {:.0}, solve {:.0} of which factor {:.0}; {:.1} iterations per QP)",
             c.mean,
             c.p50,
             c.p99,
@@ -424,11 +491,17 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
             split.linearise,
             split.assemble,
             split.solve,
+            split.factor,
             e.mpc.map_or(f64::NAN, |m| m.solver_iterations_mean)
         )
     };
     line(&mut out, "RTI, stage-wise", &report.rti)?;
     line(&mut out, "RTI, clarabel", &report.rti_clarabel)?;
+    line(
+        &mut out,
+        &format!("RTI, {} iterations fixed", report.fixed_iterations),
+        &report.fixed,
+    )?;
     line(&mut out, "SQP to convergence", &report.converged)?;
     line(&mut out, "paper cover, all constraints", &report.paper_all)?;
     line(&mut out, "fine cover, all constraints", &report.fine_all)?;
@@ -437,13 +510,46 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
     }
     writeln!(
         out,
-        "  J_hat_n  RTI {:.1}  clarabel {:.1} ({:+.3} %)  converged {:.1} ({:+.3} %)",
+        "  J_hat_n  RTI {:.1}  clarabel {:.1} ({:+.3} %)  converged {:.1} ({:+.3} %)  {} iterations fixed {:.1} ({:+.3} %)",
         report.rti.j_hat_n,
         report.rti_clarabel.j_hat_n,
         report.j_hat_stagewise_vs_clarabel_pct,
         report.converged.j_hat_n,
-        report.j_hat_rti_vs_converged_pct
+        report.j_hat_rti_vs_converged_pct,
+        report.fixed_iterations,
+        report.fixed.j_hat_n,
+        report.j_hat_fixed_vs_rti_pct
     )?;
+    writeln!(
+        out,
+        "  QP replay: each QP of the episode solved {} times, its median (µs per QP)",
+        bench_qp::REPEATS
+    )?;
+    for r in &report.replay {
+        let (f, t) = (&r.figures, &r.figures.solve_us);
+        write!(
+            out,
+            "    {:<24} mean {:.1}  median {:.1}  p99 {:.1}  worst {:.1}   worst/mean {:.2}  iterations {:.1} (max {})",
+            r.name,
+            t.mean,
+            t.p50,
+            t.p99,
+            t.max,
+            t.max / t.mean.max(f64::MIN_POSITIVE),
+            f.iterations_mean,
+            f.iterations_max
+        )?;
+        if f.gflop_per_s > 0.0 {
+            write!(
+                out,
+                "  factor {:.1}  {:.1} kflop per iteration  {:.2} GFLOP/s",
+                f.factor_us,
+                f.flops_per_iteration * 1e-3,
+                f.gflop_per_s
+            )?;
+        }
+        writeln!(out)?;
+    }
     let outcome = |e: &EpisodeFigures| {
         format!(
             "{} collisions, min distance {}, mean tracking error {:.1} mm, fallbacks {}",
@@ -464,10 +570,15 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         "  RTI solver counters   {}",
         serde_json::to_string(&report.rti.mpc)?
     )?;
-    for s in &report.sweep {
+    for (mode, s) in report
+        .sweep
+        .iter()
+        .map(|s| ("", s))
+        .chain(report.fixed_sweep.iter().map(|s| ("fixed ", s)))
+    {
         writeln!(
             out,
-            "  {:<12} {:>3} episodes, {} with collisions ({} steps), min distance {}, mean J_hat_n {:.0}, relaxed {}, fallback {}, worst tick {:.0} µs",
+            "  {mode}{:<12} {:>3} episodes, {} with collisions ({} steps), min distance {}, mean J_hat_n {:.0}, relaxed {}, fallback {}, tick mean {:.0} µs, worst {:.0} µs",
             s.set,
             s.episodes,
             s.episodes_with_collisions,
@@ -476,6 +587,7 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
             s.mean_j_hat_n,
             s.relaxed_ticks,
             s.fallback_ticks,
+            s.compute_us_mean,
             s.compute_us_max
         )?;
     }

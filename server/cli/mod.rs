@@ -6,6 +6,7 @@ pub mod bench_estop;
 pub mod bench_failure;
 pub mod bench_latency;
 pub mod bench_ood;
+pub mod bench_qp;
 pub mod bench_ramp;
 pub mod bench_serve;
 pub mod bench_shield;

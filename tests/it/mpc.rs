@@ -39,6 +39,7 @@ fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
         limit_acceleration,
         max_iterations: 100,
         tolerance: 1e-10,
+        fixed_iterations: None,
         time_limit_s: 10.0,
     }
 }

@@ -10,7 +10,7 @@
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 
-use super::problem::{STAGE, StageVector, StagedQp};
+use super::problem::{SLACK, STAGE, StageVector, StagedQp};
 
 /// Why clarabel gave no point.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -170,13 +170,21 @@ impl ClarabelQp {
             }
             self.b.push(row.bound);
         }
-        let offset = qp.stage_rows.len();
-        for (r, row) in qp.coupled_rows.iter().enumerate() {
-            self.a.push(offset + r, col(row.stage, row.coordinate), row.here);
-            if row.couples() {
-                self.a.push(offset + r, col(row.stage - 1, row.coordinate), row.before);
+        let mut offset = qp.stage_rows.len();
+        for k in 0..qp.horizon() {
+            self.a.push(offset + k, col(k, SLACK), -1.0);
+            self.b.push(0.0);
+        }
+        offset += qp.horizon();
+        for (p, interval) in qp.intervals.iter().enumerate() {
+            let here = col(interval.stage, interval.coordinate);
+            for (r, sign, bound) in [(2 * p, 1.0, interval.upper), (2 * p + 1, -1.0, interval.lower)] {
+                self.a.push(offset + r, here, sign);
+                if interval.couples() {
+                    self.a.push(offset + r, here - STAGE, -sign);
+                }
+                self.b.push(bound);
             }
-            self.b.push(row.bound);
         }
     }
 

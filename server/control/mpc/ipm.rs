@@ -23,9 +23,9 @@
 //! and inactive rows part by many orders of magnitude), the best point is still accepted when
 //! it is within 100× the tolerance (clarabel's "almost solved").
 
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
-use super::problem::{STAGE, StageMatrix, StageVector, StagedQp};
+use super::problem::{SLACK, STAGE, StageMatrix, StageVector, StagedQp};
 
 /// How long and how precisely to solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,6 +35,10 @@ pub struct IpmSettings {
     pub tolerance: f64,
     /// Wall-clock limit per solve (s); `f64::INFINITY` for none.
     pub time_limit_s: f64,
+    /// The fixed-iteration mode: stop after exactly this many iterations (or at convergence, if
+    /// sooner) with the best point met, however far from the tolerance it is — a time per
+    /// solve that hardly varies, for a real arm's loop. `None`: iterate to the tolerance.
+    pub fixed_iterations: Option<u32>,
 }
 
 /// Why a solve gave no point.
@@ -55,6 +59,8 @@ pub enum IpmError {
     NotPositiveDefinite { stage: usize, iteration: u32 },
     #[error("the problem's data are not finite")]
     NotFinite,
+    #[error("the stage rows are not in stage order (row {row})")]
+    RowsOutOfOrder { row: usize },
 }
 
 /// A point accepted at the iteration limit may be this many times off the tolerance.
@@ -72,8 +78,15 @@ const REGULARISATION: f64 = 1e-11;
 /// replaced by `DYNAMIC_REGULARISATION` times the entry.
 const PIVOT_TOLERANCE: f64 = 1e-13;
 const DYNAMIC_REGULARISATION: f64 = 1e-9;
+/// The spread of the weights W (largest over smallest) beyond which each direction gets a step
+/// of iterative refinement: near the optimum W spans many orders of magnitude, the normal
+/// matrix's small entries are lost beside its large ones, and the unrefined directions let the
+/// dual residual grow from iteration to iteration.
+const REFINE_SPREAD: f64 = 1e16;
 
-/// The solver's iterate and workspace, reused from solve to solve.
+/// The solver's iterate and workspace, reused from solve to solve. Row quantities are flat
+/// arrays in G's row order (the stage rows, then each interval's upper and lower row), so that
+/// every per-row update is one pass over contiguous memory.
 #[derive(Default)]
 pub struct Ipm {
     z: Vec<StageVector>,
@@ -86,17 +99,34 @@ pub struct Ipm {
     /// Residuals: dual r_d = Pz + q + Gᵀλ, primal r_p = Gz + s − h.
     dual: Vec<StageVector>,
     primal: Vec<f64>,
+    /// h, in row order.
+    bound: Vec<f64>,
     /// W = λ/s per row.
     weight: Vec<f64>,
+    /// 1/s and 1/λ per row, once per iteration: the weights, the corrector's centring and both
+    /// step lengths multiply by them instead of dividing.
+    inverse_s: Vec<f64>,
+    inverse_lambda: Vec<f64>,
     /// S⁻¹r_c per row, the complementarity part of the right-hand side.
     centring: Vec<f64>,
     /// A row vector (G Δz, G z, …).
     rows: Vec<f64>,
     rhs: Vec<StageVector>,
+    /// With `refine`: the right-hand side kept, and the correction solved for.
+    target: Vec<StageVector>,
+    correction: Vec<StageVector>,
+    /// Whether this iteration's directions are refined: once the weights span more than
+    /// [`REFINE_SPREAD`].
+    refine: bool,
     /// The inverses of the Schur complements S_k, and the off-diagonal D_k.
     inverses: Vec<StageMatrix>,
     off_diagonal: Vec<StageVector>,
-    blocks: Vec<StageMatrix>,
+    /// The intervals' weights on each block's diagonal.
+    interval_diagonal: Vec<StageVector>,
+    /// Stage k's rows of G are `stage_rows[row_start[k]..row_start[k + 1]]`.
+    row_start: Vec<usize>,
+    /// Wall-clock time in [`Ipm::factor`] since the last [`Ipm::take_factor_time`].
+    factor_time: Duration,
 }
 
 /// The solution of the last solve.
@@ -105,13 +135,127 @@ pub struct IpmSolution<'a> {
     pub iterations: u32,
 }
 
-fn infinity_norm(v: impl IntoIterator<Item = f64>) -> f64 {
-    v.into_iter().fold(0.0, |m, x| m.max(x.abs()))
+/// Floating-point operations of one solve's parts for a problem's sizes, counted from the loops
+/// below (a fused multiply–add is two; a division or square root one): what `bench mpc` divides
+/// by the time to give the solver's achieved GFLOP/s.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct FlopCount {
+    /// The normal matrix and its block LDLᵀ factorisation.
+    pub factor: u64,
+    /// One Newton direction with the factors (a right-hand side, the recursion, Δs and Δλ).
+    pub direction: u64,
+    /// The residuals, the merit, the weights, both step lengths, the centring and the update.
+    pub iterate: u64,
+    /// The starting point (one factorisation with W = I, one solve).
+    pub start: u64,
+}
+
+impl FlopCount {
+    /// The counts for `qp`'s sizes.
+    pub fn of(qp: &StagedQp) -> Self {
+        let (n, nd, ni) = (
+            qp.horizon() as u64,
+            qp.stage_rows.len() as u64,
+            qp.intervals.len() as u64,
+        );
+        let m = qp.rows() as u64;
+        let stage = STAGE as u64;
+        let lower = stage * (stage + 1) / 2;
+        // The 7 × 7 inverse: LDLᵀ (column j: d_j from j products, its reciprocal, and each
+        // entry below from j products and a scaling), X = L⁻¹ (entry (i, j): i − j products),
+        // S⁻¹ = XᵀD⁻¹X (lower entry (i, j): 7 − j terms of two products and a sum).
+        let mut inverse = 0u64;
+        for j in 0..stage {
+            inverse += 2 * j + 1;
+            inverse += (j + 1..stage).map(|i| 2 * j + 1 + 2 * (i - j)).sum::<u64>();
+            inverse += (j + 1) * 3 * (stage - j);
+        }
+        let factor = n * stage * 2 // P + δI + the intervals' and slacks' diagonal
+            + ni * 4 // a pair's weights, into one or two diagonal entries and D_k
+            + nd * (stage + 2 * lower) // w a aᵀ, lower triangle
+            + n.saturating_sub(1) * 3 * lower // S_k = M_kk − D_k S⁻¹ D_k
+            + n * inverse;
+        let matvec = 2 * stage * stage;
+        let recursion = n.saturating_sub(1) * (matvec + 2 * stage) * 2 + matvec;
+        let g = nd * 2 * stage + n + ni * 2; // G z: dense rows, slacks, the pairs' v and −v
+        let gt = nd * 2 * stage + n + ni * 3; // Gᵀ v
+        let direction = n * stage + m * 2 + gt + recursion + g + m * 5;
+        let residuals = n * (matvec + 8 * stage) + gt + g + m * 2;
+        let iterate = residuals
+            + m * 4 + n * stage * 2 // the gap and the norms
+            + m * 3 // 1/s, 1/λ, W
+            + m * 6 // μ_aff
+            + m * 4 // the corrector's centring
+            + m * 8 // both step lengths
+            + n * stage * 2 + m * 4; // the update
+        Self {
+            factor,
+            direction,
+            iterate,
+            start: factor + direction,
+        }
+    }
+
+    /// One interior-point iteration: a factorisation, two directions (predictor and
+    /// corrector) and the iterate's own work.
+    pub fn per_iteration(&self) -> u64 {
+        self.factor + 2 * self.direction + self.iterate
+    }
+}
+
+/// The largest |x|, with four independent running maxima (a single one is a chain of
+/// dependent comparisons).
+fn infinity_norm(v: &[f64]) -> f64 {
+    let mut m = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for (m, x) in m.iter_mut().zip(c) {
+            *m = m.max(x.abs());
+        }
+    }
+    let rest = rest.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    m[0].max(m[1]).max(m[2].max(m[3])).max(rest)
+}
+
+/// Σ aᵢbᵢ with four partial sums.
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let rest: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
+    for (x, y) in ca.zip(cb) {
+        for i in 0..4 {
+            acc[i] += x[i] * y[i];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
+}
+
+/// The largest α ≤ 1 keeping x + αΔx ≥ 0, from 1/x: α = 1 / max(1, maxᵢ −Δxᵢ/xᵢ).
+fn step_to_boundary(inverse_x: &[f64], dx: &[f64]) -> f64 {
+    let mut m = [1.0f64; 4];
+    let (ci, cd) = (inverse_x.chunks_exact(4), dx.chunks_exact(4));
+    let rest = ci
+        .remainder()
+        .iter()
+        .zip(cd.remainder())
+        .fold(1.0f64, |a, (i, d)| a.max(-d * i));
+    for (i, d) in ci.zip(cd) {
+        for j in 0..4 {
+            m[j] = m[j].max(-d[j] * i[j]);
+        }
+    }
+    1.0 / m[0].max(m[1]).max(m[2].max(m[3])).max(rest)
 }
 
 impl Ipm {
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// The time spent factoring since the last call.
+    pub fn take_factor_time(&mut self) -> Duration {
+        std::mem::take(&mut self.factor_time)
     }
 
     /// Solves `qp`.
@@ -120,9 +264,33 @@ impl Ipm {
         check_finite(qp)?;
         let (n, m) = (qp.horizon(), qp.rows());
         self.resize(n, m);
+        self.row_start.clear();
+        for (r, row) in qp.stage_rows.iter().enumerate() {
+            if row.stage >= n || row.stage + 1 < self.row_start.len() {
+                return Err(IpmError::RowsOutOfOrder { row: r });
+            }
+            while self.row_start.len() <= row.stage {
+                self.row_start.push(r);
+            }
+        }
+        self.row_start.resize(n + 1, qp.stage_rows.len());
+        self.bound.clear();
+        self.bound.extend(qp.stage_rows.iter().map(|r| r.bound));
+        self.bound.extend(std::iter::repeat_n(0.0, n));
+        self.bound.extend(
+            qp.intervals
+                .iter()
+                .flat_map(|interval| [interval.upper, interval.lower]),
+        );
         let tol = settings.tolerance;
-        let h_norm = infinity_norm(bounds(qp));
-        let q_norm = infinity_norm(qp.linear.iter().flat_map(|q| q.iter().copied()));
+        let h_norm = infinity_norm(&self.bound);
+        let q_norm = qp.linear.iter().fold(0.0f64, |a, q| a.max(q.amax()));
+        let iteration_limit = settings.fixed_iterations.unwrap_or(settings.max_iterations);
+        // In the fixed-iteration mode every point counts as a candidate for the best.
+        let acceptable = match settings.fixed_iterations {
+            Some(_) => f64::INFINITY,
+            None => tol * REDUCED_TOLERANCE_FACTOR,
+        };
 
         self.start(qp)?;
         let mut iteration = 0;
@@ -132,24 +300,24 @@ impl Ipm {
         let mut best = f64::INFINITY;
         let mut since_best = 0;
         loop {
-            self.residuals(qp);
-            let gap: f64 = self.s.iter().zip(&self.lambda).map(|(s, l)| s * l).sum();
-            let objective = self.objective(qp);
-            let primal = infinity_norm(self.primal.iter().copied()) / (1.0 + h_norm);
-            let dual = infinity_norm(self.dual.iter().flat_map(|r| r.iter().copied())) / (1.0 + q_norm);
+            let objective = self.residuals(qp);
+            let gap = dot(&self.s, &self.lambda);
+            let primal = infinity_norm(&self.primal) / (1.0 + h_norm);
+            let dual = self.dual.iter().fold(0.0f64, |a, r| a.max(r.amax())) / (1.0 + q_norm);
             let relative_gap = gap / objective.abs().max(1.0);
             let merit = primal.max(dual).max(relative_gap);
             if merit <= tol {
                 break;
             }
-            if merit <= tol * REDUCED_TOLERANCE_FACTOR && merit < best {
+            if merit <= acceptable && merit < best {
                 best = merit;
                 self.best_z.clone_from(&self.z);
                 since_best = 0;
             } else if best.is_finite() {
                 since_best += 1;
             }
-            if since_best >= STALL_LIMIT || iteration >= settings.max_iterations {
+            let stalled = since_best >= STALL_LIMIT && settings.fixed_iterations.is_none();
+            if stalled || iteration >= iteration_limit {
                 if best.is_finite() {
                     self.z.clone_from(&self.best_z);
                     break;
@@ -170,9 +338,21 @@ impl Ipm {
             iteration += 1;
             let mu = gap / m.max(1) as f64;
 
-            for (w, (s, l)) in self.weight.iter_mut().zip(self.s.iter().zip(&self.lambda)) {
-                *w = l / s;
+            for ((w, (inverse_s, inverse_lambda)), (s, l)) in self
+                .weight
+                .iter_mut()
+                .zip(self.inverse_s.iter_mut().zip(self.inverse_lambda.iter_mut()))
+                .zip(self.s.iter().zip(&self.lambda))
+            {
+                *inverse_s = 1.0 / s;
+                *inverse_lambda = 1.0 / l;
+                *w = l * *inverse_s;
             }
+            let (smallest, largest) = self
+                .weight
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(lo, hi), w| (lo.min(*w), hi.max(*w)));
+            self.refine = largest > REFINE_SPREAD * smallest;
             if let Err(e) = self.factor(qp, iteration) {
                 // Lost to the conditioning of the end game: the best point, if good enough.
                 if best.is_finite() {
@@ -197,17 +377,24 @@ impl Ipm {
             let sigma = (mu_affine / mu).clamp(0.0, 1.0).powi(3);
 
             // Corrector: r_c = s∘λ + Δs_aff∘Δλ_aff − σμ.
-            for i in 0..m {
-                self.centring[i] = self.lambda[i] + (self.ds[i] * self.dlambda[i] - sigma * mu) / self.s[i];
+            for ((c, l), ((ds, dl), inverse_s)) in self
+                .centring
+                .iter_mut()
+                .zip(&self.lambda)
+                .zip(self.ds.iter().zip(&self.dlambda).zip(&self.inverse_s))
+            {
+                *c = l + (ds * dl - sigma * mu) * inverse_s;
             }
             self.direction(qp);
             let alpha = (STEP_TO_BOUNDARY * self.step_length()).min(1.0);
             for (z, dz) in self.z.iter_mut().zip(&self.dz) {
                 *z += dz * alpha;
             }
-            for i in 0..m {
-                self.s[i] += alpha * self.ds[i];
-                self.lambda[i] += alpha * self.dlambda[i];
+            for (s, ds) in self.s.iter_mut().zip(&self.ds) {
+                *s += alpha * ds;
+            }
+            for (l, dl) in self.lambda.iter_mut().zip(&self.dlambda) {
+                *l += alpha * dl;
             }
         }
         if !self.z.iter().all(|z| z.iter().all(|v| v.is_finite())) {
@@ -225,6 +412,8 @@ impl Ipm {
             &mut self.dz,
             &mut self.dual,
             &mut self.rhs,
+            &mut self.target,
+            &mut self.correction,
             &mut self.off_diagonal,
         ] {
             v.clear();
@@ -237,31 +426,33 @@ impl Ipm {
             &mut self.dlambda,
             &mut self.primal,
             &mut self.weight,
+            &mut self.inverse_s,
+            &mut self.inverse_lambda,
             &mut self.centring,
             &mut self.rows,
         ] {
             v.clear();
             v.resize(m, 0.0);
         }
+        self.interval_diagonal.resize(n, StageVector::zeros());
+        self.inverses.resize(n, StageMatrix::zeros());
     }
 
     /// Mehrotra's starting point: z minimising ½zᵀPz + qᵀz + ½‖Gz − h‖², s = h − Gz and λ = −s,
     /// each shifted into the interior when it is not in it.
     fn start(&mut self, qp: &StagedQp) -> Result<(), IpmError> {
         self.weight.fill(1.0);
+        self.refine = false;
         self.factor(qp, 0)?;
         for (rhs, q) in self.rhs.iter_mut().zip(&qp.linear) {
             *rhs = -q;
         }
-        for (i, bound) in bounds(qp).enumerate() {
-            self.rows[i] = bound;
-        }
-        mul_gt_add(qp, &self.rows, &mut self.rhs);
-        self.back_substitute();
+        mul_gt_add(qp, &self.row_start, &self.bound, &mut self.rhs);
+        back_substitute(&self.inverses, &self.off_diagonal, &mut self.rhs, &mut self.dz);
         self.z.copy_from_slice(&self.dz);
         mul_g(qp, &self.z, &mut self.rows);
-        for (i, bound) in bounds(qp).enumerate() {
-            self.s[i] = bound - self.rows[i];
+        for i in 0..self.s.len() {
+            self.s[i] = self.bound[i] - self.rows[i];
             self.lambda[i] = -self.s[i];
         }
         for v in [&mut self.s, &mut self.lambda] {
@@ -273,96 +464,87 @@ impl Ipm {
         Ok(())
     }
 
-    /// ½zᵀPz + qᵀz at the iterate.
-    fn objective(&self, qp: &StagedQp) -> f64 {
-        (0..qp.horizon())
-            .map(|k| {
-                let z = &self.z[k];
-                let mut pz = qp.hessian[k] * z;
-                if k > 0 {
-                    pz += qp.coupling[k].component_mul(&self.z[k - 1]) * 2.0;
-                }
-                0.5 * z.dot(&pz) + qp.linear[k].dot(z)
-            })
-            .sum()
-    }
-
-    fn residuals(&mut self, qp: &StagedQp) {
+    /// The residuals at the iterate; returns its objective ½zᵀPz + qᵀz = ½zᵀ(Pz + 2q), from
+    /// the same product Pz.
+    fn residuals(&mut self, qp: &StagedQp) -> f64 {
         let n = qp.horizon();
+        let mut objective = 0.0;
         for k in 0..n {
-            let mut r = qp.hessian[k] * self.z[k] + qp.linear[k];
+            let z = &self.z[k];
+            let mut pz = qp.hessian[k] * z;
             if k > 0 {
-                r += qp.coupling[k].component_mul(&self.z[k - 1]);
+                pz += qp.coupling[k].component_mul(&self.z[k - 1]);
             }
             if k + 1 < n {
-                r += qp.coupling[k + 1].component_mul(&self.z[k + 1]);
+                pz += qp.coupling[k + 1].component_mul(&self.z[k + 1]);
             }
-            self.dual[k] = r;
+            objective += 0.5 * z.dot(&(pz + qp.linear[k] * 2.0));
+            self.dual[k] = pz + qp.linear[k];
         }
-        mul_gt_add(qp, &self.lambda, &mut self.dual);
+        mul_gt_add(qp, &self.row_start, &self.lambda, &mut self.dual);
         mul_g(qp, &self.z, &mut self.primal);
-        for (i, bound) in bounds(qp).enumerate() {
-            self.primal[i] += self.s[i] - bound;
+        for (p, (s, h)) in self.primal.iter_mut().zip(self.s.iter().zip(&self.bound)) {
+            *p += s - h;
         }
+        objective
     }
 
     /// Factors M = P + GᵀWG + δI as block LDLᵀ: the inverses of S_k.
     fn factor(&mut self, qp: &StagedQp, iteration: u32) -> Result<(), IpmError> {
+        let started = Instant::now();
+        let result = self.factor_untimed(qp, iteration);
+        self.factor_time += started.elapsed();
+        result
+    }
+
+    fn factor_untimed(&mut self, qp: &StagedQp, iteration: u32) -> Result<(), IpmError> {
         let n = qp.horizon();
-        self.blocks.clear();
-        self.blocks
-            .extend(qp.hessian.iter().map(|p| p + StageMatrix::identity() * REGULARISATION));
+        // The slacks' rows −σ_k ≤ 0: their weights on the σ entry of each block's diagonal. The
+        // intervals: each pair's weight on one diagonal entry of one or two blocks, and on D_k.
         self.off_diagonal.copy_from_slice(&qp.coupling);
-        // Only the lower triangles are formed: the factorisation reads no other.
-        for (row, w) in qp.stage_rows.iter().zip(&self.weight) {
-            let block = &mut self.blocks[row.stage];
-            for j in 0..STAGE {
-                let wa = w * row.a[j];
-                for i in j..STAGE {
-                    block[(i, j)] += wa * row.a[i];
-                }
+        self.interval_diagonal.fill(StageVector::zeros());
+        let (slack_weight, pair_weight) = self.weight[qp.stage_rows.len()..].split_at(n);
+        for (diagonal, w) in self.interval_diagonal.iter_mut().zip(slack_weight) {
+            diagonal[SLACK] = *w;
+        }
+        for (interval, w) in qp.intervals.iter().zip(pair_weight.chunks_exact(2)) {
+            let (k, i, w) = (interval.stage, interval.coordinate, w[0] + w[1]);
+            self.interval_diagonal[k][i] += w;
+            if interval.couples() {
+                self.interval_diagonal[k - 1][i] += w;
+                self.off_diagonal[k][i] -= w;
             }
         }
-        for (row, w) in qp.coupled_rows.iter().zip(&self.weight[qp.stage_rows.len()..]) {
-            let (k, i) = (row.stage, row.coordinate);
-            self.blocks[k][(i, i)] += w * row.here * row.here;
-            if k > 0 && row.before != 0.0 {
-                self.blocks[k - 1][(i, i)] += w * row.before * row.before;
-                self.off_diagonal[k][i] += w * row.here * row.before;
-            }
-        }
-        self.inverses.clear();
         for k in 0..n {
-            let mut schur = self.blocks[k];
-            if let Some(previous) = self.inverses.last() {
-                let d = &self.off_diagonal[k];
+            // M_kk = P_kk + δI + the intervals' diagonal + Σ w a aᵀ over the stage's rows, built
+            // in a local block (only its lower triangle: the factorisation reads no other).
+            let mut block = qp.hessian[k];
+            let entries = block.as_mut_slice();
+            for i in 0..STAGE {
+                entries[i * STAGE + i] += REGULARISATION + self.interval_diagonal[k][i];
+            }
+            let rows = self.row_start[k]..self.row_start[k + 1];
+            for (row, w) in qp.stage_rows[rows.clone()].iter().zip(&self.weight[rows]) {
+                let wa = row.a * *w;
                 for j in 0..STAGE {
                     for i in j..STAGE {
-                        schur[(i, j)] -= d[i] * previous[(i, j)] * d[j];
+                        entries[j * STAGE + i] += wa[j] * row.a[i];
                     }
                 }
             }
-            let inverse = spd_inverse(&schur).ok_or(IpmError::NotPositiveDefinite { stage: k, iteration })?;
-            self.inverses.push(inverse);
+            if k > 0 {
+                // S_k = M_kk − D_k S_{k−1}⁻¹ D_k.
+                let (previous, d) = (self.inverses[k - 1].as_slice(), &self.off_diagonal[k]);
+                for j in 0..STAGE {
+                    let dj = d[j];
+                    for i in j..STAGE {
+                        entries[j * STAGE + i] -= d[i] * previous[j * STAGE + i] * dj;
+                    }
+                }
+            }
+            self.inverses[k] = spd_inverse(&block).ok_or(IpmError::NotPositiveDefinite { stage: k, iteration })?;
         }
         Ok(())
-    }
-
-    /// Solves M Δz = rhs with the factors, into `dz` (overwriting `rhs`): y_k = r_k −
-    /// D_k S_{k−1}⁻¹ y_{k−1} forwards, then Δz_k = S_k⁻¹ (y_k − D_{k+1} Δz_{k+1}) backwards.
-    fn back_substitute(&mut self) {
-        let n = self.inverses.len();
-        for k in 1..n {
-            let carried = self.off_diagonal[k].component_mul(&(self.inverses[k - 1] * self.rhs[k - 1]));
-            self.rhs[k] -= carried;
-        }
-        for k in (0..n).rev() {
-            let mut y = self.rhs[k];
-            if k + 1 < n {
-                y -= self.off_diagonal[k + 1].component_mul(&self.dz[k + 1]);
-            }
-            self.dz[k] = self.inverses[k] * y;
-        }
     }
 
     /// The Newton direction for the current `centring` (S⁻¹r_c): solves
@@ -372,79 +554,142 @@ impl Ipm {
         for (rhs, r) in self.rhs.iter_mut().zip(&self.dual) {
             *rhs = -r;
         }
-        for i in 0..self.rows.len() {
-            self.rows[i] = self.centring[i] - self.weight[i] * self.primal[i];
+        for (r, (c, (w, p))) in self
+            .rows
+            .iter_mut()
+            .zip(self.centring.iter().zip(self.weight.iter().zip(&self.primal)))
+        {
+            *r = c - w * p;
         }
-        mul_gt_add(qp, &self.rows, &mut self.rhs);
-        self.back_substitute();
+        mul_gt_add(qp, &self.row_start, &self.rows, &mut self.rhs);
+        if self.refine {
+            self.target.copy_from_slice(&self.rhs);
+        }
+        back_substitute(&self.inverses, &self.off_diagonal, &mut self.rhs, &mut self.dz);
+        if self.refine {
+            // One step of iterative refinement: the residual of the unregularised system,
+            // target − (P + GᵀWG) Δz from products (not from the formed matrix, whose entries
+            // of large and small weight have lost each other's digits), solved for a correction.
+            mul_g(qp, &self.dz, &mut self.rows);
+            for (r, w) in self.rows.iter_mut().zip(&self.weight) {
+                *r *= -w;
+            }
+            let n = qp.horizon();
+            for k in 0..n {
+                let mut pz = qp.hessian[k] * self.dz[k];
+                if k > 0 {
+                    pz += qp.coupling[k].component_mul(&self.dz[k - 1]);
+                }
+                if k + 1 < n {
+                    pz += qp.coupling[k + 1].component_mul(&self.dz[k + 1]);
+                }
+                self.rhs[k] = self.target[k] - pz;
+            }
+            mul_gt_add(qp, &self.row_start, &self.rows, &mut self.rhs);
+            back_substitute(&self.inverses, &self.off_diagonal, &mut self.rhs, &mut self.correction);
+            for (dz, c) in self.dz.iter_mut().zip(&self.correction) {
+                *dz += c;
+            }
+        }
         mul_g(qp, &self.dz, &mut self.rows);
-        for i in 0..self.rows.len() {
-            self.dlambda[i] = self.weight[i] * (self.rows[i] + self.primal[i]) - self.centring[i];
-            self.ds[i] = -self.primal[i] - self.rows[i];
+        for ((dl, ds), ((w, r), (p, c))) in self.dlambda.iter_mut().zip(self.ds.iter_mut()).zip(
+            self.weight
+                .iter()
+                .zip(&self.rows)
+                .zip(self.primal.iter().zip(&self.centring)),
+        ) {
+            *dl = w * (r + p) - c;
+            *ds = -p - r;
         }
     }
 
     /// The largest α ≤ 1 keeping s + αΔs and λ + αΔλ non-negative.
     fn step_length(&self) -> f64 {
-        let ratio = |v: &[f64], dv: &[f64]| {
-            v.iter()
-                .zip(dv)
-                .filter(|(_, d)| **d < 0.0)
-                .map(|(x, d)| -x / d)
-                .fold(1.0f64, f64::min)
-        };
-        ratio(&self.s, &self.ds).min(ratio(&self.lambda, &self.dlambda))
+        step_to_boundary(&self.inverse_s, &self.ds).min(step_to_boundary(&self.inverse_lambda, &self.dlambda))
+    }
+}
+
+/// Solves M Δz = rhs with the factors, into `dz` (overwriting `rhs`): y_k = r_k −
+/// D_k S_{k−1}⁻¹ y_{k−1} forwards, then Δz_k = S_k⁻¹ (y_k − D_{k+1} Δz_{k+1}) backwards.
+fn back_substitute(
+    inverses: &[StageMatrix],
+    off_diagonal: &[StageVector],
+    rhs: &mut [StageVector],
+    dz: &mut [StageVector],
+) {
+    let n = inverses.len();
+    for k in 1..n {
+        let carried = off_diagonal[k].component_mul(&(inverses[k - 1] * rhs[k - 1]));
+        rhs[k] -= carried;
+    }
+    for k in (0..n).rev() {
+        let mut y = rhs[k];
+        if k + 1 < n {
+            y -= off_diagonal[k + 1].component_mul(&dz[k + 1]);
+        }
+        dz[k] = inverses[k] * y;
     }
 }
 
 /// The inverse of a symmetric positive definite stage block (its lower triangle is read),
-/// through its Cholesky factor L:
-/// S⁻¹ = L⁻ᵀL⁻¹; `None` when S is not positive definite. Written out for the fixed 7 × 7 size
-/// rather than taken from nalgebra's `Cholesky`, whose generic triangular solves were 40 % of
-/// the solver's time here (perf, `bench mpc`); with the inverse every solve of the recursion is
-/// a 7 × 7 product, and the Schur complement's D S⁻¹ D needs it anyway.
+/// through its LDLᵀ factors (L unit lower triangular): S⁻¹ = L⁻ᵀD⁻¹L⁻¹; `None` when S is not
+/// positive definite. Written out for the fixed 7 × 7 size rather than taken from nalgebra's
+/// `Cholesky`, whose generic triangular solves were 40 % of the solver's time here (perf, `bench
+/// mpc`); with the inverse every solve of the recursion is a 7 × 7 product, and the Schur
+/// complement's D S⁻¹ D needs it anyway. LDLᵀ rather than Cholesky: the recursion from stage
+/// to stage waits on each block's factors, and LDLᵀ's chain of dependent operations has one
+/// reciprocal per column where Cholesky's has a square root and a division per entry.
 fn spd_inverse(s: &StageMatrix) -> Option<StageMatrix> {
+    // l[i][j] = L_ij and ld[i][j] = L_ij d_j (i > j).
     let mut l = [[0.0f64; STAGE]; STAGE];
+    let mut ld = [[0.0f64; STAGE]; STAGE];
+    let mut inverse_d = [0.0f64; STAGE];
     for j in 0..STAGE {
-        let row_j = l[j];
         let entry = s[(j, j)];
-        let mut diagonal = entry - row_j[..j].iter().map(|v| v * v).sum::<f64>();
-        if !diagonal.is_finite() || entry.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+        let mut d = entry;
+        for k in 0..j {
+            d -= l[j][k] * ld[j][k];
+        }
+        if !d.is_finite() || entry.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return None;
         }
         // Dynamic regularisation (as QDLDL's and clarabel's): a pivot lost to cancellation,
         // when W spans many orders of magnitude in the last iterations, is replaced by a small
         // one instead of failing the solve; the direction is then slightly inexact, which the
         // exact residuals of the next iteration correct.
-        if diagonal <= PIVOT_TOLERANCE * entry {
-            diagonal = DYNAMIC_REGULARISATION * entry;
+        if d <= PIVOT_TOLERANCE * entry {
+            d = DYNAMIC_REGULARISATION * entry;
         }
-        let pivot = diagonal.sqrt();
-        l[j][j] = pivot;
+        let inverse = 1.0 / d;
+        inverse_d[j] = inverse;
         for i in j + 1..STAGE {
-            let dot: f64 = l[i][..j].iter().zip(&row_j[..j]).map(|(a, b)| a * b).sum();
-            l[i][j] = (s[(i, j)] - dot) / pivot;
+            let mut v = s[(i, j)];
+            for k in 0..j {
+                v -= l[i][k] * ld[j][k];
+            }
+            ld[i][j] = v;
+            l[i][j] = v * inverse;
         }
     }
-    // L⁻¹, lower triangular, column by column.
-    let mut inverse_l = [[0.0f64; STAGE]; STAGE];
+    // X = L⁻¹, unit lower triangular: X_ij = −Σ_{j ≤ p < i} L_ip X_pj.
+    let mut x = [[0.0f64; STAGE]; STAGE];
     for j in 0..STAGE {
-        inverse_l[j][j] = 1.0 / l[j][j];
+        x[j][j] = 1.0;
         for i in j + 1..STAGE {
             let mut v = 0.0;
             for p in j..i {
-                v -= l[i][p] * inverse_l[p][j];
+                v -= l[i][p] * x[p][j];
             }
-            inverse_l[i][j] = v / l[i][i];
+            x[i][j] = v;
         }
     }
-    // S⁻¹ = L⁻ᵀ L⁻¹: entry (i, j) = Σ_{p ≥ max(i, j)} L⁻¹[p][i] L⁻¹[p][j].
+    // S⁻¹ = XᵀD⁻¹X: entry (i, j) = Σ_{p ≥ max(i, j)} X_pi X_pj / d_p.
     let mut out = StageMatrix::zeros();
     for j in 0..STAGE {
         for i in 0..=j {
             let mut v = 0.0;
-            for row in &inverse_l[j..] {
-                v += row[i] * row[j];
+            for p in j..STAGE {
+                v += x[p][i] * x[p][j] * inverse_d[p];
             }
             out[(i, j)] = v;
             out[(j, i)] = v;
@@ -453,37 +698,48 @@ fn spd_inverse(s: &StageMatrix) -> Option<StageMatrix> {
     Some(out)
 }
 
-/// h, in row order.
-fn bounds(qp: &StagedQp) -> impl Iterator<Item = f64> + '_ {
-    qp.stage_rows
-        .iter()
-        .map(|r| r.bound)
-        .chain(qp.coupled_rows.iter().map(|r| r.bound))
-}
-
 /// out = G z.
 fn mul_g(qp: &StagedQp, z: &[StageVector], out: &mut [f64]) {
-    let (stage_out, coupled_out) = out.split_at_mut(qp.stage_rows.len());
+    let (stage_out, rest) = out.split_at_mut(qp.stage_rows.len());
+    let (slack_out, interval_out) = rest.split_at_mut(qp.horizon());
     for (o, row) in stage_out.iter_mut().zip(&qp.stage_rows) {
         *o = row.a.dot(&z[row.stage]);
     }
-    for (o, row) in coupled_out.iter_mut().zip(&qp.coupled_rows) {
-        let (k, i) = (row.stage, row.coordinate);
-        *o = row.here * z[k][i] + if k > 0 { row.before * z[k - 1][i] } else { 0.0 };
+    for (o, z) in slack_out.iter_mut().zip(z) {
+        *o = -z[SLACK];
+    }
+    for (o, interval) in interval_out.chunks_exact_mut(2).zip(&qp.intervals) {
+        let (k, i) = (interval.stage, interval.coordinate);
+        let v = if interval.couples() {
+            z[k][i] - z[k - 1][i]
+        } else {
+            z[k][i]
+        };
+        o[0] = v;
+        o[1] = -v;
     }
 }
 
-/// out += Gᵀ v.
-fn mul_gt_add(qp: &StagedQp, v: &[f64], out: &mut [StageVector]) {
-    let (stage_v, coupled_v) = v.split_at(qp.stage_rows.len());
-    for (row, v) in qp.stage_rows.iter().zip(stage_v) {
-        out[row.stage] += row.a * *v;
+/// out += Gᵀ v (`row_start`: the stage rows' ranges).
+fn mul_gt_add(qp: &StagedQp, row_start: &[usize], v: &[f64], out: &mut [StageVector]) {
+    let (stage_v, rest) = v.split_at(qp.stage_rows.len());
+    let (slack_v, interval_v) = rest.split_at(qp.horizon());
+    for (k, (out, slack)) in out.iter_mut().zip(slack_v).enumerate() {
+        // Summed in a local, not into `out[k]` row after row: each row's update would wait on
+        // the one before through memory.
+        let rows = row_start[k]..row_start[k + 1];
+        let mut sum = *out;
+        for (row, v) in qp.stage_rows[rows.clone()].iter().zip(&stage_v[rows]) {
+            sum += row.a * *v;
+        }
+        sum[SLACK] -= slack;
+        *out = sum;
     }
-    for (row, v) in qp.coupled_rows.iter().zip(coupled_v) {
-        let (k, i) = (row.stage, row.coordinate);
-        out[k][i] += row.here * v;
-        if k > 0 {
-            out[k - 1][i] += row.before * v;
+    for (interval, v) in qp.intervals.iter().zip(interval_v.chunks_exact(2)) {
+        let (k, i, t) = (interval.stage, interval.coordinate, v[0] - v[1]);
+        out[k][i] += t;
+        if interval.couples() {
+            out[k - 1][i] -= t;
         }
     }
 }
@@ -499,9 +755,6 @@ fn check_finite(qp: &StagedQp) -> Result<(), IpmError> {
             .stage_rows
             .iter()
             .all(|r| r.bound.is_finite() && r.a.iter().all(|x| x.is_finite()))
-        && qp
-            .coupled_rows
-            .iter()
-            .all(|r| r.bound.is_finite() && r.here.is_finite() && r.before.is_finite());
+        && qp.intervals.iter().all(|r| r.upper.is_finite() && r.lower.is_finite());
     if finite { Ok(()) } else { Err(IpmError::NotFinite) }
 }

@@ -119,6 +119,11 @@ pub struct MpcParams {
     pub solver_max_iterations: u32,
     /// Feasibility and duality-gap tolerance of each QP.
     pub solver_tolerance: f64,
+    /// The stage-wise solver's fixed-iteration mode: exactly this many interior-point
+    /// iterations per QP (fewer when it converges), the best point kept — a time per tick that
+    /// hardly varies, for a real arm. Absent: to the tolerance (the paper's results).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub solver_fixed_iterations: Option<u32>,
     /// In a loop that ticks faster than the model's step τ (a console's 500 Hz): when the MPC
     /// may follow its last plan by time instead of solving again ([`Replan`]); absent: it
     /// solves every tick. At τs itself it always solves.
@@ -185,6 +190,9 @@ impl MpcParams {
             1..=10_000,
         )?;
         positive("mpc.solver_tolerance", self.solver_tolerance, 1.0)?;
+        if let Some(iterations) = self.solver_fixed_iterations {
+            count("mpc.solver_fixed_iterations", iterations as usize, 1..=1_000)?;
+        }
         positive("mpc.solver_time_limit_s", self.solver_time_limit_s, period)
     }
 
@@ -265,8 +273,11 @@ pub struct TimeSplit {
     pub linearise: Duration,
     /// Building the QP from them.
     pub assemble: Duration,
-    /// The QP solver.
+    /// The QP solver,
     pub solve: Duration,
+    /// of which forming and factoring its normal matrices (the stage-wise solver; zero for
+    /// clarabel, whose split is its own).
+    pub factor: Duration,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
@@ -350,6 +361,7 @@ impl Mpc {
                 limit_acceleration: params.limit_acceleration,
                 max_iterations: params.solver_max_iterations,
                 tolerance: params.solver_tolerance,
+                fixed_iterations: params.solver_fixed_iterations,
                 time_limit_s: f64::INFINITY,
             },
             params.solver,
@@ -405,6 +417,11 @@ impl Mpc {
             solver: self.qp.solver(),
             solver_setups: self.qp.setups() - c.setups_before,
         }
+    }
+
+    /// The QP solver, holding the QP of the last solve (`bench mpc` replays an episode's QPs).
+    pub fn qp_mut(&mut self) -> &mut Qp {
+        &mut self.qp
     }
 
     /// Where the controller's time went since the last reset.
@@ -530,6 +547,7 @@ impl Mpc {
             self.time.linearise += linearised - started;
             self.time.assemble += assembled - linearised;
             self.time.solve += assembled.elapsed();
+            self.time.factor += self.qp.take_factor_time();
             self.counters.qps += 1;
             let solution = match result {
                 Ok(solution) => solution,

@@ -96,12 +96,14 @@ pub struct QpShape {
     pub max_iterations: u32,
     /// The solver's feasibility and duality-gap tolerance.
     pub tolerance: f64,
+    /// The stage-wise solver's fixed-iteration mode ([`super::ipm::IpmSettings`]).
+    pub fixed_iterations: Option<u32>,
     /// The solver's time limit per solve (s): `f64::INFINITY` offline, where only the
     /// iteration limit bounds a solve, so that results never depend on how busy the machine is.
     pub time_limit_s: f64,
 }
 
-/// A row `a · z_k ≤ bound` on one stage's variables (an obstacle constraint, or σ_k ≥ 0).
+/// A row `a · z_k ≤ bound` on one stage's variables (an obstacle constraint).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StageRow {
     pub stage: usize,
@@ -109,21 +111,24 @@ pub struct StageRow {
     pub bound: f64,
 }
 
-/// A row `here · z_k[i] + before · z_{k−1}[i] ≤ bound` on one coordinate of a stage and of the
-/// one before it (`before` is 0 at k = 0, and for the bounds on one stage alone).
+/// An interval on one coordinate of a stage, or on its change from the stage before:
+/// `−lower ≤ v ≤ upper` with v = z_k[i] − z_{k−1}[i] when `differenced` (a speed, (38b)–(38c)),
+/// else v = z_k[i] (a position limit, the acceleration of the sent command). Two rows of G
+/// (v ≤ upper, then −v ≤ lower) that share v: solvers form v once for both, and add the pair's
+/// weights into one diagonal entry of the normal matrix.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CoupledRow {
+pub struct Interval {
     pub stage: usize,
     pub coordinate: usize,
-    pub here: f64,
-    pub before: f64,
-    pub bound: f64,
+    pub differenced: bool,
+    pub upper: f64,
+    pub lower: f64,
 }
 
-impl CoupledRow {
-    /// Whether the row reaches into the stage before (its sparsity, for a sparse solver).
+impl Interval {
+    /// Whether v reaches into the stage before (its sparsity, for a sparse solver).
     pub fn couples(&self) -> bool {
-        self.stage > 0 && self.before != 0.0
+        self.stage > 0 && self.differenced
     }
 }
 
@@ -136,10 +141,11 @@ pub struct StagedQp {
     pub coupling: Vec<StageVector>,
     /// q_k.
     pub linear: Vec<StageVector>,
-    /// The rows of G on one stage, then
+    /// The rows of G on one stage, in stage order; then one row −σ_k ≤ 0 per stage (not
+    /// stored: every stage has it); then
     pub stage_rows: Vec<StageRow>,
-    /// the rows on one coordinate of one or two stages.
-    pub coupled_rows: Vec<CoupledRow>,
+    /// the intervals, two rows each (upper, then lower).
+    pub intervals: Vec<Interval>,
     /// Scratch: the ranking of a step's constraints.
     order: Vec<usize>,
     /// Scratch: the barrier's floor of each of a step's margins.
@@ -154,7 +160,7 @@ impl StagedQp {
 
     /// The number of constraint rows (stage rows first, then coupled rows).
     pub fn rows(&self) -> usize {
-        self.stage_rows.len() + self.coupled_rows.len()
+        self.stage_rows.len() + self.horizon() + 2 * self.intervals.len()
     }
 
     /// Builds the QP of one SQP iteration around `stages`, from the last command `u_prev`,
@@ -168,7 +174,7 @@ impl StagedQp {
         self.coupling.clear();
         self.linear.clear();
         self.stage_rows.clear();
-        self.coupled_rows.clear();
+        self.intervals.clear();
 
         // Cost. Tracking: ½c1‖e + J d‖² → P += c1 JᵀJ, q += c1 Jᵀe. Effort: c2‖ū + (d_k − d_{k−1})/τ‖²
         // → P += (2c2/τ²) on the differences, q += (2c2/τ)(ū_k − ū_{k+1}) on d_k.
@@ -213,14 +219,6 @@ impl StagedQp {
                 }
             });
             self.push_obstacle_rows(k, stage, s.selection, floors.is_some());
-            // σ_k ≥ 0.
-            let mut a = StageVector::zeros();
-            a[SLACK] = -1.0;
-            self.stage_rows.push(StageRow {
-                stage: k,
-                a,
-                bound: 0.0,
-            });
         }
 
         let l = &s.limits;
@@ -236,39 +234,33 @@ impl StagedQp {
                 } else {
                     l.velocity[i]
                 };
-                for sign in [1.0, -1.0] {
-                    self.coupled_rows.push(CoupledRow {
-                        stage: k,
-                        coordinate: i,
-                        here: sign,
-                        before: if k > 0 { -sign } else { 0.0 },
-                        bound: tau * (speed - sign * stage.u_bar[i]),
-                    });
-                }
+                self.intervals.push(Interval {
+                    stage: k,
+                    coordinate: i,
+                    differenced: k > 0,
+                    upper: tau * (speed - stage.u_bar[i]),
+                    lower: tau * (speed + stage.u_bar[i]),
+                });
                 // Acceleration of the command that is sent: |u_0 − u_prev| ≤ a τc.
                 if k == 0 && s.limit_acceleration {
                     let step = l.acceleration[i] * s.control_period;
-                    for sign in [1.0, -1.0] {
-                        self.coupled_rows.push(CoupledRow {
-                            stage: 0,
-                            coordinate: i,
-                            here: sign,
-                            before: 0.0,
-                            bound: tau * (step + sign * (u_prev[i] - stage.u_bar[i])),
-                        });
-                    }
+                    self.intervals.push(Interval {
+                        stage: 0,
+                        coordinate: i,
+                        differenced: false,
+                        upper: tau * (step + (u_prev[i] - stage.u_bar[i])),
+                        lower: tau * (step - (u_prev[i] - stage.u_bar[i])),
+                    });
                 }
                 // Position limits of the joints that can reach one.
                 if bounded & (1 << i) != 0 {
-                    for (sign, room) in [(1.0, l.upper[i] - stage.q_bar[i]), (-1.0, stage.q_bar[i] - l.lower[i])] {
-                        self.coupled_rows.push(CoupledRow {
-                            stage: k,
-                            coordinate: i,
-                            here: sign,
-                            before: 0.0,
-                            bound: room,
-                        });
-                    }
+                    self.intervals.push(Interval {
+                        stage: k,
+                        coordinate: i,
+                        differenced: false,
+                        upper: l.upper[i] - stage.q_bar[i],
+                        lower: stage.q_bar[i] - l.lower[i],
+                    });
                 }
             }
         }

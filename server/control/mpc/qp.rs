@@ -5,8 +5,9 @@ use serde::{Deserialize, Serialize};
 
 use super::clarabel::{ClarabelError, ClarabelQp};
 use super::ipm::{Ipm, IpmError, IpmSettings};
+use super::problem::StageVector;
+pub use super::problem::StagedQp;
 pub use super::problem::{ConstraintSelection, Margin, QpShape, StageModel};
-use super::problem::{StageVector, StagedQp};
 use crate::robot::{DOF, JointVector};
 
 /// Which solver solves the MPC's QPs (`[mpc] solver`).
@@ -97,6 +98,20 @@ impl Qp {
         }
     }
 
+    /// Time the stage-wise solver spent forming and factoring normal matrices since the last
+    /// call (zero for clarabel).
+    pub fn take_factor_time(&mut self) -> std::time::Duration {
+        match &mut self.backend {
+            Backend::Stagewise(ipm) => ipm.take_factor_time(),
+            Backend::Clarabel(_) => std::time::Duration::ZERO,
+        }
+    }
+
+    /// The floating-point operations the stage-wise solver does on the QP last assembled.
+    pub fn flops(&self) -> super::ipm::FlopCount {
+        super::ipm::FlopCount::of(&self.problem)
+    }
+
     /// The joints that could reach a position limit within the horizon from `q`, at full
     /// speed.
     fn reachable_limits(&self, q: &JointVector) -> u8 {
@@ -117,22 +132,42 @@ impl Qp {
         self.problem.assemble(&self.shape, bounded, u_prev, stages);
     }
 
+    /// The QP last assembled.
+    pub fn problem(&self) -> &StagedQp {
+        &self.problem
+    }
+
+    /// Solves `problem` (one recorded from [`Qp::problem`]) with this solver and its settings,
+    /// giving its iteration count: `bench mpc` replays an episode's QPs with it, each many times.
+    pub fn solve_problem(&mut self, problem: &StagedQp) -> Result<u32, QpError> {
+        let settings = self.settings();
+        Ok(match &mut self.backend {
+            Backend::Stagewise(ipm) => ipm.solve(problem, &settings)?.iterations,
+            Backend::Clarabel(clarabel) => clarabel.solve(problem)?.1,
+        })
+    }
+
+    fn settings(&self) -> IpmSettings {
+        let s = &self.shape;
+        IpmSettings {
+            max_iterations: s.max_iterations,
+            tolerance: s.tolerance,
+            time_limit_s: s.time_limit_s,
+            fixed_iterations: s.fixed_iterations,
+        }
+    }
+
     /// Solves the QP last assembled from `stages`.
     pub fn solve_assembled(&mut self, stages: &[StageModel]) -> Result<QpSolution, QpError> {
-        let s = &self.shape;
+        let settings = self.settings();
         let (z, iterations): (&[StageVector], u32) = match &mut self.backend {
             Backend::Stagewise(ipm) => {
-                let settings = IpmSettings {
-                    max_iterations: s.max_iterations,
-                    tolerance: s.tolerance,
-                    time_limit_s: s.time_limit_s,
-                };
                 let solution = ipm.solve(&self.problem, &settings)?;
                 (solution.z, solution.iterations)
             }
             Backend::Clarabel(clarabel) => clarabel.solve(&self.problem)?,
         };
-        let (u, max_slack) = StagedQp::plan(z, stages, s.period);
+        let (u, max_slack) = StagedQp::plan(z, stages, self.shape.period);
         Ok(QpSolution {
             u,
             max_slack,
