@@ -188,7 +188,7 @@ pub struct MpcBenchArgs {
     #[arg(long, default_value_t = 30)]
     converged_iterations: usize,
     /// Interior-point iterations of the fixed-iteration mode measured beside the default.
-    #[arg(long, default_value_t = 8)]
+    #[arg(long, default_value_t = 9)]
     fixed_iterations: u32,
     #[command(flatten)]
     setup: SetupArgs,

@@ -86,6 +86,8 @@ pub struct ReplayFigures {
 /// Solves each of `problems` [`REPEATS`] times with `mpc`'s solver and settings.
 pub fn replay(mpc: &mut Mpc, problems: &[StagedQp], count_flops: bool) -> Result<ReplayFigures> {
     let qp = mpc.qp_mut();
+    // The first QP from a cold start, as in the episode.
+    qp.forget_warm_start();
     let mut times = Vec::with_capacity(problems.len());
     let (mut factor_s, mut flops, mut flops_per_iteration, mut iterations_sum) = (0.0, 0.0, 0.0, 0u64);
     let mut iterations_max = 0;
@@ -93,7 +95,13 @@ pub fn replay(mpc: &mut Mpc, problems: &[StagedQp], count_flops: bool) -> Result
     for (i, problem) in problems.iter().enumerate() {
         let mut iterations = 0;
         qp.take_factor_time();
+        // Every repeat from the warm start the episode's solve had; the next QP's from the
+        // solve's own.
+        let warm = qp.warm_start();
         for repeat in &mut repeats {
+            if let Some(warm) = &warm {
+                qp.restore_warm_start(warm);
+            }
             let started = std::time::Instant::now();
             iterations = qp
                 .solve_problem(problem)

@@ -40,6 +40,7 @@ fn shape(s: &Setup, horizon: usize, limit_acceleration: bool) -> QpShape {
         max_iterations: 100,
         tolerance: 1e-10,
         fixed_iterations: None,
+        warm_start: false,
         time_limit_s: 10.0,
     }
 }

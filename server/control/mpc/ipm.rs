@@ -35,10 +35,13 @@ pub struct IpmSettings {
     pub tolerance: f64,
     /// Wall-clock limit per solve (s); `f64::INFINITY` for none.
     pub time_limit_s: f64,
-    /// The fixed-iteration mode: stop after exactly this many iterations (or at convergence, if
-    /// sooner) with the best point met, however far from the tolerance it is — a time per
-    /// solve that hardly varies, for a real arm's loop. `None`: iterate to the tolerance.
+    /// The fixed-iteration mode: exactly this many iterations, whether the tolerance is reached
+    /// sooner or not, the best point met kept — a time per solve that hardly varies, for a real
+    /// arm's loop (fewer only when the normal matrix breaks down in the end game, which ends a
+    /// solve with its best point). `None`: iterate to the tolerance.
     pub fixed_iterations: Option<u32>,
+    /// Start from the last solve's warm start ([`WarmStart`]) when there is one.
+    pub warm_start: bool,
 }
 
 /// Why a solve gave no point.
@@ -78,6 +81,9 @@ const REGULARISATION: f64 = 1e-11;
 /// replaced by `DYNAMIC_REGULARISATION` times the entry.
 const PIVOT_TOLERANCE: f64 = 1e-13;
 const DYNAMIC_REGULARISATION: f64 = 1e-9;
+/// The warm start is the iterate where μ first falls below this share of the cold start's μ
+/// (1e-3 … 1e-4 took 7.4–8 iterations per QP on `bench mpc`'s episode, 1e-2 8.8, 1e-5 10.6).
+const WARM_START_SHARE: f64 = 5e-4;
 /// The spread of the weights W (largest over smallest) beyond which each direction gets a step
 /// of iterative refinement: near the optimum W spans many orders of magnitude, the normal
 /// matrix's small entries are lost beside its large ones, and the unrefined directions let the
@@ -125,8 +131,35 @@ pub struct Ipm {
     interval_diagonal: Vec<StageVector>,
     /// Stage k's rows of G are `stage_rows[row_start[k]..row_start[k + 1]]`.
     row_start: Vec<usize>,
+    warm: WarmStart,
     /// Wall-clock time in [`Ipm::factor`] since the last [`Ipm::take_factor_time`].
     factor_time: Duration,
+}
+
+/// Where a solve starts when it can: the slacks and multipliers of an iterate of the last solve
+/// that started cold, the first whose μ fell below a share of its start's (well centred, and
+/// past the start's scale: Gondzio and Grothey's reoptimisation keeps such an iterate because a
+/// solve's final one is too close to its own boundary to start another from), with the primal
+/// point d = 0, the linearisation point (the real-time iteration linearises around the last
+/// plan). Consecutive QPs of the MPC differ by one tick's motion; from this start the
+/// iterations per QP fell from 11.4 to 7.1 on `bench mpc`'s episode, with the same closed loop.
+/// Only cold solves renew it: renewed from every warm-started solve (one step past its start,
+/// μ shrinking from solve to solve) it took 6.4 iterations on average but up to 21, and fell
+/// back to a cold start more often. A solve starts cold at an episode's start, when the rows
+/// change (a joint nears or leaves its position limit) and when a warm-started solve fails.
+#[derive(Debug, Clone, Default)]
+pub struct WarmStart {
+    s: Vec<f64>,
+    lambda: Vec<f64>,
+    horizon: usize,
+    /// The μ below which a solve keeps its iterate (a share of the last cold start's).
+    keep_below_mu: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum Start {
+    Cold,
+    Warm,
 }
 
 /// The solution of the last solve.
@@ -258,9 +291,42 @@ impl Ipm {
         std::mem::take(&mut self.factor_time)
     }
 
-    /// Solves `qp`.
+    /// Forgets the warm start (a new episode: the next solve starts cold).
+    pub fn forget_warm_start(&mut self) {
+        self.warm.s.clear();
+        self.warm.lambda.clear();
+    }
+
+    /// The warm start kept for the next solve (`bench mpc` restores it before each repeat of a
+    /// recorded QP, so that every repeat starts as the episode's solve did).
+    pub fn warm_start(&self) -> WarmStart {
+        self.warm.clone()
+    }
+
+    /// Puts back a warm start taken with [`Ipm::warm_start`].
+    pub fn restore_warm_start(&mut self, warm: &WarmStart) {
+        self.warm.clone_from(warm);
+    }
+
+    /// Solves `qp`: from the warm start when `settings` ask for one and the last solve left one
+    /// of the same shape, else (or when the warm-started solve fails) from Mehrotra's point.
     pub fn solve(&mut self, qp: &StagedQp, settings: &IpmSettings) -> Result<IpmSolution<'_>, IpmError> {
         let started = Instant::now();
+        self.prepare(qp)?;
+        let warm = settings.warm_start && self.warm.s.len() == qp.rows() && self.warm.horizon == qp.horizon();
+        let iterations = match warm {
+            true => match self.iterate(qp, settings, started, Start::Warm) {
+                Err(e @ IpmError::TimeLimit { .. }) => return Err(e),
+                Err(_) => self.iterate(qp, settings, started, Start::Cold)?,
+                Ok(iterations) => iterations,
+            },
+            false => self.iterate(qp, settings, started, Start::Cold)?,
+        };
+        Ok(IpmSolution { z: &self.z, iterations })
+    }
+
+    /// Checks `qp` and lays out its rows.
+    fn prepare(&mut self, qp: &StagedQp) -> Result<(), IpmError> {
         check_finite(qp)?;
         let (n, m) = (qp.horizon(), qp.rows());
         self.resize(n, m);
@@ -282,6 +348,19 @@ impl Ipm {
                 .iter()
                 .flat_map(|interval| [interval.upper, interval.lower]),
         );
+        Ok(())
+    }
+
+    /// Mehrotra's predictor–corrector iterations from `start`, to the tolerance (or the fixed
+    /// number of iterations); the iteration count.
+    fn iterate(
+        &mut self,
+        qp: &StagedQp,
+        settings: &IpmSettings,
+        started: Instant,
+        start: Start,
+    ) -> Result<u32, IpmError> {
+        let m = qp.rows();
         let tol = settings.tolerance;
         let h_norm = infinity_norm(&self.bound);
         let q_norm = qp.linear.iter().fold(0.0f64, |a, q| a.max(q.amax()));
@@ -292,7 +371,20 @@ impl Ipm {
             None => tol * REDUCED_TOLERANCE_FACTOR,
         };
 
-        self.start(qp)?;
+        match start {
+            Start::Cold => {
+                self.start(qp)?;
+                // The warm start of later solves is kept at the iterate where μ first falls below
+                // this share of the cold start's: well centred, and most of the way there.
+                self.warm.keep_below_mu = WARM_START_SHARE * dot(&self.s, &self.lambda) / m.max(1) as f64;
+            }
+            Start::Warm => {
+                self.z.fill(StageVector::zeros());
+                self.s.copy_from_slice(&self.warm.s);
+                self.lambda.copy_from_slice(&self.warm.lambda);
+            }
+        }
+        let mut stored = false;
         let mut iteration = 0;
         // The best point within 100× the tolerance, by its largest relative residual: near the
         // optimum the normal equations' conditioning (W spans ever more orders of magnitude)
@@ -306,7 +398,9 @@ impl Ipm {
             let dual = self.dual.iter().fold(0.0f64, |a, r| a.max(r.amax())) / (1.0 + q_norm);
             let relative_gap = gap / objective.abs().max(1.0);
             let merit = primal.max(dual).max(relative_gap);
-            if merit <= tol {
+            // The fixed-iteration mode goes on past the tolerance: its time is the same every
+            // solve, and its best point is kept.
+            if merit <= tol && settings.fixed_iterations.is_none() {
                 break;
             }
             if merit <= acceptable && merit < best {
@@ -337,6 +431,12 @@ impl Ipm {
             }
             iteration += 1;
             let mu = gap / m.max(1) as f64;
+            if !stored && mu < self.warm.keep_below_mu && matches!(start, Start::Cold) {
+                self.warm.s.clone_from(&self.s);
+                self.warm.lambda.clone_from(&self.lambda);
+                self.warm.horizon = qp.horizon();
+                stored = true;
+            }
 
             for ((w, (inverse_s, inverse_lambda)), (s, l)) in self
                 .weight
@@ -400,10 +500,7 @@ impl Ipm {
         if !self.z.iter().all(|z| z.iter().all(|v| v.is_finite())) {
             return Err(IpmError::NotFinite);
         }
-        Ok(IpmSolution {
-            z: &self.z,
-            iterations: iteration,
-        })
+        Ok(iteration)
     }
 
     fn resize(&mut self, n: usize, m: usize) {

@@ -120,10 +120,14 @@ pub struct MpcParams {
     /// Feasibility and duality-gap tolerance of each QP.
     pub solver_tolerance: f64,
     /// The stage-wise solver's fixed-iteration mode: exactly this many interior-point
-    /// iterations per QP (fewer when it converges), the best point kept — a time per tick that
-    /// hardly varies, for a real arm. Absent: to the tolerance (the paper's results).
+    /// iterations per QP, the best point kept — a time per tick that hardly varies, for a real
+    /// arm. Absent: to the tolerance (the paper's results).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub solver_fixed_iterations: Option<u32>,
+    /// The stage-wise solver starts each QP from a centred iterate of the one before
+    /// ([`ipm::WarmStart`]), not from Mehrotra's point: fewer iterations, the same optimum.
+    #[serde(default = "default_warm_start")]
+    pub solver_warm_start: bool,
     /// In a loop that ticks faster than the model's step τ (a console's 500 Hz): when the MPC
     /// may follow its last plan by time instead of solving again ([`Replan`]); absent: it
     /// solves every tick. At τs itself it always solves.
@@ -141,6 +145,10 @@ pub const MAX_PREDICTION_STEP_S: f64 = 0.5;
 
 fn is_ellipsoid(obstacle: &MpcObstacle) -> bool {
     *obstacle == MpcObstacle::Ellipsoid
+}
+
+fn default_warm_start() -> bool {
+    true
 }
 
 fn default_solver_time_limit() -> f64 {
@@ -362,6 +370,7 @@ impl Mpc {
                 max_iterations: params.solver_max_iterations,
                 tolerance: params.solver_tolerance,
                 fixed_iterations: params.solver_fixed_iterations,
+                warm_start: params.solver_warm_start,
                 time_limit_s: f64::INFINITY,
             },
             params.solver,
@@ -580,6 +589,7 @@ impl Controller for Mpc {
 
     fn reset(&mut self) {
         self.predictor.reset();
+        self.qp.forget_warm_start();
         self.plan.clear();
         self.plan_ticks = 0;
         self.time = TimeSplit::default();

@@ -96,8 +96,9 @@ pub struct QpShape {
     pub max_iterations: u32,
     /// The solver's feasibility and duality-gap tolerance.
     pub tolerance: f64,
-    /// The stage-wise solver's fixed-iteration mode ([`super::ipm::IpmSettings`]).
+    /// The stage-wise solver's fixed-iteration mode and warm start ([`super::ipm::IpmSettings`]).
     pub fixed_iterations: Option<u32>,
+    pub warm_start: bool,
     /// The solver's time limit per solve (s): `f64::INFINITY` offline, where only the
     /// iteration limit bounds a solve, so that results never depend on how busy the machine is.
     pub time_limit_s: f64,

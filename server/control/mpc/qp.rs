@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::clarabel::{ClarabelError, ClarabelQp};
+pub use super::ipm::WarmStart;
 use super::ipm::{Ipm, IpmError, IpmSettings};
 use super::problem::StageVector;
 pub use super::problem::StagedQp;
@@ -132,6 +133,28 @@ impl Qp {
         self.problem.assemble(&self.shape, bounded, u_prev, stages);
     }
 
+    /// Forgets the stage-wise solver's warm start (a new episode).
+    pub fn forget_warm_start(&mut self) {
+        if let Backend::Stagewise(ipm) = &mut self.backend {
+            ipm.forget_warm_start();
+        }
+    }
+
+    /// The stage-wise solver's warm start for the next solve (`None` for clarabel).
+    pub fn warm_start(&self) -> Option<WarmStart> {
+        match &self.backend {
+            Backend::Stagewise(ipm) => Some(ipm.warm_start()),
+            Backend::Clarabel(_) => None,
+        }
+    }
+
+    /// Puts back a warm start taken with [`Qp::warm_start`].
+    pub fn restore_warm_start(&mut self, warm: &WarmStart) {
+        if let Backend::Stagewise(ipm) = &mut self.backend {
+            ipm.restore_warm_start(warm);
+        }
+    }
+
     /// The QP last assembled.
     pub fn problem(&self) -> &StagedQp {
         &self.problem
@@ -154,6 +177,7 @@ impl Qp {
             tolerance: s.tolerance,
             time_limit_s: s.time_limit_s,
             fixed_iterations: s.fixed_iterations,
+            warm_start: s.warm_start,
         }
     }
 
