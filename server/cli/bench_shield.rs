@@ -2,7 +2,11 @@
 //! simulated arm ticked at 500 Hz (2 ms sub-steps): `direct` (which ignores obstacles) along the
 //! trace through the box and along set1 traces, through the one episode loop, with and without
 //! the shield under it; then the shield in the RTDE link, against a `sim-robot` of the
-//! e-Series (500 Hz state packets) in real time: whether every packet is filtered as it comes.
+//! e-Series (500 Hz state packets) in real time: whether every packet is filtered as it comes;
+//! and the shield alone in a crowded scene ([`crowded`]): `--boxes` boxes around the arm (the
+//! scene limit, 16, by default), standing still and moving, every sphere–obstacle pair a barrier
+//! row (with the fine cover, 23 × 17 = 391 barrier rows and 12 bounds: over 400 rows a call),
+//! at random poses and commands.
 
 use anyhow::Result;
 use clap::Args;
@@ -27,6 +31,12 @@ pub struct ShieldBenchArgs {
     /// state packets), the shield at every packet; 0 skips it.
     #[arg(long, default_value_t = 60, value_parser = clap::value_parser!(u32).range(0..=3600))]
     rtde_seconds: u32,
+    /// Boxes of the crowded scene (0 skips it; at most the scene limit).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(0..=16))]
+    boxes: u32,
+    /// Shield calls timed in the crowded scene, at random poses and commands.
+    #[arg(long, default_value_t = 20_000, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    crowded_calls: u32,
     #[command(flatten)]
     setup: SetupArgs,
     /// Print the results as one JSON object.
@@ -63,6 +73,118 @@ struct ShieldBench {
     per_call: Timing,
     /// The shield at every RTDE state packet; `None` when skipped.
     rtde: Option<RtdeCase>,
+    /// The shield alone in the crowded scene, its boxes standing still and moving.
+    crowded: Vec<CrowdedCase>,
+}
+
+/// The shield in a scene of many boxes, every pair a row.
+#[derive(Serialize)]
+struct CrowdedCase {
+    name: String,
+    boxes: usize,
+    calls: usize,
+    /// Rows of the QP per call (barrier rows and the 12 speed bounds): mean and least.
+    rows_mean: f64,
+    rows_min: usize,
+    /// Calls that solved the QP (the others met every row as they were), relaxed, stopped.
+    solved: usize,
+    relaxed: usize,
+    stopped: usize,
+    /// Time per call (µs).
+    per_call: shared_control::episode::TimingStats,
+}
+
+/// `calls` shield calls among `boxes` boxes placed around the arm (moving at 0.3 m/s when
+/// `moving`), with the activation distance so large that every pair is a row: random joint
+/// positions clear of every obstacle by the barrier's margin, nominal commands up to the speed
+/// limits, last commands within one acceleration step of them.
+fn crowded(setup: &shared_control::config::Setup, boxes: usize, moving: bool, calls: usize) -> Result<CrowdedCase> {
+    use nalgebra::{Point3, Vector3};
+    use rand::{Rng, SeedableRng};
+    use shared_control::robot::JointVector;
+    use shared_control::scene::{BoxObstacle, Scene};
+    use shared_control::shield::{Shield, Verdict};
+
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2026);
+    let mut scene: Scene = (*setup.scene).clone();
+    scene.boxes = (0..boxes)
+        .map(|i| {
+            // On a ring around the base, at three heights, 10 cm cubes.
+            let angle = i as f64 / boxes.max(1) as f64 * std::f64::consts::TAU;
+            let radius = 0.45 + 0.1 * (i % 3) as f64;
+            let velocity = if moving {
+                Vector3::new(-angle.sin(), angle.cos(), 0.0) * 0.3
+            } else {
+                Vector3::zeros()
+            };
+            BoxObstacle {
+                name: format!("crowd-{i}"),
+                center: Point3::new(radius * angle.cos(), radius * angle.sin(), 0.15 + 0.2 * (i % 3) as f64),
+                size: Vector3::new(0.1, 0.1, 0.1),
+                velocity,
+                path: None,
+            }
+        })
+        .collect();
+    // Through the parser, so that the scene meets every limit a user's would.
+    let scene = Scene::parse(&serde_json::to_string(&scene)?, "crowded scene")?;
+    let mut params = setup.params.shield;
+    params.activation_m = 100.0;
+    let mut shield = Shield::new(
+        setup.arm.clone(),
+        setup.shield_cover.clone(),
+        std::sync::Arc::new(scene.clone()),
+        params,
+    );
+    shield.set_scene(&scene.at(0.0));
+    let limits = setup.arm.limits().clone();
+    let dt = 0.002;
+    let (mut times, mut rows) = (Vec::with_capacity(calls), Vec::with_capacity(calls));
+    let (mut solved, mut relaxed, mut stopped) = (0, 0, 0);
+    for _ in 0..calls {
+        // A pose clear of every box and the table by the barrier's margin (an arm the shield
+        // has kept safe so far).
+        let q = loop {
+            let q = JointVector::from_fn(|i, _| {
+                rng.random_range(limits.lower[i].max(-std::f64::consts::PI)..limits.upper[i].min(std::f64::consts::PI))
+            });
+            if shield.min_clearance(&q) > params.margin_m {
+                break q;
+            }
+        };
+        let u_nom = JointVector::from_fn(|i, _| rng.random_range(-1.0..1.0) * limits.velocity[i]);
+        let u_prev = JointVector::from_fn(|i, _| {
+            let step = limits.acceleration[i] * dt;
+            (u_nom[i] + rng.random_range(-step..step)).clamp(-limits.velocity[i], limits.velocity[i])
+        });
+        let started = std::time::Instant::now();
+        let out = shield.filter(&q, &u_nom, &u_prev, dt);
+        times.push(started.elapsed().as_secs_f64() * 1e6);
+        rows.push(out.constraints);
+        match out.verdict {
+            Verdict::Filtered => solved += 1,
+            Verdict::Relaxed => {
+                solved += 1;
+                relaxed += 1;
+            }
+            Verdict::Stopped => {
+                solved += 1;
+                stopped += 1;
+            }
+            Verdict::Free | Verdict::Checked => {}
+        }
+    }
+    Ok(CrowdedCase {
+        name: if moving { "moving boxes" } else { "boxes standing" }.to_owned(),
+        boxes,
+        calls,
+        rows_mean: rows.iter().sum::<usize>() as f64 / calls.max(1) as f64,
+        rows_min: rows.iter().copied().min().unwrap_or(0),
+        solved,
+        relaxed,
+        stopped,
+        per_call: shared_control::episode::TimingStats::from_samples(&times),
+    })
 }
 
 /// `direct` along a set1 trace over RTDE, shielded at every state packet.
@@ -171,6 +293,15 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
         rtde: (args.rtde_seconds > 0)
             .then(|| over_rtde(&setup, args.rtde_seconds))
             .transpose()?,
+        crowded: if args.boxes > 0 {
+            eprintln!("crowded scene: {} boxes…", args.boxes);
+            [false, true]
+                .into_iter()
+                .map(|moving| crowded(&setup, args.boxes as usize, moving, args.crowded_calls as usize))
+                .collect::<Result<_>>()?
+        } else {
+            Vec::new()
+        },
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&bench)?);
@@ -196,6 +327,24 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
             c.shield.modified_substeps,
             c.shield.relaxed_substeps,
             c.shield.stopped_substeps
+        );
+    }
+    for c in &bench.crowded {
+        let t = &c.per_call;
+        println!(
+            "  crowded, {} {:<14} {} calls, {:.0} rows per call (least {}): mean {:.1} µs  median {:.1}  p99 {:.1}  worst {:.1}; {} solved the QP, {} relaxed, {} stopped",
+            c.boxes,
+            c.name,
+            c.calls,
+            c.rows_mean,
+            c.rows_min,
+            t.mean,
+            t.p50,
+            t.p99,
+            t.max,
+            c.solved,
+            c.relaxed,
+            c.stopped
         );
     }
     if let Some(r) = &bench.rtde {

@@ -107,6 +107,9 @@ pub struct BaseKeepout {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ArmPose {
     links: Vec<Isometry3<f64>>,
+    /// Each actuated joint's axis in the world frame (a point on it, its direction): what every
+    /// point Jacobian's columns are made of, rotated once per pose rather than once per point.
+    axes: [(Vector3<f64>, Vector3<f64>); DOF],
 }
 
 impl ArmPose {
@@ -464,6 +467,7 @@ impl Arm {
     pub fn pose(&self, q: &JointVector) -> ArmPose {
         let mut pose = ArmPose {
             links: vec![Isometry3::identity(); self.link_names.len()],
+            axes: [(Vector3::zeros(), Vector3::zeros()); DOF],
         };
         self.pose_into(q, &mut pose);
         pose
@@ -486,6 +490,16 @@ impl Arm {
             };
             pose.links[joint.child] = pose.links[joint.parent] * joint.origin * motion;
         }
+        for (dof, axis) in pose.axes.iter_mut().enumerate() {
+            let joint = &self.joints[self.actuated[dof]];
+            let frame = &pose.links[joint.child];
+            *axis = match joint.motion {
+                Motion::Revolute { axis, .. } | Motion::Prismatic { axis, .. } => {
+                    (frame.translation.vector, frame.rotation * axis.into_inner())
+                }
+                Motion::Fixed => (frame.translation.vector, Vector3::zeros()),
+            };
+        }
     }
 
     /// Pose of the tool frame in the world frame.
@@ -502,17 +516,13 @@ impl Arm {
     /// world frame, at the configuration `pose` was computed for.
     pub fn point_jacobian(&self, pose: &ArmPose, link: LinkId, point: &Point3<f64>) -> Matrix3x6<f64> {
         let mut jacobian = Matrix3x6::zeros();
-        for dof in 0..DOF {
+        for (dof, (origin, direction)) in pose.axes.iter().enumerate() {
             if !self.moves(dof, link) {
                 continue;
             }
-            let joint = &self.joints[self.actuated[dof]];
-            let frame = &pose.links[joint.child];
-            let column = match joint.motion {
-                Motion::Revolute { axis, .. } => {
-                    (frame.rotation * axis.into_inner()).cross(&(point.coords - frame.translation.vector))
-                }
-                Motion::Prismatic { axis, .. } => frame.rotation * axis.into_inner(),
+            let column = match self.joints[self.actuated[dof]].motion {
+                Motion::Revolute { .. } => direction.cross(&(point.coords - origin)),
+                Motion::Prismatic { .. } => *direction,
                 Motion::Fixed => Vector3::zeros(),
             };
             jacobian.set_column(dof, &column);

@@ -263,7 +263,7 @@ impl Shield {
                 // A pair no joint can change (a sphere on the base, the shoulder above the
                 // table it turns parallel to) is not the arm's to avoid; the exact clearance
                 // of the reward leaves such pairs out too.
-                if gradient.norm() < MIN_GRADIENT {
+                if gradient.norm_squared() < MIN_GRADIENT * MIN_GRADIENT {
                     continue;
                 }
                 min_h = min_h.min(h);

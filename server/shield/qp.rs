@@ -72,14 +72,23 @@ pub fn solve<const N: usize>(
     loop {
         // Step 1: the most violated row (scaled by its normal's length, so that rows in
         // different units compete fairly); none: x is optimal.
-        let Some((p, _)) = rows
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| !state.active[..state.q].contains(i))
-            .map(|(i, (a, b))| (i, (a.dot(&x) - b) / a.norm().max(f64::MIN_POSITIVE)))
-            .filter(|(_, s)| *s < -FEASIBILITY_TOLERANCE)
-            .min_by(|(_, s), (_, t)| s.total_cmp(t))
-        else {
+        // A row met (a·x ≥ b) is passed over before its normal's length is taken: with
+        // hundreds of rows, most far from binding, the square roots were most of the scan.
+        let mut most_violated: Option<(usize, f64)> = None;
+        for (i, (a, b)) in rows.iter().enumerate() {
+            let excess = a.dot(&x) - b;
+            if excess >= 0.0 {
+                continue;
+            }
+            let scaled = excess / a.norm().max(f64::MIN_POSITIVE);
+            if scaled < -FEASIBILITY_TOLERANCE
+                && most_violated.is_none_or(|(_, s)| scaled < s)
+                && !state.active[..state.q].contains(&i)
+            {
+                most_violated = Some((i, scaled));
+            }
+        }
+        let Some((p, _)) = most_violated else {
             return Ok(x);
         };
         let (normal, bound) = &rows[p];

@@ -313,6 +313,49 @@ fn bench_mpc_measures_time_quality_and_collisions() {
     let sweep = report["sweep"].as_array().expect("sweep");
     assert_eq!(sweep.len(), 4, "set1, set2, set3, through-box");
     assert!(sweep.iter().all(|s| s["episodes_with_collisions"] == 0), "{report}");
+    // The fixed-iteration mode: its own sweep, collision-free, and the same closed loop.
+    let fixed_sweep = report["fixed_sweep"].as_array().expect("fixed sweep");
+    assert_eq!(fixed_sweep.len(), 4);
+    assert!(
+        fixed_sweep.iter().all(|s| s["episodes_with_collisions"] == 0),
+        "{report}"
+    );
+    assert!(
+        report["j_hat_fixed_vs_rti_pct"].as_f64().expect("number").abs() < 1.0,
+        "{report}"
+    );
+    // The replay: every recorded QP solved again, with the stage-wise solver's flops counted.
+    let replay = report["replay"].as_array().expect("replay");
+    let names: Vec<&str> = replay.iter().map(|r| r["name"].as_str().expect("name")).collect();
+    assert_eq!(
+        names,
+        [
+            "stage-wise",
+            "stage-wise, 9 fixed",
+            "clarabel",
+            "paper cover, all",
+            "fine cover, all"
+        ]
+    );
+    for r in replay {
+        assert_eq!(r["qps"], 800, "{r}");
+        let t = &r["solve_us"];
+        assert!(
+            t["p50"].as_f64().expect("p50") <= t["max"].as_f64().expect("max"),
+            "{r}"
+        );
+    }
+    assert_eq!(replay[1]["iterations_max"], 9, "the fixed mode takes its 9 iterations");
+    assert!(
+        replay[0]["gflop_per_s"].as_f64().expect("GFLOP/s") > 0.0,
+        "{}",
+        replay[0]
+    );
+    assert!(
+        replay[0]["flops_per_iteration"].as_f64().expect("flops") > 1e4,
+        "{}",
+        replay[0]
+    );
 }
 
 #[test]
@@ -451,4 +494,37 @@ fn bench_serve_reports_jitter_and_latency_for_every_viewer() {
     assert!((100..=170).contains(&sent), "{report}");
     assert_eq!(report["operator_errors"], 0, "{report}");
     assert!(report["peak_rss_mb"].as_f64().expect("memory") > 1.0, "{report}");
+}
+
+#[test]
+fn bench_shield_times_the_shield_in_a_crowded_scene() {
+    let o = shared_control(&[
+        "bench",
+        "shield",
+        "--json",
+        "--traces",
+        "0",
+        "--rtde-seconds",
+        "0",
+        "--crowded-calls",
+        "300",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    let crowded = report["crowded"].as_array().expect("crowded cases");
+    assert_eq!(crowded.len(), 2, "standing and moving boxes");
+    for case in crowded {
+        assert_eq!(case["boxes"], 16);
+        assert_eq!(case["calls"], 300);
+        // The fine cover's 23 spheres against 16 boxes and the table, less the pairs no joint
+        // can change, and the 12 speed bounds.
+        assert!(case["rows_min"].as_u64().expect("rows") >= 380, "{case}");
+        assert!(case["solved"].as_u64().expect("solved") > 0, "{case}");
+        assert_eq!(case["stopped"], 0, "{case}");
+        let t = &case["per_call"];
+        assert!(
+            t["p50"].as_f64().expect("p50") <= t["max"].as_f64().expect("max"),
+            "{case}"
+        );
+    }
 }

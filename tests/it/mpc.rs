@@ -255,6 +255,89 @@ fn the_stagewise_solver_finds_clarabels_optimum_on_random_horizons() {
 }
 
 #[test]
+fn the_fixed_iteration_mode_takes_its_iterations_and_keeps_its_best_point() {
+    // K iterations past convergence: the best point met is clarabel's optimum; a K far too
+    // small still gives a finite plan, never an error.
+    let s = setup();
+    let mut rng = rng(43);
+    for case in 0..12 {
+        let stages = random_horizon(&s, &mut rng, 20, 1 + case % 7);
+        let mut shape = shape(&s, 20, case % 2 == 0);
+        shape.slack_penalty = 1e4;
+        shape.tolerance = 1e-8;
+        shape.selection = ConstraintSelection::Smallest(4);
+        let u_prev = stages[0].u_bar;
+        let reference = Qp::new(shape.clone(), QpSolver::Clarabel)
+            .solve(&stages[0].q_bar, &u_prev, &stages)
+            .expect("clarabel solves");
+        shape.fixed_iterations = Some(30);
+        let fixed = Qp::new(shape.clone(), QpSolver::Stagewise)
+            .solve(&stages[0].q_bar, &u_prev, &stages)
+            .unwrap_or_else(|e| panic!("case {case}: {e}"));
+        assert!(fixed.iterations <= 30, "case {case}: {} iterations", fixed.iterations);
+        for (k, (a, b)) in fixed.u.iter().zip(&reference.u).enumerate() {
+            assert!((a - b).amax() < 1e-4, "case {case}, step {k}: {a} vs clarabel {b}");
+        }
+        shape.fixed_iterations = Some(2);
+        let short = Qp::new(shape, QpSolver::Stagewise)
+            .solve(&stages[0].q_bar, &u_prev, &stages)
+            .unwrap_or_else(|e| panic!("case {case}, 2 iterations: {e}"));
+        assert_eq!(short.iterations, 2, "case {case}");
+        assert!(short.u.iter().all(|u| u.iter().all(|v| v.is_finite())), "case {case}");
+    }
+}
+
+#[test]
+fn a_warm_started_sequence_finds_each_optimum_in_fewer_iterations() {
+    // QPs one tick's motion apart, as the real-time iteration solves them: each warm-started
+    // solve plans clarabel's speeds, and the sequence takes fewer iterations than cold starts.
+    let s = setup();
+    let mut rng = rng(44);
+    let base = random_horizon(&s, &mut rng, 20, 6);
+    let mut shape = shape(&s, 20, true);
+    shape.slack_penalty = 1e4;
+    shape.tolerance = 1e-8;
+    shape.selection = ConstraintSelection::Smallest(6);
+    let mut warm_shape = shape.clone();
+    warm_shape.warm_start = true;
+    let (mut warm, mut cold) = (
+        Qp::new(warm_shape, QpSolver::Stagewise),
+        Qp::new(shape.clone(), QpSolver::Stagewise),
+    );
+    let (mut warm_iterations, mut cold_iterations) = (0, 0);
+    for tick in 0..15 {
+        use rand::Rng;
+        let stages: Vec<StageModel> = base
+            .iter()
+            .map(|stage| {
+                let mut stage = stage.clone();
+                stage.target += Vector3::new(0.002, -0.001, 0.001) * tick as f64;
+                for margin in &mut stage.margins {
+                    margin.value += rng.random_range(-0.002..0.002);
+                }
+                stage
+            })
+            .collect();
+        let u_prev = stages[0].u_bar;
+        let reference = Qp::new(shape.clone(), QpSolver::Clarabel)
+            .solve(&stages[0].q_bar, &u_prev, &stages)
+            .expect("clarabel solves");
+        let from_warm = warm.solve(&stages[0].q_bar, &u_prev, &stages).expect("warm solve");
+        let from_cold = cold.solve(&stages[0].q_bar, &u_prev, &stages).expect("cold solve");
+        for (k, (a, b)) in from_warm.u.iter().zip(&reference.u).enumerate() {
+            assert!((a - b).amax() < 1e-4, "tick {tick}, step {k}: {a} vs clarabel {b}");
+        }
+        warm_iterations += from_warm.iterations;
+        cold_iterations += from_cold.iterations;
+    }
+    assert!(
+        warm_iterations < cold_iterations,
+        "{warm_iterations} iterations warm, {cold_iterations} cold"
+    );
+    eprintln!("{warm_iterations} iterations warm, {cold_iterations} cold over 15 QPs");
+}
+
+#[test]
 fn constraint_gradients_equal_finite_differences() {
     let s = setup();
     let constraints = constraints_for(&s.arm, &s.cover, &s.scene, MpcObstacle::Ellipsoid);

@@ -87,6 +87,79 @@ fn problem<const N: usize>(
     (w, c, rows)
 }
 
+/// A problem of a crowded scene's shape: `barriers` rows like the shield's, ∇h·u ≥ −α(h −
+/// margin) with α = 4 and h from 1.5 cm to 1 m (most far from binding, some binding, a few broken at
+/// u = 0), among them repeated rows, multiples of rows, and in `infeasible` cases a row whose
+/// opposite is also there, shifted so that no u meets both.
+fn crowded_problem(
+    rng: &mut ChaCha8Rng,
+    barriers: usize,
+    infeasible: bool,
+) -> (SMatrix<f64, 6, 6>, SVector<f64, 6>, Vec<Row<6>>) {
+    let (w, c, _) = problem::<6>(rng, 0);
+    let mut rows: Vec<Row<6>> = Vec::with_capacity(barriers + 13);
+    for _ in 0..barriers {
+        let row = match rng.random_range(0..20) {
+            0 if !rows.is_empty() => rows[rng.random_range(0..rows.len())],
+            1 if !rows.is_empty() => {
+                let (a, b) = rows[rng.random_range(0..rows.len())];
+                (a * 3.0, b * 3.0)
+            }
+            _ => {
+                let h: f64 = rng.random_range(0.015..1.0);
+                (SVector::from_fn(|_, _| rng.random_range(-0.6..0.6)), -4.0 * (h - 0.02))
+            }
+        };
+        rows.push(row);
+    }
+    if infeasible {
+        let (a, b) = rows[rng.random_range(0..rows.len())];
+        rows.push((-a, -b + 0.05));
+    }
+    // Speed bounds around u = 0, as the shield's (within the limits, and one acceleration step
+    // of the last command).
+    for j in 0..6 {
+        let e = SVector::<f64, 6>::ith(j, 1.0);
+        rows.push((e, rng.random_range(-3.0..-0.5)));
+        rows.push((-e, -rng.random_range(0.5..3.0)));
+    }
+    (w, c, rows)
+}
+
+#[test]
+fn the_dedicated_solver_is_exact_on_crowded_problems_of_400_rows() {
+    let mut rng = ChaCha8Rng::seed_from_u64(43);
+    let (mut solved, mut infeasible) = (0, 0);
+    for case in 0..60 {
+        let (w, c, rows) = crowded_problem(&mut rng, 400, case % 4 == 3);
+        assert!(rows.len() >= 400);
+        match (reference(&w, &c, &rows), qp::solve(&w, &c, &rows)) {
+            (Some(x_ref), Ok(x)) => {
+                solved += 1;
+                for (i, (a, b)) in rows.iter().enumerate() {
+                    assert!(
+                        a.dot(&x) >= b - 1e-9,
+                        "case {case}: row {i} broken by {:e}",
+                        b - a.dot(&x)
+                    );
+                }
+                let (f, f_ref) = (objective(&w, &c, &x), objective(&w, &c, &x_ref));
+                assert!(
+                    f <= f_ref + 1e-6 * (1.0 + f_ref.abs()),
+                    "case {case}: objective {f} above clarabel's {f_ref}"
+                );
+                assert!((x - x_ref).norm() < 1e-4, "case {case}: {x} vs clarabel's {x_ref}");
+            }
+            (None, Err(QpFailure::Infeasible { .. })) => infeasible += 1,
+            (expected, got) => panic!("case {case}: clarabel {expected:?}, ours {got:?}"),
+        }
+    }
+    assert!(
+        solved >= 30 && infeasible >= 10,
+        "{solved} solved, {infeasible} infeasible"
+    );
+}
+
 fn agree<const N: usize>(seed: u64) -> (usize, usize) {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let (mut solved, mut infeasible) = (0, 0);

@@ -326,6 +326,8 @@ pub struct Mpc {
     /// The warm start of the SQP (reused every tick).
     warm_start: Vec<JointVector>,
     pose: ArmPose,
+    /// Scratch: the cover's sphere centres at one predicted step, and their point Jacobians.
+    spheres: Vec<(Point3<f64>, nalgebra::Matrix3x6<f64>)>,
     counters: Counters,
     time: TimeSplit,
     /// What the last plan was made for; `None` when there is none to follow ([`Replan`]).
@@ -390,6 +392,7 @@ impl Mpc {
             targets: vec![Point3::origin(); horizon],
             warm_start: Vec::with_capacity(horizon),
             pose,
+            spheres: Vec::with_capacity(cover.spheres().len()),
             arm,
             cover,
             counters: Counters::default(),
@@ -514,13 +517,18 @@ impl Mpc {
             stage.target = self.targets[k];
             stage.margins.clear();
             let ahead = (k + 1) as f64 * self.step;
+            // Each sphere's centre and point Jacobian once, for all of its constraints.
+            self.spheres.clear();
+            self.spheres.extend(self.cover.spheres().iter().map(|sphere| {
+                let center = self.pose.link(sphere.link) * sphere.center;
+                (center, self.arm.point_jacobian(&self.pose, sphere.link, &center))
+            }));
             for constraint in &self.constraints {
                 let constraint = constraint.predicted(now, ahead);
                 let sphere = &self.cover.spheres()[constraint.sphere];
-                let center = self.pose.link(sphere.link) * sphere.center;
+                let (center, jc) = &self.spheres[constraint.sphere];
                 let radius = sphere.radius + self.params.safety_margin_m;
-                let (value, grad_c) = constraint.margin(&center, radius);
-                let jc = self.arm.point_jacobian(&self.pose, sphere.link, &center);
+                let (value, grad_c) = constraint.margin(center, radius);
                 stage.margins.push(Margin {
                     value,
                     gradient: grad_c.transpose() * jc,
