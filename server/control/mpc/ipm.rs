@@ -770,14 +770,17 @@ fn spd_inverse(s: &StageMatrix) -> Option<StageMatrix> {
     }
     // X = L⁻¹, unit lower triangular: X_ij = −Σ_{j ≤ p < i} L_ip X_pj.
     let mut x = [[0.0f64; STAGE]; STAGE];
-    for j in 0..STAGE {
-        x[j][j] = 1.0;
-        for i in j + 1..STAGE {
+    for (j, row) in x.iter_mut().enumerate() {
+        row[j] = 1.0;
+    }
+    for (i, l_i) in l.iter().enumerate().skip(1) {
+        let (above, rest) = x.split_at_mut(i);
+        for (j, entry) in rest[0].iter_mut().enumerate().take(i) {
             let mut v = 0.0;
-            for p in j..i {
-                v -= l[i][p] * x[p][j];
+            for (p, row) in above.iter().enumerate().skip(j) {
+                v -= l_i[p] * row[j];
             }
-            x[i][j] = v;
+            *entry = v;
         }
     }
     // S⁻¹ = XᵀD⁻¹X: entry (i, j) = Σ_{p ≥ max(i, j)} X_pi X_pj / d_p.
