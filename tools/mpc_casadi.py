@@ -17,7 +17,7 @@ and bounds, from q, the last command, the shifted plan and the predicted referen
 qpOASES solving it. Run from the repository root, with casadi from PyPI:
 
     shared-control traces gen --set set1 --seed 2026 --out /tmp/traces
-    python3 tools/mpc_casadi.py /tmp/traces/set1_2026_0.csv [--json]
+    python3 tools/mpc_casadi.py /tmp/traces/set1-seed2026-000.csv [--json]
 """
 
 import argparse

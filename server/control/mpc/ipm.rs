@@ -238,6 +238,7 @@ impl FlopCount {
 
 /// The largest |x|, with four independent running maxima (a single one is a chain of
 /// dependent comparisons).
+#[inline(always)]
 fn infinity_norm(v: &[f64]) -> f64 {
     let mut m = [0.0f64; 4];
     let chunks = v.chunks_exact(4);
@@ -252,6 +253,7 @@ fn infinity_norm(v: &[f64]) -> f64 {
 }
 
 /// Σ aᵢbᵢ with four partial sums.
+#[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let mut acc = [0.0f64; 4];
     let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
@@ -265,6 +267,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// The largest α ≤ 1 keeping x + αΔx ≥ 0, from 1/x: α = 1 / max(1, maxᵢ −Δxᵢ/xᵢ).
+#[inline(always)]
 fn step_to_boundary(inverse_x: &[f64], dx: &[f64]) -> f64 {
     let mut m = [1.0f64; 4];
     let (ci, cd) = (inverse_x.chunks_exact(4), dx.chunks_exact(4));
@@ -354,6 +357,36 @@ impl Ipm {
     /// Mehrotra's predictor–corrector iterations from `start`, to the tolerance (or the fixed
     /// number of iterations); the iteration count.
     fn iterate(
+        &mut self,
+        qp: &StagedQp,
+        settings: &IpmSettings,
+        started: Instant,
+        start: Start,
+    ) -> Result<u32, IpmError> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked just above.
+            return unsafe { self.iterate_avx2(qp, settings, started, start) };
+        }
+        self.iterate_portable(qp, settings, started, start)
+    }
+
+    /// [`Ipm::iterate_portable`] compiled for AVX2 (four doubles a vector instead of SSE2's
+    /// two): the same operations in the same order, so the same bits, in less time.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn iterate_avx2(
+        &mut self,
+        qp: &StagedQp,
+        settings: &IpmSettings,
+        started: Instant,
+        start: Start,
+    ) -> Result<u32, IpmError> {
+        self.iterate_portable(qp, settings, started, start)
+    }
+
+    #[inline(always)]
+    fn iterate_portable(
         &mut self,
         qp: &StagedQp,
         settings: &IpmSettings,
@@ -537,6 +570,7 @@ impl Ipm {
 
     /// Mehrotra's starting point: z minimising ½zᵀPz + qᵀz + ½‖Gz − h‖², s = h − Gz and λ = −s,
     /// each shifted into the interior when it is not in it.
+    #[inline(always)]
     fn start(&mut self, qp: &StagedQp) -> Result<(), IpmError> {
         self.weight.fill(1.0);
         self.refine = false;
@@ -563,6 +597,7 @@ impl Ipm {
 
     /// The residuals at the iterate; returns its objective ½zᵀPz + qᵀz = ½zᵀ(Pz + 2q), from
     /// the same product Pz.
+    #[inline(always)]
     fn residuals(&mut self, qp: &StagedQp) -> f64 {
         let n = qp.horizon();
         let mut objective = 0.0;
@@ -587,6 +622,7 @@ impl Ipm {
     }
 
     /// Factors M = P + GᵀWG + δI as block LDLᵀ: the inverses of S_k.
+    #[inline(always)]
     fn factor(&mut self, qp: &StagedQp, iteration: u32) -> Result<(), IpmError> {
         let started = Instant::now();
         let result = self.factor_untimed(qp, iteration);
@@ -594,6 +630,7 @@ impl Ipm {
         result
     }
 
+    #[inline(always)]
     fn factor_untimed(&mut self, qp: &StagedQp, iteration: u32) -> Result<(), IpmError> {
         let n = qp.horizon();
         // The slacks' rows −σ_k ≤ 0: their weights on the σ entry of each block's diagonal. The
@@ -647,6 +684,7 @@ impl Ipm {
     /// The Newton direction for the current `centring` (S⁻¹r_c): solves
     /// (P + GᵀWG) Δz = −r_d − Gᵀ(W r_p − S⁻¹r_c), then Δλ = W(GΔz + r_p) − S⁻¹r_c and
     /// Δs = −r_p − GΔz.
+    #[inline(always)]
     fn direction(&mut self, qp: &StagedQp) {
         for (rhs, r) in self.rhs.iter_mut().zip(&self.dual) {
             *rhs = -r;
@@ -701,6 +739,7 @@ impl Ipm {
     }
 
     /// The largest α ≤ 1 keeping s + αΔs and λ + αΔλ non-negative.
+    #[inline(always)]
     fn step_length(&self) -> f64 {
         step_to_boundary(&self.inverse_s, &self.ds).min(step_to_boundary(&self.inverse_lambda, &self.dlambda))
     }
@@ -708,6 +747,7 @@ impl Ipm {
 
 /// Solves M Δz = rhs with the factors, into `dz` (overwriting `rhs`): y_k = r_k −
 /// D_k S_{k−1}⁻¹ y_{k−1} forwards, then Δz_k = S_k⁻¹ (y_k − D_{k+1} Δz_{k+1}) backwards.
+#[inline(always)]
 fn back_substitute(
     inverses: &[StageMatrix],
     off_diagonal: &[StageVector],
@@ -736,6 +776,7 @@ fn back_substitute(
 /// complement's D S⁻¹ D needs it anyway. LDLᵀ rather than Cholesky: the recursion from stage
 /// to stage waits on each block's factors, and LDLᵀ's chain of dependent operations has one
 /// reciprocal per column where Cholesky's has a square root and a division per entry.
+#[inline(always)]
 fn spd_inverse(s: &StageMatrix) -> Option<StageMatrix> {
     // l[i][j] = L_ij and ld[i][j] = L_ij d_j (i > j).
     let mut l = [[0.0f64; STAGE]; STAGE];
@@ -799,6 +840,7 @@ fn spd_inverse(s: &StageMatrix) -> Option<StageMatrix> {
 }
 
 /// out = G z.
+#[inline(always)]
 fn mul_g(qp: &StagedQp, z: &[StageVector], out: &mut [f64]) {
     let (stage_out, rest) = out.split_at_mut(qp.stage_rows.len());
     let (slack_out, interval_out) = rest.split_at_mut(qp.horizon());
@@ -821,6 +863,7 @@ fn mul_g(qp: &StagedQp, z: &[StageVector], out: &mut [f64]) {
 }
 
 /// out += Gᵀ v (`row_start`: the stage rows' ranges).
+#[inline(always)]
 fn mul_gt_add(qp: &StagedQp, row_start: &[usize], v: &[f64], out: &mut [StageVector]) {
     let (stage_v, rest) = v.split_at(qp.stage_rows.len());
     let (slack_v, interval_v) = rest.split_at(qp.horizon());
@@ -857,4 +900,88 @@ fn check_finite(qp: &StagedQp) -> Result<(), IpmError> {
             .all(|r| r.bound.is_finite() && r.a.iter().all(|x| x.is_finite()))
         && qp.intervals.iter().all(|r| r.upper.is_finite() && r.lower.is_finite());
     if finite { Ok(()) } else { Err(IpmError::NotFinite) }
+}
+
+#[cfg(test)]
+mod tests {
+    use nalgebra::SMatrix;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    use super::super::problem::{Interval, StageRow};
+    use super::*;
+
+    /// A horizon of `n` stages of the MPC's shape: random tracking blocks and effort bands, four
+    /// obstacle rows a stage (some broken at d = 0), and speed intervals on every joint.
+    fn random_qp(rng: &mut ChaCha8Rng, n: usize) -> StagedQp {
+        let mut qp = StagedQp::default();
+        for k in 0..n {
+            let jacobian =
+                SMatrix::<f64, 3, STAGE>::from_fn(|_, j| if j == SLACK { 0.0 } else { rng.random_range(-1.0..1.0) });
+            let mut hessian = jacobian.transpose() * jacobian * 10.0;
+            let mut coupling = StageVector::zeros();
+            for i in 0..SLACK {
+                hessian[(i, i)] += 4.0;
+                if k > 0 {
+                    coupling[i] = -2.0;
+                }
+            }
+            let mut linear = StageVector::from_fn(|_, _| rng.random_range(-1.0..1.0));
+            linear[SLACK] = 1e3;
+            qp.hessian.push(hessian);
+            qp.coupling.push(coupling);
+            qp.linear.push(linear);
+            for _ in 0..4 {
+                let mut a = StageVector::from_fn(|_, _| rng.random_range(-1.0..1.0));
+                a[SLACK] = -1.0;
+                qp.stage_rows.push(StageRow {
+                    stage: k,
+                    a,
+                    bound: rng.random_range(-0.05..0.3),
+                });
+            }
+            for coordinate in 0..SLACK {
+                qp.intervals.push(Interval {
+                    stage: k,
+                    coordinate,
+                    differenced: k > 0,
+                    upper: rng.random_range(0.02..0.2),
+                    lower: rng.random_range(0.02..0.2),
+                });
+            }
+        }
+        qp
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_avx2_build_gives_the_portable_bits() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(43);
+        let settings = IpmSettings {
+            max_iterations: 50,
+            tolerance: 1e-8,
+            time_limit_s: f64::INFINITY,
+            fixed_iterations: None,
+            warm_start: false,
+        };
+        for case in 0..20 {
+            let qp = random_qp(&mut rng, 20);
+            let (mut portable, mut avx2) = (Ipm::new(), Ipm::new());
+            portable.prepare(&qp).expect("prepares");
+            avx2.prepare(&qp).expect("prepares");
+            let a = portable.iterate_portable(&qp, &settings, Instant::now(), Start::Cold);
+            // SAFETY: the CPU has AVX2, checked above.
+            let b = unsafe { avx2.iterate_avx2(&qp, &settings, Instant::now(), Start::Cold) };
+            assert!(a.is_ok(), "case {case}: {a:?}");
+            assert_eq!(a, b, "case {case}");
+            for (x, y) in portable.z.iter().zip(&avx2.z) {
+                for (u, v) in x.iter().zip(y.iter()) {
+                    assert_eq!(u.to_bits(), v.to_bits(), "case {case}: {u} vs {v}");
+                }
+            }
+        }
+    }
 }
