@@ -188,7 +188,7 @@ pub struct MpcBenchArgs {
     #[arg(long, default_value_t = 30)]
     converged_iterations: usize,
     /// Interior-point iterations of the fixed-iteration mode measured beside the default.
-    #[arg(long, default_value_t = 9)]
+    #[arg(long, default_value_t = 12)]
     fixed_iterations: u32,
     #[command(flatten)]
     setup: SetupArgs,
@@ -359,6 +359,9 @@ fn bench_mpc(args: &MpcBenchArgs) -> Result<()> {
         "benchmark episode {} (real-time iteration, stage-wise QP)…",
         trace.name()
     );
+    // Once untimed first: the first episode of a process ran a third slower (caches, the
+    // clock ramping up), which made the default look slower than the cases after it.
+    EpisodeFigures::of_mpc(&setup, &trace)?;
     let rti = EpisodeFigures::of_mpc(&setup, &trace)?;
     eprintln!("the same with clarabel…");
     let mut clarabel_setup = setup.clone();

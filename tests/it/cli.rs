@@ -331,7 +331,7 @@ fn bench_mpc_measures_time_quality_and_collisions() {
         names,
         [
             "stage-wise",
-            "stage-wise, 9 fixed",
+            "stage-wise, 12 fixed",
             "clarabel",
             "paper cover, all",
             "fine cover, all"
@@ -345,7 +345,10 @@ fn bench_mpc_measures_time_quality_and_collisions() {
             "{r}"
         );
     }
-    assert_eq!(replay[1]["iterations_max"], 9, "the fixed mode takes its 9 iterations");
+    assert_eq!(
+        replay[1]["iterations_max"], 12,
+        "the fixed mode takes its 12 iterations"
+    );
     assert!(
         replay[0]["gflop_per_s"].as_f64().expect("GFLOP/s") > 0.0,
         "{}",
