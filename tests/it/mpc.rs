@@ -5,7 +5,9 @@
 use nalgebra::{DMatrix, DVector, Matrix3x6, Point3, RowVector6, Vector3};
 use shared_control::config::Setup;
 use shared_control::control::mpc::constraints::{Keepout, MpcObstacle, SphereConstraint, constraints_for};
+use shared_control::control::mpc::ipm::{Ipm, IpmSettings};
 use shared_control::control::mpc::predict::{PredictorKind, ReferencePredictor};
+use shared_control::control::mpc::problem::StagedQp;
 use shared_control::control::mpc::qp::{ConstraintSelection, Margin, Qp, QpShape, QpSolver, StageModel};
 use shared_control::control::{Controller, Mpc, Observation};
 use shared_control::episode::{self, EpisodeLog};
@@ -724,4 +726,83 @@ fn at_a_real_arms_500_hz_the_mpc_still_plans_a_second_ahead() {
         error(&at_500_hz),
         error(&at_20_hz)
     );
+}
+
+/// A horizon of `n` stages of the MPC's shape, written directly: random tracking blocks and
+/// effort bands, four obstacle rows a stage (some broken at d = 0), speed intervals on every
+/// joint.
+fn random_staged_qp(rng: &mut rand_chacha::ChaCha8Rng, n: usize) -> StagedQp {
+    use rand::Rng;
+    use shared_control::control::mpc::problem::{Interval, SLACK, STAGE, StageRow, StageVector};
+    let mut qp = StagedQp::default();
+    for k in 0..n {
+        let jacobian =
+            nalgebra::SMatrix::<f64, 3, STAGE>::from_fn(
+                |_, j| {
+                    if j == SLACK { 0.0 } else { rng.random_range(-1.0..1.0) }
+                },
+            );
+        let mut hessian = jacobian.transpose() * jacobian * 10.0;
+        let mut coupling = StageVector::zeros();
+        for i in 0..SLACK {
+            hessian[(i, i)] += 4.0;
+            if k > 0 {
+                coupling[i] = -2.0;
+            }
+        }
+        let mut linear = StageVector::from_fn(|_, _| rng.random_range(-1.0..1.0));
+        linear[SLACK] = 1e3;
+        qp.hessian.push(hessian);
+        qp.coupling.push(coupling);
+        qp.linear.push(linear);
+        for _ in 0..4 {
+            let mut a = StageVector::from_fn(|_, _| rng.random_range(-1.0..1.0));
+            a[SLACK] = -1.0;
+            qp.stage_rows.push(StageRow {
+                stage: k,
+                a,
+                bound: rng.random_range(-0.05..0.3),
+            });
+        }
+        for coordinate in 0..SLACK {
+            qp.intervals.push(Interval {
+                stage: k,
+                coordinate,
+                differenced: k > 0,
+                upper: rng.random_range(0.02..0.2),
+                lower: rng.random_range(0.02..0.2),
+            });
+        }
+    }
+    qp
+}
+
+#[test]
+fn the_stagewise_solver_gives_the_same_bits_on_every_cpu() {
+    // Where the CPU has AVX2 the iterations run a build for it: the same operations in the same
+    // order, so bit for bit the portable build's answer (elsewhere both are the portable one).
+    let mut rng = rng(45);
+    let settings = IpmSettings {
+        max_iterations: 50,
+        tolerance: 1e-8,
+        time_limit_s: f64::INFINITY,
+        fixed_iterations: None,
+        warm_start: false,
+    };
+    for case in 0..20 {
+        let qp = random_staged_qp(&mut rng, 20);
+        let (mut detected, mut portable) = (Ipm::new(), Ipm::new());
+        let a = detected
+            .solve(&qp, &settings)
+            .unwrap_or_else(|e| panic!("case {case}: {e}"));
+        let b = portable
+            .solve_portable(&qp, &settings)
+            .unwrap_or_else(|e| panic!("case {case}: {e}"));
+        assert_eq!(a.iterations, b.iterations, "case {case}");
+        for (x, y) in a.z.iter().zip(b.z) {
+            for (u, v) in x.iter().zip(y.iter()) {
+                assert_eq!(u.to_bits(), v.to_bits(), "case {case}: {u} vs {v}");
+            }
+        }
+    }
 }

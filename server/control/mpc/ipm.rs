@@ -328,6 +328,14 @@ impl Ipm {
         Ok(IpmSolution { z: &self.z, iterations })
     }
 
+    /// [`Ipm::solve`] without the AVX2 build of its iterations: what a CPU without AVX2 runs
+    /// (the tests hold both to the same bits). Cold-started.
+    pub fn solve_portable(&mut self, qp: &StagedQp, settings: &IpmSettings) -> Result<IpmSolution<'_>, IpmError> {
+        self.prepare(qp)?;
+        let iterations = self.iterate_portable(qp, settings, Instant::now(), Start::Cold)?;
+        Ok(IpmSolution { z: &self.z, iterations })
+    }
+
     /// Checks `qp` and lays out its rows.
     fn prepare(&mut self, qp: &StagedQp) -> Result<(), IpmError> {
         check_finite(qp)?;
@@ -900,88 +908,4 @@ fn check_finite(qp: &StagedQp) -> Result<(), IpmError> {
             .all(|r| r.bound.is_finite() && r.a.iter().all(|x| x.is_finite()))
         && qp.intervals.iter().all(|r| r.upper.is_finite() && r.lower.is_finite());
     if finite { Ok(()) } else { Err(IpmError::NotFinite) }
-}
-
-#[cfg(test)]
-mod tests {
-    use nalgebra::SMatrix;
-    use rand::{Rng, SeedableRng};
-    use rand_chacha::ChaCha8Rng;
-
-    use super::super::problem::{Interval, StageRow};
-    use super::*;
-
-    /// A horizon of `n` stages of the MPC's shape: random tracking blocks and effort bands, four
-    /// obstacle rows a stage (some broken at d = 0), and speed intervals on every joint.
-    fn random_qp(rng: &mut ChaCha8Rng, n: usize) -> StagedQp {
-        let mut qp = StagedQp::default();
-        for k in 0..n {
-            let jacobian =
-                SMatrix::<f64, 3, STAGE>::from_fn(|_, j| if j == SLACK { 0.0 } else { rng.random_range(-1.0..1.0) });
-            let mut hessian = jacobian.transpose() * jacobian * 10.0;
-            let mut coupling = StageVector::zeros();
-            for i in 0..SLACK {
-                hessian[(i, i)] += 4.0;
-                if k > 0 {
-                    coupling[i] = -2.0;
-                }
-            }
-            let mut linear = StageVector::from_fn(|_, _| rng.random_range(-1.0..1.0));
-            linear[SLACK] = 1e3;
-            qp.hessian.push(hessian);
-            qp.coupling.push(coupling);
-            qp.linear.push(linear);
-            for _ in 0..4 {
-                let mut a = StageVector::from_fn(|_, _| rng.random_range(-1.0..1.0));
-                a[SLACK] = -1.0;
-                qp.stage_rows.push(StageRow {
-                    stage: k,
-                    a,
-                    bound: rng.random_range(-0.05..0.3),
-                });
-            }
-            for coordinate in 0..SLACK {
-                qp.intervals.push(Interval {
-                    stage: k,
-                    coordinate,
-                    differenced: k > 0,
-                    upper: rng.random_range(0.02..0.2),
-                    lower: rng.random_range(0.02..0.2),
-                });
-            }
-        }
-        qp
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[test]
-    fn the_avx2_build_gives_the_portable_bits() {
-        if !std::arch::is_x86_feature_detected!("avx2") {
-            return;
-        }
-        let mut rng = ChaCha8Rng::seed_from_u64(43);
-        let settings = IpmSettings {
-            max_iterations: 50,
-            tolerance: 1e-8,
-            time_limit_s: f64::INFINITY,
-            fixed_iterations: None,
-            warm_start: false,
-        };
-        for case in 0..20 {
-            let qp = random_qp(&mut rng, 20);
-            let (mut portable, mut avx2) = (Ipm::new(), Ipm::new());
-            portable.prepare(&qp).expect("prepares");
-            avx2.prepare(&qp).expect("prepares");
-            let a = portable.iterate_portable(&qp, &settings, Instant::now(), Start::Cold);
-            // SAFETY: the CPU has AVX2, checked above.
-            let b = unsafe { avx2.iterate_avx2(&qp, &settings, Instant::now(), Start::Cold) };
-            assert!(a.is_ok(), "case {case}: {a:?}");
-            assert_eq!(a, b, "case {case}");
-            for (x, y) in portable.z.iter().zip(&avx2.z) {
-                for (u, v) in x.iter().zip(y.iter()) {
-                    assert_eq!(u.to_bits(), v.to_bits(), "case {case}: {u} vs {v}");
-                }
-            }
-        }
-    }
 }
