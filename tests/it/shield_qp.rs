@@ -87,6 +87,36 @@ fn problem<const N: usize>(
     (w, c, rows)
 }
 
+/// Our solver's answer is clarabel's: the same optimum, every row met (`true`), or both find
+/// the rows infeasible (`false`); panics otherwise.
+fn same_answer_as_clarabel<const N: usize>(
+    case: usize,
+    w: &SMatrix<f64, N, N>,
+    c: &SVector<f64, N>,
+    rows: &[Row<N>],
+) -> bool {
+    match (reference(w, c, rows), qp::solve(w, c, rows)) {
+        (Some(x_ref), Ok(x)) => {
+            for (i, (a, b)) in rows.iter().enumerate() {
+                assert!(
+                    a.dot(&x) >= b - 1e-9,
+                    "case {case}: row {i} broken by {:e}",
+                    b - a.dot(&x)
+                );
+            }
+            let (f, f_ref) = (objective(w, c, &x), objective(w, c, &x_ref));
+            assert!(
+                f <= f_ref + 1e-6 * (1.0 + f_ref.abs()),
+                "case {case}: objective {f} above clarabel's {f_ref}"
+            );
+            assert!((x - x_ref).norm() < 1e-4, "case {case}: {x} vs clarabel's {x_ref}");
+            true
+        }
+        (None, Err(QpFailure::Infeasible { .. })) => false,
+        (expected, got) => panic!("case {case}: clarabel {expected:?}, ours {got:?}"),
+    }
+}
+
 /// A problem of a crowded scene's shape: `barriers` rows like the shield's, ∇h·u ≥ −α(h −
 /// margin) with α = 4 and h from 1.5 cm to 1 m (most far from binding, some binding, a few broken at
 /// u = 0), among them repeated rows, multiples of rows, and in `infeasible` cases a row whose
@@ -133,25 +163,10 @@ fn the_dedicated_solver_is_exact_on_crowded_problems_of_400_rows() {
     for case in 0..60 {
         let (w, c, rows) = crowded_problem(&mut rng, 400, case % 4 == 3);
         assert!(rows.len() >= 400);
-        match (reference(&w, &c, &rows), qp::solve(&w, &c, &rows)) {
-            (Some(x_ref), Ok(x)) => {
-                solved += 1;
-                for (i, (a, b)) in rows.iter().enumerate() {
-                    assert!(
-                        a.dot(&x) >= b - 1e-9,
-                        "case {case}: row {i} broken by {:e}",
-                        b - a.dot(&x)
-                    );
-                }
-                let (f, f_ref) = (objective(&w, &c, &x), objective(&w, &c, &x_ref));
-                assert!(
-                    f <= f_ref + 1e-6 * (1.0 + f_ref.abs()),
-                    "case {case}: objective {f} above clarabel's {f_ref}"
-                );
-                assert!((x - x_ref).norm() < 1e-4, "case {case}: {x} vs clarabel's {x_ref}");
-            }
-            (None, Err(QpFailure::Infeasible { .. })) => infeasible += 1,
-            (expected, got) => panic!("case {case}: clarabel {expected:?}, ours {got:?}"),
+        if same_answer_as_clarabel(case, &w, &c, &rows) {
+            solved += 1;
+        } else {
+            infeasible += 1;
         }
     }
     assert!(
@@ -165,26 +180,10 @@ fn agree<const N: usize>(seed: u64) -> (usize, usize) {
     let (mut solved, mut infeasible) = (0, 0);
     for case in 0..400 {
         let (w, c, rows) = problem::<N>(&mut rng, case % 24);
-        let ours = qp::solve(&w, &c, &rows);
-        match (reference(&w, &c, &rows), ours) {
-            (Some(x_ref), Ok(x)) => {
-                solved += 1;
-                for (i, (a, b)) in rows.iter().enumerate() {
-                    assert!(
-                        a.dot(&x) >= b - 1e-9,
-                        "case {case}: row {i} broken by {:e}",
-                        b - a.dot(&x)
-                    );
-                }
-                let (f, f_ref) = (objective(&w, &c, &x), objective(&w, &c, &x_ref));
-                assert!(
-                    f <= f_ref + 1e-6 * (1.0 + f_ref.abs()),
-                    "case {case}: objective {f} above clarabel's {f_ref}"
-                );
-                assert!((x - x_ref).norm() < 1e-4, "case {case}: {x} vs clarabel's {x_ref}");
-            }
-            (None, Err(QpFailure::Infeasible { .. })) => infeasible += 1,
-            (expected, got) => panic!("case {case}: clarabel {expected:?}, ours {got:?}"),
+        if same_answer_as_clarabel(case, &w, &c, &rows) {
+            solved += 1;
+        } else {
+            infeasible += 1;
         }
     }
     (solved, infeasible)
