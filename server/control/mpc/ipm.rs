@@ -81,8 +81,8 @@ const REGULARISATION: f64 = 1e-11;
 /// replaced by `DYNAMIC_REGULARISATION` times the entry.
 const PIVOT_TOLERANCE: f64 = 1e-13;
 const DYNAMIC_REGULARISATION: f64 = 1e-9;
-/// The warm start is the iterate where μ first falls below this share of the cold start's μ
-/// (1e-3 … 1e-4 took 7.4–8 iterations per QP on `bench mpc`'s episode, 1e-2 8.8, 1e-5 10.6).
+/// The warm start is kept at this share of the cold start's μ (1e-3 … 1e-4 took 7.4–8
+/// iterations per QP on `bench mpc`'s episode, 1e-2 8.8, 1e-5 10.6, kept from cold solves).
 const WARM_START_SHARE: f64 = 5e-4;
 /// The spread of the weights W (largest over smallest) beyond which each direction gets a step
 /// of iterative refinement: near the optimum W spans many orders of magnitude, the normal
@@ -136,17 +136,18 @@ pub struct Ipm {
     factor_time: Duration,
 }
 
-/// Where a solve starts when it can: the slacks and multipliers of an iterate of the last solve
-/// that started cold, the first whose μ fell below a share of its start's (well centred, and
-/// past the start's scale: Gondzio and Grothey's reoptimisation keeps such an iterate because a
-/// solve's final one is too close to its own boundary to start another from), with the primal
-/// point d = 0, the linearisation point (the real-time iteration linearises around the last
-/// plan). Consecutive QPs of the MPC differ by one tick's motion; from this start the
-/// iterations per QP fell from 11.4 to 7.1 on `bench mpc`'s episode, with the same closed loop.
-/// Only cold solves renew it: renewed from every warm-started solve (one step past its start,
-/// μ shrinking from solve to solve) it took 6.4 iterations on average but up to 21, and fell
-/// back to a cold start more often. A solve starts cold at an episode's start, when the rows
-/// change (a joint nears or leaves its position limit) and when a warm-started solve fails.
+/// Where a solve starts when it can: the slacks and multipliers of an iterate of the last solve,
+/// the first past its start whose μ fell below a share of the last cold start's μ, scaled back
+/// to that μ (well centred, and past the cold start's scale: Gondzio and Grothey's
+/// reoptimisation keeps such an iterate because a solve's final one is too close to its own
+/// boundary to start another from), with the primal point d = 0, the linearisation point (the
+/// real-time iteration linearises around the last plan). Consecutive QPs of the MPC differ by
+/// one tick's motion; from this start the iterations per QP fell from 11.4 to 6.7 on `bench
+/// mpc`'s episode (the fine cover with every constraint: 12.9 to 6.4), with the same closed loop.
+/// Kept from cold solves only, it took 7.1 (fine cover 11.0); renewed from every solve without
+/// the scaling, μ shrank from solve to solve and a QP took up to 21. A solve starts cold at an
+/// episode's start, when the rows change (a joint nears or leaves its position limit) and when
+/// a warm-started solve fails.
 #[derive(Debug, Clone, Default)]
 pub struct WarmStart {
     s: Vec<f64>,
@@ -472,9 +473,14 @@ impl Ipm {
             }
             iteration += 1;
             let mu = gap / m.max(1) as f64;
-            if !stored && mu < self.warm.keep_below_mu && matches!(start, Start::Cold) {
-                self.warm.s.clone_from(&self.s);
-                self.warm.lambda.clone_from(&self.lambda);
+            if !stored && mu < self.warm.keep_below_mu && (iteration > 1 || matches!(start, Start::Cold)) {
+                // Scaled back to the kept μ: the same centrality, not a μ that shrinks from
+                // solve to solve.
+                let scale = (self.warm.keep_below_mu / mu.max(f64::MIN_POSITIVE)).sqrt();
+                self.warm.s.clear();
+                self.warm.s.extend(self.s.iter().map(|v| v * scale));
+                self.warm.lambda.clear();
+                self.warm.lambda.extend(self.lambda.iter().map(|v| v * scale));
                 self.warm.horizon = qp.horizon();
                 stored = true;
             }
