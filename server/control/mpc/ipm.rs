@@ -8,24 +8,30 @@
 //!
 //! Each Newton step eliminates s and λ and solves (P + GᵀWG) Δz = r with W = diag(λ/s). With
 //! the stage structure of [`StagedQp`] that matrix is block tridiagonal, 7 × 7 blocks on the
-//! diagonal and diagonal blocks D_k beside it, so its factorisation is N Cholesky
-//! factorisations of 7 × 7 Schur complements S_k = M_kk − D_k S_{k−1}⁻¹ D_k: O(N·7³) work on
+//! diagonal and diagonal blocks D_k beside it, so its factorisation is N LDLᵀ factorisations
+//! of 7 × 7 Schur complements S_k = M_kk − D_k S_{k−1}⁻¹ D_k ([`super::stage_algebra`]): O(N·7³) work on
 //! the stack, against a general sparse solver's symbolic analysis, permutations and indexing
 //! of the same few hundred non-zeros. Why not a warm-started active-set method: with the
 //! real-time iteration the QP is new every tick (a new linearisation), speed bounds become
 //! active and inactive in bursts during a swerve, and an interior point's iteration count
 //! hardly depends on how many rows are active, which keeps the worst tick close to the median.
 //!
-//! Start: Mehrotra's least-squares point (CVXOPT's `coneqp` default), from one factorisation
-//! with W = I. Stop: primal and dual residuals and the duality gap within the tolerance
+//! Start: from the last solve's [`WarmStart`] when there is one, else Mehrotra's least-squares
+//! point (CVXOPT's `coneqp` default), from one factorisation with W = I. Stop: primal and dual residuals and the duality gap within the tolerance
 //! (relative to the data and the objective); at the iteration limit, or when five iterations in
 //! a row found no better point (the normal equations lose accuracy as the multipliers of active
 //! and inactive rows part by many orders of magnitude), the best point is still accepted when
 //! it is within 100× the tolerance (clarabel's "almost solved").
+//!
+//! This file is the method alone (its start, iterate, step and warm start are one state
+//! machine over one workspace, which is why it is over 650 lines); its linear algebra is
+//! [`super::stage_algebra`], its operation counts [`super::flops`].
 
 use std::time::{Duration, Instant};
 
+pub use super::flops::FlopCount;
 use super::problem::{SLACK, STAGE, StageMatrix, StageVector, StagedQp};
+use super::stage_algebra::{back_substitute, dot, infinity_norm, mul_g, mul_gt_add, spd_inverse, step_to_boundary};
 
 /// How long and how precisely to solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -77,10 +83,6 @@ const STEP_TO_BOUNDARY: f64 = 0.99;
 /// orders of magnitude near the solution (the residuals are computed exactly, so it only
 /// perturbs the direction, not the point the method converges to).
 const REGULARISATION: f64 = 1e-11;
-/// A pivot below this fraction of its diagonal entry is taken as lost to cancellation, and
-/// replaced by `DYNAMIC_REGULARISATION` times the entry.
-const PIVOT_TOLERANCE: f64 = 1e-13;
-const DYNAMIC_REGULARISATION: f64 = 1e-9;
 /// The warm start is kept at this share of the cold start's μ (1e-3 … 1e-4 took 7.4–8
 /// iterations per QP on `bench mpc`'s episode, 1e-2 8.8, 1e-5 10.6, kept from cold solves).
 const WARM_START_SHARE: f64 = 5e-4;
@@ -167,122 +169,6 @@ enum Start {
 pub struct IpmSolution<'a> {
     pub z: &'a [StageVector],
     pub iterations: u32,
-}
-
-/// Floating-point operations of one solve's parts for a problem's sizes, counted from the loops
-/// below (a fused multiply–add is two; a division or square root one): what `bench mpc` divides
-/// by the time to give the solver's achieved GFLOP/s.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct FlopCount {
-    /// The normal matrix and its block LDLᵀ factorisation.
-    pub factor: u64,
-    /// One Newton direction with the factors (a right-hand side, the recursion, Δs and Δλ).
-    pub direction: u64,
-    /// The residuals, the merit, the weights, both step lengths, the centring and the update.
-    pub iterate: u64,
-    /// The starting point (one factorisation with W = I, one solve).
-    pub start: u64,
-}
-
-impl FlopCount {
-    /// The counts for `qp`'s sizes.
-    pub fn of(qp: &StagedQp) -> Self {
-        let (n, nd, ni) = (
-            qp.horizon() as u64,
-            qp.stage_rows.len() as u64,
-            qp.intervals.len() as u64,
-        );
-        let m = qp.rows() as u64;
-        let stage = STAGE as u64;
-        let lower = stage * (stage + 1) / 2;
-        // The 7 × 7 inverse: LDLᵀ (column j: d_j from j products, its reciprocal, and each
-        // entry below from j products and a scaling), X = L⁻¹ (entry (i, j): i − j products),
-        // S⁻¹ = XᵀD⁻¹X (lower entry (i, j): 7 − j terms of two products and a sum).
-        let mut inverse = 0u64;
-        for j in 0..stage {
-            inverse += 2 * j + 1;
-            inverse += (j + 1..stage).map(|i| 2 * j + 1 + 2 * (i - j)).sum::<u64>();
-            inverse += (j + 1) * 3 * (stage - j);
-        }
-        let factor = n * stage * 2 // P + δI + the intervals' and slacks' diagonal
-            + ni * 4 // a pair's weights, into one or two diagonal entries and D_k
-            + nd * (stage + 2 * lower) // w a aᵀ, lower triangle
-            + n.saturating_sub(1) * 3 * lower // S_k = M_kk − D_k S⁻¹ D_k
-            + n * inverse;
-        let matvec = 2 * stage * stage;
-        let recursion = n.saturating_sub(1) * (matvec + 2 * stage) * 2 + matvec;
-        let g = nd * 2 * stage + n + ni * 2; // G z: dense rows, slacks, the pairs' v and −v
-        let gt = nd * 2 * stage + n + ni * 3; // Gᵀ v
-        let direction = n * stage + m * 2 + gt + recursion + g + m * 5;
-        let residuals = n * (matvec + 8 * stage) + gt + g + m * 2;
-        let iterate = residuals
-            + m * 4 + n * stage * 2 // the gap and the norms
-            + m * 3 // 1/s, 1/λ, W
-            + m * 6 // μ_aff
-            + m * 4 // the corrector's centring
-            + m * 8 // both step lengths
-            + n * stage * 2 + m * 4; // the update
-        Self {
-            factor,
-            direction,
-            iterate,
-            start: factor + direction,
-        }
-    }
-
-    /// One interior-point iteration: a factorisation, two directions (predictor and
-    /// corrector) and the iterate's own work.
-    pub fn per_iteration(&self) -> u64 {
-        self.factor + 2 * self.direction + self.iterate
-    }
-}
-
-/// The largest |x|, with four independent running maxima (a single one is a chain of
-/// dependent comparisons).
-#[inline(always)]
-fn infinity_norm(v: &[f64]) -> f64 {
-    let mut m = [0.0f64; 4];
-    let chunks = v.chunks_exact(4);
-    let rest = chunks.remainder();
-    for c in chunks {
-        for (m, x) in m.iter_mut().zip(c) {
-            *m = m.max(x.abs());
-        }
-    }
-    let rest = rest.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-    m[0].max(m[1]).max(m[2].max(m[3])).max(rest)
-}
-
-/// Σ aᵢbᵢ with four partial sums.
-#[inline(always)]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0f64; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let rest: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(x, y)| x * y).sum();
-    for (x, y) in ca.zip(cb) {
-        for i in 0..4 {
-            acc[i] += x[i] * y[i];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
-}
-
-/// The largest α ≤ 1 keeping x + αΔx ≥ 0, from 1/x: α = 1 / max(1, maxᵢ −Δxᵢ/xᵢ).
-#[inline(always)]
-fn step_to_boundary(inverse_x: &[f64], dx: &[f64]) -> f64 {
-    let mut m = [1.0f64; 4];
-    let (ci, cd) = (inverse_x.chunks_exact(4), dx.chunks_exact(4));
-    let rest = ci
-        .remainder()
-        .iter()
-        .zip(cd.remainder())
-        .fold(1.0f64, |a, (i, d)| a.max(-d * i));
-    for (i, d) in ci.zip(cd) {
-        for j in 0..4 {
-            m[j] = m[j].max(-d[j] * i[j]);
-        }
-    }
-    1.0 / m[0].max(m[1]).max(m[2].max(m[3])).max(rest)
 }
 
 impl Ipm {
@@ -756,148 +642,6 @@ impl Ipm {
     #[inline(always)]
     fn step_length(&self) -> f64 {
         step_to_boundary(&self.inverse_s, &self.ds).min(step_to_boundary(&self.inverse_lambda, &self.dlambda))
-    }
-}
-
-/// Solves M Δz = rhs with the factors, into `dz` (overwriting `rhs`): y_k = r_k −
-/// D_k S_{k−1}⁻¹ y_{k−1} forwards, then Δz_k = S_k⁻¹ (y_k − D_{k+1} Δz_{k+1}) backwards.
-#[inline(always)]
-fn back_substitute(
-    inverses: &[StageMatrix],
-    off_diagonal: &[StageVector],
-    rhs: &mut [StageVector],
-    dz: &mut [StageVector],
-) {
-    let n = inverses.len();
-    for k in 1..n {
-        let carried = off_diagonal[k].component_mul(&(inverses[k - 1] * rhs[k - 1]));
-        rhs[k] -= carried;
-    }
-    for k in (0..n).rev() {
-        let mut y = rhs[k];
-        if k + 1 < n {
-            y -= off_diagonal[k + 1].component_mul(&dz[k + 1]);
-        }
-        dz[k] = inverses[k] * y;
-    }
-}
-
-/// The inverse of a symmetric positive definite stage block (its lower triangle is read),
-/// through its LDLᵀ factors (L unit lower triangular): S⁻¹ = L⁻ᵀD⁻¹L⁻¹; `None` when S is not
-/// positive definite. Written out for the fixed 7 × 7 size rather than taken from nalgebra's
-/// `Cholesky`, whose generic triangular solves were 40 % of the solver's time here (perf, `bench
-/// mpc`); with the inverse every solve of the recursion is a 7 × 7 product, and the Schur
-/// complement's D S⁻¹ D needs it anyway. LDLᵀ rather than Cholesky: the recursion from stage
-/// to stage waits on each block's factors, and LDLᵀ's chain of dependent operations has one
-/// reciprocal per column where Cholesky's has a square root and a division per entry.
-#[inline(always)]
-fn spd_inverse(s: &StageMatrix) -> Option<StageMatrix> {
-    // l[i][j] = L_ij and ld[i][j] = L_ij d_j (i > j).
-    let mut l = [[0.0f64; STAGE]; STAGE];
-    let mut ld = [[0.0f64; STAGE]; STAGE];
-    let mut inverse_d = [0.0f64; STAGE];
-    for j in 0..STAGE {
-        let entry = s[(j, j)];
-        let mut d = entry;
-        for k in 0..j {
-            d -= l[j][k] * ld[j][k];
-        }
-        if !d.is_finite() || entry.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-            return None;
-        }
-        // Dynamic regularisation (as QDLDL's and clarabel's): a pivot lost to cancellation,
-        // when W spans many orders of magnitude in the last iterations, is replaced by a small
-        // one instead of failing the solve; the direction is then slightly inexact, which the
-        // exact residuals of the next iteration correct.
-        if d <= PIVOT_TOLERANCE * entry {
-            d = DYNAMIC_REGULARISATION * entry;
-        }
-        let inverse = 1.0 / d;
-        inverse_d[j] = inverse;
-        for i in j + 1..STAGE {
-            let mut v = s[(i, j)];
-            for k in 0..j {
-                v -= l[i][k] * ld[j][k];
-            }
-            ld[i][j] = v;
-            l[i][j] = v * inverse;
-        }
-    }
-    // X = L⁻¹, unit lower triangular: X_ij = −Σ_{j ≤ p < i} L_ip X_pj.
-    let mut x = [[0.0f64; STAGE]; STAGE];
-    for (j, row) in x.iter_mut().enumerate() {
-        row[j] = 1.0;
-    }
-    for (i, l_i) in l.iter().enumerate().skip(1) {
-        let (above, rest) = x.split_at_mut(i);
-        for (j, entry) in rest[0].iter_mut().enumerate().take(i) {
-            let mut v = 0.0;
-            for (p, row) in above.iter().enumerate().skip(j) {
-                v -= l_i[p] * row[j];
-            }
-            *entry = v;
-        }
-    }
-    // S⁻¹ = XᵀD⁻¹X: entry (i, j) = Σ_{p ≥ max(i, j)} X_pi X_pj / d_p.
-    let mut out = StageMatrix::zeros();
-    for j in 0..STAGE {
-        for i in 0..=j {
-            let mut v = 0.0;
-            for p in j..STAGE {
-                v += x[p][i] * x[p][j] * inverse_d[p];
-            }
-            out[(i, j)] = v;
-            out[(j, i)] = v;
-        }
-    }
-    Some(out)
-}
-
-/// out = G z.
-#[inline(always)]
-fn mul_g(qp: &StagedQp, z: &[StageVector], out: &mut [f64]) {
-    let (stage_out, rest) = out.split_at_mut(qp.stage_rows.len());
-    let (slack_out, interval_out) = rest.split_at_mut(qp.horizon());
-    for (o, row) in stage_out.iter_mut().zip(&qp.stage_rows) {
-        *o = row.a.dot(&z[row.stage]);
-    }
-    for (o, z) in slack_out.iter_mut().zip(z) {
-        *o = -z[SLACK];
-    }
-    for (o, interval) in interval_out.chunks_exact_mut(2).zip(&qp.intervals) {
-        let (k, i) = (interval.stage, interval.coordinate);
-        let v = if interval.couples() {
-            z[k][i] - z[k - 1][i]
-        } else {
-            z[k][i]
-        };
-        o[0] = v;
-        o[1] = -v;
-    }
-}
-
-/// out += Gᵀ v (`row_start`: the stage rows' ranges).
-#[inline(always)]
-fn mul_gt_add(qp: &StagedQp, row_start: &[usize], v: &[f64], out: &mut [StageVector]) {
-    let (stage_v, rest) = v.split_at(qp.stage_rows.len());
-    let (slack_v, interval_v) = rest.split_at(qp.horizon());
-    for (k, (out, slack)) in out.iter_mut().zip(slack_v).enumerate() {
-        // Summed in a local, not into `out[k]` row after row: each row's update would wait on
-        // the one before through memory.
-        let rows = row_start[k]..row_start[k + 1];
-        let mut sum = *out;
-        for (row, v) in qp.stage_rows[rows.clone()].iter().zip(&stage_v[rows]) {
-            sum += row.a * *v;
-        }
-        sum[SLACK] -= slack;
-        *out = sum;
-    }
-    for (interval, v) in qp.intervals.iter().zip(interval_v.chunks_exact(2)) {
-        let (k, i, t) = (interval.stage, interval.coordinate, v[0] - v[1]);
-        out[k][i] += t;
-        if interval.couples() {
-            out[k - 1][i] -= t;
-        }
     }
 }
 

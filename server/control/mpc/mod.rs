@@ -22,15 +22,21 @@
 //! c1, c2 in (36)) and keeps its spheres out of the boxes themselves ([`MpcObstacle::Box`])
 //! with every constraint imposed, so that it follows the hand as closely as the arm's geometry
 //! allows and goes around a box instead of waiting in front of its ellipsoid.
+//!
+//! This file holds the controller and its parameters (`[mpc]`, with their checks), over 650
+//! lines because the tick's parts (warm start, linearisation, SQP, the plan's reuse) share the
+//! controller's state; the QP, its solvers and the constraints have files of their own.
 
 pub mod clarabel;
 pub mod constraints;
 pub mod detour;
+pub mod flops;
 pub mod ipm;
 pub mod predict;
 pub mod problem;
 pub mod qp;
 pub mod replan;
+pub mod stage_algebra;
 
 use std::sync::Arc;
 use std::time::{Duration, Instant};

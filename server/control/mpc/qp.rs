@@ -108,11 +108,6 @@ impl Qp {
         }
     }
 
-    /// The floating-point operations the stage-wise solver does on the QP last assembled.
-    pub fn flops(&self) -> super::ipm::FlopCount {
-        super::ipm::FlopCount::of(&self.problem)
-    }
-
     /// The joints that could reach a position limit within the horizon from `q`, at full
     /// speed.
     fn reachable_limits(&self, q: &JointVector) -> u8 {
