@@ -34,7 +34,8 @@ pub struct ShieldBenchArgs {
     /// Boxes of the crowded scene (0 skips it; at most the scene limit).
     #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(0..=16))]
     boxes: u32,
-    /// Shield calls timed in the crowded scene, at random poses and commands.
+    /// Shield calls timed in each case of the crowded scene (boxes standing and moving; the
+    /// shield driving the arm, and every call at random).
     #[arg(long, default_value_t = 20_000, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     crowded_calls: u32,
     #[command(flatten)]
@@ -82,23 +83,55 @@ struct ShieldBench {
 struct CrowdedCase {
     name: String,
     boxes: usize,
+    moving: bool,
+    /// The shield drove the arm (each command the last one's successor) or every call was drawn
+    /// at random.
+    driven: bool,
     calls: usize,
-    /// Rows of the QP per call (barrier rows and the 12 speed bounds): mean and least.
+    /// Barrier rows per call (obstacle pairs; the 12 speed bounds besides): mean and least.
     rows_mean: f64,
     rows_min: usize,
+    /// Of those, the rows that may bind within the call's speed box, which the QP solves with
+    /// (the others are redundant there): mean per call that solved the QP.
+    qp_rows_mean: f64,
     /// Calls that solved the QP (the others met every row as they were), relaxed, stopped.
     solved: usize,
     relaxed: usize,
     stopped: usize,
+    /// The least clearance h of the shield's model over the calls (m): negative is a collision.
+    min_h_m: f64,
     /// Time per call (µs).
     per_call: shared_control::episode::TimingStats,
 }
 
+/// Crowded calls made untimed before the timed cases.
+const WARM_UP_CALLS: usize = 5000;
+/// Calls per driven episode (1 s at 500 Hz), after which the arm starts again elsewhere and the
+/// boxes where they were.
+const DRIVEN_EPISODE_CALLS: usize = 500;
+/// A driven episode's nominal command changes this often (calls; 0.25 s): a fresh random speed
+/// per joint, up to its limit, whatever is in the way.
+const DRIVEN_COMMAND_CALLS: usize = 125;
+/// Where a driven episode starts: clear of every box by this much (m), so that standing still
+/// meets even a moving box's barrier (its margin grows by the way it covers in the lead time).
+const DRIVEN_START_CLEARANCE_M: f64 = 0.25;
+/// Poses drawn for a driven start before the clearest of them is taken.
+const DRIVEN_START_ATTEMPTS: usize = 2000;
+
 /// `calls` shield calls among `boxes` boxes placed around the arm (moving at 0.3 m/s when
-/// `moving`), with the activation distance so large that every pair is a row: random joint
-/// positions clear of every obstacle by the barrier's margin, nominal commands up to the speed
-/// limits, last commands within one acceleration step of them.
-fn crowded(setup: &shared_control::config::Setup, boxes: usize, moving: bool, calls: usize) -> Result<CrowdedCase> {
+/// `moving`), with the activation distance so large that every pair is a row. `driven`: the
+/// shield drives the arm at 500 Hz, the nominal command a random one that ignores the boxes,
+/// each filtered command the next call's last command (what a real arm's calls are). Otherwise
+/// each call at random: joint positions clear of every obstacle by the barrier's margin,
+/// nominal commands up to the speed limits, last commands within one acceleration step of them —
+/// most of them an arm arriving too fast to stop, the relaxed QP's worst case.
+fn crowded(
+    setup: &shared_control::config::Setup,
+    boxes: usize,
+    moving: bool,
+    driven: bool,
+    calls: usize,
+) -> Result<CrowdedCase> {
     use nalgebra::{Point3, Vector3};
     use rand::{Rng, SeedableRng};
     use shared_control::robot::JointVector;
@@ -139,50 +172,92 @@ fn crowded(setup: &shared_control::config::Setup, boxes: usize, moving: bool, ca
     shield.set_scene(&scene.at(0.0));
     let limits = setup.arm.limits().clone();
     let dt = 0.002;
-    let (mut times, mut rows) = (Vec::with_capacity(calls), Vec::with_capacity(calls));
-    let (mut solved, mut relaxed, mut stopped) = (0, 0, 0);
-    for _ in 0..calls {
-        // A pose clear of every box and the table by the barrier's margin (an arm the shield
-        // has kept safe so far).
-        let q = loop {
-            let q = JointVector::from_fn(|i, _| {
-                rng.random_range(limits.lower[i].max(-std::f64::consts::PI)..limits.upper[i].min(std::f64::consts::PI))
-            });
-            if shield.min_clearance(&q) > params.margin_m {
-                break q;
+    let mut draw_pose = || {
+        JointVector::from_fn(|i, _| {
+            rng.random_range(limits.lower[i].max(-std::f64::consts::PI)..limits.upper[i].min(std::f64::consts::PI))
+        })
+    };
+    // The first drawn pose clear by `clearance`, or the clearest of `attempts` (a driven start
+    // among 16 boxes is not always that clear).
+    let mut random_pose = |shield: &mut Shield, clearance: f64, attempts: usize| {
+        let mut best = (f64::NEG_INFINITY, JointVector::zeros());
+        for attempt in 0.. {
+            let q = draw_pose();
+            let h = shield.min_clearance(&q);
+            if h > best.0 {
+                best = (h, q);
             }
-        };
-        let u_nom = JointVector::from_fn(|i, _| rng.random_range(-1.0..1.0) * limits.velocity[i]);
-        let u_prev = JointVector::from_fn(|i, _| {
-            let step = limits.acceleration[i] * dt;
-            (u_nom[i] + rng.random_range(-step..step)).clamp(-limits.velocity[i], limits.velocity[i])
-        });
+            if h > clearance || (attempt >= attempts && best.0 > 0.0) {
+                break;
+            }
+        }
+        best.1
+    };
+    let mut commands = rand_chacha::ChaCha8Rng::seed_from_u64(2027);
+    let random_command = |commands: &mut rand_chacha::ChaCha8Rng| {
+        JointVector::from_fn(|i, _| commands.random_range(-1.0..1.0) * limits.velocity[i])
+    };
+    let (mut times, mut rows) = (Vec::with_capacity(calls), Vec::with_capacity(calls));
+    let (mut solved, mut relaxed, mut stopped, mut qp_rows) = (0, 0, 0, 0);
+    let mut min_h = f64::INFINITY;
+    let (mut q, mut u_nom, mut u_prev) = (JointVector::zeros(), JointVector::zeros(), JointVector::zeros());
+    for call in 0..calls {
+        if driven {
+            if call % DRIVEN_EPISODE_CALLS == 0 {
+                shield.set_scene(&scene.at(0.0));
+                q = random_pose(&mut shield, DRIVEN_START_CLEARANCE_M, DRIVEN_START_ATTEMPTS);
+                u_prev = JointVector::zeros();
+            }
+            if call % DRIVEN_COMMAND_CALLS == 0 {
+                u_nom = random_command(&mut commands);
+            }
+        } else {
+            // A pose clear of every box and the table by the barrier's margin (an arm the
+            // shield has kept safe so far).
+            q = random_pose(&mut shield, params.margin_m, usize::MAX);
+            u_nom = random_command(&mut commands);
+            u_prev = JointVector::from_fn(|i, _| {
+                let step = limits.acceleration[i] * dt;
+                (u_nom[i] + commands.random_range(-step..step)).clamp(-limits.velocity[i], limits.velocity[i])
+            });
+        }
         let started = std::time::Instant::now();
         let out = shield.filter(&q, &u_nom, &u_prev, dt);
         times.push(started.elapsed().as_secs_f64() * 1e6);
-        rows.push(out.constraints);
+        rows.push(out.constraints.saturating_sub(12));
+        min_h = min_h.min(out.min_h);
         match out.verdict {
-            Verdict::Filtered => solved += 1,
-            Verdict::Relaxed => {
+            Verdict::Filtered | Verdict::Relaxed | Verdict::Stopped => {
                 solved += 1;
-                relaxed += 1;
-            }
-            Verdict::Stopped => {
-                solved += 1;
-                stopped += 1;
+                qp_rows += shield.qp_rows();
+                relaxed += usize::from(out.verdict == Verdict::Relaxed);
+                stopped += usize::from(out.verdict == Verdict::Stopped);
             }
             Verdict::Free | Verdict::Checked => {}
         }
+        if driven {
+            q += out.u * dt;
+            u_prev = out.u;
+            shield.age_scene(dt);
+        }
     }
     Ok(CrowdedCase {
-        name: if moving { "moving boxes" } else { "boxes standing" }.to_owned(),
+        name: format!(
+            "{}, {}",
+            if moving { "moving boxes" } else { "boxes standing" },
+            if driven { "driven" } else { "random calls" }
+        ),
         boxes,
+        moving,
+        driven,
         calls,
         rows_mean: rows.iter().sum::<usize>() as f64 / calls.max(1) as f64,
         rows_min: rows.iter().copied().min().unwrap_or(0),
+        qp_rows_mean: qp_rows as f64 / solved.max(1) as f64,
         solved,
         relaxed,
         stopped,
+        min_h_m: min_h,
         per_call: shared_control::episode::TimingStats::from_samples(&times),
     })
 }
@@ -295,9 +370,14 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
             .transpose()?,
         crowded: if args.boxes > 0 {
             eprintln!("crowded scene: {} boxes…", args.boxes);
-            [false, true]
+            // Untimed first: the first case of a process ran a third slower than the same
+            // case after it.
+            crowded(&setup, args.boxes as usize, false, true, WARM_UP_CALLS)?;
+            [(false, true), (true, true), (false, false), (true, false)]
                 .into_iter()
-                .map(|moving| crowded(&setup, args.boxes as usize, moving, args.crowded_calls as usize))
+                .map(|(moving, driven)| {
+                    crowded(&setup, args.boxes as usize, moving, driven, args.crowded_calls as usize)
+                })
                 .collect::<Result<_>>()?
         } else {
             Vec::new()
@@ -332,19 +412,21 @@ pub fn run(args: &ShieldBenchArgs) -> Result<()> {
     for c in &bench.crowded {
         let t = &c.per_call;
         println!(
-            "  crowded, {} {:<14} {} calls, {:.0} rows per call (least {}): mean {:.1} µs  median {:.1}  p99 {:.1}  worst {:.1}; {} solved the QP, {} relaxed, {} stopped",
+            "  crowded, {} {:<28} {} calls, {:.0} barrier rows per call (least {}), {:.1} in the QP: mean {:.1} µs  median {:.1}  p99 {:.1}  worst {:.1}; {} solved the QP, {} relaxed, {} stopped; least h {}",
             c.boxes,
             c.name,
             c.calls,
             c.rows_mean,
             c.rows_min,
+            c.qp_rows_mean,
             t.mean,
             t.p50,
             t.p99,
             t.max,
             c.solved,
             c.relaxed,
-            c.stopped
+            c.stopped,
+            mm(Some(c.min_h_m)),
         );
     }
     if let Some(r) = &bench.rtde {

@@ -30,17 +30,19 @@
 //! enforces; when even that fails the shield commands a stop — never u_nom.
 
 pub mod guard;
+pub mod pairs;
 pub mod qp;
 
 use std::sync::Arc;
 
-use nalgebra::{Matrix6, Point3, SMatrix, SVector, Vector3};
+use nalgebra::{Matrix6, Point3, SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use crate::checks::{OutOfRange, within};
 use crate::robot::{Arm, ArmPose, DOF, JointVector, SphereCover};
 use crate::scene::Scene;
 
+use pairs::{BoxLanes, PairsSummary, RowRule, SpeedBox, SphereNow};
 use qp::Row;
 
 /// Which spheres stand for the arm in the shield's barriers.
@@ -198,6 +200,10 @@ pub struct Shield {
     /// Whether each barrier row is against a box coming at its sphere (see [`solve`]).
     row_closing: Vec<bool>,
     qp_rows: QpRows,
+    /// The boxes of the last call, four to a chunk, and the boxes whose rows with one sphere
+    /// may bind (kept to reuse their memory).
+    boxes: BoxLanes,
+    candidates: Vec<usize>,
 }
 
 impl Shield {
@@ -214,6 +220,8 @@ impl Shield {
             row_spheres: Vec::new(),
             row_closing: Vec::new(),
             qp_rows: QpRows::default(),
+            boxes: BoxLanes::default(),
+            candidates: Vec::new(),
         }
     }
 
@@ -228,65 +236,75 @@ impl Shield {
         self.scene_age_s += dt;
     }
 
-    /// Fills `self.rows` with the barrier rows at `q`: (∇h, −α(h − margin)) for every pair that
-    /// matters now: inside the activation distance, or approached (by the last command or the
-    /// nominal one) faster than [`APPROACH_WATCH`] of the rate the barrier allows. The second
-    /// kind is why an arm arriving fast is not caught by a barrier it can no longer meet within
-    /// its acceleration limits: its row binds from the moment the approach speed reaches the
-    /// allowed rate, whatever the distance. Returns the smallest h. Allocates nothing once the
-    /// rows have grown to the scene's size.
-    fn barriers(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector) -> f64 {
+    /// Fills `self.rows` with the barrier rows at `q` the QP needs: (∇h, −α(h − margin)) for
+    /// every pair that matters now — inside the activation distance, or approached (by the last
+    /// command or the nominal one) faster than [`APPROACH_WATCH`] of the rate the barrier allows
+    /// — less those every speed in `speeds` meets (redundant: the QP's answer is the same
+    /// without them); with `speeds` `None`, none. The second kind of watched pair is why an arm
+    /// arriving fast is not caught by a barrier it can no longer meet within its acceleration
+    /// limits: its row binds from the moment the approach speed reaches the allowed rate,
+    /// whatever the distance. Allocates nothing once the rows have grown to the scene's size.
+    fn barriers(
+        &mut self,
+        q: &JointVector,
+        u_nom: &JointVector,
+        u_prev: &JointVector,
+        speeds: Option<&SpeedBox>,
+    ) -> PairsSummary {
         self.arm.pose_into(q, &mut self.pose);
         let p = self.params;
+        let rule = RowRule {
+            margin_m: p.margin_m,
+            alpha: p.alpha,
+            activation_m: p.activation_m,
+            lead_s: MOVING_LEAD_S,
+            approach_watch: APPROACH_WATCH,
+            min_gradient: MIN_GRADIENT,
+        };
         self.rows.clear();
         self.row_spheres.clear();
         self.row_closing.clear();
-        let mut min_h = f64::INFINITY;
+        self.boxes.fill(&self.scene.boxes, self.scene_age_s);
+        let table = self.scene.table.map(|t| t.height);
+        let mut summary = PairsSummary::NONE;
         for (index, sphere) in self.cover.spheres().iter().enumerate() {
-            let c = self.pose.link(sphere.link) * sphere.center;
-            let age = self.scene_age_s;
-            let table = self
-                .scene
-                .table
-                .iter()
-                .map(|t| (c.z - t.height, Vector3::z(), 0.0, 0.0));
-            // (distance, direction, speed towards the sphere now, speed): the box moved by v·age
-            // is as far as c moved back.
-            let boxes = self.scene.boxes.iter().map(|b| {
-                let (dist, n) = b.distance_and_direction(&(c - b.velocity * age));
-                (dist, n, n.dot(&b.velocity), b.velocity.norm())
-            });
-            let jacobian = self.arm.point_jacobian(&self.pose, sphere.link, &c);
-            for (dist, n, closing_speed, box_speed) in table.chain(boxes) {
-                let h = dist - sphere.radius;
-                let gradient = (n.transpose() * jacobian).transpose();
-                // A pair no joint can change (a sphere on the base, the shoulder above the
-                // table it turns parallel to) is not the arm's to avoid; the exact clearance
-                // of the reward leaves such pairs out too.
-                if gradient.norm_squared() < MIN_GRADIENT * MIN_GRADIENT {
-                    continue;
-                }
-                min_h = min_h.min(h);
-                // A moving box may come at the sphere at its full speed whichever way it moves
-                // now: one at the end of its path turns back, a hand changes direction. So its
-                // row takes no credit for a box moving away (the arm that trailed a receding box
-                // was caught when it turned), asks for ∂h/∂t ≥ −‖v‖ beyond the arm's own rate,
-                // and keeps the way the box covers in [`MOVING_LEAD_S`] as extra clearance: the
-                // arm starts to give way while it still can.
-                let margin = p.margin_m + box_speed * MOVING_LEAD_S;
-                let allowed = -p.alpha * (h - margin);
-                let bound = allowed + box_speed;
-                // Watched once h may fall (the arm's motion and the box's together) faster than
-                // the share of the rate the barrier allows.
-                let approached = gradient.dot(u_nom).min(gradient.dot(u_prev)) - box_speed < APPROACH_WATCH * allowed;
-                if h < p.activation_m || approached {
-                    self.rows.push((gradient, bound));
+            let center = self.pose.link(sphere.link) * sphere.center;
+            let jacobian = self.arm.point_jacobian(&self.pose, sphere.link, &center);
+            let now = SphereNow {
+                center,
+                radius: sphere.radius,
+                jacobian,
+                // The centre's velocity under either command: a pair's rate of approach is its
+                // direction's component of it.
+                moved_nominal: jacobian * u_nom,
+                moved_last: jacobian * u_prev,
+            };
+            if let Some(height) = table {
+                let (table_summary, row) = pairs::table_pair(height, &now, &rule, speeds);
+                summary = summary.and(table_summary);
+                if let Some(row) = row {
+                    self.rows.push(row);
                     self.row_spheres.push(index);
-                    self.row_closing.push(closing_speed > 0.0);
+                    self.row_closing.push(false);
+                }
+            }
+            summary = summary.and(pairs::sphere_pairs(
+                &self.boxes,
+                &now,
+                &rule,
+                speeds,
+                &mut self.candidates,
+            ));
+            for &candidate in &self.candidates {
+                let Some(speeds) = speeds else { break };
+                if let Some((row, closing)) = pairs::box_row(&self.boxes, candidate, &now, &rule, speeds) {
+                    self.rows.push(row);
+                    self.row_spheres.push(index);
+                    self.row_closing.push(closing);
                 }
             }
         }
-        min_h
+        summary
     }
 
     /// The spheres whose barrier rows `u` meets with equality (or breaks, when relaxed).
@@ -298,19 +316,22 @@ impl Shield {
             .fold(0, |mask, (_, &sphere)| mask | (1u64 << sphere.min(63)))
     }
 
+    /// The barrier rows the last QP was solved with (those that may bind within its speed box).
+    pub fn qp_rows(&self) -> usize {
+        self.rows.len()
+    }
+
     /// The smallest h at `q` over the pairs the joints can change (m): the clearance of the
     /// shield's own model, sphere to obstacle; +∞ with nothing near.
     pub fn min_clearance(&mut self, q: &JointVector) -> f64 {
         let rest = JointVector::zeros();
-        self.barriers(q, &rest, &rest)
+        self.barriers(q, &rest, &rest, None).min_h
     }
 
     /// Filters `u_nom` at joint positions `q`, the last command sent being `u_prev` and the next
     /// check `dt` seconds away.
     pub fn filter(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector, dt: f64) -> Shielded {
-        let min_h = self.barriers(q, u_nom, u_prev);
         let (p, limits) = (self.params, self.arm.limits());
-        let rows = &self.rows;
         // A joint matters near its limit, or when it approaches it faster than the watched
         // share of the rate its position barrier allows (as for the obstacle pairs).
         let near_limit = (0..DOF).any(|j| {
@@ -322,17 +343,6 @@ impl Shield {
                 || fastest_down > APPROACH_WATCH * p.joint_alpha * below
                 || fastest_up > APPROACH_WATCH * p.joint_alpha * above
         });
-        if rows.is_empty() && !near_limit {
-            return Shielded {
-                u: *u_nom,
-                verdict: Verdict::Free,
-                constraints: 0,
-                min_h,
-                constraining: 0,
-                held_back: false,
-            };
-        }
-        let constraints = rows.len() + 2 * DOF;
         // Bounds on each speed: the speed limit and the reach of one acceleration-limited
         // change from the last command, within which the position barrier cuts. A joint that
         // comes at its limit faster than the barrier allows, beyond what one change can undo,
@@ -354,8 +364,24 @@ impl Shield {
             let nearest = if reach_lo > barrier_hi { reach_lo } else { reach_hi };
             (nearest, nearest)
         });
-        let safe = rows.iter().all(|(gradient, bound)| gradient.dot(u_nom) >= *bound)
-            && bounded.iter().zip(u_nom.iter()).all(|((lo, hi), u)| lo <= u && u <= hi);
+        let speeds = SpeedBox::new(&bounded);
+        // With an empty speed box (contradictory bounds) the QP has no solution and the shield
+        // stops: no row is needed.
+        let pairs = self.barriers(q, u_nom, u_prev, speeds.as_ref());
+        let min_h = pairs.min_h;
+        let rows = &self.rows;
+        if pairs.watched == 0 && !near_limit {
+            return Shielded {
+                u: *u_nom,
+                verdict: Verdict::Free,
+                constraints: 0,
+                min_h,
+                constraining: 0,
+                held_back: false,
+            };
+        }
+        let constraints = pairs.watched + 2 * DOF;
+        let safe = !pairs.nominal_breaks && bounded.iter().zip(u_nom.iter()).all(|((lo, hi), u)| lo <= u && u <= hi);
         if safe {
             return Shielded {
                 u: *u_nom,
@@ -453,24 +479,42 @@ fn solve(
     if bounds.iter().any(|(lo, hi)| lo > hi) {
         return None;
     }
-    let rows = &mut buffers.exact;
-    rows.clear();
-    rows.extend_from_slice(barriers);
-    for (j, (lo, hi)) in bounds.iter().enumerate() {
-        let e = JointVector::ith(j, 1.0);
-        rows.push((e, *lo));
-        rows.push((-e, -hi));
-    }
+    // A row no speed within the bounds can meet makes the QP infeasible at once: then the
+    // attempts that keep it hard are not made (each would find it out in a few active-set
+    // changes).
+    let unreachable = |row: &Row<DOF>| {
+        let (normal, bound) = row;
+        let greatest: f64 = (0..DOF)
+            .map(|j| (normal[j] * bounds[j].0).max(normal[j] * bounds[j].1))
+            .sum();
+        greatest < bound - 1e-9 * (1.0 + bound.abs())
+    };
     let c = -(weight * u_nom);
-    if let Ok(u) = qp::solve(weight, &c, rows) {
-        return Some((u, false));
+    let factor = qp::Factor::new(weight).ok()?;
+    if !barriers.iter().any(unreachable) {
+        let rows = &mut buffers.exact;
+        rows.clear();
+        rows.extend_from_slice(barriers);
+        for (j, (lo, hi)) in bounds.iter().enumerate() {
+            let e = JointVector::ith(j, 1.0);
+            rows.push((e, *lo));
+            rows.push((-e, -hi));
+        }
+        if let Ok(u) = qp::solve_factored(&factor, &c, rows) {
+            return Some((u, false));
+        }
     }
     let mut w = SMatrix::<f64, RELAXED, RELAXED>::zeros();
     w.fixed_view_mut::<DOF, DOF>(0, 0).copy_from(weight);
     w[(DOF, DOF)] = SLACK_QUADRATIC;
+    let relaxed_factor = qp::Factor::new(&w).ok()?;
     let c = c.push(SLACK_PRICE);
     let any_closing = closing.iter().any(|c| *c);
-    for soften_all in [!any_closing, true] {
+    let hard_unreachable = barriers
+        .iter()
+        .zip(closing)
+        .any(|(row, closing)| !closing && unreachable(row));
+    for soften_all in [!any_closing || hard_unreachable, true] {
         let rows = &mut buffers.relaxed;
         rows.clear();
         rows.extend(
@@ -485,7 +529,7 @@ fn solve(
             rows.push((-e, -hi));
         }
         rows.push((SVector::<f64, RELAXED>::ith(DOF, 1.0), 0.0));
-        if let Ok(x) = qp::solve(&w, &c, rows) {
+        if let Ok(x) = qp::solve_factored(&relaxed_factor, &c, rows) {
             return Some((x.fixed_rows::<DOF>(0).into_owned(), true));
         }
         if soften_all {

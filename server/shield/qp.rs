@@ -41,9 +41,40 @@ const FEASIBILITY_TOLERANCE: f64 = 1e-10;
 /// Below this a step direction is taken as zero (the row is dependent on the active ones).
 const DIRECTION_TOLERANCE: f64 = 1e-14;
 
+/// W's factors, computed once for every QP with the same quadratic term (the shield's exact and
+/// relaxed attempts share theirs): the Cholesky factor, and J₀ = L⁻ᵀ the method starts from.
+#[derive(Debug, Clone)]
+pub struct Factor<const N: usize> {
+    cholesky: nalgebra::Cholesky<f64, nalgebra::Const<N>>,
+    l_inverse_t: SMatrix<f64, N, N>,
+}
+
+impl<const N: usize> Factor<N> {
+    pub fn new(w: &SMatrix<f64, N, N>) -> Result<Self, QpFailure> {
+        let cholesky = w.cholesky().ok_or(QpFailure::NotConvex)?;
+        let l_inverse = cholesky
+            .l()
+            .solve_lower_triangular(&SMatrix::<f64, N, N>::identity())
+            .ok_or(QpFailure::NotConvex)?;
+        Ok(Self {
+            cholesky,
+            l_inverse_t: l_inverse.transpose(),
+        })
+    }
+}
+
 /// Solves the QP; `rows` may be in any order and contain rows that never bind.
 pub fn solve<const N: usize>(
     w: &SMatrix<f64, N, N>,
+    c: &SVector<f64, N>,
+    rows: &[Row<N>],
+) -> Result<SVector<f64, N>, QpFailure> {
+    solve_factored(&Factor::new(w)?, c, rows)
+}
+
+/// [`solve`] with W's factors computed beforehand.
+pub fn solve_factored<const N: usize>(
+    factor: &Factor<N>,
     c: &SVector<f64, N>,
     rows: &[Row<N>],
 ) -> Result<SVector<f64, N>, QpFailure> {
@@ -54,19 +85,14 @@ pub fn solve<const N: usize>(
     {
         return Err(QpFailure::NotFinite);
     }
-    let cholesky = w.cholesky().ok_or(QpFailure::NotConvex)?;
-    let l_inverse = cholesky
-        .l()
-        .solve_lower_triangular(&SMatrix::<f64, N, N>::identity())
-        .ok_or(QpFailure::NotConvex)?;
     let mut state = State {
-        j: l_inverse.transpose(),
+        j: factor.l_inverse_t,
         r: SMatrix::zeros(),
         active: [0; N],
         multipliers: [0.0; N],
         q: 0,
     };
-    let mut x = -cholesky.solve(c);
+    let mut x = -factor.cholesky.solve(c);
     let limit = 10 * (N + rows.len());
     let mut changes = 0;
     loop {
@@ -220,7 +246,9 @@ fn givens(a: f64, b: f64) -> Option<(f64, f64, f64)> {
     if b == 0.0 {
         return None;
     }
-    let norm = a.hypot(b);
+    // Not `hypot`: its care for overflow cost a fifth of a solve, and the shield's entries are
+    // far from overflowing (normals of m/rad and unit bounds).
+    let norm = (a * a + b * b).sqrt();
     Some((a / norm, b / norm, norm))
 }
 

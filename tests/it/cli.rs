@@ -515,15 +515,25 @@ fn bench_shield_times_the_shield_in_a_crowded_scene() {
     assert!(o.status.success(), "{}", stderr(&o));
     let report: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
     let crowded = report["crowded"].as_array().expect("crowded cases");
-    assert_eq!(crowded.len(), 2, "standing and moving boxes");
+    assert_eq!(crowded.len(), 4, "standing and moving boxes, driven and at random");
     for case in crowded {
         assert_eq!(case["boxes"], 16);
         assert_eq!(case["calls"], 300);
         // The fine cover's 23 spheres against 16 boxes and the table, less the pairs no joint
-        // can change, and the 12 speed bounds.
-        assert!(case["rows_min"].as_u64().expect("rows") >= 380, "{case}");
+        // can change.
+        assert!(case["rows_min"].as_u64().expect("rows") >= 360, "{case}");
         assert!(case["solved"].as_u64().expect("solved") > 0, "{case}");
         assert_eq!(case["stopped"], 0, "{case}");
+        // The screen hands the QP only the rows that may bind within the speed box.
+        let (rows, qp_rows) = (
+            case["rows_mean"].as_f64().expect("rows"),
+            case["qp_rows_mean"].as_f64().expect("QP rows"),
+        );
+        assert!(qp_rows < rows / 4.0, "{case}");
+        // The shield driving the arm among them keeps it clear.
+        if case["driven"] == true {
+            assert!(case["min_h_m"].as_f64().expect("least h") > 0.0, "{case}");
+        }
         let t = &case["per_call"];
         assert!(
             t["p50"].as_f64().expect("p50") <= t["max"].as_f64().expect("max"),

@@ -33,6 +33,7 @@ mod ros2;
 mod rtde;
 mod scene;
 mod shield;
+mod shield_pairs;
 mod shield_qp;
 mod sim;
 mod sim_robot;
