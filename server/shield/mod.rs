@@ -28,6 +28,11 @@
 //! acceleration limits, one slack on all barrier rows (paid for far above any correction) makes
 //! the command the hardest braking the joints can do, still within every bound the link's limiter
 //! enforces; when even that fails the shield commands a stop — never u_nom.
+//!
+//! At the arm's command rate every pair is computed every call, hundreds of them in a crowded
+//! scene ([`pairs`]: four boxes at a time); the QP is handed only the rows that may bind within
+//! the call's speed box (one acceleration-limited step from the last command, within the speed
+//! limits), the others being met by every speed it may choose — the same answer from a few rows.
 
 pub mod guard;
 pub mod pairs;
@@ -467,7 +472,8 @@ impl Shield {
 ///
 /// When the barrier cannot be met, the slack first softens only the rows of boxes coming at their
 /// spheres: a box pushing the arm must not buy it a way into the table or another box. Only if
-/// that too has no solution are all barrier rows softened.
+/// that too has no solution are all barrier rows softened. An attempt that keeps a row hard
+/// that no speed within the bounds meets is not made: it has no solution.
 fn solve(
     weight: &Matrix6<f64>,
     u_nom: &JointVector,
