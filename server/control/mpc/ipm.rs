@@ -31,7 +31,9 @@ use std::time::{Duration, Instant};
 
 pub use super::flops::FlopCount;
 use super::problem::{SLACK, STAGE, StageMatrix, StageVector, StagedQp};
-use super::stage_algebra::{back_substitute, dot, infinity_norm, mul_g, mul_gt_add, spd_inverse, step_to_boundary};
+use super::stage_algebra::{
+    back_substitute, dot, infinity_norm, middle, mul_g, mul_gt_add, schur_subtract, spd_inverse, step_to_boundary,
+};
 
 /// How long and how precisely to solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -126,7 +128,10 @@ pub struct Ipm {
     /// Whether this iteration's directions are refined: once the weights span more than
     /// [`REFINE_SPREAD`].
     refine: bool,
-    /// The inverses of the Schur complements S_k, and the off-diagonal D_k.
+    /// The normal matrix's diagonal blocks M_kk, reduced in place to the twisted recursion's
+    /// Schur complements; their inverses (S_k⁻¹ before the middle stage, T_k⁻¹ after it, Z_p⁻¹
+    /// at it; see [`super::stage_algebra::middle`]), and the off-diagonal D_k.
+    blocks: Vec<StageMatrix>,
     inverses: Vec<StageMatrix>,
     off_diagonal: Vec<StageVector>,
     /// The intervals' weights on each block's diagonal.
@@ -466,6 +471,7 @@ impl Ipm {
         }
         self.interval_diagonal.resize(n, StageVector::zeros());
         self.inverses.resize(n, StageMatrix::zeros());
+        self.blocks.resize(n, StageMatrix::zeros());
     }
 
     /// Mehrotra's starting point: z minimising ½zᵀPz + qᵀz + ½‖Gz − h‖², s = h − Gz and λ = −s,
@@ -521,7 +527,8 @@ impl Ipm {
         objective
     }
 
-    /// Factors M = P + GᵀWG + δI as block LDLᵀ: the inverses of S_k.
+    /// Factors M = P + GᵀWG + δI by the twisted block recursion: the inverses of its Schur
+    /// complements.
     #[inline(always)]
     fn factor(&mut self, qp: &StagedQp, iteration: u32) -> Result<(), IpmError> {
         let started = Instant::now();
@@ -551,7 +558,7 @@ impl Ipm {
         }
         for k in 0..n {
             // M_kk = P_kk + δI + the intervals' diagonal + Σ w a aᵀ over the stage's rows, built
-            // in a local block (only its lower triangle: the factorisation reads no other).
+            // in place (only its lower triangle: the factorisation reads no other).
             let mut block = qp.hessian[k];
             let entries = block.as_mut_slice();
             for i in 0..STAGE {
@@ -566,18 +573,39 @@ impl Ipm {
                     }
                 }
             }
-            if k > 0 {
-                // S_k = M_kk − D_k S_{k−1}⁻¹ D_k.
-                let (previous, d) = (self.inverses[k - 1].as_slice(), &self.off_diagonal[k]);
-                for j in 0..STAGE {
-                    let dj = d[j];
-                    for i in j..STAGE {
-                        entries[j * STAGE + i] -= d[i] * previous[j * STAGE + i] * dj;
-                    }
-                }
-            }
-            self.inverses[k] = spd_inverse(&block).ok_or(IpmError::NotPositiveDefinite { stage: k, iteration })?;
+            self.blocks[k] = block;
         }
+        // The twisted recursion: S_k = M_kk − D_k S_{k−1}⁻¹ D_k from the first stage up to the
+        // middle one, T_k = M_kk − D_{k+1} T_{k+1}⁻¹ D_{k+1} from the last down to it, one step
+        // of each in turn (two independent chains, which the core runs side by side: the
+        // recursion's time is its chain of dependent inverses), and the middle block Z_p =
+        // M_pp − D_p S_{p−1}⁻¹ D_p − D_{p+1} T_{p+1}⁻¹ D_{p+1} where they meet.
+        let p = middle(n);
+        for step in 0..p.max(n - 1 - p) {
+            if step < p {
+                let k = step;
+                if k > 0 {
+                    schur_subtract(&mut self.blocks[k], &self.inverses[k - 1], &self.off_diagonal[k]);
+                }
+                self.inverses[k] =
+                    spd_inverse(&self.blocks[k]).ok_or(IpmError::NotPositiveDefinite { stage: k, iteration })?;
+            }
+            if step < n - 1 - p {
+                let k = n - 1 - step;
+                if k + 1 < n {
+                    schur_subtract(&mut self.blocks[k], &self.inverses[k + 1], &self.off_diagonal[k + 1]);
+                }
+                self.inverses[k] =
+                    spd_inverse(&self.blocks[k]).ok_or(IpmError::NotPositiveDefinite { stage: k, iteration })?;
+            }
+        }
+        if p > 0 {
+            schur_subtract(&mut self.blocks[p], &self.inverses[p - 1], &self.off_diagonal[p]);
+        }
+        if p + 1 < n {
+            schur_subtract(&mut self.blocks[p], &self.inverses[p + 1], &self.off_diagonal[p + 1]);
+        }
+        self.inverses[p] = spd_inverse(&self.blocks[p]).ok_or(IpmError::NotPositiveDefinite { stage: p, iteration })?;
         Ok(())
     }
 

@@ -58,8 +58,28 @@ pub fn step_to_boundary(inverse_x: &[f64], dx: &[f64]) -> f64 {
     1.0 / m[0].max(m[1]).max(m[2].max(m[3])).max(rest)
 }
 
-/// Solves M Δz = rhs with the factors, into `dz` (overwriting `rhs`): y_k = r_k −
-/// D_k S_{k−1}⁻¹ y_{k−1} forwards, then Δz_k = S_k⁻¹ (y_k − D_{k+1} Δz_{k+1}) backwards.
+/// The stage where the twisted recursion's two chains meet: the forward one (S_k) runs over the
+/// stages before it, the backward one (T_k) over those after it.
+pub fn middle(n: usize) -> usize {
+    n / 2
+}
+
+/// S ← S − D P D on the lower triangle (D diagonal, P symmetric): one Schur complement step.
+#[inline(always)]
+pub fn schur_subtract(block: &mut StageMatrix, previous: &StageMatrix, d: &StageVector) {
+    let (entries, previous) = (block.as_mut_slice(), previous.as_slice());
+    for j in 0..STAGE {
+        let dj = d[j];
+        for i in j..STAGE {
+            entries[j * STAGE + i] -= d[i] * previous[j * STAGE + i] * dj;
+        }
+    }
+}
+
+/// Solves M Δz = rhs with the twisted factors, into `dz` (overwriting `rhs`): y_k = r_k −
+/// D_k S_{k−1}⁻¹ y_{k−1} up to the middle stage p and y_k = r_k − D_{k+1} T_{k+1}⁻¹ y_{k+1}
+/// down to it (the two in turn), y_p from both sides, Δz_p = Z_p⁻¹ y_p; then outwards
+/// Δz_k = S_k⁻¹ (y_k − D_{k+1} Δz_{k+1}) before p and Δz_k = T_k⁻¹ (y_k − D_k Δz_{k−1}) after.
 #[inline(always)]
 pub fn back_substitute(
     inverses: &[StageMatrix],
@@ -68,16 +88,40 @@ pub fn back_substitute(
     dz: &mut [StageVector],
 ) {
     let n = inverses.len();
-    for k in 1..n {
-        let carried = off_diagonal[k].component_mul(&(inverses[k - 1] * rhs[k - 1]));
-        rhs[k] -= carried;
+    if n == 0 {
+        return;
     }
-    for k in (0..n).rev() {
-        let mut y = rhs[k];
-        if k + 1 < n {
-            y -= off_diagonal[k + 1].component_mul(&dz[k + 1]);
+    let p = middle(n);
+    let (before, after) = (p, n - 1 - p);
+    for step in 1..before.max(after) {
+        if step < before {
+            let k = step;
+            let carried = off_diagonal[k].component_mul(&(inverses[k - 1] * rhs[k - 1]));
+            rhs[k] -= carried;
         }
-        dz[k] = inverses[k] * y;
+        if step < after {
+            let k = n - 1 - step;
+            let carried = off_diagonal[k + 1].component_mul(&(inverses[k + 1] * rhs[k + 1]));
+            rhs[k] -= carried;
+        }
+    }
+    let mut y = rhs[p];
+    if p > 0 {
+        y -= off_diagonal[p].component_mul(&(inverses[p - 1] * rhs[p - 1]));
+    }
+    if p + 1 < n {
+        y -= off_diagonal[p + 1].component_mul(&(inverses[p + 1] * rhs[p + 1]));
+    }
+    dz[p] = inverses[p] * y;
+    for step in 1..=before.max(after) {
+        if step <= before {
+            let k = p - step;
+            dz[k] = inverses[k] * (rhs[k] - off_diagonal[k + 1].component_mul(&dz[k + 1]));
+        }
+        if step <= after {
+            let k = p + step;
+            dz[k] = inverses[k] * (rhs[k] - off_diagonal[k].component_mul(&dz[k - 1]));
+        }
     }
 }
 
