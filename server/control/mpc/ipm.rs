@@ -32,7 +32,8 @@ use std::time::{Duration, Instant};
 pub use super::flops::FlopCount;
 use super::problem::{SLACK, STAGE, StageMatrix, StageVector, StagedQp};
 use super::stage_algebra::{
-    back_substitute, dot, infinity_norm, middle, mul_g, mul_gt_add, schur_subtract, spd_inverse, step_to_boundary,
+    back_substitute, dot, infinity_norm, middle, mul_g, mul_gt_add, schur_subtract, spd_inverse, spread,
+    step_to_boundary,
 };
 
 /// How long and how precisely to solve.
@@ -386,10 +387,7 @@ impl Ipm {
                 *inverse_lambda = 1.0 / l;
                 *w = l * *inverse_s;
             }
-            let (smallest, largest) = self
-                .weight
-                .iter()
-                .fold((f64::INFINITY, 0.0f64), |(lo, hi), w| (lo.min(*w), hi.max(*w)));
+            let (smallest, largest) = spread(&self.weight);
             self.refine = largest > REFINE_SPREAD * smallest;
             if let Err(e) = self.factor(qp, iteration) {
                 // Lost to the conditioning of the end game: the best point, if good enough.

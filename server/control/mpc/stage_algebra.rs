@@ -58,6 +58,29 @@ pub fn step_to_boundary(inverse_x: &[f64], dx: &[f64]) -> f64 {
     1.0 / m[0].max(m[1]).max(m[2].max(m[3])).max(rest)
 }
 
+/// The smallest and the largest entry (+∞ and 0 for none; NaNs passed over), four at a time: one
+/// running minimum and maximum over hundreds of rows was a chain of dependent comparisons, a
+/// twentieth of an iteration's time.
+pub fn spread(v: &[f64]) -> (f64, f64) {
+    let (mut lo, mut hi) = ([f64::INFINITY; 4], [0.0f64; 4]);
+    let chunks = v.chunks_exact(4);
+    let rest = chunks.remainder();
+    for c in chunks {
+        for j in 0..4 {
+            lo[j] = if c[j] < lo[j] { c[j] } else { lo[j] };
+            hi[j] = if c[j] > hi[j] { c[j] } else { hi[j] };
+        }
+    }
+    for x in rest {
+        lo[0] = if *x < lo[0] { *x } else { lo[0] };
+        hi[0] = if *x > hi[0] { *x } else { hi[0] };
+    }
+    (
+        lo[0].min(lo[1]).min(lo[2].min(lo[3])),
+        hi[0].max(hi[1]).max(hi[2].max(hi[3])),
+    )
+}
+
 /// The stage where the twisted recursion's two chains meet: the forward one (S_k) runs over the
 /// stages before it, the backward one (T_k) over those after it.
 pub fn middle(n: usize) -> usize {
