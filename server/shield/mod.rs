@@ -47,7 +47,7 @@ use crate::checks::{OutOfRange, within};
 use crate::robot::{Arm, ArmPose, DOF, JointVector, SphereCover};
 use crate::scene::Scene;
 
-use pairs::{BoxLanes, PairsSummary, RowRule, SpeedBox, SphereNow};
+use pairs::{BoxLanes, PairsSummary, RowRule, Screen, SpeedBox, SphereNow};
 use qp::Row;
 
 /// Which spheres stand for the arm in the shield's barriers.
@@ -293,13 +293,12 @@ impl Shield {
                     self.row_closing.push(false);
                 }
             }
-            summary = summary.and(pairs::sphere_pairs(
-                &self.boxes,
-                &now,
-                &rule,
+            let screen = Screen {
+                boxes: &self.boxes,
+                rule: &rule,
                 speeds,
-                &mut self.candidates,
-            ));
+            };
+            summary = summary.and(screen.sphere(&now, &mut self.candidates));
             for &candidate in &self.candidates {
                 let Some(speeds) = speeds else { break };
                 if let Some((row, closing)) = pairs::box_row(&self.boxes, candidate, &now, &rule, speeds) {

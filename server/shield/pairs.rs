@@ -233,129 +233,124 @@ pub struct PairsSummary {
     pub nominal_breaks: bool,
 }
 
-/// `sphere`'s pairs with every box of `boxes`, screened a chunk of [`LANES`] at a time; the
-/// indices of the boxes whose rows may bind within `speeds` go to `candidates` (for
-/// [`box_row`]). With `speeds` `None` none does (the least clearance alone is asked for).
-pub fn sphere_pairs(
-    boxes: &BoxLanes,
-    sphere: &SphereNow,
-    rule: &RowRule,
-    speeds: Option<&SpeedBox>,
-    candidates: &mut Vec<usize>,
-) -> PairsSummary {
-    candidates.clear();
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2, checked just above.
-        return unsafe { sphere_pairs_avx2(boxes, sphere, rule, speeds, candidates) };
+/// One call's screen: its boxes, the barrier's rule, and the speed box the QP is confined to
+/// (`None`: no row is asked for, the least clearance alone).
+#[derive(Debug, Clone, Copy)]
+pub struct Screen<'a> {
+    pub boxes: &'a BoxLanes,
+    pub rule: &'a RowRule,
+    pub speeds: Option<&'a SpeedBox>,
+}
+
+impl Screen<'_> {
+    /// `sphere`'s pairs with every box, a chunk of [`LANES`] at a time; the indices of the boxes
+    /// whose rows may bind within the speed box go to `candidates` (for [`box_row`]).
+    pub fn sphere(&self, sphere: &SphereNow, candidates: &mut Vec<usize>) -> PairsSummary {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, checked just above.
+            return unsafe { self.sphere_avx2(sphere, candidates) };
+        }
+        self.sphere_portable(sphere, candidates)
     }
-    sphere_pairs_portable(boxes, sphere, rule, speeds, candidates)
-}
 
-/// [`sphere_pairs_portable`] compiled for AVX2: the same operations in the same order.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn sphere_pairs_avx2(
-    boxes: &BoxLanes,
-    sphere: &SphereNow,
-    rule: &RowRule,
-    speeds: Option<&SpeedBox>,
-    candidates: &mut Vec<usize>,
-) -> PairsSummary {
-    sphere_pairs_portable(boxes, sphere, rule, speeds, candidates)
-}
+    /// [`Screen::sphere_portable`] compiled for AVX2: the same operations in the same order.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn sphere_avx2(&self, sphere: &SphereNow, candidates: &mut Vec<usize>) -> PairsSummary {
+        self.sphere_portable(sphere, candidates)
+    }
 
-/// The screen, without run-time dispatch (also what the dispatch's test compares against).
-#[inline(always)]
-pub fn sphere_pairs_portable(
-    boxes: &BoxLanes,
-    sphere: &SphereNow,
-    rule: &RowRule,
-    speeds: Option<&SpeedBox>,
-    candidates: &mut Vec<usize>,
-) -> PairsSummary {
-    let c = [sphere.center.x, sphere.center.y, sphere.center.z];
-    let j = &sphere.jacobian;
-    let m = j * j.transpose();
-    // The least rate any speed in the box can give a row, whatever its direction: rows whose
-    // bound is below it are redundant. No box: no row is a candidate.
-    // (n·J u ≥ −‖J u_c‖ − ‖J (u − u_c)‖ ≥ −‖J u_c‖ − ‖J‖_F ‖r‖ for a unit n, r the half-widths.)
-    let least_rate = speeds.map_or(f64::INFINITY, |b| {
-        -(j * b.center).norm() - j.norm() * b.half_width.norm()
-    });
-    let (v_nom, v_last) = (sphere.moved_nominal, sphere.moved_last);
-    let min_gradient2 = rule.min_gradient * rule.min_gradient;
-    let mut min_h = [f64::INFINITY; LANES];
-    let (mut watched, mut breaks) = ([0.0; LANES], [0.0; LANES]);
-    for (index, chunk) in boxes.chunks.iter().enumerate() {
-        // Each step over all lanes at once (one vector operation each), with selects instead
-        // of branches.
-        let d = per_axis(|a| lanes(|l| c[a] - chunk.center[a][l]));
-        let outside = per_axis(|a| lanes(|l| d[a][l].abs() - chunk.half_extents[a][l]));
-        let sign = per_axis(|a| lanes(|l| if d[a][l] >= 0.0 { 1.0 } else { -1.0 }));
-        // Outside: the offset from the nearest point, axis by axis (|w| = s, the distance).
-        let offset = per_axis(|a| lanes(|l| sign[a][l] * outside[a][l].max(0.0)));
-        let distance =
-            lanes(|l| (offset[0][l] * offset[0][l] + offset[1][l] * offset[1][l] + offset[2][l] * offset[2][l]).sqrt());
-        // Inside (or on the surface): out through the nearest face, the first axis of the
-        // deepest (as `imax` picks it); s = 1.
-        let deepest = lanes(|l| outside[0][l].max(outside[1][l]).max(outside[2][l]));
-        // Masks as 1.0 / 0.0 (and: a product, or: a maximum), so that every step stays a vector
-        // operation.
-        let is_outside = lanes(|l| flag((deepest[l] > 0.0) & (distance[l] > SURFACE)));
-        let x_face = lanes(|l| flag((outside[0][l] >= outside[1][l]) & (outside[0][l] >= outside[2][l])));
-        let y_face = lanes(|l| (1.0 - x_face[l]) * flag(outside[1][l] >= outside[2][l]));
-        let face = [x_face, y_face, lanes(|l| (1.0 - x_face[l]) * (1.0 - y_face[l]))];
-        let w = per_axis(|a| {
-            lanes(|l| {
-                if is_outside[l] > 0.0 {
-                    offset[a][l]
-                } else {
-                    face[a][l] * sign[a][l]
+    /// The screen, without run-time dispatch (also what the dispatch's test compares against).
+    #[inline(always)]
+    pub fn sphere_portable(&self, sphere: &SphereNow, candidates: &mut Vec<usize>) -> PairsSummary {
+        let Self { boxes, rule, speeds } = *self;
+        candidates.clear();
+        let c = [sphere.center.x, sphere.center.y, sphere.center.z];
+        let j = &sphere.jacobian;
+        let m = j * j.transpose();
+        // The least rate any speed in the box can give a row, whatever its direction: rows whose
+        // bound is below it are redundant. No box: no row is a candidate.
+        // (n·J u ≥ −‖J u_c‖ − ‖J (u − u_c)‖ ≥ −‖J u_c‖ − ‖J‖_F ‖r‖ for a unit n, r the half-widths.)
+        let least_rate = speeds.map_or(f64::INFINITY, |b| {
+            -(j * b.center).norm() - j.norm() * b.half_width.norm()
+        });
+        let (v_nom, v_last) = (sphere.moved_nominal, sphere.moved_last);
+        let min_gradient2 = rule.min_gradient * rule.min_gradient;
+        let mut min_h = [f64::INFINITY; LANES];
+        let (mut watched, mut breaks) = ([0.0; LANES], [0.0; LANES]);
+        for (index, chunk) in boxes.chunks.iter().enumerate() {
+            // Each step over all lanes at once (one vector operation each), with selects instead
+            // of branches.
+            let d = per_axis(|a| lanes(|l| c[a] - chunk.center[a][l]));
+            let outside = per_axis(|a| lanes(|l| d[a][l].abs() - chunk.half_extents[a][l]));
+            let sign = per_axis(|a| lanes(|l| if d[a][l] >= 0.0 { 1.0 } else { -1.0 }));
+            // Outside: the offset from the nearest point, axis by axis (|w| = s, the distance).
+            let offset = per_axis(|a| lanes(|l| sign[a][l] * outside[a][l].max(0.0)));
+            let distance = lanes(|l| {
+                (offset[0][l] * offset[0][l] + offset[1][l] * offset[1][l] + offset[2][l] * offset[2][l]).sqrt()
+            });
+            // Inside (or on the surface): out through the nearest face, the first axis of the
+            // deepest (as `imax` picks it); s = 1.
+            let deepest = lanes(|l| outside[0][l].max(outside[1][l]).max(outside[2][l]));
+            // Masks as 1.0 / 0.0 (and: a product, or: a maximum), so that every step stays a vector
+            // operation.
+            let is_outside = lanes(|l| flag((deepest[l] > 0.0) & (distance[l] > SURFACE)));
+            let x_face = lanes(|l| flag((outside[0][l] >= outside[1][l]) & (outside[0][l] >= outside[2][l])));
+            let y_face = lanes(|l| (1.0 - x_face[l]) * flag(outside[1][l] >= outside[2][l]));
+            let face = [x_face, y_face, lanes(|l| (1.0 - x_face[l]) * (1.0 - y_face[l]))];
+            let w = per_axis(|a| {
+                lanes(|l| {
+                    if is_outside[l] > 0.0 {
+                        offset[a][l]
+                    } else {
+                        face[a][l] * sign[a][l]
+                    }
+                })
+            });
+            let scale = lanes(|l| if is_outside[l] > 0.0 { distance[l] } else { 1.0 });
+            let h = lanes(|l| if is_outside[l] > 0.0 { distance[l] } else { deepest[l] } - sphere.radius);
+            // s²‖∇h‖² = wᵀ (J Jᵀ) w.
+            let gradient2 = lanes(|l| {
+                let (x, y, z) = (w[0][l], w[1][l], w[2][l]);
+                x * (m[(0, 0)] * x + m[(0, 1)] * y + m[(0, 2)] * z)
+                    + y * (m[(1, 0)] * x + m[(1, 1)] * y + m[(1, 2)] * z)
+                    + z * (m[(2, 0)] * x + m[(2, 1)] * y + m[(2, 2)] * z)
+            });
+            let rate = |v: &Vector3<f64>| lanes(|l| w[0][l] * v.x + w[1][l] * v.y + w[2][l] * v.z);
+            let (nominal, last) = (rate(&v_nom), rate(&v_last));
+            // [`RowRule::row`], every rate and gradient multiplied by s.
+            let speed = &chunk.speed;
+            let changeable = lanes(|l| chunk.present[l] * flag(gradient2[l] >= min_gradient2 * scale[l] * scale[l]));
+            let allowed = lanes(|l| -rule.alpha * (h[l] - (rule.margin_m + speed[l] * rule.lead_s)));
+            let bound = lanes(|l| allowed[l] + speed[l]);
+            let slowest = lanes(|l| if nominal[l] < last[l] { nominal[l] } else { last[l] });
+            let approached = lanes(|l| flag(slowest[l] < scale[l] * (speed[l] + rule.approach_watch * allowed[l])));
+            let near = lanes(|l| flag(h[l] < rule.activation_m));
+            let watched_here = lanes(|l| changeable[l] * near[l].max(approached[l]));
+            min_h = lanes(|l| {
+                let here = if changeable[l] > 0.0 { h[l] } else { f64::INFINITY };
+                if here < min_h[l] { here } else { min_h[l] }
+            });
+            watched = lanes(|l| watched[l] + watched_here[l]);
+            breaks = lanes(|l| breaks[l] + watched_here[l] * flag(nominal[l] < scale[l] * bound[l]));
+            let candidate =
+                lanes(|l| watched_here[l] * flag(least_rate <= bound[l] + REDUNDANT * (1.0 + bound[l].abs())));
+            for (l, candidate) in candidate.iter().enumerate() {
+                if *candidate > 0.0 {
+                    candidates.push(index * LANES + l);
                 }
-            })
-        });
-        let scale = lanes(|l| if is_outside[l] > 0.0 { distance[l] } else { 1.0 });
-        let h = lanes(|l| if is_outside[l] > 0.0 { distance[l] } else { deepest[l] } - sphere.radius);
-        // s²‖∇h‖² = wᵀ (J Jᵀ) w.
-        let gradient2 = lanes(|l| {
-            let (x, y, z) = (w[0][l], w[1][l], w[2][l]);
-            x * (m[(0, 0)] * x + m[(0, 1)] * y + m[(0, 2)] * z)
-                + y * (m[(1, 0)] * x + m[(1, 1)] * y + m[(1, 2)] * z)
-                + z * (m[(2, 0)] * x + m[(2, 1)] * y + m[(2, 2)] * z)
-        });
-        let rate = |v: &Vector3<f64>| lanes(|l| w[0][l] * v.x + w[1][l] * v.y + w[2][l] * v.z);
-        let (nominal, last) = (rate(&v_nom), rate(&v_last));
-        // [`RowRule::row`], every rate and gradient multiplied by s.
-        let speed = &chunk.speed;
-        let changeable = lanes(|l| chunk.present[l] * flag(gradient2[l] >= min_gradient2 * scale[l] * scale[l]));
-        let allowed = lanes(|l| -rule.alpha * (h[l] - (rule.margin_m + speed[l] * rule.lead_s)));
-        let bound = lanes(|l| allowed[l] + speed[l]);
-        let slowest = lanes(|l| if nominal[l] < last[l] { nominal[l] } else { last[l] });
-        let approached = lanes(|l| flag(slowest[l] < scale[l] * (speed[l] + rule.approach_watch * allowed[l])));
-        let near = lanes(|l| flag(h[l] < rule.activation_m));
-        let watched_here = lanes(|l| changeable[l] * near[l].max(approached[l]));
-        min_h = lanes(|l| {
-            let here = if changeable[l] > 0.0 { h[l] } else { f64::INFINITY };
-            if here < min_h[l] { here } else { min_h[l] }
-        });
-        watched = lanes(|l| watched[l] + watched_here[l]);
-        breaks = lanes(|l| breaks[l] + watched_here[l] * flag(nominal[l] < scale[l] * bound[l]));
-        let candidate = lanes(|l| watched_here[l] * flag(least_rate <= bound[l] + REDUNDANT * (1.0 + bound[l].abs())));
-        for (l, candidate) in candidate.iter().enumerate() {
-            if *candidate > 0.0 {
-                candidates.push(index * LANES + l);
             }
         }
-    }
-    PairsSummary {
-        min_h: min_h.iter().copied().fold(f64::INFINITY, f64::min),
-        watched: watched.iter().sum::<f64>() as usize,
-        nominal_breaks: breaks.iter().any(|b| *b > 0.0),
+        PairsSummary {
+            min_h: min_h.iter().copied().fold(f64::INFINITY, f64::min),
+            watched: watched.iter().sum::<f64>() as usize,
+            nominal_breaks: breaks.iter().any(|b| *b > 0.0),
+        }
     }
 }
 
-/// The barrier row of `sphere` and box `index` of `boxes` (a candidate of [`sphere_pairs`]), by
+/// The barrier row of `sphere` and box `index` of `boxes` (a candidate of [`Screen::sphere`]), by
 /// the exact distance, and whether the box comes at the sphere now (n · v > 0); `None` when the
 /// row is not watched or is redundant within `speeds`.
 pub fn box_row(

@@ -8,7 +8,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use shared_control::robot::JointVector;
 use shared_control::scene::{BoxObstacle, box_distance_and_direction};
-use shared_control::shield::pairs::{self, BoxLanes, PairsSummary, RowRule, SpeedBox, SphereNow};
+use shared_control::shield::pairs::{self, BoxLanes, PairsSummary, RowRule, Screen, SpeedBox, SphereNow};
 
 const RULE: RowRule = RowRule {
     margin_m: 0.02,
@@ -116,7 +116,12 @@ fn the_screen_finds_every_row_that_may_bind_and_the_exact_least_clearance() {
         let mut lanes = BoxLanes::default();
         lanes.fill(&case.boxes, case.age);
         let mut candidates = Vec::new();
-        let summary = pairs::sphere_pairs(&lanes, &case.sphere, &RULE, Some(&case.speeds), &mut candidates);
+        let screen = Screen {
+            boxes: &lanes,
+            rule: &RULE,
+            speeds: Some(&case.speeds),
+        };
+        let summary = screen.sphere(&case.sphere, &mut candidates);
         let (expected, binding) = reference(&case);
         let close = |a: f64, b: f64| a == b || (a - b).abs() <= 1e-12 * (1.0 + a.abs());
         assert!(
@@ -142,7 +147,7 @@ fn the_screen_finds_every_row_that_may_bind_and_the_exact_least_clearance() {
         candidates_total += candidates.len();
         watched_total += summary.watched;
         // Without a speed box no row is asked for.
-        let alone = pairs::sphere_pairs(&lanes, &case.sphere, &RULE, None, &mut candidates);
+        let alone = Screen { speeds: None, ..screen }.sphere(&case.sphere, &mut candidates);
         assert!(candidates.is_empty());
         assert_eq!(alone.min_h.to_bits(), summary.min_h.to_bits());
     }
@@ -161,8 +166,13 @@ fn the_vector_build_of_the_screen_gives_the_portable_ones_bits() {
         let mut lanes = BoxLanes::default();
         lanes.fill(&case.boxes, case.age);
         let (mut dispatched, mut portable) = (Vec::new(), Vec::new());
-        let a = pairs::sphere_pairs(&lanes, &case.sphere, &RULE, Some(&case.speeds), &mut dispatched);
-        let b = pairs::sphere_pairs_portable(&lanes, &case.sphere, &RULE, Some(&case.speeds), &mut portable);
+        let screen = Screen {
+            boxes: &lanes,
+            rule: &RULE,
+            speeds: Some(&case.speeds),
+        };
+        let a = screen.sphere(&case.sphere, &mut dispatched);
+        let b = screen.sphere_portable(&case.sphere, &mut portable);
         assert_eq!(a.min_h.to_bits(), b.min_h.to_bits());
         assert_eq!((a.watched, a.nominal_breaks), (b.watched, b.nominal_breaks));
         assert_eq!(dispatched, portable);
