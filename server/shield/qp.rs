@@ -126,7 +126,7 @@ pub fn solve_factored<const N: usize>(
             if changes > limit {
                 return Err(QpFailure::IterationLimit(limit));
             }
-            let d = state.j.transpose() * normal;
+            let d = state.j.tr_mul(normal);
             // Primal direction: d's part outside the active rows' span, mapped back.
             let mut z = SVector::<f64, N>::zeros();
             for i in state.q..N {
