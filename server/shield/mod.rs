@@ -150,7 +150,8 @@ pub struct Shielded {
     pub verdict: Verdict,
     /// Barrier rows in the QP (obstacle pairs and joint limits).
     pub constraints: usize,
-    /// The smallest h over the pairs the joints can change (m); +∞ with none.
+    /// The smallest h over the pairs the joints can change (m); +∞ with none, NaN when the
+    /// joint state was not a number.
     pub min_h: f64,
     /// The cover spheres whose barrier rows bind the command (one bit per sphere index).
     pub constraining: u64,
@@ -335,6 +336,19 @@ impl Shield {
     /// Filters `u_nom` at joint positions `q`, the last command sent being `u_prev` and the next
     /// check `dt` seconds away.
     pub fn filter(&mut self, q: &JointVector, u_nom: &JointVector, u_prev: &JointVector, dt: f64) -> Shielded {
+        // A state or command that is not a number meets no test (every comparison with a NaN is
+        // false: no pair would be watched, no joint near a limit): it stops the arm instead.
+        let finite = |v: &JointVector| v.iter().all(|x| x.is_finite());
+        if !(finite(q) && finite(u_nom) && finite(u_prev) && dt.is_finite()) {
+            return Shielded {
+                u: JointVector::zeros(),
+                verdict: Verdict::Stopped,
+                constraints: 0,
+                min_h: f64::NAN,
+                constraining: 0,
+                held_back: false,
+            };
+        }
         let (p, limits) = (self.params, self.arm.limits());
         // A joint matters near its limit, or when it approaches it faster than the watched
         // share of the rate its position barrier allows (as for the obstacle pairs).

@@ -38,6 +38,25 @@ fn with_nothing_near_the_command_passes_unchanged() {
     assert_eq!(out.constraints, 0);
 }
 
+#[test]
+fn a_joint_state_or_command_that_is_not_a_number_stops_the_arm() {
+    let s = setup();
+    let mut shield = shield(&s, ShieldParams::default());
+    let home = s.params.episode.home;
+    let u = JointVector::from_column_slice(&[0.3, -0.2, 0.1, 0.5, -0.4, 0.25]);
+    let mut bad = home;
+    bad[2] = f64::NAN;
+    let mut infinite = u;
+    infinite[4] = f64::INFINITY;
+    for (q, u_nom, u_prev) in [(bad, u, u), (home, infinite, u), (home, u, infinite)] {
+        let out = shield.filter(&q, &u_nom, &u_prev, 0.002);
+        assert_eq!(out.verdict, Verdict::Stopped, "{q} {u_nom} {u_prev}");
+        assert_eq!(out.u, JointVector::zeros());
+    }
+    // And the next finite call is filtered as usual.
+    assert_ne!(shield.filter(&home, &u, &u, 0.002).verdict, Verdict::Stopped);
+}
+
 /// `direct` along the trace that runs through the box, with the shield between it and the arm at
 /// every 2 ms sub-step: it touches nothing, while unshielded it hits the box.
 #[test]
