@@ -300,12 +300,14 @@ impl Shield {
                 speeds,
             };
             summary = summary.and(screen.sphere(&now, &mut self.candidates));
-            for &candidate in &self.candidates {
-                let Some(speeds) = speeds else { break };
-                if let Some((row, closing)) = pairs::box_row(&self.boxes, candidate, &now, &rule, speeds) {
-                    self.rows.push(row);
-                    self.row_spheres.push(index);
-                    self.row_closing.push(closing);
+            // Candidates only come with a speed box.
+            if let Some(speeds) = speeds {
+                for &candidate in &self.candidates {
+                    if let Some((row, closing)) = pairs::box_row(&self.boxes, candidate, &now, &rule, speeds) {
+                        self.rows.push(row);
+                        self.row_spheres.push(index);
+                        self.row_closing.push(closing);
+                    }
                 }
             }
         }

@@ -334,8 +334,7 @@ impl Screen<'_> {
             });
             watched = lanes(|l| watched[l] + watched_here[l]);
             breaks = lanes(|l| breaks[l] + watched_here[l] * flag(nominal[l] < scale[l] * bound[l]));
-            let candidate =
-                lanes(|l| watched_here[l] * flag(least_rate <= bound[l] + REDUNDANT * (1.0 + bound[l].abs())));
+            let candidate = lanes(|l| watched_here[l] * flag(!redundant(least_rate, bound[l])));
             for (l, candidate) in candidate.iter().enumerate() {
                 if *candidate > 0.0 {
                     candidates.push(index * LANES + l);

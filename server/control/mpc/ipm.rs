@@ -171,6 +171,14 @@ enum Start {
     Warm,
 }
 
+/// One run of the iterations: how to solve, from when the time limit counts, where to start.
+#[derive(Clone, Copy)]
+struct Run<'a> {
+    settings: &'a IpmSettings,
+    started: Instant,
+    start: Start,
+}
+
 /// The solution of the last solve.
 pub struct IpmSolution<'a> {
     pub z: &'a [StageVector],
@@ -210,13 +218,18 @@ impl Ipm {
         let started = Instant::now();
         self.prepare(qp)?;
         let warm = settings.warm_start && self.warm.s.len() == qp.rows() && self.warm.horizon == qp.horizon();
+        let run = |start| Run {
+            settings,
+            started,
+            start,
+        };
         let iterations = match warm {
-            true => match self.iterate(qp, settings, started, Start::Warm) {
+            true => match self.iterate(qp, run(Start::Warm)) {
                 Err(e @ IpmError::TimeLimit { .. }) => return Err(e),
-                Err(_) => self.iterate(qp, settings, started, Start::Cold)?,
+                Err(_) => self.iterate(qp, run(Start::Cold))?,
                 Ok(iterations) => iterations,
             },
-            false => self.iterate(qp, settings, started, Start::Cold)?,
+            false => self.iterate(qp, run(Start::Cold))?,
         };
         Ok(IpmSolution { z: &self.z, iterations })
     }
@@ -225,7 +238,12 @@ impl Ipm {
     /// (the tests hold both to the same bits). Cold-started.
     pub fn solve_portable(&mut self, qp: &StagedQp, settings: &IpmSettings) -> Result<IpmSolution<'_>, IpmError> {
         self.prepare(qp)?;
-        let iterations = self.iterate_portable(qp, settings, Instant::now(), Start::Cold)?;
+        let run = Run {
+            settings,
+            started: Instant::now(),
+            start: Start::Cold,
+        };
+        let iterations = self.iterate_portable(qp, run)?;
         Ok(IpmSolution { z: &self.z, iterations })
     }
 
@@ -257,43 +275,30 @@ impl Ipm {
 
     /// Mehrotra's predictor–corrector iterations from `start`, to the tolerance (or the fixed
     /// number of iterations); the iteration count.
-    fn iterate(
-        &mut self,
-        qp: &StagedQp,
-        settings: &IpmSettings,
-        started: Instant,
-        start: Start,
-    ) -> Result<u32, IpmError> {
+    fn iterate(&mut self, qp: &StagedQp, run: Run<'_>) -> Result<u32, IpmError> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2, checked just above.
-            return unsafe { self.iterate_avx2(qp, settings, started, start) };
+            return unsafe { self.iterate_avx2(qp, run) };
         }
-        self.iterate_portable(qp, settings, started, start)
+        self.iterate_portable(qp, run)
     }
 
     /// [`Ipm::iterate_portable`] compiled for AVX2 (four doubles a vector instead of SSE2's
     /// two): the same operations in the same order, so the same bits, in less time.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn iterate_avx2(
-        &mut self,
-        qp: &StagedQp,
-        settings: &IpmSettings,
-        started: Instant,
-        start: Start,
-    ) -> Result<u32, IpmError> {
-        self.iterate_portable(qp, settings, started, start)
+    fn iterate_avx2(&mut self, qp: &StagedQp, run: Run<'_>) -> Result<u32, IpmError> {
+        self.iterate_portable(qp, run)
     }
 
     #[inline(always)]
-    fn iterate_portable(
-        &mut self,
-        qp: &StagedQp,
-        settings: &IpmSettings,
-        started: Instant,
-        start: Start,
-    ) -> Result<u32, IpmError> {
+    fn iterate_portable(&mut self, qp: &StagedQp, run: Run<'_>) -> Result<u32, IpmError> {
+        let Run {
+            settings,
+            started,
+            start,
+        } = run;
         let m = qp.rows();
         let tol = settings.tolerance;
         let h_norm = infinity_norm(&self.bound);
